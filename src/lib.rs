@@ -1,0 +1,4 @@
+//! bslip: the bipedal spring–mass model of walking and running
+//! (Geyer, Seyfarth & Blickhan 2006).
+
+pub mod model;

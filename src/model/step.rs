@@ -1,0 +1,412 @@
+//! One step of walking or running, apex to apex (paper §2, appendix b, d).
+//!
+//! A walking step starts at an apex in single support of one leg, state
+//! `(Δx, y)` with `Δx = x_COM − x_foot`, `vy = 0` and `vx` from the system
+//! energy, and ends at the next apex in single support of the other leg. A
+//! running step starts at an apex in flight (state `y`) and ends at the next
+//! apex in flight. Either ends in the next apex or in a typed [`StepFailure`].
+
+use super::dynamics::{Leg, State};
+use super::events::{Contacts, EventKind, Phase};
+use super::hybrid::{EventRecord, Hybrid, SimError, SolverConfig, Stop};
+use super::params::Params;
+use glam::DVec2;
+use serde::Serialize;
+use std::fmt;
+
+/// Longest step, in units of the time scale sqrt(l0/g) (≈ 9.6 s for l0 = 1 m).
+pub const STEP_TIME_LIMIT: f64 = 30.0;
+
+/// A walking apex state (appendix b).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WalkingApex {
+    /// Δx = x_COM − x_foot of the stance leg (m); positive when the COM is ahead.
+    pub dx: f64,
+    /// Apex height y (m).
+    pub y: f64,
+}
+
+/// Why an apex state cannot start a step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum ApexError {
+    /// Δx or y is NaN or infinite.
+    NotFinite,
+    /// y ≤ 0: the COM is not above the ground.
+    BelowGround {
+        /// The apex height (m).
+        y: f64,
+    },
+    /// The stance leg would be longer than its rest length.
+    LegTooLong {
+        /// Leg length sqrt(Δx² + y²) (m).
+        length: f64,
+        /// Rest length l0 (m).
+        l0: f64,
+    },
+    /// A running apex below the touchdown height y_TD cannot land.
+    BelowTouchdown {
+        /// The apex height (m).
+        y: f64,
+        /// y_TD (m).
+        y_td: f64,
+    },
+    /// The energy does not cover the potential and elastic energy at this state.
+    EnergyTooLow {
+        /// Es (J).
+        energy: f64,
+        /// Potential + elastic energy at the apex (J).
+        needed: f64,
+    },
+}
+
+impl fmt::Display for ApexError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ApexError::NotFinite => write!(f, "apex state must be finite numbers"),
+            ApexError::BelowGround { y } => write!(f, "invalid y = {y}: allowed range is y > 0 m"),
+            ApexError::LegTooLong { length, l0 } => write!(
+                f,
+                "invalid apex: stance leg length sqrt(dx^2 + y^2) = {length} m exceeds l0 = {l0} m"
+            ),
+            ApexError::BelowTouchdown { y, y_td } => write!(
+                f,
+                "invalid y = {y}: a running apex needs y >= y_TD = {y_td} m"
+            ),
+            ApexError::EnergyTooLow { energy, needed } => write!(
+                f,
+                "invalid apex: energy {energy} J is below the {needed} J of potential and spring energy there"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ApexError {}
+
+/// How a step failed (appendix b).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum StepFailure {
+    /// The start state is not a valid apex.
+    InvalidApex(ApexError),
+    /// The forward velocity reversed.
+    TurnedBack {
+        /// When (s).
+        time: f64,
+    },
+    /// A walking step entered flight: the stance leg took off in single support.
+    TookOff {
+        /// When (s).
+        time: f64,
+    },
+    /// The model fell: the next apex was below y_TD, the swing leg landed before
+    /// the apex, or the COM reached the ground.
+    Fell {
+        /// When (s).
+        time: f64,
+        /// COM height then (m).
+        y: f64,
+    },
+    /// In double support the leading leg lifted before the trailing leg.
+    LeadingLegLifted {
+        /// When (s).
+        time: f64,
+    },
+    /// A running step touched down with the second leg (double support).
+    DoubleSupport {
+        /// When (s).
+        time: f64,
+    },
+    /// No apex within [`STEP_TIME_LIMIT`].
+    NoApex {
+        /// The time bound (s).
+        limit: f64,
+    },
+    /// The numerics failed (should not happen for valid parameters).
+    Numerical(SimError),
+}
+
+impl StepFailure {
+    /// A short machine-readable name.
+    pub fn code(&self) -> &'static str {
+        match self {
+            StepFailure::InvalidApex(_) => "invalid_apex",
+            StepFailure::TurnedBack { .. } => "turned_back",
+            StepFailure::TookOff { .. } => "took_off",
+            StepFailure::Fell { .. } => "fell",
+            StepFailure::LeadingLegLifted { .. } => "leading_leg_lifted",
+            StepFailure::DoubleSupport { .. } => "double_support",
+            StepFailure::NoApex { .. } => "no_apex",
+            StepFailure::Numerical(_) => "numerical",
+        }
+    }
+}
+
+impl fmt::Display for StepFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepFailure::InvalidApex(e) => write!(f, "{e}"),
+            StepFailure::TurnedBack { time } => write!(f, "turned backward at t = {time:.4} s"),
+            StepFailure::TookOff { time } => {
+                write!(f, "took off in single support at t = {time:.4} s")
+            }
+            StepFailure::Fell { time, y } => {
+                write!(f, "fell at t = {time:.4} s (COM height {y:.4} m)")
+            }
+            StepFailure::LeadingLegLifted { time } => {
+                write!(f, "the leading leg lifted first at t = {time:.4} s")
+            }
+            StepFailure::DoubleSupport { time } => {
+                write!(
+                    f,
+                    "second leg touched down in a running step at t = {time:.4} s"
+                )
+            }
+            StepFailure::NoApex { limit } => write!(f, "no apex within {limit:.2} s"),
+            StepFailure::Numerical(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for StepFailure {}
+
+impl From<SimError> for StepFailure {
+    fn from(e: SimError) -> Self {
+        StepFailure::Numerical(e)
+    }
+}
+
+/// The COM state of a walking apex: stance foot at x = 0, vx from Es (appendix b).
+pub fn walking_start(p: &Params, apex: WalkingApex) -> Result<State, ApexError> {
+    if !apex.dx.is_finite() || !apex.y.is_finite() {
+        return Err(ApexError::NotFinite);
+    }
+    if apex.y <= 0.0 {
+        return Err(ApexError::BelowGround { y: apex.y });
+    }
+    let length = apex.dx.hypot(apex.y);
+    if length > p.leg_length() {
+        return Err(ApexError::LegTooLong {
+            length,
+            l0: p.leg_length(),
+        });
+    }
+    let c = p.leg_length() - length;
+    let needed = 0.5 * p.stiffness() * c * c + p.body_weight() * apex.y;
+    let vx2 = 2.0 * (p.energy() - needed) / p.mass();
+    if vx2.is_nan() || vx2 <= 0.0 {
+        return Err(ApexError::EnergyTooLow {
+            energy: p.energy(),
+            needed,
+        });
+    }
+    Ok(State {
+        pos: DVec2::new(apex.dx, apex.y),
+        vel: DVec2::new(vx2.sqrt(), 0.0),
+    })
+}
+
+/// The COM state of a running apex at x = 0 in flight.
+pub fn running_start(p: &Params, y: f64) -> Result<State, ApexError> {
+    if !y.is_finite() {
+        return Err(ApexError::NotFinite);
+    }
+    if y < p.touchdown_height() {
+        return Err(ApexError::BelowTouchdown {
+            y,
+            y_td: p.touchdown_height(),
+        });
+    }
+    let needed = p.body_weight() * y;
+    let vx2 = 2.0 * (p.energy() - needed) / p.mass();
+    if vx2 <= 0.0 {
+        return Err(ApexError::EnergyTooLow {
+            energy: p.energy(),
+            needed,
+        });
+    }
+    Ok(State {
+        pos: DVec2::new(0.0, y),
+        vel: DVec2::new(vx2.sqrt(), 0.0),
+    })
+}
+
+/// A completed walking step. Leg names follow the paper's figure 2: the step
+/// starts in single support of the left leg at x_foot = 0.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WalkingStep {
+    /// The apex the step started from (Δx measured from the left foot at 0).
+    pub start: WalkingApex,
+    /// The next apex (Δx measured from the right foot).
+    pub apex: WalkingApex,
+    /// Touchdown of the right leg.
+    pub touchdown: EventRecord,
+    /// Takeoff of the left leg.
+    pub takeoff: EventRecord,
+    /// The apex event in right single support.
+    pub apex_event: EventRecord,
+    /// Where the right foot landed (m), with the left foot at 0: the step length.
+    pub step_length: f64,
+}
+
+impl WalkingStep {
+    /// Duration apex to apex (s).
+    pub fn duration(&self) -> f64 {
+        self.apex_event.time
+    }
+    /// Double-support duration (s).
+    pub fn double_support(&self) -> f64 {
+        self.takeoff.time - self.touchdown.time
+    }
+    /// Horizontal distance travelled by the COM from apex to apex (m).
+    pub fn distance(&self) -> f64 {
+        self.apex_event.state.pos.x - self.start.dx
+    }
+}
+
+/// A completed running step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RunningStep {
+    /// The next apex height (m).
+    pub y: f64,
+    /// Touchdown of the landing leg.
+    pub touchdown: EventRecord,
+    /// Its takeoff.
+    pub takeoff: EventRecord,
+    /// The apex event in flight.
+    pub apex_event: EventRecord,
+}
+
+fn time_limit(p: &Params) -> f64 {
+    STEP_TIME_LIMIT * p.time_scale()
+}
+
+/// Runs until the next event, mapping the end of time to [`StepFailure::NoApex`].
+fn next_event(h: &mut Hybrid, limit: f64) -> Result<EventRecord, StepFailure> {
+    match h.run_until(limit, &mut |_| {})? {
+        Stop::Event(e) => Ok(e),
+        Stop::Reached => Err(StepFailure::NoApex { limit }),
+    }
+}
+
+/// One walking step from `apex` (appendix b).
+pub fn walking_step(
+    p: &Params,
+    cfg: &SolverConfig,
+    apex: WalkingApex,
+) -> Result<WalkingStep, StepFailure> {
+    let start = walking_start(p, apex).map_err(StepFailure::InvalidApex)?;
+    let mut h = Hybrid::new(
+        *p,
+        *cfg,
+        start,
+        Contacts::single(Leg::Left, 0.0),
+        Some(EventKind::Apex),
+    );
+    let limit = time_limit(p);
+    let mut touchdown = None;
+    let mut takeoff = None;
+    loop {
+        let e = next_event(&mut h, limit)?;
+        let time = e.time;
+        match (e.phase_before, e.kind) {
+            (_, EventKind::TurnBack) => return Err(StepFailure::TurnedBack { time }),
+            (_, EventKind::Ground) => {
+                return Err(StepFailure::Fell {
+                    time,
+                    y: e.state.pos.y,
+                })
+            }
+            (Phase::Single(Leg::Left), EventKind::Touchdown(Leg::Right)) => touchdown = Some(e),
+            (Phase::Single(_), EventKind::Takeoff(_)) => return Err(StepFailure::TookOff { time }),
+            (Phase::Double, EventKind::Takeoff(Leg::Left)) => takeoff = Some(e),
+            (Phase::Double, EventKind::Takeoff(Leg::Right)) => {
+                return Err(StepFailure::LeadingLegLifted { time })
+            }
+            (Phase::Single(Leg::Right), EventKind::Touchdown(Leg::Left)) => {
+                return Err(StepFailure::Fell {
+                    time,
+                    y: e.state.pos.y,
+                })
+            }
+            (Phase::Single(Leg::Right), EventKind::Apex) => {
+                let y = e.state.pos.y;
+                if y < p.touchdown_height() {
+                    return Err(StepFailure::Fell { time, y });
+                }
+                let (Some(touchdown), Some(takeoff)) = (touchdown, takeoff) else {
+                    unreachable!("right single support follows touchdown and takeoff");
+                };
+                let foot = e.contacts.foot(Leg::Right).expect("right leg in stance");
+                return Ok(WalkingStep {
+                    start: apex,
+                    apex: WalkingApex {
+                        dx: e.state.pos.x - foot,
+                        y,
+                    },
+                    touchdown,
+                    takeoff,
+                    apex_event: e,
+                    step_length: foot,
+                });
+            }
+            // Apexes in the first single support or in double support are not the step's end.
+            (_, EventKind::Apex) => {}
+            (phase, kind) => unreachable!("{kind:?} cannot happen in {phase:?}"),
+        }
+    }
+}
+
+/// One running step from a flight apex at height `y` (appendix d).
+pub fn running_step(p: &Params, cfg: &SolverConfig, y: f64) -> Result<RunningStep, StepFailure> {
+    let start = running_start(p, y).map_err(StepFailure::InvalidApex)?;
+    let mut h = Hybrid::new(
+        *p,
+        *cfg,
+        start,
+        Contacts::flight(Leg::Right),
+        Some(EventKind::Apex),
+    );
+    let limit = time_limit(p);
+    let mut touchdown = None;
+    let mut takeoff = None;
+    loop {
+        let e = next_event(&mut h, limit)?;
+        let time = e.time;
+        match (e.phase_before, e.kind) {
+            (_, EventKind::TurnBack) => return Err(StepFailure::TurnedBack { time }),
+            (_, EventKind::Ground) => {
+                return Err(StepFailure::Fell {
+                    time,
+                    y: e.state.pos.y,
+                })
+            }
+            (Phase::Flight, EventKind::Touchdown(_)) if takeoff.is_some() => {
+                return Err(StepFailure::Fell {
+                    time,
+                    y: e.state.pos.y,
+                })
+            }
+            (Phase::Flight, EventKind::Touchdown(_)) => touchdown = Some(e),
+            (Phase::Single(_), EventKind::Touchdown(_)) => {
+                return Err(StepFailure::DoubleSupport { time })
+            }
+            (Phase::Single(_), EventKind::Takeoff(_)) => takeoff = Some(e),
+            (Phase::Flight, EventKind::Apex) if takeoff.is_some() => {
+                let (Some(touchdown), Some(takeoff)) = (touchdown, takeoff) else {
+                    unreachable!("flight after stance follows touchdown and takeoff");
+                };
+                let y = e.state.pos.y;
+                if y < p.touchdown_height() {
+                    return Err(StepFailure::Fell { time, y });
+                }
+                return Ok(RunningStep {
+                    y,
+                    touchdown,
+                    takeoff,
+                    apex_event: e,
+                });
+            }
+            (_, EventKind::Apex) => {}
+            (phase, kind) => unreachable!("{kind:?} cannot happen in {phase:?}"),
+        }
+    }
+}

@@ -124,6 +124,31 @@ pub struct Search {
     pub evaluations: u64,
 }
 
+/// Step sizes and tolerances of a Newton run.
+#[derive(Clone, Copy, Debug)]
+pub struct NewtonSettings<'a> {
+    /// Forward-difference step (m).
+    pub h: f64,
+    /// Length scale (l0) of the residual and capture tolerances.
+    pub scale: f64,
+    /// The search settings.
+    pub opts: &'a SearchConfig,
+}
+
+impl<'a> NewtonSettings<'a> {
+    /// Forward differences with step sqrt(tol) l0, tolerances in units of l0.
+    pub fn new(p: &Params, cfg: &SolverConfig, opts: &'a SearchConfig) -> NewtonSettings<'a> {
+        NewtonSettings {
+            h: cfg.tol.sqrt() * p.leg_length(),
+            scale: p.leg_length(),
+            opts,
+        }
+    }
+}
+
+/// Newton from a start `S` where the map gave the value, near known roots.
+type NewtonFn<'a, S> = dyn Fn(S, Result<S, StepFailure>, &[S]) -> NewtonOutcome<S> + 'a;
+
 /// How a Newton run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub enum NewtonOutcome<S> {
@@ -179,15 +204,14 @@ pub fn newton2<M>(
     map: &M,
     s0: [f64; 2],
     rs0: Result<[f64; 2], StepFailure>,
-    h: f64,
-    opts: &SearchConfig,
-    scale: f64,
+    settings: &NewtonSettings,
     known: &[[f64; 2]],
     jac: &mut Option<Mat2>,
 ) -> NewtonOutcome<[f64; 2]>
 where
     M: Fn([f64; 2]) -> Result<[f64; 2], StepFailure>,
 {
+    let NewtonSettings { h, scale, opts } = *settings;
     let mut s = s0;
     let mut rs = match rs0 {
         Ok(v) => v,
@@ -315,17 +339,8 @@ pub fn polish_walking(
     guess: [f64; 2],
 ) -> Option<FixedPoint> {
     let map = |v: [f64; 2]| walking_map(p, cfg, v);
-    let h = cfg.tol.sqrt() * p.leg_length();
-    match newton2(
-        &map,
-        guess,
-        map(guess),
-        h,
-        opts,
-        p.leg_length(),
-        &[],
-        &mut None,
-    ) {
+    let settings = NewtonSettings::new(p, cfg, opts);
+    match newton2(&map, guess, map(guess), &settings, &[], &mut None) {
         NewtonOutcome::Converged { s, residual } => {
             walking_fixed_point(p, cfg, s, residual, FoundBy::NewtonFromGuess).ok()
         }
@@ -378,7 +393,7 @@ const NEWTON_EVERY: usize = 8;
 /// What the search driver needs of a gait.
 struct Problem<'a, S> {
     map: &'a dyn Fn(S) -> Result<S, StepFailure>,
-    newton: &'a dyn Fn(S, Result<S, StepFailure>, &[S]) -> NewtonOutcome<S>,
+    newton: &'a NewtonFn<'a, S>,
     classify: &'a dyn Fn(S, f64, FoundBy) -> Result<FixedPoint, StepFailure>,
 }
 
@@ -496,16 +511,14 @@ pub fn find_walking(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Sear
         walking_map(p, cfg, v)
     };
     let scale = p.leg_length();
-    let h = cfg.tol.sqrt() * scale;
+    let settings = NewtonSettings::new(p, cfg, opts);
     let seed_heights = walking_seeds(p, opts.seeds);
     let seeds: Vec<[f64; 2]> = seed_heights.iter().map(|&y| [0.0, y]).collect();
     // The Jacobian estimate passes from seed to seed: neighbours are close.
     let jac = std::cell::RefCell::new(None);
     let problem = Problem {
         map: &map,
-        newton: &|s0, rs0, known| {
-            newton2(&map, s0, rs0, h, opts, scale, known, &mut jac.borrow_mut())
-        },
+        newton: &|s0, rs0, known| newton2(&map, s0, rs0, &settings, known, &mut jac.borrow_mut()),
         classify: &|s, residual, by| walking_fixed_point(p, cfg, s, residual, by),
     };
     let (fixed_points, seed_outcomes) = search(&problem, &seeds, opts, scale);
@@ -518,19 +531,17 @@ pub fn find_walking(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Sear
 }
 
 /// Damped Newton on `R(y) − y` for the 1-D running map.
-#[allow(clippy::too_many_arguments)]
 pub fn newton1<M>(
     map: &M,
     y0: f64,
     ry0: Result<f64, StepFailure>,
-    h: f64,
-    opts: &SearchConfig,
-    scale: f64,
+    settings: &NewtonSettings,
     known: &[f64],
 ) -> NewtonOutcome<f64>
 where
     M: Fn(f64) -> Result<f64, StepFailure>,
 {
+    let NewtonSettings { h, scale, opts } = *settings;
     let mut y = y0;
     let mut ry = match ry0 {
         Ok(v) => v,
@@ -639,11 +650,11 @@ pub fn find_running(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Sear
         running_map(p, cfg, y)
     };
     let scale = p.leg_length();
-    let h = cfg.tol.sqrt() * scale;
+    let settings = NewtonSettings::new(p, cfg, opts);
     let seed_heights = running_seeds(p, opts.seeds);
     let problem = Problem {
         map: &map,
-        newton: &|y0, ry0, known| newton1(&map, y0, ry0, h, opts, scale, known),
+        newton: &|y0, ry0, known| newton1(&map, y0, ry0, &settings, known),
         classify: &|y, residual, by| running_fixed_point(p, cfg, y, residual, by),
     };
     let (fixed_points, seed_outcomes) = search(&problem, &seed_heights, opts, scale);

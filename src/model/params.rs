@@ -226,7 +226,8 @@ mod tests {
     #[test]
     fn rejects_each_bad_field_by_name() {
         let good = ParamSpec::new(69.0, 14_000.0, 816.0);
-        let cases: [(fn(&mut ParamSpec), ParamName); 12] = [
+        type Breaker = fn(&mut ParamSpec);
+        let cases: [(Breaker, ParamName); 12] = [
             (|s| s.alpha0_deg = 0.0, ParamName::Alpha0),
             (|s| s.alpha0_deg = 90.0, ParamName::Alpha0),
             (|s| s.alpha0_deg = f64::NAN, ParamName::Alpha0),

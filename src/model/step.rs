@@ -43,7 +43,7 @@ pub enum ApexError {
         /// Rest length l0 (m).
         l0: f64,
     },
-    /// A running apex below the touchdown height y_TD cannot land.
+    /// An apex below the touchdown height y_TD: the swing leg would be in the ground.
     BelowTouchdown {
         /// The apex height (m).
         y: f64,
@@ -70,7 +70,7 @@ impl fmt::Display for ApexError {
             ),
             ApexError::BelowTouchdown { y, y_td } => write!(
                 f,
-                "invalid y = {y}: a running apex needs y >= y_TD = {y_td} m"
+                "invalid y = {y}: an apex needs y >= y_TD = l0 sin(alpha) = {y_td} m"
             ),
             ApexError::EnergyTooLow { energy, needed } => write!(
                 f,
@@ -181,6 +181,13 @@ pub fn walking_start(p: &Params, apex: WalkingApex) -> Result<State, ApexError> 
     }
     if apex.y <= 0.0 {
         return Err(ApexError::BelowGround { y: apex.y });
+    }
+    // Below y_TD the swing leg would already be through the ground.
+    if apex.y < p.touchdown_height() {
+        return Err(ApexError::BelowTouchdown {
+            y: apex.y,
+            y_td: p.touchdown_height(),
+        });
     }
     let length = apex.dx.hypot(apex.y);
     if length > p.leg_length() {

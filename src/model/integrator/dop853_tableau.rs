@@ -1,3 +1,4 @@
+#![allow(clippy::excessive_precision)]
 //! Coefficients of DOP853, the Dormand–Prince 8(5,3) pair with its dense
 //! output of order 7 (Hairer, Nørsett & Wanner, *Solving Ordinary
 //! Differential Equations I*, 2nd ed., §II.10; values as published with

@@ -16,6 +16,9 @@
 //! on demand, by the method's own continuous extension ([`Span::dense`], for
 //! locating events and sampling).
 
+// Component loops over the 4-vector read best with indices.
+#![allow(clippy::needless_range_loop)]
+
 mod dop853_tableau;
 mod dopri5_tableau;
 
@@ -362,14 +365,14 @@ impl Stepper {
         loop {
             let capped = self.h >= h_cap;
             let h = if capped { h_cap } else { self.h };
-            if !(h > floor) {
+            if h.is_nan() || h <= floor {
                 return Err(IntegratorError::StepTooSmall { t: self.t });
             }
             let (y1, k, err) = self.trial(rhs, h);
             if !err.is_finite() || !finite(&y1) {
                 self.rejected += 1;
                 self.h = h * 0.2;
-                if !(self.h > floor) {
+                if self.h.is_nan() || self.h <= floor {
                     return Err(IntegratorError::NonFinite { t: self.t });
                 }
                 rejected_here = true;

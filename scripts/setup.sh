@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Installs what building and testing bslip need, skipping what is present.
+#   scripts/setup.sh          everything (also Chromium and the node packages)
+#   scripts/setup.sh serve    only what `trunk serve` needs
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/versions.env
+want="${1:-all}"
+export PATH="$HOME/.cargo/bin:$PATH"
+
+say() { printf '[setup] %s\n' "$*"; }
+
+# The wasm target.
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  say "adding the wasm32-unknown-unknown target"
+  rustup target add wasm32-unknown-unknown
+fi
+
+# Trunk, at the pinned version. Built unoptimised (--debug): it only drives
+# cargo and wasm-bindgen, and this builds in about 3 minutes instead of 10.
+if ! trunk --version 2>/dev/null | grep -q " ${TRUNK_VERSION}\$"; then
+  say "installing trunk ${TRUNK_VERSION}"
+  cargo install --debug --locked trunk --version "${TRUNK_VERSION}"
+fi
+
+# wasm-bindgen-cli, at exactly Cargo.lock's wasm-bindgen version.
+[ -f Cargo.lock ] || cargo generate-lockfile
+WBG=$(awk '/^name = "wasm-bindgen"$/{getline; gsub(/[^0-9.]/,""); print; exit}' Cargo.lock)
+if ! wasm-bindgen --version 2>/dev/null | grep -q " ${WBG}\$"; then
+  say "installing wasm-bindgen-cli ${WBG}"
+  cargo install --debug wasm-bindgen-cli --version "${WBG}"
+fi
+
+[ "$want" = serve ] && exit 0
+
+# Chromium and ChromeDriver for the browser tests.
+if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
+  say "installing chromium and chromium-driver"
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get install -y chromium chromium-driver >/dev/null 2>&1 || {
+    $SUDO apt-get update >/dev/null
+    $SUDO apt-get install -y chromium chromium-driver >/dev/null
+  }
+fi
+
+# Node packages of the end-to-end tests (playwright-core, binaryen's wasm-opt).
+if [ -f tests/e2e/package.json ]; then
+  if [ ! -d tests/e2e/node_modules ] || [ tests/e2e/package-lock.json -nt tests/e2e/node_modules ]; then
+    say "installing node packages for tests/e2e"
+    (cd tests/e2e && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+fi

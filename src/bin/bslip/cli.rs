@@ -1,0 +1,501 @@
+//! Argument parsing and the commands. Errors become one line on stderr and an
+//! exit code here, at the boundary.
+
+use bslip::model::analysis::Analysis;
+use bslip::model::fixed_points::{Gait, SearchConfig};
+use bslip::model::hybrid::SolverConfig;
+use bslip::model::params::{ParamName, ParamSpec, Params};
+use bslip::model::report::{
+    analyse_fixed_point, fixed_point_reports, most_stable, FixedPointReport, GaitChoice,
+    ParamsReport,
+};
+use bslip::model::step::{running_step, walking_step, WalkingApex};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use serde_json::json;
+use std::ffi::OsString;
+use std::fmt::Write as _;
+
+/// The bipedal spring–mass model of walking and running (Geyer, Seyfarth & Blickhan 2006).
+#[derive(Parser, Debug)]
+#[command(name = "bslip", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Every distinct fixed point of the apex return map, with stability and gait scalars.
+    FixedPoints {
+        #[command(flatten)]
+        params: ParamArgs,
+        /// Which gait's return map to search.
+        #[arg(long, value_enum, default_value_t = GaitArg::Walking)]
+        gait: GaitArg,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// One step from an apex state: the next apex and its events, or the failure.
+    Step {
+        #[command(flatten)]
+        params: ParamArgs,
+        /// Δx = x_COM − x_foot at the apex (m); walking only.
+        #[arg(long, allow_negative_numbers = true, value_parser = number("dx", "a finite number of metres"))]
+        dx: Option<f64>,
+        /// Apex height y (m).
+        #[arg(long, value_parser = number("y", "y > 0 m"))]
+        y: f64,
+        /// Walking (apex in single support) or running (apex in flight).
+        #[arg(long, value_enum, default_value_t = GaitArg::Walking)]
+        gait: GaitArg,
+        /// Print JSON instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The stance-phase pattern (paper's figure 3) of the most stable fixed point.
+    Pattern {
+        #[command(flatten)]
+        params: ParamArgs,
+        /// Which gait's fixed points to consider.
+        #[arg(long, value_enum, default_value_t = GaitArg::Walking)]
+        gait: GaitArg,
+        /// Number of samples over the stance.
+        #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u32).range(2..=100_000))]
+        samples: u32,
+        /// Print CSV instead of a table.
+        #[arg(long)]
+        csv: bool,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum GaitArg {
+    Walking,
+    Running,
+}
+
+impl From<GaitArg> for GaitChoice {
+    fn from(g: GaitArg) -> Self {
+        match g {
+            GaitArg::Walking => GaitChoice::Walking,
+            GaitArg::Running => GaitChoice::Running,
+        }
+    }
+}
+
+/// The model parameters; m, l0 and g default to the paper's values.
+#[derive(Args, Debug, Clone, Copy)]
+struct ParamArgs {
+    /// Angle of attack α0 (degrees).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = param(ParamName::Alpha0))]
+    alpha: f64,
+    /// Leg stiffness k (N/m).
+    #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true, value_parser = param(ParamName::Stiffness))]
+    k: f64,
+    /// System energy Es (J).
+    #[arg(long, value_name = "J", allow_negative_numbers = true, value_parser = param(ParamName::Energy))]
+    energy: f64,
+    /// Body mass m (kg).
+    #[arg(long, value_name = "KG", allow_negative_numbers = true, default_value_t = 80.0, value_parser = param(ParamName::Mass))]
+    mass: f64,
+    /// Leg rest length l0 (m).
+    #[arg(long, value_name = "M", allow_negative_numbers = true, default_value_t = 1.0, value_parser = param(ParamName::LegLength))]
+    leg_length: f64,
+    /// Gravitational acceleration g (m/s²).
+    #[arg(long, value_name = "M_PER_S2", allow_negative_numbers = true, default_value_t = 9.81, value_parser = param(ParamName::Gravity))]
+    gravity: f64,
+}
+
+impl ParamArgs {
+    fn params(&self) -> Result<Params, String> {
+        Params::new(ParamSpec {
+            alpha0_deg: self.alpha,
+            stiffness: self.k,
+            energy: self.energy,
+            mass: self.mass,
+            leg_length: self.leg_length,
+            gravity: self.gravity,
+        })
+        .map_err(|e| e.to_string())
+    }
+}
+
+/// A value parser for a model parameter: a finite number, whose error names the range.
+fn param(name: ParamName) -> impl Fn(&str) -> Result<f64, String> + Clone {
+    number(name.as_str(), name.allowed())
+}
+
+fn number(
+    name: &'static str,
+    allowed: &'static str,
+) -> impl Fn(&str) -> Result<f64, String> + Clone {
+    move |s: &str| match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!(
+            "{name} must be a number; allowed range is {allowed}"
+        )),
+    }
+}
+
+/// Runs the CLI on `args` and returns the exit code.
+pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    print!("{e}");
+                    0
+                }
+                _ => {
+                    // One line: clap's first line names the argument and our parsers the range.
+                    let text = e.render().to_string();
+                    eprintln!("{}", text.lines().next().unwrap_or("error: bad arguments"));
+                    2
+                }
+            };
+        }
+    };
+    match execute(cli.command) {
+        Ok(out) => {
+            print!("{out}");
+            0
+        }
+        Err(Failure::Usage(msg)) => {
+            eprintln!("error: {msg}");
+            2
+        }
+        Err(Failure::Nothing(msg)) => {
+            eprintln!("{msg}");
+            1
+        }
+    }
+}
+
+enum Failure {
+    /// Bad arguments: exit code 2.
+    Usage(String),
+    /// Nothing to show: exit code 1.
+    Nothing(String),
+}
+
+fn execute(cmd: Command) -> Result<String, Failure> {
+    let cfg = SolverConfig::default();
+    let opts = SearchConfig::default();
+    match cmd {
+        Command::FixedPoints { params, gait, json } => {
+            let p = params.params().map_err(Failure::Usage)?;
+            let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());
+            Ok(if json {
+                let v = json!({ "params": ParamsReport::of(&p), "fixed_points": reports });
+                format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&v).expect("serializable")
+                )
+            } else {
+                fixed_points_table(&p, &reports)
+            })
+        }
+        Command::Step {
+            params,
+            dx,
+            y,
+            gait,
+            json,
+        } => {
+            let p = params.params().map_err(Failure::Usage)?;
+            step(&p, &cfg, dx, y, gait, json)
+        }
+        Command::Pattern {
+            params,
+            gait,
+            samples,
+            csv,
+        } => {
+            let p = params.params().map_err(Failure::Usage)?;
+            let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());
+            let Some(best) = most_stable(&reports) else {
+                return Err(Failure::Nothing(format!(
+                    "no stable {} fixed point at alpha = {} deg, k = {} N/m, energy = {} J",
+                    match gait {
+                        GaitArg::Walking => "walking",
+                        GaitArg::Running => "running",
+                    },
+                    p.alpha0_deg(),
+                    p.stiffness(),
+                    p.energy()
+                )));
+            };
+            let a = analyse_fixed_point(&p, &cfg, &best.fixed_point, samples as usize).ok_or_else(
+                || Failure::Nothing("the fixed point's gait could not be analysed".into()),
+            )?;
+            Ok(if csv {
+                pattern_csv(&a)
+            } else {
+                pattern_table(&p, best, &a)
+            })
+        }
+    }
+}
+
+fn step(
+    p: &Params,
+    cfg: &SolverConfig,
+    dx: Option<f64>,
+    y: f64,
+    gait: GaitArg,
+    json: bool,
+) -> Result<String, Failure> {
+    let event =
+        |name: String, t: f64, x: f64, yy: f64| json!({"event": name, "time": t, "x": x, "y": yy});
+    let (ok, body) = match gait {
+        GaitArg::Walking => {
+            let dx =
+                dx.ok_or_else(|| Failure::Usage("--dx is required for a walking step".into()))?;
+            match walking_step(p, cfg, WalkingApex { dx, y }) {
+                Ok(s) => (
+                    true,
+                    json!({
+                        "next_apex": {"dx": s.apex.dx, "y": s.apex.y},
+                        "events": [
+                            event(s.touchdown.kind.name(), s.touchdown.time, s.touchdown.state.pos.x, s.touchdown.state.pos.y),
+                            event(s.takeoff.kind.name(), s.takeoff.time, s.takeoff.state.pos.x, s.takeoff.state.pos.y),
+                            event(s.apex_event.kind.name(), s.apex_event.time, s.apex_event.state.pos.x, s.apex_event.state.pos.y),
+                        ],
+                        "right_foot_x": s.step_length,
+                        "step_time": s.duration(),
+                        "double_support_time": s.double_support(),
+                    }),
+                ),
+                Err(f) => (false, json!({"failure": f.code(), "reason": f.to_string()})),
+            }
+        }
+        GaitArg::Running => {
+            if dx.is_some() {
+                return Err(Failure::Usage(
+                    "--dx applies to walking only (a running apex is in flight)".into(),
+                ));
+            }
+            match running_step(p, cfg, y) {
+                Ok(s) => (
+                    true,
+                    json!({
+                        "next_apex": {"y": s.y},
+                        "events": [
+                            event(s.touchdown.kind.name(), s.touchdown.time, s.touchdown.state.pos.x, s.touchdown.state.pos.y),
+                            event(s.takeoff.kind.name(), s.takeoff.time, s.takeoff.state.pos.x, s.takeoff.state.pos.y),
+                            event(s.apex_event.kind.name(), s.apex_event.time, s.apex_event.state.pos.x, s.apex_event.state.pos.y),
+                        ],
+                        "step_time": s.apex_event.time,
+                    }),
+                ),
+                Err(f) => (false, json!({"failure": f.code(), "reason": f.to_string()})),
+            }
+        }
+    };
+    if let Some(reason) = body.get("failure").and_then(|_| body.get("reason")) {
+        // An invalid apex is a usage error; a physical failure is a result.
+        if body["failure"] == "invalid_apex" {
+            return Err(Failure::Usage(
+                reason.as_str().unwrap_or("invalid apex").to_string(),
+            ));
+        }
+    }
+    if json {
+        let v = json!({"params": ParamsReport::of(p), "ok": ok, "step": body});
+        return Ok(format!(
+            "{}\n",
+            serde_json::to_string_pretty(&v).expect("serializable")
+        ));
+    }
+    let mut out = String::new();
+    if ok {
+        if let Some(events) = body["events"].as_array() {
+            for e in events {
+                let _ = writeln!(
+                    out,
+                    "{:<16} t = {:.6} s   x = {:+.6} m   y = {:.6} m",
+                    e["event"].as_str().unwrap_or(""),
+                    e["time"].as_f64().unwrap_or(f64::NAN),
+                    e["x"].as_f64().unwrap_or(f64::NAN),
+                    e["y"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
+        }
+        let na = &body["next_apex"];
+        match na.get("dx") {
+            Some(dx) => {
+                let _ = writeln!(
+                    out,
+                    "next apex: dx = {:+.9} m, y = {:.9} m",
+                    dx.as_f64().unwrap_or(f64::NAN),
+                    na["y"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    out,
+                    "next apex: y = {:.9} m",
+                    na["y"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
+        }
+    } else {
+        let _ = writeln!(
+            out,
+            "step failed ({}): {}",
+            body["failure"].as_str().unwrap_or(""),
+            body["reason"].as_str().unwrap_or("")
+        );
+    }
+    Ok(out)
+}
+
+fn fixed_points_table(p: &Params, reports: &[FixedPointReport]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "alpha = {} deg, k = {} N/m, energy = {} J  (k^ = {:.4}, Es^ = {:.4})",
+        p.alpha0_deg(),
+        p.stiffness(),
+        p.energy(),
+        p.k_hat(),
+        p.energy_hat()
+    );
+    if reports.is_empty() {
+        let _ = writeln!(out, "no fixed point found");
+        return out;
+    }
+    for (i, r) in reports.iter().enumerate() {
+        let fp = &r.fixed_point;
+        let gait = match fp.gait {
+            Gait::Walking => "walking",
+            Gait::Running => "running",
+        };
+        let eig: Vec<String> = fp
+            .eigenvalues
+            .iter()
+            .map(|l| {
+                if l.im == 0.0 {
+                    format!("{:.6}", l.re)
+                } else {
+                    format!("{:.6}{:+.6}i", l.re, l.im)
+                }
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "#{} {gait} {}  dx = {}  y = {:.9} m  |lambda|max = {:.6}  eigenvalues: {}",
+            i + 1,
+            if fp.stable { "STABLE" } else { "unstable" },
+            fp.dx
+                .map(|d| format!("{d:+.9} m"))
+                .unwrap_or_else(|| "-".into()),
+            fp.y,
+            fp.max_abs_eigenvalue,
+            eig.join(", ")
+        );
+        if let Some(s) = &r.summary {
+            let _ = writeln!(
+                out,
+                "   speed {:.4} m/s, step {:.4} m in {:.4} s, double support {:.4} s, duty {:.3}, {} GRF peak(s), {}, recovery {:.1} %",
+                s.speed,
+                s.step_length,
+                s.step_time,
+                s.double_support_time,
+                s.duty_factor,
+                s.peaks,
+                if s.symmetric { "symmetric" } else { "asymmetric" },
+                s.recovery_percent
+            );
+        }
+    }
+    out
+}
+
+const CSV_HEADER: &str =
+    "percent_stance,time_s,fx_bw,fy_bw,dy_m,d_ek_x_J,d_ep_J,pendulum_dy_m,double_support";
+
+fn pattern_csv(a: &Analysis) -> String {
+    let pat = &a.pattern;
+    let mut out = String::from(CSV_HEADER);
+    out.push('\n');
+    for i in 0..pat.percent.len() {
+        let pc = pat.percent[i];
+        let ds = pat.double_support.iter().any(|(s, e)| pc >= *s && pc <= *e);
+        let _ = writeln!(
+            out,
+            "{:.6},{:.9},{:.9},{:.9},{:.9},{:.9},{:.9},{:.9},{}",
+            pc,
+            pat.time[i],
+            pat.fx[i],
+            pat.fy[i],
+            pat.dy[i],
+            pat.d_ek_x[i],
+            pat.d_ep[i],
+            pat.pendulum_dy[i],
+            u8::from(ds)
+        );
+    }
+    out
+}
+
+fn pattern_table(p: &Params, r: &FixedPointReport, a: &Analysis) -> String {
+    let mut out = String::new();
+    let s = &a.summary;
+    let _ = writeln!(
+        out,
+        "stable {} fixed point at alpha = {} deg, k = {} N/m, energy = {} J: y* = {:.6} m{}",
+        match r.fixed_point.gait {
+            Gait::Walking => "walking",
+            Gait::Running => "running",
+        },
+        p.alpha0_deg(),
+        p.stiffness(),
+        p.energy(),
+        r.fixed_point.y,
+        r.fixed_point
+            .dx
+            .map(|d| format!(", dx* = {d:+.6} m"))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(
+        out,
+        "stance {:.4} s, {} vertical GRF peak(s), {}, recovery {:.1} %, COM excursion {:.4} m",
+        a.pattern.stance_time,
+        s.peaks,
+        if s.symmetric {
+            "symmetric"
+        } else {
+            "asymmetric"
+        },
+        s.recovery_percent,
+        s.vertical_excursion
+    );
+    let _ = writeln!(
+        out,
+        "{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  DS",
+        "%stance", "Fx[bw]", "Fy[bw]", "dy[m]", "dEkx[J]", "dEp[J]", "IPdy[m]"
+    );
+    let pat = &a.pattern;
+    let stride = (pat.percent.len() / 20).max(1);
+    for i in (0..pat.percent.len()).step_by(stride) {
+        let pc = pat.percent[i];
+        let ds = pat.double_support.iter().any(|(s, e)| pc >= *s && pc <= *e);
+        let _ = writeln!(
+            out,
+            "{:8.1} {:+8.3} {:8.3} {:+9.4} {:+9.2} {:+9.2} {:+9.4}  {}",
+            pc,
+            pat.fx[i],
+            pat.fy[i],
+            pat.dy[i],
+            pat.d_ek_x[i],
+            pat.d_ep[i],
+            pat.pendulum_dy[i],
+            if ds { "*" } else { "" }
+        );
+    }
+    out
+}

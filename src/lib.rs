@@ -2,3 +2,6 @@
 //! (Geyer, Seyfarth & Blickhan 2006).
 
 pub mod model;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;

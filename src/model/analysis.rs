@@ -12,11 +12,11 @@ use super::params::Params;
 use super::step::{running_start, walking_start, ApexError, WalkingApex, STEP_TIME_LIMIT};
 use super::trajectory::Trajectory;
 use glam::DVec2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Samples over one stance, at `samples` evenly spaced instants.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StancePattern {
     /// Time in % of stance (0 = touchdown, 100 = takeoff).
     pub percent: Vec<f64>,
@@ -43,7 +43,7 @@ pub struct StancePattern {
 }
 
 /// Scalars of a walking gait.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GaitSummary {
     /// Average speed: step length / step time (m/s).
     pub speed: f64,
@@ -68,7 +68,7 @@ pub struct GaitSummary {
 }
 
 /// The analysis of a walking fixed point.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Analysis {
     /// The stance pattern.
     pub pattern: StancePattern,
@@ -77,7 +77,7 @@ pub struct Analysis {
 }
 
 /// Why an apex state could not be analysed.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum AnalysisError {
     /// The apex is not a valid start.
     InvalidApex(ApexError),
@@ -374,14 +374,24 @@ mod tests {
 
     #[test]
     fn peaks_with_prominence() {
+        let pi = std::f64::consts::PI;
+        // u − 0.8 u³ with u = sin(πx): an M with its dip at midstance.
         let m_shape: Vec<f64> = (0..=100)
             .map(|i| {
-                let x = i as f64 / 100.0;
-                (std::f64::consts::PI * x).sin()
-                    * (1.0 + 0.3 * (3.0 * std::f64::consts::PI * x).sin().abs())
+                let u = (pi * i as f64 / 100.0).sin();
+                u - 0.8 * u * u * u
             })
             .collect();
-        assert_eq!(count_peaks(&m_shape, 1e-3).0, 2);
+        let (n, ratio) = count_peaks(&m_shape, 1e-3);
+        assert_eq!(n, 2);
+        assert!((ratio - 1.0).abs() < 1e-12);
+        let three: Vec<f64> = (0..=300)
+            .map(|i| {
+                let x = i as f64 / 300.0;
+                (pi * x).sin() * (1.0 + 0.3 * (3.0 * pi * x).sin().abs())
+            })
+            .collect();
+        assert_eq!(count_peaks(&three, 1e-3).0, 3);
         let single: Vec<f64> = (0..=100)
             .map(|i| (i as f64 / 100.0 * std::f64::consts::PI).sin())
             .collect();

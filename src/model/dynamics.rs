@@ -7,10 +7,10 @@
 
 use super::params::Params;
 use glam::DVec2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// One of the two legs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Leg {
     /// Drawn black in the paper's figure 2.
     Left,
@@ -38,7 +38,7 @@ impl Leg {
 }
 
 /// Position and velocity of the COM.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct State {
     /// COM position (m); y is the height above ground.
     pub pos: DVec2,
@@ -92,7 +92,7 @@ pub fn derivative(p: &Params, feet: &Feet, s: &[f64; 4]) -> [f64; 4] {
 }
 
 /// Energies (J) of a state; the gravitational reference is the ground.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Energies {
     /// Forward kinetic energy ½ m vx².
     pub kinetic_x: f64,

@@ -8,10 +8,10 @@
 use super::dynamics::{Feet, Leg};
 use super::integrator::Vec4;
 use super::params::Params;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Support phase, derived from which legs are in stance.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     /// No leg on the ground.
     Flight,
@@ -33,7 +33,7 @@ impl Phase {
 }
 
 /// The contact configuration: the stance feet, and which leg may land from flight.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Contacts {
     /// Foot point x of each leg in stance (`None` in swing).
     pub feet: Feet,
@@ -75,7 +75,7 @@ impl Contacts {
 }
 
 /// Events of the hybrid system.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EventKind {
     /// A swing leg strikes the ground: the COM height falls through y_TD = l0 sin α0.
     Touchdown(Leg),

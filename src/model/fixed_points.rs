@@ -13,10 +13,10 @@ use super::linalg::{eigenvalues2, solve2, Complex, Mat2};
 use super::params::Params;
 use super::return_map::{derivative1, difference_step, jacobian2, running_map, walking_map};
 use super::step::StepFailure;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Gait of a fixed point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Gait {
     /// Apex in single support, map (Δx, y) → (Δx, y).
@@ -26,7 +26,7 @@ pub enum Gait {
 }
 
 /// Settings of the search.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SearchConfig {
     /// Number of seed heights (paper: 50).
     pub seeds: usize,
@@ -57,7 +57,7 @@ impl Default for SearchConfig {
 }
 
 /// How a fixed point was first found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FoundBy {
     /// Newton started at a seed.
@@ -69,7 +69,7 @@ pub enum FoundBy {
 }
 
 /// A fixed point of a return map with its stability.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FixedPoint {
     /// Walking or running.
     pub gait: Gait,
@@ -92,7 +92,7 @@ pub struct FixedPoint {
 }
 
 /// What became of one seed.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "outcome")]
 pub enum SeedOutcome {
     /// It led to the fixed point with this index.
@@ -112,7 +112,7 @@ pub enum SeedOutcome {
 }
 
 /// Result of a search.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Search {
     /// Distinct fixed points, in order of discovery.
     pub fixed_points: Vec<FixedPoint>,
@@ -150,7 +150,7 @@ impl<'a> NewtonSettings<'a> {
 type NewtonFn<'a, S> = dyn Fn(S, Result<S, StepFailure>, &[S]) -> NewtonOutcome<S> + 'a;
 
 /// How a Newton run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum NewtonOutcome<S> {
     /// Converged to `s` with residual `residual`.
     Converged {

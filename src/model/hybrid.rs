@@ -13,11 +13,11 @@ use super::dynamics::{derivative, State};
 use super::events::{apply, guard, transition, Contacts, Direction, EventKind, Phase, Reset};
 use super::integrator::{Dense, IntegratorError, Method, Span, Stepper, Tolerances, Vec4};
 use super::params::Params;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Numerical settings shared by every simulation.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SolverConfig {
     /// Relative and absolute tolerance of the integrator.
     pub tol: f64,
@@ -51,7 +51,7 @@ impl SolverConfig {
 }
 
 /// Why a simulation could not continue.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum SimError {
     /// The integrator failed.
     Integrator(IntegratorError),
@@ -83,7 +83,7 @@ impl From<IntegratorError> for SimError {
 }
 
 /// An event as it happened.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EventRecord {
     /// What happened.
     pub kind: EventKind,

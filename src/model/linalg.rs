@@ -1,5 +1,6 @@
 //! 2×2 linear algebra: solving, eigenvalues.
 
+use serde::de::{Deserialize, Deserializer};
 use serde::ser::{Serialize, SerializeTuple, Serializer};
 
 /// A complex number.
@@ -25,6 +26,14 @@ impl Serialize for Complex {
         t.serialize_element(&self.re)?;
         t.serialize_element(&self.im)?;
         t.end()
+    }
+}
+
+/// Read from `[re, im]`.
+impl<'de> Deserialize<'de> for Complex {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let [re, im] = <[f64; 2]>::deserialize(d)?;
+        Ok(Complex { re, im })
     }
 }
 

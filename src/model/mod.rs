@@ -7,6 +7,7 @@ pub mod fixed_points;
 pub mod hybrid;
 pub mod integrator;
 pub mod linalg;
+pub mod monitor;
 pub mod params;
 pub mod report;
 pub mod return_map;

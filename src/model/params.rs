@@ -46,7 +46,7 @@ impl ParamSpec {
 }
 
 /// Which parameter was rejected.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ParamName {
     /// α0
     Alpha0,
@@ -89,7 +89,7 @@ impl ParamName {
 }
 
 /// A parameter outside its allowed range (or not a finite number).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ParamError {
     /// The rejected parameter.
     pub name: ParamName,

@@ -7,10 +7,10 @@ use super::fixed_points::{find_running, find_walking, FixedPoint, Gait, SearchCo
 use super::hybrid::SolverConfig;
 use super::params::Params;
 use super::step::WalkingApex;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Which gaits to search.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum GaitChoice {
     /// Walking fixed points only.
@@ -22,7 +22,7 @@ pub enum GaitChoice {
 }
 
 /// The parameters as reported.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ParamsReport {
     /// α0 (deg).
     pub alpha_deg: f64,
@@ -59,7 +59,7 @@ impl ParamsReport {
 }
 
 /// A fixed point with the scalars of its gait.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FixedPointReport {
     /// The fixed point and its stability.
     #[serde(flatten)]

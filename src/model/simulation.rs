@@ -8,10 +8,10 @@ use super::hybrid::{EventRecord, Hybrid, SimError, SolverConfig, Stop};
 use super::params::Params;
 use super::step::{running_start, walking_start, ApexError, WalkingApex};
 use glam::DVec2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// What the plots need at one instant.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sample {
     /// Time (s).
     pub time: f64,

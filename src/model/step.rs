@@ -7,18 +7,19 @@
 //! apex in flight. Either ends in the next apex or in a typed [`StepFailure`].
 
 use super::dynamics::{Leg, State};
-use super::events::{Contacts, EventKind, Phase};
+use super::events::{Contacts, EventKind};
 use super::hybrid::{EventRecord, Hybrid, SimError, SolverConfig, Stop};
+use super::monitor::{StepKind, StepMonitor, Verdict};
 use super::params::Params;
 use glam::DVec2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Longest step, in units of the time scale sqrt(l0/g) (≈ 9.6 s for l0 = 1 m).
 pub const STEP_TIME_LIMIT: f64 = 30.0;
 
 /// A walking apex state (appendix b).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WalkingApex {
     /// Δx = x_COM − x_foot of the stance leg (m); positive when the COM is ahead.
     pub dx: f64,
@@ -27,7 +28,7 @@ pub struct WalkingApex {
 }
 
 /// Why an apex state cannot start a step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum ApexError {
     /// Δx or y is NaN or infinite.
     NotFinite,
@@ -83,7 +84,7 @@ impl fmt::Display for ApexError {
 impl std::error::Error for ApexError {}
 
 /// How a step failed (appendix b).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum StepFailure {
     /// The start state is not a valid apex.
     InvalidApex(ApexError),
@@ -238,7 +239,7 @@ pub fn running_start(p: &Params, y: f64) -> Result<State, ApexError> {
 
 /// A completed walking step. Leg names follow the paper's figure 2: the step
 /// starts in single support of the left leg at x_foot = 0.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WalkingStep {
     /// The apex the step started from (Δx measured from the left foot at 0).
     pub start: WalkingApex,
@@ -270,7 +271,7 @@ impl WalkingStep {
 }
 
 /// A completed running step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunningStep {
     /// The next apex height (m).
     pub y: f64,
@@ -282,15 +283,23 @@ pub struct RunningStep {
     pub apex_event: EventRecord,
 }
 
-fn time_limit(p: &Params) -> f64 {
-    STEP_TIME_LIMIT * p.time_scale()
-}
-
-/// Runs until the next event, mapping the end of time to [`StepFailure::NoApex`].
-fn next_event(h: &mut Hybrid, limit: f64) -> Result<EventRecord, StepFailure> {
-    match h.run_until(limit, &mut |_| {})? {
-        Stop::Event(e) => Ok(e),
-        Stop::Reached => Err(StepFailure::NoApex { limit }),
+/// Runs events through `monitor` until the step ends; returns the apex event.
+fn run_step(
+    p: &Params,
+    h: &mut Hybrid,
+    monitor: &mut StepMonitor,
+) -> Result<EventRecord, StepFailure> {
+    let limit = STEP_TIME_LIMIT * p.time_scale();
+    loop {
+        let e = match h.run_until(limit, &mut |_| {})? {
+            Stop::Event(e) => e,
+            Stop::Reached => return Err(StepFailure::NoApex { limit }),
+        };
+        match monitor.on_event(p, &e) {
+            Verdict::Continue => {}
+            Verdict::Done => return Ok(e),
+            Verdict::Failed(f) => return Err(f),
+        }
     }
 }
 
@@ -301,119 +310,41 @@ pub fn walking_step(
     apex: WalkingApex,
 ) -> Result<WalkingStep, StepFailure> {
     let start = walking_start(p, apex).map_err(StepFailure::InvalidApex)?;
-    let mut h = Hybrid::new(
-        *p,
-        *cfg,
-        start,
-        Contacts::single(Leg::Left, 0.0),
-        Some(EventKind::Apex),
-    );
-    let limit = time_limit(p);
-    let mut touchdown = None;
-    let mut takeoff = None;
-    loop {
-        let e = next_event(&mut h, limit)?;
-        let time = e.time;
-        match (e.phase_before, e.kind) {
-            (_, EventKind::TurnBack) => return Err(StepFailure::TurnedBack { time }),
-            (_, EventKind::Ground) => {
-                return Err(StepFailure::Fell {
-                    time,
-                    y: e.state.pos.y,
-                })
-            }
-            (Phase::Single(Leg::Left), EventKind::Touchdown(Leg::Right)) => touchdown = Some(e),
-            (Phase::Single(_), EventKind::Takeoff(_)) => return Err(StepFailure::TookOff { time }),
-            (Phase::Double, EventKind::Takeoff(Leg::Left)) => takeoff = Some(e),
-            (Phase::Double, EventKind::Takeoff(Leg::Right)) => {
-                return Err(StepFailure::LeadingLegLifted { time })
-            }
-            (Phase::Single(Leg::Right), EventKind::Touchdown(Leg::Left)) => {
-                return Err(StepFailure::Fell {
-                    time,
-                    y: e.state.pos.y,
-                })
-            }
-            (Phase::Single(Leg::Right), EventKind::Apex) => {
-                let y = e.state.pos.y;
-                if y < p.touchdown_height() {
-                    return Err(StepFailure::Fell { time, y });
-                }
-                let (Some(touchdown), Some(takeoff)) = (touchdown, takeoff) else {
-                    unreachable!("right single support follows touchdown and takeoff");
-                };
-                let foot = e.contacts.foot(Leg::Right).expect("right leg in stance");
-                return Ok(WalkingStep {
-                    start: apex,
-                    apex: WalkingApex {
-                        dx: e.state.pos.x - foot,
-                        y,
-                    },
-                    touchdown,
-                    takeoff,
-                    apex_event: e,
-                    step_length: foot,
-                });
-            }
-            // Apexes in the first single support or in double support are not the step's end.
-            (_, EventKind::Apex) => {}
-            (phase, kind) => unreachable!("{kind:?} cannot happen in {phase:?}"),
-        }
-    }
+    let contacts = Contacts::single(Leg::Left, 0.0);
+    let mut h = Hybrid::new(*p, *cfg, start, contacts, Some(EventKind::Apex));
+    let mut monitor = StepMonitor::new(StepKind::Walking { stance: Leg::Left });
+    let e = run_step(p, &mut h, &mut monitor)?;
+    let (Some(touchdown), Some(takeoff)) = (monitor.touchdown, monitor.takeoff) else {
+        unreachable!("a walking step ends after a touchdown and a takeoff");
+    };
+    let foot = e.contacts.foot(Leg::Right).expect("right leg in stance");
+    Ok(WalkingStep {
+        start: apex,
+        apex: WalkingApex {
+            dx: e.state.pos.x - foot,
+            y: e.state.pos.y,
+        },
+        touchdown,
+        takeoff,
+        apex_event: e,
+        step_length: foot,
+    })
 }
 
 /// One running step from a flight apex at height `y` (appendix d).
 pub fn running_step(p: &Params, cfg: &SolverConfig, y: f64) -> Result<RunningStep, StepFailure> {
     let start = running_start(p, y).map_err(StepFailure::InvalidApex)?;
-    let mut h = Hybrid::new(
-        *p,
-        *cfg,
-        start,
-        Contacts::flight(Leg::Right),
-        Some(EventKind::Apex),
-    );
-    let limit = time_limit(p);
-    let mut touchdown = None;
-    let mut takeoff = None;
-    loop {
-        let e = next_event(&mut h, limit)?;
-        let time = e.time;
-        match (e.phase_before, e.kind) {
-            (_, EventKind::TurnBack) => return Err(StepFailure::TurnedBack { time }),
-            (_, EventKind::Ground) => {
-                return Err(StepFailure::Fell {
-                    time,
-                    y: e.state.pos.y,
-                })
-            }
-            (Phase::Flight, EventKind::Touchdown(_)) if takeoff.is_some() => {
-                return Err(StepFailure::Fell {
-                    time,
-                    y: e.state.pos.y,
-                })
-            }
-            (Phase::Flight, EventKind::Touchdown(_)) => touchdown = Some(e),
-            (Phase::Single(_), EventKind::Touchdown(_)) => {
-                return Err(StepFailure::DoubleSupport { time })
-            }
-            (Phase::Single(_), EventKind::Takeoff(_)) => takeoff = Some(e),
-            (Phase::Flight, EventKind::Apex) if takeoff.is_some() => {
-                let (Some(touchdown), Some(takeoff)) = (touchdown, takeoff) else {
-                    unreachable!("flight after stance follows touchdown and takeoff");
-                };
-                let y = e.state.pos.y;
-                if y < p.touchdown_height() {
-                    return Err(StepFailure::Fell { time, y });
-                }
-                return Ok(RunningStep {
-                    y,
-                    touchdown,
-                    takeoff,
-                    apex_event: e,
-                });
-            }
-            (_, EventKind::Apex) => {}
-            (phase, kind) => unreachable!("{kind:?} cannot happen in {phase:?}"),
-        }
-    }
+    let contacts = Contacts::flight(Leg::Right);
+    let mut h = Hybrid::new(*p, *cfg, start, contacts, Some(EventKind::Apex));
+    let mut monitor = StepMonitor::new(StepKind::Running);
+    let e = run_step(p, &mut h, &mut monitor)?;
+    let (Some(touchdown), Some(takeoff)) = (monitor.touchdown, monitor.takeoff) else {
+        unreachable!("a running step ends after a touchdown and a takeoff");
+    };
+    Ok(RunningStep {
+        y: e.state.pos.y,
+        touchdown,
+        takeoff,
+        apex_event: e,
+    })
 }

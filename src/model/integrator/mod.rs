@@ -38,7 +38,7 @@ pub enum Method {
 }
 
 /// Error control settings.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tolerances {
     /// Relative tolerance per component.
     pub rtol: f64,
@@ -60,7 +60,7 @@ impl Tolerances {
 }
 
 /// Why the integrator stopped.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum IntegratorError {
     /// The right-hand side or the solution became NaN or infinite at time `t`.
     NonFinite {

@@ -1,0 +1,244 @@
+//! The rules that turn a stream of events into steps and failures
+//! (appendix b, d). The step maps and the animation share them.
+
+use super::dynamics::Leg;
+use super::events::{EventKind, Phase};
+use super::hybrid::EventRecord;
+use super::params::Params;
+use super::step::StepFailure;
+use serde::{Deserialize, Serialize};
+
+/// The gait a step is measured in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StepKind {
+    /// Apex in single support of `stance` → apex in the other leg's single support.
+    Walking {
+        /// The leg in stance at the starting apex.
+        stance: Leg,
+    },
+    /// Apex in flight → stance → apex in flight.
+    Running,
+}
+
+/// What one event means for the step in progress.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Verdict {
+    /// The step goes on.
+    Continue,
+    /// The step ended at this apex event.
+    Done,
+    /// The step failed.
+    Failed(StepFailure),
+}
+
+/// Follows one step through its events.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepMonitor {
+    /// The gait measured.
+    pub kind: StepKind,
+    /// The first touchdown of the step.
+    pub touchdown: Option<EventRecord>,
+    /// The takeoff that ends the first stance (walking: of the trailing leg).
+    pub takeoff: Option<EventRecord>,
+}
+
+impl StepMonitor {
+    /// A monitor for a step of `kind` starting now.
+    pub fn new(kind: StepKind) -> StepMonitor {
+        StepMonitor {
+            kind,
+            touchdown: None,
+            takeoff: None,
+        }
+    }
+
+    /// Judges `e`, the next event of the motion.
+    pub fn on_event(&mut self, p: &Params, e: &EventRecord) -> Verdict {
+        let time = e.time;
+        let y = e.state.pos.y;
+        let fell = Verdict::Failed(StepFailure::Fell { time, y });
+        match (e.phase_before, e.kind) {
+            (_, EventKind::TurnBack) => return Verdict::Failed(StepFailure::TurnedBack { time }),
+            (_, EventKind::Ground) => return fell,
+            _ => {}
+        }
+        match self.kind {
+            StepKind::Walking { stance: s } => {
+                let o = s.other();
+                match (e.phase_before, e.kind) {
+                    (Phase::Single(l), EventKind::Touchdown(t)) if l == s && t == o => {
+                        self.touchdown = Some(*e);
+                        Verdict::Continue
+                    }
+                    (Phase::Single(_), EventKind::Takeoff(_)) => {
+                        Verdict::Failed(StepFailure::TookOff { time })
+                    }
+                    (Phase::Double, EventKind::Takeoff(l)) if l == s => {
+                        self.takeoff = Some(*e);
+                        Verdict::Continue
+                    }
+                    (Phase::Double, EventKind::Takeoff(_)) => {
+                        Verdict::Failed(StepFailure::LeadingLegLifted { time })
+                    }
+                    // The swing leg lands again before the apex: a stumble.
+                    (Phase::Single(l), EventKind::Touchdown(_)) if l == o => fell,
+                    (Phase::Single(l), EventKind::Apex) if l == o => {
+                        if y < p.touchdown_height() {
+                            fell
+                        } else {
+                            Verdict::Done
+                        }
+                    }
+                    // Apexes in the first single support or in double support
+                    // are not the step's end.
+                    _ => Verdict::Continue,
+                }
+            }
+            StepKind::Running => match (e.phase_before, e.kind) {
+                (Phase::Flight, EventKind::Touchdown(_)) if self.takeoff.is_some() => fell,
+                (Phase::Flight, EventKind::Touchdown(_)) => {
+                    self.touchdown = Some(*e);
+                    Verdict::Continue
+                }
+                (Phase::Single(_), EventKind::Touchdown(_)) => {
+                    Verdict::Failed(StepFailure::DoubleSupport { time })
+                }
+                (Phase::Single(_), EventKind::Takeoff(_)) => {
+                    self.takeoff = Some(*e);
+                    Verdict::Continue
+                }
+                (Phase::Flight, EventKind::Apex) if self.takeoff.is_some() => {
+                    if y < p.touchdown_height() {
+                        fell
+                    } else {
+                        Verdict::Done
+                    }
+                }
+                _ => Verdict::Continue,
+            },
+        }
+    }
+
+    /// The monitor of the step after a completed one.
+    pub fn next(&self) -> StepMonitor {
+        StepMonitor::new(match self.kind {
+            StepKind::Walking { stance } => StepKind::Walking {
+                stance: stance.other(),
+            },
+            StepKind::Running => StepKind::Running,
+        })
+    }
+}
+
+/// The gait as the animation shows it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "status")]
+pub enum GaitStatus {
+    /// The first step is under way.
+    Starting,
+    /// `steps` walking steps completed.
+    Walking {
+        /// Completed steps.
+        steps: u32,
+    },
+    /// `steps` running steps completed.
+    Running {
+        /// Completed steps.
+        steps: u32,
+    },
+    /// A step failed after `steps` good ones.
+    Failed {
+        /// The failure.
+        failure: StepFailure,
+        /// Good steps before it.
+        steps: u32,
+    },
+}
+
+/// Follows a motion step after step; the verdicts are those of the step maps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GaitTracker {
+    monitor: Option<StepMonitor>,
+    status: GaitStatus,
+    steps: u32,
+}
+
+impl GaitTracker {
+    /// A tracker for a motion that starts at an apex of a step of `kind`.
+    pub fn new(kind: StepKind) -> GaitTracker {
+        GaitTracker {
+            monitor: Some(StepMonitor::new(kind)),
+            status: GaitStatus::Starting,
+            steps: 0,
+        }
+    }
+
+    /// The current status.
+    pub fn status(&self) -> GaitStatus {
+        self.status
+    }
+
+    /// Feeds the next event; returns the new status when it changed.
+    pub fn on_event(&mut self, p: &Params, e: &EventRecord) -> Option<GaitStatus> {
+        let m = self.monitor.as_mut()?;
+        match m.on_event(p, e) {
+            Verdict::Continue => None,
+            Verdict::Done => {
+                self.steps += 1;
+                self.status = match m.kind {
+                    StepKind::Walking { .. } => GaitStatus::Walking { steps: self.steps },
+                    StepKind::Running => GaitStatus::Running { steps: self.steps },
+                };
+                self.monitor = Some(m.next());
+                Some(self.status)
+            }
+            Verdict::Failed(failure) => {
+                self.status = GaitStatus::Failed {
+                    failure,
+                    steps: self.steps,
+                };
+                self.monitor = None;
+                Some(self.status)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::hybrid::SolverConfig;
+    use crate::model::simulation::Simulation;
+    use crate::model::step::{walking_step, WalkingApex};
+
+    #[test]
+    fn tracker_agrees_with_the_step_map_over_several_steps() {
+        let p = Params::paper(69.0, 14_000.0, 816.0).unwrap();
+        let cfg = SolverConfig::default();
+        // Near the stable fixed point: keeps walking; higher up: takes off.
+        for (y, expect_fail) in [(0.9708, false), (0.999, true)] {
+            let apex = WalkingApex { dx: 0.0, y };
+            let mut sim = Simulation::walking(&p, &cfg, apex).unwrap();
+            let mut tr = GaitTracker::new(StepKind::Walking { stance: Leg::Left });
+            let mut first_apex = None;
+            for e in sim.advance(3.0, 0.0, &mut Vec::new()).unwrap() {
+                if let Some(GaitStatus::Walking { steps: 1 }) = tr.on_event(&p, &e) {
+                    first_apex = Some(e.state.pos.y);
+                }
+            }
+            let map = walking_step(&p, &cfg, apex);
+            match (map, tr.status()) {
+                (Ok(s), GaitStatus::Walking { steps }) => {
+                    assert!(!expect_fail && steps >= 5, "{steps}");
+                    assert!((first_apex.unwrap() - s.apex.y).abs() < 1e-9);
+                }
+                (Err(f), GaitStatus::Failed { failure, steps: 0 }) => {
+                    assert!(expect_fail);
+                    assert_eq!(f.code(), failure.code());
+                }
+                (m, t) => panic!("map {m:?} vs tracker {t:?}"),
+            }
+        }
+    }
+}

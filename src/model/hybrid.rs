@@ -182,6 +182,13 @@ impl Hybrid {
     pub fn time(&self) -> f64 {
         self.stepper.t()
     }
+    /// Moves the clock to `t` without changing the state (for a run that
+    /// continues another one).
+    pub fn set_time(&mut self, t: f64) {
+        let y = self.stepper.y();
+        let f = derivative(&self.params, &self.contacts.feet, &y);
+        self.stepper.restart(t, y, f);
+    }
     /// Current COM state.
     pub fn state(&self) -> State {
         State::from_array(self.stepper.y())

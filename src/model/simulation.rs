@@ -79,6 +79,11 @@ impl Simulation {
     pub fn time(&self) -> f64 {
         self.hybrid.time()
     }
+    /// Moves the clock to `t` (a run that continues another one).
+    pub fn set_time(&mut self, t: f64) {
+        self.hybrid.set_time(t);
+        self.next_sample = t;
+    }
     /// Current phase.
     pub fn phase(&self) -> Phase {
         self.hybrid.phase()

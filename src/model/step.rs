@@ -177,28 +177,45 @@ impl From<SimError> for StepFailure {
 
 /// The COM state of a walking apex: stance foot at x = 0, vx from Es (appendix b).
 pub fn walking_start(p: &Params, apex: WalkingApex) -> Result<State, ApexError> {
-    if !apex.dx.is_finite() || !apex.y.is_finite() {
+    apex_state(p, apex.dx, Some(0.0), apex.y)
+}
+
+/// The COM state of a running apex at x = 0 in flight.
+pub fn running_start(p: &Params, y: f64) -> Result<State, ApexError> {
+    apex_state(p, 0.0, None, y)
+}
+
+/// The COM state of an apex at `(x, y)` with `vy = 0` and `vx > 0` from the
+/// system energy: in single support on a foot at `foot`, or in flight (`None`).
+pub fn apex_state(p: &Params, x: f64, foot: Option<f64>, y: f64) -> Result<State, ApexError> {
+    if !x.is_finite() || !y.is_finite() || foot.is_some_and(|f| !f.is_finite()) {
         return Err(ApexError::NotFinite);
     }
-    if apex.y <= 0.0 {
-        return Err(ApexError::BelowGround { y: apex.y });
+    if y <= 0.0 {
+        return Err(ApexError::BelowGround { y });
     }
     // Below y_TD the swing leg would already be through the ground.
-    if apex.y < p.touchdown_height() {
+    if y < p.touchdown_height() {
         return Err(ApexError::BelowTouchdown {
-            y: apex.y,
+            y,
             y_td: p.touchdown_height(),
         });
     }
-    let length = apex.dx.hypot(apex.y);
-    if length > p.leg_length() {
-        return Err(ApexError::LegTooLong {
-            length,
-            l0: p.leg_length(),
-        });
-    }
-    let c = p.leg_length() - length;
-    let needed = 0.5 * p.stiffness() * c * c + p.body_weight() * apex.y;
+    let elastic = match foot {
+        Some(f) => {
+            let length = (x - f).hypot(y);
+            if length > p.leg_length() {
+                return Err(ApexError::LegTooLong {
+                    length,
+                    l0: p.leg_length(),
+                });
+            }
+            let c = p.leg_length() - length;
+            0.5 * p.stiffness() * c * c
+        }
+        None => 0.0,
+    };
+    let needed = elastic + p.body_weight() * y;
     let vx2 = 2.0 * (p.energy() - needed) / p.mass();
     if vx2.is_nan() || vx2 <= 0.0 {
         return Err(ApexError::EnergyTooLow {
@@ -207,32 +224,7 @@ pub fn walking_start(p: &Params, apex: WalkingApex) -> Result<State, ApexError> 
         });
     }
     Ok(State {
-        pos: DVec2::new(apex.dx, apex.y),
-        vel: DVec2::new(vx2.sqrt(), 0.0),
-    })
-}
-
-/// The COM state of a running apex at x = 0 in flight.
-pub fn running_start(p: &Params, y: f64) -> Result<State, ApexError> {
-    if !y.is_finite() {
-        return Err(ApexError::NotFinite);
-    }
-    if y < p.touchdown_height() {
-        return Err(ApexError::BelowTouchdown {
-            y,
-            y_td: p.touchdown_height(),
-        });
-    }
-    let needed = p.body_weight() * y;
-    let vx2 = 2.0 * (p.energy() - needed) / p.mass();
-    if vx2 <= 0.0 {
-        return Err(ApexError::EnergyTooLow {
-            energy: p.energy(),
-            needed,
-        });
-    }
-    Ok(State {
-        pos: DVec2::new(0.0, y),
+        pos: DVec2::new(x, y),
         vel: DVec2::new(vx2.sqrt(), 0.0),
     })
 }

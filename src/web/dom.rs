@@ -1,0 +1,71 @@
+//! Small helpers over web-sys.
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, Element, EventTarget, Window};
+
+/// The page's window.
+pub fn window() -> Window {
+    web_sys::window().expect("a window")
+}
+
+/// The page's document.
+pub fn document() -> Document {
+    window().document().expect("a document")
+}
+
+/// The element with `id`, cast to `T`. The ids are the page's own (index.html).
+pub fn by_id<T: JsCast>(id: &str) -> T {
+    document()
+        .get_element_by_id(id)
+        .unwrap_or_else(|| panic!("index.html has no #{id}"))
+        .dyn_into::<T>()
+        .unwrap_or_else(|_| panic!("#{id} has an unexpected element type"))
+}
+
+/// Sets the text of `#id` (as text, never as HTML).
+pub fn set_text(id: &str, text: &str) {
+    if let Some(e) = document().get_element_by_id(id) {
+        if e.text_content().as_deref() != Some(text) {
+            e.set_text_content(Some(text));
+        }
+    }
+}
+
+/// Sets an attribute of `#id`.
+pub fn set_attr(id: &str, name: &str, value: &str) {
+    if let Some(e) = document().get_element_by_id(id) {
+        if e.get_attribute(name).as_deref() != Some(value) {
+            let _ = e.set_attribute(name, value);
+        }
+    }
+}
+
+/// Attaches `f` to `event` on `target` for the page's lifetime.
+pub fn on<E, F>(target: &EventTarget, event: &str, f: F)
+where
+    E: wasm_bindgen::convert::FromWasmAbi + 'static,
+    F: FnMut(E) + 'static,
+{
+    let c = Closure::<dyn FnMut(E)>::new(f);
+    let _ = target.add_event_listener_with_callback(event, c.as_ref().unchecked_ref());
+    c.forget();
+}
+
+/// Every element matching `selector`.
+pub fn all(selector: &str) -> Vec<Element> {
+    let mut out = Vec::new();
+    if let Ok(list) = document().query_selector_all(selector) {
+        for i in 0..list.length() {
+            if let Some(n) = list.item(i).and_then(|n| n.dyn_into::<Element>().ok()) {
+                out.push(n);
+            }
+        }
+    }
+    out
+}
+
+/// Device pixel ratio (at least 1).
+pub fn dpr() -> f64 {
+    window().device_pixel_ratio().max(1.0)
+}

@@ -1,0 +1,75 @@
+//! Frame timing, published as `window.bslipPerf` for the browser tests and
+//! for anyone curious (medians over the last frames).
+
+use super::dom;
+use std::collections::VecDeque;
+use wasm_bindgen::JsValue;
+
+const KEEP: usize = 600;
+
+/// Frame-time statistics.
+#[derive(Default)]
+pub struct Perf {
+    work: VecDeque<f64>,
+    intervals: VecDeque<f64>,
+    last_start: Option<f64>,
+    first_frame_ms: Option<f64>,
+    frames: u64,
+    /// Time the worker took for the last analysis (ms).
+    pub worker_ms: Option<f64>,
+}
+
+fn median(v: &VecDeque<f64>) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    let mut s: Vec<f64> = v.iter().copied().collect();
+    s.sort_by(f64::total_cmp);
+    s[s.len() / 2]
+}
+
+impl Perf {
+    /// Records a frame that started at `start` (ms) and took `work` ms.
+    pub fn record(&mut self, start: f64, work: f64) {
+        if let Some(prev) = self.last_start {
+            self.intervals.push_back(start - prev);
+        }
+        self.last_start = Some(start);
+        self.work.push_back(work);
+        while self.work.len() > KEEP {
+            self.work.pop_front();
+        }
+        while self.intervals.len() > KEEP {
+            self.intervals.pop_front();
+        }
+        if self.first_frame_ms.is_none() {
+            // performance.now() counts from the navigation's start.
+            self.first_frame_ms = Some(start + work);
+        }
+        self.frames += 1;
+        if self.frames % 30 == 1 {
+            self.publish();
+        }
+    }
+
+    /// Forgets the statistics (e.g. when a test starts measuring).
+    pub fn reset(&mut self) {
+        self.work.clear();
+        self.intervals.clear();
+        self.last_start = None;
+    }
+
+    fn publish(&self) {
+        let o = js_sys::Object::new();
+        let set = |k: &str, v: f64| {
+            let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));
+        };
+        set("workMedianMs", median(&self.work));
+        set("intervalMedianMs", median(&self.intervals));
+        set("firstFrameMs", self.first_frame_ms.unwrap_or(f64::NAN));
+        set("frames", self.frames as f64);
+        set("samples", self.work.len() as f64);
+        set("workerMs", self.worker_ms.unwrap_or(f64::NAN));
+        let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
+    }
+}

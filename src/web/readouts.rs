@@ -1,0 +1,191 @@
+//! The text readouts: gait, phase, speed, step length, the fixed point, its
+//! eigenvalues and stability; k̂ and Ês; the live region.
+
+use super::app::{status_text, App, Origin};
+use super::dom;
+use crate::model::fixed_points::{FixedPoint, Gait};
+use crate::model::monitor::GaitStatus;
+
+fn fmt_eig(fp: &FixedPoint) -> String {
+    fp.eigenvalues
+        .iter()
+        .map(|l| {
+            if l.im.abs() < 1e-12 {
+                format!("{:.4}", l.re)
+            } else {
+                format!(
+                    "{:.4} {} {:.4}i",
+                    l.re,
+                    if l.im < 0.0 { "−" } else { "+" },
+                    l.im.abs()
+                )
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Writes every readout from `app`.
+pub fn update(app: &mut App) {
+    if let Some(p) = app.params {
+        dom::set_text("k-hat", &format!("{:.2}", p.k_hat()));
+        dom::set_text("energy-hat", &format!("{:.3}", p.energy_hat()));
+    } else {
+        dom::set_text("k-hat", "–");
+        dom::set_text("energy-hat", "–");
+    }
+    // The gait as the animation goes.
+    match app.run.as_ref() {
+        Some(run) => {
+            let st = run.tracker.status();
+            let key = match st {
+                GaitStatus::Starting => "starting",
+                GaitStatus::Walking { .. } => "walking",
+                GaitStatus::Running { .. } => "running",
+                GaitStatus::Failed { .. } => "failed",
+            };
+            dom::set_text("gait-status", &status_text(&st));
+            dom::set_attr("gait-status", "data-status", key);
+            if let GaitStatus::Failed { failure, .. } = st {
+                dom::set_attr("gait-status", "data-failure", failure.code());
+            } else {
+                dom::set_attr("gait-status", "data-failure", "");
+            }
+            dom::set_text("phase", run.sim.phase().name());
+            match run.last_step {
+                Some((v, len)) => {
+                    dom::set_text("speed-out", &format!("{v:.3} m/s"));
+                    dom::set_text(
+                        "step-length",
+                        &if len > 0.0 {
+                            format!("{len:.3} m")
+                        } else {
+                            "–".into()
+                        },
+                    );
+                }
+                None => {
+                    dom::set_text("speed-out", "–");
+                    dom::set_text("step-length", "–");
+                }
+            }
+        }
+        None => {
+            dom::set_text("gait-status", "no valid start");
+            dom::set_attr("gait-status", "data-status", "none");
+            dom::set_text("phase", "–");
+            dom::set_text("speed-out", "–");
+            dom::set_text("step-length", "–");
+        }
+    }
+    // The fixed point of the shown gait.
+    match (&app.analysis, app.params) {
+        (None, Some(_)) => {
+            dom::set_text("fp", "searching…");
+            dom::set_attr("fp", "data-stable", "pending");
+            dom::set_text("eigen", "–");
+            dom::set_text("stability", "–");
+        }
+        (None, None) => {
+            dom::set_text("fp", "invalid parameters");
+            dom::set_attr("fp", "data-stable", "none");
+        }
+        (Some(a), _) => {
+            let gait = match app.ui.gait {
+                super::config::GaitPref::Walking => Gait::Walking,
+                super::config::GaitPref::Running => Gait::Running,
+            };
+            let stable = app.stable_fixed_point().cloned();
+            let shown = stable.clone().or_else(|| {
+                a.fixed_points
+                    .iter()
+                    .filter(|r| r.fixed_point.gait == gait)
+                    .map(|r| r.fixed_point.clone())
+                    .min_by(|x, y| x.max_abs_eigenvalue.total_cmp(&y.max_abs_eigenvalue))
+            });
+            let others = a
+                .fixed_points
+                .iter()
+                .filter(|r| r.fixed_point.gait == gait)
+                .count();
+            match shown {
+                Some(fp) => {
+                    let text = match fp.dx {
+                        Some(dx) => format!("Δx* = {dx:+.4} m, y* = {:.4} m", fp.y),
+                        None => format!("y* = {:.4} m", fp.y),
+                    };
+                    dom::set_text("fp", &text);
+                    dom::set_attr(
+                        "fp",
+                        "data-stable",
+                        if fp.stable { "true" } else { "false" },
+                    );
+                    dom::set_text(
+                        "eigen",
+                        &format!("{}   (|λ|max = {:.4})", fmt_eig(&fp), fp.max_abs_eigenvalue),
+                    );
+                    dom::set_text("stability", if fp.stable { "stable" } else { "unstable" });
+                    let cls = if fp.stable { "stable" } else { "unstable" };
+                    if let Some(e) = dom::document().get_element_by_id("stability") {
+                        e.set_class_name(cls);
+                    }
+                    let summary = a
+                        .fixed_points
+                        .iter()
+                        .find(|r| r.fixed_point == fp)
+                        .and_then(|r| r.summary);
+                    let mut note = match summary {
+                        Some(s) => format!(
+                            "steady state: {:.3} m/s, step {:.3} m, {} GRF peak{}, {}, recovery {:.0} %",
+                            s.speed,
+                            s.step_length,
+                            s.peaks,
+                            if s.peaks == 1 { "" } else { "s" },
+                            if s.symmetric { "symmetric" } else { "asymmetric" },
+                            s.recovery_percent
+                        ),
+                        None => String::new(),
+                    };
+                    if others > 1 {
+                        note.push_str(&format!(
+                            " · {others} {} fixed points in all",
+                            gait_name(gait)
+                        ));
+                    }
+                    dom::set_text("fp-note", &note);
+                }
+                None => {
+                    dom::set_text("fp", &format!("no {} fixed point", gait_name(gait)));
+                    dom::set_attr("fp", "data-stable", "none");
+                    dom::set_text("eigen", "–");
+                    dom::set_text("stability", "no steady state");
+                    if let Some(e) = dom::document().get_element_by_id("stability") {
+                        e.set_class_name("unstable");
+                    }
+                    dom::set_text("fp-note", "");
+                }
+            }
+        }
+    }
+    if let Some(run) = &app.run {
+        if let Origin::Apex(Some(why)) = &run.origin {
+            let current = dom::by_id::<web_sys::Element>("fp-note")
+                .text_content()
+                .unwrap_or_default();
+            let add = format!("Started from the apex height: {why}.");
+            if !current.contains(&add) {
+                dom::set_text("fp-note", &format!("{current} {add}"));
+            }
+        }
+    }
+    if let Some(text) = app.announce.take() {
+        dom::set_text("live", &text);
+    }
+}
+
+fn gait_name(g: Gait) -> &'static str {
+    match g {
+        Gait::Walking => "walking",
+        Gait::Running => "running",
+    }
+}

@@ -1,0 +1,223 @@
+//! The animated stage: ground, the COM mass, both legs as springs that
+//! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
+//! a camera that follows.
+
+use super::app::App;
+use super::dom;
+use super::theme::Palette;
+use crate::model::dynamics::Leg;
+use wasm_bindgen::JsCast;
+use wasm_bindgen::JsValue;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// The stage canvas and its drawing context.
+pub struct Stage {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    camera_x: Option<f64>,
+}
+
+impl Stage {
+    /// The stage on `#stage`.
+    pub fn attach() -> Stage {
+        let canvas: HtmlCanvasElement = dom::by_id("stage");
+        let ctx = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+            .expect("a 2d canvas context");
+        Stage {
+            canvas,
+            ctx,
+            camera_x: None,
+        }
+    }
+
+    /// The canvas (for the PNG export).
+    pub fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    /// Forgets the camera position (after a restart).
+    pub fn recenter(&mut self) {
+        self.camera_x = None;
+    }
+
+    /// Draws the current state.
+    pub fn draw(&mut self, app: &App, pal: &Palette) {
+        super::plots::fit_canvas(&self.canvas);
+        let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
+        let c = &self.ctx;
+        let dpr = dom::dpr();
+        c.set_fill_style_str(pal.background);
+        c.fill_rect(0.0, 0.0, w, h);
+        let Some(run) = app.run.as_ref() else {
+            c.set_fill_style_str(pal.ink);
+            c.set_font(&format!("{}px sans-serif", (16.0 * dpr).round()));
+            let _ = c.fill_text(
+                "No valid start: choose another apex height or energy.",
+                12.0 * dpr,
+                30.0 * dpr,
+            );
+            return;
+        };
+        let Some(p) = app.params else {
+            return;
+        };
+        let s = run.sim.sample();
+        let l0 = p.leg_length();
+        // 1.4 leg lengths of height fill the canvas; the ground sits low.
+        let scale = (h / (1.45 * l0)).min(w / (3.0 * l0));
+        let ground = h - 0.12 * h;
+        // The camera follows the COM smoothly.
+        let target = s.state.pos.x;
+        let cam = match self.camera_x {
+            Some(x) if (target - x).abs() < 2.0 * l0 => x + 0.25 * (target - x),
+            _ => target,
+        };
+        self.camera_x = Some(cam);
+        let sx = |x: f64| w * 0.5 + (x - cam) * scale;
+        let sy = |y: f64| ground - y * scale;
+
+        // Ground with distance ticks every 0.5 m, so the motion reads.
+        c.set_stroke_style_str(pal.ink);
+        c.set_line_width(2.0 * dpr);
+        c.begin_path();
+        c.move_to(0.0, ground);
+        c.line_to(w, ground);
+        c.stroke();
+        c.set_fill_style_str(pal.muted);
+        c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+        let left = cam - w * 0.5 / scale;
+        let first = (left / 0.5).floor() as i64;
+        for i in first..first + (w / scale / 0.5) as i64 + 2 {
+            let x = i as f64 * 0.5;
+            c.begin_path();
+            c.move_to(sx(x), ground);
+            c.line_to(sx(x), ground + 8.0 * dpr);
+            c.stroke();
+            if i % 2 == 0 {
+                let _ = c.fill_text(
+                    &format!("{} m", i / 2),
+                    sx(x) + 3.0 * dpr,
+                    ground + 20.0 * dpr,
+                );
+            }
+        }
+
+        // Trail of the COM.
+        c.set_stroke_style_str(pal.trail);
+        c.set_line_width(1.5 * dpr);
+        c.begin_path();
+        let mut started = false;
+        for &(x, y) in app.trail.iter() {
+            if x < left - 1.0 {
+                continue;
+            }
+            if started {
+                c.line_to(sx(x), sy(y));
+            } else {
+                c.move_to(sx(x), sy(y));
+                started = true;
+            }
+        }
+        c.stroke();
+
+        // Legs: stance legs as springs, swing legs dashed at α0.
+        let com = (sx(s.state.pos.x), sy(s.state.pos.y));
+        for leg in Leg::BOTH {
+            let color = match leg {
+                Leg::Left => pal.left,
+                Leg::Right => pal.right,
+            };
+            match s.contacts.foot(leg) {
+                Some(f) => {
+                    let foot = (sx(f), sy(0.0));
+                    spring(c, foot, com, 0.05 * l0 * scale, color, 3.0 * dpr);
+                    c.set_fill_style_str(color);
+                    c.begin_path();
+                    let _ = c.arc(foot.0, foot.1, 5.0 * dpr, 0.0, std::f64::consts::TAU);
+                    c.fill();
+                }
+                None => {
+                    let tip = (
+                        sx(s.state.pos.x + p.touchdown_offset()),
+                        sy(s.state.pos.y - p.touchdown_height()),
+                    );
+                    let dash =
+                        js_sys::Array::of2(&JsValue::from(8.0 * dpr), &JsValue::from(6.0 * dpr));
+                    let _ = c.set_line_dash(&dash);
+                    c.set_stroke_style_str(color);
+                    c.set_line_width(2.5 * dpr);
+                    c.begin_path();
+                    c.move_to(com.0, com.1);
+                    c.line_to(tip.0, tip.1);
+                    c.stroke();
+                    let _ = c.set_line_dash(&js_sys::Array::new());
+                }
+            }
+        }
+
+        // The point mass.
+        c.set_fill_style_str(pal.mass);
+        c.begin_path();
+        let _ = c.arc(
+            com.0,
+            com.1,
+            (0.07 * l0 * scale).max(6.0 * dpr),
+            0.0,
+            std::f64::consts::TAU,
+        );
+        c.fill();
+        c.set_stroke_style_str(pal.ink);
+        c.set_line_width(1.5 * dpr);
+        c.stroke();
+
+        // Clock and phase in a corner.
+        c.set_fill_style_str(pal.ink);
+        c.set_font(&format!("{}px sans-serif", (15.0 * dpr).round()));
+        let _ = c.fill_text(
+            &format!("t = {:.2} s   {}", s.time, s.contacts.phase().name()),
+            10.0 * dpr,
+            22.0 * dpr,
+        );
+    }
+}
+
+/// A zigzag spring from `a` (foot) to `b` (COM) with a fixed number of coils,
+/// so that compression shows as denser coils.
+fn spring(
+    c: &CanvasRenderingContext2d,
+    a: (f64, f64),
+    b: (f64, f64),
+    width: f64,
+    color: &str,
+    line: f64,
+) {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len = dx.hypot(dy).max(1e-9);
+    let (ux, uy) = (dx / len, dy / len);
+    let (nx, ny) = (-uy, ux);
+    let coils = 7;
+    let lead = 0.18;
+    c.set_stroke_style_str(color);
+    c.set_line_width(line);
+    c.begin_path();
+    c.move_to(a.0, a.1);
+    let p0 = lead * len;
+    let p1 = (1.0 - lead) * len;
+    c.line_to(a.0 + ux * p0, a.1 + uy * p0);
+    let n = coils * 2;
+    for i in 1..n {
+        let t = p0 + (p1 - p0) * i as f64 / n as f64;
+        let side = if i % 2 == 1 { 1.0 } else { -1.0 };
+        c.line_to(
+            a.0 + ux * t + nx * width * side,
+            a.1 + uy * t + ny * width * side,
+        );
+    }
+    c.line_to(a.0 + ux * p1, a.1 + uy * p1);
+    c.line_to(b.0, b.1);
+    c.stroke();
+}

@@ -1,0 +1,66 @@
+//! Colours of the default and the projector theme, for the canvases.
+
+use plotters::style::RGBColor;
+
+/// The canvas colours of one theme (CSS hex strings).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Palette {
+    /// Canvas background.
+    pub background: &'static str,
+    /// Text, axes, ground.
+    pub ink: &'static str,
+    /// Secondary text and grid.
+    pub muted: &'static str,
+    /// The left leg and its curves.
+    pub left: &'static str,
+    /// The right leg and its curves.
+    pub right: &'static str,
+    /// The point mass.
+    pub mass: &'static str,
+    /// The COM trail.
+    pub trail: &'static str,
+    /// Sum curves.
+    pub sum: &'static str,
+    /// Double-support shading.
+    pub shade: &'static str,
+    /// Third and fourth series (energies).
+    pub series3: &'static str,
+    /// Fourth series.
+    pub series4: &'static str,
+}
+
+/// The light default.
+pub const LIGHT: Palette = Palette {
+    background: "#ffffff",
+    ink: "#1b1b1b",
+    muted: "#8a8a8a",
+    left: "#1f5fbf",
+    right: "#d2600f",
+    mass: "#444444",
+    trail: "#9db7df",
+    sum: "#1b1b1b",
+    shade: "#e4e4e4",
+    series3: "#117733",
+    series4: "#aa3377",
+};
+
+/// High contrast on black, for projectors.
+pub const PROJECTOR: Palette = Palette {
+    background: "#000000",
+    ink: "#ffffff",
+    muted: "#bbbbbb",
+    left: "#5ab0ff",
+    right: "#ffa040",
+    mass: "#ffffff",
+    trail: "#3d6e9e",
+    sum: "#ffffff",
+    shade: "#333333",
+    series3: "#66ff66",
+    series4: "#ff77cc",
+};
+
+/// Parses `#rrggbb` (the palette's own constants).
+pub fn rgb(hex: &str) -> RGBColor {
+    let v = u32::from_str_radix(hex.trim_start_matches('#'), 16).unwrap_or(0);
+    RGBColor((v >> 16) as u8, (v >> 8) as u8, v as u8)
+}

@@ -1,0 +1,83 @@
+//! The Web Worker: answers [`Request`]s with the model's searches, off the
+//! page's main thread.
+
+use super::protocol::{AnalyseResult, Request, Response};
+use crate::model::fixed_points::{Gait, SearchConfig};
+use crate::model::hybrid::SolverConfig;
+use crate::model::params::{ParamSpec, Params};
+use crate::model::report::{analyse_fixed_point, fixed_point_reports, GaitChoice};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
+
+/// Installs the message handler and announces readiness.
+pub fn start() {
+    console_error_panic_hook::set_once();
+    let scope: DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
+    let reply_scope = scope.clone();
+    let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
+        let Some(text) = e.data().as_string() else {
+            return;
+        };
+        let now = || reply_scope.performance().map(|p| p.now()).unwrap_or(0.0);
+        let response = match serde_json::from_str::<Request>(&text) {
+            Ok(req) => answer(req, now),
+            Err(_) => return, // not ours
+        };
+        post(&reply_scope, &response);
+    });
+    scope.set_onmessage(Some(handler.as_ref().unchecked_ref()));
+    handler.forget();
+    post(&scope, &Response::Ready);
+}
+
+fn post(scope: &DedicatedWorkerGlobalScope, r: &Response) {
+    if let Ok(text) = serde_json::to_string(r) {
+        let _ = scope.post_message(&JsValue::from_str(&text));
+    }
+}
+
+fn answer(req: Request, now: impl Fn() -> f64) -> Response {
+    match req {
+        Request::Analyse { id, spec } => Response::Analysis {
+            id,
+            result: analyse(spec, now).map(Box::new),
+        },
+    }
+}
+
+/// Both gaits' fixed points and the analysis of the most stable of each.
+pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, String> {
+    let t0 = now();
+    let p = Params::new(spec).map_err(|e| e.to_string())?;
+    let cfg = SolverConfig::default();
+    let fixed_points = fixed_point_reports(&p, &cfg, &SearchConfig::default(), GaitChoice::Both);
+    let best = |gait: Gait| {
+        fixed_points
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.fixed_point.gait == gait && r.fixed_point.stable)
+            .min_by(|a, b| {
+                a.1.fixed_point
+                    .max_abs_eigenvalue
+                    .total_cmp(&b.1.fixed_point.max_abs_eigenvalue)
+            })
+            .map(|(i, _)| i)
+    };
+    let walking = best(Gait::Walking);
+    let running = best(Gait::Running);
+    let analysis = |i: Option<usize>| {
+        i.and_then(|i| analyse_fixed_point(&p, &cfg, &fixed_points[i].fixed_point, 201))
+    };
+    let walking_analysis = analysis(walking);
+    let running_analysis = analysis(running);
+    Ok(AnalyseResult {
+        params: crate::model::report::ParamsReport::of(&p),
+        fixed_points,
+        walking,
+        running,
+        walking_analysis,
+        running_analysis,
+        elapsed_ms: now() - t0,
+    })
+}

@@ -1,8 +1,13 @@
-//! Entry point of the page (Trunk's main wasm module).
+//! Entry point of the page (Trunk's main wasm module). The page's Web Worker
+//! loads the same module; there `main` starts the worker's message loop.
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    bslip::web::start();
+    if web_sys::window().is_some() {
+        bslip::web::start();
+    } else {
+        bslip::web::worker::start();
+    }
 }
 
 #[cfg(not(target_arch = "wasm32"))]

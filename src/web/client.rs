@@ -1,8 +1,10 @@
 //! The page's side of the worker: at most one request in flight, and of the
 //! requests made meanwhile only the latest is sent next ("latest wins"), so a
-//! dragged slider never builds a queue. Without Worker support (e.g. a page
-//! opened from disk) requests are answered on the main thread.
+//! dragged slider never builds a queue. The worker runs this page's own wasm
+//! module (one download for both). Without module-worker support (e.g. a
+//! page opened from disk) requests are answered on the main thread.
 
+use super::dom;
 use super::protocol::{Request, Response};
 use super::worker;
 use crate::model::params::ParamSpec;
@@ -32,24 +34,63 @@ pub enum Client {
     },
 }
 
-/// The worker's script (Trunk's loader shim, next to index.html).
-pub const WORKER_URL: &str = "./bslip-worker_loader.js";
+/// The absolute URLs of this page's wasm-bindgen glue and wasm module, from
+/// the preload links Trunk writes into index.html.
+fn module_urls() -> Option<(String, String)> {
+    let doc = dom::document();
+    let base = doc.base_uri().ok()??;
+    let abs = |sel: &str| -> Option<String> {
+        let href = doc.query_selector(sel).ok()??.get_attribute("href")?;
+        Some(web_sys::Url::new_with_base(&href, &base).ok()?.href())
+    };
+    Some((
+        abs("link[rel=modulepreload][href$='.js']")?,
+        abs("link[rel=preload][href$='.wasm']")?,
+    ))
+}
+
+/// A module worker that loads this page's own wasm module: in a worker its
+/// `main` runs [`worker::start`] instead of the page.
+fn spawn_worker() -> Option<Worker> {
+    let (glue, wasm) = module_urls()?;
+    let quote = |s: &str| serde_json::to_string(s).ok();
+    let source = format!(
+        "import init from {};\ninit({{ module_or_path: {} }});\n",
+        quote(&glue)?,
+        quote(&wasm)?
+    );
+    let parts = js_sys::Array::of1(&JsValue::from_str(&source));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type("text/javascript");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).ok()?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).ok()?;
+    let wopts = web_sys::WorkerOptions::new();
+    wopts.set_type(web_sys::WorkerType::Module);
+    Worker::new_with_options(&url, &wopts).ok()
+}
 
 impl Client {
     /// Spawns the worker; `on_response` receives its replies (as JSON text).
     pub fn spawn<F: FnMut(String) + 'static>(on_response: F) -> Client {
-        let worker = match Worker::new(WORKER_URL) {
-            Ok(w) => w,
-            Err(_) => return Client::Local { next_id: 1 },
+        let Some(worker) = spawn_worker() else {
+            return Client::Local { next_id: 1 };
         };
-        let mut f = on_response;
+        let f = std::rc::Rc::new(std::cell::RefCell::new(on_response));
+        let g = f.clone();
         let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
             if let Some(text) = e.data().as_string() {
-                f(text);
+                (g.borrow_mut())(text);
             }
         });
         worker.set_onmessage(Some(handler.as_ref().unchecked_ref()));
         handler.forget();
+        let failed = Closure::<dyn FnMut(web_sys::Event)>::new(move |_: web_sys::Event| {
+            if let Ok(text) = serde_json::to_string(&Response::WorkerFailed) {
+                (f.borrow_mut())(text);
+            }
+        });
+        worker.set_onerror(Some(failed.as_ref().unchecked_ref()));
+        failed.forget();
         Client::Worker {
             worker,
             ready: false,
@@ -103,6 +144,11 @@ impl Client {
             match r {
                 Response::Ready => *ready = true,
                 Response::Analysis { .. } => *in_flight = None,
+                Response::WorkerFailed => {
+                    worker.terminate();
+                    *self = Client::Local { next_id: 1 << 20 };
+                    return;
+                }
             }
             if *ready && in_flight.is_none() {
                 if let Some(req) = queued.take() {

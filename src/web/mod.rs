@@ -88,6 +88,13 @@ impl Page {
     /// Handles a worker reply.
     pub fn on_response(&mut self, r: Response) {
         self.client.on_response(&r);
+        if r == Response::WorkerFailed {
+            self.app
+                .notices
+                .push("the Web Worker failed: computing on the main thread".into());
+            self.request_analysis();
+            return;
+        }
         if let Response::Analysis { id, result } = r {
             match result {
                 Ok(res) => {

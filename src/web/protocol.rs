@@ -43,6 +43,8 @@ pub struct AnalyseResult {
 pub enum Response {
     /// The worker has loaded and waits for requests.
     Ready,
+    /// The worker could not start or crashed (made by the page, never sent).
+    WorkerFailed,
     /// The answer to [`Request::Analyse`], or why there is none.
     Analysis {
         /// The request's number.

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Runs every test of bslip, installing what they need first.
+# Runs every test of bslip, installing what they need first:
+# formatting and lints, native tests (model, CLI), wasm-bindgen tests in
+# headless Chromium, the real Trunk release build, and the end-to-end tests
+# of the built page in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
+export PATH="$HOME/.cargo/bin:$PWD/tests/e2e/node_modules/.bin:$PATH"
 scripts/setup.sh all
 
 step() { printf '\n== %s\n' "$*"; }
@@ -10,6 +13,19 @@ step() { printf '\n== %s\n' "$*"; }
 step "format and lints"
 cargo fmt --check
 cargo clippy --all-targets -- -D warnings
+cargo clippy --target wasm32-unknown-unknown --lib --bins --test web -- -D warnings
 
 step "native tests (model, CLI)"
 cargo test
+
+step "wasm-bindgen tests in headless Chromium"
+CHROMEDRIVER=/usr/bin/chromedriver \
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+  cargo test --target wasm32-unknown-unknown --test web
+
+step "release build of the page (trunk build --release --public-url ./)"
+trunk build --release --public-url ./
+cargo build --release --bin bslip
+
+step "end-to-end tests in headless Chromium"
+node tests/e2e/run.mjs

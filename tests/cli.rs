@@ -1,5 +1,7 @@
 //! The real `bslip` binary: commands, output shapes, errors and exit codes.
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::process::{Command, Output};
 
 fn bslip(args: &[&str]) -> Output {

@@ -1,6 +1,8 @@
 //! Property tests over random parameters and apex states: no panic, bounded
 //! work, and a typed outcome that is consistent with its own definition.
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use bslip::model::dynamics::leg_length;
 use bslip::model::fixed_points::{find_running, find_walking, SearchConfig};
 use bslip::model::hybrid::SolverConfig;

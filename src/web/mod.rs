@@ -119,6 +119,11 @@ impl Page {
         }
         let pal = self.palette();
         self.stage.draw(&self.app, &pal);
+        if let Some(run) = &self.app.run {
+            // For tests and assistive tools: the clock and phase as attributes.
+            dom::set_attr("stage", "data-time", &format!("{:.4}", run.sim.time()));
+            dom::set_attr("stage", "data-phase", run.sim.phase().name());
+        }
         if let Err(e) = self.plots.draw(&self.app, &pal) {
             web_sys::console::warn_1(&format!("plots: {e}").into());
         }

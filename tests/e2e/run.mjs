@@ -1,0 +1,453 @@
+// End-to-end tests of the built page (dist/, `trunk build --release --public-url ./`)
+// in Debian's headless Chromium, driven by playwright-core, served on loopback.
+// Compares what the page shows with the real `bslip` CLI. Screenshots go to
+// artifacts/e2e/. Prints the measured frame time, first-frame time and sizes.
+//
+//   node tests/e2e/run.mjs [filter]
+import { chromium } from 'playwright-core';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from './serve.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const ROOT = resolve(here, '../..');
+const DIST = process.env.BSLIP_DIST || join(ROOT, 'dist');
+const CLI = process.env.BSLIP_CLI || join(ROOT, 'target/release/bslip');
+const ART = process.env.BSLIP_ARTIFACTS || join(ROOT, 'artifacts/e2e');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+mkdirSync(ART, { recursive: true });
+
+const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+const report = {};
+
+function assert(cond, msg) {
+  if (!cond) throw new Error(msg);
+}
+function near(a, b, tol, what) {
+  assert(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b} (tolerance ${tol})`);
+}
+
+function cli(args) {
+  return JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
+}
+function cliStable(alpha, k, energy, gait = 'walking') {
+  const out = cli(['fixed-points', '--alpha', `${alpha}`, '--k', `${k}`, '--energy', `${energy}`, '--gait', gait, '--json']);
+  const stable = out.fixed_points.filter((f) => f.stable);
+  stable.sort((a, b) => a.max_abs_eigenvalue - b.max_abs_eigenvalue);
+  return stable[0];
+}
+
+let browser, server;
+const errors = [];
+const openPages = [];
+
+/** Waits until the page has drawn two more frames. */
+async function frames(page, n = 2) {
+  for (let i = 0; i < n; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+}
+
+async function open(query = '', { base } = {}) {
+  const srv = base ? await serve(DIST, base) : server;
+  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true });
+  const page = await context.newPage();
+  const origin = new URL(srv.url).origin;
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`${page.url()}: console error: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => errors.push(`${page.url()}: page error: ${e.message}`));
+  page.on('dialog', async (d) => {
+    errors.push(`${page.url()}: unexpected dialog: ${d.message()}`);
+    await d.dismiss();
+  });
+  page.on('request', (r) => {
+    const u = r.url();
+    if (!(u.startsWith(origin) || u.startsWith('blob:') || u.startsWith('data:'))) {
+      errors.push(`network request outside loopback: ${u}`);
+    }
+  });
+  await page.goto(srv.url + query);
+  page._close = async () => {
+    const i = openPages.indexOf(page);
+    if (i >= 0) openPages.splice(i, 1);
+    await context.close();
+    if (base) await srv.close();
+  };
+  openPages.push(page);
+  return page;
+}
+
+async function fpReady(page) {
+  await page.waitForFunction(() => {
+    const s = document.querySelector('#fp')?.dataset.stable;
+    return s && s !== 'pending' && s !== 'unknown';
+  }, null, { timeout: 20000 });
+  return await readouts(page);
+}
+
+async function readouts(page) {
+  await frames(page);
+  return await page.evaluate(() => {
+    const t = (id) => document.getElementById(id)?.textContent ?? '';
+    const fp = document.getElementById('fp');
+    return {
+      status: t('gait-status'),
+      statusKey: document.getElementById('gait-status').dataset.status,
+      phase: t('phase'),
+      speed: t('speed-out'),
+      fp: t('fp'),
+      stable: fp.dataset.stable,
+      eigen: t('eigen'),
+      stability: t('stability'),
+      note: t('fp-note'),
+      notice: t('notice'),
+      noticeHidden: document.getElementById('notice').hidden,
+      kHat: t('k-hat'),
+      eHat: t('energy-hat'),
+      time: parseFloat(document.getElementById('stage').dataset.time ?? 'NaN'),
+      stagePhase: document.getElementById('stage').dataset.phase,
+      alpha: document.getElementById('alpha').value,
+      k: document.getElementById('k').value,
+      energy: document.getElementById('energy').value,
+    };
+  });
+}
+
+function parseFp(text) {
+  const dx = /Δx\* = ([+−-]?[0-9.]+)/.exec(text);
+  const y = /y\* = ([0-9.]+)/.exec(text);
+  return { dx: dx ? parseFloat(dx[1].replace('−', '-')) : null, y: y ? parseFloat(y[1]) : null };
+}
+
+async function shot(page, name) {
+  await page.screenshot({ path: join(ART, `${name}.png`), fullPage: true });
+}
+
+async function paused(page) {
+  if ((await page.getAttribute('#play', 'aria-pressed')) === 'true') await page.click('#play');
+}
+
+// ---------------------------------------------------------------------------
+
+test('preset A walks stably at the speed bslip fixed-points prints', async () => {
+  const page = await open('');
+  const r = await fpReady(page);
+  const ref = cliStable(69, 14000, 816);
+  assert(r.stable === 'true' && r.stability === 'stable', `stability ${r.stability}`);
+  const fp = parseFp(r.fp);
+  near(fp.y, ref.y, 6e-5, 'y*');
+  near(fp.dx, ref.dx, 6e-5, 'dx*');
+  const speed = parseFloat(/([0-9.]+) m\/s/.exec(r.note)[1]);
+  near(speed, ref.speed, 6e-4, 'steady-state speed');
+  assert(r.eigen.includes(ref.max_abs_eigenvalue.toFixed(4)), `|λ| ${r.eigen} vs ${ref.max_abs_eigenvalue}`);
+  await page.waitForFunction(() => /walking \([3-9]|walking \(\d\d/.test(document.getElementById('gait-status').textContent), null, { timeout: 15000 });
+  const live = parseFloat((await readouts(page)).speed);
+  near(live, ref.speed, 2e-3, 'live speed of the animation');
+  await shot(page, 'preset-A');
+  await page._close();
+});
+
+test('each preset shows the gait the core computes for it', async () => {
+  const page = await open('');
+  await fpReady(page);
+  for (const [name, a, k, e, gait] of [['B', 73, 14000, 816, 'walking'], ['C', 76.5, 20000, 816, 'walking'], ['running', 68, 20000, 1785, 'running'], ['A', 69, 14000, 816, 'walking']]) {
+    await page.click(`[data-preset="${name}"]`);
+    await page.waitForFunction((want) => document.getElementById('alpha').value == want, `${a}`);
+    const r = await fpReady(page);
+    const ref = cliStable(a, k, e, gait);
+    assert(ref, `the CLI finds a stable ${gait} point for ${name}`);
+    const fp = parseFp(r.fp);
+    assert(r.stable === 'true', `${name}: ${r.fp} ${r.stability}`);
+    near(fp.y, ref.y, 6e-5, `${name} y*`);
+    if (gait === 'walking') near(fp.dx, ref.dx, 6e-5, `${name} dx*`);
+    assert(r.note.includes(ref.symmetric ? 'symmetric' : 'asymmetric'), `${name}: ${r.note}`);
+    assert(r.note.includes(`${ref.peaks} GRF peak`), `${name} peaks: ${r.note}`);
+    await page.waitForFunction((g) => document.getElementById('gait-status').dataset.status === g, gait, { timeout: 15000 });
+    await shot(page, `preset-${name}`);
+  }
+  await page._close();
+});
+
+test('every slider and number input changes the state', async () => {
+  const page = await open('?autoplay=0');
+  let r = await fpReady(page);
+  // α0 by keyboard on the slider.
+  await page.focus('#alpha');
+  for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+  r = await fpReady(page);
+  assert(r.alpha === '69.5', `alpha slider ${r.alpha}`);
+  assert((await page.inputValue('#alpha-num')) === '69.5', 'the number box follows the slider');
+  const ref = cliStable(69.5, 14000, 816);
+  near(parseFp(r.fp).y, ref.y, 6e-5, 'y* at 69.5°');
+  // k by its number box.
+  await page.fill('#k-num', '20');
+  await page.press('#k-num', 'Enter');
+  r = await fpReady(page);
+  assert(parseFloat(r.k) === 20, `k slider ${r.k}`);
+  near(parseFloat(r.kHat), 20000 / (80 * 9.81), 0.006, 'k̂');
+  // Es by its slider.
+  await page.focus('#energy');
+  await page.keyboard.press('ArrowRight');
+  r = await fpReady(page);
+  assert(r.energy === '817', `energy ${r.energy}`);
+  near(parseFloat(r.eHat), 817 / (80 * 9.81), 0.0006, 'Ês');
+  // Out of range in a number box: clamped with a notice.
+  await page.fill('#alpha-num', '120');
+  await page.press('#alpha-num', 'Enter');
+  r = await readouts(page);
+  assert(parseFloat(r.alpha) === 89 && /outside/.test(r.notice) && !r.noticeHidden, `clamp: ${r.alpha} ${r.notice}`);
+  // Garbage in a number box: reverted with a notice.
+  await page.fill('#k-num', '');
+  await page.type('#k-num', '1e');
+  await page.press('#k-num', 'Tab');
+  r = await readouts(page);
+  assert(parseFloat(r.k) === 20, `garbage leaves k at ${r.k}`);
+  // Apex-height start: the apex slider restarts the run from that height.
+  await page.click('input[name=start][value=apex]');
+  await page.click('[data-preset="A"]');
+  await page.click('input[name=start][value=apex]');
+  await page.fill('#apex-y-num', '0.975');
+  await page.press('#apex-y-num', 'Enter');
+  r = await readouts(page);
+  assert((await page.inputValue('#apex-y')) === '0.975', 'apex slider');
+  await page.selectOption('#speed', '0.5');
+  await page.selectOption('#gait', 'running');
+  r = await fpReady(page);
+  assert(/running/.test(r.fp) || /y\*/.test(r.fp), `gait select: ${r.fp}`);
+  await shot(page, 'controls');
+  await page._close();
+});
+
+test('play, pause, next event, next apex, reset and push work', async () => {
+  const page = await open('');
+  await fpReady(page);
+  await page.waitForTimeout(500);
+  await paused(page);
+  const t0 = (await readouts(page)).time;
+  await page.waitForTimeout(400);
+  const t1 = (await readouts(page)).time;
+  assert(t0 === t1 && t0 > 0, `paused clock moved: ${t0} → ${t1}`);
+  const before = await readouts(page);
+  await page.click('#step-event');
+  const after = await readouts(page);
+  assert(after.time > before.time && after.stagePhase !== before.stagePhase, `next event: ${before.stagePhase}@${before.time} → ${after.stagePhase}@${after.time}`);
+  await page.click('#step-apex');
+  const apex = await readouts(page);
+  assert(apex.stagePhase === 'single support', `an apex of walking is in single support, not ${apex.stagePhase}`);
+  await page.click('#reset');
+  await page.waitForTimeout(100);
+  const reset = await readouts(page);
+  assert(reset.time === 0, `reset time ${reset.time}`);
+  // A large push at the next apex makes A fail; the page says how.
+  await page.selectOption('#push-size', '0.01');
+  await page.click('#push');
+  await page.click('#play');
+  await page.waitForFunction(() => /pushed/.test(document.getElementById('live').textContent) || document.getElementById('gait-status').dataset.status === 'failed', null, { timeout: 10000 });
+  await page.waitForTimeout(3000);
+  const r = await readouts(page);
+  assert(['walking', 'failed'].includes(r.statusKey), `after push: ${r.status}`);
+  report.afterPush = r.status;
+  await shot(page, 'after-push');
+  await page._close();
+});
+
+test('keyboard-only use: tab order, focus ring, Space, arrows, shortcuts', async () => {
+  const page = await open('');
+  await fpReady(page);
+  const seen = [];
+  for (let i = 0; i < 40; i++) {
+    await page.keyboard.press('Tab');
+    const info = await page.evaluate(() => {
+      const a = document.activeElement;
+      const st = getComputedStyle(a);
+      return { id: a.id || a.dataset.preset || a.tagName, outline: st.outlineStyle, width: st.outlineWidth };
+    });
+    seen.push(info.id);
+    if (info.id === 'alpha') {
+      assert(info.outline !== 'none' && info.width !== '0px', `visible focus on the slider: ${info.outline} ${info.width}`);
+    }
+  }
+  for (const id of ['A', 'share', 'alpha', 'k', 'energy', 'play', 'reset', 'push']) {
+    assert(seen.includes(id), `Tab reaches #${id} (seen ${seen.join(',')})`);
+  }
+  await page.focus('#alpha');
+  const playing = await page.getAttribute('#play', 'aria-pressed');
+  await page.keyboard.press('Space');
+  await page.waitForTimeout(100);
+  assert((await page.getAttribute('#play', 'aria-pressed')) !== playing, 'Space toggles play on a slider');
+  await page.keyboard.press('ArrowLeft');
+  assert((await page.inputValue('#alpha')) === '68.9', 'arrow keys move the slider');
+  await page.keyboard.press('?');
+  assert(!(await page.locator('#help').isHidden()), '? opens the help');
+  // Every control has an accessible name.
+  const unnamed = await page.evaluate(() => [...document.querySelectorAll('input,select,button')].filter((e) => {
+    const byLabel = e.id && document.querySelector(`label[for="${e.id}"]`);
+    return !(e.getAttribute('aria-label') || byLabel || e.closest('label') || e.textContent.trim());
+  }).map((e) => e.id || e.outerHTML.slice(0, 60)));
+  assert(unnamed.length === 0, `controls without a name: ${unnamed}`);
+  await shot(page, 'keyboard');
+  await page._close();
+});
+
+test('a share link and an embed URL reproduce the state', async () => {
+  const page = await open('');
+  await fpReady(page);
+  await page.fill('#alpha-num', '71');
+  await page.press('#alpha-num', 'Enter');
+  await page.click('[data-preset="A"]').catch(() => {});
+  await page.fill('#alpha-num', '71');
+  await page.press('#alpha-num', 'Enter');
+  const r1 = await fpReady(page);
+  await page.click('#share');
+  const link = await page.inputValue('#share-text');
+  assert(link.includes('alpha=71') && link.includes('k=14000') && link.includes('energy=816'), link);
+  const copy = await open(new URL(link).search);
+  const r2 = await fpReady(copy);
+  assert(parseFloat(r2.alpha) === 71 && r2.fp === r1.fp, `shared: ${r2.alpha} ${r2.fp} vs ${r1.fp}`);
+  await copy._close();
+  await page.click('#embed');
+  const snippet = await page.inputValue('#share-text');
+  assert(/^<iframe src="[^"]+embed=1[^"]*"/.test(snippet), snippet);
+  const src = /src="([^"]+)"/.exec(snippet)[1].replaceAll('&amp;', '&');
+  const emb = await open(new URL(src).search);
+  const r3 = await fpReady(emb);
+  assert(r3.fp === r1.fp, `embed state ${r3.fp}`);
+  assert(await emb.locator('header.bar').isHidden(), 'embed hides the header');
+  assert(await emb.locator('#stage').isVisible(), 'embed shows the stage');
+  await shot(emb, 'embed');
+  await emb._close();
+  await page._close();
+});
+
+test('malformed and hostile query strings leave the page working with a notice', async () => {
+  const queries = [
+    '?alpha=%3Cscript%3Ealert(1)%3C/script%3E',
+    '?k=1e400&energy=-5',
+    '?speed=abc&autoplay=maybe',
+    '?panels=%3Cimg%20src=x%20onerror=alert(1)%3E',
+    '?alpha=120&k=0&energy=99999',
+    '?preset=%22%3E%3Csvg%20onload=alert(1)%3E',
+    '?%00=%00&alpha=' + 'x'.repeat(5000),
+    '?theme=%3Cb%3E&start=nope&gait=flying&y=1e9',
+  ];
+  for (const q of queries) {
+    const page = await open(q);
+    const r = await fpReady(page);
+    assert(!r.noticeHidden && r.notice.length > 0, `${q}: a notice is shown`);
+    const html = await page.innerHTML('#notice');
+    assert(!html.includes('<'), `${q}: notice is plain text: ${html}`);
+    const injected = await page.evaluate(() => document.querySelectorAll('img[src=x], script:not([type]), svg[onload]').length);
+    assert(injected === 0, `${q}: injected elements`);
+    assert(['walking', 'running', 'starting', 'failed', 'none'].includes(r.statusKey), `${q}: status ${r.status}`);
+    await page._close();
+  }
+});
+
+test('works from a sub-path and exports CSV and PNG', async () => {
+  const page = await open('', { base: '/course/lab/' });
+  const r = await fpReady(page);
+  assert(r.stable === 'true', `sub-path: ${r.fp}`);
+  assert(r.noticeHidden, `no worker fallback notice: ${r.notice}`);
+  await page.waitForTimeout(1500);
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const text = readFileSync(await csv.path(), 'utf8');
+  assert(text.startsWith('time_s,x_m,y_m,'), text.slice(0, 80));
+  assert(text.trim().split('\n').length > 50, 'CSV has the plotted samples');
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+  const bytes = readFileSync(await png.path());
+  assert(bytes.subarray(1, 4).toString() === 'PNG', 'PNG signature');
+  writeFileSync(join(ART, 'export.png'), bytes);
+  await page._close();
+});
+
+test('projector theme and narrow phone screens', async () => {
+  const page = await open('?theme=projector');
+  await fpReady(page);
+  const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  assert(bg === 'rgb(0, 0, 0)', `projector background ${bg}`);
+  await shot(page, 'projector');
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(300);
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert(overflow <= 1, `no horizontal scrolling on a phone (${overflow}px)`);
+  const box = await page.locator('#play').boundingBox();
+  assert(box.height >= 44, `touch target ${box.height}px`);
+  await shot(page, 'phone');
+  await page._close();
+});
+
+test('frame time, first frame and transfer size', async () => {
+  const page = await open('');
+  await fpReady(page);
+  await page.waitForTimeout(8000); // ~480 frames into the window of 600
+  const perf = await page.evaluate(() => window.bslipPerf);
+  report.frame = perf;
+  assert(perf.workMedianMs <= 8, `per-frame work median ${perf.workMedianMs} ms`);
+  assert(perf.intervalMedianMs <= 17, `rAF interval median ${perf.intervalMedianMs} ms`);
+  assert(perf.firstFrameMs <= 1000, `first frame at ${perf.firstFrameMs} ms`);
+  // Worker timing for repeated analyses (slider drag): median of 15.
+  const times = [];
+  for (let i = 0; i < 15; i++) {
+    await page.focus('#alpha');
+    await page.keyboard.press(i % 2 ? 'ArrowLeft' : 'ArrowRight');
+    await fpReady(page);
+    await page.waitForTimeout(50);
+    times.push(await page.evaluate(() => window.bslipPerf.workerMs));
+  }
+  times.sort((a, b) => a - b);
+  report.workerMedianMs = times[7];
+  await page._close();
+  // Transfer size: every file the page loads, gzipped.
+  let total = 0;
+  const files = {};
+  for (const f of readdirSync(DIST)) {
+    if (/\.(wasm|js|css|html|svg)$/.test(f)) {
+      const gz = gzipSync(readFileSync(join(DIST, f)), { level: 9 }).length;
+      files[f] = gz;
+      if (/\.(wasm|js)$/.test(f)) total += gz;
+    }
+  }
+  report.gzip = files;
+  report.wasmJsGzipKB = +(total / 1024).toFixed(1);
+  assert(total <= 250 * 1024, `wasm + JS gzip ${total} B`);
+});
+
+// ---------------------------------------------------------------------------
+
+const filter = process.argv[2];
+browser = await chromium.launch({
+  executablePath: CHROMIUM,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage'],
+});
+server = await serve(DIST);
+let failed = 0;
+for (const t of tests) {
+  if (filter && !t.name.includes(filter)) continue;
+  const start = Date.now();
+  try {
+    await t.fn();
+    console.log(`ok   ${t.name} (${Date.now() - start} ms)`);
+  } catch (e) {
+    failed++;
+    console.log(`FAIL ${t.name}: ${e.message}`);
+    for (const p of [...openPages]) {
+      await p.screenshot({ path: join(ART, `failed-${tests.indexOf(t)}.png`), fullPage: true }).catch(() => {});
+    }
+  }
+  for (const p of [...openPages]) await p._close();
+}
+if (errors.length) {
+  failed++;
+  console.log(`FAIL no console errors or outside requests on any path:\n  ${[...new Set(errors)].join('\n  ')}`);
+} else {
+  console.log('ok   no console errors or outside requests on any path');
+}
+await server.close();
+await browser.close();
+console.log('measured:', JSON.stringify(report, null, 1));
+writeFileSync(join(ART, 'measurements.json'), JSON.stringify(report, null, 1));
+process.exit(failed ? 1 : 0);

@@ -116,7 +116,12 @@ pub fn analyse(
 ) -> Result<Analysis, AnalysisError> {
     let start = walking_start(p, apex).map_err(AnalysisError::InvalidApex)?;
     // apex → TD right → TO left → apex → TD left → TO right.
-    let tr = record(p, cfg, start, Contacts::single(Leg::Left, 0.0), 8)?;
+    let mut tr = record(p, cfg, start, Contacts::single(Leg::Left, 0.0), 8)?;
+    if tr.find(EventKind::Takeoff(Leg::Right), 0.0).is_none() {
+        // Multi-peak gaits mark an apex at every local maximum of y on the
+        // way: record again with room for them.
+        tr = record(p, cfg, start, Contacts::single(Leg::Left, 0.0), 64)?;
+    }
     let td_r = tr.find(EventKind::Touchdown(Leg::Right), 0.0);
     let to_l = td_r.and_then(|e| tr.find(EventKind::Takeoff(Leg::Left), e.time));
     let apex2 = to_l.and_then(|e| tr.find(EventKind::Apex, e.time));

@@ -2,6 +2,7 @@
 //! (Geyer, Seyfarth & Blickhan 2006).
 
 pub mod model;
+pub mod plot;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

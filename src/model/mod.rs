@@ -11,6 +11,7 @@ pub mod monitor;
 pub mod params;
 pub mod report;
 pub mod return_map;
+pub mod scan;
 pub mod simulation;
 pub mod step;
 pub mod trajectory;

@@ -67,6 +67,10 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// Scan α0 × k (× Es) for stable walking and running: one CSV/JSON row per cell.
+    Scan(crate::scan_cmd::ScanArgs),
+    /// Draw one of the paper's figures (3, 4a, 4b) as SVG.
+    Figure(crate::figure::FigureArgs),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -185,6 +189,11 @@ fn execute(cmd: Command) -> Result<String, Failure> {
     let cfg = SolverConfig::default();
     let opts = SearchConfig::default();
     match cmd {
+        Command::Scan(args) => crate::scan_cmd::run(&args).map_err(Failure::Usage),
+        Command::Figure(args) => crate::figure::run(&args).map_err(|e| match e {
+            crate::figure::FigureError::Usage(m) => Failure::Usage(m),
+            crate::figure::FigureError::Failed(m) => Failure::Nothing(m),
+        }),
         Command::FixedPoints { params, gait, json } => {
             let p = params.params().map_err(Failure::Usage)?;
             let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());

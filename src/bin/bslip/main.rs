@@ -5,6 +5,10 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod figure;
+#[cfg(not(target_arch = "wasm32"))]
+mod scan_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

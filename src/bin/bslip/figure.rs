@@ -1,0 +1,266 @@
+//! `bslip figure 3|4a|4b --out FILE.svg`: the paper's figures, drawn by
+//! `bslip::plot` into plotters' SVG backend.
+
+use crate::scan_cmd::{scan, BodyArgs, ScanGait};
+use bslip::model::analysis::Analysis;
+use bslip::model::fixed_points::SearchConfig;
+use bslip::model::hybrid::SolverConfig;
+use bslip::model::params::{ParamName, ParamSpec, Params};
+use bslip::model::report::{analyse_fixed_point, fixed_point_reports, most_stable, GaitChoice};
+use bslip::model::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
+use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
+use clap::{Args, ValueEnum};
+use plotters::prelude::*;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+/// The paper's examples at Es = 816 J (NOTES.md): label, α0 (deg), k (N/m).
+pub const EXAMPLES: [(&str, f64, f64); 3] = [
+    ("A", 69.0, 14_000.0),
+    ("B", 73.0, 14_000.0),
+    ("C", 76.5, 20_000.0),
+];
+
+/// Es of the examples and of figure 4b (J).
+pub const EXAMPLE_ENERGY: f64 = 816.0;
+
+/// Which figure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Which {
+    /// Stance patterns of the examples A, B, C.
+    #[value(name = "3")]
+    Fig3,
+    /// Domains of stable walking and running over Es, with the average speed.
+    #[value(name = "4a")]
+    Fig4a,
+    /// The α0 × k slice at 816 J, by class, with A, B, C marked.
+    #[value(name = "4b")]
+    Fig4b,
+}
+
+/// Arguments of `bslip figure`.
+#[derive(Args, Debug, Clone)]
+pub struct FigureArgs {
+    /// Which figure: 3, 4a or 4b.
+    #[arg(value_enum)]
+    pub which: Which,
+    /// The SVG file to write.
+    #[arg(long, value_name = "FILE.svg")]
+    pub out: PathBuf,
+    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 60:80:0.5].
+    #[arg(long, value_name = "FROM:TO:STEP", value_parser = axis(ParamName::Alpha0))]
+    pub alpha: Option<Axis>,
+    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:30000:500].
+    #[arg(long, value_name = "FROM:TO:STEP", value_parser = axis(ParamName::Stiffness))]
+    pub k: Option<Axis>,
+    /// Es of the slice (4b) [default: 816].
+    #[arg(long, value_name = "J", value_parser = axis(ParamName::Energy))]
+    pub energy: Option<Axis>,
+    /// Es of the walking slices of 4a.
+    #[arg(long, value_name = "FROM:TO:STEP", default_value = "770:870:20", value_parser = axis(ParamName::Energy))]
+    pub walking_energy: Axis,
+    /// Es of the running slices of 4a.
+    #[arg(long, value_name = "FROM:TO:STEP", default_value = "1400:2600:400", value_parser = axis(ParamName::Energy))]
+    pub running_energy: Axis,
+    /// Width and height of the SVG (px).
+    #[arg(long, value_name = "W:H", value_parser = size)]
+    pub size: Option<(u32, u32)>,
+    #[command(flatten)]
+    pub body: BodyArgs,
+}
+
+/// Why a figure was not drawn.
+pub enum FigureError {
+    /// Bad arguments (exit 2).
+    Usage(String),
+    /// Computing, drawing or writing failed (exit 1).
+    Failed(String),
+}
+
+fn axis(name: ParamName) -> impl Fn(&str) -> Result<Axis, String> + Clone {
+    move |s: &str| Axis::parse(name, s).map_err(|e| e.to_string())
+}
+
+fn size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("invalid --size {s}: expected W:H with 100 <= W, H <= 10000 px");
+    let (w, h) = s.split_once(':').ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(100..=10_000).contains(&w) || !(100..=10_000).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// Draws the figure and writes it; returns a one-line note for stdout.
+pub fn run(args: &FigureArgs) -> Result<String, FigureError> {
+    type Draw = fn(&FigureArgs, (u32, u32)) -> Result<String, FigureError>;
+    let (default_size, svg): ((u32, u32), Draw) = match args.which {
+        Which::Fig3 => ((1200, 900), figure3),
+        Which::Fig4a => ((1500, 1000), figure4a),
+        Which::Fig4b => ((900, 700), figure4b),
+    };
+    let dims = args.size.unwrap_or(default_size);
+    let text = svg(args, dims)?;
+    std::fs::write(&args.out, text)
+        .map_err(|e| FigureError::Failed(format!("cannot write {}: {e}", args.out.display())))?;
+    Ok(format!("wrote {}\n", args.out.display()))
+}
+
+fn body(args: &FigureArgs, alpha: f64, k: f64, energy: f64) -> Result<Params, FigureError> {
+    Params::new(ParamSpec {
+        mass: args.body.mass,
+        leg_length: args.body.leg_length,
+        gravity: args.body.gravity,
+        ..ParamSpec::new(alpha, k, energy)
+    })
+    .map_err(|e| FigureError::Usage(e.to_string()))
+}
+
+fn draw_err<E: std::fmt::Display>(e: E) -> FigureError {
+    FigureError::Failed(format!("drawing failed: {e}"))
+}
+
+/// The stance pattern of the most stable walking fixed point at `p`.
+fn pattern(p: &Params, label: &str) -> Result<Analysis, FigureError> {
+    let cfg = SolverConfig::default();
+    let reports = fixed_point_reports(p, &cfg, &SearchConfig::default(), GaitChoice::Walking);
+    let best = most_stable(&reports).ok_or_else(|| {
+        FigureError::Failed(format!(
+            "{label}: no stable walking fixed point at alpha = {} deg, k = {} N/m, energy = {} J",
+            p.alpha0_deg(),
+            p.stiffness(),
+            p.energy()
+        ))
+    })?;
+    analyse_fixed_point(p, &cfg, &best.fixed_point, 401)
+        .ok_or_else(|| FigureError::Failed(format!("{label}: the gait could not be analysed")))
+}
+
+fn figure3(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
+    let mut columns = Vec::new();
+    for (label, alpha, k) in EXAMPLES {
+        let p = body(args, alpha, k, EXAMPLE_ENERGY)?;
+        let a = pattern(&p, label)?;
+        let title = format!(
+            "{label}: α0 = {alpha}°, k = {} kN/m, {:.2} m/s, {} peaks, {}",
+            k / 1000.0,
+            a.summary.speed,
+            a.summary.peaks,
+            if a.summary.symmetric {
+                "symmetric"
+            } else {
+                "asymmetric"
+            }
+        );
+        columns.push((title, a.pattern));
+    }
+    let refs: Vec<(&str, &_)> = columns.iter().map(|(t, p)| (t.as_str(), p)).collect();
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
+        draw_stance_patterns(&root, &refs).map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(out)
+}
+
+fn grid(args: &FigureArgs, alpha: Axis, k: Axis, energy: Axis) -> Result<ScanGrid, FigureError> {
+    let body = ParamSpec {
+        mass: args.body.mass,
+        leg_length: args.body.leg_length,
+        gravity: args.body.gravity,
+        ..ParamSpec::new(60.0, 1.0, 1.0)
+    };
+    ScanGrid::with_body(alpha, k, energy, body).map_err(|e| FigureError::Usage(e.to_string()))
+}
+
+fn run_scan(grid: &ScanGrid, gait: ScanGait) -> Vec<Cell> {
+    scan(
+        grid,
+        &ScanSettings::new(gait.into()),
+        std::io::stderr().is_terminal(),
+    )
+}
+
+fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
+    let energy = args.energy.unwrap_or(Axis::single(EXAMPLE_ENERGY));
+    if energy.len() != 1 {
+        return Err(FigureError::Usage(format!(
+            "invalid --energy {energy}: figure 4b is one slice, give one value"
+        )));
+    }
+    let g = grid(
+        args,
+        args.alpha.unwrap_or(Axis {
+            from: 60.0,
+            to: 80.0,
+            step: 0.25,
+        }),
+        args.k.unwrap_or(Axis {
+            from: 5000.0,
+            to: 30_000.0,
+            step: 250.0,
+        }),
+        energy,
+    )?;
+    let cells = run_scan(&g, ScanGait::Walking);
+    let speed = speed_summary(&cells)
+        .first()
+        .map(|s| format!(", average speed {:.2} m/s", s.mean))
+        .unwrap_or_default();
+    let mut map = DomainMap::fit(
+        &cells,
+        &format!("stable walking at Es = {} J{speed}", energy.from),
+    );
+    if energy.from == EXAMPLE_ENERGY {
+        map.marks = EXAMPLES
+            .iter()
+            .map(|(l, a, k)| (l.to_string(), *a, *k))
+            .collect();
+    }
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        draw_domain_map(&root, &cells, &map).map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(out)
+}
+
+fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
+    let alpha = args.alpha.unwrap_or(Axis {
+        from: 60.0,
+        to: 80.0,
+        step: 0.5,
+    });
+    let k = args.k.unwrap_or(Axis {
+        from: 5000.0,
+        to: 30_000.0,
+        step: 500.0,
+    });
+    let mut all: Vec<Cell> = Vec::new();
+    for (energies, gait) in [
+        (args.walking_energy, ScanGait::Walking),
+        (args.running_energy, ScanGait::Running),
+    ] {
+        let g = grid(args, alpha, k, energies)?;
+        all.extend(run_scan(&g, gait));
+    }
+    let speeds = speed_summary(&all);
+    let mut energies: Vec<f64> = all.iter().map(|c| c.energy).collect();
+    energies.dedup();
+    let slices: Vec<(f64, Vec<Cell>)> = energies
+        .iter()
+        .map(|e| (*e, all.iter().filter(|c| c.energy == *e).copied().collect()))
+        .collect();
+    let refs: Vec<(f64, &[Cell])> = slices.iter().map(|(e, c)| (*e, c.as_slice())).collect();
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
+        draw_energy_domains(&root, &refs, &speeds, 4).map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(out)
+}

@@ -1,0 +1,966 @@
+//! Parameter-domain scans: the paper's figure 4.
+//!
+//! Over a grid of α0 × k (× Es), each cell gets the class of its most stable
+//! stable fixed point — none, walking with n vertical-force peaks (symmetric
+//! or not), running — with the same semantics as the single-point analysis
+//! ([`report::fixed_point_reports`] + [`report::most_stable`], peaks and
+//! symmetry from [`GaitSummary`]).
+//!
+//! Finding each cell's fixed points by the paper's 50-seed search costs
+//! 5–40 ms; a scan does it only where it has to:
+//!
+//! 1. **Continuation.** Newton ([`polish_walking`], or its running twin) from
+//!    the stable fixed point of a neighbouring cell. A stable result is the
+//!    cell's answer.
+//! 2. **Screen.** Otherwise the paper's seeds are iterated, each until its
+//!    first failed step or for the paper's 99 steps. If every seed fails,
+//!    no seed lies in the basin of a stable fixed point: the cell is `none`
+//!    without the full search (whose Newton steps might still reach one from
+//!    outside its basin — continuation from the neighbours covers those).
+//! 3. **Search.** Otherwise the full search ([`find_walking`],
+//!    [`find_running`]) decides.
+//!
+//! Along a line of cells ([`scan_line`]) continuation runs forward, then
+//! backward into the cells the forward pass left empty; [`refine`] then
+//! continues across lines (a flood fill over a 2-D slice). Continuation only
+//! ever adds stable fixed points that Newton verified; it can disagree with
+//! the full search where the seeds miss a stable fixed point a neighbour's
+//! branch leads to, or where two stable fixed points coexist. The tests and
+//! `docs/reproduction.md` compare both methods cell by cell.
+//! [`ScanMethod::FullSearch`] skips steps 1 and 2 everywhere (the reference).
+//!
+//! Pure: no I/O, no clock, no threads. Callers parallelise over lines.
+
+use super::analysis::GaitSummary;
+use super::fixed_points::{
+    find_running, find_walking, newton1, polish_walking, running_fixed_point, running_seeds,
+    walking_seeds, FixedPoint, FoundBy, Gait, NewtonOutcome, NewtonSettings, SearchConfig,
+};
+use super::hybrid::SolverConfig;
+use super::params::{ParamName, ParamSpec, Params};
+use super::report::{analyse_fixed_point, most_stable, FixedPointReport, GaitChoice};
+use super::return_map::{running_map, walking_map};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Samples over the stance with which a cell's gait is analysed: the same as
+/// [`report::fixed_point_reports`], so that peaks and symmetry agree.
+pub const ANALYSIS_SAMPLES: usize = 201;
+
+/// Most values on one axis.
+pub const MAX_AXIS_VALUES: usize = 100_000;
+
+/// Most cells in one grid.
+pub const MAX_CELLS: usize = 4_000_000;
+
+/// One axis of a scan: the values `from, from + step, …` up to `to`
+/// (inclusive, to within 1e-9 of a step).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Axis {
+    /// First value.
+    pub from: f64,
+    /// Last value (reached if `to − from` is a multiple of `step`).
+    pub to: f64,
+    /// Spacing (> 0).
+    pub step: f64,
+}
+
+/// What is wrong with an axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AxisProblem {
+    /// Not of the form `FROM:TO:STEP` (or a single number).
+    Syntax,
+    /// A bound or the step is not a finite number.
+    NotFinite,
+    /// The step is zero or negative.
+    StepNotPositive,
+    /// `to` is below `from`.
+    Reversed,
+    /// A value lies outside the parameter's allowed range.
+    OutOfRange,
+    /// More than [`MAX_AXIS_VALUES`] values.
+    TooManyValues,
+}
+
+/// A rejected scan: the axis and its range, or the grid's size.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub enum ScanError {
+    /// An axis is invalid.
+    Axis {
+        /// The axis (`alpha`, `k` or `energy`).
+        axis: ParamName,
+        /// The axis as given.
+        text: String,
+        /// What is wrong.
+        problem: AxisProblem,
+    },
+    /// The grid has more than [`MAX_CELLS`] cells.
+    TooManyCells {
+        /// Cells asked for.
+        cells: usize,
+    },
+    /// The body parameters (m, l0, g) are invalid.
+    Params(super::params::ParamError),
+}
+
+impl fmt::Display for ScanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ScanError::Axis {
+                axis,
+                text,
+                problem,
+            } => {
+                let name = axis.as_str();
+                write!(f, "invalid --{name} {text}: ")?;
+                match problem {
+                    AxisProblem::Syntax => {
+                        write!(f, "expected FROM:TO:STEP or a single value")
+                    }
+                    AxisProblem::NotFinite => write!(f, "FROM, TO and STEP must be finite numbers"),
+                    AxisProblem::StepNotPositive => write!(f, "STEP must be > 0"),
+                    AxisProblem::Reversed => write!(f, "TO must be >= FROM"),
+                    AxisProblem::OutOfRange => {
+                        write!(f, "every value must lie in {}", axis.allowed())
+                    }
+                    AxisProblem::TooManyValues => {
+                        write!(f, "at most {MAX_AXIS_VALUES} values per axis")
+                    }
+                }
+            }
+            ScanError::TooManyCells { cells } => write!(
+                f,
+                "the grid has {cells} cells: at most {MAX_CELLS} are allowed"
+            ),
+            ScanError::Params(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ScanError {}
+
+impl Axis {
+    /// One value.
+    pub fn single(value: f64) -> Axis {
+        Axis {
+            from: value,
+            to: value,
+            step: 1.0,
+        }
+    }
+
+    /// Parses `FROM:TO:STEP` or a single number for the axis `name`, and validates it.
+    pub fn parse(name: ParamName, text: &str) -> Result<Axis, ScanError> {
+        let err = |problem| ScanError::Axis {
+            axis: name,
+            text: text.to_string(),
+            problem,
+        };
+        let parts: Vec<&str> = text.split(':').map(str::trim).collect();
+        let num = |s: &str| s.parse::<f64>().map_err(|_| err(AxisProblem::Syntax));
+        let axis = match parts.as_slice() {
+            [v] => Axis::single(num(v)?),
+            [a, b, c] => Axis {
+                from: num(a)?,
+                to: num(b)?,
+                step: num(c)?,
+            },
+            _ => return Err(err(AxisProblem::Syntax)),
+        };
+        axis.check(name, text)?;
+        Ok(axis)
+    }
+
+    /// Checks the axis as the values of the parameter `name`.
+    pub fn validate(&self, name: ParamName) -> Result<(), ScanError> {
+        self.check(name, &self.to_string())
+    }
+
+    /// [`Axis::validate`], naming the axis as the user wrote it (`text`).
+    fn check(&self, name: ParamName, text: &str) -> Result<(), ScanError> {
+        let err = |problem| ScanError::Axis {
+            axis: name,
+            text: text.to_string(),
+            problem,
+        };
+        if !(self.from.is_finite() && self.to.is_finite() && self.step.is_finite()) {
+            return Err(err(AxisProblem::NotFinite));
+        }
+        if self.step <= 0.0 {
+            return Err(err(AxisProblem::StepNotPositive));
+        }
+        if self.to < self.from {
+            return Err(err(AxisProblem::Reversed));
+        }
+        if (self.to - self.from) / self.step >= MAX_AXIS_VALUES as f64 {
+            return Err(err(AxisProblem::TooManyValues));
+        }
+        let last = self.value(self.len() - 1);
+        let in_range = |v: f64| match name {
+            ParamName::Alpha0 => v > 0.0 && v < 90.0,
+            _ => v > 0.0,
+        };
+        if !in_range(self.from) || !in_range(last) {
+            return Err(err(AxisProblem::OutOfRange));
+        }
+        Ok(())
+    }
+
+    /// Number of values.
+    pub fn len(&self) -> usize {
+        ((self.to - self.from) / self.step + 1e-9).floor() as usize + 1
+    }
+
+    /// Always false: an axis has at least one value.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// The `i`-th value, `from + i · step` (not accumulated), rounded to 13
+    /// significant digits: the number a user would type for it (60.3, not
+    /// 60.300000000000004), so that a cell and the single-point analysis at
+    /// its printed parameters agree exactly.
+    pub fn value(&self, i: usize) -> f64 {
+        let v = self.from + i as f64 * self.step;
+        format!("{v:.12e}").parse().unwrap_or(v)
+    }
+
+    /// All values.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.len()).map(|i| self.value(i)).collect()
+    }
+}
+
+impl fmt::Display for Axis {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.from == self.to {
+            write!(f, "{}", self.from)
+        } else {
+            write!(f, "{}:{}:{}", self.from, self.to, self.step)
+        }
+    }
+}
+
+/// A validated grid α0 (deg) × k (N/m) × Es (J), with the body parameters
+/// (m, l0, g) of `body`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ScanGrid {
+    alpha: Axis,
+    k: Axis,
+    energy: Axis,
+    body: ParamSpec,
+}
+
+impl ScanGrid {
+    /// A grid with the paper's m, l0 and g.
+    pub fn new(alpha: Axis, k: Axis, energy: Axis) -> Result<ScanGrid, ScanError> {
+        ScanGrid::with_body(alpha, k, energy, ParamSpec::new(60.0, 1.0, 1.0))
+    }
+
+    /// A grid with the m, l0 and g of `body` (its α0, k and Es are ignored).
+    pub fn with_body(
+        alpha: Axis,
+        k: Axis,
+        energy: Axis,
+        body: ParamSpec,
+    ) -> Result<ScanGrid, ScanError> {
+        alpha.validate(ParamName::Alpha0)?;
+        k.validate(ParamName::Stiffness)?;
+        energy.validate(ParamName::Energy)?;
+        let probe = ParamSpec {
+            alpha0_deg: alpha.from,
+            stiffness: k.from,
+            energy: energy.from,
+            ..body
+        };
+        Params::new(probe).map_err(ScanError::Params)?;
+        let cells = alpha
+            .len()
+            .saturating_mul(k.len())
+            .saturating_mul(energy.len());
+        if cells > MAX_CELLS {
+            return Err(ScanError::TooManyCells { cells });
+        }
+        Ok(ScanGrid {
+            alpha,
+            k,
+            energy,
+            body: probe,
+        })
+    }
+
+    /// The α0 axis (deg).
+    pub fn alpha(&self) -> Axis {
+        self.alpha
+    }
+    /// The k axis (N/m).
+    pub fn k(&self) -> Axis {
+        self.k
+    }
+    /// The Es axis (J).
+    pub fn energy(&self) -> Axis {
+        self.energy
+    }
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.alpha.len() * self.k.len() * self.energy.len()
+    }
+    /// Number of lines (one per (Es, k)); each line runs over α0.
+    pub fn lines(&self) -> usize {
+        self.k.len() * self.energy.len()
+    }
+
+    /// The parameters of one cell.
+    pub fn params(&self, alpha_index: usize, k_index: usize, energy_index: usize) -> Params {
+        Params::new(ParamSpec {
+            alpha0_deg: self.alpha.value(alpha_index),
+            stiffness: self.k.value(k_index),
+            energy: self.energy.value(energy_index),
+            ..self.body
+        })
+        .expect("a validated grid's cells are valid")
+    }
+
+    /// The cells of line `line` (= energy_index · k.len() + k_index), in
+    /// order of α0. Lines are numbered energy-major, then by k.
+    pub fn line(&self, line: usize) -> Vec<Params> {
+        let (e, k) = (line / self.k.len(), line % self.k.len());
+        (0..self.alpha.len())
+            .map(|a| self.params(a, k, e))
+            .collect()
+    }
+}
+
+/// How a scan decides a cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ScanMethod {
+    /// Continuation, screen, then search (module docs).
+    Continuation,
+    /// The full search at every cell: exactly the single-point analysis.
+    FullSearch,
+}
+
+/// Settings of a scan.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ScanSettings {
+    /// Which gaits.
+    pub gait: GaitChoice,
+    /// Continuation or the full search everywhere.
+    pub method: ScanMethod,
+    /// The integrator.
+    pub solver: SolverConfig,
+    /// The search.
+    pub search: SearchConfig,
+}
+
+impl ScanSettings {
+    /// Default solver and search, continuation.
+    pub fn new(gait: GaitChoice) -> ScanSettings {
+        ScanSettings {
+            gait,
+            method: ScanMethod::Continuation,
+            solver: SolverConfig::default(),
+            search: SearchConfig::default(),
+        }
+    }
+}
+
+/// A cell's class: that of its most stable stable fixed point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum CellClass {
+    /// No stable fixed point found.
+    None,
+    /// Stable walking with `peaks` vertical-force peaks per stance.
+    Walking {
+        /// Peaks of one leg's vertical GRF (0 if the gait could not be analysed).
+        peaks: usize,
+        /// Δx* = 0.
+        symmetric: bool,
+    },
+    /// Stable running.
+    Running,
+    /// Both a stable walking and a stable running fixed point (with
+    /// `--gait both`); `peaks` and `symmetric` are the walking gait's.
+    WalkingAndRunning {
+        /// Peaks of the walking gait's vertical GRF.
+        peaks: usize,
+        /// The walking fixed point is symmetric.
+        symmetric: bool,
+    },
+}
+
+impl CellClass {
+    /// The class's name in CSV and JSON.
+    pub fn name(&self) -> &'static str {
+        match self {
+            CellClass::None => "none",
+            CellClass::Walking { .. } => "walking",
+            CellClass::Running => "running",
+            CellClass::WalkingAndRunning { .. } => "walking_and_running",
+        }
+    }
+}
+
+/// How a cell's answer was found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CellSource {
+    /// Newton from a neighbour's fixed point.
+    Continuation,
+    /// The paper's full search.
+    Search,
+    /// Every seed's iteration failed: no search needed.
+    Screened,
+}
+
+/// One scanned cell. The fixed-point fields describe the reported fixed
+/// point: the walking one if there is a stable walking fixed point, else the
+/// running one; they are `None` in a `none` cell.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cell {
+    /// α0 (deg).
+    pub alpha_deg: f64,
+    /// k (N/m).
+    pub k: f64,
+    /// Es (J).
+    pub energy: f64,
+    /// The class.
+    pub class: CellClass,
+    /// Vertical GRF peaks of the reported gait.
+    pub peaks: Option<usize>,
+    /// Whether the reported gait is symmetric.
+    pub symmetric: Option<bool>,
+    /// A stable fixed point exists (class is not `none`).
+    pub stable: bool,
+    /// Δx* (m), walking only.
+    pub dx: Option<f64>,
+    /// Apex height y* (m).
+    pub y: Option<f64>,
+    /// max |λ| of the reported fixed point.
+    pub max_abs_eigenvalue: Option<f64>,
+    /// Average speed (m/s).
+    pub speed: Option<f64>,
+    /// How the reported fixed point (or its absence) was found.
+    pub found_by: CellSource,
+    /// Apex height of the stable running fixed point, when there is one (also
+    /// in `walking_and_running` cells, whose other fields are the walking
+    /// gait's).
+    pub running_y: Option<f64>,
+}
+
+/// Starting points for continuation: neighbours' stable fixed points.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Guess {
+    /// Walking apex states `[Δx, y]`.
+    pub walking: Vec<[f64; 2]>,
+    /// Running apex heights.
+    pub running: Vec<f64>,
+}
+
+impl Guess {
+    /// The stable fixed points of `cell` as guesses.
+    pub fn of(cell: &Cell) -> Guess {
+        let mut g = Guess::default();
+        g.add(cell);
+        g
+    }
+
+    /// Adds the stable fixed points of `cell`.
+    pub fn add(&mut self, cell: &Cell) {
+        if let (true, Some(dx), Some(y)) = (cell.has_walking(), cell.dx, cell.y) {
+            self.walking.push([dx, y]);
+        }
+        if let Some(y) = cell.running_y {
+            self.running.push(y);
+        }
+    }
+
+    /// No guess at all.
+    pub fn is_empty(&self) -> bool {
+        self.walking.is_empty() && self.running.is_empty()
+    }
+}
+
+impl Cell {
+    /// Whether the cell has a stable walking fixed point.
+    pub fn has_walking(&self) -> bool {
+        matches!(
+            self.class,
+            CellClass::Walking { .. } | CellClass::WalkingAndRunning { .. }
+        )
+    }
+    /// Whether the cell has a stable running fixed point.
+    pub fn has_running(&self) -> bool {
+        matches!(
+            self.class,
+            CellClass::Running | CellClass::WalkingAndRunning { .. }
+        )
+    }
+}
+
+/// One gait's answer at a cell.
+#[derive(Clone, Debug, PartialEq)]
+struct Found {
+    fp: FixedPoint,
+    summary: Option<GaitSummary>,
+    source: CellSource,
+}
+
+/// One gait's outcome: found, or not (and how that was decided).
+type Outcome = Result<Found, CellSource>;
+
+fn found(p: &Params, s: &ScanSettings, fp: FixedPoint, source: CellSource) -> Found {
+    let summary = analyse_fixed_point(p, &s.solver, &fp, ANALYSIS_SAMPLES).map(|a| a.summary);
+    Found {
+        fp,
+        summary,
+        source,
+    }
+}
+
+/// Newton from a running apex height `guess`, with stability.
+pub fn polish_running(
+    p: &Params,
+    cfg: &SolverConfig,
+    opts: &SearchConfig,
+    guess: f64,
+) -> Option<FixedPoint> {
+    let map = |y: f64| running_map(p, cfg, y);
+    let settings = NewtonSettings::new(p, cfg, opts);
+    match newton1(&map, guess, map(guess), &settings, &[]) {
+        NewtonOutcome::Converged { s, residual } => {
+            running_fixed_point(p, cfg, s, residual, FoundBy::NewtonFromGuess).ok()
+        }
+        _ => None,
+    }
+}
+
+/// Newton from each guess of `gait`; the most stable stable result.
+fn continue_gait(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Option<Found> {
+    let (cfg, opts) = (&s.solver, &s.search);
+    let fps: Vec<FixedPoint> = match gait {
+        Gait::Walking => guess
+            .walking
+            .iter()
+            .filter_map(|g| polish_walking(p, cfg, opts, *g))
+            .collect(),
+        Gait::Running => guess
+            .running
+            .iter()
+            .filter_map(|g| polish_running(p, cfg, opts, *g))
+            .collect(),
+    };
+    fps.into_iter()
+        .filter(|f| f.stable)
+        .min_by(|a, b| a.max_abs_eigenvalue.total_cmp(&b.max_abs_eigenvalue))
+        .map(|fp| found(p, s, fp, CellSource::Continuation))
+}
+
+/// The screen: does any of the paper's seeds survive its iteration (the
+/// paper's 99 steps) without a failed step?
+pub fn seeds_survive(p: &Params, cfg: &SolverConfig, opts: &SearchConfig, gait: Gait) -> bool {
+    match gait {
+        Gait::Walking => walking_seeds(p, opts.seeds).into_iter().any(|y| {
+            let mut s = [0.0, y];
+            (0..opts.max_iterations).all(|_| match walking_map(p, cfg, s) {
+                Ok(v) => {
+                    s = v;
+                    true
+                }
+                Err(_) => false,
+            })
+        }),
+        Gait::Running => running_seeds(p, opts.seeds).into_iter().any(|y0| {
+            let mut y = y0;
+            (0..opts.max_iterations).all(|_| match running_map(p, cfg, y) {
+                Ok(v) => {
+                    y = v;
+                    true
+                }
+                Err(_) => false,
+            })
+        }),
+    }
+}
+
+/// The full search for one gait, reduced to its most stable stable fixed
+/// point exactly as [`report::fixed_point_reports`] + [`most_stable`] do.
+fn search_gait(p: &Params, s: &ScanSettings, gait: Gait) -> Outcome {
+    let fps = match gait {
+        Gait::Walking => find_walking(p, &s.solver, &s.search).fixed_points,
+        Gait::Running => find_running(p, &s.solver, &s.search).fixed_points,
+    };
+    let reports: Vec<FixedPointReport> = fps
+        .into_iter()
+        .filter(|f| f.stable)
+        .map(|fp| FixedPointReport {
+            summary: analyse_fixed_point(p, &s.solver, &fp, ANALYSIS_SAMPLES).map(|a| a.summary),
+            fixed_point: fp,
+        })
+        .collect();
+    match most_stable(&reports) {
+        Some(r) => Ok(Found {
+            fp: r.fixed_point.clone(),
+            summary: r.summary,
+            source: CellSource::Search,
+        }),
+        None => Err(CellSource::Search),
+    }
+}
+
+/// One gait at one cell: continuation from `guess`, then screen and search.
+fn gait_outcome(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Outcome {
+    if s.method == ScanMethod::Continuation {
+        if let Some(f) = continue_gait(p, s, gait, guess) {
+            return Ok(f);
+        }
+        if !seeds_survive(p, &s.solver, &s.search, gait) {
+            return Err(CellSource::Screened);
+        }
+    }
+    search_gait(p, s, gait)
+}
+
+/// A cell's two gaits (`None`: not scanned).
+#[derive(Clone, Debug)]
+struct Parts {
+    walking: Option<Outcome>,
+    running: Option<Outcome>,
+}
+
+fn gaits(choice: GaitChoice) -> (bool, bool) {
+    (choice != GaitChoice::Running, choice != GaitChoice::Walking)
+}
+
+fn cell_of(p: &Params, parts: &Parts) -> Cell {
+    let w = parts.walking.as_ref().and_then(|o| o.as_ref().ok());
+    let r = parts.running.as_ref().and_then(|o| o.as_ref().ok());
+    let shape = |f: &Found| match f.summary {
+        Some(s) => (s.peaks, s.symmetric),
+        // Not analysable (not seen for a stable fixed point): no peak count.
+        None => (0, f.fp.dx.is_some_and(|d| d.abs() < 1e-6 * p.leg_length())),
+    };
+    let class = match (w, r) {
+        (Some(w), Some(_)) => {
+            let (peaks, symmetric) = shape(w);
+            CellClass::WalkingAndRunning { peaks, symmetric }
+        }
+        (Some(w), None) => {
+            let (peaks, symmetric) = shape(w);
+            CellClass::Walking { peaks, symmetric }
+        }
+        (None, Some(_)) => CellClass::Running,
+        (None, None) => CellClass::None,
+    };
+    let shown = w.or(r);
+    // A `none` cell was decided by the screen only if every scanned gait was.
+    let source = match shown {
+        Some(f) => f.source,
+        None => {
+            let screened = [&parts.walking, &parts.running]
+                .into_iter()
+                .flatten()
+                .all(|o| *o == Err(CellSource::Screened));
+            if screened {
+                CellSource::Screened
+            } else {
+                CellSource::Search
+            }
+        }
+    };
+    Cell {
+        alpha_deg: p.alpha0_deg(),
+        k: p.stiffness(),
+        energy: p.energy(),
+        class,
+        peaks: shown.map(|f| shape(f).0),
+        symmetric: shown.map(|f| shape(f).1),
+        stable: shown.is_some(),
+        dx: shown.and_then(|f| f.fp.dx),
+        y: shown.map(|f| f.fp.y),
+        max_abs_eigenvalue: shown.map(|f| f.fp.max_abs_eigenvalue),
+        speed: shown.and_then(|f| f.summary.map(|s| s.speed)),
+        found_by: source,
+        running_y: r.map(|f| f.fp.y),
+    }
+}
+
+fn parts_at(p: &Params, s: &ScanSettings, guess: &Guess) -> Parts {
+    let (walk, run) = gaits(s.gait);
+    Parts {
+        walking: walk.then(|| gait_outcome(p, s, Gait::Walking, guess)),
+        running: run.then(|| gait_outcome(p, s, Gait::Running, guess)),
+    }
+}
+
+/// One cell, continuing from `guess` (the stable fixed points of adjacent
+/// cells; empty for none).
+pub fn scan_cell(p: &Params, settings: &ScanSettings, guess: &Guess) -> Cell {
+    cell_of(p, &parts_at(p, settings, guess))
+}
+
+/// Fills the gaits that `parts` lacks by continuation from `guess`; true if
+/// anything was found.
+fn continue_missing(p: &Params, s: &ScanSettings, parts: &mut Parts, guess: &Guess) -> bool {
+    let mut changed = false;
+    for (slot, gait, any) in [
+        (&mut parts.walking, Gait::Walking, !guess.walking.is_empty()),
+        (&mut parts.running, Gait::Running, !guess.running.is_empty()),
+    ] {
+        if let (Some(Err(_)), true) = (&slot, any) {
+            if let Some(f) = continue_gait(p, s, gait, guess) {
+                *slot = Some(Ok(f));
+                changed = true;
+            }
+        }
+    }
+    changed
+}
+
+fn guess_of(parts: &Parts) -> Guess {
+    let mut g = Guess::default();
+    if let Some(Ok(f)) = &parts.walking {
+        g.walking.push([f.fp.dx.unwrap_or(0.0), f.fp.y]);
+    }
+    if let Some(Ok(f)) = &parts.running {
+        g.running.push(f.fp.y);
+    }
+    g
+}
+
+/// A line of cells (normally one of [`ScanGrid::line`]: constant Es and k,
+/// α0 ascending), computed in order with continuation from each cell to the
+/// next, then backward into the cells left empty. `hints[i]`, if given,
+/// adds guesses for cell `i` (e.g. from a coarser scan or the previous line).
+pub fn scan_line(points: &[Params], hints: &[Guess], settings: &ScanSettings) -> Vec<Cell> {
+    let mut parts: Vec<Parts> = Vec::with_capacity(points.len());
+    let fullsearch = settings.method == ScanMethod::FullSearch;
+    for (i, p) in points.iter().enumerate() {
+        let mut guess = if fullsearch {
+            Guess::default()
+        } else {
+            parts.last().map(guess_of).unwrap_or_default()
+        };
+        if let Some(h) = hints.get(i) {
+            guess.walking.extend(&h.walking);
+            guess.running.extend(&h.running);
+        }
+        parts.push(parts_at(p, settings, &guess));
+    }
+    if !fullsearch {
+        for i in (0..points.len().saturating_sub(1)).rev() {
+            let guess = guess_of(&parts[i + 1]);
+            if !guess.is_empty() {
+                continue_missing(&points[i], settings, &mut parts[i], &guess);
+            }
+        }
+    }
+    points
+        .iter()
+        .zip(&parts)
+        .map(|(p, q)| cell_of(p, q))
+        .collect()
+}
+
+/// Continuation across lines: in a slice of `cells` (row-major, `width`
+/// cells per line, `points` the matching parameters), tries every cell that
+/// lacks a gait from each 4-neighbour that has it, spreading from every
+/// newly found cell, until nothing changes. Cells found by [`scan_line`]
+/// are tried only from their neighbours in the other lines (their own line
+/// has been tried). Returns the number of cells that changed.
+pub fn refine(
+    points: &[Params],
+    cells: &mut [Cell],
+    width: usize,
+    settings: &ScanSettings,
+) -> usize {
+    if settings.method == ScanMethod::FullSearch || width == 0 || cells.len() != points.len() {
+        return 0;
+    }
+    let (walk, run) = gaits(settings.gait);
+    let n = cells.len();
+    let lacks = |c: &Cell, g: &Guess| {
+        (walk && !c.has_walking() && !g.walking.is_empty())
+            || (run && !c.has_running() && !g.running.is_empty())
+    };
+    // (cell, whether its own line's neighbours are still to be tried).
+    let mut queue: std::collections::VecDeque<(usize, bool)> = (0..n)
+        .filter(|&i| cells[i].stable)
+        .map(|i| (i, false))
+        .collect();
+    let mut changed = vec![false; n];
+    while let Some((i, horizontal)) = queue.pop_front() {
+        let guess = Guess::of(&cells[i]);
+        let (row, col) = (i / width, i % width);
+        let mut neighbours = Vec::with_capacity(4);
+        if row > 0 {
+            neighbours.push(i - width);
+        }
+        if i + width < n {
+            neighbours.push(i + width);
+        }
+        if horizontal {
+            if col > 0 {
+                neighbours.push(i - 1);
+            }
+            if col + 1 < width && i + 1 < n {
+                neighbours.push(i + 1);
+            }
+        }
+        for j in neighbours {
+            if !lacks(&cells[j], &guess) {
+                continue;
+            }
+            let mut parts = parts_from_cell(&cells[j], settings.gait);
+            if continue_missing(&points[j], settings, &mut parts, &guess) {
+                // Keep what the cell had; add what continuation found.
+                cells[j] = merge(&points[j], &cells[j], &parts);
+                changed[j] = true;
+                queue.push_back((j, true));
+            }
+        }
+    }
+    changed.iter().filter(|c| **c).count()
+}
+
+/// The outcomes a cell records, as far as continuation needs them: which
+/// gaits are missing. (Found gaits are kept in the cell itself.)
+fn parts_from_cell(c: &Cell, choice: GaitChoice) -> Parts {
+    let (walk, run) = gaits(choice);
+    let missing = || Err(c.found_by);
+    Parts {
+        walking: (walk && !c.has_walking()).then(missing),
+        running: (run && !c.has_running()).then(missing),
+    }
+}
+
+/// `old` with the gaits that continuation found in `parts`.
+fn merge(p: &Params, old: &Cell, parts: &Parts) -> Cell {
+    let new = cell_of(p, parts);
+    if !old.stable {
+        return new;
+    }
+    // One gait was there already: the cell becomes walking-and-running,
+    // showing the walking fixed point.
+    let (w, r) = if old.has_walking() {
+        (old, &new)
+    } else {
+        (&new, old)
+    };
+    let (peaks, symmetric) = (w.peaks.unwrap_or(0), w.symmetric.unwrap_or(false));
+    Cell {
+        class: CellClass::WalkingAndRunning { peaks, symmetric },
+        running_y: r.running_y,
+        ..*w
+    }
+}
+
+/// Scans a whole grid sequentially: every line by [`scan_line`], then each
+/// Es slice by [`refine`]. Cells are in line order (Es, then k, then α0).
+/// The CLI does the same with the lines in parallel.
+pub fn scan_grid(grid: &ScanGrid, settings: &ScanSettings) -> Vec<Cell> {
+    let mut cells = Vec::with_capacity(grid.cells());
+    for line in 0..grid.lines() {
+        cells.extend(scan_line(&grid.line(line), &[], settings));
+    }
+    refine_grid(grid, &mut cells, settings);
+    cells
+}
+
+/// [`refine`] on each Es slice of a grid's `cells` (in line order).
+pub fn refine_grid(grid: &ScanGrid, cells: &mut [Cell], settings: &ScanSettings) -> usize {
+    let width = grid.alpha().len();
+    let per_slice = width * grid.k().len();
+    let mut changed = 0;
+    for (e, slice) in cells.chunks_mut(per_slice).enumerate() {
+        let points: Vec<Params> = (0..grid.k().len())
+            .flat_map(|k| (0..width).map(move |a| grid.params(a, k, e)))
+            .collect();
+        changed += refine(&points, slice, width, settings);
+    }
+    changed
+}
+
+/// The average speed of the stable solutions of one gait at one Es (the
+/// paper's figure 4a: "the average speed of all solutions that belong to one
+/// system energy").
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SpeedSummary {
+    /// Es (J).
+    pub energy: f64,
+    /// Walking or running.
+    pub gait: Gait,
+    /// Number of cells averaged.
+    pub cells: usize,
+    /// Mean speed (m/s).
+    pub mean: f64,
+    /// Slowest (m/s).
+    pub min: f64,
+    /// Fastest (m/s).
+    pub max: f64,
+}
+
+impl SpeedSummary {
+    /// `walking` or `running`.
+    pub fn gait_name(&self) -> &'static str {
+        match self.gait {
+            Gait::Walking => "walking",
+            Gait::Running => "running",
+        }
+    }
+}
+
+/// Per Es and gait, the mean and range of the speeds of the cells whose
+/// reported gait it is (`walking_and_running` cells count as walking), in
+/// order of Es, walking first.
+pub fn speed_summary(cells: &[Cell]) -> Vec<SpeedSummary> {
+    let mut out: Vec<(SpeedSummary, f64)> = Vec::new();
+    for c in cells {
+        let (Some(v), true) = (c.speed, c.stable) else {
+            continue;
+        };
+        let gait = if c.has_walking() {
+            Gait::Walking
+        } else {
+            Gait::Running
+        };
+        match out
+            .iter_mut()
+            .find(|(s, _)| s.energy == c.energy && s.gait == gait)
+        {
+            Some((s, sum)) => {
+                s.cells += 1;
+                *sum += v;
+                s.min = s.min.min(v);
+                s.max = s.max.max(v);
+            }
+            None => out.push((
+                SpeedSummary {
+                    energy: c.energy,
+                    gait,
+                    cells: 1,
+                    mean: v,
+                    min: v,
+                    max: v,
+                },
+                v,
+            )),
+        }
+    }
+    let mut out: Vec<SpeedSummary> = out
+        .into_iter()
+        .map(|(s, sum)| SpeedSummary {
+            mean: sum / s.cells as f64,
+            ..s
+        })
+        .collect();
+    out.sort_by(|a, b| {
+        a.energy
+            .total_cmp(&b.energy)
+            .then((a.gait == Gait::Running).cmp(&(b.gait == Gait::Running)))
+    });
+    out
+}

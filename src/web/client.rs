@@ -34,9 +34,21 @@ pub enum Client {
     },
 }
 
-/// The absolute URLs of this page's wasm-bindgen glue and wasm module, from
-/// the preload links Trunk writes into index.html.
+/// The URLs of this page's wasm-bindgen glue and wasm module: from
+/// `window.bslipModuleUrls` (set by the loader of the release build), else
+/// from the preload links Trunk writes into index.html (`trunk serve`).
 fn module_urls() -> Option<(String, String)> {
+    let global = js_sys::Reflect::get(&dom::window(), &JsValue::from_str("bslipModuleUrls")).ok();
+    if let Some(o) = global.filter(|o| o.is_object()) {
+        let get = |k: &str| {
+            js_sys::Reflect::get(&o, &JsValue::from_str(k))
+                .ok()?
+                .as_string()
+        };
+        if let (Some(g), Some(w)) = (get("glue"), get("wasm")) {
+            return Some((g, w));
+        }
+    }
     let doc = dom::document();
     let base = doc.base_uri().ok()??;
     let abs = |sel: &str| -> Option<String> {

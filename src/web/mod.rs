@@ -89,9 +89,14 @@ impl Page {
     pub fn on_response(&mut self, r: Response) {
         self.client.on_response(&r);
         if r == Response::WorkerFailed {
-            self.app
-                .notices
-                .push("the Web Worker failed: computing on the main thread".into());
+            let why = if dom::window().location().protocol().as_deref() == Ok("file:") {
+                "opened from disk"
+            } else {
+                "the Web Worker could not start"
+            };
+            self.app.notices.push(format!(
+                "{why}: fixed points are computed on the main thread (the animation may pause briefly)"
+            ));
             self.request_analysis();
             return;
         }
@@ -118,7 +123,9 @@ impl Page {
             self.app.advance(dt * self.app.ui.speed);
         }
         let pal = self.palette();
+        let t_stage = now();
         self.stage.draw(&self.app, &pal);
+        let t_plots = now();
         if let Some(run) = &self.app.run {
             // For tests and assistive tools: the clock and phase as attributes.
             dom::set_attr("stage", "data-time", &format!("{:.4}", run.sim.time()));
@@ -127,6 +134,8 @@ impl Page {
         if let Err(e) = self.plots.draw(&self.app, &pal) {
             web_sys::console::warn_1(&format!("plots: {e}").into());
         }
+        let t_after = now();
+        self.perf.parts(t_plots - t_stage, t_after - t_plots);
         if self.pattern_dirty {
             self.pattern_dirty = false;
             let (pat, title) = self.pattern_view();

@@ -17,6 +17,8 @@ pub struct Perf {
     frames: u64,
     /// Time the worker took for the last analysis (ms).
     pub worker_ms: Option<f64>,
+    stage: VecDeque<f64>,
+    plots: VecDeque<f64>,
 }
 
 fn median(v: &VecDeque<f64>) -> f64 {
@@ -52,6 +54,16 @@ impl Perf {
         }
     }
 
+    /// Records the stage's and the live plots' share of a frame (ms).
+    pub fn parts(&mut self, stage: f64, plots: f64) {
+        self.stage.push_back(stage);
+        self.plots.push_back(plots);
+        while self.stage.len() > KEEP {
+            self.stage.pop_front();
+            self.plots.pop_front();
+        }
+    }
+
     /// Forgets the statistics (e.g. when a test starts measuring).
     pub fn reset(&mut self) {
         self.work.clear();
@@ -65,6 +77,8 @@ impl Perf {
             let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));
         };
         set("workMedianMs", median(&self.work));
+        set("stageMedianMs", median(&self.stage));
+        set("plotsMedianMs", median(&self.plots));
         set("intervalMedianMs", median(&self.intervals));
         set("firstFrameMs", self.first_frame_ms.unwrap_or(f64::NAN));
         set("frames", self.frames as f64);

@@ -50,11 +50,11 @@ async function frames(page, n = 2) {
   for (let i = 0; i < n; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
 }
 
-async function open(query = '', { base } = {}) {
-  const srv = base ? await serve(DIST, base) : server;
+async function open(query = '', { base, file } = {}) {
+  const srv = file ? { url: `file://${DIST}/index.html`, close: async () => {} } : base ? await serve(DIST, base) : server;
   const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true });
   const page = await context.newPage();
-  const origin = new URL(srv.url).origin;
+  const origin = file ? 'file://' : new URL(srv.url).origin;
   page.on('console', (m) => {
     if (m.type() === 'error') errors.push(`${page.url()}: console error: ${m.text()}`);
   });
@@ -360,6 +360,17 @@ test('works from a sub-path and exports CSV and PNG', async () => {
   const bytes = readFileSync(await png.path());
   assert(bytes.subarray(1, 4).toString() === 'PNG', 'PNG signature');
   writeFileSync(join(ART, 'export.png'), bytes);
+  await page._close();
+});
+
+test('the built folder works opened from disk', async () => {
+  const page = await open('', { file: true });
+  const r = await fpReady(page);
+  const ref = cliStable(69, 14000, 816);
+  assert(r.stable === 'true', `from disk: ${r.fp}`);
+  near(parseFp(r.fp).y, ref.y, 6e-5, 'y* from disk');
+  await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
+  await shot(page, 'from-disk');
   await page._close();
 });
 

@@ -349,10 +349,27 @@ pub struct ScanSettings {
     pub gait: GaitChoice,
     /// Continuation or the full search everywhere.
     pub method: ScanMethod,
-    /// The integrator.
+    /// The integrator of every fixed point, search and analysis.
     pub solver: SolverConfig,
+    /// The integrator of the screen, which only decides whether the full
+    /// search runs (see [`screen_solver`]).
+    pub screen: SolverConfig,
     /// The search.
     pub search: SearchConfig,
+}
+
+/// The screen's integrator: tolerance 1e-9 and steps up to 0.2 sqrt(l0/g)
+/// instead of the core's 1e-12 and 0.05, 1.7 times faster. The screen's
+/// answer is whether any seed's iteration survives 99 steps, which is not
+/// sensitive to that: on the 816 J slice of figure 4b it passes exactly the
+/// cells it passes at the core's settings (`docs/reproduction.md`). Every
+/// fixed point reported is still computed with [`ScanSettings::solver`].
+pub fn screen_solver() -> SolverConfig {
+    SolverConfig {
+        tol: 1e-9,
+        max_step: 0.2,
+        ..SolverConfig::default()
+    }
 }
 
 impl ScanSettings {
@@ -362,6 +379,7 @@ impl ScanSettings {
             gait,
             method: ScanMethod::Continuation,
             solver: SolverConfig::default(),
+            screen: screen_solver(),
             search: SearchConfig::default(),
         }
     }
@@ -617,7 +635,7 @@ fn gait_outcome(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Outc
         if let Some(f) = continue_gait(p, s, gait, guess) {
             return Ok(f);
         }
-        if !seeds_survive(p, &s.solver, &s.search, gait) {
+        if !seeds_survive(p, &s.screen, &s.search, gait) {
             return Err(CellSource::Screened);
         }
     }
@@ -858,14 +876,46 @@ fn merge(p: &Params, old: &Cell, parts: &Parts) -> Cell {
     }
 }
 
-/// Scans a whole grid sequentially: every line by [`scan_line`], then each
-/// Es slice by [`refine`]. Cells are in line order (Es, then k, then α0).
-/// The CLI does the same with the lines in parallel.
-pub fn scan_grid(grid: &ScanGrid, settings: &ScanSettings) -> Vec<Cell> {
-    let mut cells = Vec::with_capacity(grid.cells());
-    for line in 0..grid.lines() {
-        cells.extend(scan_line(&grid.line(line), &[], settings));
+/// The lines of `grid` in two phases: first those at even k indices, then
+/// the odd ones, which continue from the lines on either side
+/// ([`line_hints`]). The lines of one phase are independent (parallel).
+pub fn line_phases(grid: &ScanGrid) -> [Vec<usize>; 2] {
+    let nk = grid.k().len();
+    let (even, odd) = (0..grid.lines()).partition(|l| (l % nk).is_multiple_of(2));
+    [even, odd]
+}
+
+/// Guesses for each cell of line `line` from the stable fixed points of the
+/// cells next to it in k (same Es and α0) on the lines already scanned
+/// (`scanned[l]`: line `l`'s cells, if scanned).
+pub fn line_hints(grid: &ScanGrid, line: usize, scanned: &[Option<Vec<Cell>>]) -> Vec<Guess> {
+    let nk = grid.k().len();
+    let k = line % nk;
+    let mut hints = vec![Guess::default(); grid.alpha().len()];
+    let neighbours = [k.checked_sub(1), (k + 1 < nk).then_some(k + 1)];
+    for other in neighbours.into_iter().flatten() {
+        if let Some(Some(cells)) = scanned.get(line - k + other) {
+            for (h, c) in hints.iter_mut().zip(cells) {
+                h.add(c);
+            }
+        }
     }
+    hints
+}
+
+/// Scans a whole grid sequentially: the lines by [`scan_line`] in the two
+/// [`line_phases`], then each Es slice by [`refine`]. Cells are in line
+/// order (Es, then k, then α0). The CLI does the same with each phase's
+/// lines in parallel.
+pub fn scan_grid(grid: &ScanGrid, settings: &ScanSettings) -> Vec<Cell> {
+    let mut lines: Vec<Option<Vec<Cell>>> = vec![None; grid.lines()];
+    for phase in line_phases(grid) {
+        for line in phase {
+            let hints = line_hints(grid, line, &lines);
+            lines[line] = Some(scan_line(&grid.line(line), &hints, settings));
+        }
+    }
+    let mut cells: Vec<Cell> = lines.into_iter().flatten().flatten().collect();
     refine_grid(grid, &mut cells, settings);
     cells
 }

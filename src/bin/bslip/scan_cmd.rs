@@ -3,7 +3,9 @@
 
 use bslip::model::params::{ParamName, ParamSpec};
 use bslip::model::report::GaitChoice;
-use bslip::model::scan::{refine_grid, scan_line, Axis, Cell, ScanGrid, ScanMethod, ScanSettings};
+use bslip::model::scan::{
+    line_hints, line_phases, refine_grid, scan_line, Axis, Cell, ScanGrid, ScanMethod, ScanSettings,
+};
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
 use serde_json::json;
@@ -131,25 +133,33 @@ pub fn run(args: &ScanArgs) -> Result<String, String> {
     })
 }
 
-/// Scans `grid`: lines in parallel, then continuation across lines.
+/// Scans `grid`: the lines of each phase in parallel, then continuation
+/// across lines (as [`bslip::model::scan::scan_grid`] does sequentially).
 pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: bool) -> Vec<Cell> {
-    let lines = grid.lines();
+    let total = grid.lines();
     let done = AtomicUsize::new(0);
-    let per_line: Vec<Vec<Cell>> = (0..lines)
-        .into_par_iter()
-        .map(|line| {
-            let cells = scan_line(&grid.line(line), &[], settings);
-            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if progress {
-                eprint!(
-                    "\rscan: {n}/{lines} lines ({:.0} %)",
-                    100.0 * n as f64 / lines as f64
-                );
-            }
-            cells
-        })
-        .collect();
-    let mut cells: Vec<Cell> = per_line.into_iter().flatten().collect();
+    let mut lines: Vec<Option<Vec<Cell>>> = vec![None; total];
+    for phase in line_phases(grid) {
+        let scanned: Vec<(usize, Vec<Cell>)> = phase
+            .into_par_iter()
+            .map(|line| {
+                let hints = line_hints(grid, line, &lines);
+                let cells = scan_line(&grid.line(line), &hints, settings);
+                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                if progress {
+                    eprint!(
+                        "\rscan: {n}/{total} lines ({:.0} %)",
+                        100.0 * n as f64 / total as f64
+                    );
+                }
+                (line, cells)
+            })
+            .collect();
+        for (line, cells) in scanned {
+            lines[line] = Some(cells);
+        }
+    }
+    let mut cells: Vec<Cell> = lines.into_iter().flatten().flatten().collect();
     if progress {
         eprint!("\rscan: continuing across lines…          ");
     }

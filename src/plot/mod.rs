@@ -26,20 +26,24 @@ pub const COLOR_DOUBLE_SUPPORT: RGBColor = RGBColor(225, 225, 225);
 const FONT: &str = "sans-serif";
 
 /// The colour of a class on the domain maps. Walking by number of peaks
-/// (symmetric dark, asymmetric light), running red, both black.
+/// (symmetric dark, asymmetric light; 8 and more share one), running red,
+/// both black.
 pub fn class_color(class: &CellClass) -> RGBColor {
-    // (symmetric, asymmetric) per number of peaks 1, 2, 3, 4, ≥5.
-    const WALK: [(RGBColor, RGBColor); 5] = [
+    // (symmetric, asymmetric) per number of peaks 1, 2, …, ≥ 8.
+    const WALK: [(RGBColor, RGBColor); 8] = [
         (RGBColor(140, 140, 140), RGBColor(190, 190, 190)),
         (RGBColor(31, 119, 180), RGBColor(255, 127, 14)),
         (RGBColor(44, 160, 44), RGBColor(152, 223, 138)),
         (RGBColor(148, 103, 189), RGBColor(197, 176, 213)),
         (RGBColor(140, 86, 75), RGBColor(196, 156, 148)),
+        (RGBColor(227, 119, 194), RGBColor(247, 182, 210)),
+        (RGBColor(188, 189, 34), RGBColor(219, 219, 141)),
+        (RGBColor(23, 190, 207), RGBColor(158, 218, 229)),
     ];
     match *class {
         CellClass::None => RGBColor(255, 255, 255),
         CellClass::Walking { peaks, symmetric } => {
-            let (s, a) = WALK[peaks.clamp(1, 5) - 1];
+            let (s, a) = WALK[peaks.clamp(1, WALK.len()) - 1];
             if peaks == 0 {
                 RGBColor(100, 100, 100)
             } else if symmetric {
@@ -240,7 +244,7 @@ pub fn draw_domain_map<DB: DrawingBackend>(
     if map.legend {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(SeriesLabelPosition::LowerRight)
             .label_font((FONT, 12))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.5))
@@ -345,7 +349,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     for (panel, (desc, range, series)) in panels.iter().zip(specs) {
         let mut chart = ChartBuilder::on(panel)
             .margin(6)
-            .x_label_area_size(28)
+            .x_label_area_size(36)
             .y_label_area_size(48)
             .build_cartesian_2d(0.0..axes.time_max, range.0..range.1)?;
         chart
@@ -424,9 +428,10 @@ pub fn draw_energy_domains<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     area.fill(&WHITE)?;
     let columns = columns.max(1);
-    let panels = slices.len() + 1;
+    let panels = slices.len() + 2;
     let rows = panels.div_ceil(columns);
     let grid = area.split_evenly((rows, columns));
+    let mut all = Vec::new();
     for (i, (energy, cells)) in slices.iter().enumerate() {
         let speed = speeds
             .iter()
@@ -434,10 +439,62 @@ pub fn draw_energy_domains<DB: DrawingBackend>(
             .map(|s| format!(", {} {:.2} m/s", s.gait_name(), s.mean))
             .collect::<String>();
         let mut map = DomainMap::fit(cells, &format!("Es = {energy} J{speed}"));
-        map.legend = true;
+        map.legend = false;
         draw_domain_map(&grid[i], cells, &map)?;
+        all.extend(classes_present(cells));
     }
-    draw_speed_panel(&grid[slices.len()], speeds)
+    draw_speed_panel(&grid[slices.len()], speeds)?;
+    let mut classes: Vec<CellClass> = Vec::new();
+    for c in all {
+        if !classes.contains(&c) {
+            classes.push(c);
+        }
+    }
+    let probe: Vec<Cell> = classes
+        .iter()
+        .map(|class| Cell {
+            class: *class,
+            stable: true,
+            ..legend_cell()
+        })
+        .collect();
+    draw_class_legend(&grid[slices.len() + 1], &classes_present(&probe))
+}
+
+fn legend_cell() -> Cell {
+    Cell {
+        alpha_deg: 0.0,
+        k: 0.0,
+        energy: 0.0,
+        class: CellClass::None,
+        peaks: None,
+        symmetric: None,
+        stable: false,
+        dx: None,
+        y: None,
+        max_abs_eigenvalue: None,
+        speed: None,
+        found_by: crate::model::scan::CellSource::Search,
+        running_y: None,
+    }
+}
+
+/// A legend of `classes` (their colours and names), one per line, in `area`.
+pub fn draw_class_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    classes: &[CellClass],
+) -> DrawResult<DB> {
+    let font = (FONT, 14).into_font().color(&BLACK);
+    area.draw(&Text::new("classes", (20, 16), font.clone()))?;
+    for (i, class) in classes.iter().enumerate() {
+        let y = 44 + 22 * i as i32;
+        area.draw(&Rectangle::new(
+            [(20, y), (36, y + 12)],
+            class_color(class).filled(),
+        ))?;
+        area.draw(&Text::new(class_label(class), (44, y - 1), font.clone()))?;
+    }
+    Ok(())
 }
 
 /// Average speed over Es, per gait, with the range of speeds as a bar.

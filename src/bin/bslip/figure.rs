@@ -47,20 +47,20 @@ pub struct FigureArgs {
     /// The SVG file to write.
     #[arg(long, value_name = "FILE.svg")]
     pub out: PathBuf,
-    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 60:80:0.5].
+    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 55:85:0.5].
     #[arg(long, value_name = "FROM:TO:STEP", value_parser = axis(ParamName::Alpha0))]
     pub alpha: Option<Axis>,
-    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:30000:500].
+    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:60000:1000].
     #[arg(long, value_name = "FROM:TO:STEP", value_parser = axis(ParamName::Stiffness))]
     pub k: Option<Axis>,
     /// Es of the slice (4b) [default: 816].
     #[arg(long, value_name = "J", value_parser = axis(ParamName::Energy))]
     pub energy: Option<Axis>,
     /// Es of the walking slices of 4a.
-    #[arg(long, value_name = "FROM:TO:STEP", default_value = "770:870:20", value_parser = axis(ParamName::Energy))]
+    #[arg(long, value_name = "FROM:TO:STEP", default_value = "780:860:20", value_parser = axis(ParamName::Energy))]
     pub walking_energy: Axis,
     /// Es of the running slices of 4a.
-    #[arg(long, value_name = "FROM:TO:STEP", default_value = "1400:2600:400", value_parser = axis(ParamName::Energy))]
+    #[arg(long, value_name = "FROM:TO:STEP", default_value = "1200:2400:400", value_parser = axis(ParamName::Energy))]
     pub running_energy: Axis,
     /// Width and height of the SVG (px).
     #[arg(long, value_name = "W:H", value_parser = size)]
@@ -231,14 +231,14 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
 
 fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
     let alpha = args.alpha.unwrap_or(Axis {
-        from: 60.0,
-        to: 80.0,
+        from: 55.0,
+        to: 85.0,
         step: 0.5,
     });
     let k = args.k.unwrap_or(Axis {
         from: 5000.0,
-        to: 30_000.0,
-        step: 500.0,
+        to: 60_000.0,
+        step: 1000.0,
     });
     let mut all: Vec<Cell> = Vec::new();
     for (energies, gait) in [

@@ -461,6 +461,9 @@ pub struct Cell {
     pub max_abs_eigenvalue: Option<f64>,
     /// Average speed (m/s).
     pub speed: Option<f64>,
+    /// max y − min y of the COM over a step (m): the amplitude that tells
+    /// C-like solutions from A- and B-like ones.
+    pub vertical_excursion: Option<f64>,
     /// How the reported fixed point (or its absence) was found.
     pub found_by: CellSource,
     /// Apex height of the stable running fixed point, when there is one (also
@@ -701,6 +704,7 @@ fn cell_of(p: &Params, parts: &Parts) -> Cell {
         y: shown.map(|f| f.fp.y),
         max_abs_eigenvalue: shown.map(|f| f.fp.max_abs_eigenvalue),
         speed: shown.and_then(|f| f.summary.map(|s| s.speed)),
+        vertical_excursion: shown.and_then(|f| f.summary.map(|s| s.vertical_excursion)),
         found_by: source,
         running_y: r.map(|f| f.fp.y),
     }

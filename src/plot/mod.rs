@@ -474,6 +474,7 @@ fn legend_cell() -> Cell {
         y: None,
         max_abs_eigenvalue: None,
         speed: None,
+        vertical_excursion: None,
         found_by: crate::model::scan::CellSource::Search,
         running_y: None,
     }

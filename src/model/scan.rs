@@ -3,7 +3,7 @@
 //! Over a grid of α0 × k (× Es), each cell gets the class of its most stable
 //! stable fixed point — none, walking with n vertical-force peaks (symmetric
 //! or not), running — with the same semantics as the single-point analysis
-//! ([`report::fixed_point_reports`] + [`report::most_stable`], peaks and
+//! ([`super::report::fixed_point_reports`] + [`super::report::most_stable`], peaks and
 //! symmetry from [`GaitSummary`]).
 //!
 //! Finding each cell's fixed points by the paper's 50-seed search costs
@@ -20,16 +20,22 @@
 //! 3. **Search.** Otherwise the full search ([`find_walking`],
 //!    [`find_running`]) decides.
 //!
-//! Along a line of cells ([`scan_line`]) continuation runs forward, then
-//! backward into the cells the forward pass left empty; [`refine`] then
-//! continues across lines (a flood fill over a 2-D slice). Continuation only
-//! ever adds stable fixed points that Newton verified; it can disagree with
-//! the full search where the seeds miss a stable fixed point a neighbour's
-//! branch leads to, or where two stable fixed points coexist. The tests and
-//! `docs/reproduction.md` compare both methods cell by cell.
-//! [`ScanMethod::FullSearch`] skips steps 1 and 2 everywhere (the reference).
+//! Along a line of cells ([`scan_line`]: constant Es and k, α0 ascending)
+//! continuation runs forward, then backward into the cells the forward pass
+//! left empty. A grid's lines run in two [`line_phases`]: lines at even k
+//! indices, then the odd ones with guesses from the lines on either side
+//! ([`line_hints`]); [`refine`] finally continues across lines (a flood fill
+//! over each 2-D slice). [`scan_grid`] does all of it sequentially.
+//! Continuation only ever adds stable fixed points that Newton verified; it
+//! can disagree with the full search where the seeds miss a stable fixed
+//! point a neighbour's branch leads to, or where two stable fixed points
+//! coexist. The tests and `docs/reproduction.md` compare both methods cell by
+//! cell. [`ScanMethod::FullSearch`] skips steps 1 and 2 everywhere (the
+//! reference).
 //!
-//! Pure: no I/O, no clock, no threads. Callers parallelise over lines.
+//! Pure: no I/O, no clock, no threads. Callers parallelise over the lines of
+//! a phase (the CLI with rayon, the page with Web Workers: a worker can take
+//! `grid.line(i)` and its `line_hints` and return `scan_line`'s cells).
 
 use super::analysis::GaitSummary;
 use super::fixed_points::{
@@ -44,7 +50,7 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Samples over the stance with which a cell's gait is analysed: the same as
-/// [`report::fixed_point_reports`], so that peaks and symmetry agree.
+/// [`super::report::fixed_point_reports`], so that peaks and symmetry agree.
 pub const ANALYSIS_SAMPLES: usize = 201;
 
 /// Most values on one axis.
@@ -360,10 +366,11 @@ pub struct ScanSettings {
 
 /// The screen's integrator: tolerance 1e-9 and steps up to 0.2 sqrt(l0/g)
 /// instead of the core's 1e-12 and 0.05, 1.7 times faster. The screen's
-/// answer is whether any seed's iteration survives 99 steps, which is not
-/// sensitive to that: on the 816 J slice of figure 4b it passes exactly the
-/// cells it passes at the core's settings (`docs/reproduction.md`). Every
-/// fixed point reported is still computed with [`ScanSettings::solver`].
+/// answer is whether any seed's iteration survives 99 steps, which is
+/// hardly sensitive to that: on the 816 J slice of figure 4b it passes every
+/// cell it passes at the core's settings and 3 more of 8181 (which then get
+/// the full search; `docs/reproduction.md`). Every fixed point reported is
+/// still computed with [`ScanSettings::solver`].
 pub fn screen_solver() -> SolverConfig {
     SolverConfig {
         tol: 1e-9,
@@ -608,7 +615,7 @@ pub fn seeds_survive(p: &Params, cfg: &SolverConfig, opts: &SearchConfig, gait: 
 }
 
 /// The full search for one gait, reduced to its most stable stable fixed
-/// point exactly as [`report::fixed_point_reports`] + [`most_stable`] do.
+/// point exactly as [`super::report::fixed_point_reports`] + [`most_stable`] do.
 fn search_gait(p: &Params, s: &ScanSettings, gait: Gait) -> Outcome {
     let fps = match gait {
         Gait::Walking => find_walking(p, &s.solver, &s.search).fixed_points,
@@ -1017,4 +1024,100 @@ pub fn speed_summary(cells: &[Cell]) -> Vec<SpeedSummary> {
             .then((a.gait == Gait::Running).cmp(&(b.gait == Gait::Running)))
     });
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn found(gait: Gait, dx: Option<f64>, y: f64, peaks: usize, speed: f64) -> Found {
+        Found {
+            fp: FixedPoint {
+                gait,
+                dx,
+                y,
+                eigenvalues: Vec::new(),
+                max_abs_eigenvalue: 0.5,
+                stable: true,
+                residual: 0.0,
+                found_by: FoundBy::NewtonFromGuess,
+                seeds: Vec::new(),
+            },
+            summary: Some(GaitSummary {
+                speed,
+                step_length: 0.5,
+                step_time: 0.5,
+                double_support_time: 0.1,
+                duty_factor: 0.6,
+                peaks,
+                symmetric: dx == Some(0.0),
+                recovery_percent: 30.0,
+                vertical_excursion: 0.05,
+                peak_ratio: 1.0,
+            }),
+            source: CellSource::Search,
+        }
+    }
+
+    #[test]
+    fn both_gaits_show_the_walking_fixed_point_and_keep_the_running_one() {
+        let p = Params::paper(70.0, 20_000.0, 1000.0).unwrap();
+        let walk = found(Gait::Walking, Some(0.0), 0.97, 2, 1.2);
+        let run = found(Gait::Running, None, 0.9, 1, 3.5);
+        let both = cell_of(
+            &p,
+            &Parts {
+                walking: Some(Ok(walk.clone())),
+                running: Some(Ok(run.clone())),
+            },
+        );
+        assert_eq!(
+            both.class,
+            CellClass::WalkingAndRunning {
+                peaks: 2,
+                symmetric: true
+            }
+        );
+        assert_eq!(
+            (both.dx, both.y, both.speed),
+            (Some(0.0), Some(0.97), Some(1.2))
+        );
+        assert_eq!(both.running_y, Some(0.9));
+        assert!(both.has_walking() && both.has_running());
+        let g = Guess::of(&both);
+        assert_eq!((g.walking, g.running), (vec![[0.0, 0.97]], vec![0.9]));
+        // Running only: its own numbers; a walking part found later merges in.
+        let parts = Parts {
+            walking: Some(Err(CellSource::Screened)),
+            running: Some(Ok(run)),
+        };
+        let running = cell_of(&p, &parts);
+        assert_eq!(running.class, CellClass::Running);
+        assert_eq!(
+            (running.dx, running.y, running.speed),
+            (None, Some(0.9), Some(3.5))
+        );
+        let merged = merge(
+            &p,
+            &running,
+            &Parts {
+                walking: Some(Ok(walk)),
+                running: None,
+            },
+        );
+        assert_eq!(merged, both);
+        // Nothing: `none`, screened only if every gait was.
+        let none = cell_of(
+            &p,
+            &Parts {
+                walking: Some(Err(CellSource::Screened)),
+                running: Some(Err(CellSource::Search)),
+            },
+        );
+        assert_eq!(
+            (none.class, none.found_by),
+            (CellClass::None, CellSource::Search)
+        );
+        assert!(!none.stable && none.y.is_none() && none.running_y.is_none());
+    }
 }

@@ -249,13 +249,30 @@ impl fmt::Display for Axis {
 }
 
 /// A validated grid α0 (deg) × k (N/m) × Es (J), with the body parameters
-/// (m, l0, g) of `body`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+/// (m, l0, g) of `body`. Deserializing validates it too (e.g. in a worker).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "RawGrid")]
 pub struct ScanGrid {
     alpha: Axis,
     k: Axis,
     energy: Axis,
     body: ParamSpec,
+}
+
+/// A grid as it arrives from outside, before validation.
+#[derive(Deserialize)]
+struct RawGrid {
+    alpha: Axis,
+    k: Axis,
+    energy: Axis,
+    body: ParamSpec,
+}
+
+impl TryFrom<RawGrid> for ScanGrid {
+    type Error = ScanError;
+    fn try_from(r: RawGrid) -> Result<ScanGrid, ScanError> {
+        ScanGrid::with_body(r.alpha, r.k, r.energy, r.body)
+    }
 }
 
 impl ScanGrid {
@@ -349,7 +366,7 @@ pub enum ScanMethod {
 }
 
 /// Settings of a scan.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ScanSettings {
     /// Which gaits.
     pub gait: GaitChoice,
@@ -1057,6 +1074,31 @@ mod tests {
             }),
             source: CellSource::Search,
         }
+    }
+
+    #[test]
+    fn grids_validate_when_deserialized() {
+        let grid = ScanGrid::new(
+            Axis {
+                from: 60.0,
+                to: 80.0,
+                step: 0.25,
+            },
+            Axis::single(14_000.0),
+            Axis::single(816.0),
+        )
+        .unwrap();
+        let text = serde_json::to_string(&grid).unwrap();
+        let back: ScanGrid = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, grid);
+        let bad = text.replace("\"to\":80.0", "\"to\":95.0");
+        assert_ne!(bad, text);
+        let err = serde_json::from_str::<ScanGrid>(&bad).unwrap_err();
+        assert!(err.to_string().contains("--alpha"), "{err}");
+        let settings = ScanSettings::new(GaitChoice::Both);
+        let s: ScanSettings =
+            serde_json::from_str(&serde_json::to_string(&settings).unwrap()).unwrap();
+        assert_eq!(s, settings);
     }
 
     #[test]

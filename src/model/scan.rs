@@ -207,7 +207,7 @@ impl Axis {
             ParamName::Alpha0 => v > 0.0 && v < 90.0,
             _ => v > 0.0,
         };
-        if !in_range(self.from) || !in_range(last) {
+        if !in_range(self.value(0)) || !in_range(last) {
             return Err(err(AxisProblem::OutOfRange));
         }
         Ok(())
@@ -346,7 +346,8 @@ impl ScanGrid {
     }
 
     /// The cells of line `line` (= energy_index · k.len() + k_index), in
-    /// order of α0. Lines are numbered energy-major, then by k.
+    /// order of α0. Lines are numbered energy-major, then by k. Panics if
+    /// `line >= self.lines()`, like an index out of bounds.
     pub fn line(&self, line: usize) -> Vec<Params> {
         let (e, k) = (line / self.k.len(), line % self.k.len());
         (0..self.alpha.len())

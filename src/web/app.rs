@@ -317,8 +317,12 @@ impl App {
         let Some(run) = self.run.as_mut() else {
             return;
         };
+        let before = std::mem::discriminant(&run.tracker.status());
         if let Some(status) = run.tracker.on_event(&p, e) {
-            self.announce = Some(status_text(&status));
+            // Announce changes of gait, not every completed step.
+            if std::mem::discriminant(&status) != before {
+                self.announce = Some(status_text(&status));
+            }
             self.dirty = true;
             if matches!(status, GaitStatus::Failed { .. }) && e.kind == EventKind::TurnBack {
                 self.playing = false;

@@ -100,7 +100,25 @@ fn worker_protocol_round_trips_through_json() {
     };
     let text = serde_json::to_string(&resp).unwrap();
     let back: Response = serde_json::from_str(&text).unwrap();
-    assert_eq!(back, resp);
+    // The page's JSON parser may round the last bit of a float: compare the numbers.
+    let (Response::Analysis { result: Ok(a), .. }, Response::Analysis { result: Ok(b), .. }) =
+        (&back, &resp)
+    else {
+        panic!("{back:?}");
+    };
+    assert_eq!(a.fixed_points.len(), b.fixed_points.len());
+    for (x, y) in a.fixed_points.iter().zip(&b.fixed_points) {
+        let (x, y) = (&x.fixed_point, &y.fixed_point);
+        assert_eq!(
+            (x.gait, x.stable, x.seeds.clone()),
+            (y.gait, y.stable, y.seeds.clone())
+        );
+        assert!(
+            (x.y - y.y).abs() <= 1e-15
+                && (x.max_abs_eigenvalue - y.max_abs_eigenvalue).abs() <= 1e-15
+        );
+    }
+    assert_eq!(a.walking, b.walking);
     // The stable walking point of A in the browser is the core's (symmetric, |λ| < 1).
     let i = result.walking.expect("A walks");
     let fp = &result.fixed_points[i].fixed_point;
@@ -109,6 +127,41 @@ fn worker_protocol_round_trips_through_json() {
     // Bad parameters are a message naming the parameter, not a panic.
     let err = worker::analyse(ParamSpec::new(95.0, 14_000.0, 816.0), || 0.0).unwrap_err();
     assert!(err.contains("alpha") && err.contains("90"), "{err}");
+}
+
+#[wasm_bindgen_test]
+fn map_cells_travel_as_compact_data_and_keep_their_class() {
+    use bslip::model::scan::{scan_line, Axis, Cell, Guess, ScanGrid, ScanSettings};
+    use bslip::web::protocol::CellData;
+    let axis = |from, to, step| Axis { from, to, step };
+    let grid = ScanGrid::new(
+        axis(68.0, 70.0, 1.0),
+        axis(14_000.0, 14_000.0, 1.0),
+        axis(816.0, 816.0, 1.0),
+    )
+    .unwrap();
+    let cells = scan_line(
+        &grid.line(0),
+        &[Guess::default(), Guess::default(), Guess::default()],
+        &ScanSettings::new(bslip::model::report::GaitChoice::Both),
+    );
+    let data: Vec<CellData> = cells.iter().map(CellData::from).collect();
+    let text = serde_json::to_string(&data).unwrap();
+    let back: Vec<CellData> = serde_json::from_str(&text).unwrap();
+    for (c, d) in cells.iter().zip(&back) {
+        let c2 = Cell::from(d);
+        assert_eq!(c.class, c2.class);
+        assert_eq!(c.stable, c2.stable);
+        assert_eq!(c.dx.is_some(), c2.dx.is_some());
+    }
+    // A at 69°, 14 kN/m walks with two symmetric peaks, as in the single-point analysis.
+    assert_eq!(
+        cells[1].class,
+        bslip::model::scan::CellClass::Walking {
+            peaks: 2,
+            symmetric: true
+        }
+    );
 }
 
 #[wasm_bindgen_test]

@@ -63,7 +63,7 @@ fn module_urls() -> Option<(String, String)> {
 
 /// A module worker that loads this page's own wasm module: in a worker its
 /// `main` runs [`worker::start`] instead of the page.
-fn spawn_worker() -> Option<Worker> {
+pub fn spawn_worker() -> Option<Worker> {
     let (glue, wasm) = module_urls()?;
     let quote = |s: &str| serde_json::to_string(s).ok();
     let source = format!(
@@ -156,6 +156,7 @@ impl Client {
             match r {
                 Response::Ready => *ready = true,
                 Response::Analysis { .. } => *in_flight = None,
+                Response::ScanLine { .. } => {}
                 Response::WorkerFailed => {
                     worker.terminate();
                     *self = Client::Local { next_id: 1 << 20 };
@@ -164,9 +165,10 @@ impl Client {
             }
             if *ready && in_flight.is_none() {
                 if let Some(req) = queued.take() {
-                    let Request::Analyse { id, .. } = req;
-                    post(worker, &req);
-                    *in_flight = Some(id);
+                    if let Request::Analyse { id, .. } = req {
+                        post(worker, &req);
+                        *in_flight = Some(id);
+                    }
                 }
             }
         }

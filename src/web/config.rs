@@ -26,13 +26,13 @@ impl Range {
 pub const ALPHA: Range = Range {
     min: 45.0,
     max: 89.0,
-    step: 0.1,
+    step: 0.05,
 };
 /// k in kN/m.
 pub const K_KN: Range = Range {
     min: 2.0,
     max: 60.0,
-    step: 0.1,
+    step: 0.05,
 };
 /// Es in J.
 pub const ENERGY: Range = Range {

@@ -408,6 +408,7 @@ pub fn wire(page: &Shared) {
         p.pattern_dirty = true;
     });
     button(page, "help-toggle", |_| toggle_help());
+    wire_map(page);
 
     // Keyboard: Space plays/pauses unless a control that uses Space has focus.
     let page = page.clone();
@@ -441,6 +442,110 @@ pub fn wire(page: &Shared) {
             _ => {}
         }
     });
+}
+
+/// Hover, click and keyboard on the map.
+fn wire_map(page: &Shared) {
+    let canvas: web_sys::HtmlCanvasElement = dom::by_id("map");
+    let pixel = {
+        let canvas = canvas.clone();
+        move |e: &web_sys::MouseEvent| {
+            let rect = canvas.get_bounding_client_rect();
+            let dpr = dom::dpr();
+            (
+                (e.client_x() as f64 - rect.left()) * dpr,
+                (e.client_y() as f64 - rect.top()) * dpr,
+            )
+        }
+    };
+    let show = |page: &Shared| {
+        let p = page.borrow();
+        let text = match p.map.cursor {
+            Some((a, k)) => p.map.describe(a, k),
+            None => {
+                "Hover over the map for a cell; click (or Enter) to move the sliders there.".into()
+            }
+        };
+        dom::set_text("map-info", &text);
+    };
+    {
+        let page = page.clone();
+        let pixel = pixel.clone();
+        dom::on(&canvas, "mousemove", move |e: web_sys::MouseEvent| {
+            let (x, y) = pixel(&e);
+            {
+                let mut p = page.borrow_mut();
+                let at = p.map.at_pixel(x, y);
+                if at != p.map.cursor {
+                    p.map.cursor = at;
+                    p.map.dirty = true;
+                }
+            }
+            show(&page);
+        });
+    }
+    {
+        let page = page.clone();
+        dom::on(&canvas, "mouseleave", move |_: web_sys::MouseEvent| {
+            let mut p = page.borrow_mut();
+            p.map.cursor = None;
+            p.map.dirty = true;
+        });
+    }
+    let jump = |page: &Shared, (a, k): (f64, f64)| {
+        set_ui(page, |ui| {
+            ui.alpha = a;
+            ui.k_kn = k / 1000.0;
+        });
+        page.borrow_mut().app.announce =
+            Some(format!("moved to α0 {a:.2}°, k {:.2} kN/m", k / 1000.0));
+    };
+    {
+        let page = page.clone();
+        dom::on(&canvas, "click", move |e: web_sys::MouseEvent| {
+            let (x, y) = pixel(&e);
+            let at = page.borrow().map.at_pixel(x, y);
+            if let Some(at) = at {
+                jump(&page, at);
+            }
+        });
+    }
+    {
+        let page = page.clone();
+        let c2 = canvas.clone();
+        dom::on(&canvas, "keydown", move |e: KeyboardEvent| {
+            let (da, dk) = match e.key().as_str() {
+                "ArrowLeft" => (-super::map::ALPHA.2, 0.0),
+                "ArrowRight" => (super::map::ALPHA.2, 0.0),
+                "ArrowUp" => (0.0, super::map::K.2),
+                "ArrowDown" => (0.0, -super::map::K.2),
+                "Enter" => {
+                    let at = page.borrow().map.cursor;
+                    if let Some(at) = at {
+                        jump(&page, at);
+                    }
+                    e.prevent_default();
+                    return;
+                }
+                _ => return,
+            };
+            e.prevent_default();
+            e.stop_propagation();
+            {
+                let mut p = page.borrow_mut();
+                let start = p
+                    .map
+                    .cursor
+                    .unwrap_or((p.app.ui.alpha, p.app.ui.k_kn * 1000.0));
+                let (a0, a1, _) = super::map::ALPHA;
+                let (k0, k1, _) = super::map::K;
+                p.map.cursor = Some(((start.0 + da).clamp(a0, a1), (start.1 + dk).clamp(k0, k1)));
+                p.map.dirty = true;
+            }
+            show(&page);
+            let _ = c2.focus();
+        });
+    }
 }
 
 fn toggle_help() {

@@ -13,6 +13,7 @@ pub mod config;
 pub mod controls;
 pub mod dom;
 pub mod export;
+pub mod map;
 pub mod perf;
 pub mod plots;
 pub mod protocol;
@@ -24,6 +25,7 @@ pub mod worker;
 
 use app::App;
 use client::Client;
+use map::MapPanel;
 use perf::Perf;
 use plots::{LivePlots, PatternPlot};
 use protocol::Response;
@@ -45,6 +47,9 @@ pub struct Page {
     pub plots: LivePlots,
     /// Stance pattern.
     pub pattern: PatternPlot,
+    /// Parameter map.
+    pub map: MapPanel,
+    map_drawn_at: (f64, f64),
     /// Frame timing.
     pub perf: Perf,
     /// Projector theme on.
@@ -113,6 +118,32 @@ impl Page {
         }
     }
 
+    /// A reply from map worker `i`.
+    pub fn on_map_reply(&mut self, i: usize, text: &str) {
+        match serde_json::from_str::<Response>(text) {
+            Ok(Response::Ready) => self.map.on_ready(i),
+            Ok(Response::ScanLine {
+                id, line, cells, ..
+            }) => {
+                let cells = cells.iter().map(crate::model::scan::Cell::from).collect();
+                self.map.on_line(i, id, line, cells, now())
+            }
+            Ok(Response::WorkerFailed) => self.map.on_failed(i),
+            _ => {}
+        }
+    }
+
+    fn update_map(&mut self, t: f64) {
+        self.map.scan(self.app.ui.energy, t);
+        let current = (self.app.ui.alpha, self.app.ui.k_kn * 1000.0);
+        if self.map.dirty || current != self.map_drawn_at {
+            self.map_drawn_at = current;
+            let pal = self.palette();
+            self.map.draw(current, &pal);
+            self.perf.map_ms = (self.map.coarse_ms, self.map.full_ms);
+        }
+    }
+
     /// One animation frame at time `t` (ms).
     pub fn frame(&mut self, t: f64) {
         let dt = self
@@ -148,6 +179,7 @@ impl Page {
             readouts::update(&mut self.app);
             controls::sync_playing(&self.app);
         }
+        self.update_map(t);
         self.show_notices();
         self.perf.record(t, now() - t);
     }
@@ -213,6 +245,8 @@ pub fn start() {
         stage: Stage::attach(),
         plots: LivePlots::attach(),
         pattern: PatternPlot::attach(),
+        map: MapPanel::attach(|_, _| {}),
+        map_drawn_at: (f64::NAN, f64::NAN),
         perf: Perf::default(),
         projector: url_state.projector,
         pattern_dirty: true,
@@ -230,8 +264,16 @@ pub fn start() {
         };
         page.borrow_mut().on_response(r);
     });
+    // The map's workers answer into the page too.
+    let weak = Rc::downgrade(&page);
+    let map = MapPanel::attach(move |i, text| {
+        if let Some(page) = weak.upgrade() {
+            page.borrow_mut().on_map_reply(i, &text);
+        }
+    });
     {
         let mut p = page.borrow_mut();
+        p.map = map;
         if !client.is_worker() {
             p.app
                 .notices

@@ -77,9 +77,10 @@ where
     ) -> Result<(), Fail>,
 {
     let dpr = dom::dpr();
+    let x_area = if x_desc.is_empty() { 22.0 } else { 36.0 };
     let mut ch = ChartBuilder::on(area)
         .margin((6.0 * dpr) as i32)
-        .x_label_area_size((22.0 * dpr) as i32)
+        .x_label_area_size((x_area * dpr) as i32)
         .y_label_area_size((52.0 * dpr) as i32)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
     ch.configure_mesh()

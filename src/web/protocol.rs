@@ -1,13 +1,101 @@
 //! Messages between the page and its Web Worker, as JSON strings.
+//!
+//! The messages avoid serde's internally tagged enums and `flatten` (the
+//! CLI's JSON uses them): those need buffered deserialization, which costs
+//! tens of kilobytes of wasm. Cells travel as [`CellData`].
 
-use crate::model::analysis::Analysis;
+use crate::model::analysis::{Analysis, GaitSummary};
+use crate::model::fixed_points::FixedPoint;
 use crate::model::params::ParamSpec;
-use crate::model::report::{FixedPointReport, ParamsReport};
+use crate::model::report::{FixedPointReport, GaitChoice, ParamsReport};
+use crate::model::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use serde::{Deserialize, Serialize};
+
+/// A fixed point with its gait's scalars (the CLI's `FixedPointReport`, unflattened).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FixedPointData {
+    /// The fixed point and its stability.
+    pub fixed_point: FixedPoint,
+    /// The gait's scalars.
+    pub summary: Option<GaitSummary>,
+}
+
+impl From<FixedPointReport> for FixedPointData {
+    fn from(r: FixedPointReport) -> Self {
+        FixedPointData {
+            fixed_point: r.fixed_point,
+            summary: r.summary,
+        }
+    }
+}
+
+/// A map cell as it travels: the class as a code and the numbers the page uses.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CellData {
+    /// α0 (deg), k (N/m), Es (J).
+    pub at: [f64; 3],
+    /// 0 none, 1 walking, 2 running, 3 walking and running.
+    pub class: u8,
+    /// Peaks of the vertical GRF.
+    pub peaks: u8,
+    /// Symmetric gait.
+    pub symmetric: bool,
+    /// Δx*, y*, max |λ|, speed, running y*.
+    pub values: [Option<f64>; 5],
+}
+
+impl From<&Cell> for CellData {
+    fn from(c: &Cell) -> Self {
+        let (class, peaks, symmetric) = match c.class {
+            CellClass::None => (0, 0, false),
+            CellClass::Walking { peaks, symmetric } => (1, peaks.min(255) as u8, symmetric),
+            CellClass::Running => (2, 1, true),
+            CellClass::WalkingAndRunning { peaks, symmetric } => {
+                (3, peaks.min(255) as u8, symmetric)
+            }
+        };
+        CellData {
+            at: [c.alpha_deg, c.k, c.energy],
+            class,
+            peaks,
+            symmetric,
+            values: [c.dx, c.y, c.max_abs_eigenvalue, c.speed, c.running_y],
+        }
+    }
+}
+
+impl From<&CellData> for Cell {
+    fn from(d: &CellData) -> Self {
+        let peaks = d.peaks as usize;
+        let symmetric = d.symmetric;
+        let class = match d.class {
+            1 => CellClass::Walking { peaks, symmetric },
+            2 => CellClass::Running,
+            3 => CellClass::WalkingAndRunning { peaks, symmetric },
+            _ => CellClass::None,
+        };
+        let some = d.class != 0;
+        Cell {
+            alpha_deg: d.at[0],
+            k: d.at[1],
+            energy: d.at[2],
+            class,
+            peaks: some.then_some(peaks),
+            symmetric: some.then_some(symmetric),
+            stable: some,
+            dx: d.values[0],
+            y: d.values[1],
+            max_abs_eigenvalue: d.values[2],
+            speed: d.values[3],
+            vertical_excursion: None,
+            found_by: CellSource::Continuation,
+            running_y: d.values[4],
+        }
+    }
+}
 
 /// A request to the worker.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Request {
     /// Every fixed point of both gaits and the analysis of the most stable of each.
     Analyse {
@@ -15,6 +103,19 @@ pub enum Request {
         id: u32,
         /// The parameters.
         spec: ParamSpec,
+    },
+    /// The cells of one line (fixed k, α0 varying) of a map slice.
+    ScanLine {
+        /// The scan's number; the reply carries it back.
+        id: u32,
+        /// The grid.
+        grid: ScanGrid,
+        /// The line's index in the grid.
+        line: usize,
+        /// Fixed points of neighbouring cells to continue from, per cell.
+        hints: Vec<Guess>,
+        /// Gaits to classify.
+        gait: GaitChoice,
     },
 }
 
@@ -24,7 +125,7 @@ pub struct AnalyseResult {
     /// The parameters with k̂ and Ês.
     pub params: ParamsReport,
     /// All fixed points, walking first.
-    pub fixed_points: Vec<FixedPointReport>,
+    pub fixed_points: Vec<FixedPointData>,
     /// Index into `fixed_points` of the most stable stable walking point.
     pub walking: Option<usize>,
     /// Index into `fixed_points` of the most stable stable running point.
@@ -39,7 +140,6 @@ pub struct AnalyseResult {
 
 /// A reply from the worker.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Response {
     /// The worker has loaded and waits for requests.
     Ready,
@@ -51,5 +151,16 @@ pub enum Response {
         id: u32,
         /// The result, or the parameter error's message.
         result: Result<Box<AnalyseResult>, String>,
+    },
+    /// The answer to [`Request::ScanLine`].
+    ScanLine {
+        /// The scan's number.
+        id: u32,
+        /// The line.
+        line: usize,
+        /// Its cells, in α0 order.
+        cells: Vec<CellData>,
+        /// Time the worker spent (ms).
+        elapsed_ms: f64,
     },
 }

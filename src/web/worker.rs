@@ -1,11 +1,12 @@
 //! The Web Worker: answers [`Request`]s with the model's searches, off the
 //! page's main thread.
 
-use super::protocol::{AnalyseResult, Request, Response};
+use super::protocol::{AnalyseResult, CellData, FixedPointData, Request, Response};
 use crate::model::fixed_points::{Gait, SearchConfig};
 use crate::model::hybrid::SolverConfig;
 use crate::model::params::{ParamSpec, Params};
 use crate::model::report::{analyse_fixed_point, fixed_point_reports, GaitChoice};
+use crate::model::scan::{scan_line, ScanSettings};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
@@ -43,6 +44,27 @@ fn answer(req: Request, now: impl Fn() -> f64) -> Response {
             id,
             result: analyse(spec, now).map(Box::new),
         },
+        Request::ScanLine {
+            id,
+            grid,
+            line,
+            hints,
+            gait,
+        } => {
+            let t0 = now();
+            let points = if line < grid.lines() {
+                grid.line(line)
+            } else {
+                Vec::new()
+            };
+            let cells = scan_line(&points, &hints, &ScanSettings::new(gait));
+            Response::ScanLine {
+                id,
+                line,
+                cells: cells.iter().map(CellData::from).collect(),
+                elapsed_ms: now() - t0,
+            }
+        }
     }
 }
 
@@ -73,7 +95,7 @@ pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, 
     let running_analysis = analysis(running);
     Ok(AnalyseResult {
         params: crate::model::report::ParamsReport::of(&p),
-        fixed_points,
+        fixed_points: fixed_points.into_iter().map(FixedPointData::from).collect(),
         walking,
         running,
         walking_analysis,

@@ -22,8 +22,8 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData, Worker};
 pub const ALPHA: (f64, f64, f64) = (60.0, 80.0, 0.25);
 /// k range (N/m) and fine step.
 pub const K: (f64, f64, f64) = (5_000.0, 30_000.0, 250.0);
-/// Coarse steps, for the first picture.
-pub const COARSE: (f64, f64) = (1.0, 1_250.0);
+/// Coarse steps, for the first picture (11 × 11 cells).
+pub const COARSE: (f64, f64) = (2.0, 2_500.0);
 /// Number of scan workers.
 pub const WORKERS: usize = 2;
 

@@ -230,10 +230,19 @@ test('play, pause, next event, next apex, reset and push work', async () => {
   await page.waitForTimeout(400);
   const t1 = (await readouts(page)).time;
   assert(t0 === t1 && t0 > 0, `paused clock moved: ${t0} → ${t1}`);
+  // Each click goes to the next event (touchdown, takeoff or apex): the clock
+  // advances every time, and within two events the phase changes.
   const before = await readouts(page);
-  await page.click('#step-event');
-  const after = await readouts(page);
-  assert(after.time > before.time && after.stagePhase !== before.stagePhase, `next event: ${before.stagePhase}@${before.time} → ${after.stagePhase}@${after.time}`);
+  let last = before;
+  const seen = [];
+  for (let i = 0; i < 2; i++) {
+    await page.click('#step-event');
+    const now = await readouts(page);
+    assert(now.time > last.time, `next event: ${last.stagePhase}@${last.time} → ${now.stagePhase}@${now.time}`);
+    seen.push(now.stagePhase);
+    last = now;
+  }
+  assert(seen.some((ph) => ph !== before.stagePhase), `two events from ${before.stagePhase}: ${seen}`);
   await page.click('#step-apex');
   const apex = await readouts(page);
   assert(apex.stagePhase === 'single support', `an apex of walking is in single support, not ${apex.stagePhase}`);

@@ -42,6 +42,16 @@ pub struct StancePattern {
     pub stance_time: f64,
 }
 
+impl StancePattern {
+    /// True when sample `i` lies in a double support.
+    pub fn in_double_support(&self, i: usize) -> bool {
+        let pc = self.percent[i];
+        self.double_support
+            .iter()
+            .any(|(s, e)| pc >= *s && pc <= *e)
+    }
+}
+
 /// Scalars of a walking gait.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GaitSummary {

@@ -138,6 +138,8 @@ pub struct Hybrid {
     stepper: Stepper,
     contacts: Contacts,
     guards: [f64; N_EVENTS],
+    /// Which events have an entry in the transition table under `contacts`.
+    armed: [bool; N_EVENTS],
     ended: bool,
 }
 
@@ -163,6 +165,7 @@ impl Hybrid {
             stepper,
             contacts,
             guards: [0.0; N_EVENTS],
+            armed: [false; N_EVENTS],
             ended: false,
         };
         h.refresh_guards(&y, handled);
@@ -170,6 +173,10 @@ impl Hybrid {
     }
 
     fn refresh_guards(&mut self, y: &Vec4, handled: Option<EventKind>) {
+        let phase = self.contacts.phase();
+        for e in EventKind::ALL {
+            self.armed[e.index()] = transition(phase, e, &self.contacts).is_some();
+        }
         for e in EventKind::ALL {
             self.guards[e.index()] = guard(e, &self.params, &self.contacts, y);
         }
@@ -296,11 +303,10 @@ impl Hybrid {
     /// With `dense`, crossings are located on it; without, the first bracket
     /// found is returned (its start time), for screening.
     fn crossing(&self, span: &Span, ym: &Vec4, dense: Option<&Dense>) -> Option<(f64, EventKind)> {
-        let phase = self.contacts.phase();
         let tm = span.t0 + 0.5 * span.h;
         let mut best: Option<(f64, EventKind)> = None;
         for e in EventKind::ALL {
-            if transition(phase, e, &self.contacts).is_none() {
+            if !self.armed[e.index()] {
                 continue;
             }
             let dir = e.direction();

@@ -211,6 +211,14 @@ fn wire_param(
     }
 }
 
+/// Calls `f` with the new value of the select `#id`.
+fn on_select(page: &Shared, id: &str, f: impl Fn(&Shared, &str) + 'static) {
+    let page = page.clone();
+    let sel: HtmlSelectElement = dom::by_id(id);
+    let s = sel.clone();
+    dom::on(&sel, "change", move |_: Event| f(&page, &s.value()));
+}
+
 fn button(page: &Shared, id: &str, f: impl Fn(&Shared) + 'static) {
     let page = page.clone();
     let b: Element = dom::by_id(id);
@@ -325,36 +333,21 @@ pub fn wire(page: &Shared) {
             }
         });
     }
-    {
-        let page = page.clone();
-        let sel: HtmlSelectElement = dom::by_id("gait");
-        let s = sel.clone();
-        dom::on(&sel, "change", move |_: Event| {
-            if let Some(g) = GaitPref::parse(&s.value()) {
-                set_ui(&page, |ui| ui.gait = g);
-            }
-        });
-    }
-    {
-        let page = page.clone();
-        let sel: HtmlSelectElement = dom::by_id("speed");
-        let s = sel.clone();
-        dom::on(&sel, "change", move |_: Event| {
-            if let Ok(v) = s.value().parse::<f64>() {
-                page.borrow_mut().app.ui.speed = v;
-            }
-        });
-    }
-    {
-        let page = page.clone();
-        let sel: HtmlSelectElement = dom::by_id("push-size");
-        let s = sel.clone();
-        dom::on(&sel, "change", move |_: Event| {
-            if let Ok(v) = s.value().parse::<f64>() {
-                page.borrow_mut().app.ui.push = v;
-            }
-        });
-    }
+    on_select(page, "gait", |page, v| {
+        if let Some(g) = GaitPref::parse(v) {
+            set_ui(page, |ui| ui.gait = g);
+        }
+    });
+    on_select(page, "speed", |page, v| {
+        if let Ok(v) = v.parse::<f64>() {
+            page.borrow_mut().app.ui.speed = v;
+        }
+    });
+    on_select(page, "push-size", |page, v| {
+        if let Ok(v) = v.parse::<f64>() {
+            page.borrow_mut().app.ui.push = v;
+        }
+    });
     button(page, "play", toggle_play);
     button(page, "step-event", |p| step(p, false));
     button(page, "step-apex", |p| step(p, true));

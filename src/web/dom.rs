@@ -69,3 +69,13 @@ pub fn all(selector: &str) -> Vec<Element> {
 pub fn dpr() -> f64 {
     window().device_pixel_ratio().max(1.0)
 }
+
+/// The 2D context of `canvas`.
+pub fn context_2d(canvas: &web_sys::HtmlCanvasElement) -> web_sys::CanvasRenderingContext2d {
+    canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+        .expect("a 2d canvas context")
+}

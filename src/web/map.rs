@@ -125,12 +125,7 @@ impl MapPanel {
     /// then the map stays empty and says why).
     pub fn attach<F: Fn(usize, String) + Clone + 'static>(on_reply: F) -> MapPanel {
         let canvas: HtmlCanvasElement = dom::by_id("map");
-        let ctx = canvas
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-            .expect("a 2d canvas context");
+        let ctx = dom::context_2d(&canvas);
         let mut workers = Vec::new();
         for index in 0..WORKERS {
             let Some(w) = client::spawn_worker() else {

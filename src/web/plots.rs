@@ -152,11 +152,8 @@ impl LivePlots {
             return Ok(());
         };
         let now = run.sim.time();
-        let x = (
-            now - config::PLOT_WINDOW,
-            now.max(config::PLOT_WINDOW * 0.0 + 1e-9),
-        );
-        let x = (x.0, x.1.max(x.0 + 1e-6));
+        // The last PLOT_WINDOW seconds of simulated time.
+        let x = (now - config::PLOT_WINDOW, now.max(1e-6));
         let bw = p.body_weight();
         let h = &app.history;
         let rows = root.split_evenly((3, 1));

@@ -6,7 +6,6 @@ use super::app::App;
 use super::dom;
 use super::theme::Palette;
 use crate::model::dynamics::Leg;
-use wasm_bindgen::JsCast;
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -21,12 +20,7 @@ impl Stage {
     /// The stage on `#stage`.
     pub fn attach() -> Stage {
         let canvas: HtmlCanvasElement = dom::by_id("stage");
-        let ctx = canvas
-            .get_context("2d")
-            .ok()
-            .flatten()
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-            .expect("a 2d canvas context");
+        let ctx = dom::context_2d(&canvas);
         Stage {
             canvas,
             ctx,

@@ -432,12 +432,10 @@ fn pattern_csv(a: &Analysis) -> String {
     let mut out = String::from(CSV_HEADER);
     out.push('\n');
     for i in 0..pat.percent.len() {
-        let pc = pat.percent[i];
-        let ds = pat.double_support.iter().any(|(s, e)| pc >= *s && pc <= *e);
         let _ = writeln!(
             out,
             "{:.6},{:.9},{:.9},{:.9},{:.9},{:.9},{:.9},{:.9},{}",
-            pc,
+            pat.percent[i],
             pat.time[i],
             pat.fx[i],
             pat.fy[i],
@@ -445,7 +443,7 @@ fn pattern_csv(a: &Analysis) -> String {
             pat.d_ek_x[i],
             pat.d_ep[i],
             pat.pendulum_dy[i],
-            u8::from(ds)
+            u8::from(pat.in_double_support(i))
         );
     }
     out
@@ -491,19 +489,17 @@ fn pattern_table(p: &Params, r: &FixedPointReport, a: &Analysis) -> String {
     let pat = &a.pattern;
     let stride = (pat.percent.len() / 20).max(1);
     for i in (0..pat.percent.len()).step_by(stride) {
-        let pc = pat.percent[i];
-        let ds = pat.double_support.iter().any(|(s, e)| pc >= *s && pc <= *e);
         let _ = writeln!(
             out,
             "{:8.1} {:+8.3} {:8.3} {:+9.4} {:+9.2} {:+9.2} {:+9.4}  {}",
-            pc,
+            pat.percent[i],
             pat.fx[i],
             pat.fy[i],
             pat.dy[i],
             pat.d_ek_x[i],
             pat.d_ep[i],
             pat.pendulum_dy[i],
-            if ds { "*" } else { "" }
+            if pat.in_double_support(i) { "*" } else { "" }
         );
     }
     out

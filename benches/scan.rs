@@ -3,47 +3,56 @@
 //! cores; that full slice is timed with the CLI, see docs/reproduction.md).
 //! Here: one line of that slice through A and B, and a small slice around
 //! the examples, sequentially.
+//! (Native only: on wasm32 this is an empty program.)
 
-use bslip::model::report::GaitChoice;
-use bslip::model::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use bslip::model::report::GaitChoice;
+    use bslip::model::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
+    use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
-fn axis(from: f64, to: f64, step: f64) -> Axis {
-    Axis { from, to, step }
+    fn axis(from: f64, to: f64, step: f64) -> Axis {
+        Axis { from, to, step }
+    }
+
+    /// One line of the slice: k = 14 kN/m (A and B), α0 60°–80° by 0.25°.
+    fn line_through_a_and_b(c: &mut Criterion) {
+        let grid = ScanGrid::new(
+            axis(60.0, 80.0, 0.25),
+            Axis::single(14_000.0),
+            Axis::single(816.0),
+        )
+        .expect("valid grid");
+        let settings = ScanSettings::new(GaitChoice::Walking);
+        let points = grid.line(0);
+        c.bench_function("scan_line_81_cells_k14000_816J", |b| {
+            b.iter(|| scan_line(black_box(&points), &[], &settings))
+        });
+    }
+
+    /// A 17 × 11 slice around A, B and C (α0 66°–78° by 0.75°, k 10–30 kN/m by 2 kN/m).
+    fn small_slice(c: &mut Criterion) {
+        let grid = ScanGrid::new(
+            axis(66.0, 78.0, 0.75),
+            axis(10_000.0, 30_000.0, 2_000.0),
+            Axis::single(816.0),
+        )
+        .expect("valid grid");
+        let settings = ScanSettings::new(GaitChoice::Walking);
+        c.bench_function("scan_slice_17x11_816J", |b| {
+            b.iter(|| scan_grid(black_box(&grid), &settings))
+        });
+    }
+
+    criterion_group! {
+        name = benches;
+        config = Criterion::default().sample_size(10);
+        targets = line_through_a_and_b, small_slice
+    }
 }
 
-/// One line of the slice: k = 14 kN/m (A and B), α0 60°–80° by 0.25°.
-fn line_through_a_and_b(c: &mut Criterion) {
-    let grid = ScanGrid::new(
-        axis(60.0, 80.0, 0.25),
-        Axis::single(14_000.0),
-        Axis::single(816.0),
-    )
-    .expect("valid grid");
-    let settings = ScanSettings::new(GaitChoice::Walking);
-    let points = grid.line(0);
-    c.bench_function("scan_line_81_cells_k14000_816J", |b| {
-        b.iter(|| scan_line(black_box(&points), &[], &settings))
-    });
-}
+#[cfg(not(target_arch = "wasm32"))]
+criterion::criterion_main!(native::benches);
 
-/// A 17 × 11 slice around A, B and C (α0 66°–78° by 0.75°, k 10–30 kN/m by 2 kN/m).
-fn small_slice(c: &mut Criterion) {
-    let grid = ScanGrid::new(
-        axis(66.0, 78.0, 0.75),
-        axis(10_000.0, 30_000.0, 2_000.0),
-        Axis::single(816.0),
-    )
-    .expect("valid grid");
-    let settings = ScanSettings::new(GaitChoice::Walking);
-    c.bench_function("scan_slice_17x11_816J", |b| {
-        b.iter(|| scan_grid(black_box(&grid), &settings))
-    });
-}
-
-criterion_group! {
-    name = benches;
-    config = Criterion::default().sample_size(10);
-    targets = line_through_a_and_b, small_slice
-}
-criterion_main!(benches);
+#[cfg(target_arch = "wasm32")]
+fn main() {}

@@ -8,7 +8,7 @@ mod native {
     use bslip::model::hybrid::SolverConfig;
     use bslip::model::params::Params;
     use bslip::model::step::{walking_step, WalkingApex};
-    use criterion::{black_box, criterion_group, criterion_main, Criterion};
+    use criterion::{black_box, criterion_group, Criterion};
 
     /// Example A of the paper (NOTES.md): α0 = 69°, k = 14 kN/m, Es = 816 J.
     fn params_a() -> Params {

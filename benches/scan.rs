@@ -9,7 +9,7 @@
 mod native {
     use bslip::model::report::GaitChoice;
     use bslip::model::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
-    use criterion::{black_box, criterion_group, criterion_main, Criterion};
+    use criterion::{black_box, criterion_group, Criterion};
 
     fn axis(from: f64, to: f64, step: f64) -> Axis {
         Axis { from, to, step }

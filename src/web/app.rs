@@ -61,8 +61,10 @@ pub struct Run {
     pub origin: Origin,
     /// The last apex (time, x) for the live speed.
     pub last_apex: Option<(f64, f64)>,
-    /// Live speed (m/s) and step length (m) of the last completed step.
-    pub last_step: Option<(f64, f64)>,
+    /// Live speed (m/s) of the last completed step, apex to apex.
+    pub speed: Option<f64>,
+    /// Distance (m) between the last two foot points.
+    pub step_length: Option<f64>,
     /// Foot points touched, for the step length.
     pub last_foot: Option<f64>,
     /// Forward kinetic and potential energy at the start (J), the zero of the energy plot.
@@ -235,7 +237,8 @@ impl App {
             tracker: GaitTracker::new(kind),
             origin: Origin::Apex(None),
             last_apex: Some((0.0, dx)),
-            last_step: None,
+            speed: None,
+            step_length: None,
             last_foot: if kind == StepKind::Running {
                 None
             } else {
@@ -332,7 +335,7 @@ impl App {
             EventKind::Touchdown(l) => {
                 if let Some(f) = e.contacts.foot(l) {
                     if let Some(prev) = run.last_foot {
-                        run.last_step = Some((run.last_step.map_or(0.0, |s| s.0), f - prev));
+                        run.step_length = Some(f - prev);
                     }
                     run.last_foot = Some(f);
                 }
@@ -343,7 +346,7 @@ impl App {
                     if let Some((t0, x0)) = run.last_apex {
                         if e.time > t0 {
                             let v = (e.state.pos.x - x0) / (e.time - t0);
-                            run.last_step = Some((v, run.last_step.map_or(0.0, |s| s.1)));
+                            run.speed = Some(v);
                         }
                     }
                     run.last_apex = Some((e.time, e.state.pos.x));

@@ -52,23 +52,11 @@ pub fn update(app: &mut App) {
                 dom::set_attr("gait-status", "data-failure", "");
             }
             dom::set_text("phase", run.sim.phase().name());
-            match run.last_step {
-                Some((v, len)) => {
-                    dom::set_text("speed-out", &format!("{v:.3} m/s"));
-                    dom::set_text(
-                        "step-length",
-                        &if len > 0.0 {
-                            format!("{len:.3} m")
-                        } else {
-                            "–".into()
-                        },
-                    );
-                }
-                None => {
-                    dom::set_text("speed-out", "–");
-                    dom::set_text("step-length", "–");
-                }
-            }
+            let show = |v: Option<f64>, unit: &str| {
+                v.map_or("–".to_string(), |v| format!("{v:.3} {unit}"))
+            };
+            dom::set_text("speed-out", &show(run.speed, "m/s"));
+            dom::set_text("step-length", &show(run.step_length, "m"));
         }
         None => {
             dom::set_text("gait-status", "no valid start");

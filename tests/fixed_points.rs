@@ -60,22 +60,33 @@ fn literature_sets_land_in_their_classes() {
 
 #[test]
 fn fixed_point_converges_as_tolerance_tightens() {
+    // Without the step cap the tolerance alone sets the steps: the fixed
+    // point and its |λ| converge to the 1e-14 reference as it tightens.
     let p = common::a();
-    let at = |tol: f64| common::stable_walking(&p, &SolverConfig::default().with_tol(tol));
-    let reference = at(1e-13);
+    let uncapped = SolverConfig {
+        max_step: 1.0,
+        ..SolverConfig::default()
+    };
+    let at = |cfg: SolverConfig| common::stable_walking(&p, &cfg);
+    let reference = at(uncapped.with_tol(1e-14));
+    let distance = |f: &bslip::model::fixed_points::FixedPoint| {
+        (f.y - reference.y).abs() + (f.dx.unwrap() - reference.dx.unwrap()).abs()
+    };
     let mut last = f64::INFINITY;
-    for tol in [1e-9, 1e-11, 1e-12] {
-        let f = at(tol);
-        let err = (f.y - reference.y).abs() + (f.dx.unwrap() - reference.dx.unwrap()).abs();
+    for tol in [1e-9, 1e-10, 1e-12] {
+        let f = at(uncapped.with_tol(tol));
+        let err = distance(&f);
         assert!(err < last, "tol {tol}: {err:e}");
         last = err;
         let dl = (f.max_abs_eigenvalue - reference.max_abs_eigenvalue).abs();
-        assert!(
-            dl < 1e-3 * (tol / 1e-12).cbrt().max(1.0),
-            "tol {tol}: |λ| moved by {dl:e}"
-        );
+        assert!(dl < 1e3 * tol, "tol {tol}: |λ| moved by {dl:e}");
     }
-    assert!(last < 1e-9, "{last:e}");
+    assert!(last < 1e-11, "{last:e}");
+    // The production settings (tolerance 1e-12, steps capped) agree with it too.
+    let product = at(SolverConfig::default());
+    assert!(distance(&product) < 1e-11, "{:e}", distance(&product));
+    let dl = (product.max_abs_eigenvalue - reference.max_abs_eigenvalue).abs();
+    assert!(dl < 1e-9, "{dl:e}");
 }
 
 #[test]

@@ -1,28 +1,79 @@
-//! Fixed points of the apex return maps and their stability (appendix b, c).
+//! Fixed points of the apex return maps and their stability (appendix b–d).
 //!
-//! The search follows the paper — 50 apex heights evenly from l0 sin α0 to
+//! **Walking** follows the paper — 50 apex heights evenly from l0 sin α0 to
 //! l0 with Δx = 0, each iterated up to 99 times — and goes beyond it with
 //! Newton's method on `R(s) − s` from each seed and from the iterates, which
 //! also finds unstable fixed points and polishes slowly converging ones.
+//!
+//! **Running** does the same with its seeds and adds a bracket search
+//! ([`bracket_running`]): `R(y) − y` on a grid of heights from just above
+//! y_TD, refined towards the ends of the map's domain and wherever the
+//! residual turns back towards zero, each sign change polished by Newton.
+//! A 1-D map has no other place for a fixed point to hide.
+//!
 //! Fixed points closer than [`SearchConfig::dedupe_tol`] are one.
-//! Stability: the eigenvalues of the central-difference Jacobian, stable
-//! when every |λ| < 1 (walking) or |dR/dy| < 1 (running).
+//! Stability: the eigenvalues of the exact Jacobian ([`super::variational`]);
+//! stable when every |λ| < 1.
 
 use super::hybrid::SolverConfig;
-use super::linalg::{eigenvalues2, solve2, Complex, Mat2};
+use super::linalg::{eigenvalues2, Complex, Mat2};
+use super::newton::{newton, MapPoint, NewtonConfig, NewtonOutcome};
 use super::params::Params;
-use super::return_map::{derivative1, difference_step, jacobian2, running_map, walking_map};
+use super::return_map::{running_map, running_map_derivative, walking_map, walking_map_jacobian};
 use super::step::StepFailure;
 use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
 
-/// Gait of a fixed point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// A gait: the kind of apex a return map runs between.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Gait {
     /// Apex in single support, map (Δx, y) → (Δx, y).
     Walking,
     /// Apex in flight, map y → y.
     Running,
+}
+
+impl Gait {
+    /// Both gaits, walking first.
+    pub const BOTH: [Gait; 2] = [Gait::Walking, Gait::Running];
+
+    /// `walking` or `running`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Gait::Walking => "walking",
+            Gait::Running => "running",
+        }
+    }
+}
+
+impl fmt::Display for Gait {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// A gait name that is neither `walking` nor `running`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownGait(pub String);
+
+impl fmt::Display for UnknownGait {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "unknown gait {:?}: expected walking or running", self.0)
+    }
+}
+
+impl std::error::Error for UnknownGait {}
+
+impl FromStr for Gait {
+    type Err = UnknownGait;
+    fn from_str(s: &str) -> Result<Gait, UnknownGait> {
+        Gait::BOTH
+            .into_iter()
+            .find(|g| g.as_str() == s)
+            .ok_or_else(|| UnknownGait(s.to_string()))
+    }
 }
 
 /// Settings of the search.
@@ -41,6 +92,8 @@ pub struct SearchConfig {
     /// An iterate this close (units of l0) to a known stable fixed point is
     /// taken to converge to it.
     pub capture: f64,
+    /// Grid intervals of the running bracket search over [y_TD, Es/(m g)].
+    pub bracket_intervals: usize,
 }
 
 impl Default for SearchConfig {
@@ -52,6 +105,20 @@ impl Default for SearchConfig {
             residual_tol: 1e-10,
             dedupe_tol: 1e-7,
             capture: 1e-3,
+            bracket_intervals: 100,
+        }
+    }
+}
+
+impl SearchConfig {
+    /// The Newton settings for the body of `p` (lengths scaled by l0).
+    pub fn newton(&self, p: &Params) -> NewtonConfig {
+        let l0 = p.leg_length();
+        NewtonConfig {
+            iterations: self.newton_iterations,
+            residual_tol: self.residual_tol * l0,
+            capture: self.capture * l0,
+            max_move: 0.1 * l0,
         }
     }
 }
@@ -66,6 +133,8 @@ pub enum FoundBy {
     NewtonFromIterate,
     /// Newton from a caller's start (continuation).
     NewtonFromGuess,
+    /// Newton inside a sign change of R(y) − y (running bracket search).
+    Bracket,
 }
 
 /// A fixed point of a return map with its stability.
@@ -120,205 +189,20 @@ pub struct Search {
     pub seed_heights: Vec<f64>,
     /// Outcome of each seed.
     pub seed_outcomes: Vec<SeedOutcome>,
-    /// Return-map evaluations used.
+    /// Return-map evaluations used (with or without the derivative).
     pub evaluations: u64,
 }
 
-/// Step sizes and tolerances of a Newton run.
-#[derive(Clone, Copy, Debug)]
-pub struct NewtonSettings<'a> {
-    /// Forward-difference step (m).
-    pub h: f64,
-    /// Length scale (l0) of the residual and capture tolerances.
-    pub scale: f64,
-    /// The search settings.
-    pub opts: &'a SearchConfig,
-}
-
-impl<'a> NewtonSettings<'a> {
-    /// Forward differences with step sqrt(tol) l0, tolerances in units of l0.
-    pub fn new(p: &Params, cfg: &SolverConfig, opts: &'a SearchConfig) -> NewtonSettings<'a> {
-        NewtonSettings {
-            h: cfg.tol.sqrt() * p.leg_length(),
-            scale: p.leg_length(),
-            opts,
-        }
-    }
-}
-
-/// Newton from a start `S` where the map gave the value, near known roots.
-type NewtonFn<'a, S> = dyn Fn(S, Result<S, StepFailure>, &[S]) -> NewtonOutcome<S> + 'a;
-
-/// How a Newton run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum NewtonOutcome<S> {
-    /// Converged to `s` with residual `residual`.
-    Converged {
-        /// The root.
-        s: S,
-        /// |R(s) − s|.
-        residual: f64,
-    },
-    /// Came within `dedupe_tol` of the known root with this index.
-    NearKnown(usize),
-    /// The map failed at the start.
-    StartFailed(StepFailure),
-    /// No decrease of the residual was possible, or the iterations ran out.
-    Stalled,
-}
-
-fn norm2(v: [f64; 2]) -> f64 {
-    v[0].hypot(v[1])
-}
-
-fn sub2(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-    [a[0] - b[0], a[1] - b[1]]
-}
-
-/// Forward-difference Jacobian of `R(s) − s` at `s`, given `rs = R(s)`.
-fn residual_jacobian<M>(map: &M, s: [f64; 2], rs: [f64; 2], h: f64) -> Option<Mat2>
-where
-    M: Fn([f64; 2]) -> Result<[f64; 2], StepFailure>,
-{
-    let mut jac = [[0.0; 2]; 2];
-    for col in 0..2 {
-        let mut sp = s;
-        sp[col] += h;
-        let v = map(sp).ok()?;
-        for row in 0..2 {
-            jac[row][col] = (v[row] - rs[row]) / h - if row == col { 1.0 } else { 0.0 };
-        }
-    }
-    Some(jac)
-}
-
-/// Damped quasi-Newton (Broyden) on `R(s) − s` for a 2-D map, from `s0`
-/// where the map gave `rs0`.
-///
-/// `jac` carries the Jacobian of `R − I` between calls: a neighbouring
-/// start's estimate saves the finite differences. When it is missing or
-/// fails to give a decrease, it is rebuilt by forward differences with step
-/// `h`. Stops early when an iterate comes within `capture` of one of `known`
-/// (Newton converges there from so close).
-pub fn newton2<M>(
-    map: &M,
-    s0: [f64; 2],
-    rs0: Result<[f64; 2], StepFailure>,
-    settings: &NewtonSettings,
-    known: &[[f64; 2]],
-    jac: &mut Option<Mat2>,
-) -> NewtonOutcome<[f64; 2]>
-where
-    M: Fn([f64; 2]) -> Result<[f64; 2], StepFailure>,
-{
-    let NewtonSettings { h, scale, opts } = *settings;
-    let mut s = s0;
-    let mut rs = match rs0 {
-        Ok(v) => v,
-        Err(e) => return NewtonOutcome::StartFailed(e),
-    };
-    let mut r = sub2(rs, s);
-    let tol = opts.residual_tol * scale;
-    let max_move = 0.1 * scale;
-    let mut fresh = false;
-    for _ in 0..opts.newton_iterations {
-        if let Some(i) = known
-            .iter()
-            .position(|k| norm2(sub2(*k, s)) < opts.capture * scale)
-        {
-            return NewtonOutcome::NearKnown(i);
-        }
-        let rn = norm2(r);
-        if rn < tol {
-            return NewtonOutcome::Converged { s, residual: rn };
-        }
-        let mut accepted = None;
-        // At most two tries: the carried Jacobian, then a fresh one.
-        for _ in 0..2 {
-            if jac.is_none() {
-                *jac = residual_jacobian(map, s, rs, h);
-                fresh = true;
-            }
-            let Some(j) = *jac else {
-                return NewtonOutcome::Stalled;
-            };
-            let Some(mut delta) = solve2(&j, [-r[0], -r[1]]) else {
-                *jac = None;
-                if fresh {
-                    return NewtonOutcome::Stalled;
-                }
-                continue;
-            };
-            let dn = norm2(delta);
-            if dn > max_move {
-                delta = [delta[0] * max_move / dn, delta[1] * max_move / dn];
-            }
-            // A carried Jacobian gets two tries before it is rebuilt; a
-            // fresh one a full backtracking line search.
-            let mut lambda = 1.0;
-            for _ in 0..if fresh { 8 } else { 2 } {
-                let sn = [s[0] + lambda * delta[0], s[1] + lambda * delta[1]];
-                if let Ok(v) = map(sn) {
-                    let rn_new = sub2(v, sn);
-                    if norm2(rn_new) < (1.0 - 1e-4 * lambda) * rn {
-                        accepted = Some((sn, v, rn_new));
-                        break;
-                    }
-                }
-                lambda *= 0.5;
-            }
-            if accepted.is_some() || fresh {
-                break;
-            }
-            *jac = None;
-        }
-        let Some((sn, v, rn_new)) = accepted else {
-            // No decrease even with a fresh Jacobian: at the noise level, or stuck.
-            return if rn < 1e3 * tol {
-                NewtonOutcome::Converged { s, residual: rn }
-            } else {
-                NewtonOutcome::Stalled
-            };
-        };
-        // Broyden's rank-one update with the secant (Δs, Δr).
-        if let Some(j) = jac.as_mut() {
-            let ds = sub2(sn, s);
-            let dr = sub2(rn_new, r);
-            let dd = ds[0] * ds[0] + ds[1] * ds[1];
-            if dd > 0.0 {
-                for row in 0..2 {
-                    let u = dr[row] - (j[row][0] * ds[0] + j[row][1] * ds[1]);
-                    j[row][0] += u * ds[0] / dd;
-                    j[row][1] += u * ds[1] / dd;
-                }
-            }
-        }
-        fresh = false;
-        s = sn;
-        rs = v;
-        r = rn_new;
-    }
-    let rn = norm2(r);
-    if rn < tol {
-        NewtonOutcome::Converged { s, residual: rn }
-    } else {
-        NewtonOutcome::Stalled
-    }
-}
-
-/// Stability of a walking fixed point `s` (central-difference Jacobian).
-pub fn walking_fixed_point(
-    p: &Params,
-    cfg: &SolverConfig,
+/// A walking fixed point at `s` with Jacobian `jac`.
+pub fn walking_fixed_point_of(
     s: [f64; 2],
+    jac: &Mat2,
     residual: f64,
     found_by: FoundBy,
-) -> Result<FixedPoint, StepFailure> {
-    let map = |v: [f64; 2]| walking_map(p, cfg, v);
-    let jac = jacobian2(&map, s, difference_step(p, cfg))?;
-    let eig = eigenvalues2(&jac);
+) -> FixedPoint {
+    let eig = eigenvalues2(jac);
     let max_abs = eig[0].abs().max(eig[1].abs());
-    Ok(FixedPoint {
+    FixedPoint {
         gait: Gait::Walking,
         dx: Some(s[0]),
         y: s[1],
@@ -328,27 +212,96 @@ pub fn walking_fixed_point(
         residual,
         found_by,
         seeds: Vec::new(),
-    })
+    }
 }
 
-/// Newton from a guess (e.g. a neighbouring cell's fixed point), with stability.
+/// A running fixed point at `y` with derivative `d`.
+pub fn running_fixed_point_of(y: f64, d: f64, residual: f64, found_by: FoundBy) -> FixedPoint {
+    FixedPoint {
+        gait: Gait::Running,
+        dx: None,
+        y,
+        eigenvalues: vec![Complex { re: d, im: 0.0 }],
+        max_abs_eigenvalue: d.abs(),
+        stable: d.abs() < 1.0,
+        residual,
+        found_by,
+        seeds: Vec::new(),
+    }
+}
+
+/// Stability of a walking fixed point `s` (the exact Jacobian there).
+pub fn walking_fixed_point(
+    p: &Params,
+    cfg: &SolverConfig,
+    s: [f64; 2],
+    residual: f64,
+    found_by: FoundBy,
+) -> Result<FixedPoint, StepFailure> {
+    let (_, jac) = walking_map_jacobian(p, cfg, s)?;
+    Ok(walking_fixed_point_of(s, &jac, residual, found_by))
+}
+
+/// Stability of a running fixed point `y` (the exact derivative there).
+pub fn running_fixed_point(
+    p: &Params,
+    cfg: &SolverConfig,
+    y: f64,
+    residual: f64,
+    found_by: FoundBy,
+) -> Result<FixedPoint, StepFailure> {
+    let (_, d) = running_map_derivative(p, cfg, y)?;
+    Ok(running_fixed_point_of(y, d, residual, found_by))
+}
+
+/// Newton from a walking apex `guess` (e.g. a neighbouring cell's fixed
+/// point), with stability.
 pub fn polish_walking(
     p: &Params,
     cfg: &SolverConfig,
     opts: &SearchConfig,
     guess: [f64; 2],
 ) -> Option<FixedPoint> {
-    let map = |v: [f64; 2]| walking_map(p, cfg, v);
-    let settings = NewtonSettings::new(p, cfg, opts);
-    match newton2(&map, guess, map(guess), &settings, &[], &mut None) {
-        NewtonOutcome::Converged { s, residual } => {
-            walking_fixed_point(p, cfg, s, residual, FoundBy::NewtonFromGuess).ok()
-        }
+    let map = |s: [f64; 2]| walking_map_jacobian(p, cfg, s);
+    match newton(&map, guess, map(guess), &opts.newton(p), &[]) {
+        NewtonOutcome::Converged {
+            s,
+            residual,
+            jacobian,
+        } => Some(walking_fixed_point_of(
+            s,
+            &jacobian,
+            residual,
+            FoundBy::NewtonFromGuess,
+        )),
         _ => None,
     }
 }
 
-/// The seed heights: `n` evenly from l0 sin α0 to l0 (appendix c).
+/// Newton from a running apex height `guess`, with stability.
+pub fn polish_running(
+    p: &Params,
+    cfg: &SolverConfig,
+    opts: &SearchConfig,
+    guess: f64,
+) -> Option<FixedPoint> {
+    let map = |y: f64| running_map_derivative(p, cfg, y);
+    match newton(&map, guess, map(guess), &opts.newton(p), &[]) {
+        NewtonOutcome::Converged {
+            s,
+            residual,
+            jacobian,
+        } => Some(running_fixed_point_of(
+            s,
+            jacobian,
+            residual,
+            FoundBy::NewtonFromGuess,
+        )),
+        _ => None,
+    }
+}
+
+/// The walking seed heights: `n` evenly from l0 sin α0 to l0 (appendix c).
 pub fn walking_seeds(p: &Params, n: usize) -> Vec<f64> {
     let lo = p.touchdown_height();
     let hi = p.leg_length();
@@ -363,274 +316,8 @@ pub fn walking_seeds(p: &Params, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// A point of a return map's domain: `[Δx, y]` (walking) or `y` (running).
-trait Point: Copy {
-    fn distance(self, other: Self) -> f64;
-    fn of(fp: &FixedPoint) -> Self;
-}
-
-impl Point for [f64; 2] {
-    fn distance(self, other: Self) -> f64 {
-        norm2(sub2(self, other))
-    }
-    fn of(fp: &FixedPoint) -> Self {
-        [fp.dx.unwrap_or(0.0), fp.y]
-    }
-}
-
-impl Point for f64 {
-    fn distance(self, other: Self) -> f64 {
-        (self - other).abs()
-    }
-    fn of(fp: &FixedPoint) -> Self {
-        fp.y
-    }
-}
-
-/// Iterations between Newton attempts from an iterate.
-const NEWTON_EVERY: usize = 8;
-
-/// What the search driver needs of a gait.
-struct Problem<'a, S> {
-    map: &'a dyn Fn(S) -> Result<S, StepFailure>,
-    newton: &'a NewtonFn<'a, S>,
-    classify: &'a dyn Fn(S, f64, FoundBy) -> Result<FixedPoint, StepFailure>,
-}
-
-/// The seed loop shared by both gaits: Newton from each seed; unless that
-/// found a stable fixed point, the paper's iteration, stopped early when it
-/// fails, stalls or comes within `capture` of a known stable fixed point;
-/// an undecided iteration is polished by Newton from its last iterate.
-fn search<S: Point>(
-    problem: &Problem<S>,
-    seeds: &[S],
-    opts: &SearchConfig,
-    scale: f64,
-) -> (Vec<FixedPoint>, Vec<SeedOutcome>) {
-    let mut fps: Vec<FixedPoint> = Vec::new();
-    let mut outcomes = Vec::with_capacity(seeds.len());
-    let known = |fps: &[FixedPoint]| fps.iter().map(S::of).collect::<Vec<S>>();
-    // Records a Newton result; returns the fixed point's index.
-    let record = |fps: &mut Vec<FixedPoint>, out: NewtonOutcome<S>, by: FoundBy, seed: usize| {
-        let idx = match out {
-            NewtonOutcome::NearKnown(i) => i,
-            NewtonOutcome::Converged { s, residual } => {
-                match fps
-                    .iter()
-                    .position(|f| S::of(f).distance(s) < opts.dedupe_tol * scale)
-                {
-                    Some(i) => i,
-                    None => {
-                        fps.push((problem.classify)(s, residual, by).ok()?);
-                        fps.len() - 1
-                    }
-                }
-            }
-            _ => return None,
-        };
-        if !fps[idx].seeds.contains(&seed) {
-            fps[idx].seeds.push(seed);
-        }
-        Some(idx)
-    };
-    for (j, &s0) in seeds.iter().enumerate() {
-        let first = match (problem.map)(s0) {
-            Ok(v) => v,
-            Err(failure) => {
-                outcomes.push(SeedOutcome::Failed { steps: 0, failure });
-                continue;
-            }
-        };
-        let out = (problem.newton)(s0, Ok(first), &known(&fps));
-        if let Some(i) = record(&mut fps, out, FoundBy::NewtonFromSeed, j) {
-            if fps[i].stable {
-                outcomes.push(SeedOutcome::Found { index: i });
-                continue;
-            }
-        }
-        let mut s = first;
-        let mut outcome = SeedOutcome::Undecided;
-        let mut steps = 1;
-        loop {
-            let near_stable = fps
-                .iter()
-                .position(|f| f.stable && S::of(f).distance(s) < opts.capture * scale);
-            if let Some(i) = near_stable {
-                if !fps[i].seeds.contains(&j) {
-                    fps[i].seeds.push(j);
-                }
-                outcome = SeedOutcome::Found { index: i };
-                break;
-            }
-            if steps >= opts.max_iterations {
-                break;
-            }
-            // Now and then, Newton from the iterate: a slowly converging
-            // iteration (|λ| near 1) ends as soon as that lands on a stable point.
-            let image = (problem.map)(s);
-            if steps % NEWTON_EVERY == 0 {
-                let out = (problem.newton)(s, image, &known(&fps));
-                if let Some(i) = record(&mut fps, out, FoundBy::NewtonFromIterate, j) {
-                    if fps[i].stable {
-                        outcome = SeedOutcome::Found { index: i };
-                        break;
-                    }
-                }
-            }
-            match image {
-                Ok(next) => {
-                    let moved = next.distance(s);
-                    s = next;
-                    steps += 1;
-                    if moved < opts.capture * scale * 1e-3 {
-                        break; // stalled: Newton polishes below
-                    }
-                }
-                Err(failure) => {
-                    outcome = SeedOutcome::Failed { steps, failure };
-                    break;
-                }
-            }
-        }
-        if outcome == SeedOutcome::Undecided {
-            let out = (problem.newton)(s, (problem.map)(s), &known(&fps));
-            if let Some(i) = record(&mut fps, out, FoundBy::NewtonFromIterate, j) {
-                outcome = SeedOutcome::Found { index: i };
-            }
-        }
-        outcomes.push(outcome);
-    }
-    (fps, outcomes)
-}
-
-/// All walking fixed points reachable from the paper's seeds.
-pub fn find_walking(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Search {
-    let count = std::cell::Cell::new(0u64);
-    let map = |v: [f64; 2]| {
-        count.set(count.get() + 1);
-        walking_map(p, cfg, v)
-    };
-    let scale = p.leg_length();
-    let settings = NewtonSettings::new(p, cfg, opts);
-    let seed_heights = walking_seeds(p, opts.seeds);
-    let seeds: Vec<[f64; 2]> = seed_heights.iter().map(|&y| [0.0, y]).collect();
-    // The Jacobian estimate passes from seed to seed: neighbours are close.
-    let jac = std::cell::RefCell::new(None);
-    let problem = Problem {
-        map: &map,
-        newton: &|s0, rs0, known| newton2(&map, s0, rs0, &settings, known, &mut jac.borrow_mut()),
-        classify: &|s, residual, by| walking_fixed_point(p, cfg, s, residual, by),
-    };
-    let (fixed_points, seed_outcomes) = search(&problem, &seeds, opts, scale);
-    Search {
-        fixed_points,
-        seed_heights,
-        seed_outcomes,
-        evaluations: count.get(),
-    }
-}
-
-/// Damped Newton on `R(y) − y` for the 1-D running map.
-pub fn newton1<M>(
-    map: &M,
-    y0: f64,
-    ry0: Result<f64, StepFailure>,
-    settings: &NewtonSettings,
-    known: &[f64],
-) -> NewtonOutcome<f64>
-where
-    M: Fn(f64) -> Result<f64, StepFailure>,
-{
-    let NewtonSettings { h, scale, opts } = *settings;
-    let mut y = y0;
-    let mut ry = match ry0 {
-        Ok(v) => v,
-        Err(e) => return NewtonOutcome::StartFailed(e),
-    };
-    let tol = opts.residual_tol * scale;
-    let max_move = 0.1 * scale;
-    for _ in 0..opts.newton_iterations {
-        if let Some(i) = known
-            .iter()
-            .position(|k| (k - y).abs() < opts.capture * scale)
-        {
-            return NewtonOutcome::NearKnown(i);
-        }
-        let r = ry - y;
-        if r.abs() < tol {
-            return NewtonOutcome::Converged {
-                s: y,
-                residual: r.abs(),
-            };
-        }
-        let Ok(v) = map(y + h) else {
-            return NewtonOutcome::Stalled;
-        };
-        let slope = (v - ry) / h - 1.0;
-        if slope == 0.0 || !slope.is_finite() {
-            return NewtonOutcome::Stalled;
-        }
-        let delta = (-r / slope).clamp(-max_move, max_move);
-        let mut lambda = 1.0;
-        let mut accepted = None;
-        for _ in 0..8 {
-            let yn = y + lambda * delta;
-            if let Ok(v) = map(yn) {
-                if (v - yn).abs() < (1.0 - 1e-4 * lambda) * r.abs() {
-                    accepted = Some((yn, v));
-                    break;
-                }
-            }
-            lambda *= 0.5;
-        }
-        let Some((yn, v)) = accepted else {
-            return if r.abs() < 1e3 * tol {
-                NewtonOutcome::Converged {
-                    s: y,
-                    residual: r.abs(),
-                }
-            } else {
-                NewtonOutcome::Stalled
-            };
-        };
-        y = yn;
-        ry = v;
-    }
-    if (ry - y).abs() < tol {
-        NewtonOutcome::Converged {
-            s: y,
-            residual: (ry - y).abs(),
-        }
-    } else {
-        NewtonOutcome::Stalled
-    }
-}
-
-/// Stability of a running fixed point `y`.
-pub fn running_fixed_point(
-    p: &Params,
-    cfg: &SolverConfig,
-    y: f64,
-    residual: f64,
-    found_by: FoundBy,
-) -> Result<FixedPoint, StepFailure> {
-    let map = |v: f64| running_map(p, cfg, v);
-    let d = derivative1(&map, y, difference_step(p, cfg))?;
-    Ok(FixedPoint {
-        gait: Gait::Running,
-        dx: None,
-        y,
-        eigenvalues: vec![Complex { re: d, im: 0.0 }],
-        max_abs_eigenvalue: d.abs(),
-        stable: d.abs() < 1.0,
-        residual,
-        found_by,
-        seeds: Vec::new(),
-    })
-}
-
-/// The running seeds: `n` heights evenly from y_TD up to (not including) Es/(m g),
-/// where the forward speed would vanish.
+/// The running seeds: `n` heights evenly from y_TD up to (not including)
+/// Es/(m g), where the forward speed would vanish.
 pub fn running_seeds(p: &Params, n: usize) -> Vec<f64> {
     let lo = p.touchdown_height();
     let hi = p.energy() / p.body_weight();
@@ -642,26 +329,439 @@ pub fn running_seeds(p: &Params, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// All running fixed points reachable from the running seeds.
-pub fn find_running(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Search {
-    let count = std::cell::Cell::new(0u64);
-    let map = |y: f64| {
-        count.set(count.get() + 1);
-        running_map(p, cfg, y)
+/// A point of a return map's domain that names a fixed point.
+trait Located: MapPoint {
+    fn of(fp: &FixedPoint) -> Self;
+}
+
+impl Located for [f64; 2] {
+    fn of(fp: &FixedPoint) -> Self {
+        [fp.dx.unwrap_or(0.0), fp.y]
+    }
+}
+
+impl Located for f64 {
+    fn of(fp: &FixedPoint) -> Self {
+        fp.y
+    }
+}
+
+/// Iterations between Newton attempts from an iterate.
+const NEWTON_EVERY: usize = 8;
+
+/// A map with and without its derivative.
+type Plain<'a, S> = &'a dyn Fn(S) -> Result<S, StepFailure>;
+type WithDerivative<'a, S> = &'a dyn Fn(S) -> Result<(S, <S as MapPoint>::Jacobian), StepFailure>;
+/// Builds a fixed point from its state, derivative, residual and origin.
+type Classify<'a, S> = &'a dyn Fn(S, &<S as MapPoint>::Jacobian, f64, FoundBy) -> FixedPoint;
+
+/// What the search driver needs of a gait.
+struct Problem<'a, S: Located> {
+    map: Plain<'a, S>,
+    map_d: WithDerivative<'a, S>,
+    classify: Classify<'a, S>,
+    newton: NewtonConfig,
+    dedupe: f64,
+    capture: f64,
+    max_iterations: usize,
+}
+
+impl<S: Located> Problem<'_, S> {
+    /// Records a Newton result in `fps` (new, or the one it equals); returns
+    /// its index.
+    fn record(
+        &self,
+        fps: &mut Vec<FixedPoint>,
+        out: NewtonOutcome<S>,
+        by: FoundBy,
+        seed: Option<usize>,
+    ) -> Option<usize> {
+        let idx = match out {
+            NewtonOutcome::NearKnown(i) => i,
+            NewtonOutcome::Converged {
+                s,
+                residual,
+                jacobian,
+            } => match fps
+                .iter()
+                .position(|f| S::of(f).minus(s).norm() < self.dedupe)
+            {
+                Some(i) => i,
+                None => {
+                    fps.push((self.classify)(s, &jacobian, residual, by));
+                    fps.len() - 1
+                }
+            },
+            _ => return None,
+        };
+        if let Some(seed) = seed {
+            if !fps[idx].seeds.contains(&seed) {
+                fps[idx].seeds.push(seed);
+            }
+        }
+        Some(idx)
+    }
+
+    fn newton_from(
+        &self,
+        s: S,
+        start: Result<(S, S::Jacobian), StepFailure>,
+        fps: &[FixedPoint],
+    ) -> NewtonOutcome<S> {
+        let known: Vec<S> = fps.iter().map(S::of).collect();
+        newton(&self.map_d, s, start, &self.newton, &known)
+    }
+
+    /// The seed loop: Newton from each seed; unless that found a stable
+    /// fixed point, the paper's iteration, stopped early when it fails,
+    /// stalls or comes within `capture` of a known stable fixed point, with
+    /// Newton from the iterate every [`NEWTON_EVERY`] steps; an undecided
+    /// iteration is polished by Newton from its last iterate.
+    fn search(&self, seeds: &[S], fps: &mut Vec<FixedPoint>) -> Vec<SeedOutcome> {
+        let mut outcomes = Vec::with_capacity(seeds.len());
+        for (j, &s0) in seeds.iter().enumerate() {
+            let first = match (self.map_d)(s0) {
+                Ok(v) => v,
+                Err(failure) => {
+                    outcomes.push(SeedOutcome::Failed { steps: 0, failure });
+                    continue;
+                }
+            };
+            let out = self.newton_from(s0, Ok(first), fps);
+            if let Some(i) = self.record(fps, out, FoundBy::NewtonFromSeed, Some(j)) {
+                if fps[i].stable {
+                    outcomes.push(SeedOutcome::Found { index: i });
+                    continue;
+                }
+            }
+            outcomes.push(self.iterate(j, first.0, fps));
+        }
+        outcomes
+    }
+
+    /// The paper's iteration of seed `j` from its first image `s`.
+    fn iterate(&self, j: usize, mut s: S, fps: &mut Vec<FixedPoint>) -> SeedOutcome {
+        let mut steps = 1;
+        loop {
+            let near_stable = fps
+                .iter()
+                .position(|f| f.stable && S::of(f).minus(s).norm() < self.capture);
+            if let Some(i) = near_stable {
+                if !fps[i].seeds.contains(&j) {
+                    fps[i].seeds.push(j);
+                }
+                return SeedOutcome::Found { index: i };
+            }
+            if steps >= self.max_iterations {
+                break;
+            }
+            // Now and then, Newton from the iterate: a slowly converging
+            // iteration (|λ| near 1) ends as soon as that lands on a stable point.
+            let image = if steps % NEWTON_EVERY == 0 {
+                let image = (self.map_d)(s);
+                let out = self.newton_from(s, image, fps);
+                if let Some(i) = self.record(fps, out, FoundBy::NewtonFromIterate, Some(j)) {
+                    if fps[i].stable {
+                        return SeedOutcome::Found { index: i };
+                    }
+                }
+                image.map(|(v, _)| v)
+            } else {
+                (self.map)(s)
+            };
+            match image {
+                Ok(next) => {
+                    let moved = next.minus(s).norm();
+                    s = next;
+                    steps += 1;
+                    if moved < self.capture * 1e-3 {
+                        break; // stalled: Newton polishes below
+                    }
+                }
+                Err(failure) => return SeedOutcome::Failed { steps, failure },
+            }
+        }
+        let out = self.newton_from(s, (self.map_d)(s), fps);
+        match self.record(fps, out, FoundBy::NewtonFromIterate, Some(j)) {
+            Some(index) => SeedOutcome::Found { index },
+            None => SeedOutcome::Undecided,
+        }
+    }
+}
+
+/// Counts the evaluations of a map.
+struct Counter(std::cell::Cell<u64>);
+
+impl Counter {
+    fn tick(&self) {
+        self.0.set(self.0.get() + 1);
+    }
+}
+
+/// All walking fixed points reachable from the paper's seeds.
+pub fn find_walking(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Search {
+    let count = Counter(std::cell::Cell::new(0));
+    let map = |s: [f64; 2]| {
+        count.tick();
+        walking_map(p, cfg, s)
     };
-    let scale = p.leg_length();
-    let settings = NewtonSettings::new(p, cfg, opts);
-    let seed_heights = running_seeds(p, opts.seeds);
+    let map_d = |s: [f64; 2]| {
+        count.tick();
+        walking_map_jacobian(p, cfg, s)
+    };
+    let classify = |s, jac: &Mat2, residual, by| walking_fixed_point_of(s, jac, residual, by);
     let problem = Problem {
         map: &map,
-        newton: &|y0, ry0, known| newton1(&map, y0, ry0, &settings, known),
-        classify: &|y, residual, by| running_fixed_point(p, cfg, y, residual, by),
+        map_d: &map_d,
+        classify: &classify,
+        newton: opts.newton(p),
+        dedupe: opts.dedupe_tol * p.leg_length(),
+        capture: opts.capture * p.leg_length(),
+        max_iterations: opts.max_iterations,
     };
-    let (fixed_points, seed_outcomes) = search(&problem, &seed_heights, opts, scale);
+    let seed_heights = walking_seeds(p, opts.seeds);
+    let seeds: Vec<[f64; 2]> = seed_heights.iter().map(|&y| [0.0, y]).collect();
+    let mut fixed_points = Vec::new();
+    let seed_outcomes = problem.search(&seeds, &mut fixed_points);
     Search {
         fixed_points,
         seed_heights,
         seed_outcomes,
-        evaluations: count.get(),
+        evaluations: count.0.get(),
+    }
+}
+
+/// All running fixed points: those the seeds reach and every sign change of
+/// `R(y) − y` that [`bracket_running`] finds.
+pub fn find_running(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Search {
+    let count = Counter(std::cell::Cell::new(0));
+    let map = |y: f64| {
+        count.tick();
+        running_map(p, cfg, y)
+    };
+    let map_d = |y: f64| {
+        count.tick();
+        running_map_derivative(p, cfg, y)
+    };
+    let classify = |y, d: &f64, residual, by| running_fixed_point_of(y, *d, residual, by);
+    let problem = Problem {
+        map: &map,
+        map_d: &map_d,
+        classify: &classify,
+        newton: opts.newton(p),
+        dedupe: opts.dedupe_tol * p.leg_length(),
+        capture: opts.capture * p.leg_length(),
+        max_iterations: opts.max_iterations,
+    };
+    let seed_heights = running_seeds(p, opts.seeds);
+    let mut fixed_points = Vec::new();
+    let seed_outcomes = problem.search(&seed_heights, &mut fixed_points);
+    for (y, out) in bracket_running(p, opts, &map_d, &problem.newton) {
+        let known: Vec<f64> = fixed_points.iter().map(|f| f.y).collect();
+        // A root the seeds already found is kept with its seeds.
+        if known.iter().all(|k| (k - y).abs() >= problem.dedupe) {
+            problem.record(&mut fixed_points, out, FoundBy::Bracket, None);
+        }
+    }
+    Search {
+        fixed_points,
+        seed_heights,
+        seed_outcomes,
+        evaluations: count.0.get(),
+    }
+}
+
+/// Deepest subdivision of one grid interval of the bracket search.
+const BRACKET_DEPTH: usize = 40;
+
+/// The residual `R(y) − y` and its derivative at one height, or the failure.
+type Sample = Option<(f64, f64)>;
+
+/// Every sign change of `g(y) = R(y) − y` over the running map's domain
+/// (y_TD, Es/(m g)), each with Newton's result from inside it.
+///
+/// `g` and `g'` are sampled on `opts.bracket_intervals` equal intervals from
+/// y_TD + 1e-9 l0; an interval is halved again (to depth [`BRACKET_DEPTH`])
+/// while one end's step fails and the other's does not (the domain ends
+/// inside: a root can sit next to it, as just above y_TD), and while the
+/// cubic through both ends' values and slopes comes closer to zero than a
+/// quarter of the ends' smaller |g| with the slopes turning (two roots may
+/// hide between the ends).
+pub fn bracket_running<M>(
+    p: &Params,
+    opts: &SearchConfig,
+    map_d: &M,
+    newton_cfg: &NewtonConfig,
+) -> Vec<(f64, NewtonOutcome<f64>)>
+where
+    M: Fn(f64) -> Result<(f64, f64), StepFailure>,
+{
+    let lo = p.touchdown_height() + 1e-9 * p.leg_length();
+    let hi = p.energy() / p.body_weight();
+    if hi.is_nan() || hi <= lo || opts.bracket_intervals == 0 {
+        return Vec::new();
+    }
+    let sample = |y: f64| -> Sample { map_d(y).ok().map(|(r, d)| (r - y, d - 1.0)) };
+    let n = opts.bracket_intervals;
+    // The last point stays below Es/(m g), where vx = 0.
+    let ys: Vec<f64> = (0..=n)
+        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+        .map(|y| y.min(hi - 1e-9 * p.leg_length()))
+        .collect();
+    let gs: Vec<Sample> = ys.iter().map(|&y| sample(y)).collect();
+    let mut brackets = Vec::new();
+    let mut stack: Vec<(f64, Sample, f64, Sample, usize)> = ys
+        .windows(2)
+        .zip(gs.windows(2))
+        .map(|(y, g)| (y[0], g[0], y[1], g[1], 0))
+        .collect();
+    while let Some((a, ga, b, gb, depth)) = stack.pop() {
+        let split = match (ga, gb) {
+            (Some((va, _)), Some((vb, _))) if (va <= 0.0) != (vb <= 0.0) => {
+                brackets.push((a, va, b, vb));
+                false
+            }
+            (Some((va, da)), Some((vb, db))) => may_hide_two_roots(a, va, da, b, vb, db),
+            (Some(_), None) | (None, Some(_)) => true,
+            (None, None) => false,
+        };
+        if split && depth < BRACKET_DEPTH {
+            let m = 0.5 * (a + b);
+            let gm = sample(m);
+            stack.push((a, ga, m, gm, depth + 1));
+            stack.push((m, gm, b, gb, depth + 1));
+        }
+    }
+    brackets.sort_by(|x, y| x.0.total_cmp(&y.0));
+    brackets
+        .into_iter()
+        .map(|(a, va, b, vb)| root_in_bracket(map_d, (a, va), (b, vb), newton_cfg))
+        .collect()
+}
+
+/// The root of `g(y) = R(y) − y` inside `[a, b]`, where `g(a)` and `g(b)`
+/// have opposite signs: Newton steps that stay inside the bracket, else
+/// bisection, the bracket shrinking with every evaluation. Returns the last
+/// point and how it ended.
+fn root_in_bracket<M>(
+    map_d: &M,
+    (mut a, mut va): (f64, f64),
+    (mut b, _): (f64, f64),
+    cfg: &NewtonConfig,
+) -> (f64, NewtonOutcome<f64>)
+where
+    M: Fn(f64) -> Result<(f64, f64), StepFailure>,
+{
+    let mut y = 0.5 * (a + b);
+    for _ in 0..4 * cfg.iterations {
+        let (r, d) = match map_d(y) {
+            Ok(v) => v,
+            Err(e) => return (y, NewtonOutcome::StartFailed(e)),
+        };
+        let g = r - y;
+        if g.abs() < cfg.residual_tol || b - a < 1e-3 * cfg.residual_tol {
+            let out = NewtonOutcome::Converged {
+                s: y,
+                residual: g.abs(),
+                jacobian: d,
+            };
+            return (y, out);
+        }
+        if (g <= 0.0) == (va <= 0.0) {
+            a = y;
+            va = g;
+        } else {
+            b = y;
+        }
+        let newton = f64::newton_step(&d, g).map(|step| y + step);
+        y = match newton {
+            Some(next) if next > a && next < b => next,
+            _ => 0.5 * (a + b),
+        };
+    }
+    (y, NewtonOutcome::Stalled)
+}
+
+/// Whether the cubic Hermite interpolant of `g` on `[a, b]` (values and
+/// slopes at both ends, same sign of `g`) turns and comes within a quarter
+/// of the ends' smaller |g| of zero, or crosses it.
+fn may_hide_two_roots(a: f64, va: f64, da: f64, b: f64, vb: f64, db: f64) -> bool {
+    let h = b - a;
+    // The slope towards zero at one end and away from it at the other.
+    let turning = if va > 0.0 {
+        da < 0.0 && db > 0.0
+    } else {
+        da > 0.0 && db < 0.0
+    };
+    if !turning {
+        return false;
+    }
+    let floor = 0.25 * va.abs().min(vb.abs());
+    (1..8).any(|i| {
+        let s = i as f64 / 8.0;
+        let h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s);
+        let h10 = s * (1.0 - s) * (1.0 - s);
+        let h01 = s * s * (3.0 - 2.0 * s);
+        let h11 = s * s * (s - 1.0);
+        let v = h00 * va + h * h10 * da + h01 * vb + h * h11 * db;
+        v.abs() < floor || (v > 0.0) != (va > 0.0)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gait_names_round_trip() {
+        for g in Gait::BOTH {
+            assert_eq!(g.as_str().parse::<Gait>(), Ok(g));
+            assert_eq!(
+                serde_json::to_string(&g).unwrap(),
+                format!("\"{}\"", g.as_str())
+            );
+        }
+        assert!("hopping".parse::<Gait>().is_err());
+    }
+
+    #[test]
+    fn bracket_search_finds_close_root_pairs_and_roots_at_the_domain_edge() {
+        // A synthetic map on the running domain of p: R(y) − y is a cubic
+        // with two roots 1e-3 apart inside one grid interval and a third
+        // 1e-4 below the end of the domain, past which every step fails.
+        let p = Params::paper(67.0, 20_000.0, 2000.0).unwrap();
+        let lo = p.touchdown_height();
+        let hi = p.energy() / p.body_weight();
+        let grid = (hi - lo) / 100.0;
+        let r1 = lo + 10.37 * grid;
+        let r2 = r1 + 1e-3;
+        let edge = lo + 30.5 * grid;
+        let r3 = edge - 1e-4;
+        let map_d = |y: f64| {
+            if y > edge {
+                return Err(StepFailure::NoApex { limit: 1.0 });
+            }
+            let g = (y - r1) * (y - r2) * (y - r3);
+            let dg = (y - r2) * (y - r3) + (y - r1) * (y - r3) + (y - r1) * (y - r2);
+            Ok((y + g, 1.0 + dg))
+        };
+        let cfg = NewtonConfig {
+            iterations: 50,
+            residual_tol: 1e-14,
+            capture: 1e-9,
+            max_move: 0.1,
+        };
+        let found = bracket_running(&p, &SearchConfig::default(), &map_d, &cfg);
+        let roots: Vec<f64> = found
+            .iter()
+            .map(|(y, out)| {
+                assert!(matches!(out, NewtonOutcome::Converged { .. }), "{out:?}");
+                *y
+            })
+            .collect();
+        assert_eq!(roots.len(), 3, "{roots:?}");
+        for (got, want) in roots.iter().zip([r1, r2, r3]) {
+            assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+        }
     }
 }

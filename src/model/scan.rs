@@ -39,8 +39,8 @@
 
 use super::analysis::GaitSummary;
 use super::fixed_points::{
-    find_running, find_walking, newton1, polish_walking, running_fixed_point, running_seeds,
-    walking_seeds, FixedPoint, FoundBy, Gait, NewtonOutcome, NewtonSettings, SearchConfig,
+    find_running, find_walking, polish_running, polish_walking, running_seeds, walking_seeds,
+    FixedPoint, Gait, SearchConfig,
 };
 use super::hybrid::SolverConfig;
 use super::params::{ParamName, ParamSpec, Params};
@@ -567,23 +567,6 @@ fn found(p: &Params, s: &ScanSettings, fp: FixedPoint, source: CellSource) -> Fo
     }
 }
 
-/// Newton from a running apex height `guess`, with stability.
-pub fn polish_running(
-    p: &Params,
-    cfg: &SolverConfig,
-    opts: &SearchConfig,
-    guess: f64,
-) -> Option<FixedPoint> {
-    let map = |y: f64| running_map(p, cfg, y);
-    let settings = NewtonSettings::new(p, cfg, opts);
-    match newton1(&map, guess, map(guess), &settings, &[]) {
-        NewtonOutcome::Converged { s, residual } => {
-            running_fixed_point(p, cfg, s, residual, FoundBy::NewtonFromGuess).ok()
-        }
-        _ => None,
-    }
-}
-
 /// Newton from each guess of `gait`; the most stable stable result.
 fn continue_gait(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Option<Found> {
     let (cfg, opts) = (&s.solver, &s.search);
@@ -1047,6 +1030,7 @@ pub fn speed_summary(cells: &[Cell]) -> Vec<SpeedSummary> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::fixed_points::FoundBy;
 
     fn found(gait: Gait, dx: Option<f64>, y: f64, peaks: usize, speed: f64) -> Found {
         Found {

@@ -8,7 +8,7 @@
 
 use super::dynamics::{Leg, State};
 use super::events::{Contacts, EventKind};
-use super::hybrid::{EventRecord, Hybrid, SimError, SolverConfig, Stop};
+use super::hybrid::{EventRecord, Hybrid, Piece, SimError, SolverConfig, Stop};
 use super::monitor::{StepKind, StepMonitor, Verdict};
 use super::params::Params;
 use glam::DVec2;
@@ -275,18 +275,33 @@ pub struct RunningStep {
     pub apex_event: EventRecord,
 }
 
+/// Watches a step as it is computed: every piece of trajectory and every
+/// event, in the order they happen (for the variational equations of
+/// [`super::variational`]). The unit type watches nothing.
+pub trait StepObserver {
+    /// A piece of trajectory under fixed contacts (one integrator step, or
+    /// the part of one before an event).
+    fn piece(&mut self, _piece: &Piece) {}
+    /// An event, after the pieces that lead to it.
+    fn event(&mut self, _event: &EventRecord) {}
+}
+
+impl StepObserver for () {}
+
 /// Runs events through `monitor` until the step ends; returns the apex event.
-fn run_step(
+fn run_step<O: StepObserver>(
     p: &Params,
     h: &mut Hybrid,
     monitor: &mut StepMonitor,
+    observer: &mut O,
 ) -> Result<EventRecord, StepFailure> {
     let limit = STEP_TIME_LIMIT * p.time_scale();
     loop {
-        let e = match h.run_until(limit, &mut |_| {})? {
+        let e = match h.run_until(limit, &mut |piece| observer.piece(piece))? {
             Stop::Event(e) => e,
             Stop::Reached => return Err(StepFailure::NoApex { limit }),
         };
+        observer.event(&e);
         match monitor.on_event(p, &e) {
             Verdict::Continue => {}
             Verdict::Done => return Ok(e),
@@ -301,11 +316,21 @@ pub fn walking_step(
     cfg: &SolverConfig,
     apex: WalkingApex,
 ) -> Result<WalkingStep, StepFailure> {
+    walking_step_observed(p, cfg, apex, &mut ())
+}
+
+/// [`walking_step`], showing every piece and event to `observer`.
+pub fn walking_step_observed<O: StepObserver>(
+    p: &Params,
+    cfg: &SolverConfig,
+    apex: WalkingApex,
+    observer: &mut O,
+) -> Result<WalkingStep, StepFailure> {
     let start = walking_start(p, apex).map_err(StepFailure::InvalidApex)?;
     let contacts = Contacts::single(Leg::Left, 0.0);
     let mut h = Hybrid::new(*p, *cfg, start, contacts, Some(EventKind::Apex));
     let mut monitor = StepMonitor::new(StepKind::Walking { stance: Leg::Left });
-    let e = run_step(p, &mut h, &mut monitor)?;
+    let e = run_step(p, &mut h, &mut monitor, observer)?;
     let (Some(touchdown), Some(takeoff)) = (monitor.touchdown, monitor.takeoff) else {
         unreachable!("a walking step ends after a touchdown and a takeoff");
     };
@@ -325,11 +350,21 @@ pub fn walking_step(
 
 /// One running step from a flight apex at height `y` (appendix d).
 pub fn running_step(p: &Params, cfg: &SolverConfig, y: f64) -> Result<RunningStep, StepFailure> {
+    running_step_observed(p, cfg, y, &mut ())
+}
+
+/// [`running_step`], showing every piece and event to `observer`.
+pub fn running_step_observed<O: StepObserver>(
+    p: &Params,
+    cfg: &SolverConfig,
+    y: f64,
+    observer: &mut O,
+) -> Result<RunningStep, StepFailure> {
     let start = running_start(p, y).map_err(StepFailure::InvalidApex)?;
     let contacts = Contacts::flight(Leg::Right);
     let mut h = Hybrid::new(*p, *cfg, start, contacts, Some(EventKind::Apex));
     let mut monitor = StepMonitor::new(StepKind::Running);
-    let e = run_step(p, &mut h, &mut monitor)?;
+    let e = run_step(p, &mut h, &mut monitor, observer)?;
     let (Some(touchdown), Some(takeoff)) = (monitor.touchdown, monitor.takeoff) else {
         unreachable!("a running step ends after a touchdown and a takeoff");
     };

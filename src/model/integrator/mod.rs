@@ -21,6 +21,7 @@
 
 mod dop853_tableau;
 mod dopri5_tableau;
+pub mod fixed_step;
 
 use serde::{Deserialize, Serialize};
 use std::fmt;

@@ -1,0 +1,260 @@
+//! Exact derivatives of the apex return maps (appendix b, d): the
+//! variational equations carried along the step, a saltation matrix at each
+//! touchdown and takeoff, and the projection onto the apex section.
+//!
+//! The derivation is in `docs/jacobian.md`. In short, with the extended
+//! state z = (x, y, vx, vy, x_fL, x_fR) (the feet are states with zero
+//! derivative, set by the touchdown resets) and W = ∂z/∂u for the map's
+//! inputs u:
+//!
+//! - **Start.** Walking u = (Δx, y): z0 = (Δx, y, vx(Δx, y), 0, 0, ·) with
+//!   vx from Es (appendix b), so ∂vx/∂Δx = (k/m)(l0 − l)(Δx/l)/vx and
+//!   ∂vx/∂y = ((k/m)(l0 − l)(y/l) − g)/vx, l = sqrt(Δx² + y²). Running
+//!   u = y: ∂vx/∂y = −g/vx.
+//! - **Flow.** W' = A(z) W: the velocity rows copy, and each stance leg with
+//!   d = (x − x_f, y), l = |d| adds M (W_x − W_f, W_y) to the acceleration
+//!   rows, M = (k/m)[(l0/l − 1) I − (l0/l³) d dᵀ] (appendix a).
+//! - **Events.** At a guard g = 0 with reset R, W⁺ = DR W + (f⁺ − DR f⁻)
+//!   (∇g·W)/(∇g·f⁻). Touchdown of leg i (g = y − l0 sin α0): R sets
+//!   x_fi = x + l0 cos α0, so W_fi⁺ = W_x − vx W_y/vy; the mechanical rows
+//!   gain (f⁺ − f⁻)(W_y/vy), which is zero up to rounding because the new
+//!   leg lands at its rest length. Takeoff of leg i (g = |d|² − l0²): the
+//!   mechanical rows gain (f⁺ − f⁻)(∇g·W)/(∇g·f⁻), again zero up to
+//!   rounding. Apex and turn-back marks change nothing.
+//! - **Section.** At the final apex (h = vy = 0), W_sec = W − f W_vy/f_vy.
+//!   Outputs: Δx' = x − x_f(new stance leg), y'.
+//!
+//! The flow's variational equations are integrated with the same
+//! Runge–Kutta tableau and the same steps as the trajectory
+//! ([`super::integrator::fixed_step`]), so the result is the derivative of
+//! the computed map, without a difference step.
+
+use super::dynamics::{derivative, Feet, Leg};
+use super::events::{Contacts, EventKind};
+use super::hybrid::{EventRecord, Piece, SolverConfig};
+use super::integrator::fixed_step::rk_step;
+use super::integrator::{Method, Vec4};
+use super::linalg::Mat2;
+use super::params::Params;
+use super::step::{
+    running_start, running_step_observed, walking_start, walking_step_observed, RunningStep,
+    StepFailure, StepObserver, WalkingApex, WalkingStep,
+};
+
+/// The derivative of the extended state with respect to one input.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Column {
+    /// ∂(x, y, vx, vy)/∂u.
+    z: Vec4,
+    /// ∂(x_fL, x_fR)/∂u.
+    feet: [f64; 2],
+}
+
+/// Number of inputs carried (walking: Δx and y; running uses the first).
+const INPUTS: usize = 2;
+
+/// The augmented state of one piece: `[x, y, vx, vy, W_0 (4), W_1 (4)]`.
+type Augmented = [f64; 4 + 4 * INPUTS];
+
+/// The variational equations, followed piece by piece and event by event.
+struct Tangent {
+    params: Params,
+    method: Method,
+    cols: [Column; INPUTS],
+    /// The contacts of the last piece (before the next event).
+    contacts: Contacts,
+}
+
+impl Tangent {
+    fn new(params: Params, method: Method, contacts: Contacts, cols: [Column; INPUTS]) -> Tangent {
+        Tangent {
+            params,
+            method,
+            cols,
+            contacts,
+        }
+    }
+
+    /// The right-hand side of state and variational equations under `feet`.
+    fn rhs(&self, feet: &Feet, y: &Augmented) -> Augmented {
+        let p = &self.params;
+        let s = [y[0], y[1], y[2], y[3]];
+        let ds = derivative(p, feet, &s);
+        let mut out = [0.0; 4 + 4 * INPUTS];
+        out[..4].copy_from_slice(&ds);
+        // M of each stance leg: (k/m)[(l0/l − 1) I − (l0/l³) d dᵀ].
+        let k_per_m = p.stiffness() / p.mass();
+        let l0 = p.leg_length();
+        let mut legs = [(0.0, 0.0, 0.0, 0.0); 2];
+        for (leg, foot) in legs.iter_mut().zip(feet) {
+            if let Some(f) = foot {
+                let (dx, dy) = (s[0] - f, s[1]);
+                let l = dx.hypot(dy);
+                *leg = (dx, dy, k_per_m * (l0 / l - 1.0), k_per_m * l0 / (l * l * l));
+            }
+        }
+        for (j, col) in self.cols.iter().enumerate() {
+            let w = &y[4 + 4 * j..8 + 4 * j];
+            let (mut ax, mut ay) = (0.0, 0.0);
+            for (i, (leg, foot)) in legs.iter().zip(feet).enumerate() {
+                if foot.is_some() {
+                    let (dx, dy, c, q) = *leg;
+                    let (ux, uy) = (w[0] - col.feet[i], w[1]);
+                    let ddu = q * (dx * ux + dy * uy);
+                    ax += c * ux - ddu * dx;
+                    ay += c * uy - ddu * dy;
+                }
+            }
+            out[4 + 4 * j] = w[2];
+            out[5 + 4 * j] = w[3];
+            out[6 + 4 * j] = ax;
+            out[7 + 4 * j] = ay;
+        }
+        out
+    }
+
+    /// The derivative of the 4-state's vector field under `feet`, as the
+    /// extended field (the feet do not move).
+    fn field(&self, feet: &Feet, s: &Vec4) -> Vec4 {
+        derivative(&self.params, feet, s)
+    }
+
+    /// W on the apex section through `e` (vy = 0): W − f W_vy / f_vy.
+    fn on_section(&self, e: &EventRecord) -> [Column; INPUTS] {
+        let s = e.state.to_array();
+        let f = self.field(&e.contacts.feet, &s);
+        let mut cols = self.cols;
+        for col in &mut cols {
+            let r = col.z[3] / f[3];
+            for (z, fi) in col.z.iter_mut().zip(f) {
+                *z -= fi * r;
+            }
+        }
+        cols
+    }
+}
+
+impl StepObserver for Tangent {
+    fn piece(&mut self, piece: &Piece) {
+        // The piece is one integrator step, or its part before an event.
+        let span = &piece.span;
+        let h = if piece.t_end == span.t1() {
+            span.h
+        } else {
+            piece.t_end - piece.t_start
+        };
+        self.contacts = piece.contacts;
+        if h <= 0.0 {
+            return;
+        }
+        let mut y0 = [0.0; 4 + 4 * INPUTS];
+        y0[..4].copy_from_slice(&span.y0);
+        for (j, col) in self.cols.iter().enumerate() {
+            y0[4 + 4 * j..8 + 4 * j].copy_from_slice(&col.z);
+        }
+        let feet = piece.contacts.feet;
+        let y1 = rk_step(self.method, &|y: &Augmented| self.rhs(&feet, y), &y0, h);
+        for (j, col) in self.cols.iter_mut().enumerate() {
+            col.z.copy_from_slice(&y1[4 + 4 * j..8 + 4 * j]);
+        }
+    }
+
+    fn event(&mut self, e: &EventRecord) {
+        let before = self.contacts;
+        let after = e.contacts;
+        let s = e.state.to_array();
+        let f_minus = self.field(&before.feet, &s);
+        let f_plus = self.field(&after.feet, &s);
+        let jump = |col: &mut Column, r: f64| {
+            for ((z, fp), fm) in col.z.iter_mut().zip(f_plus).zip(f_minus) {
+                *z += (fp - fm) * r;
+            }
+        };
+        match e.kind {
+            // g = y − y_TD, ∇g·f⁻ = vy; the reset plants x_f = x + l0 cos α0.
+            EventKind::Touchdown(leg) => {
+                for col in &mut self.cols {
+                    let r = col.z[1] / f_minus[1];
+                    col.feet[leg.index()] = col.z[0] - f_minus[0] * r;
+                    jump(col, r);
+                }
+            }
+            // g = (x − x_f)² + y² − l0²; the foot does not move (∂x_f/∂t = 0).
+            EventKind::Takeoff(leg) => {
+                let foot = before.foot(leg).unwrap_or(0.0);
+                let dx = s[0] - foot;
+                let g_dot = 2.0 * (dx * f_minus[0] + s[1] * f_minus[1]);
+                for col in &mut self.cols {
+                    let g_w = 2.0 * (dx * (col.z[0] - col.feet[leg.index()]) + s[1] * col.z[1]);
+                    jump(col, g_w / g_dot);
+                    col.feet[leg.index()] = 0.0;
+                }
+            }
+            // Marks and the terminal event: identity reset, the same field.
+            EventKind::Apex | EventKind::TurnBack | EventKind::Ground => {}
+        }
+        self.contacts = after;
+    }
+}
+
+/// The start columns of a walking apex (Δx, y): ∂z0/∂Δx and ∂z0/∂y.
+fn walking_columns(p: &Params, apex: WalkingApex, vx: f64) -> [Column; INPUTS] {
+    let l = apex.dx.hypot(apex.y);
+    let k_per_m = p.stiffness() / p.mass();
+    let spring = k_per_m * (p.leg_length() - l);
+    let dvx_ddx = spring * apex.dx / l / vx;
+    let dvx_dy = (spring * apex.y / l - p.gravity()) / vx;
+    [
+        Column {
+            z: [1.0, 0.0, dvx_ddx, 0.0],
+            feet: [0.0; 2],
+        },
+        Column {
+            z: [0.0, 1.0, dvx_dy, 0.0],
+            feet: [0.0; 2],
+        },
+    ]
+}
+
+/// One walking step from `apex` with the exact Jacobian of the walking
+/// return map `R: (Δx, y) → (Δx, y)` there (rows Δx', y'; columns Δx, y).
+pub fn walking_step_jacobian(
+    p: &Params,
+    cfg: &SolverConfig,
+    apex: WalkingApex,
+) -> Result<(WalkingStep, Mat2), StepFailure> {
+    let start = walking_start(p, apex).map_err(StepFailure::InvalidApex)?;
+    let cols = walking_columns(p, apex, start.vel.x);
+    let mut tangent = Tangent::new(*p, cfg.method, Contacts::single(Leg::Left, 0.0), cols);
+    let step = walking_step_observed(p, cfg, apex, &mut tangent)?;
+    let sec = tangent.on_section(&step.apex_event);
+    let right = Leg::Right.index();
+    let mut jac = [[0.0; 2]; 2];
+    for (c, col) in sec.iter().enumerate() {
+        jac[0][c] = col.z[0] - col.feet[right];
+        jac[1][c] = col.z[1];
+    }
+    Ok((step, jac))
+}
+
+/// One running step from a flight apex at height `y` with the exact
+/// derivative dR/dy of the running return map there.
+pub fn running_step_derivative(
+    p: &Params,
+    cfg: &SolverConfig,
+    y: f64,
+) -> Result<(RunningStep, f64), StepFailure> {
+    let start = running_start(p, y).map_err(StepFailure::InvalidApex)?;
+    let dvx_dy = -p.gravity() / start.vel.x;
+    let cols = [
+        Column {
+            z: [0.0, 1.0, dvx_dy, 0.0],
+            feet: [0.0; 2],
+        },
+        Column::default(),
+    ];
+    let mut tangent = Tangent::new(*p, cfg.method, Contacts::flight(Leg::Right), cols);
+    let step = running_step_observed(p, cfg, y, &mut tangent)?;
+    let sec = tangent.on_section(&step.apex_event);
+    Ok((step, sec[0].z[1]))
+}

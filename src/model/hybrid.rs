@@ -1,6 +1,6 @@
 //! The event-driven integrator of the hybrid system.
 //!
-//! [`Hybrid`] integrates the continuous dynamics with [`Dopri5`] and, after
+//! [`Hybrid`] integrates the continuous dynamics with [`Method`] (DOP853 by default) and, after
 //! each accepted step, looks for guard crossings of the armed events (those
 //! with an entry in [`transition`]) on the step's dense output. The earliest
 //! crossing is located by a bracketing root finder (Illinois) to

@@ -2,13 +2,60 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::{Command, Output};
+use bslip::model::hybrid::SolverConfig;
+use bslip::model::params::{ParamSpec, Params};
+use bslip::model::scan::MAX_CELLS;
+use bslip::model::step::{running_step, walking_step, WalkingApex};
+use std::io::Read;
+use std::process::{Command, Output, Stdio};
+use std::thread;
+use std::time::{Duration, Instant};
+
+/// How long a command that must fail at once (a usage error) may take
+/// before the test kills it and fails: not a performance bar, a hang guard.
+const QUICK: Duration = Duration::from_secs(5);
+/// The same guard for the commands that compute (each takes well under a second).
+const SLOW: Duration = Duration::from_secs(120);
+
+/// Runs the binary; kills it and fails the test if it has not returned
+/// within `limit`.
+fn bslip_within(args: &[&str], limit: Duration) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_bslip"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("bslip runs");
+    let drain = |mut r: Box<dyn Read + Send>| {
+        thread::spawn(move || {
+            let mut v = Vec::new();
+            r.read_to_end(&mut v).map(|_| v)
+        })
+    };
+    let stdout = drain(Box::new(child.stdout.take().expect("piped")));
+    let stderr = drain(Box::new(child.stderr.take().expect("piped")));
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("bslip {args:?} did not return within {limit:?}: killed");
+        }
+        thread::sleep(Duration::from_millis(5));
+    };
+    Output {
+        status,
+        stdout: stdout.join().expect("reader").expect("stdout"),
+        stderr: stderr.join().expect("reader").expect("stderr"),
+    }
+}
 
 fn bslip(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bslip"))
-        .args(args)
-        .output()
-        .expect("bslip runs")
+    bslip_within(args, SLOW)
 }
 
 const A: [&str; 6] = ["--alpha", "69", "--k", "14000", "--energy", "816"];
@@ -20,6 +67,39 @@ fn with(base: &[&str], extra: &[&str]) -> Vec<String> {
 fn run(args: Vec<String>) -> Output {
     let refs: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
     bslip(&refs)
+}
+
+/// `base` with each `--flag value` pair of `extra` replacing the flag's
+/// value in `base`, or appended.
+fn set<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+    let mut v = base.to_vec();
+    for pair in extra.chunks(2) {
+        match v.iter().position(|x| *x == pair[0]) {
+            Some(i) if pair.len() == 2 => v[i + 1] = pair[1],
+            _ => v.extend(pair),
+        }
+    }
+    v
+}
+
+/// Asserts a usage error: exit 2, nothing on stdout, one line on stderr that
+/// contains every needle and no number longer than 25 characters. Returns the line.
+fn assert_usage_error(out: &Output, args: &[&str], needles: &[&str]) -> String {
+    let err = String::from_utf8(out.stderr.clone()).expect("utf-8");
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty(), "{args:?}: stdout not empty");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.starts_with("error: "), "{args:?}: {err}");
+    for needle in needles {
+        assert!(err.contains(needle), "{args:?}: {err} lacks {needle:?}");
+    }
+    let is_num = |c: char| c.is_ascii_digit() || ".eE+-".contains(c);
+    for token in err.split(|c: char| !is_num(c)) {
+        if token.chars().any(|c| c.is_ascii_digit()) {
+            assert!(token.len() <= 25, "{args:?}: number {token} in {err}");
+        }
+    }
+    err
 }
 
 #[test]
@@ -168,7 +248,7 @@ fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
                 "--mass",
                 "0",
             ],
-            "mass > 0 kg",
+            "1e-6 <= mass <= 1e6 kg",
         ),
         (
             &[
@@ -186,16 +266,11 @@ fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
         ),
     ];
     for (args, needle) in cases {
-        let out = bslip(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
-        assert!(out.stdout.is_empty());
+        assert_usage_error(&bslip_within(args, QUICK), args, &[needle]);
     }
     // A missing argument is a usage error too.
-    let out = bslip(&["fixed-points", "--alpha", "69"]);
-    assert_eq!(out.status.code(), Some(2));
+    let args = ["fixed-points", "--alpha", "69"];
+    assert_usage_error(&bslip_within(&args, QUICK), &args, &["--k", "--energy"]);
 }
 
 #[test]
@@ -260,4 +335,379 @@ fn pattern_csv_has_named_columns_with_units() {
     assert!(String::from_utf8(out.stderr)
         .unwrap()
         .contains("no stable walking fixed point"));
+}
+
+/// The `"key": number` tokens of a JSON text, as printed.
+fn printed(text: &str, key: &str, value: f64) -> String {
+    let token = serde_json::to_string(&value).unwrap();
+    assert!(
+        text.contains(&format!("\"{key}\": {token}")),
+        "{key} = {token} is not printed as such"
+    );
+    token
+}
+
+#[test]
+fn every_printed_fixed_point_is_accepted_back_by_step() {
+    let cfg = SolverConfig::default();
+    let sets: [(&str, &str, &str, &str); 4] = [
+        ("69", "14000", "816", "walking"),   // A: dx 1.1e-10 and -0.054
+        ("73", "14000", "816", "walking"),   // B: dx -7.8e-12
+        ("76.5", "20000", "816", "walking"), // C
+        ("68", "20000", "1785", "running"),  // running: y only
+    ];
+    let (mut negative, mut exponent, mut points) = (0, 0, 0);
+    for (alpha, k, energy, gait) in sets {
+        let base = [
+            "--alpha", alpha, "--k", k, "--energy", energy, "--gait", gait,
+        ];
+        let out = run(with(&["fixed-points"], &[&base[..], &["--json"]].concat()));
+        assert!(out.status.success(), "{out:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let p = Params::new(ParamSpec::new(
+            alpha.parse().unwrap(),
+            k.parse().unwrap(),
+            energy.parse().unwrap(),
+        ))
+        .unwrap();
+        for fp in v["fixed_points"].as_array().unwrap() {
+            points += 1;
+            let y = fp["y"].as_f64().unwrap();
+            let residual = fp["residual"].as_f64().unwrap();
+            let y_text = printed(&text, "y", y);
+            let dx = fp["dx"].as_f64();
+            let mut args = with(&["step"], &base);
+            if let Some(dx) = dx {
+                let dx_text = printed(&text, "dx", dx);
+                negative += usize::from(dx_text.starts_with('-'));
+                exponent += usize::from(dx_text.contains('e'));
+                args.extend(["--dx".to_string(), dx_text]);
+            }
+            args.extend(["--y".to_string(), y_text, "--json".to_string()]);
+            let out = run(args.clone());
+            assert!(out.status.success(), "{args:?}: {out:?}");
+            let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            assert_eq!(s["ok"], true, "{args:?}");
+            // The CLI parsed the printed numbers to the very same f64.
+            assert_eq!(s["apex"]["y"].as_f64().unwrap().to_bits(), y.to_bits());
+            let next_y = s["step"]["next_apex"]["y"].as_f64().unwrap();
+            let (next, start, lib) = match dx {
+                Some(dx) => {
+                    assert_eq!(s["apex"]["dx"].as_f64().unwrap().to_bits(), dx.to_bits());
+                    let next_dx = s["step"]["next_apex"]["dx"].as_f64().unwrap();
+                    let lib = walking_step(&p, &cfg, WalkingApex { dx, y }).unwrap().apex;
+                    ([next_dx, next_y], [dx, y], [lib.dx, lib.y])
+                }
+                None => {
+                    let lib = running_step(&p, &cfg, y).unwrap().y;
+                    ([0.0, next_y], [0.0, y], [0.0, lib])
+                }
+            };
+            // Bit-identical to the step from the original numbers …
+            assert_eq!(next.map(f64::to_bits), lib.map(f64::to_bits), "{args:?}");
+            // … and a fixed point: the next apex is the input to within its residual.
+            let moved = (next[0] - start[0]).hypot(next[1] - start[1]);
+            assert!(
+                moved <= residual * (1.0 + 1e-6) + 1e-15,
+                "{args:?}: moved {moved:e}, residual {residual:e}"
+            );
+        }
+    }
+    assert!(points >= 6, "{points} fixed points");
+    assert!(
+        negative >= 2 && exponent >= 2,
+        "{negative} negative, {exponent} in exponent form"
+    );
+    // The form of the issue: a negative number in exponent form.
+    let args = with(
+        &["step"],
+        &[&A[..], &["--dx", "-1.5e-9", "--y", "0.97", "--json"]].concat(),
+    );
+    let out = run(args);
+    assert!(out.status.success(), "{out:?}");
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        s["apex"]["dx"].as_f64().unwrap().to_bits(),
+        (-1.5e-9f64).to_bits()
+    );
+    let lib = walking_step(
+        &Params::paper(69.0, 14_000.0, 816.0).unwrap(),
+        &cfg,
+        WalkingApex {
+            dx: -1.5e-9,
+            y: 0.97,
+        },
+    )
+    .unwrap();
+    assert_eq!(
+        s["step"]["next_apex"]["dx"].as_f64().unwrap().to_bits(),
+        lib.apex.dx.to_bits()
+    );
+}
+
+#[test]
+fn parameters_that_used_to_hang_or_print_nan_are_quick_usage_errors() {
+    // sqrt(l0/g) overflowed to infinity (the step time limit with it) and the
+    // commands never returned; m = 1e-308 printed k^ = inf.
+    let bodies: [(&[&str], &[&str]); 6] = [
+        (
+            &["--gravity", "5e-309"],
+            &["--gravity 5e-309", "1e-3 <= sqrt(l0/g) <= 1e6 s"],
+        ),
+        (
+            &["--leg-length", "1e10", "--gravity", "1e-300"],
+            &["--leg-length 1e10", "1e-6 <= leg-length <= 1e6 m"],
+        ),
+        (
+            &["--leg-length", "1e5", "--gravity", "1e-300"],
+            &["--leg-length 1e5", "--gravity 1e-300", "sqrt(l0/g)"],
+        ),
+        (
+            &["--mass", "1e-308"],
+            &["--mass 1e-308", "1e-6 <= mass <= 1e6 kg"],
+        ),
+        (&["--gravity", "1e300"], &["--gravity 1e300", "sqrt(l0/g)"]),
+        (
+            &["--k", "1e300"],
+            &["--k 1e300", "1e-6 <= k l0/(m g) <= 1e6"],
+        ),
+    ];
+    let point = ["--alpha", "69", "--k", "14000", "--energy", "816"];
+    for (body, needles) in bodies {
+        for command in [
+            &["fixed-points"][..],
+            &["fixed-points", "--json"],
+            &["step", "--dx", "0", "--y", "0.97"],
+            &["pattern"],
+            &["scan"],
+        ] {
+            let args = set(&[command, &point[..]].concat(), body);
+            assert_usage_error(&bslip_within(&args, QUICK), &args, needles);
+        }
+    }
+    // At the accepted extremes everything printed is a finite number.
+    let out = bslip(&[
+        "fixed-points",
+        "--alpha",
+        "69",
+        "--k",
+        "0.01",
+        "--energy",
+        "0.001",
+        "--mass",
+        "1e-6",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{out:?}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["k_hat", "energy_hat", "mass", "gravity"] {
+        assert!(
+            v["params"][key].as_f64().is_some_and(f64::is_finite),
+            "{key}: {v}"
+        );
+    }
+}
+
+#[test]
+fn hostile_arguments_give_one_line_naming_the_flag_and_range() {
+    let alpha = "0 < alpha < 90 deg";
+    // fixed-points at A with `extra` flags replacing or adding to A's.
+    let pt = |extra: &[&'static str]| {
+        set(
+            &[
+                "fixed-points",
+                "--alpha",
+                "69",
+                "--k",
+                "14000",
+                "--energy",
+                "816",
+            ],
+            extra,
+        )
+    };
+    let with_alpha = |a: &'static str| -> Vec<&'static str> {
+        vec![
+            "fixed-points",
+            "--alpha",
+            a,
+            "--k",
+            "14000",
+            "--energy",
+            "816",
+        ]
+    };
+    let step = |extra: &[&'static str]| -> Vec<&'static str> {
+        let mut v = vec!["step", "--alpha", "69", "--k", "14000", "--energy", "816"];
+        v.extend(extra);
+        v
+    };
+    let scan = |extra: &[&'static str]| -> Vec<&'static str> {
+        let mut v = vec!["scan", "--energy", "816"];
+        v.extend(extra);
+        v
+    };
+    let cap = MAX_CELLS.to_string();
+    let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (with_alpha("-inf"), vec!["--alpha", alpha]),
+        (with_alpha("inf"), vec!["--alpha", alpha]),
+        (with_alpha("NaN"), vec!["--alpha", alpha]),
+        (with_alpha(""), vec!["--alpha", alpha]),
+        (with_alpha("1e309"), vec!["--alpha", alpha]),
+        (with_alpha("1e308"), vec!["--alpha 1e308", alpha]),
+        (with_alpha("-1"), vec!["--alpha -1", alpha]),
+        (
+            with_alpha("1234567890123456789012345678901234567890"),
+            vec!["--alpha", alpha],
+        ),
+        (
+            vec![
+                "fixed-points",
+                "--alpha=",
+                "--k",
+                "14000",
+                "--energy",
+                "816",
+            ],
+            vec!["--alpha", alpha],
+        ),
+        (pt(&["--k", "-1e308"]), vec!["--k", "k > 0 N/m"]),
+        (pt(&["--energy", "nan"]), vec!["--energy", "energy > 0 J"]),
+        (
+            pt(&["--mass", "1e308"]),
+            vec!["--mass 1e308", "mass <= 1e6 kg"],
+        ),
+        (pt(&["--gravity", "-inf"]), vec!["--gravity", "gravity > 0"]),
+        (
+            pt(&["--energy", "1e-300"]),
+            vec!["--energy 1e-300", "1e-6 <= Es/(m g l0) <= 1e6"],
+        ),
+        (
+            pt(&["--gait", "hopping"]),
+            vec!["--gait", "walking, running"],
+        ),
+        (step(&["--dx", "0", "--y", "-1"]), vec!["--y", "y_TD"]),
+        (
+            step(&["--dx", "-inf", "--y", "0.97"]),
+            vec!["--dx", "finite"],
+        ),
+        (step(&["--dx", "", "--y", "0.97"]), vec!["--dx", "finite"]),
+        (
+            step(&["--dx", "0.5", "--y", "0.99"]),
+            vec!["--dx 0.5", "dx^2 + y^2 <= l0^2"],
+        ),
+        (step(&["--y", "0.97"]), vec!["--dx", "finite"]),
+        (step(&["--dx", "0"]), vec!["--y", "y_TD"]),
+        (
+            step(&["--gait", "running", "--y", "5"]),
+            vec!["--y 5", "--energy"],
+        ),
+        (
+            vec![
+                "pattern",
+                "--alpha",
+                "69",
+                "--k",
+                "14000",
+                "--energy",
+                "816",
+                "--samples",
+                "-1",
+            ],
+            vec!["--samples", "2 <= samples <= 100000"],
+        ),
+        (
+            vec![
+                "pattern",
+                "--alpha",
+                "69",
+                "--k",
+                "14000",
+                "--energy",
+                "816",
+                "--samples",
+                "1e9",
+            ],
+            vec!["--samples", "2 <= samples <= 100000"],
+        ),
+        (
+            scan(&["--alpha", "-inf", "--k", "14000"]),
+            vec!["--alpha", alpha],
+        ),
+        (
+            scan(&["--alpha", "60:80:-1", "--k", "14000"]),
+            vec!["--alpha", alpha],
+        ),
+        (
+            scan(&["--alpha", "60", "--k", "1e309"]),
+            vec!["--k", "k > 0 N/m"],
+        ),
+        (
+            scan(&["--alpha", "60", "--k", "5000:1e12:1e11"]),
+            vec!["--k", "1e-6 <= k l0/(m g) <= 1e6"],
+        ),
+        (
+            scan(&["--alpha", "60", "--k", "5000", "--gravity", "5e-309"]),
+            vec!["--gravity 5e-309", "sqrt(l0/g)"],
+        ),
+        (
+            scan(&["--alpha", "60:80:0.01", "--k", "5000:30000:12.51"]),
+            vec!["--alpha", "--k", &cap],
+        ),
+        (
+            vec!["figure", "4b", "--out", "x.svg", "--size", "-1:5"],
+            vec!["--size", "100 <= W, H <= 10000 px"],
+        ),
+        (
+            vec!["figure", "4b", "--out", "x.svg", "--alpha", "-inf"],
+            vec!["--alpha", alpha],
+        ),
+        (vec!["figure", "3"], vec!["--out"]),
+        (
+            vec!["fixed-points"],
+            vec!["--alpha", alpha, "--k", "--energy"],
+        ),
+        (
+            vec!["fixed-points", "--alpha", "69"],
+            vec!["--k", "k > 0 N/m", "--energy"],
+        ),
+        (vec![], vec!["fixed-points", "step", "scan"]),
+    ];
+    for (args, needles) in &cases {
+        let out = bslip_within(args, QUICK);
+        assert_usage_error(&out, args, needles);
+    }
+}
+
+#[test]
+fn a_scan_over_the_cell_cap_is_refused_naming_the_cap() {
+    // 501 × 501 = 251001 cells, just over the cap; each axis is fine alone.
+    let args = [
+        "scan",
+        "--energy",
+        "816",
+        "--alpha",
+        "60:80:0.04",
+        "--k",
+        "5000:30000:50",
+        "--json",
+    ];
+    let err = assert_usage_error(
+        &bslip_within(&args, QUICK),
+        &args,
+        &["251001 cells", &format!("at most {MAX_CELLS} cells")],
+    );
+    assert!(MAX_CELLS < 251_001, "{err}");
+    // The issue's grid: 2001 × 1999 cells.
+    let args = [
+        "scan",
+        "--energy",
+        "816",
+        "--alpha",
+        "60:80:0.01",
+        "--k",
+        "5000:30000:12.51",
+    ];
+    assert_usage_error(&bslip_within(&args, QUICK), &args, &["3999999 cells"]);
 }

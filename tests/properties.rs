@@ -7,7 +7,7 @@ use bslip::model::dynamics::leg_length;
 use bslip::model::fixed_points::{find_running, find_walking, SearchConfig};
 use bslip::model::hybrid::SolverConfig;
 use bslip::model::params::{ParamSpec, Params};
-use bslip::model::step::{running_step, walking_step, StepFailure, WalkingApex};
+use bslip::model::step::{running_step, walking_step, StepFailure, WalkingApex, STEP_TIME_LIMIT};
 use proptest::prelude::*;
 
 fn any_f64() -> impl Strategy<Value = f64> {
@@ -26,6 +26,35 @@ fn params() -> impl Strategy<Value = Params> {
         .prop_map(|(a, k, e)| Params::paper(a, k, e).unwrap())
 }
 
+/// A failed step's code and text name what failed (the table of
+/// `StepFailure::code` and its messages), and its time lies within the step.
+fn check_failure(f: &StepFailure, p: &Params) -> Result<(), TestCaseError> {
+    let limit = STEP_TIME_LIMIT * p.time_scale();
+    let (code, words, time) = match *f {
+        StepFailure::InvalidApex(_) => ("invalid_apex", "invalid", None),
+        StepFailure::TurnedBack { time } => ("turned_back", "turned backward", Some(time)),
+        StepFailure::TookOff { time } => ("took_off", "took off", Some(time)),
+        StepFailure::Fell { time, .. } => ("fell", "fell", Some(time)),
+        StepFailure::LeadingLegLifted { time } => ("leading_leg_lifted", "leading leg", Some(time)),
+        StepFailure::DoubleSupport { time } => ("double_support", "second leg", Some(time)),
+        StepFailure::NoApex { limit: l } => ("no_apex", "no apex", Some(l)),
+        StepFailure::Numerical(_) => ("numerical", "", None),
+    };
+    prop_assert_eq!(f.code(), code);
+    let text = f.to_string();
+    prop_assert!(text.contains(words), "{:?}: {}", f, text);
+    if let Some(t) = time {
+        prop_assert!(
+            t > 0.0 && t <= limit * (1.0 + 1e-12),
+            "{:?}: t = {} beyond {}",
+            f,
+            t,
+            limit
+        );
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, .. ProptestConfig::default() })]
 
@@ -34,11 +63,28 @@ proptest! {
         a in any_f64(), k in any_f64(), e in any_f64(), m in any_f64()
     ) {
         let spec = ParamSpec { alpha0_deg: a, stiffness: k, energy: e, mass: m, leg_length: 1.0, gravity: 9.81 };
-        let valid = a.is_finite() && a > 0.0 && a < 90.0 && k.is_finite() && k > 0.0
-            && e.is_finite() && e > 0.0 && m.is_finite() && m > 0.0;
+        // The ranges as documented, written out independently of params.rs.
+        let in_range = |v: f64, lo: f64, hi: f64| v.is_finite() && lo <= v && v <= hi;
+        let inputs_valid = a.is_finite() && a > 0.0 && a < 90.0 && k.is_finite() && k > 0.0
+            && e.is_finite() && e > 0.0 && in_range(m, 1e-6, 1e6);
+        let valid = inputs_valid
+            && in_range(k / (m * 9.81), 1e-6, 1e6)
+            && in_range(e / (m * 9.81), 1e-6, 1e6);
         match Params::new(spec) {
-            Ok(p) => { prop_assert!(valid); prop_assert!(p.k_hat().is_finite() && p.energy_hat().is_finite()); }
-            Err(err) => { prop_assert!(!valid); prop_assert!(err.to_string().contains(err.name.allowed())); }
+            Ok(p) => {
+                prop_assert!(valid);
+                prop_assert!(p.k_hat().is_finite() && p.energy_hat().is_finite() && p.time_scale().is_finite());
+            }
+            Err(err) => {
+                prop_assert!(!valid);
+                // Inputs are checked before the quantities derived from them.
+                prop_assert_eq!(err.name.is_derived(), inputs_valid, "{}", err);
+                let text = err.to_string();
+                prop_assert!(text.contains(err.name.allowed()), "{}", text);
+                for input in err.name.inputs() {
+                    prop_assert!(text.contains(input.as_str()), "{}", text);
+                }
+            }
         }
     }
 
@@ -60,7 +106,16 @@ proptest! {
                 prop_assert!(s.touchdown.time < s.takeoff.time && s.takeoff.time < s.apex_event.time);
             }
             Err(StepFailure::Numerical(e)) => prop_assert!(false, "numerical failure {e}"),
-            Err(f) => prop_assert!(!f.to_string().is_empty()),
+            Err(f) => {
+                // The start is rejected exactly when it is not a valid walking apex.
+                let length = dx.hypot(y);
+                let spring = 0.5 * p.stiffness() * (p.leg_length() - length).max(0.0).powi(2);
+                let invalid = y < p.touchdown_height()
+                    || length > p.leg_length()
+                    || p.body_weight() * y + spring >= p.energy();
+                prop_assert_eq!(matches!(f, StepFailure::InvalidApex(_)), invalid, "{:?}", f);
+                check_failure(&f, &p)?;
+            }
         }
     }
 
@@ -75,7 +130,11 @@ proptest! {
                 prop_assert!(s.apex_event.state.vel.y.abs() < 1e-8);
             }
             Err(StepFailure::Numerical(e)) => prop_assert!(false, "numerical failure {e}"),
-            Err(_) => {}
+            Err(f) => {
+                let invalid = y < p.touchdown_height() || p.body_weight() * y >= p.energy();
+                prop_assert_eq!(matches!(f, StepFailure::InvalidApex(_)), invalid, "{:?}", f);
+                check_failure(&f, &p)?;
+            }
         }
     }
 }

@@ -45,7 +45,33 @@ impl ParamSpec {
     }
 }
 
-/// Which parameter was rejected.
+/// Smallest and largest body mass m (kg).
+pub const MASS_RANGE: (f64, f64) = (1e-6, 1e6);
+/// Smallest and largest leg rest length l0 (m).
+pub const LEG_LENGTH_RANGE: (f64, f64) = (1e-6, 1e6);
+/// Smallest and largest time scale sqrt(l0/g) (s).
+pub const TIME_SCALE_RANGE: (f64, f64) = (1e-3, 1e6);
+/// Smallest and largest dimensionless stiffness k̂ = k l0 / (m g).
+pub const K_HAT_RANGE: (f64, f64) = (1e-6, 1e6);
+/// Smallest and largest dimensionless energy Ês = Es / (m g l0).
+pub const ENERGY_HAT_RANGE: (f64, f64) = (1e-6, 1e6);
+
+/// Which parameter was rejected: one of the six inputs of a [`ParamSpec`],
+/// or a quantity the model derives from several of them ([`ParamName::inputs`]).
+///
+/// Why the derived quantities are bounded: the model integrates in SI units,
+/// so every number it computes is a dimensionless quantity of the gait
+/// (bounded by powers of k̂ and Ês) times a product of small powers of the
+/// unit scales m, l0 and sqrt(l0/g) (a speed is l0/sqrt(l0/g), an energy
+/// m g l0, a stiffness over mass k̂ g/l0, a step's time limit a multiple of
+/// sqrt(l0/g)). With m and l0 within 1e±6, sqrt(l0/g) within [1e-3, 1e6] s
+/// and k̂, Ês within 1e±6, all of them stay within about 1e±100 of one, far from
+/// f64 overflow (1.8e308) and the subnormals (2.2e-308): no step time limit,
+/// step size or energy becomes infinite, zero or NaN. Outside, they do: at
+/// g = 5e-309 m/s² sqrt(l0/g) is infinite and so was every step's time limit.
+/// Lower bound of the time scale: the event times are located to an absolute
+/// 1e-13 s, which at sqrt(l0/g) = 1e-6 s moves example A's eigenvalues by
+/// 6e-6; from 1e-3 s up they agree with l0 = 1 m, g = 9.81 m/s² to 1e-9.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ParamName {
     /// α0
@@ -60,10 +86,17 @@ pub enum ParamName {
     LegLength,
     /// g
     Gravity,
+    /// The time scale sqrt(l0/g), derived from l0 and g.
+    TimeScale,
+    /// The dimensionless stiffness k̂ = k l0 / (m g) (paper §3).
+    KHat,
+    /// The dimensionless energy Ês = Es / (m g l0) (paper §3).
+    EnergyHat,
 }
 
 impl ParamName {
-    /// The name as used by the CLI and the page.
+    /// The name: for an input as used by the CLI and the page, for a derived
+    /// quantity as in the JSON reports (`k_hat`, `energy_hat`, `time_scale`).
     pub fn as_str(self) -> &'static str {
         match self {
             ParamName::Alpha0 => "alpha",
@@ -72,6 +105,9 @@ impl ParamName {
             ParamName::Mass => "mass",
             ParamName::LegLength => "leg-length",
             ParamName::Gravity => "gravity",
+            ParamName::TimeScale => "time_scale",
+            ParamName::KHat => "k_hat",
+            ParamName::EnergyHat => "energy_hat",
         }
     }
 
@@ -81,31 +117,86 @@ impl ParamName {
             ParamName::Alpha0 => "0 < alpha < 90 deg",
             ParamName::Stiffness => "k > 0 N/m",
             ParamName::Energy => "energy > 0 J",
-            ParamName::Mass => "mass > 0 kg",
-            ParamName::LegLength => "leg-length > 0 m",
+            ParamName::Mass => "1e-6 <= mass <= 1e6 kg",
+            ParamName::LegLength => "1e-6 <= leg-length <= 1e6 m",
             ParamName::Gravity => "gravity > 0 m/s^2",
+            ParamName::TimeScale => "1e-3 <= sqrt(l0/g) <= 1e6 s",
+            ParamName::KHat => "1e-6 <= k l0/(m g) <= 1e6",
+            ParamName::EnergyHat => "1e-6 <= Es/(m g l0) <= 1e6",
         }
+    }
+
+    /// The inputs this quantity is computed from (an input: itself).
+    pub fn inputs(self) -> &'static [ParamName] {
+        use ParamName::*;
+        match self {
+            Alpha0 => &[Alpha0],
+            Stiffness => &[Stiffness],
+            Energy => &[Energy],
+            Mass => &[Mass],
+            LegLength => &[LegLength],
+            Gravity => &[Gravity],
+            TimeScale => &[LegLength, Gravity],
+            KHat => &[Stiffness, LegLength, Mass, Gravity],
+            EnergyHat => &[Energy, Mass, Gravity, LegLength],
+        }
+    }
+
+    /// Whether this is a derived quantity rather than an input.
+    pub fn is_derived(self) -> bool {
+        self.inputs() != [self]
+    }
+
+    /// The formula of a derived quantity in the inputs' symbols.
+    pub fn formula(self) -> Option<&'static str> {
+        match self {
+            ParamName::TimeScale => Some("sqrt(l0/g)"),
+            ParamName::KHat => Some("k l0/(m g)"),
+            ParamName::EnergyHat => Some("Es/(m g l0)"),
+            _ => None,
+        }
+    }
+}
+
+/// A number in a short form that parses back to the same `f64`: Rust's
+/// shortest round-trip digits, positional (`14000`, `0.97`) unless the
+/// exponent form is more than two characters shorter (`1e308`, `1.5e-9`,
+/// never 309 digits). At most 24 characters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Compact(pub f64);
+
+impl fmt::Display for Compact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let plain = format!("{}", self.0);
+        let exp = format!("{:e}", self.0);
+        f.write_str(if plain.len() <= exp.len() + 2 {
+            &plain
+        } else {
+            &exp
+        })
     }
 }
 
 /// A parameter outside its allowed range (or not a finite number).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ParamError {
-    /// The rejected parameter.
+    /// The rejected parameter (an input or a derived quantity).
     pub name: ParamName,
-    /// The value given.
+    /// The value given or derived.
     pub value: f64,
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "invalid {} = {}: allowed range is {}",
-            self.name.as_str(),
-            self.value,
-            self.name.allowed()
-        )
+        write!(f, "invalid {}", self.name.as_str())?;
+        if let Some(formula) = self.name.formula() {
+            let inputs: Vec<&str> = self.name.inputs().iter().map(|n| n.as_str()).collect();
+            write!(f, " = {formula}")?;
+            write!(f, " = {} (from {})", Compact(self.value), inputs.join(", "))?;
+        } else {
+            write!(f, " = {}", Compact(self.value))?;
+        }
+        write!(f, ": allowed range is {}", self.name.allowed())
     }
 }
 
@@ -120,23 +211,47 @@ pub struct Params {
     touchdown_offset: f64,
 }
 
+fn within((lo, hi): (f64, f64)) -> impl Fn(f64) -> bool {
+    move |v| (lo..=hi).contains(&v)
+}
+
 impl Params {
-    /// Validates `spec`: every value finite; m, l0, g, k, Es > 0; 0° < α0 < 90°.
+    /// Validates `spec`: every value finite; k, Es, g > 0; 0° < α0 < 90°;
+    /// m and l0 in [`MASS_RANGE`] and [`LEG_LENGTH_RANGE`]; then the derived
+    /// sqrt(l0/g), k̂ and Ês in [`TIME_SCALE_RANGE`], [`K_HAT_RANGE`] and
+    /// [`ENERGY_HAT_RANGE`] (see [`ParamName`] for why). The error names the
+    /// first bad one, inputs before derived quantities.
     pub fn new(spec: ParamSpec) -> Result<Params, ParamError> {
-        let checks = [
-            (
-                ParamName::Alpha0,
-                spec.alpha0_deg,
-                spec.alpha0_deg > 0.0 && spec.alpha0_deg < 90.0,
-            ),
-            (ParamName::Stiffness, spec.stiffness, spec.stiffness > 0.0),
-            (ParamName::Energy, spec.energy, spec.energy > 0.0),
-            (ParamName::Mass, spec.mass, spec.mass > 0.0),
-            (ParamName::LegLength, spec.leg_length, spec.leg_length > 0.0),
-            (ParamName::Gravity, spec.gravity, spec.gravity > 0.0),
+        let (a, k, e, m, l0, g) = (
+            spec.alpha0_deg,
+            spec.stiffness,
+            spec.energy,
+            spec.mass,
+            spec.leg_length,
+            spec.gravity,
+        );
+        let inputs = [
+            (ParamName::Alpha0, a, a > 0.0 && a < 90.0),
+            (ParamName::Stiffness, k, k > 0.0),
+            (ParamName::Energy, e, e > 0.0),
+            (ParamName::Mass, m, within(MASS_RANGE)(m)),
+            (ParamName::LegLength, l0, within(LEG_LENGTH_RANGE)(l0)),
+            (ParamName::Gravity, g, g > 0.0),
         ];
-        for (name, value, ok) in checks {
+        for (name, value, ok) in inputs {
             if !value.is_finite() || !ok {
+                return Err(ParamError { name, value });
+            }
+        }
+        // The same expressions as time_scale(), k_hat() and energy_hat().
+        let derived = [
+            (ParamName::TimeScale, (l0 / g).sqrt(), TIME_SCALE_RANGE),
+            (ParamName::KHat, k * l0 / (m * g), K_HAT_RANGE),
+            (ParamName::EnergyHat, e / (m * g * l0), ENERGY_HAT_RANGE),
+        ];
+        for (name, value, range) in derived {
+            // NaN and ±inf fail the range test too.
+            if !within(range)(value) {
                 return Err(ParamError { name, value });
             }
         }
@@ -227,7 +342,7 @@ mod tests {
     fn rejects_each_bad_field_by_name() {
         let good = ParamSpec::new(69.0, 14_000.0, 816.0);
         type Breaker = fn(&mut ParamSpec);
-        let cases: [(Breaker, ParamName); 12] = [
+        let cases: [(Breaker, ParamName); 28] = [
             (|s| s.alpha0_deg = 0.0, ParamName::Alpha0),
             (|s| s.alpha0_deg = 90.0, ParamName::Alpha0),
             (|s| s.alpha0_deg = f64::NAN, ParamName::Alpha0),
@@ -236,21 +351,140 @@ mod tests {
             (|s| s.energy = 0.0, ParamName::Energy),
             (|s| s.mass = 0.0, ParamName::Mass),
             (|s| s.mass = f64::NAN, ParamName::Mass),
+            (|s| s.mass = 1e-308, ParamName::Mass),
+            (|s| s.mass = 2e6, ParamName::Mass),
             (|s| s.leg_length = -0.5, ParamName::LegLength),
             (|s| s.leg_length = f64::NEG_INFINITY, ParamName::LegLength),
+            (|s| s.leg_length = 1e10, ParamName::LegLength),
+            (|s| s.leg_length = 1e-7, ParamName::LegLength),
             (|s| s.gravity = 0.0, ParamName::Gravity),
             (|s| s.gravity = f64::NAN, ParamName::Gravity),
+            // sqrt(l0/g) infinite (l0/g overflows), too long, too short.
+            (|s| s.gravity = 5e-309, ParamName::TimeScale),
+            (|s| s.gravity = 1e-300, ParamName::TimeScale),
+            (|s| s.gravity = 1e-13, ParamName::TimeScale),
+            (|s| s.gravity = 1e7, ParamName::TimeScale),
+            // k l0/(m g) and Es/(m g l0) out of range, also by overflow.
+            (|s| s.stiffness = 1e-4, ParamName::KHat),
+            (|s| s.stiffness = 1e10, ParamName::KHat),
+            (|s| s.stiffness = f64::MAX, ParamName::KHat),
+            (|s| s.energy = 1e-4, ParamName::EnergyHat),
+            (|s| s.energy = 1e10, ParamName::EnergyHat),
+            (
+                |s| {
+                    s.mass = 1e-6;
+                    s.gravity = 1e-6;
+                    s.stiffness = 1e-9;
+                    s.energy = 1e300;
+                },
+                ParamName::EnergyHat,
+            ),
+            (
+                |s| {
+                    s.mass = 1e6;
+                    s.gravity = 1e6;
+                    s.leg_length = 1e6;
+                    s.energy = 1e18;
+                    s.stiffness = 1e-3;
+                },
+                ParamName::KHat,
+            ),
+            (
+                |s| {
+                    s.leg_length = 1e-6;
+                    s.gravity = 1e-300;
+                },
+                ParamName::TimeScale,
+            ),
         ];
         for (break_it, name) in cases {
             let mut spec = good;
             break_it(&mut spec);
             let err = Params::new(spec).unwrap_err();
-            assert_eq!(err.name, name);
+            assert_eq!(err.name, name, "{spec:?}");
             let text = err.to_string();
             assert!(text.contains(name.as_str()), "{text}");
             assert!(text.contains(name.allowed()), "{text}");
+            for input in name.inputs() {
+                assert!(text.contains(input.as_str()), "{text}");
+            }
+            assert!(text.len() < 160, "{text}");
         }
         assert!(Params::new(good).is_ok());
+    }
+
+    #[test]
+    fn the_range_ends_are_accepted_and_keep_every_scale_finite() {
+        // The corners of the accepted box: extreme unit scales with extreme
+        // dimensionless groups. Each must be valid and give finite,
+        // positive, normal derived numbers.
+        let (m_lo, m_hi) = MASS_RANGE;
+        let (l_lo, l_hi) = LEG_LENGTH_RANGE;
+        let (t_lo, t_hi) = TIME_SCALE_RANGE;
+        let (kh_lo, kh_hi) = K_HAT_RANGE;
+        let (eh_lo, eh_hi) = ENERGY_HAT_RANGE;
+        for m in [m_lo, m_hi] {
+            for l0 in [l_lo, l_hi] {
+                // Slightly inside the time-scale range: g from T rounds.
+                for t in [t_lo * 1.000_001, t_hi * 0.999_999] {
+                    for kh in [kh_lo * 1.000_001, kh_hi * 0.999_999] {
+                        for eh in [eh_lo * 1.000_001, eh_hi * 0.999_999] {
+                            let g = l0 / (t * t);
+                            let spec = ParamSpec {
+                                alpha0_deg: 69.0,
+                                stiffness: kh * m * g / l0,
+                                energy: eh * m * g * l0,
+                                mass: m,
+                                leg_length: l0,
+                                gravity: g,
+                            };
+                            let p = Params::new(spec).unwrap_or_else(|e| panic!("{spec:?}: {e}"));
+                            let speed2 = 2.0 * p.energy() / p.mass();
+                            let k_per_m = p.stiffness() / p.mass();
+                            for v in [
+                                p.time_scale(),
+                                p.body_weight(),
+                                speed2,
+                                k_per_m,
+                                p.stiffness() * p.leg_length().powi(2),
+                            ] {
+                                assert!(
+                                    v.is_normal() && (1e-100..1e100).contains(&v),
+                                    "{spec:?}: {v}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn compact_numbers_round_trip_and_stay_short() {
+        for (v, text) in [
+            (14_000.0, "14000"),
+            (0.97, "0.97"),
+            (-0.053760706, "-0.053760706"),
+            (1e308, "1e308"),
+            (1e-308, "1e-308"),
+            (-1.5e-9, "-1.5e-9"),
+            (f64::MAX, "1.7976931348623157e308"),
+            (f64::INFINITY, "inf"),
+        ] {
+            assert_eq!(Compact(v).to_string(), text);
+        }
+        for v in [
+            f64::MIN_POSITIVE,
+            -1.234_567_890_123_456_7e-7,
+            5e-324,
+            0.1 + 0.2,
+            1e22,
+        ] {
+            let t = Compact(v).to_string();
+            assert!(t.len() <= 24, "{t}");
+            assert_eq!(t.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{t}");
+        }
     }
 
     #[test]

@@ -56,8 +56,15 @@ pub const ANALYSIS_SAMPLES: usize = 201;
 /// Most values on one axis.
 pub const MAX_AXIS_VALUES: usize = 100_000;
 
-/// Most cells in one grid.
-pub const MAX_CELLS: usize = 4_000_000;
+/// Most cells in one grid: a scan this size finishes in minutes on two
+/// cores. Measured (native, opt-level 2, the 816 J slice of figure 4b at
+/// 8181 and 32361 cells): 1.5–1.7 ms of CPU per cell with continuation,
+/// 6.4 ms with the full search, and about 0.3 kB of memory per cell (the
+/// CLI holds the cells, not their CSV or JSON text). At 250 000 cells that is
+/// about 3.5 minutes (continuation) or 13 minutes (full search) on two cores
+/// and 80 MB; the former cap of 4 000 000 meant about an hour and, with the
+/// JSON built in memory at 3.2 kB per cell, 13 GB.
+pub const MAX_CELLS: usize = 250_000;
 
 /// One axis of a scan: the values `from, from + step, …` up to `to`
 /// (inclusive, to within 1e-9 of a step).

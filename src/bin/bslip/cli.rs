@@ -1,19 +1,26 @@
 //! Argument parsing and the commands. Errors become one line on stderr and an
 //! exit code here, at the boundary.
 
+use crate::args::{integer, number, param, param_line, positive, usage_line, BodyArgs};
 use bslip::model::analysis::Analysis;
 use bslip::model::fixed_points::{Gait, SearchConfig};
 use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamName, ParamSpec, Params};
+use bslip::model::params::{Compact, ParamName, Params};
 use bslip::model::report::{
     analyse_fixed_point, fixed_point_reports, most_stable, FixedPointReport, GaitChoice,
     ParamsReport,
 };
-use bslip::model::step::{running_step, walking_step, WalkingApex};
+use bslip::model::step::{running_step, walking_step, ApexError, StepFailure, WalkingApex};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 use std::ffi::OsString;
 use std::fmt::Write as _;
+use std::io::Write as _;
+
+/// The allowed apex heights of `step`, in words.
+pub const Y_ALLOWED: &str = "y >= y_TD = l0 sin(alpha) m (walking: dx^2 + y^2 <= l0^2)";
+/// The allowed Δx of `step`, in words.
+pub const DX_ALLOWED: &str = "a finite number of metres with dx^2 + y^2 <= l0^2";
 
 /// The bipedal spring–mass model of walking and running (Geyer, Seyfarth & Blickhan 2006).
 #[derive(Parser, Debug)]
@@ -41,10 +48,10 @@ enum Command {
         #[command(flatten)]
         params: ParamArgs,
         /// Δx = x_COM − x_foot at the apex (m); walking only.
-        #[arg(long, allow_negative_numbers = true, value_parser = number("dx", "a finite number of metres"))]
+        #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = number(DX_ALLOWED))]
         dx: Option<f64>,
         /// Apex height y (m).
-        #[arg(long, value_parser = number("y", "y > 0 m"))]
+        #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = positive(Y_ALLOWED))]
         y: f64,
         /// Walking (apex in single support) or running (apex in flight).
         #[arg(long, value_enum, default_value_t = GaitArg::Walking)]
@@ -61,7 +68,7 @@ enum Command {
         #[arg(long, value_enum, default_value_t = GaitArg::Walking)]
         gait: GaitArg,
         /// Number of samples over the stance.
-        #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u32).range(2..=100_000))]
+        #[arg(long, default_value_t = 101, allow_hyphen_values = true, value_parser = integer("samples", 2, 100_000))]
         samples: u32,
         /// Print CSV instead of a table.
         #[arg(long)]
@@ -92,53 +99,22 @@ impl From<GaitArg> for GaitChoice {
 #[derive(Args, Debug, Clone, Copy)]
 struct ParamArgs {
     /// Angle of attack α0 (degrees).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = param(ParamName::Alpha0))]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = param(ParamName::Alpha0))]
     alpha: f64,
     /// Leg stiffness k (N/m).
-    #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true, value_parser = param(ParamName::Stiffness))]
+    #[arg(long, value_name = "N_PER_M", allow_hyphen_values = true, value_parser = param(ParamName::Stiffness))]
     k: f64,
     /// System energy Es (J).
-    #[arg(long, value_name = "J", allow_negative_numbers = true, value_parser = param(ParamName::Energy))]
+    #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = param(ParamName::Energy))]
     energy: f64,
-    /// Body mass m (kg).
-    #[arg(long, value_name = "KG", allow_negative_numbers = true, default_value_t = 80.0, value_parser = param(ParamName::Mass))]
-    mass: f64,
-    /// Leg rest length l0 (m).
-    #[arg(long, value_name = "M", allow_negative_numbers = true, default_value_t = 1.0, value_parser = param(ParamName::LegLength))]
-    leg_length: f64,
-    /// Gravitational acceleration g (m/s²).
-    #[arg(long, value_name = "M_PER_S2", allow_negative_numbers = true, default_value_t = 9.81, value_parser = param(ParamName::Gravity))]
-    gravity: f64,
+    #[command(flatten)]
+    body: BodyArgs,
 }
 
 impl ParamArgs {
-    fn params(&self) -> Result<Params, String> {
-        Params::new(ParamSpec {
-            alpha0_deg: self.alpha,
-            stiffness: self.k,
-            energy: self.energy,
-            mass: self.mass,
-            leg_length: self.leg_length,
-            gravity: self.gravity,
-        })
-        .map_err(|e| e.to_string())
-    }
-}
-
-/// A value parser for a model parameter: a finite number, whose error names the range.
-fn param(name: ParamName) -> impl Fn(&str) -> Result<f64, String> + Clone {
-    number(name.as_str(), name.allowed())
-}
-
-fn number(
-    name: &'static str,
-    allowed: &'static str,
-) -> impl Fn(&str) -> Result<f64, String> + Clone {
-    move |s: &str| match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(format!(
-            "{name} must be a number; allowed range is {allowed}"
-        )),
+    fn params(&self) -> Result<Params, Failure> {
+        let spec = self.body.spec(self.alpha, self.k, self.energy);
+        Params::new(spec).map_err(|e| Failure::Usage(param_line(&e, &spec)))
     }
 }
 
@@ -154,19 +130,17 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
                     0
                 }
                 _ => {
-                    // One line: clap's first line names the argument and our parsers the range.
-                    let text = e.render().to_string();
-                    eprintln!("{}", text.lines().next().unwrap_or("error: bad arguments"));
+                    eprintln!("error: {}", usage_line(&e));
                     2
                 }
             };
         }
     };
-    match execute(cli.command) {
-        Ok(out) => {
-            print!("{out}");
-            0
-        }
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let result = execute(cli.command, &mut out).and_then(|()| out.flush().map_err(Failure::from));
+    match result {
+        Ok(()) => 0,
         Err(Failure::Usage(msg)) => {
             eprintln!("error: {msg}");
             2
@@ -178,26 +152,33 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
     }
 }
 
-enum Failure {
+/// Why a command did not succeed.
+pub enum Failure {
     /// Bad arguments: exit code 2.
     Usage(String),
-    /// Nothing to show: exit code 1.
+    /// Nothing to show, or the output could not be written: exit code 1.
     Nothing(String),
 }
 
-fn execute(cmd: Command) -> Result<String, Failure> {
+impl From<std::io::Error> for Failure {
+    fn from(e: std::io::Error) -> Self {
+        Failure::Nothing(format!("error: cannot write the output: {e}"))
+    }
+}
+
+fn execute(cmd: Command, out: &mut dyn std::io::Write) -> Result<(), Failure> {
     let cfg = SolverConfig::default();
     let opts = SearchConfig::default();
-    match cmd {
-        Command::Scan(args) => crate::scan_cmd::run(&args).map_err(Failure::Usage),
+    let text = match cmd {
+        Command::Scan(args) => return crate::scan_cmd::run(&args, out),
         Command::Figure(args) => crate::figure::run(&args).map_err(|e| match e {
             crate::figure::FigureError::Usage(m) => Failure::Usage(m),
             crate::figure::FigureError::Failed(m) => Failure::Nothing(m),
-        }),
+        })?,
         Command::FixedPoints { params, gait, json } => {
-            let p = params.params().map_err(Failure::Usage)?;
+            let p = params.params()?;
             let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());
-            Ok(if json {
+            if json {
                 let v = json!({ "params": ParamsReport::of(&p), "fixed_points": reports });
                 format!(
                     "{}\n",
@@ -205,7 +186,7 @@ fn execute(cmd: Command) -> Result<String, Failure> {
                 )
             } else {
                 fixed_points_table(&p, &reports)
-            })
+            }
         }
         Command::Step {
             params,
@@ -214,8 +195,8 @@ fn execute(cmd: Command) -> Result<String, Failure> {
             gait,
             json,
         } => {
-            let p = params.params().map_err(Failure::Usage)?;
-            step(&p, &cfg, dx, y, gait, json)
+            let p = params.params()?;
+            step(&p, &cfg, dx, y, gait, json)?
         }
         Command::Pattern {
             params,
@@ -223,7 +204,7 @@ fn execute(cmd: Command) -> Result<String, Failure> {
             samples,
             csv,
         } => {
-            let p = params.params().map_err(Failure::Usage)?;
+            let p = params.params()?;
             let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());
             let Some(best) = most_stable(&reports) else {
                 return Err(Failure::Nothing(format!(
@@ -232,20 +213,52 @@ fn execute(cmd: Command) -> Result<String, Failure> {
                         GaitArg::Walking => "walking",
                         GaitArg::Running => "running",
                     },
-                    p.alpha0_deg(),
-                    p.stiffness(),
-                    p.energy()
+                    Compact(p.alpha0_deg()),
+                    Compact(p.stiffness()),
+                    Compact(p.energy())
                 )));
             };
             let a = analyse_fixed_point(&p, &cfg, &best.fixed_point, samples as usize).ok_or_else(
                 || Failure::Nothing("the fixed point's gait could not be analysed".into()),
             )?;
-            Ok(if csv {
+            if csv {
                 pattern_csv(&a)
             } else {
                 pattern_table(&p, best, &a)
-            })
+            }
         }
+    };
+    out.write_all(text.as_bytes())?;
+    Ok(())
+}
+
+/// The line of an apex that cannot start a step, naming `--dx`/`--y` and
+/// what they must satisfy.
+fn apex_line(e: &ApexError, dx: Option<f64>, y: f64) -> String {
+    let at = match dx {
+        Some(dx) => format!("--dx {} --y {}", Compact(dx), Compact(y)),
+        None => format!("--y {}", Compact(y)),
+    };
+    match *e {
+        ApexError::NotFinite => format!("invalid {at}: allowed values are finite numbers"),
+        ApexError::BelowGround { y } => {
+            format!("invalid --y {}: allowed range is y > 0 m", Compact(y))
+        }
+        ApexError::LegTooLong { length, l0 } => format!(
+            "invalid {at}: the stance leg sqrt(dx^2 + y^2) = {} m exceeds l0 = {} m; allowed range is dx^2 + y^2 <= l0^2",
+            Compact(length),
+            Compact(l0)
+        ),
+        ApexError::BelowTouchdown { y, y_td } => format!(
+            "invalid --y {}: allowed range is y >= y_TD = l0 sin(alpha) = {} m",
+            Compact(y),
+            Compact(y_td)
+        ),
+        ApexError::EnergyTooLow { energy, needed } => format!(
+            "invalid {at}: the potential and spring energy there, {} J, is not below --energy {} J; allowed: a lower --y",
+            Compact(needed),
+            Compact(energy)
+        ),
     }
 }
 
@@ -259,10 +272,18 @@ fn step(
 ) -> Result<String, Failure> {
     let event =
         |name: String, t: f64, x: f64, yy: f64| json!({"event": name, "time": t, "x": x, "y": yy});
+    // An apex that cannot start a step is a usage error; a physical failure is a result.
+    let invalid = |f: &StepFailure| match f {
+        StepFailure::InvalidApex(e) => Some(Failure::Usage(apex_line(e, dx, y))),
+        _ => None,
+    };
     let (ok, body) = match gait {
         GaitArg::Walking => {
-            let dx =
-                dx.ok_or_else(|| Failure::Usage("--dx is required for a walking step".into()))?;
+            let dx = dx.ok_or_else(|| {
+                Failure::Usage(format!(
+                    "missing --dx: a walking step needs it ({DX_ALLOWED})"
+                ))
+            })?;
             match walking_step(p, cfg, WalkingApex { dx, y }) {
                 Ok(s) => (
                     true,
@@ -278,13 +299,16 @@ fn step(
                         "double_support_time": s.double_support(),
                     }),
                 ),
-                Err(f) => (false, json!({"failure": f.code(), "reason": f.to_string()})),
+                Err(f) => match invalid(&f) {
+                    Some(usage) => return Err(usage),
+                    None => (false, json!({"failure": f.code(), "reason": f.to_string()})),
+                },
             }
         }
         GaitArg::Running => {
             if dx.is_some() {
                 return Err(Failure::Usage(
-                    "--dx applies to walking only (a running apex is in flight)".into(),
+                    "invalid --dx: it applies to walking only (a running apex is in flight); allowed with --gait walking".into(),
                 ));
             }
             match running_step(p, cfg, y) {
@@ -300,20 +324,19 @@ fn step(
                         "step_time": s.apex_event.time,
                     }),
                 ),
-                Err(f) => (false, json!({"failure": f.code(), "reason": f.to_string()})),
+                Err(f) => match invalid(&f) {
+                    Some(usage) => return Err(usage),
+                    None => (false, json!({"failure": f.code(), "reason": f.to_string()})),
+                },
             }
         }
     };
-    if let Some(reason) = body.get("failure").and_then(|_| body.get("reason")) {
-        // An invalid apex is a usage error; a physical failure is a result.
-        if body["failure"] == "invalid_apex" {
-            return Err(Failure::Usage(
-                reason.as_str().unwrap_or("invalid apex").to_string(),
-            ));
-        }
-    }
     if json {
-        let v = json!({"params": ParamsReport::of(p), "ok": ok, "step": body});
+        let apex = match dx {
+            Some(dx) => json!({"dx": dx, "y": y}),
+            None => json!({"y": y}),
+        };
+        let v = json!({"params": ParamsReport::of(p), "apex": apex, "ok": ok, "step": body});
         return Ok(format!(
             "{}\n",
             serde_json::to_string_pretty(&v).expect("serializable")
@@ -362,16 +385,25 @@ fn step(
     Ok(out)
 }
 
+/// Four decimals (`17.8389`), or four in exponent form outside 0.01–1e6.
+fn four_digits(v: f64) -> String {
+    if (1e-2..1e6).contains(&v.abs()) {
+        format!("{v:.4}")
+    } else {
+        format!("{v:.4e}")
+    }
+}
+
 fn fixed_points_table(p: &Params, reports: &[FixedPointReport]) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "alpha = {} deg, k = {} N/m, energy = {} J  (k^ = {:.4}, Es^ = {:.4})",
-        p.alpha0_deg(),
-        p.stiffness(),
-        p.energy(),
-        p.k_hat(),
-        p.energy_hat()
+        "alpha = {} deg, k = {} N/m, energy = {} J  (k^ = {}, Es^ = {})",
+        Compact(p.alpha0_deg()),
+        Compact(p.stiffness()),
+        Compact(p.energy()),
+        four_digits(p.k_hat()),
+        four_digits(p.energy_hat())
     );
     if reports.is_empty() {
         let _ = writeln!(out, "no fixed point found");
@@ -459,9 +491,9 @@ fn pattern_table(p: &Params, r: &FixedPointReport, a: &Analysis) -> String {
             Gait::Walking => "walking",
             Gait::Running => "running",
         },
-        p.alpha0_deg(),
-        p.stiffness(),
-        p.energy(),
+        Compact(p.alpha0_deg()),
+        Compact(p.stiffness()),
+        Compact(p.energy()),
         r.fixed_point.y,
         r.fixed_point
             .dx

@@ -1,11 +1,12 @@
 //! `bslip figure 3|4a|4b --out FILE.svg`: the paper's figures, drawn by
 //! `bslip::plot` into plotters' SVG backend.
 
-use crate::scan_cmd::{scan, BodyArgs, ScanGait};
+use crate::args::{param_line, BodyArgs};
+use crate::scan_cmd::{axis, scan, ScanGait};
 use bslip::model::analysis::Analysis;
 use bslip::model::fixed_points::SearchConfig;
 use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamName, ParamSpec, Params};
+use bslip::model::params::{ParamName, Params};
 use bslip::model::report::{analyse_fixed_point, fixed_point_reports, most_stable, GaitChoice};
 use bslip::model::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
 use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
@@ -14,7 +15,9 @@ use plotters::prelude::*;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-/// The paper's examples at Es = 816 J (NOTES.md): label, α0 (deg), k (N/m).
+/// The examples A, B, C of the paper's figure 3 (Geyer, Seyfarth & Blickhan
+/// 2006) at Es = 816 J, as listed in `docs/reproduction.md`: label, α0
+/// (deg), k (N/m).
 pub const EXAMPLES: [(&str, f64, f64); 3] = [
     ("A", 69.0, 14_000.0),
     ("B", 73.0, 14_000.0),
@@ -48,22 +51,22 @@ pub struct FigureArgs {
     #[arg(long, value_name = "FILE.svg")]
     pub out: PathBuf,
     /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 55:85:0.5].
-    #[arg(long, value_name = "FROM:TO:STEP", value_parser = axis(ParamName::Alpha0))]
+    #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = axis(ParamName::Alpha0))]
     pub alpha: Option<Axis>,
     /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:60000:1000].
-    #[arg(long, value_name = "FROM:TO:STEP", value_parser = axis(ParamName::Stiffness))]
+    #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = axis(ParamName::Stiffness))]
     pub k: Option<Axis>,
     /// Es of the slice (4b) [default: 816].
-    #[arg(long, value_name = "J", value_parser = axis(ParamName::Energy))]
+    #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = axis(ParamName::Energy))]
     pub energy: Option<Axis>,
     /// Es of the walking slices of 4a.
-    #[arg(long, value_name = "FROM:TO:STEP", default_value = "780:860:20", value_parser = axis(ParamName::Energy))]
+    #[arg(long, value_name = "FROM:TO:STEP", default_value = "780:860:20", allow_hyphen_values = true, value_parser = axis(ParamName::Energy))]
     pub walking_energy: Axis,
     /// Es of the running slices of 4a.
-    #[arg(long, value_name = "FROM:TO:STEP", default_value = "1200:2400:400", value_parser = axis(ParamName::Energy))]
+    #[arg(long, value_name = "FROM:TO:STEP", default_value = "1200:2400:400", allow_hyphen_values = true, value_parser = axis(ParamName::Energy))]
     pub running_energy: Axis,
     /// Width and height of the SVG (px).
-    #[arg(long, value_name = "W:H", value_parser = size)]
+    #[arg(long, value_name = "W:H", allow_hyphen_values = true, value_parser = size)]
     pub size: Option<(u32, u32)>,
     #[command(flatten)]
     pub body: BodyArgs,
@@ -77,12 +80,8 @@ pub enum FigureError {
     Failed(String),
 }
 
-fn axis(name: ParamName) -> impl Fn(&str) -> Result<Axis, String> + Clone {
-    move |s: &str| Axis::parse(name, s).map_err(|e| e.to_string())
-}
-
 fn size(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("invalid --size {s}: expected W:H with 100 <= W, H <= 10000 px");
+    let bad = || "expected W:H; allowed range is 100 <= W, H <= 10000 px".to_string();
     let (w, h) = s.split_once(':').ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
@@ -108,13 +107,8 @@ pub fn run(args: &FigureArgs) -> Result<String, FigureError> {
 }
 
 fn body(args: &FigureArgs, alpha: f64, k: f64, energy: f64) -> Result<Params, FigureError> {
-    Params::new(ParamSpec {
-        mass: args.body.mass,
-        leg_length: args.body.leg_length,
-        gravity: args.body.gravity,
-        ..ParamSpec::new(alpha, k, energy)
-    })
-    .map_err(|e| FigureError::Usage(e.to_string()))
+    let spec = args.body.spec(alpha, k, energy);
+    Params::new(spec).map_err(|e| FigureError::Usage(param_line(&e, &spec)))
 }
 
 fn draw_err<E: std::fmt::Display>(e: E) -> FigureError {
@@ -166,13 +160,7 @@ fn figure3(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
 }
 
 fn grid(args: &FigureArgs, alpha: Axis, k: Axis, energy: Axis) -> Result<ScanGrid, FigureError> {
-    let body = ParamSpec {
-        mass: args.body.mass,
-        leg_length: args.body.leg_length,
-        gravity: args.body.gravity,
-        ..ParamSpec::new(60.0, 1.0, 1.0)
-    };
-    ScanGrid::with_body(alpha, k, energy, body).map_err(|e| FigureError::Usage(e.to_string()))
+    crate::scan_cmd::grid(alpha, k, energy, &args.body).map_err(FigureError::Usage)
 }
 
 fn run_scan(grid: &ScanGrid, gait: ScanGait) -> Vec<Cell> {
@@ -187,7 +175,9 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
     let energy = args.energy.unwrap_or(Axis::single(EXAMPLE_ENERGY));
     if energy.len() != 1 {
         return Err(FigureError::Usage(format!(
-            "invalid --energy {energy}: figure 4b is one slice, give one value"
+            "invalid --energy {}: figure 4b is one slice; allowed is one value, {}",
+            crate::scan_cmd::axis_text(&energy),
+            ParamName::Energy.allowed()
         )));
     }
     let g = grid(

@@ -4,6 +4,8 @@
 //! 1 nothing to show (`pattern` without a stable fixed point), 2 bad arguments.
 
 #[cfg(not(target_arch = "wasm32"))]
+mod args;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod figure;

@@ -1,16 +1,18 @@
 //! `bslip scan`: the parameter-domain scan over α0 × k (× Es), lines in
 //! parallel (rayon), with a progress line on stderr when it is a terminal.
 
-use bslip::model::params::{ParamName, ParamSpec};
+use crate::args::{echo, param_line, BodyArgs, MAX_ECHO};
+use crate::cli::Failure;
+use bslip::model::params::{Compact, ParamName, Params};
 use bslip::model::report::GaitChoice;
 use bslip::model::scan::{
-    line_hints, line_phases, refine_grid, scan_line, Axis, Cell, ScanGrid, ScanMethod, ScanSettings,
+    line_hints, line_phases, refine_grid, scan_line, Axis, Cell, ScanGrid, ScanMethod,
+    ScanSettings, MAX_CELLS,
 };
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
-use serde_json::json;
-use std::fmt::Write as _;
-use std::io::IsTerminal;
+use serde::Serialize;
+use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Arguments of `bslip scan`.
@@ -41,46 +43,6 @@ pub struct ScanArgs {
     pub json: bool,
 }
 
-/// m, l0 and g (the paper's values by default).
-#[derive(Args, Debug, Clone, Copy)]
-pub struct BodyArgs {
-    /// Body mass m (kg).
-    #[arg(
-        long,
-        value_name = "KG",
-        allow_negative_numbers = true,
-        default_value_t = 80.0
-    )]
-    pub mass: f64,
-    /// Leg rest length l0 (m).
-    #[arg(
-        long,
-        value_name = "M",
-        allow_negative_numbers = true,
-        default_value_t = 1.0
-    )]
-    pub leg_length: f64,
-    /// Gravitational acceleration g (m/s²).
-    #[arg(
-        long,
-        value_name = "M_PER_S2",
-        allow_negative_numbers = true,
-        default_value_t = 9.81
-    )]
-    pub gravity: f64,
-}
-
-impl BodyArgs {
-    fn spec(&self) -> ParamSpec {
-        ParamSpec {
-            mass: self.mass,
-            leg_length: self.leg_length,
-            gravity: self.gravity,
-            ..ParamSpec::new(60.0, 1.0, 1.0)
-        }
-    }
-}
-
 /// Gaits of a scan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum ScanGait {
@@ -106,31 +68,109 @@ pub enum MethodArg {
     Full,
 }
 
-fn axis(name: ParamName) -> impl Fn(&str) -> Result<Axis, String> + Clone {
-    move |s: &str| Axis::parse(name, s).map_err(|e| e.to_string())
+/// A value parser for an axis (`FROM:TO:STEP` or one value) of the
+/// parameter `name`; its error names the flag and the allowed values.
+pub fn axis(name: ParamName) -> impl Fn(&str) -> Result<Axis, String> + Clone {
+    move |s: &str| {
+        Axis::parse(name, s).map_err(|e| {
+            let mut msg = e.to_string();
+            if s.chars().count() > MAX_ECHO {
+                msg = msg.replace(s, &echo(s));
+            }
+            if !msg.contains(name.allowed()) {
+                msg.push_str(&format!(
+                    "; allowed: FROM:TO:STEP or one value, {}",
+                    name.allowed()
+                ));
+            }
+            msg
+        })
+    }
 }
 
-/// Runs `scan`: the CSV or JSON text, or a usage error.
-pub fn run(args: &ScanArgs) -> Result<String, String> {
-    let grid = ScanGrid::with_body(args.alpha, args.k, args.energy, args.body.spec())
-        .map_err(|e| e.to_string())?;
+/// An axis as a user would type it, with compact numbers.
+pub fn axis_text(a: &Axis) -> String {
+    if a.from == a.to {
+        Compact(a.from).to_string()
+    } else {
+        format!("{}:{}:{}", Compact(a.from), Compact(a.to), Compact(a.step))
+    }
+}
+
+/// The grid of a scan or a figure, or the usage error: more than
+/// [`MAX_CELLS`] cells, or parameters out of range at a corner of the grid
+/// (k̂ and Ês are monotonic in k and Es, so the corners bound every cell).
+pub fn grid(alpha: Axis, k: Axis, energy: Axis, body: &BodyArgs) -> Result<ScanGrid, String> {
+    let cells = alpha
+        .len()
+        .saturating_mul(k.len())
+        .saturating_mul(energy.len());
+    if cells > MAX_CELLS {
+        return Err(format!(
+            "invalid grid --alpha {} --k {} --energy {}: {cells} cells; allowed are at most {MAX_CELLS} cells per scan",
+            axis_text(&alpha),
+            axis_text(&k),
+            axis_text(&energy)
+        ));
+    }
+    let ends = |a: &Axis| [a.value(0), a.value(a.len() - 1)];
+    for kk in ends(&k) {
+        for e in ends(&energy) {
+            let spec = body.spec(alpha.value(0), kk, e);
+            Params::new(spec).map_err(|err| param_line(&err, &spec))?;
+        }
+    }
+    ScanGrid::with_body(
+        alpha,
+        k,
+        energy,
+        body.spec(alpha.value(0), k.from, energy.from),
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// The JSON of `bslip scan --json`.
+#[derive(Serialize)]
+struct ScanJson<'a> {
+    grid: GridJson,
+    gait: GaitChoice,
+    method: ScanMethod,
+    cells: &'a [Cell],
+}
+
+#[derive(Serialize)]
+struct GridJson {
+    alpha: Axis,
+    k: Axis,
+    energy: Axis,
+}
+
+/// Runs `scan`, writing the CSV rows or the JSON to `out` as it goes.
+pub fn run(args: &ScanArgs, out: &mut dyn Write) -> Result<(), Failure> {
+    let grid = grid(args.alpha, args.k, args.energy, &args.body).map_err(Failure::Usage)?;
     let mut settings = ScanSettings::new(args.gait.into());
     settings.method = match args.method {
         MethodArg::Continuation => ScanMethod::Continuation,
         MethodArg::Full => ScanMethod::FullSearch,
     };
     let cells = scan(&grid, &settings, std::io::stderr().is_terminal());
-    Ok(if args.json {
-        let v = json!({
-            "grid": {"alpha": grid.alpha(), "k": grid.k(), "energy": grid.energy()},
-            "gait": settings.gait,
-            "method": settings.method,
-            "cells": cells,
-        });
-        format!("{}\n", serde_json::to_string(&v).expect("serializable"))
+    if args.json {
+        let doc = ScanJson {
+            grid: GridJson {
+                alpha: grid.alpha(),
+                k: grid.k(),
+                energy: grid.energy(),
+            },
+            gait: settings.gait,
+            method: settings.method,
+            cells: &cells,
+        };
+        serde_json::to_writer(&mut *out, &doc).map_err(std::io::Error::from)?;
+        writeln!(out)?;
     } else {
-        csv(&cells)
-    })
+        write_csv(out, &cells)?;
+    }
+    Ok(())
 }
 
 /// Scans `grid`: the lines of each phase in parallel, then continuation
@@ -178,19 +218,18 @@ pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: bool) -> Vec<Cel
 pub const CSV_HEADER: &str =
     "alpha_deg,k,energy,class,peaks,symmetric,stable,dx,y,max_abs_eigenvalue,speed";
 
-/// The cells as CSV (empty fields where a `none` cell has no value).
-pub fn csv(cells: &[Cell]) -> String {
-    let mut out = String::with_capacity(80 * (cells.len() + 1));
-    out.push_str(CSV_HEADER);
-    out.push('\n');
+/// Writes the cells as CSV, row by row (empty fields where a `none` cell
+/// has no value).
+pub fn write_csv(out: &mut dyn Write, cells: &[Cell]) -> std::io::Result<()> {
+    writeln!(out, "{CSV_HEADER}")?;
     let num = |v: Option<f64>| v.map(|x| format!("{x:.9}")).unwrap_or_default();
     for c in cells {
-        let _ = writeln!(
+        writeln!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{}",
-            c.alpha_deg,
-            c.k,
-            c.energy,
+            Compact(c.alpha_deg),
+            Compact(c.k),
+            Compact(c.energy),
             c.class.name(),
             c.peaks.map(|p| p.to_string()).unwrap_or_default(),
             c.symmetric.map(|s| s.to_string()).unwrap_or_default(),
@@ -201,7 +240,7 @@ pub fn csv(cells: &[Cell]) -> String {
                 .map(|x| format!("{x:.6}"))
                 .unwrap_or_default(),
             c.speed.map(|x| format!("{x:.6}")).unwrap_or_default(),
-        );
+        )?;
     }
-    out
+    Ok(())
 }

@@ -1,0 +1,261 @@
+//! What every command shares: the value parsers of the numeric flags, the
+//! body flags (m, l0, g), and the one line on stderr that a usage error
+//! becomes (exit code 2).
+//!
+//! Every numeric flag takes hyphen values (`allow_hyphen_values`), so that
+//! each number the CLI prints — `-0.05376`, `-1.5e-9`, `-inf` — reaches the
+//! flag's own parser, which names the flag and its allowed range, instead of
+//! being taken for an unknown short option. Numbers in error lines are
+//! printed in the short form of [`Compact`]; an echoed argument is cut to
+//! [`MAX_ECHO`] characters.
+
+use bslip::model::params::{
+    Compact, ParamError, ParamName, ParamSpec, DEFAULT_GRAVITY, DEFAULT_LEG_LENGTH, DEFAULT_MASS,
+};
+use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::Args;
+use std::error::Error as _;
+
+/// Longest echo of an argument in an error line (characters).
+pub const MAX_ECHO: usize = 24;
+
+/// The commands, for the line that asks for one.
+const COMMANDS: &str = "fixed-points, step, pattern, scan, figure";
+
+/// m, l0 and g (the paper's values by default).
+#[derive(Args, Debug, Clone, Copy)]
+pub struct BodyArgs {
+    /// Body mass m (kg).
+    #[arg(long, value_name = "KG", allow_hyphen_values = true, default_value_t = DEFAULT_MASS, value_parser = param(ParamName::Mass))]
+    pub mass: f64,
+    /// Leg rest length l0 (m).
+    #[arg(long, value_name = "M", allow_hyphen_values = true, default_value_t = DEFAULT_LEG_LENGTH, value_parser = param(ParamName::LegLength))]
+    pub leg_length: f64,
+    /// Gravitational acceleration g (m/s²).
+    #[arg(long, value_name = "M_PER_S2", allow_hyphen_values = true, default_value_t = DEFAULT_GRAVITY, value_parser = param(ParamName::Gravity))]
+    pub gravity: f64,
+}
+
+impl BodyArgs {
+    /// A spec with these m, l0, g and the given α0 (deg), k (N/m), Es (J).
+    pub fn spec(&self, alpha0_deg: f64, stiffness: f64, energy: f64) -> ParamSpec {
+        ParamSpec {
+            mass: self.mass,
+            leg_length: self.leg_length,
+            gravity: self.gravity,
+            ..ParamSpec::new(alpha0_deg, stiffness, energy)
+        }
+    }
+}
+
+/// A value parser for a model parameter: any finite number (the range is
+/// checked by `Params::new`, whose error [`param_line`] turns into a line).
+pub fn param(name: ParamName) -> impl Fn(&str) -> Result<f64, String> + Clone {
+    number(name.allowed())
+}
+
+/// A value parser for a finite number, whose error states `allowed`.
+pub fn number(allowed: &'static str) -> impl Fn(&str) -> Result<f64, String> + Clone {
+    move |s: &str| match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("not a finite number; allowed range is {allowed}")),
+        Err(_) => Err(format!("not a number; allowed range is {allowed}")),
+    }
+}
+
+/// A value parser for a positive finite number, whose error states `allowed`.
+pub fn positive(allowed: &'static str) -> impl Fn(&str) -> Result<f64, String> + Clone {
+    let finite = number(allowed);
+    move |s: &str| match finite(s)? {
+        v if v > 0.0 => Ok(v),
+        _ => Err(format!("allowed range is {allowed}")),
+    }
+}
+
+/// A value parser for an integer in `lo..=hi`, whose error states the range.
+pub fn integer(
+    name: &'static str,
+    lo: u32,
+    hi: u32,
+) -> impl Fn(&str) -> Result<u32, String> + Clone {
+    move |s: &str| match s.trim().parse::<u32>() {
+        Ok(v) if (lo..=hi).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "not an integer in range; allowed range is {lo} <= {name} <= {hi}"
+        )),
+    }
+}
+
+/// `text`, cut to [`MAX_ECHO`] characters (`…` marks a cut).
+pub fn echo(text: &str) -> String {
+    if text.chars().count() <= MAX_ECHO {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(MAX_ECHO - 1).collect();
+        format!("{head}…")
+    }
+}
+
+/// The error line of a rejected parameter set, in flag syntax: the flag, its
+/// value and range; for a derived quantity its formula, value, the flags it
+/// comes from with their values, and its range.
+pub fn param_line(e: &ParamError, spec: &ParamSpec) -> String {
+    if let Some(formula) = e.name.formula() {
+        let inputs: Vec<String> = e
+            .name
+            .inputs()
+            .iter()
+            .map(|n| format!("--{} {}", n.as_str(), Compact(input_value(spec, *n))))
+            .collect();
+        format!(
+            "invalid {} = {formula} = {} from {}: allowed range is {}",
+            e.name.as_str(),
+            Compact(e.value),
+            inputs.join(", "),
+            e.name.allowed()
+        )
+    } else {
+        format!(
+            "invalid --{} {}: allowed range is {}",
+            e.name.as_str(),
+            Compact(e.value),
+            e.name.allowed()
+        )
+    }
+}
+
+fn input_value(spec: &ParamSpec, name: ParamName) -> f64 {
+    match name {
+        ParamName::Alpha0 => spec.alpha0_deg,
+        ParamName::Stiffness => spec.stiffness,
+        ParamName::Energy => spec.energy,
+        ParamName::Mass => spec.mass,
+        ParamName::LegLength => spec.leg_length,
+        ParamName::Gravity => spec.gravity,
+        ParamName::TimeScale | ParamName::KHat | ParamName::EnergyHat => f64::NAN,
+    }
+}
+
+/// The allowed values of a flag as `--help` would state them, for the line
+/// that says the flag is missing.
+fn allowed_of(flag: &str) -> Option<&'static str> {
+    let name = flag.trim_start_matches('-');
+    [
+        ParamName::Alpha0,
+        ParamName::Stiffness,
+        ParamName::Energy,
+        ParamName::Mass,
+        ParamName::LegLength,
+        ParamName::Gravity,
+    ]
+    .into_iter()
+    .find(|n| n.as_str() == name)
+    .map(|n| n.allowed())
+    .or(match name {
+        "y" => Some(crate::cli::Y_ALLOWED),
+        "dx" => Some(crate::cli::DX_ALLOWED),
+        "out" => Some("a file to write"),
+        "<WHICH>" => Some("3, 4a or 4b"),
+        _ => None,
+    })
+}
+
+fn strings(e: &clap::Error, kind: ContextKind) -> Vec<String> {
+    match e.get(kind) {
+        Some(ContextValue::String(s)) => vec![s.clone()],
+        Some(ContextValue::Strings(v)) => v.clone(),
+        Some(ContextValue::StyledStr(s)) => vec![s.to_string()],
+        Some(ContextValue::StyledStrs(v)) => v.iter().map(|s| s.to_string()).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// The flag of a clap argument description (`--alpha <DEG>` → `--alpha`).
+fn flag_of(arg: &str) -> &str {
+    arg.split_whitespace().next().unwrap_or(arg)
+}
+
+/// One line for a clap error (without the `error: ` prefix): the argument,
+/// what was wrong and the allowed values. clap's own rendering spans several
+/// lines (a list of missing arguments, a usage block, tips).
+pub fn usage_line(e: &clap::Error) -> String {
+    let first = |kind| strings(e, kind).into_iter().next().unwrap_or_default();
+    let line = match e.kind() {
+        ErrorKind::ValueValidation | ErrorKind::InvalidValue => {
+            let flag = first(ContextKind::InvalidArg);
+            let flag = flag_of(&flag);
+            let value = echo(&first(ContextKind::InvalidValue));
+            let why = match e.source() {
+                Some(s) => s.to_string(),
+                None => {
+                    let valid = strings(e, ContextKind::ValidValue);
+                    if valid.is_empty() {
+                        "not allowed".to_string()
+                    } else {
+                        format!("allowed values are {}", valid.join(", "))
+                    }
+                }
+            };
+            if why.starts_with(&format!("invalid {flag} ")) {
+                why
+            } else {
+                format!("invalid {flag} '{value}': {why}")
+            }
+        }
+        ErrorKind::MissingRequiredArgument => {
+            let missing: Vec<String> = strings(e, ContextKind::InvalidArg)
+                .iter()
+                .map(|a| {
+                    let flag = flag_of(a);
+                    match allowed_of(flag) {
+                        Some(allowed) => format!("{flag} ({allowed})"),
+                        None => flag.to_string(),
+                    }
+                })
+                .collect();
+            format!("missing required argument {}", missing.join(", "))
+        }
+        ErrorKind::MissingSubcommand | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            format!("missing command: one of {COMMANDS} (bslip --help)")
+        }
+        ErrorKind::InvalidSubcommand => format!(
+            "unknown command '{}': one of {COMMANDS}",
+            echo(&first(ContextKind::InvalidSubcommand))
+        ),
+        ErrorKind::UnknownArgument => {
+            let raw = first(ContextKind::InvalidArg);
+            let arg = echo(&raw);
+            match strings(e, ContextKind::SuggestedArg).first() {
+                Some(s) => format!("unknown argument '{arg}' (did you mean '{}'?)", echo(s)),
+                None if !raw.starts_with('-') => format!(
+                    "unexpected value '{arg}': each flag takes one value (is the flag before it missing its value?)"
+                ),
+                None => format!("unknown argument '{arg}' (bslip <command> --help lists them)"),
+            }
+        }
+        ErrorKind::ArgumentConflict => {
+            let arg = flag_of(&first(ContextKind::InvalidArg)).to_string();
+            let prior: Vec<String> = strings(e, ContextKind::PriorArg)
+                .iter()
+                .map(|a| flag_of(a).to_string())
+                .collect();
+            if prior.is_empty() || prior == [arg.clone()] {
+                format!("{arg} is given more than once: allowed once")
+            } else {
+                format!("{arg} cannot be used with {}", prior.join(", "))
+            }
+        }
+        _ => {
+            // Any other clap error: its message up to the usage block, on one line.
+            let text = e.render().to_string();
+            let msg: Vec<&str> = text
+                .lines()
+                .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
+                .map(str::trim)
+                .collect();
+            let msg = msg.join(" ");
+            msg.strip_prefix("error: ").unwrap_or(&msg).to_string()
+        }
+    };
+    line.replace(['\n', '\r'], " ")
+}

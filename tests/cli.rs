@@ -693,12 +693,12 @@ fn a_scan_over_the_cell_cap_is_refused_naming_the_cap() {
         "5000:30000:50",
         "--json",
     ];
-    let err = assert_usage_error(
+    const { assert!(MAX_CELLS < 251_001) };
+    assert_usage_error(
         &bslip_within(&args, QUICK),
         &args,
         &["251001 cells", &format!("at most {MAX_CELLS} cells")],
     );
-    assert!(MAX_CELLS < 251_001, "{err}");
     // The grid: 2001 × 1999 cells.
     let args = [
         "scan",

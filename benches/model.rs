@@ -10,7 +10,8 @@ mod native {
     use bslip::model::step::{walking_step, WalkingApex};
     use criterion::{black_box, criterion_group, Criterion};
 
-    /// Example A of the paper (NOTES.md): α0 = 69°, k = 14 kN/m, Es = 816 J.
+    /// Example A of the paper's figure 3 (Geyer, Seyfarth & Blickhan 2006;
+    /// parameters as in `docs/reproduction.md`): α0 = 69°, k = 14 kN/m, Es = 816 J.
     fn params_a() -> Params {
         Params::paper(69.0, 14_000.0, 816.0).expect("valid parameters")
     }

@@ -1,4 +1,6 @@
-//! Shared fixtures: the literature parameter sets (NOTES.md).
+//! Shared fixtures: the literature parameter sets — the examples A–C of the
+//! paper's figure 3 (Geyer, Seyfarth & Blickhan 2006) as listed in
+//! `docs/reproduction.md`, and spring–mass running.
 #![allow(dead_code)]
 
 use bslip::model::fixed_points::{find_running, find_walking, FixedPoint, SearchConfig};

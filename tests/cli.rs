@@ -681,6 +681,64 @@ fn hostile_arguments_give_one_line_naming_the_flag_and_range() {
 }
 
 #[test]
+fn a_negative_number_in_exponent_form_reaches_every_numeric_flag() {
+    // Before, clap took "-1.5e-9" for the short option -1 ("unexpected
+    // argument '-1' found"). Now each flag's own parser or range check
+    // answers, naming the flag; --dx accepts it.
+    let body = ["--mass", "--leg-length", "--gravity"];
+    let point = ["--alpha", "69", "--k", "14000", "--energy", "816"];
+    let commands: [(Vec<&str>, Vec<&str>); 5] = [
+        (
+            [&["fixed-points"][..], &point].concat(),
+            [&["--alpha", "--k", "--energy"][..], &body].concat(),
+        ),
+        (
+            [&["step", "--dx", "0", "--y", "0.97"][..], &point].concat(),
+            [&["--alpha", "--k", "--energy", "--y"][..], &body].concat(),
+        ),
+        (
+            [&["pattern"][..], &point].concat(),
+            [&["--alpha", "--samples"][..], &body].concat(),
+        ),
+        (
+            [&["scan"][..], &point].concat(),
+            [&["--alpha", "--k", "--energy"][..], &body].concat(),
+        ),
+        (
+            vec!["figure", "4b", "--out", "never-written.svg"],
+            [
+                &[
+                    "--alpha",
+                    "--k",
+                    "--energy",
+                    "--walking-energy",
+                    "--running-energy",
+                    "--size",
+                ][..],
+                &body,
+            ]
+            .concat(),
+        ),
+    ];
+    for (base, flags) in commands {
+        for flag in flags {
+            let args = set(&base, &[flag, "-1.5e-9"]);
+            let out = bslip_within(&args, QUICK);
+            let line = assert_usage_error(&out, &args, &[flag]);
+            assert!(
+                !line.contains("unexpected") && !line.contains("unknown"),
+                "{line}"
+            );
+        }
+    }
+    let args = set(
+        &[&["step", "--y", "0.97"][..], &point].concat(),
+        &["--dx", "-1.5e-9"],
+    );
+    assert!(bslip(&args).status.success());
+}
+
+#[test]
 fn a_scan_over_the_cell_cap_is_refused_naming_the_cap() {
     // 501 × 501 = 251001 cells, just over the cap; each axis is fine alone.
     let args = [

@@ -25,13 +25,13 @@ const COMMANDS: &str = "fixed-points, step, pattern, scan, figure";
 /// m, l0 and g (the paper's values by default).
 #[derive(Args, Debug, Clone, Copy)]
 pub struct BodyArgs {
-    /// Body mass m (kg).
+    /// Body mass m (kg), 1e-6 to 1e6.
     #[arg(long, value_name = "KG", allow_hyphen_values = true, default_value_t = DEFAULT_MASS, value_parser = param(ParamName::Mass))]
     pub mass: f64,
-    /// Leg rest length l0 (m).
+    /// Leg rest length l0 (m), 1e-6 to 1e6.
     #[arg(long, value_name = "M", allow_hyphen_values = true, default_value_t = DEFAULT_LEG_LENGTH, value_parser = param(ParamName::LegLength))]
     pub leg_length: f64,
-    /// Gravitational acceleration g (m/s²).
+    /// Gravitational acceleration g (m/s²), with 1e-3 s <= sqrt(l0/g) <= 1e6 s.
     #[arg(long, value_name = "M_PER_S2", allow_hyphen_values = true, default_value_t = DEFAULT_GRAVITY, value_parser = param(ParamName::Gravity))]
     pub gravity: f64,
 }

@@ -663,6 +663,10 @@ fn hostile_arguments_give_one_line_naming_the_flag_and_range() {
             vec!["figure", "4b", "--out", "x.svg", "--alpha", "-inf"],
             vec!["--alpha", alpha],
         ),
+        (
+            vec!["figure", "4a", "--out", "x.svg", "--running-energy", "1e9"],
+            vec!["--running-energy 1e9", "1e-6 <= Es/(m g l0) <= 1e6"],
+        ),
         (vec!["figure", "3"], vec!["--out"]),
         (
             vec!["fixed-points"],

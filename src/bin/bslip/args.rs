@@ -100,12 +100,22 @@ pub fn echo(text: &str) -> String {
 /// value and range; for a derived quantity its formula, value, the flags it
 /// comes from with their values, and its range.
 pub fn param_line(e: &ParamError, spec: &ParamSpec) -> String {
+    param_line_with(e, spec, &|n| format!("--{}", n.as_str()))
+}
+
+/// [`param_line`] with the flags of the parameters named by `flag` (e.g.
+/// `--running-energy` for Es).
+pub fn param_line_with(
+    e: &ParamError,
+    spec: &ParamSpec,
+    flag: &dyn Fn(ParamName) -> String,
+) -> String {
     if let Some(formula) = e.name.formula() {
         let inputs: Vec<String> = e
             .name
             .inputs()
             .iter()
-            .map(|n| format!("--{} {}", n.as_str(), Compact(input_value(spec, *n))))
+            .map(|n| format!("{} {}", flag(*n), Compact(input_value(spec, *n))))
             .collect();
         format!(
             "invalid {} = {formula} = {} from {}: allowed range is {}",
@@ -116,8 +126,8 @@ pub fn param_line(e: &ParamError, spec: &ParamSpec) -> String {
         )
     } else {
         format!(
-            "invalid --{} {}: allowed range is {}",
-            e.name.as_str(),
+            "invalid {} {}: allowed range is {}",
+            flag(e.name),
             Compact(e.value),
             e.name.allowed()
         )

@@ -255,7 +255,7 @@ fn apex_line(e: &ApexError, dx: Option<f64>, y: f64) -> String {
             Compact(y_td)
         ),
         ApexError::EnergyTooLow { energy, needed } => format!(
-            "invalid {at}: the potential and spring energy there, {} J, is not below --energy {} J; allowed: a lower --y",
+            "invalid {at}: the potential and spring energy there, {} J, leave nothing of --energy {} J for the speed; allowed range is m g y + k (l0 - sqrt(dx^2 + y^2))^2 / 2 < energy",
             Compact(needed),
             Compact(energy)
         ),

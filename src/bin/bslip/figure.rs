@@ -159,8 +159,14 @@ fn figure3(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
     Ok(out)
 }
 
-fn grid(args: &FigureArgs, alpha: Axis, k: Axis, energy: Axis) -> Result<ScanGrid, FigureError> {
-    crate::scan_cmd::grid(alpha, k, energy, &args.body).map_err(FigureError::Usage)
+fn grid(
+    args: &FigureArgs,
+    alpha: Axis,
+    k: Axis,
+    energy: Axis,
+    energy_flag: &str,
+) -> Result<ScanGrid, FigureError> {
+    crate::scan_cmd::grid(alpha, k, energy, energy_flag, &args.body).map_err(FigureError::Usage)
 }
 
 fn run_scan(grid: &ScanGrid, gait: ScanGait) -> Vec<Cell> {
@@ -193,6 +199,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
             step: 250.0,
         }),
         energy,
+        "--energy",
     )?;
     let cells = run_scan(&g, ScanGait::Walking);
     let speed = speed_summary(&cells)
@@ -230,13 +237,20 @@ fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
         to: 60_000.0,
         step: 1000.0,
     });
+    // Both grids are checked before either is scanned.
+    let grids = [
+        (
+            grid(args, alpha, k, args.walking_energy, "--walking-energy")?,
+            ScanGait::Walking,
+        ),
+        (
+            grid(args, alpha, k, args.running_energy, "--running-energy")?,
+            ScanGait::Running,
+        ),
+    ];
     let mut all: Vec<Cell> = Vec::new();
-    for (energies, gait) in [
-        (args.walking_energy, ScanGait::Walking),
-        (args.running_energy, ScanGait::Running),
-    ] {
-        let g = grid(args, alpha, k, energies)?;
-        all.extend(run_scan(&g, gait));
+    for (g, gait) in &grids {
+        all.extend(run_scan(g, *gait));
     }
     let speeds = speed_summary(&all);
     let mut energies: Vec<f64> = all.iter().map(|c| c.energy).collect();

@@ -1,7 +1,7 @@
 //! `bslip scan`: the parameter-domain scan over α0 × k (× Es), lines in
 //! parallel (rayon), with a progress line on stderr when it is a terminal.
 
-use crate::args::{echo, param_line, BodyArgs, MAX_ECHO};
+use crate::args::{echo, param_line_with, BodyArgs, MAX_ECHO};
 use crate::cli::Failure;
 use bslip::model::params::{Compact, ParamName, Params};
 use bslip::model::report::GaitChoice;
@@ -100,14 +100,25 @@ pub fn axis_text(a: &Axis) -> String {
 /// The grid of a scan or a figure, or the usage error: more than
 /// [`MAX_CELLS`] cells, or parameters out of range at a corner of the grid
 /// (k̂ and Ês are monotonic in k and Es, so the corners bound every cell).
-pub fn grid(alpha: Axis, k: Axis, energy: Axis, body: &BodyArgs) -> Result<ScanGrid, String> {
+/// `energy_flag` is the flag of the Es axis (`--energy`, `--walking-energy`…).
+pub fn grid(
+    alpha: Axis,
+    k: Axis,
+    energy: Axis,
+    energy_flag: &str,
+    body: &BodyArgs,
+) -> Result<ScanGrid, String> {
+    let flag = |n: ParamName| match n {
+        ParamName::Energy => energy_flag.to_string(),
+        _ => format!("--{}", n.as_str()),
+    };
     let cells = alpha
         .len()
         .saturating_mul(k.len())
         .saturating_mul(energy.len());
     if cells > MAX_CELLS {
         return Err(format!(
-            "invalid grid --alpha {} --k {} --energy {}: {cells} cells; allowed are at most {MAX_CELLS} cells per scan",
+            "invalid grid --alpha {} --k {} {energy_flag} {}: {cells} cells; allowed are at most {MAX_CELLS} cells per scan",
             axis_text(&alpha),
             axis_text(&k),
             axis_text(&energy)
@@ -117,7 +128,7 @@ pub fn grid(alpha: Axis, k: Axis, energy: Axis, body: &BodyArgs) -> Result<ScanG
     for kk in ends(&k) {
         for e in ends(&energy) {
             let spec = body.spec(alpha.value(0), kk, e);
-            Params::new(spec).map_err(|err| param_line(&err, &spec))?;
+            Params::new(spec).map_err(|err| param_line_with(&err, &spec, &flag))?;
         }
     }
     ScanGrid::with_body(
@@ -147,7 +158,8 @@ struct GridJson {
 
 /// Runs `scan`, writing the CSV rows or the JSON to `out` as it goes.
 pub fn run(args: &ScanArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let grid = grid(args.alpha, args.k, args.energy, &args.body).map_err(Failure::Usage)?;
+    let grid =
+        grid(args.alpha, args.k, args.energy, "--energy", &args.body).map_err(Failure::Usage)?;
     let mut settings = ScanSettings::new(args.gait.into());
     settings.method = match args.method {
         MethodArg::Continuation => ScanMethod::Continuation,

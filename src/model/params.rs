@@ -70,8 +70,10 @@ pub const ENERGY_HAT_RANGE: (f64, f64) = (1e-6, 1e6);
 /// step size or energy becomes infinite, zero or NaN. Outside, they do: at
 /// g = 5e-309 m/s² sqrt(l0/g) is infinite and so was every step's time limit.
 /// Lower bound of the time scale: the event times are located to an absolute
-/// 1e-13 s, which at sqrt(l0/g) = 1e-6 s moves example A's eigenvalues by
-/// 6e-6; from 1e-3 s up they agree with l0 = 1 m, g = 9.81 m/s² to 1e-9.
+/// 1e-13 s, which at sqrt(l0/g) = 1e-6 s moves example A's (dimensionless)
+/// eigenvalues by 6e-6. Measured at A's k̂, Ês with l0 from 1e-6 to 1e6 m:
+/// at sqrt(l0/g) = 1e-3 s |λ|max agrees with l0 = 1 m, g = 9.81 m/s² to
+/// 5e-8 and y*/l0 to 1e-11; from 1e-2 s to 1e6 s to 1e-9 and 1e-12.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ParamName {
     /// α0

@@ -17,7 +17,7 @@
 
 use super::hybrid::SolverConfig;
 use super::linalg::{eigenvalues2, Complex, Mat2};
-use super::newton::{newton, MapPoint, NewtonConfig, NewtonOutcome};
+use super::newton::{broyden, newton, MapPoint, NewtonConfig, NewtonOutcome};
 use super::params::Params;
 use super::return_map::{running_map, running_map_derivative, walking_map, walking_map_jacobian};
 use super::step::StepFailure;
@@ -94,6 +94,14 @@ pub struct SearchConfig {
     pub capture: f64,
     /// Grid intervals of the running bracket search over [y_TD, Es/(m g)].
     pub bracket_intervals: usize,
+    /// Integrator tolerance of the search phase (seeds, iteration, Broyden;
+    /// never tighter than the caller's). Every fixed point found is then
+    /// polished by Newton with the caller's solver, and its stability
+    /// comes from there.
+    pub search_tol: f64,
+    /// Largest integrator step of the search phase, in units of sqrt(l0/g)
+    /// (never smaller than the caller's).
+    pub search_max_step: f64,
 }
 
 impl Default for SearchConfig {
@@ -106,6 +114,8 @@ impl Default for SearchConfig {
             dedupe_tol: 1e-7,
             capture: 1e-3,
             bracket_intervals: 100,
+            search_tol: 1e-10,
+            search_max_step: 0.1,
         }
     }
 }
@@ -119,6 +129,28 @@ impl SearchConfig {
             residual_tol: self.residual_tol * l0,
             capture: self.capture * l0,
             max_move: 0.1 * l0,
+        }
+    }
+
+    /// The search phase's solver: `cfg` with [`SearchConfig::search_tol`]
+    /// and [`SearchConfig::search_max_step`] where those are looser.
+    pub fn search_solver(&self, cfg: &SolverConfig) -> SolverConfig {
+        SolverConfig {
+            tol: cfg.tol.max(self.search_tol),
+            max_step: cfg.max_step.max(self.search_max_step),
+            ..*cfg
+        }
+    }
+
+    /// The search phase's Newton settings: residuals to 100 times its
+    /// tolerance (its maps are that noisy), the rest as [`SearchConfig::newton`].
+    fn search_newton(&self, p: &Params, cfg: &SolverConfig) -> NewtonConfig {
+        let fine = self.newton(p);
+        NewtonConfig {
+            residual_tol: fine
+                .residual_tol
+                .max(100.0 * self.search_solver(cfg).tol * p.leg_length()),
+            ..fine
         }
     }
 }
@@ -262,8 +294,9 @@ pub fn polish_walking(
     opts: &SearchConfig,
     guess: [f64; 2],
 ) -> Option<FixedPoint> {
-    let map = |s: [f64; 2]| walking_map_jacobian(p, cfg, s);
-    match newton(&map, guess, map(guess), &opts.newton(p), &[]) {
+    let map = |s: [f64; 2]| walking_map(p, cfg, s);
+    let map_d = |s: [f64; 2]| walking_map_jacobian(p, cfg, s);
+    match newton(&map, &map_d, guess, map_d(guess), &opts.newton(p), &[]) {
         NewtonOutcome::Converged {
             s,
             residual,
@@ -285,8 +318,9 @@ pub fn polish_running(
     opts: &SearchConfig,
     guess: f64,
 ) -> Option<FixedPoint> {
-    let map = |y: f64| running_map_derivative(p, cfg, y);
-    match newton(&map, guess, map(guess), &opts.newton(p), &[]) {
+    let map = |y: f64| running_map(p, cfg, y);
+    let map_d = |y: f64| running_map_derivative(p, cfg, y);
+    match newton(&map, &map_d, guess, map_d(guess), &opts.newton(p), &[]) {
         NewtonOutcome::Converged {
             s,
             residual,
@@ -352,23 +386,27 @@ const NEWTON_EVERY: usize = 8;
 /// A map with and without its derivative.
 type Plain<'a, S> = &'a dyn Fn(S) -> Result<S, StepFailure>;
 type WithDerivative<'a, S> = &'a dyn Fn(S) -> Result<(S, <S as MapPoint>::Jacobian), StepFailure>;
-/// Builds a fixed point from its state, derivative, residual and origin.
-type Classify<'a, S> = &'a dyn Fn(S, &<S as MapPoint>::Jacobian, f64, FoundBy) -> FixedPoint;
+/// Newton with the caller's solver from a point the search found: the
+/// fixed point there with its stability, or `None`.
+type Polish<'a, S> = &'a dyn Fn(S) -> Option<FixedPoint>;
 
-/// What the search driver needs of a gait.
+/// What the search driver needs of a gait. `map` and `map_d` use the
+/// search phase's solver, `polish` the caller's.
 struct Problem<'a, S: Located> {
     map: Plain<'a, S>,
     map_d: WithDerivative<'a, S>,
-    classify: Classify<'a, S>,
+    polish: Polish<'a, S>,
     newton: NewtonConfig,
     dedupe: f64,
     capture: f64,
     max_iterations: usize,
+    /// The derivative estimate Broyden carries from run to run.
+    jac: std::cell::RefCell<Option<S::Jacobian>>,
 }
 
 impl<S: Located> Problem<'_, S> {
-    /// Records a Newton result in `fps` (new, or the one it equals); returns
-    /// its index.
+    /// Records a search result in `fps`: a converged root is polished and
+    /// added unless it equals one there. Returns the fixed point's index.
     fn record(
         &self,
         fps: &mut Vec<FixedPoint>,
@@ -378,20 +416,21 @@ impl<S: Located> Problem<'_, S> {
     ) -> Option<usize> {
         let idx = match out {
             NewtonOutcome::NearKnown(i) => i,
-            NewtonOutcome::Converged {
-                s,
-                residual,
-                jacobian,
-            } => match fps
-                .iter()
-                .position(|f| S::of(f).minus(s).norm() < self.dedupe)
-            {
-                Some(i) => i,
-                None => {
-                    fps.push((self.classify)(s, &jacobian, residual, by));
-                    fps.len() - 1
+            NewtonOutcome::Converged { s, .. } => {
+                let mut fp = (self.polish)(s)?;
+                let at = S::of(&fp);
+                match fps
+                    .iter()
+                    .position(|f| S::of(f).minus(at).norm() < self.dedupe)
+                {
+                    Some(i) => i,
+                    None => {
+                        fp.found_by = by;
+                        fps.push(fp);
+                        fps.len() - 1
+                    }
                 }
-            },
+            }
             _ => return None,
         };
         if let Some(seed) = seed {
@@ -402,39 +441,48 @@ impl<S: Located> Problem<'_, S> {
         Some(idx)
     }
 
-    fn newton_from(
+    fn broyden_from(
         &self,
         s: S,
-        start: Result<(S, S::Jacobian), StepFailure>,
+        start: Result<S, StepFailure>,
         fps: &[FixedPoint],
     ) -> NewtonOutcome<S> {
         let known: Vec<S> = fps.iter().map(S::of).collect();
-        newton(&self.map_d, s, start, &self.newton, &known)
+        let mut jac = self.jac.borrow_mut();
+        broyden(
+            &self.map,
+            &self.map_d,
+            s,
+            start,
+            &mut jac,
+            &self.newton,
+            &known,
+        )
     }
 
-    /// The seed loop: Newton from each seed; unless that found a stable
+    /// The seed loop: Broyden from each seed; unless that found a stable
     /// fixed point, the paper's iteration, stopped early when it fails,
     /// stalls or comes within `capture` of a known stable fixed point, with
-    /// Newton from the iterate every [`NEWTON_EVERY`] steps; an undecided
-    /// iteration is polished by Newton from its last iterate.
+    /// Broyden from the iterate every [`NEWTON_EVERY`] steps; an undecided
+    /// iteration is polished from its last iterate.
     fn search(&self, seeds: &[S], fps: &mut Vec<FixedPoint>) -> Vec<SeedOutcome> {
         let mut outcomes = Vec::with_capacity(seeds.len());
         for (j, &s0) in seeds.iter().enumerate() {
-            let first = match (self.map_d)(s0) {
+            let first = match (self.map)(s0) {
                 Ok(v) => v,
                 Err(failure) => {
                     outcomes.push(SeedOutcome::Failed { steps: 0, failure });
                     continue;
                 }
             };
-            let out = self.newton_from(s0, Ok(first), fps);
+            let out = self.broyden_from(s0, Ok(first), fps);
             if let Some(i) = self.record(fps, out, FoundBy::NewtonFromSeed, Some(j)) {
                 if fps[i].stable {
                     outcomes.push(SeedOutcome::Found { index: i });
                     continue;
                 }
             }
-            outcomes.push(self.iterate(j, first.0, fps));
+            outcomes.push(self.iterate(j, first, fps));
         }
         outcomes
     }
@@ -455,33 +503,30 @@ impl<S: Located> Problem<'_, S> {
             if steps >= self.max_iterations {
                 break;
             }
-            // Now and then, Newton from the iterate: a slowly converging
+            let image = (self.map)(s);
+            // Now and then, Broyden from the iterate: a slowly converging
             // iteration (|λ| near 1) ends as soon as that lands on a stable point.
-            let image = if steps % NEWTON_EVERY == 0 {
-                let image = (self.map_d)(s);
-                let out = self.newton_from(s, image, fps);
+            if steps % NEWTON_EVERY == 0 {
+                let out = self.broyden_from(s, image, fps);
                 if let Some(i) = self.record(fps, out, FoundBy::NewtonFromIterate, Some(j)) {
                     if fps[i].stable {
                         return SeedOutcome::Found { index: i };
                     }
                 }
-                image.map(|(v, _)| v)
-            } else {
-                (self.map)(s)
-            };
+            }
             match image {
                 Ok(next) => {
                     let moved = next.minus(s).norm();
                     s = next;
                     steps += 1;
                     if moved < self.capture * 1e-3 {
-                        break; // stalled: Newton polishes below
+                        break; // stalled: Broyden polishes below
                     }
                 }
                 Err(failure) => return SeedOutcome::Failed { steps, failure },
             }
         }
-        let out = self.newton_from(s, (self.map_d)(s), fps);
+        let out = self.broyden_from(s, (self.map)(s), fps);
         match self.record(fps, out, FoundBy::NewtonFromIterate, Some(j)) {
             Some(index) => SeedOutcome::Found { index },
             None => SeedOutcome::Undecided,
@@ -501,23 +546,28 @@ impl Counter {
 /// All walking fixed points reachable from the paper's seeds.
 pub fn find_walking(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Search {
     let count = Counter(std::cell::Cell::new(0));
+    let coarse = opts.search_solver(cfg);
     let map = |s: [f64; 2]| {
         count.tick();
-        walking_map(p, cfg, s)
+        walking_map(p, &coarse, s)
     };
     let map_d = |s: [f64; 2]| {
         count.tick();
-        walking_map_jacobian(p, cfg, s)
+        walking_map_jacobian(p, &coarse, s)
     };
-    let classify = |s, jac: &Mat2, residual, by| walking_fixed_point_of(s, jac, residual, by);
+    let polish = |s: [f64; 2]| {
+        count.tick();
+        polish_walking(p, cfg, opts, s)
+    };
     let problem = Problem {
         map: &map,
         map_d: &map_d,
-        classify: &classify,
-        newton: opts.newton(p),
+        polish: &polish,
+        newton: opts.search_newton(p, cfg),
         dedupe: opts.dedupe_tol * p.leg_length(),
         capture: opts.capture * p.leg_length(),
         max_iterations: opts.max_iterations,
+        jac: std::cell::RefCell::new(None),
     };
     let seed_heights = walking_seeds(p, opts.seeds);
     let seeds: Vec<[f64; 2]> = seed_heights.iter().map(|&y| [0.0, y]).collect();
@@ -535,33 +585,35 @@ pub fn find_walking(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Sear
 /// `R(y) − y` that [`bracket_running`] finds.
 pub fn find_running(p: &Params, cfg: &SolverConfig, opts: &SearchConfig) -> Search {
     let count = Counter(std::cell::Cell::new(0));
+    let coarse = opts.search_solver(cfg);
     let map = |y: f64| {
         count.tick();
-        running_map(p, cfg, y)
+        running_map(p, &coarse, y)
     };
     let map_d = |y: f64| {
         count.tick();
-        running_map_derivative(p, cfg, y)
+        running_map_derivative(p, &coarse, y)
     };
-    let classify = |y, d: &f64, residual, by| running_fixed_point_of(y, *d, residual, by);
+    let polish = |y: f64| {
+        count.tick();
+        polish_running(p, cfg, opts, y)
+    };
     let problem = Problem {
         map: &map,
         map_d: &map_d,
-        classify: &classify,
-        newton: opts.newton(p),
+        polish: &polish,
+        newton: opts.search_newton(p, cfg),
         dedupe: opts.dedupe_tol * p.leg_length(),
         capture: opts.capture * p.leg_length(),
         max_iterations: opts.max_iterations,
+        jac: std::cell::RefCell::new(None),
     };
     let seed_heights = running_seeds(p, opts.seeds);
     let mut fixed_points = Vec::new();
     let seed_outcomes = problem.search(&seed_heights, &mut fixed_points);
-    for (y, out) in bracket_running(p, opts, &map_d, &problem.newton) {
-        let known: Vec<f64> = fixed_points.iter().map(|f| f.y).collect();
-        // A root the seeds already found is kept with its seeds.
-        if known.iter().all(|k| (k - y).abs() >= problem.dedupe) {
-            problem.record(&mut fixed_points, out, FoundBy::Bracket, None);
-        }
+    // A root the seeds already found keeps its seeds and origin.
+    for (_, out) in bracket_running(p, opts, &map_d, &problem.newton) {
+        problem.record(&mut fixed_points, out, FoundBy::Bracket, None);
     }
     Search {
         fixed_points,

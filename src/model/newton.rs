@@ -21,6 +21,10 @@ pub trait MapPoint: Copy {
     /// The Newton step δ with `(J − I) δ = −r`, or `None` when `J − I` is
     /// singular to working precision.
     fn newton_step(jac: &Self::Jacobian, r: Self) -> Option<Self>;
+    /// Broyden's rank-one update of an estimate `jac` of the map's
+    /// derivative so that it maps the step `ds` to the change `dv` of the
+    /// map's value (the secant condition).
+    fn secant_update(jac: &mut Self::Jacobian, ds: Self, dv: Self);
 }
 
 impl MapPoint for f64 {
@@ -39,6 +43,11 @@ impl MapPoint for f64 {
         let d = -r / slope;
         (slope != 0.0 && d.is_finite()).then_some(d)
     }
+    fn secant_update(jac: &mut f64, ds: f64, dv: f64) {
+        if ds != 0.0 {
+            *jac = dv / ds;
+        }
+    }
 }
 
 impl MapPoint for [f64; 2] {
@@ -55,6 +64,16 @@ impl MapPoint for [f64; 2] {
     fn newton_step(jac: &Mat2, r: [f64; 2]) -> Option<[f64; 2]> {
         let m = [[jac[0][0] - 1.0, jac[0][1]], [jac[1][0], jac[1][1] - 1.0]];
         solve2(&m, [-r[0], -r[1]])
+    }
+    fn secant_update(jac: &mut Mat2, ds: [f64; 2], dv: [f64; 2]) {
+        let dd = ds[0] * ds[0] + ds[1] * ds[1];
+        if dd > 0.0 {
+            for (row, d) in jac.iter_mut().zip(dv) {
+                let u = d - (row[0] * ds[0] + row[1] * ds[1]);
+                row[0] += u * ds[0] / dd;
+                row[1] += u * ds[1] / dd;
+            }
+        }
     }
 }
 
@@ -73,6 +92,10 @@ pub struct NewtonConfig {
 
 /// Halvings of a Newton step before the run gives up.
 const BACKTRACKS: usize = 8;
+
+/// Halvings of a Broyden step with a fresh (exact) derivative before the
+/// run gives up, and with a carried estimate before it is refreshed.
+const BROYDEN_BACKTRACKS: [usize; 2] = [6, 2];
 
 /// How a Newton run ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,13 +118,16 @@ pub enum NewtonOutcome<S: MapPoint> {
 }
 
 /// Damped Newton on `R(s) − s` from `s0`, where `start` is the map's value
-/// and derivative at `s0` (`map` gives both at any point).
+/// and derivative at `s0` (`map` gives the value at any point, `map_d` the
+/// value and the derivative).
 ///
 /// Each iteration takes the Newton step (at most `max_move` long) and halves
-/// it until the residual decreases (Armijo's condition); an iterate within
-/// `capture` of one of `known` ends the run there.
-pub fn newton<S, M>(
+/// it until the residual decreases (Armijo's condition), trying each point
+/// with `map` alone and taking the derivative only at the point accepted;
+/// an iterate within `capture` of one of `known` ends the run there.
+pub fn newton<S, M, D>(
     map: &M,
+    map_d: &D,
     s0: S,
     start: Result<(S, S::Jacobian), StepFailure>,
     cfg: &NewtonConfig,
@@ -109,7 +135,8 @@ pub fn newton<S, M>(
 ) -> NewtonOutcome<S>
 where
     S: MapPoint,
-    M: Fn(S) -> Result<(S, S::Jacobian), StepFailure>,
+    M: Fn(S) -> Result<S, StepFailure>,
+    D: Fn(S) -> Result<(S, S::Jacobian), StepFailure>,
 {
     let (mut rs, mut jac) = match start {
         Ok(v) => v,
@@ -123,7 +150,7 @@ where
         let r = rs.minus(s);
         let rn = r.norm();
         if rn < cfg.residual_tol {
-            return polished(map, s, r, jac);
+            return polished(map_d, s, r, jac);
         }
         let Some(mut d) = S::newton_step(&jac, r) else {
             return NewtonOutcome::Stalled;
@@ -136,15 +163,15 @@ where
         let mut accepted = None;
         for _ in 0..BACKTRACKS {
             let sn = s.plus(d, t);
-            if let Ok((v, j)) = map(sn) {
+            if let Ok(v) = map(sn) {
                 if v.minus(sn).norm() < (1.0 - 1e-4 * t) * rn {
-                    accepted = Some((sn, v, j));
+                    accepted = Some(sn);
                     break;
                 }
             }
             t *= 0.5;
         }
-        let Some((sn, v, j)) = accepted else {
+        let Some((sn, (v, j))) = accepted.and_then(|sn| map_d(sn).ok().map(|vj| (sn, vj))) else {
             // No decrease along the exact Newton direction: at the map's
             // noise level, or not near a root.
             return if rn < 1e3 * cfg.residual_tol {
@@ -170,6 +197,121 @@ where
         }
     } else {
         NewtonOutcome::Stalled
+    }
+}
+
+/// Damped quasi-Newton (Broyden) on `R(s) − s` from `s0`, where the map
+/// gave `start`: cheap steps for a search that starts many runs far from
+/// any fixed point.
+///
+/// `jac` carries an estimate of the map's derivative between calls (a
+/// neighbouring start's saves an evaluation); each accepted step updates it
+/// by the secant condition. When it is missing, or gives no decrease within
+/// two halvings, it is replaced by the exact derivative (`map_d`) at the
+/// current point, which then gets a full line search. A converged run's
+/// `jacobian` is the estimate, not the exact derivative: polish the root
+/// with [`newton`] for that.
+pub fn broyden<S, M, D>(
+    map: &M,
+    map_d: &D,
+    s0: S,
+    start: Result<S, StepFailure>,
+    jac: &mut Option<S::Jacobian>,
+    cfg: &NewtonConfig,
+    known: &[S],
+) -> NewtonOutcome<S>
+where
+    S: MapPoint,
+    M: Fn(S) -> Result<S, StepFailure>,
+    D: Fn(S) -> Result<(S, S::Jacobian), StepFailure>,
+{
+    let mut rs = match start {
+        Ok(v) => v,
+        Err(e) => return NewtonOutcome::StartFailed(e),
+    };
+    let mut s = s0;
+    for _ in 0..cfg.iterations {
+        if let Some(i) = known.iter().position(|k| k.minus(s).norm() < cfg.capture) {
+            return NewtonOutcome::NearKnown(i);
+        }
+        let r = rs.minus(s);
+        let rn = r.norm();
+        if rn < cfg.residual_tol {
+            let jacobian = match *jac {
+                Some(j) => j,
+                None => match map_d(s) {
+                    Ok((_, j)) => j,
+                    Err(_) => return NewtonOutcome::Stalled,
+                },
+            };
+            return NewtonOutcome::Converged {
+                s,
+                residual: rn,
+                jacobian,
+            };
+        }
+        let mut accepted = None;
+        // The carried estimate first, then the exact derivative.
+        for _ in 0..2 {
+            let fresh = jac.is_none();
+            let j = match *jac {
+                Some(j) => j,
+                None => match map_d(s) {
+                    Ok((_, j)) => {
+                        *jac = Some(j);
+                        j
+                    }
+                    Err(_) => return NewtonOutcome::Stalled,
+                },
+            };
+            if let Some(mut d) = S::newton_step(&j, r) {
+                let dn = d.norm();
+                if dn > cfg.max_move {
+                    d = d.plus(d, cfg.max_move / dn - 1.0);
+                }
+                let mut t = 1.0;
+                for _ in 0..BROYDEN_BACKTRACKS[if fresh { 0 } else { 1 }] {
+                    let sn = s.plus(d, t);
+                    if let Ok(v) = map(sn) {
+                        if v.minus(sn).norm() < (1.0 - 1e-4 * t) * rn {
+                            accepted = Some((sn, v));
+                            break;
+                        }
+                    }
+                    t *= 0.5;
+                }
+            }
+            if accepted.is_some() || fresh {
+                break;
+            }
+            *jac = None;
+        }
+        let Some((sn, v)) = accepted else {
+            // No decrease even with the exact derivative: at the map's
+            // noise level, or not near a root.
+            return match *jac {
+                Some(j) if rn < 1e3 * cfg.residual_tol => NewtonOutcome::Converged {
+                    s,
+                    residual: rn,
+                    jacobian: j,
+                },
+                _ => NewtonOutcome::Stalled,
+            };
+        };
+        if let Some(j) = jac.as_mut() {
+            S::secant_update(j, sn.minus(s), v.minus(rs));
+        }
+        s = sn;
+        rs = v;
+    }
+    let rn = rs.minus(s).norm();
+    match *jac {
+        Some(j) if rn < cfg.residual_tol => NewtonOutcome::Converged {
+            s,
+            residual: rn,
+            jacobian: j,
+        },
+        _ => NewtonOutcome::Stalled,
     }
 }
 
@@ -217,7 +359,8 @@ mod tests {
             Ok((v, [[1.0 + 2.0 * s[0], 0.0], [-0.5, 2.0]]))
         };
         let s0 = [1.0, 0.0];
-        match newton(&map, s0, map(s0), &CFG, &[]) {
+        let plain = |s: [f64; 2]| map(s).map(|(v, _)| v);
+        match newton(&plain, &map, s0, map(s0), &CFG, &[]) {
             NewtonOutcome::Converged { s, residual, .. } => {
                 assert!((s[0] - 2f64.sqrt()).abs() < 1e-12, "{s:?}");
                 assert!((s[1] - 0.5 * 2f64.sqrt()).abs() < 1e-12);
@@ -231,19 +374,21 @@ mod tests {
     fn failures_stalls_and_known_roots_are_reported() {
         // A 1-D map with no fixed point: R(y) = y + 1 + y².
         let no_root = |y: f64| Ok((y + 1.0 + y * y, 1.0 + 2.0 * y));
+        let plain = |y: f64| no_root(y).map(|(v, _)| v);
         assert_eq!(
-            newton(&no_root, 0.0, no_root(0.0), &CFG, &[]),
+            newton(&plain, &no_root, 0.0, no_root(0.0), &CFG, &[]),
             NewtonOutcome::Stalled
         );
         // R(y) = y/2 + 1: root 2; a known root nearby captures the run.
         let lin = |y: f64| Ok((0.5 * y + 1.0, 0.5));
+        let plain = |y: f64| lin(y).map(|(v, _)| v);
         assert_eq!(
-            newton(&lin, 0.0, lin(0.0), &CFG, &[5.0, 2.0]),
+            newton(&plain, &lin, 0.0, lin(0.0), &CFG, &[5.0, 2.0]),
             NewtonOutcome::NearKnown(1)
         );
         let fail = Err(StepFailure::NoApex { limit: 1.0 });
         assert!(matches!(
-            newton(&lin, 0.0, fail, &CFG, &[]),
+            newton(&plain, &lin, 0.0, fail, &CFG, &[]),
             NewtonOutcome::StartFailed(StepFailure::NoApex { .. })
         ));
     }

@@ -4,9 +4,11 @@
 
 use bslip::model::monitor::GaitStatus;
 use bslip::model::params::ParamSpec;
-use bslip::web::app::{App, Origin, Ui};
-use bslip::web::config::{GaitPref, StartMode};
-use bslip::web::protocol::{Request, Response};
+use bslip::model::step::StepFailure;
+use bslip::web::app::{App, Origin, Receipt, Ui};
+use bslip::web::config::{self, GaitPref, StartMode};
+use bslip::web::protocol::{self, Request};
+use bslip::web::text;
 use bslip::web::url::{self, ShareState};
 use bslip::web::worker;
 use wasm_bindgen_test::*;
@@ -86,39 +88,105 @@ fn hostile_and_out_of_range_queries_are_clamped_or_ignored() {
 }
 
 #[wasm_bindgen_test]
+fn numbers_in_messages_are_compact_and_never_negative_zero() {
+    assert_eq!(text::num(1e308), "1e308");
+    assert_eq!(text::num(f64::MAX), "1.79769e308");
+    assert_eq!(text::num(5e-324), "5e-324");
+    assert_eq!(text::num(0.1 + 0.2), "0.3");
+    assert_eq!(text::num(-0.0), "0");
+    assert_eq!(text::num(60_000.0), "60000");
+    assert_eq!(text::num(0.975), "0.975");
+    assert_eq!(text::num(f64::INFINITY), "∞");
+    assert_eq!(text::fixed(-0.00001, 4), "0.0000");
+    assert_eq!(text::fixed(-0.0, 4), "0.0000");
+    assert_eq!(text::fixed(-0.25, 2), "-0.25");
+    assert_eq!(text::signed(-1e-9, 4), "0.0000");
+    assert_eq!(text::signed(0.012, 4), "+0.0120");
+    assert_eq!(text::signed(-0.05, 4), "−0.0500");
+    // A fall at ground level reads "COM height 0.0000 m".
+    let f = StepFailure::Fell {
+        time: 1.25,
+        y: -1e-12,
+    };
+    assert_eq!(
+        text::step_failure(&f),
+        "fell at t = 1.2500 s (COM height 0.0000 m)"
+    );
+}
+
+#[wasm_bindgen_test]
+fn every_clamp_of_a_hostile_link_has_its_own_compact_notice() {
+    let (u, notices) = url::parse([("alpha", "1e309"), ("k", "1e-400"), ("energy", "-0")]);
+    assert_eq!(
+        (u.alpha, u.k, u.energy),
+        (Some(89.0), Some(2_000.0), Some(500.0))
+    );
+    assert_eq!(
+        notices,
+        [
+            "alpha = ∞ is outside 45–89 deg: using 89",
+            "k = 0 is outside 2000–60000 N/m: using 2000",
+            "energy = 0 is outside 500–3000 J: using 500",
+        ]
+    );
+    let (_, notices) = url::parse([("energy", "1e308")]);
+    assert_eq!(
+        notices,
+        ["energy = 1e308 is outside 500–3000 J: using 3000"]
+    );
+    let long = format!("1{}", "0".repeat(150));
+    let (_, notices) = url::parse([("energy", long.as_str())]);
+    assert_eq!(
+        notices,
+        ["energy = 1e150 is outside 500–3000 J: using 3000"]
+    );
+    // Garbage names the parameter and its range.
+    let (_, notices) = url::parse([("alpha", "NaN")]);
+    assert_eq!(notices, ["ignored alpha: not a number (allowed 45–89 deg)"]);
+}
+
+#[wasm_bindgen_test]
+fn the_app_keeps_every_distinct_notice_once() {
+    let mut app = App::new(ui_a());
+    for m in ["a", "b", "a", "c", "b"] {
+        app.notice(m);
+    }
+    assert_eq!(app.notices, ["a", "b", "c"]);
+    // A start that cannot be made is said once, however often it is retried.
+    let mut app = App::new(Ui {
+        alpha: 89.0,
+        start: StartMode::Apex,
+        ..ui_a()
+    });
+    for _ in 0..3 {
+        app.restart();
+        app.toggle_play();
+    }
+    let req = app.analysis_request().unwrap();
+    let reply =
+        protocol::decode_response(&worker::handle(&protocol::encode(&req), || 0.0).unwrap())
+            .unwrap();
+    assert_eq!(app.receive(reply), Receipt::Accepted);
+    let cannot: Vec<_> = app
+        .notices
+        .iter()
+        .filter(|n| n.contains("cannot start"))
+        .collect();
+    assert_eq!(cannot.len(), 1, "{:?}", app.notices);
+    assert!(cannot[0].contains("touchdown height"), "{}", cannot[0]);
+    // Play never shows pressed without a valid run.
+    assert!(app.run.is_none() && app.playing && !app.is_playing());
+}
+
+#[wasm_bindgen_test]
 fn worker_protocol_round_trips_through_json() {
     let req = Request::Analyse {
         id: 7,
         spec: ParamSpec::new(69.0, 14_000.0, 816.0),
     };
-    let back: Request = serde_json::from_str(&serde_json::to_string(&req).unwrap()).unwrap();
+    let back = protocol::decode_request(&protocol::encode(&req)).unwrap();
     assert_eq!(back, req);
     let result = worker::analyse(ParamSpec::new(69.0, 14_000.0, 816.0), || 0.0).unwrap();
-    let resp = Response::Analysis {
-        id: 7,
-        result: Ok(Box::new(result.clone())),
-    };
-    let text = serde_json::to_string(&resp).unwrap();
-    let back: Response = serde_json::from_str(&text).unwrap();
-    // The page's JSON parser may round the last bit of a float: compare the numbers.
-    let (Response::Analysis { result: Ok(a), .. }, Response::Analysis { result: Ok(b), .. }) =
-        (&back, &resp)
-    else {
-        panic!("{back:?}");
-    };
-    assert_eq!(a.fixed_points.len(), b.fixed_points.len());
-    for (x, y) in a.fixed_points.iter().zip(&b.fixed_points) {
-        let (x, y) = (&x.fixed_point, &y.fixed_point);
-        assert_eq!(
-            (x.gait, x.stable, x.seeds.clone()),
-            (y.gait, y.stable, y.seeds.clone())
-        );
-        assert!(
-            (x.y - y.y).abs() <= 1e-15
-                && (x.max_abs_eigenvalue - y.max_abs_eigenvalue).abs() <= 1e-15
-        );
-    }
-    assert_eq!(a.walking, b.walking);
     // The stable walking point of A in the browser is the core's (symmetric, |λ| < 1).
     let i = result.walking.expect("A walks");
     let fp = &result.fixed_points[i].fixed_point;
@@ -127,6 +195,63 @@ fn worker_protocol_round_trips_through_json() {
     // Bad parameters are a message naming the parameter, not a panic.
     let err = worker::analyse(ParamSpec::new(95.0, 14_000.0, 816.0), || 0.0).unwrap_err();
     assert!(err.contains("alpha") && err.contains("90"), "{err}");
+    // Not a request: no reply.
+    assert_eq!(worker::handle("\"Ready\"", || 0.0), None);
+    assert_eq!(protocol::decode_response("{\"nonsense\":1}"), None);
+}
+
+/// The worker's JSON reply, as it posts it, for `req` as the page posts it.
+fn worker_reply(req: &Request) -> String {
+    worker::handle(&protocol::encode(req), || 0.0).expect("a reply")
+}
+
+#[wasm_bindgen_test]
+fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
+    let mut app = App::new(ui_a());
+    app.restart();
+    assert!(app.pending_fixed_point());
+    assert_eq!(app.run.as_ref().unwrap().origin, Origin::Pending);
+    // Two requests for A (e.g. a reset of the search): only the later counts.
+    let first = app.analysis_request().unwrap();
+    let latest = app.analysis_request().unwrap();
+    let (first_text, latest_text) = (worker_reply(&first), worker_reply(&latest));
+    let stale = protocol::decode_response(&first_text).unwrap();
+    assert_eq!(app.receive(stale), Receipt::Stale);
+    assert!(app.analysis.is_none() && app.pending_fixed_point());
+    let reply = protocol::decode_response(&latest_text).unwrap();
+    assert_eq!(app.receive(reply.clone()), Receipt::Accepted);
+    assert_eq!(app.run.as_ref().unwrap().origin, Origin::FixedPoint);
+    let y = app.stable_fixed_point().unwrap().y;
+    assert!((y - 0.970834667).abs() < 1e-6, "{y}");
+    // The same reply again is stale now, and so is any reply once the
+    // parameters have changed: the reply for A does not become B's analysis.
+    assert_eq!(app.receive(reply), Receipt::Stale);
+    let b = app.analysis_request().unwrap();
+    app.set_ui(Ui {
+        alpha: 73.0,
+        ..ui_a()
+    });
+    assert_eq!(app.awaiting, None);
+    assert_eq!(
+        app.receive(protocol::decode_response(&worker_reply(&b)).unwrap()),
+        Receipt::Stale
+    );
+    assert!(app.analysis.is_none());
+    // A rejected request is a notice, naming the parameter.
+    let mut bad = App::new(ui_a());
+    let Some(Request::Analyse { id, .. }) = bad.analysis_request() else {
+        panic!()
+    };
+    let req = Request::Analyse {
+        id,
+        spec: ParamSpec::new(95.0, 14_000.0, 816.0),
+    };
+    let r = bad.receive(protocol::decode_response(&worker_reply(&req)).unwrap());
+    assert!(
+        matches!(&r, Receipt::Rejected(m) if m.contains("alpha")),
+        "{r:?}"
+    );
+    assert_eq!(bad.notices.len(), 1);
 }
 
 #[wasm_bindgen_test]
@@ -164,25 +289,32 @@ fn map_cells_travel_as_compact_data_and_keep_their_class() {
     );
 }
 
+/// Answers the app's latest request the way the page does (JSON both ways).
+fn answer(app: &mut App) -> Receipt {
+    let req = app.analysis_request().expect("valid parameters");
+    app.receive(protocol::decode_response(&worker_reply(&req)).unwrap())
+}
+
+/// Plays `seconds` in frames of 1/60 s.
+fn play(app: &mut App, seconds: f64) {
+    for _ in 0..(seconds * 60.0).round() as usize {
+        app.advance(1.0 / 60.0);
+    }
+}
+
 #[wasm_bindgen_test]
 fn the_app_restarts_from_the_fixed_point_and_keeps_walking() {
     let mut app = App::new(ui_a());
+    app.playing = true;
     app.restart();
-    assert!(matches!(
-        app.run.as_ref().unwrap().origin,
-        Origin::Apex(None)
-    ));
-    app.awaiting = Some(1);
-    let result = worker::analyse(ui_a().spec(), || 0.0).unwrap();
-    // A stale answer is ignored.
-    app.accept(2, result.clone());
-    assert!(app.analysis.is_none());
-    app.accept(1, result);
-    let run = app.run.as_ref().unwrap();
-    assert_eq!(run.origin, Origin::FixedPoint);
-    for _ in 0..240 {
-        app.advance(1.0 / 60.0);
-    }
+    // The placeholder does not move before the fixed point is known.
+    play(&mut app, 0.5);
+    assert_eq!(app.run.as_ref().unwrap().sim.time(), 0.0);
+    assert!(!app.is_playing());
+    assert_eq!(answer(&mut app), Receipt::Accepted);
+    assert_eq!(app.run.as_ref().unwrap().origin, Origin::FixedPoint);
+    assert!(app.is_playing());
+    play(&mut app, 4.0);
     match app.run.as_ref().unwrap().tracker.status() {
         GaitStatus::Walking { steps } => assert!(steps >= 6, "{steps}"),
         s => panic!("{s:?}"),
@@ -193,36 +325,159 @@ fn the_app_restarts_from_the_fixed_point_and_keeps_walking() {
 }
 
 #[wasm_bindgen_test]
-fn a_push_changes_the_apex_and_a_big_one_makes_it_take_off() {
+fn a_big_push_at_a_makes_it_take_off_two_steps_later() {
+    // bslip step from (0, y* + 0.02) at A: two steps, then the stance leg
+    // takes off in single support (walking → flight).
     let mut app = App::new(ui_a());
-    app.awaiting = Some(1);
-    app.accept(1, worker::analyse(ui_a().spec(), || 0.0).unwrap());
+    app.playing = true;
+    app.restart();
+    answer(&mut app);
     app.push_pending = Some(0.02);
-    for _ in 0..300 {
-        app.advance(1.0 / 60.0);
-    }
-    let status = app.run.as_ref().unwrap().tracker.status();
+    play(&mut app, 5.0);
     assert!(
         app.push_pending.is_none(),
         "the push was applied at an apex"
     );
-    assert!(matches!(status, GaitStatus::Failed { .. }), "{status:?}");
+    let status = app.run.as_ref().unwrap().tracker.status();
+    assert!(
+        matches!(
+            status,
+            GaitStatus::Failed {
+                failure: StepFailure::TookOff { .. },
+                steps: 2
+            }
+        ),
+        "{status:?}"
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_small_push_at_a_is_absorbed() {
+    let mut app = App::new(ui_a());
+    app.playing = true;
+    app.restart();
+    answer(&mut app);
+    app.push_pending = Some(-0.005);
+    play(&mut app, 5.0);
+    assert!(app.push_pending.is_none());
+    let status = app.run.as_ref().unwrap().tracker.status();
+    assert!(
+        matches!(status, GaitStatus::Walking { steps } if steps >= 8),
+        "{status:?}"
+    );
+}
+
+/// The state of the run after the history `h` and then preset B (with a
+/// frame before the worker answers, as in the page), 2 s into B.
+fn preset_b_after(h: &str) -> (bool, f64, GaitStatus, (f64, f64)) {
+    let mut app = App::new(ui_a());
+    app.playing = true;
+    app.restart();
+    answer(&mut app);
+    match h {
+        "live" => play(&mut app, 1.0),
+        "paused" => {
+            play(&mut app, 1.0);
+            app.toggle_play();
+        }
+        "took off" | "turned back" => {
+            let ui = Ui {
+                start: StartMode::Apex,
+                apex_y: 0.999,
+                gait: if h == "took off" {
+                    GaitPref::Walking
+                } else {
+                    GaitPref::Running
+                },
+                ..ui_a()
+            };
+            app.set_ui(ui);
+            play(&mut app, 6.0);
+            let st = app.run.as_ref().unwrap().tracker.status();
+            assert!(matches!(st, GaitStatus::Failed { .. }), "{h}: {st:?}");
+            assert!(
+                !app.is_playing(),
+                "{h}: a failed run that is over does not play"
+            );
+        }
+        "no start" => {
+            app.set_ui(Ui {
+                alpha: 89.0,
+                start: StartMode::Apex,
+                ..ui_a()
+            });
+            answer(&mut app);
+            assert!(app.run.is_none());
+            app.toggle_play();
+            assert!(!app.is_playing());
+        }
+        _ => panic!("{h}"),
+    }
+    let b = config::preset("B").unwrap();
+    app.apply_preset(&b);
+    play(&mut app, 1.0 / 60.0); // the frame before the worker's answer
+    assert_eq!(answer(&mut app), Receipt::Accepted);
+    play(&mut app, 2.0);
+    let run = app.run.as_ref().unwrap();
+    let s = run.sim.sample();
+    (
+        app.is_playing(),
+        run.sim.time(),
+        run.tracker.status(),
+        (s.state.pos.x, s.state.pos.y),
+    )
+}
+
+#[wasm_bindgen_test]
+fn a_preset_plays_the_same_whatever_came_before() {
+    let reference = preset_b_after("live");
+    assert!(reference.0, "B plays");
+    assert!(
+        matches!(reference.2, GaitStatus::Walking { steps } if steps >= 3),
+        "{:?}",
+        reference.2
+    );
+    for h in ["took off", "turned back", "paused", "no start", "live"] {
+        assert_eq!(preset_b_after(h), reference, "after {h}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn play_restarts_a_run_that_is_over() {
+    let mut app = App::new(Ui {
+        start: StartMode::Apex,
+        apex_y: 0.999,
+        gait: GaitPref::Running,
+        ..ui_a()
+    });
+    app.playing = true;
+    app.restart();
+    play(&mut app, 3.0);
+    assert!(app.run.as_ref().unwrap().finished && !app.is_playing());
+    app.toggle_play();
+    assert!(app.is_playing());
+    assert_eq!(app.run.as_ref().unwrap().sim.time(), 0.0);
+    app.toggle_play();
+    assert!(!app.is_playing() && !app.playing);
 }
 
 #[wasm_bindgen_test]
 fn without_a_fixed_point_the_run_starts_from_the_apex_height_and_says_why() {
+    // At 60°, 3 kN/m there is no stable walking fixed point; the apex start
+    // at 0.97 m is valid.
     let ui = Ui {
         alpha: 60.0,
         k_kn: 3.0,
         ..ui_a()
     };
     let mut app = App::new(ui);
-    app.awaiting = Some(1);
-    app.accept(1, worker::analyse(ui.spec(), || 0.0).unwrap());
-    match &app.run {
-        Some(run) => {
-            assert!(matches!(&run.origin, Origin::Apex(Some(why)) if why.contains("no stable")))
-        }
-        None => assert!(!app.notices.is_empty()),
-    }
+    app.restart();
+    answer(&mut app);
+    assert!(app.stable_fixed_point().is_none());
+    let run = app.run.as_ref().expect("a run from the apex height");
+    assert!(
+        matches!(&run.origin, Origin::Apex(Some(why)) if why.contains("no stable")),
+        "{:?}",
+        run.origin
+    );
 }

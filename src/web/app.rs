@@ -2,8 +2,9 @@
 //! playback, pushes. No DOM here; `controls`, `stage`, `plots` and
 //! `readouts` read and draw it.
 
-use super::config::{self, GaitPref, StartMode};
-use super::protocol::AnalyseResult;
+use super::config::{self, GaitPref, Preset, StartMode};
+use super::protocol::{AnalyseResult, Request, Response};
+use super::text;
 use crate::model::dynamics::Leg;
 use crate::model::events::{Contacts, EventKind, Phase};
 use crate::model::fixed_points::FixedPoint;
@@ -49,7 +50,27 @@ pub enum Origin {
     FixedPoint,
     /// From the chosen apex height (with the reason when a fixed point was wanted).
     Apex(Option<String>),
+    /// A placeholder at the apex height, held at t = 0 while the worker
+    /// searches the fixed point it should start from; never advanced.
+    Pending,
 }
+
+/// What became of a worker reply.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Receipt {
+    /// The analysis of the latest request: stored (and the run restarted if
+    /// it waited for the fixed point).
+    Accepted,
+    /// The latest request's parameters were rejected (the message is a notice).
+    Rejected(String),
+    /// A reply to an older request: dropped.
+    Stale,
+    /// Not an analysis reply.
+    Ignored,
+}
+
+/// The most notices kept (older ones are counted, not shown).
+pub const MAX_NOTICES: usize = 20;
 
 /// The live run.
 pub struct Run {
@@ -65,6 +86,9 @@ pub struct Run {
     pub speed: Option<f64>,
     /// Distance (m) between the last two foot points.
     pub step_length: Option<f64>,
+    /// The motion is over (the COM reached the ground, it turned back, or
+    /// the numerics stopped): nothing more to play.
+    pub finished: bool,
     /// Foot points touched, for the step length.
     pub last_foot: Option<f64>,
     /// Forward kinetic and potential energy at the start (J), the zero of the energy plot.
@@ -81,7 +105,9 @@ pub struct App {
     pub cfg: SolverConfig,
     /// The live run (None if no valid start exists).
     pub run: Option<Run>,
-    /// Playing.
+    /// The user wants the animation to play (Play pressed, a preset chosen,
+    /// autoplay). A run that ends does not change it; the run plays only
+    /// while [`App::is_playing`].
     pub playing: bool,
     /// Samples in the plot window.
     pub history: VecDeque<Sample>,
@@ -89,16 +115,23 @@ pub struct App {
     pub trail: VecDeque<(f64, f64)>,
     /// The worker's latest analysis of exactly `ui.spec()`.
     pub analysis: Option<AnalyseResult>,
-    /// Request id expected for the current parameters.
+    /// Id of the latest analysis request: the only reply accepted.
     pub awaiting: Option<u32>,
+    /// The next request id.
+    next_id: u32,
     /// A push waiting for the next apex.
     pub push_pending: Option<f64>,
     /// Something changed that the readouts must show.
     pub dirty: bool,
     /// Status announcements for the live region.
     pub announce: Option<String>,
-    /// Messages for the notice bar.
+    /// Messages for the notice bar: every distinct problem since the user
+    /// last dismissed them, oldest first (at most [`MAX_NOTICES`]).
     pub notices: Vec<String>,
+    /// Notices dropped for the cap.
+    pub notices_dropped: usize,
+    /// Bumped whenever `notices` changes (the page redraws the bar then).
+    pub notices_rev: u64,
 }
 
 impl App {
@@ -114,10 +147,85 @@ impl App {
             trail: VecDeque::new(),
             analysis: None,
             awaiting: None,
+            next_id: 1,
             push_pending: None,
             dirty: true,
             announce: None,
             notices: Vec::new(),
+            notices_dropped: 0,
+            notices_rev: 0,
+        }
+    }
+
+    /// Adds a notice unless the same text is already shown.
+    pub fn notice(&mut self, msg: impl Into<String>) {
+        let msg = msg.into();
+        if self.notices.contains(&msg) {
+            return;
+        }
+        self.notices.push(msg);
+        if self.notices.len() > MAX_NOTICES {
+            self.notices.remove(0);
+            self.notices_dropped += 1;
+        }
+        self.notices_rev += 1;
+    }
+
+    /// Forgets the notices (the user dismissed them).
+    pub fn dismiss_notices(&mut self) {
+        self.notices.clear();
+        self.notices_dropped = 0;
+        self.notices_rev += 1;
+    }
+
+    /// True while a fixed-point start waits for the worker's analysis of the
+    /// current parameters: the run is a placeholder and does not move.
+    pub fn pending_fixed_point(&self) -> bool {
+        self.ui.start == StartMode::FixedPoint && self.params.is_some() && self.analysis.is_none()
+    }
+
+    /// True while a valid run plays: the user wants it to, it has started
+    /// (not waiting for the fixed point) and it is not over.
+    pub fn is_playing(&self) -> bool {
+        self.playing
+            && !self.pending_fixed_point()
+            && self.run.as_ref().is_some_and(|r| !r.finished)
+    }
+
+    /// The request for the analysis of the current parameters, with a new
+    /// id; from now on only its reply is accepted. None (and nothing awaited)
+    /// while the parameters are invalid.
+    pub fn analysis_request(&mut self) -> Option<Request> {
+        let Some(p) = self.params else {
+            self.awaiting = None;
+            return None;
+        };
+        let id = self.next_id;
+        self.next_id = self.next_id.wrapping_add(1).max(1);
+        self.awaiting = Some(id);
+        Some(Request::Analyse { id, spec: p.spec() })
+    }
+
+    /// Takes a worker reply: the analysis of the latest request is stored,
+    /// anything older is dropped.
+    pub fn receive(&mut self, r: Response) -> Receipt {
+        let Response::Analysis { id, result } = r else {
+            return Receipt::Ignored;
+        };
+        if self.awaiting != Some(id) {
+            return Receipt::Stale;
+        }
+        self.awaiting = None;
+        match result {
+            Ok(res) => {
+                self.accept(*res);
+                Receipt::Accepted
+            }
+            Err(msg) => {
+                self.notice(msg.clone());
+                self.dirty = true;
+                Receipt::Rejected(msg)
+            }
         }
     }
 
@@ -132,33 +240,61 @@ impl App {
         if params_changed {
             self.params = Params::new(ui.spec()).ok();
             self.analysis = None;
+            // Replies to earlier requests are for other parameters.
+            self.awaiting = None;
         }
         if restart {
-            // With a fixed-point start, wait for the worker's answer (a frame or two).
-            if self.ui.start == StartMode::Apex || !params_changed {
+            // With a fixed-point start and new parameters this is a
+            // placeholder until the worker's answer (a frame or two).
+            self.restart();
+        }
+        self.dirty = true;
+    }
+
+    /// Chooses a preset: its parameters and gait, the fixed-point start, and
+    /// play (whatever played or failed before).
+    pub fn apply_preset(&mut self, pr: &Preset) {
+        let ui = Ui {
+            alpha: pr.alpha,
+            k_kn: pr.k_kn,
+            energy: pr.energy,
+            gait: pr.gait,
+            start: StartMode::FixedPoint,
+            ..self.ui
+        };
+        if ui == self.ui {
+            // The same preset again: start it afresh.
+            self.restart();
+        } else {
+            self.set_ui(ui);
+        }
+        self.playing = true;
+        self.announce = Some(format!("preset {}", pr.name));
+        self.dirty = true;
+    }
+
+    /// Play/pause: pauses a playing run; otherwise plays, from the start
+    /// again if the run is over.
+    pub fn toggle_play(&mut self) {
+        if self.is_playing() {
+            self.playing = false;
+        } else {
+            if self.run.as_ref().is_some_and(|r| r.finished) {
                 self.restart();
+            }
+            self.playing = true;
+            if self.run.is_none() && !self.pending_fixed_point() {
+                self.announce = Some("no valid start: nothing to play".into());
             }
         }
         self.dirty = true;
     }
 
-    /// Stores the worker's analysis if it is for the current parameters; restarts
-    /// when a fixed-point start was waiting for it.
-    pub fn accept(&mut self, id: u32, result: AnalyseResult) {
-        if self.awaiting != Some(id) {
-            return; // stale
-        }
-        self.awaiting = None;
-        let matches = self.params.is_some_and(|p| {
-            p.alpha0_deg() == result.params.alpha_deg
-                && p.stiffness() == result.params.k
-                && p.energy() == result.params.energy
-        });
-        if !matches {
-            return;
-        }
+    /// Stores the analysis of the current parameters; a fixed-point start
+    /// that waited for it starts now.
+    fn accept(&mut self, result: AnalyseResult) {
         self.analysis = Some(result);
-        if self.ui.start == StartMode::FixedPoint || self.run.is_none() {
+        if self.ui.start == StartMode::FixedPoint {
             self.restart();
         }
         self.dirty = true;
@@ -174,52 +310,48 @@ impl App {
         Some(&a.fixed_points[i].fixed_point)
     }
 
-    /// Starts a new run from the fixed point or the apex height.
+    /// Starts a new run from the fixed point or the apex height (a held
+    /// placeholder while the fixed point is still being searched).
     pub fn restart(&mut self) {
         self.history.clear();
         self.trail.clear();
         self.push_pending = None;
+        self.dirty = true;
         let Some(p) = self.params else {
             self.run = None;
-            self.dirty = true;
             return;
         };
+        let pending = self.pending_fixed_point();
         let fp = self.stable_fixed_point().cloned();
-        let (start, why) = match (self.ui.start, fp) {
-            (StartMode::FixedPoint, Some(fp)) => ((fp.dx.unwrap_or(0.0), fp.y), None),
-            (StartMode::FixedPoint, None) if self.analysis.is_some() => (
+        let (start, origin) = match (self.ui.start, fp) {
+            _ if pending => ((0.0, self.ui.apex_y), Origin::Pending),
+            (StartMode::FixedPoint, Some(fp)) => ((fp.dx.unwrap_or(0.0), fp.y), Origin::FixedPoint),
+            (StartMode::FixedPoint, None) => (
                 (0.0, self.ui.apex_y),
-                Some(format!(
+                Origin::Apex(Some(format!(
                     "no stable {} fixed point here",
                     self.ui.gait.as_str()
-                )),
+                ))),
             ),
-            _ => ((0.0, self.ui.apex_y), None),
+            (StartMode::Apex, _) => ((0.0, self.ui.apex_y), Origin::Apex(None)),
         };
-        let origin_fp =
-            why.is_none() && self.ui.start == StartMode::FixedPoint && self.analysis.is_some();
         match self.start_at(&p, start.0, start.1) {
-            Ok(run) => {
-                let mut run = run;
-                run.origin = if origin_fp {
-                    Origin::FixedPoint
-                } else {
-                    Origin::Apex(why)
-                };
+            Ok(mut run) => {
+                run.origin = origin;
+                let s = run.sim.sample();
+                self.trail.push_back((s.state.pos.x, s.state.pos.y));
+                self.history.push_back(s);
                 self.run = Some(run);
             }
             Err(e) => {
                 self.run = None;
-                self.notices
-                    .push(format!("cannot start from y = {:.3} m: {e}", start.1));
+                // A placeholder that cannot start says nothing: the real
+                // start follows with the worker's answer.
+                if !pending {
+                    self.notice(format!("cannot start: {}", text::apex_error(&e)));
+                }
             }
         }
-        if let Some(r) = &self.run {
-            let s = r.sim.sample();
-            self.trail.push_back((s.state.pos.x, s.state.pos.y));
-            self.history.push_back(s);
-        }
-        self.dirty = true;
     }
 
     fn start_at(&self, p: &Params, dx: f64, y: f64) -> Result<Run, ApexError> {
@@ -239,6 +371,7 @@ impl App {
             last_apex: Some((0.0, dx)),
             speed: None,
             step_length: None,
+            finished: false,
             last_foot: if kind == StepKind::Running {
                 None
             } else {
@@ -248,39 +381,66 @@ impl App {
     }
 
     /// Advances the run by `dt` seconds of simulated time.
+    /// Nothing happens unless [`App::is_playing`].
     pub fn advance(&mut self, dt: f64) {
+        if !self.is_playing() {
+            return;
+        }
         let Some(run) = self.run.as_mut() else {
             return;
         };
-        if run.sim.ended() {
-            self.playing = false;
-            return;
-        }
         let mut samples = Vec::new();
+        let mut failed = None;
         let events = match run.sim.advance(dt, config::SAMPLE_DT, &mut samples) {
             Ok(e) => e,
             Err(e) => {
-                self.notices.push(format!("simulation stopped: {e}"));
-                self.playing = false;
+                run.finished = true;
+                failed = Some(e.to_string());
                 Vec::new()
             }
         };
+        if run.sim.ended() {
+            run.finished = true;
+        }
+        if let Some(e) = failed {
+            self.notice(format!("simulation stopped: {e}"));
+        }
         self.absorb(samples, &events);
+        self.dirty = true;
     }
 
-    /// Advances to the next event (or `until_apex`: to the next apex).
+    /// Pauses and advances to the next event (or `until_apex`: to the next
+    /// apex). Nothing moves while the fixed point is being searched.
     pub fn step_to_event(&mut self, until_apex: bool) {
+        self.playing = false;
+        self.dirty = true;
+        if self.pending_fixed_point() {
+            return;
+        }
         for _ in 0..64 {
             let Some(run) = self.run.as_mut() else {
                 return;
             };
+            if run.finished {
+                return;
+            }
             let mut samples = Vec::new();
             let e = match run
                 .sim
                 .advance_to_event(5.0, config::SAMPLE_DT, &mut samples)
             {
                 Ok(Some(e)) => e,
-                _ => return,
+                Ok(None) => {
+                    if run.sim.ended() {
+                        run.finished = true;
+                    }
+                    return;
+                }
+                Err(e) => {
+                    run.finished = true;
+                    self.notice(format!("simulation stopped: {e}"));
+                    return;
+                }
             };
             let is_apex = e.kind == EventKind::Apex;
             self.absorb(samples, &[e]);
@@ -328,7 +488,7 @@ impl App {
             }
             self.dirty = true;
             if matches!(status, GaitStatus::Failed { .. }) && e.kind == EventKind::TurnBack {
-                self.playing = false;
+                run.finished = true;
             }
         }
         match e.kind {
@@ -357,7 +517,7 @@ impl App {
                 self.dirty = true;
             }
             EventKind::Ground => {
-                self.playing = false;
+                run.finished = true;
                 self.dirty = true;
             }
             _ => self.dirty = true,
@@ -388,9 +548,9 @@ impl App {
                 sim.set_time(e.time);
                 run.sim = sim;
                 run.tracker = GaitTracker::new(kind);
-                self.announce = Some(format!("pushed: apex {:+.1} mm", dy * 1000.0));
+                self.announce = Some(format!("pushed: apex {} mm", text::signed(dy * 1000.0, 1)));
             }
-            Err(err) => self.notices.push(format!("push not applied: {err}")),
+            Err(err) => self.notice(format!("push not applied: {}", text::apex_error(&err))),
         }
     }
 
@@ -415,7 +575,10 @@ pub fn status_text(s: &GaitStatus) -> String {
                 "double_support" => "landed on both legs",
                 _ => "stopped",
             };
-            format!("{what} after {steps} steps: {failure}")
+            format!(
+                "{what} after {steps} steps: {}",
+                text::step_failure(failure)
+            )
         }
     }
 }

@@ -1,13 +1,20 @@
-//! The page's side of the worker: at most one request in flight, and of the
-//! requests made meanwhile only the latest is sent next ("latest wins"), so a
-//! dragged slider never builds a queue. The worker runs this page's own wasm
-//! module (one download for both). Without module-worker support (e.g. a
-//! page opened from disk) requests are answered on the main thread.
+//! The page's side of its Web Workers.
+//!
+//! [`spawn_worker`] starts one: a module worker that runs this page's own
+//! wasm module, handed over as the compiled `WebAssembly.Module` (one
+//! download and one compilation for the page and all its workers), with an
+//! error path: a worker that fails to load or throws reports
+//! [`Response::WorkerFailed`].
+//!
+//! [`Client`] is the fixed-point worker: at most one request in flight, and
+//! of the requests made meanwhile only the latest is sent next ("latest
+//! wins"), so a dragged slider never builds a queue. Without a worker (e.g.
+//! a page opened from disk, or after the worker failed) requests are
+//! answered on the main thread.
 
 use super::dom;
-use super::protocol::{Request, Response};
+use super::protocol::{self, Request, Response};
 use super::worker;
-use crate::model::params::ParamSpec;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{MessageEvent, Worker};
@@ -24,14 +31,9 @@ pub enum Client {
         in_flight: Option<u32>,
         /// The latest request made meanwhile.
         queued: Option<Request>,
-        /// Next request id.
-        next_id: u32,
     },
     /// No worker: answered synchronously.
-    Local {
-        /// Next request id.
-        next_id: u32,
-    },
+    Local,
 }
 
 /// The URLs of this page's wasm-bindgen glue and wasm module: from
@@ -61,16 +63,41 @@ fn module_urls() -> Option<(String, String)> {
     ))
 }
 
-/// A module worker that loads this page's own wasm module: in a worker its
-/// `main` runs [`worker::start`] instead of the page.
-pub fn spawn_worker() -> Option<Worker> {
+/// A test hook: `window.bslipTestWorkerScript[role]`, when a string, replaces
+/// the worker's script (the browser tests inject failing workers with it).
+fn test_script(role: &str) -> Option<String> {
+    let hooks = js_sys::Reflect::get(&dom::window(), &JsValue::from_str("bslipTestWorkerScript"))
+        .ok()
+        .filter(|o| o.is_object())?;
+    js_sys::Reflect::get(&hooks, &JsValue::from_str(role))
+        .ok()?
+        .as_string()
+}
+
+/// The worker's script: imports the glue, waits for the module (or its URL)
+/// in the first message and starts it; a failed start is thrown as an
+/// uncaught error, which reaches the page's `onerror`.
+fn bootstrap(glue: &str) -> Option<String> {
+    let glue = serde_json::to_string(glue).ok()?;
+    Some(format!(
+        "import init from {glue};\n\
+         self.onmessage = (e) => {{\n\
+         \x20 self.onmessage = null;\n\
+         \x20 init({{ module_or_path: e.data }}).catch((err) => setTimeout(() => {{ throw err; }}));\n\
+         }};\n"
+    ))
+}
+
+/// Starts a module worker running this page's wasm module (in a worker its
+/// `main` runs [`worker::start`] instead of the page). Its replies go to
+/// `on_reply`, its failure (it cannot load, or it throws) to `on_reply` as
+/// [`Response::WorkerFailed`]. `role` names it for the test hook.
+pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Option<Worker> {
     let (glue, wasm) = module_urls()?;
-    let quote = |s: &str| serde_json::to_string(s).ok();
-    let source = format!(
-        "import init from {};\ninit({{ module_or_path: {} }});\n",
-        quote(&glue)?,
-        quote(&wasm)?
-    );
+    let source = match test_script(role) {
+        Some(s) => s,
+        None => bootstrap(&glue)?,
+    };
     let parts = js_sys::Array::of1(&JsValue::from_str(&source));
     let opts = web_sys::BlobPropertyBag::new();
     opts.set_type("text/javascript");
@@ -78,98 +105,104 @@ pub fn spawn_worker() -> Option<Worker> {
     let url = web_sys::Url::create_object_url_with_blob(&blob).ok()?;
     let wopts = web_sys::WorkerOptions::new();
     wopts.set_type(web_sys::WorkerType::Module);
-    Worker::new_with_options(&url, &wopts).ok()
+    let worker = Worker::new_with_options(&url, &wopts).ok()?;
+
+    let f = std::rc::Rc::new(std::cell::RefCell::new(on_reply));
+    let g = f.clone();
+    let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
+        if let Some(r) = e
+            .data()
+            .as_string()
+            .and_then(|t| protocol::decode_response(&t))
+        {
+            (g.borrow_mut())(r);
+        }
+    });
+    worker.set_onmessage(Some(handler.as_ref().unchecked_ref()));
+    handler.forget();
+    let failed = Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+        e.prevent_default(); // reported as a notice, not as an uncaught error
+        let reason = e
+            .dyn_ref::<web_sys::ErrorEvent>()
+            .map(|e| e.message())
+            .filter(|m| !m.is_empty())
+            .unwrap_or_else(|| "it could not load".into());
+        let reason: String = reason.chars().take(160).collect();
+        (f.borrow_mut())(Response::WorkerFailed { reason });
+    });
+    worker.set_onerror(Some(failed.as_ref().unchecked_ref()));
+    failed.forget();
+
+    // Hand over the compiled module (the URL if there is none).
+    let module = wasm_bindgen::module();
+    if module.is_instance_of::<js_sys::WebAssembly::Module>() {
+        let _ = worker.post_message(&module);
+    } else {
+        let _ = worker.post_message(&JsValue::from_str(&wasm));
+    }
+    Some(worker)
 }
 
 impl Client {
-    /// Spawns the worker; `on_response` receives its replies (as JSON text).
-    pub fn spawn<F: FnMut(String) + 'static>(on_response: F) -> Client {
-        let Some(worker) = spawn_worker() else {
-            return Client::Local { next_id: 1 };
-        };
-        let f = std::rc::Rc::new(std::cell::RefCell::new(on_response));
-        let g = f.clone();
-        let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
-            if let Some(text) = e.data().as_string() {
-                (g.borrow_mut())(text);
-            }
-        });
-        worker.set_onmessage(Some(handler.as_ref().unchecked_ref()));
-        handler.forget();
-        let failed = Closure::<dyn FnMut(web_sys::Event)>::new(move |_: web_sys::Event| {
-            if let Ok(text) = serde_json::to_string(&Response::WorkerFailed) {
-                (f.borrow_mut())(text);
-            }
-        });
-        worker.set_onerror(Some(failed.as_ref().unchecked_ref()));
-        failed.forget();
-        Client::Worker {
-            worker,
-            ready: false,
-            in_flight: None,
-            queued: None,
-            next_id: 1,
+    /// Spawns the fixed-point worker; `on_reply` receives its replies.
+    pub fn spawn<F: FnMut(Response) + 'static>(on_reply: F) -> Client {
+        match spawn_worker("fixed-points", on_reply) {
+            Some(worker) => Client::Worker {
+                worker,
+                ready: false,
+                in_flight: None,
+                queued: None,
+            },
+            None => Client::Local,
         }
     }
 
-    /// Asks for the analysis of `spec`; returns the request id and, when
-    /// answered on the spot (no worker), the answer.
-    pub fn analyse(&mut self, spec: ParamSpec, now: impl Fn() -> f64) -> (u32, Option<Response>) {
+    /// Sends `req`; when answered on the spot (no worker), returns the answer.
+    pub fn send(&mut self, req: Request, now: impl Fn() -> f64) -> Option<Response> {
         match self {
-            Client::Local { next_id } => {
-                let id = *next_id;
-                *next_id += 1;
-                let result = worker::analyse(spec, now).map(Box::new);
-                (id, Some(Response::Analysis { id, result }))
-            }
+            Client::Local => Some(worker::answer(req, now)),
             Client::Worker {
-                next_id,
+                worker,
+                ready,
                 in_flight,
                 queued,
-                ready,
-                worker,
             } => {
-                let id = *next_id;
-                *next_id += 1;
-                let req = Request::Analyse { id, spec };
                 if *ready && in_flight.is_none() {
-                    post(worker, &req);
-                    *in_flight = Some(id);
+                    *in_flight = post(worker, &req);
                 } else {
                     *queued = Some(req);
                 }
-                (id, None)
+                None
             }
         }
     }
 
     /// Notes a reply: frees the slot and sends the queued request, if any.
+    /// After [`Response::WorkerFailed`] the worker is gone and requests are
+    /// answered locally (the caller asks again).
     pub fn on_response(&mut self, r: &Response) {
-        if let Client::Worker {
+        let Client::Worker {
             worker,
             ready,
             in_flight,
             queued,
-            ..
         } = self
-        {
-            match r {
-                Response::Ready => *ready = true,
-                Response::Analysis { .. } => *in_flight = None,
-                Response::ScanLine { .. } => {}
-                Response::WorkerFailed => {
-                    worker.terminate();
-                    *self = Client::Local { next_id: 1 << 20 };
-                    return;
-                }
+        else {
+            return;
+        };
+        match r {
+            Response::Ready => *ready = true,
+            Response::Analysis { .. } => *in_flight = None,
+            Response::ScanLine { .. } => {}
+            Response::WorkerFailed { .. } => {
+                worker.terminate();
+                *self = Client::Local;
+                return;
             }
-            if *ready && in_flight.is_none() {
-                if let Some(req) = queued.take() {
-                    if let Request::Analyse { id, .. } = req {
-                        post(worker, &req);
-                        *in_flight = Some(id);
-                    }
-                }
+        }
+        if *ready && in_flight.is_none() {
+            if let Some(req) = queued.take() {
+                *in_flight = post(worker, &req);
             }
         }
     }
@@ -180,8 +213,10 @@ impl Client {
     }
 }
 
-fn post(worker: &Worker, req: &Request) {
-    if let Ok(text) = serde_json::to_string(req) {
-        let _ = worker.post_message(&JsValue::from_str(&text));
+/// Posts `req`; returns its id.
+fn post(worker: &Worker, req: &Request) -> Option<u32> {
+    let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
+    match req {
+        Request::Analyse { id, .. } | Request::ScanLine { id, .. } => Some(*id),
     }
 }

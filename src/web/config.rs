@@ -103,7 +103,9 @@ impl StartMode {
     }
 }
 
-/// A named parameter set (NOTES.md: the paper's examples and spring–mass running).
+/// A named parameter set: the walking examples A, B and C of figure 3 of
+/// Geyer, Seyfarth & Blickhan (2006), and a point in the stable running
+/// domain of their figure 4a (see docs/reproduction.md, "The running domain").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Preset {
     /// Name in the URL and on the button.

@@ -4,7 +4,7 @@
 use super::app::Ui;
 use super::config::{self, GaitPref, Range, StartMode};
 use super::url::{self, ShareState, UrlState};
-use super::{dom, export, Shared};
+use super::{dom, export, text, Shared};
 use wasm_bindgen::JsCast;
 use web_sys::{
     Element, Event, HtmlElement, HtmlInputElement, HtmlSelectElement, HtmlTextAreaElement,
@@ -107,14 +107,12 @@ pub fn sync_inputs(ui: &Ui) {
     }
 }
 
-/// Shows the play state on the play button.
+/// Shows the play state on the play button: pressed only while a valid
+/// run plays.
 pub fn sync_playing(app: &super::app::App) {
-    dom::set_text("play", if app.playing { "Pause" } else { "Play" });
-    dom::set_attr(
-        "play",
-        "aria-pressed",
-        if app.playing { "true" } else { "false" },
-    );
+    let on = app.is_playing();
+    dom::set_text("play", if on { "Pause" } else { "Play" });
+    dom::set_attr("play", "aria-pressed", if on { "true" } else { "false" });
 }
 
 #[derive(Clone, Copy)]
@@ -126,34 +124,25 @@ enum Param {
 }
 
 fn set_param(page: &Shared, which: Param, v: f64) {
-    let mut p = page.borrow_mut();
-    let mut ui = p.app.ui;
-    match which {
-        Param::Alpha => ui.alpha = v,
-        Param::K => ui.k_kn = v,
-        Param::Energy => ui.energy = v,
-        Param::ApexY => ui.apex_y = v,
-    }
-    let params_changed = ui.spec() != p.app.ui.spec();
-    p.app.set_ui(ui);
-    if params_changed {
-        p.request_analysis();
-    }
-    p.stage.recenter();
-    p.pattern_dirty = true;
+    page.borrow_mut().change(|app| {
+        let mut ui = app.ui;
+        match which {
+            Param::Alpha => ui.alpha = v,
+            Param::K => ui.k_kn = v,
+            Param::Energy => ui.energy = v,
+            Param::ApexY => ui.apex_y = v,
+        }
+        app.set_ui(ui);
+    });
 }
 
 fn set_ui(page: &Shared, f: impl FnOnce(&mut Ui)) {
     let mut p = page.borrow_mut();
-    let mut ui = p.app.ui;
-    f(&mut ui);
-    let params_changed = ui.spec() != p.app.ui.spec();
-    p.app.set_ui(ui);
-    if params_changed {
-        p.request_analysis();
-    }
-    p.stage.recenter();
-    p.pattern_dirty = true;
+    p.change(|app| {
+        let mut ui = app.ui;
+        f(&mut ui);
+        app.set_ui(ui);
+    });
     sync_inputs(&p.app.ui);
 }
 
@@ -189,9 +178,12 @@ fn wire_param(
                 Ok(v) if v.is_finite() => {
                     let c = range.clamp(v);
                     if c != v {
-                        page.borrow_mut().app.notices.push(format!(
-                            "{label} = {v} is outside {}–{} {unit}: using {c}",
-                            range.min, range.max
+                        page.borrow_mut().app.notice(format!(
+                            "{label} = {} is outside {}–{} {unit}: using {}",
+                            text::num(v),
+                            text::num(range.min),
+                            text::num(range.max),
+                            text::num(c)
                         ));
                     }
                     let text = fmt(c, range.step);
@@ -200,10 +192,11 @@ fn wire_param(
                     set_param(&page, which, c);
                 }
                 _ => {
-                    page.borrow_mut()
-                        .app
-                        .notices
-                        .push(format!("{label}: not a number"));
+                    page.borrow_mut().app.notice(format!(
+                        "{label}: not a number (allowed {}–{} {unit}); kept {current}",
+                        text::num(range.min),
+                        text::num(range.max)
+                    ));
                     n.set_value(&current);
                 }
             }
@@ -227,20 +220,12 @@ fn button(page: &Shared, id: &str, f: impl Fn(&Shared) + 'static) {
 
 fn toggle_play(page: &Shared) {
     let mut p = page.borrow_mut();
-    let ended = p.app.run.as_ref().is_none_or(|r| r.sim.ended());
-    if ended && !p.app.playing {
-        p.app.restart();
-    }
-    p.app.playing = !p.app.playing;
+    p.app.toggle_play();
     p.resume_clock();
-    p.app.dirty = true;
 }
 
 fn step(page: &Shared, until_apex: bool) {
-    let mut p = page.borrow_mut();
-    p.app.playing = false;
-    p.app.step_to_event(until_apex);
-    p.app.dirty = true;
+    page.borrow_mut().app.step_to_event(until_apex);
 }
 
 fn reset(page: &Shared) {
@@ -254,7 +239,10 @@ fn push(page: &Shared) {
     let mut p = page.borrow_mut();
     let dy = p.app.ui.push;
     p.app.push_pending = Some(dy);
-    p.app.announce = Some(format!("push of {:+.0} mm at the next apex", dy * 1000.0));
+    p.app.announce = Some(format!(
+        "push of {} mm at the next apex",
+        text::signed(dy * 1000.0, 0)
+    ));
     p.app.dirty = true;
 }
 
@@ -311,16 +299,10 @@ pub fn wire(page: &Shared) {
         let name = b.get_attribute("data-preset").unwrap_or_default();
         dom::on(&b, "click", move |_: Event| {
             if let Some(pr) = config::preset(&name) {
-                set_ui(&page, |ui| {
-                    ui.alpha = pr.alpha;
-                    ui.k_kn = pr.k_kn;
-                    ui.energy = pr.energy;
-                    ui.gait = pr.gait;
-                    ui.start = StartMode::FixedPoint;
-                });
                 let mut p = page.borrow_mut();
-                p.app.playing = true;
-                p.app.announce = Some(format!("preset {}", pr.name));
+                p.change(|app| app.apply_preset(&pr));
+                p.resume_clock();
+                sync_inputs(&p.app.ui);
             }
         });
     }
@@ -366,6 +348,9 @@ pub fn wire(page: &Shared) {
             "<iframe src=\"{src}\" width=\"900\" height=\"600\" style=\"border:0\" title=\"bslip: bipedal spring-mass model\" loading=\"lazy\"></iframe>"
         );
         show_share("Embed code", &snippet);
+    });
+    button(page, "notice-close", |page| {
+        page.borrow_mut().app.dismiss_notices()
     });
     button(page, "share-close", |_| {
         let _ = dom::by_id::<Element>("share-box").set_attribute("hidden", "");

@@ -9,7 +9,7 @@
 
 use super::client;
 use super::dom;
-use super::protocol::Request;
+use super::protocol::{self, Request, Response};
 use super::theme::Palette;
 use crate::model::report::GaitChoice;
 use crate::model::scan::{line_hints, line_phases, Axis, Cell, CellClass, Guess, ScanGrid};
@@ -89,6 +89,7 @@ impl Layer {
 struct ScanWorker {
     worker: Worker,
     ready: bool,
+    failed: bool,
     busy: Option<(u32, bool, usize)>,
 }
 
@@ -122,28 +123,23 @@ fn axis(from: f64, to: f64, step: f64) -> Axis {
 
 impl MapPanel {
     /// The map on `#map`, with its workers (none if they cannot start:
-    /// then the map stays empty and says why).
-    pub fn attach<F: Fn(usize, String) + Clone + 'static>(on_reply: F) -> MapPanel {
+    /// then the map stays empty and says why). Their replies, and their
+    /// failures as [`Response::WorkerFailed`], go to `on_reply` with the
+    /// worker's index.
+    pub fn attach<F: Fn(usize, Response) + Clone + 'static>(on_reply: F) -> MapPanel {
         let canvas: HtmlCanvasElement = dom::by_id("map");
         let ctx = dom::context_2d(&canvas);
         let mut workers = Vec::new();
         for index in 0..WORKERS {
-            let Some(w) = client::spawn_worker() else {
+            let f = on_reply.clone();
+            let role = format!("map-{}", index + 1);
+            let Some(w) = client::spawn_worker(&role, move |r| f(index, r)) else {
                 break;
             };
-            let f = on_reply.clone();
-            let handler = Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
-                move |e: web_sys::MessageEvent| {
-                    if let Some(text) = e.data().as_string() {
-                        f(index, text);
-                    }
-                },
-            );
-            w.set_onmessage(Some(handler.as_ref().unchecked_ref()));
-            handler.forget();
             workers.push(ScanWorker {
                 worker: w,
                 ready: false,
+                failed: false,
                 busy: None,
             });
         }
@@ -165,9 +161,9 @@ impl MapPanel {
         }
     }
 
-    /// True when workers exist.
+    /// True when some worker can compute.
     pub fn has_workers(&self) -> bool {
-        !self.workers.is_empty()
+        self.workers.iter().any(|w| !w.failed)
     }
 
     /// Starts (or restarts) the scan of the slice at `energy`, dropping any
@@ -249,17 +245,15 @@ impl MapPanel {
             hints: self.hints(coarse, line),
             gait: GaitChoice::Both,
         };
-        if let Ok(text) = serde_json::to_string(&req) {
-            let _ = self.workers[i]
-                .worker
-                .post_message(&JsValue::from_str(&text));
-            self.workers[i].busy = Some((self.scan_id, coarse, line));
-        }
+        let _ = self.workers[i]
+            .worker
+            .post_message(&JsValue::from_str(&protocol::encode(&req)));
+        self.workers[i].busy = Some((self.scan_id, coarse, line));
     }
 
     /// Worker `i` has loaded: give it work.
     pub fn on_ready(&mut self, i: usize) {
-        if let Some(w) = self.workers.get_mut(i) {
+        if let Some(w) = self.workers.get_mut(i).filter(|w| !w.failed) {
             w.ready = true;
             if w.busy.is_none() {
                 self.dispatch(i);
@@ -267,21 +261,48 @@ impl MapPanel {
         }
     }
 
-    /// Worker `i` failed: it gets no more work.
-    pub fn on_failed(&mut self, i: usize) {
-        if let Some(w) = self.workers.get_mut(i) {
-            w.ready = false;
-            if let Some((id, coarse, line)) = w.busy.take() {
-                if id == self.scan_id {
-                    self.queue.push((coarse, line));
-                }
+    /// Worker `i` failed: it is stopped, its line goes to another worker,
+    /// and the returned sentence says so (None if it had failed already).
+    pub fn on_failed(&mut self, i: usize, reason: &str) -> Option<String> {
+        let w = self.workers.get_mut(i).filter(|w| !w.failed)?;
+        w.worker.terminate();
+        w.failed = true;
+        w.ready = false;
+        if let Some((id, coarse, line)) = w.busy.take() {
+            if id == self.scan_id {
+                self.queue.push((coarse, line));
             }
         }
+        self.dirty = true;
+        let left = self.workers.iter().filter(|w| !w.failed).count();
+        // An idle worker takes the returned line.
+        if let Some(j) = (0..self.workers.len())
+            .find(|&j| self.workers[j].ready && self.workers[j].busy.is_none())
+        {
+            self.dispatch(j);
+        }
+        Some(if left == 0 {
+            format!(
+                "map worker {} failed ({reason}): the map cannot be computed",
+                i + 1
+            )
+        } else {
+            format!(
+                "map worker {} failed ({reason}): the map goes on with {left} worker{}",
+                i + 1,
+                if left == 1 { "" } else { "s" }
+            )
+        })
     }
 
     /// Worker `i` replied with the cells of `line` of scan `id`.
     pub fn on_line(&mut self, i: usize, id: u32, line: usize, cells: Vec<Cell>, now: f64) {
-        let Some(busy) = self.workers.get(i).and_then(|w| w.busy) else {
+        let Some(busy) = self
+            .workers
+            .get(i)
+            .filter(|w| !w.failed)
+            .and_then(|w| w.busy)
+        else {
             return;
         };
         let (_, coarse, _) = busy;
@@ -459,6 +480,12 @@ impl MapPanel {
         if self.workers.is_empty() {
             let _ = c.fill_text(
                 "needs Web Workers (serve the page over HTTP)",
+                l + 10.0 * dpr,
+                t + 20.0 * dpr,
+            );
+        } else if !self.has_workers() {
+            let _ = c.fill_text(
+                "the map's workers failed (see the notice)",
                 l + 10.0 * dpr,
                 t + 20.0 * dpr,
             );

@@ -4,8 +4,9 @@
 //! - [`app`]: the page's state and its transitions.
 //! - [`controls`]: DOM wiring of sliders, buttons and keys; [`url`]: URL state.
 //! - [`stage`], [`plots`], [`readouts`]: drawing.
-//! - [`client`], [`worker`], [`protocol`]: the Web Worker that searches fixed points.
-//! - [`export`], [`perf`], [`theme`], [`config`], [`dom`]: helpers.
+//! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points, map).
+//! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
+//!   [`config`], [`dom`]: helpers.
 
 pub mod app;
 pub mod client;
@@ -19,11 +20,12 @@ pub mod plots;
 pub mod protocol;
 pub mod readouts;
 pub mod stage;
+pub mod text;
 pub mod theme;
 pub mod url;
 pub mod worker;
 
-use app::App;
+use app::{App, Receipt};
 use client::Client;
 use map::MapPanel;
 use perf::Perf;
@@ -57,7 +59,7 @@ pub struct Page {
     /// The stance pattern must be redrawn.
     pub pattern_dirty: bool,
     last_frame: Option<f64>,
-    shown_notices: usize,
+    shown_notices: Option<u64>,
 }
 
 /// The page, shared by the event handlers.
@@ -77,59 +79,62 @@ impl Page {
         }
     }
 
-    /// Asks the worker about the current parameters.
+    /// Asks the worker about the current parameters (a new request id:
+    /// replies to older requests are dropped).
     pub fn request_analysis(&mut self) {
-        if self.app.params.is_none() {
-            self.app.awaiting = None;
+        let Some(req) = self.app.analysis_request() else {
             return;
-        }
-        let (id, answer) = self.client.analyse(self.app.ui.spec(), now);
-        self.app.awaiting = Some(id);
-        if let Some(r) = answer {
+        };
+        if let Some(r) = self.client.send(req, now) {
             self.on_response(r);
         }
     }
 
-    /// Handles a worker reply.
+    /// Handles a reply of the fixed-point worker.
     pub fn on_response(&mut self, r: Response) {
-        self.client.on_response(&r);
-        if r == Response::WorkerFailed {
+        if let Response::WorkerFailed { reason } = &r {
             let why = if dom::window().location().protocol().as_deref() == Ok("file:") {
-                "opened from disk"
+                "opened from disk".to_string()
             } else {
-                "the Web Worker could not start"
+                format!("the fixed-point worker failed ({reason})")
             };
-            self.app.notices.push(format!(
+            self.client.on_response(&r);
+            self.app.notice(format!(
                 "{why}: fixed points are computed on the main thread (the animation may pause briefly)"
             ));
             self.request_analysis();
             return;
         }
-        if let Response::Analysis { id, result } = r {
-            match result {
-                Ok(res) => {
-                    self.perf.worker_ms = Some(res.elapsed_ms);
-                    self.app.accept(id, *res);
-                    self.stage.recenter();
-                    self.pattern_dirty = true;
-                }
-                Err(msg) => self.app.notices.push(msg),
-            }
+        self.client.on_response(&r);
+        let elapsed = match &r {
+            Response::Analysis {
+                result: Ok(res), ..
+            } => Some(res.elapsed_ms),
+            _ => None,
+        };
+        if self.app.receive(r) == Receipt::Accepted {
+            self.perf.worker_ms = elapsed;
+            self.stage.recenter();
+            self.pattern_dirty = true;
         }
     }
 
-    /// A reply from map worker `i`.
-    pub fn on_map_reply(&mut self, i: usize, text: &str) {
-        match serde_json::from_str::<Response>(text) {
-            Ok(Response::Ready) => self.map.on_ready(i),
-            Ok(Response::ScanLine {
+    /// A reply (or the failure) of map worker `i`.
+    pub fn on_map_reply(&mut self, i: usize, r: Response) {
+        match r {
+            Response::Ready => self.map.on_ready(i),
+            Response::ScanLine {
                 id, line, cells, ..
-            }) => {
+            } => {
                 let cells = cells.iter().map(crate::model::scan::Cell::from).collect();
                 self.map.on_line(i, id, line, cells, now())
             }
-            Ok(Response::WorkerFailed) => self.map.on_failed(i),
-            _ => {}
+            Response::WorkerFailed { reason } => {
+                if let Some(msg) = self.map.on_failed(i, &reason) {
+                    self.app.notice(msg);
+                }
+            }
+            Response::Analysis { .. } => {}
         }
     }
 
@@ -150,9 +155,7 @@ impl Page {
             .last_frame
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
         self.last_frame = Some(t);
-        if self.app.playing {
-            self.app.advance(dt * self.app.ui.speed);
-        }
+        self.app.advance(dt * self.app.ui.speed);
         let pal = self.palette();
         let t_stage = now();
         self.stage.draw(&self.app, &pal);
@@ -177,8 +180,8 @@ impl Page {
         if self.app.dirty {
             self.app.dirty = false;
             readouts::update(&mut self.app);
-            controls::sync_playing(&self.app);
         }
+        controls::sync_playing(&self.app);
         self.update_map(t);
         self.show_notices();
         self.perf.record(t, now() - t);
@@ -211,17 +214,49 @@ impl Page {
         }
     }
 
+    /// The notice bar: every current notice, one per line, as text.
     fn show_notices(&mut self) {
-        if self.app.notices.len() == self.shown_notices {
+        if self.shown_notices == Some(self.app.notices_rev) {
             return;
         }
-        self.shown_notices = self.app.notices.len();
-        let start = self.app.notices.len().saturating_sub(3);
-        let text = self.app.notices[start..].join(" · ");
-        dom::set_text("notice", &text);
-        if let Some(e) = dom::document().get_element_by_id("notice") {
-            let _ = e.remove_attribute("hidden");
+        self.shown_notices = Some(self.app.notices_rev);
+        let doc = dom::document();
+        let (Some(bar), Some(list)) = (
+            doc.get_element_by_id("notice"),
+            doc.get_element_by_id("notice-list"),
+        ) else {
+            return;
+        };
+        list.set_text_content(None);
+        let mut lines: Vec<String> = self.app.notices.clone();
+        if self.app.notices_dropped > 0 {
+            lines.insert(
+                0,
+                format!("({} earlier notices not shown)", self.app.notices_dropped),
+            );
         }
+        for line in &lines {
+            if let Ok(li) = doc.create_element("li") {
+                li.set_text_content(Some(line));
+                let _ = list.append_child(&li);
+            }
+        }
+        if lines.is_empty() {
+            let _ = bar.set_attribute("hidden", "");
+        } else {
+            let _ = bar.remove_attribute("hidden");
+        }
+    }
+
+    /// Applies `f` to the app; asks the worker again if the parameters changed.
+    pub fn change(&mut self, f: impl FnOnce(&mut App)) {
+        let before = self.app.ui.spec();
+        f(&mut self.app);
+        if self.app.ui.spec() != before {
+            self.request_analysis();
+        }
+        self.stage.recenter();
+        self.pattern_dirty = true;
     }
 
     /// Resets the frame clock (after a pause, so the first frame does not jump).
@@ -230,57 +265,55 @@ impl Page {
     }
 }
 
-/// Starts the page: reads the URL, wires the controls, spawns the worker and
-/// runs the animation loop.
+/// Starts the page: reads the URL, wires the controls, spawns the workers
+/// (once each) and runs the animation loop.
 pub fn start() {
     console_error_panic_hook::set_once();
     let (url_state, notices) = controls::read_url();
     let ui = controls::initial_ui(&url_state);
     let mut app = App::new(ui);
-    app.notices.extend(notices);
+    for n in notices {
+        app.notice(n);
+    }
     app.playing = url_state.autoplay.unwrap_or(!url_state.embed);
-    let page: Shared = Rc::new(RefCell::new(Page {
-        app,
-        client: Client::Local { next_id: 1 },
-        stage: Stage::attach(),
-        plots: LivePlots::attach(),
-        pattern: PatternPlot::attach(),
-        map: MapPanel::attach(|_, _| {}),
-        map_drawn_at: (f64::NAN, f64::NAN),
-        perf: Perf::default(),
-        projector: url_state.projector,
-        pattern_dirty: true,
-        last_frame: None,
-        shown_notices: 0,
-    }));
-    // The worker answers into the page.
-    let weak = Rc::downgrade(&page);
-    let client = Client::spawn(move |text| {
-        let Some(page) = weak.upgrade() else {
-            return;
-        };
-        let Ok(r) = serde_json::from_str::<Response>(&text) else {
-            return;
-        };
-        page.borrow_mut().on_response(r);
-    });
-    // The map's workers answer into the page too.
-    let weak = Rc::downgrade(&page);
-    let map = MapPanel::attach(move |i, text| {
-        if let Some(page) = weak.upgrade() {
-            page.borrow_mut().on_map_reply(i, &text);
-        }
+    // The workers answer into the page, which they reach through a weak
+    // reference (they only call back later, from their message events).
+    let page: Shared = Rc::new_cyclic(|weak: &std::rc::Weak<RefCell<Page>>| {
+        let w = weak.clone();
+        let client = Client::spawn(move |r| {
+            if let Some(page) = w.upgrade() {
+                page.borrow_mut().on_response(r);
+            }
+        });
+        let w = weak.clone();
+        let map = MapPanel::attach(move |i, r| {
+            if let Some(page) = w.upgrade() {
+                page.borrow_mut().on_map_reply(i, r);
+            }
+        });
+        RefCell::new(Page {
+            app,
+            client,
+            stage: Stage::attach(),
+            plots: LivePlots::attach(),
+            pattern: PatternPlot::attach(),
+            map,
+            map_drawn_at: (f64::NAN, f64::NAN),
+            perf: Perf::default(),
+            projector: url_state.projector,
+            pattern_dirty: true,
+            last_frame: None,
+            shown_notices: None,
+        })
     });
     {
         let mut p = page.borrow_mut();
-        p.map = map;
-        if !client.is_worker() {
+        if !p.client.is_worker() {
             p.app
-                .notices
-                .push("Web Workers unavailable: computing on the main thread".into());
+                .notice("Web Workers unavailable: computing on the main thread");
         }
-        p.client = client;
-        // Start at once from the apex height; the fixed point follows from the worker.
+        // A placeholder at the apex height until the worker's fixed point
+        // (or, for an apex start, the run itself).
         p.app.restart();
         p.request_analysis();
     }

@@ -143,8 +143,12 @@ pub struct AnalyseResult {
 pub enum Response {
     /// The worker has loaded and waits for requests.
     Ready,
-    /// The worker could not start or crashed (made by the page, never sent).
-    WorkerFailed,
+    /// The worker could not start or crashed (made by the page from the
+    /// worker's `error` event, never sent).
+    WorkerFailed {
+        /// What the browser said.
+        reason: String,
+    },
     /// The answer to [`Request::Analyse`], or why there is none.
     Analysis {
         /// The request's number.
@@ -163,4 +167,20 @@ pub enum Response {
         /// Time the worker spent (ms).
         elapsed_ms: f64,
     },
+}
+
+/// A message as it travels: JSON text.
+pub fn encode<T: Serialize>(msg: &T) -> String {
+    // Plain data (no maps with non-string keys): serializing cannot fail.
+    serde_json::to_string(msg).unwrap_or_default()
+}
+
+/// The page's reading of a worker's message; None for anything else.
+pub fn decode_response(text: &str) -> Option<Response> {
+    serde_json::from_str(text).ok()
+}
+
+/// The worker's reading of a page's message; None for anything else.
+pub fn decode_request(text: &str) -> Option<Request> {
+    serde_json::from_str(text).ok()
 }

@@ -3,6 +3,7 @@
 
 use super::app::{status_text, App, Origin};
 use super::dom;
+use super::text::{fixed, signed};
 use crate::model::fixed_points::{FixedPoint, Gait};
 use crate::model::monitor::GaitStatus;
 
@@ -11,13 +12,13 @@ fn fmt_eig(fp: &FixedPoint) -> String {
         .iter()
         .map(|l| {
             if l.im.abs() < 1e-12 {
-                format!("{:.4}", l.re)
+                fixed(l.re, 4)
             } else {
                 format!(
-                    "{:.4} {} {:.4}i",
-                    l.re,
+                    "{} {} {}i",
+                    fixed(l.re, 4),
                     if l.im < 0.0 { "−" } else { "+" },
-                    l.im.abs()
+                    fixed(l.im.abs(), 4)
                 )
             }
         })
@@ -28,14 +29,22 @@ fn fmt_eig(fp: &FixedPoint) -> String {
 /// Writes every readout from `app`.
 pub fn update(app: &mut App) {
     if let Some(p) = app.params {
-        dom::set_text("k-hat", &format!("{:.2}", p.k_hat()));
-        dom::set_text("energy-hat", &format!("{:.3}", p.energy_hat()));
+        dom::set_text("k-hat", &fixed(p.k_hat(), 2));
+        dom::set_text("energy-hat", &fixed(p.energy_hat(), 3));
     } else {
         dom::set_text("k-hat", "–");
         dom::set_text("energy-hat", "–");
     }
     // The gait as the animation goes.
     match app.run.as_ref() {
+        _ if app.pending_fixed_point() => {
+            dom::set_text("gait-status", "waiting for the fixed point…");
+            dom::set_attr("gait-status", "data-status", "pending");
+            dom::set_attr("gait-status", "data-failure", "");
+            dom::set_text("phase", "–");
+            dom::set_text("speed-out", "–");
+            dom::set_text("step-length", "–");
+        }
         Some(run) => {
             let st = run.tracker.status();
             let key = match st {
@@ -53,7 +62,7 @@ pub fn update(app: &mut App) {
             }
             dom::set_text("phase", run.sim.phase().name());
             let show = |v: Option<f64>, unit: &str| {
-                v.map_or("–".to_string(), |v| format!("{v:.3} {unit}"))
+                v.map_or("–".to_string(), |v| format!("{} {unit}", fixed(v, 3)))
             };
             dom::set_text("speed-out", &show(run.speed, "m/s"));
             dom::set_text("step-length", &show(run.step_length, "m"));
@@ -61,6 +70,7 @@ pub fn update(app: &mut App) {
         None => {
             dom::set_text("gait-status", "no valid start");
             dom::set_attr("gait-status", "data-status", "none");
+            dom::set_attr("gait-status", "data-failure", "");
             dom::set_text("phase", "–");
             dom::set_text("speed-out", "–");
             dom::set_text("step-length", "–");
@@ -99,8 +109,10 @@ pub fn update(app: &mut App) {
             match shown {
                 Some(fp) => {
                     let text = match fp.dx {
-                        Some(dx) => format!("Δx* = {dx:+.4} m, y* = {:.4} m", fp.y),
-                        None => format!("y* = {:.4} m", fp.y),
+                        Some(dx) => {
+                            format!("Δx* = {} m, y* = {} m", signed(dx, 4), fixed(fp.y, 4))
+                        }
+                        None => format!("y* = {} m", fixed(fp.y, 4)),
                     };
                     dom::set_text("fp", &text);
                     dom::set_attr(
@@ -110,7 +122,11 @@ pub fn update(app: &mut App) {
                     );
                     dom::set_text(
                         "eigen",
-                        &format!("{}   (|λ|max = {:.4})", fmt_eig(&fp), fp.max_abs_eigenvalue),
+                        &format!(
+                            "{}   (|λ|max = {})",
+                            fmt_eig(&fp),
+                            fixed(fp.max_abs_eigenvalue, 4)
+                        ),
                     );
                     dom::set_text("stability", if fp.stable { "stable" } else { "unstable" });
                     let cls = if fp.stable { "stable" } else { "unstable" };
@@ -122,17 +138,29 @@ pub fn update(app: &mut App) {
                         .iter()
                         .find(|r| r.fixed_point == fp)
                         .and_then(|r| r.summary);
+                    // Only a stable fixed point is a steady state the model
+                    // settles into; an unstable one is a periodic gait that
+                    // perturbations carry it away from.
+                    let kind = if fp.stable {
+                        "stable periodic gait (the steady state)"
+                    } else {
+                        "unstable periodic gait (not a steady state: perturbations grow)"
+                    };
                     let mut note = match summary {
                         Some(s) => format!(
-                            "steady state: {:.3} m/s, step {:.3} m, {} GRF peak{}, {}, recovery {:.0} %",
-                            s.speed,
-                            s.step_length,
+                            "{kind}: {} m/s, step {} m, {} GRF peak{}, {}, recovery {} %",
+                            fixed(s.speed, 3),
+                            fixed(s.step_length, 3),
                             s.peaks,
                             if s.peaks == 1 { "" } else { "s" },
-                            if s.symmetric { "symmetric" } else { "asymmetric" },
-                            s.recovery_percent
+                            if s.symmetric {
+                                "symmetric"
+                            } else {
+                                "asymmetric"
+                            },
+                            fixed(s.recovery_percent, 0)
                         ),
-                        None => String::new(),
+                        None => kind.to_string(),
                     };
                     if others > 1 {
                         note.push_str(&format!(
@@ -146,7 +174,7 @@ pub fn update(app: &mut App) {
                     dom::set_text("fp", &format!("no {} fixed point", gait_name(gait)));
                     dom::set_attr("fp", "data-stable", "none");
                     dom::set_text("eigen", "–");
-                    dom::set_text("stability", "no steady state");
+                    dom::set_text("stability", "no periodic gait");
                     if let Some(e) = dom::document().get_element_by_id("stability") {
                         e.set_class_name("unstable");
                     }

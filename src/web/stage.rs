@@ -49,11 +49,12 @@ impl Stage {
         let Some(run) = app.run.as_ref() else {
             c.set_fill_style_str(pal.ink);
             c.set_font(&format!("{}px sans-serif", (16.0 * dpr).round()));
-            let _ = c.fill_text(
-                "No valid start: choose another apex height or energy.",
-                12.0 * dpr,
-                30.0 * dpr,
-            );
+            let msg = if app.pending_fixed_point() {
+                "Searching for the fixed point…"
+            } else {
+                "No valid start: choose another apex height or energy."
+            };
+            let _ = c.fill_text(msg, 12.0 * dpr, 30.0 * dpr);
             return;
         };
         let Some(p) = app.params else {
@@ -171,8 +172,13 @@ impl Stage {
         // Clock and phase in a corner.
         c.set_fill_style_str(pal.ink);
         c.set_font(&format!("{}px sans-serif", (15.0 * dpr).round()));
+        let caption = if app.pending_fixed_point() {
+            "searching for the fixed point…"
+        } else {
+            s.contacts.phase().name()
+        };
         let _ = c.fill_text(
-            &format!("t = {:.2} s   {}", s.time, s.contacts.phase().name()),
+            &format!("t = {} s   {caption}", super::text::fixed(s.time, 2)),
             10.0 * dpr,
             22.0 * dpr,
         );

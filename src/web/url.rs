@@ -3,6 +3,7 @@
 //! read from the URL is ever inserted as HTML.
 
 use super::config::{self, GaitPref, Preset, StartMode};
+use super::text;
 
 /// What the URL asks for. `None` means "not given" (or given as garbage).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -33,16 +34,29 @@ pub struct UrlState {
     pub gait: Option<GaitPref>,
 }
 
-fn number(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<f64> {
+/// A number from the URL: NaN and garbage are ignored with a notice; a
+/// literal too large for a float (`1e309`) counts as ±∞, outside every range.
+fn number(key: &str, raw: &str, allowed: &str, notices: &mut Vec<String>) -> Option<f64> {
     match raw.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Some(v),
+        Ok(v) if !v.is_nan() => Some(v),
         _ => {
-            notices.push(format!("ignored {key}: not a number"));
+            notices.push(format!("ignored {key}: not a number (allowed {allowed})"));
             None
         }
     }
 }
 
+/// The allowed range of a parameter as the notices say it.
+fn range_text(r: config::Range, scale: f64, unit: &str) -> String {
+    format!(
+        "{}–{} {unit}",
+        text::num(r.min * scale),
+        text::num(r.max * scale)
+    )
+}
+
+/// `v` limited to `r` (scaled), with a notice naming the parameter, the
+/// value (compact: never hundreds of digits) and the range.
 fn clamped(
     key: &str,
     unit: &str,
@@ -55,12 +69,28 @@ fn clamped(
     if v < lo || v > hi {
         let c = v.clamp(lo, hi);
         notices.push(format!(
-            "{key} = {v} is outside {lo}–{hi} {unit}: using {c}"
+            "{key} = {} is outside {}: using {}",
+            text::num(v),
+            range_text(r, scale, unit),
+            text::num(c)
         ));
         c
     } else {
         v
     }
+}
+
+/// A number of the range `r` (scaled) from the URL, clamped with a notice.
+fn ranged(
+    key: &str,
+    unit: &str,
+    raw: &str,
+    r: config::Range,
+    scale: f64,
+    notices: &mut Vec<String>,
+) -> Option<f64> {
+    let allowed = range_text(r, scale, unit);
+    number(key, raw, &allowed, notices).map(|v| clamped(key, unit, v, r, scale, notices))
 }
 
 fn flag(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<bool> {
@@ -94,20 +124,13 @@ where
         }
         let n = &mut notices;
         match key {
-            "alpha" => {
-                s.alpha = number(key, raw, n).map(|v| clamped(key, "deg", v, config::ALPHA, 1.0, n))
-            }
-            "k" => {
-                s.k = number(key, raw, n).map(|v| clamped(key, "N/m", v, config::K_KN, 1000.0, n))
-            }
-            "energy" => {
-                s.energy = number(key, raw, n).map(|v| clamped(key, "J", v, config::ENERGY, 1.0, n))
-            }
-            "y" => {
-                s.apex_y = number(key, raw, n).map(|v| clamped(key, "m", v, config::APEX_Y, 1.0, n))
-            }
+            "alpha" => s.alpha = ranged(key, "deg", raw, config::ALPHA, 1.0, n),
+            "k" => s.k = ranged(key, "N/m", raw, config::K_KN, 1000.0, n),
+            "energy" => s.energy = ranged(key, "J", raw, config::ENERGY, 1.0, n),
+            "y" => s.apex_y = ranged(key, "m", raw, config::APEX_Y, 1.0, n),
             "speed" => {
-                s.speed = number(key, raw, n).map(|v| {
+                let offered = config::SPEEDS.map(text::num).join(", ");
+                s.speed = number(key, raw, &offered, n).map(|v| {
                     let c = v.clamp(config::SPEEDS[0], config::SPEEDS[config::SPEEDS.len() - 1]);
                     // The nearest offered speed.
                     let near = config::SPEEDS
@@ -116,7 +139,11 @@ where
                         .min_by(|a, b| (a - c).abs().total_cmp(&(b - c).abs()))
                         .unwrap_or(1.0);
                     if (near - v).abs() > 1e-9 {
-                        n.push(format!("speed = {v} is not offered: using {near}×"));
+                        n.push(format!(
+                            "speed = {} is not offered ({offered}): using {}×",
+                            text::num(v),
+                            text::num(near)
+                        ));
                     }
                     near
                 })

@@ -1,7 +1,7 @@
 //! The Web Worker: answers [`Request`]s with the model's searches, off the
 //! page's main thread.
 
-use super::protocol::{AnalyseResult, CellData, FixedPointData, Request, Response};
+use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
 use crate::model::fixed_points::{Gait, SearchConfig};
 use crate::model::hybrid::SolverConfig;
 use crate::model::params::{ParamSpec, Params};
@@ -21,24 +21,24 @@ pub fn start() {
             return;
         };
         let now = || reply_scope.performance().map(|p| p.now()).unwrap_or(0.0);
-        let response = match serde_json::from_str::<Request>(&text) {
-            Ok(req) => answer(req, now),
-            Err(_) => return, // not ours
-        };
-        post(&reply_scope, &response);
+        if let Some(reply) = handle(&text, now) {
+            let _ = reply_scope.post_message(&JsValue::from_str(&reply));
+        }
     });
     scope.set_onmessage(Some(handler.as_ref().unchecked_ref()));
     handler.forget();
-    post(&scope, &Response::Ready);
+    let _ = scope.post_message(&JsValue::from_str(&protocol::encode(&Response::Ready)));
 }
 
-fn post(scope: &DedicatedWorkerGlobalScope, r: &Response) {
-    if let Ok(text) = serde_json::to_string(r) {
-        let _ = scope.post_message(&JsValue::from_str(&text));
-    }
+/// What the worker does with a message: the JSON reply to a JSON request,
+/// None for anything that is not a request.
+pub fn handle(text: &str, now: impl Fn() -> f64) -> Option<String> {
+    let req = protocol::decode_request(text)?;
+    Some(protocol::encode(&answer(req, now)))
 }
 
-fn answer(req: Request, now: impl Fn() -> f64) -> Response {
+/// The answer to a request.
+pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
     match req {
         Request::Analyse { id, spec } => Response::Analysis {
             id,

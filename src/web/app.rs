@@ -402,11 +402,13 @@ impl App {
         if run.sim.ended() {
             run.finished = true;
         }
+        if run.finished {
+            self.dirty = true; // the Play button and readouts show the end
+        }
         if let Some(e) = failed {
             self.notice(format!("simulation stopped: {e}"));
         }
         self.absorb(samples, &events);
-        self.dirty = true;
     }
 
     /// Pauses and advances to the next event (or `until_apex`: to the next

@@ -41,6 +41,24 @@ function cliStable(alpha, k, energy, gait = 'walking') {
   return stable[0];
 }
 
+/** `bslip step` from a walking apex (dx, y): {ok, next: {dx, y}} or {ok: false, failure}. */
+function cliStep(alpha, k, energy, { dx = 0, y, gait = 'walking' }) {
+  const args = ['step', '--alpha', `${alpha}`, '--k', `${k}`, '--energy', `${energy}`, '--y', `${y}`, '--gait', gait, '--json'];
+  if (gait === 'walking') args.push('--dx', `${dx}`);
+  const out = cli(args);
+  return out.ok ? { ok: true, next: out.step.next_apex, step: out.step } : { ok: false, failure: out.step.failure };
+}
+
+/** Iterates the walking step map from (dx, y): the good steps before the first failure, and the failure. */
+function cliSteps(alpha, k, energy, dx, y, max = 40) {
+  for (let n = 0; n < max; n++) {
+    const s = cliStep(alpha, k, energy, { dx, y });
+    if (!s.ok) return { steps: n, failure: s.failure };
+    ({ dx, y } = s.next);
+  }
+  return { steps: max, failure: null };
+}
+
 let browser, server;
 const errors = [];
 const openPages = [];
@@ -50,15 +68,25 @@ async function frames(page, n = 2) {
   for (let i = 0; i < n; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
 }
 
-async function open(query = '', { base, file } = {}) {
+/**
+ * Opens the page with `query`. Options: `base` (serve under a sub-path),
+ * `file` (open dist/ from disk), `viewport`, `init` (a function run in the
+ * page before its scripts, e.g. a test hook), `allowErrors` (a RegExp of
+ * console errors this page is expected to log, e.g. an injected worker fault).
+ */
+async function open(query = '', { base, file, viewport, init, allowErrors } = {}) {
   const srv = file ? { url: `file://${DIST}/index.html`, close: async () => {} } : base ? await serve(DIST, base) : server;
-  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, acceptDownloads: true });
+  const context = await browser.newContext({ viewport: viewport ?? { width: 1400, height: 1000 }, acceptDownloads: true });
+  if (init) await context.addInitScript(...(Array.isArray(init) ? init : [init]));
   const page = await context.newPage();
   const origin = file ? 'file://' : new URL(srv.url).origin;
+  const expected = (text) => allowErrors && allowErrors.test(text);
   page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`${page.url()}: console error: ${m.text()}`);
+    if (m.type() === 'error' && !expected(m.text())) errors.push(`${page.url()}: console error: ${m.text()}`);
   });
-  page.on('pageerror', (e) => errors.push(`${page.url()}: page error: ${e.message}`));
+  page.on('pageerror', (e) => {
+    if (!expected(e.message)) errors.push(`${page.url()}: page error: ${e.message}`);
+  });
   page.on('dialog', async (d) => {
     errors.push(`${page.url()}: unexpected dialog: ${d.message()}`);
     await d.dismiss();
@@ -103,12 +131,15 @@ async function readouts(page) {
       eigen: t('eigen'),
       stability: t('stability'),
       note: t('fp-note'),
-      notice: t('notice'),
+      notices: [...document.querySelectorAll('#notice-list > li')].map((li) => li.textContent),
+      notice: [...document.querySelectorAll('#notice-list > li')].map((li) => li.textContent).join('\n'),
       noticeHidden: document.getElementById('notice').hidden,
       kHat: t('k-hat'),
       eHat: t('energy-hat'),
       time: parseFloat(document.getElementById('stage').dataset.time ?? 'NaN'),
       stagePhase: document.getElementById('stage').dataset.phase,
+      failure: document.getElementById('gait-status').dataset.failure,
+      playing: document.getElementById('play').getAttribute('aria-pressed') === 'true',
       alpha: document.getElementById('alpha').value,
       k: document.getElementById('k').value,
       energy: document.getElementById('energy').value,
@@ -205,18 +236,59 @@ test('every slider and number input changes the state', async () => {
   await page.press('#k-num', 'Tab');
   r = await readouts(page);
   assert(parseFloat(r.k) === 20, `garbage leaves k at ${r.k}`);
-  // Apex-height start: the apex slider restarts the run from that height.
-  await page.click('input[name=start][value=apex]');
+  // Apex-height start: the apex box restarts the run from that height, as
+  // the CSV of the plotted samples shows (its first row is the start).
   await page.click('[data-preset="A"]');
+  await fpReady(page);
   await page.click('input[name=start][value=apex]');
   await page.fill('#apex-y-num', '0.975');
   await page.press('#apex-y-num', 'Enter');
-  r = await readouts(page);
   assert((await page.inputValue('#apex-y')) === '0.975', 'apex slider');
+  await paused(page);
+  await page.click('#reset');
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const rows = readFileSync(await csv.path(), 'utf8').trim().split('\n');
+  const first = rows[1].split(',');
+  assert(rows.length === 2 && +first[0] === 0 && +first[2] === 0.975 && +first[1] === 0, `the run starts at the apex (0, 0.975): ${rows[1]}`);
+  // The first apex is bslip step's: the live speed is its x over its time.
+  await page.click('#step-apex');
+  const stepRef = cliStep(69, 14000, 816, { dx: 0, y: 0.975 });
+  const apexEvent = stepRef.step.events.find((e) => e.event === 'apex');
+  r = await readouts(page);
+  near(parseFloat(r.speed), apexEvent.x / apexEvent.time, 1.5e-3, 'speed of the first step from y = 0.975');
+  near(r.time, apexEvent.time, 1e-4, 'time of the first apex from y = 0.975');
+  // Playback speed: the simulated clock runs at 0.5× the wall clock's rate of 1×.
+  const rate = async () => page.evaluate(() => new Promise((done) => {
+    const read = () => [parseFloat(document.getElementById('stage').dataset.time), performance.now()];
+    requestAnimationFrame(() => {
+      const [s0, w0] = read();
+      setTimeout(() => requestAnimationFrame(() => {
+        const [s1, w1] = read();
+        done((s1 - s0) / ((w1 - w0) / 1000));
+      }), 1500);
+    });
+  }));
+  await page.click('#play');
+  const r1 = await rate();
   await page.selectOption('#speed', '0.5');
+  const rHalf = await rate();
+  assert((await readouts(page)).statusKey === 'walking', 'still walking while the rate was measured');
+  assert(r1 > 0.7 && r1 < 1.05 && Math.abs(rHalf / r1 - 0.5) < 0.08, `speed 1×: ${r1.toFixed(3)} s/s, 0.5×: ${rHalf.toFixed(3)} s/s`);
+  // Gait: running from the same apex. The readouts switch to running (no
+  // Δx*), and the page's verdict on the run is bslip step's.
   await page.selectOption('#gait', 'running');
   r = await fpReady(page);
-  assert(/running/.test(r.fp) || /y\*/.test(r.fp), `gait select: ${r.fp}`);
+  const runFps = cli(['fixed-points', '--alpha', '69', '--k', '14000', '--energy', '816', '--gait', 'running', '--json']).fixed_points;
+  if (runFps.length === 0) {
+    assert(r.fp === 'no running fixed point' && r.stability === 'no periodic gait', `gait select: ${r.fp} / ${r.stability}`);
+  } else {
+    assert(/^y\* = [0-9.]+ m$/.test(r.fp), `gait select: ${r.fp}`);
+  }
+  const runRef = cliStep(69, 14000, 816, { y: 0.975, gait: 'running' });
+  await page.waitForFunction(() => document.getElementById('gait-status').dataset.status !== 'starting', null, { timeout: 10000 });
+  r = await readouts(page);
+  if (runRef.ok) assert(r.statusKey === 'running', `running from 0.975: ${r.status}`);
+  else assert(r.statusKey === 'failed' && r.failure === runRef.failure, `running from 0.975: ${r.status} (${r.failure}) vs bslip step: ${runRef.failure}`);
   await shot(page, 'controls');
   await page._close();
 });
@@ -250,14 +322,25 @@ test('play, pause, next event, next apex, reset and push work', async () => {
   await page.waitForTimeout(100);
   const reset = await readouts(page);
   assert(reset.time === 0, `reset time ${reset.time}`);
-  // A large push at the next apex makes A fail; the page says how.
+  // A push of +1 cm at the next apex: from there the page's run is bslip
+  // step's map iterated from (Δx*, y* + 0.01) (the push keeps Es): as many
+  // good steps, then the same failure (or none).
+  const fpA = cliStable(69, 14000, 816);
+  const truth = cliSteps(69, 14000, 816, fpA.dx, fpA.y + 0.01, 30);
   await page.selectOption('#push-size', '0.01');
   await page.click('#push');
   await page.click('#play');
-  await page.waitForFunction(() => /pushed/.test(document.getElementById('live').textContent) || document.getElementById('gait-status').dataset.status === 'failed', null, { timeout: 10000 });
-  await page.waitForTimeout(3000);
-  const r = await readouts(page);
-  assert(['walking', 'failed'].includes(r.statusKey), `after push: ${r.status}`);
+  await page.waitForFunction(() => /pushed/.test(document.getElementById('live').textContent), null, { timeout: 5000 });
+  let r;
+  if (truth.failure) {
+    await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'failed', null, { timeout: 20000 });
+    r = await readouts(page);
+    assert(r.failure === truth.failure && r.status.includes(`after ${truth.steps} steps`), `after the push: ${r.status} (${r.failure}); bslip step: ${truth.steps} steps, then ${truth.failure}`);
+  } else {
+    await page.waitForTimeout(4000);
+    r = await readouts(page);
+    assert(r.statusKey === 'walking', `after the push: ${r.status}; bslip step keeps walking`);
+  }
   report.afterPush = r.status;
   await shot(page, 'after-push');
   await page._close();
@@ -306,7 +389,7 @@ test('a share link and an embed URL reproduce the state', async () => {
   await fpReady(page);
   await page.fill('#alpha-num', '71');
   await page.press('#alpha-num', 'Enter');
-  await page.click('[data-preset="A"]').catch(() => {});
+  await page.click('[data-preset="A"]');
   await page.fill('#alpha-num', '71');
   await page.press('#alpha-num', 'Enter');
   const r1 = await fpReady(page);
@@ -346,13 +429,198 @@ test('malformed and hostile query strings leave the page working with a notice',
     const page = await open(q);
     const r = await fpReady(page);
     assert(!r.noticeHidden && r.notice.length > 0, `${q}: a notice is shown`);
-    const html = await page.innerHTML('#notice');
-    assert(!html.includes('<'), `${q}: notice is plain text: ${html}`);
+    const items = await page.evaluate(() => [...document.getElementById('notice-list').children].map((c) => [c.tagName, c.innerHTML]));
+    assert(items.length > 0 && items.every(([tag, html]) => tag === 'LI' && !html.includes('<')), `${q}: notices are plain text: ${JSON.stringify(items)}`);
     const injected = await page.evaluate(() => document.querySelectorAll('img[src=x], svg[onload]').length + [...document.scripts].filter((s) => /alert/.test(s.textContent)).length);
     assert(injected === 0, `${q}: injected elements`);
     assert(['walking', 'running', 'starting', 'failed', 'none'].includes(r.statusKey), `${q}: status ${r.status}`);
     await page._close();
   }
+});
+
+test('hostile numbers in a link: compact notices, every clamp listed, nothing wider than a phone', async () => {
+  const phone = { width: 390, height: 844 };
+  const page = await open('?energy=1e308', { viewport: phone });
+  let r = await fpReady(page);
+  assert(r.notices.includes('energy = 1e308 is outside 500–3000 J: using 3000'), `compact notice: ${r.notices}`);
+  assert(!/\d{10}/.test(r.notice), `no long digit runs: ${r.notice}`);
+  assert(r.energy === '3000', `energy clamped: ${r.energy}`);
+  const widths = await page.evaluate(() => ({ page: document.documentElement.scrollWidth, view: window.innerWidth, notice: document.getElementById('notice').getBoundingClientRect().right }));
+  assert(widths.page <= widths.view + 1 && widths.notice <= widths.view, `page ${widths.page} px, notice to ${widths.notice} px on a ${widths.view} px phone`);
+  await shot(page, 'hostile-energy-phone');
+  await page._close();
+  // Three clamps in one link: one notice bar lists all three (and the start
+  // they make impossible, once).
+  const page2 = await open('?alpha=1e309&k=1e-400&energy=-0');
+  r = await fpReady(page2);
+  const want = [
+    /^alpha = ∞ is outside 45–89 deg: using 89$/,
+    /^k = 0 is outside 2000–60000 N\/m: using 2000$/,
+    /^energy = 0 is outside 500–3000 J: using 500$/,
+  ];
+  for (const w of want) assert(r.notices.filter((n) => w.test(n)).length === 1, `${w} once in: ${JSON.stringify(r.notices)}`);
+  assert(r.notices.filter((n) => /cannot start/.test(n)).length === 1, `cannot start once: ${JSON.stringify(r.notices)}`);
+  assert(r.alpha === '89' && r.k === '2' && r.energy === '500', `clamped inputs: ${r.alpha} ${r.k} ${r.energy}`);
+  // Dismiss empties and hides the bar.
+  await page2.click('#notice-close');
+  r = await readouts(page2);
+  assert(r.noticeHidden && r.notices.length === 0, `dismissed: ${r.notices}`);
+  await page2._close();
+});
+
+test('"cannot start" is said once, however often the start is retried', async () => {
+  for (const q of ['?alpha=89', '?alpha=89&start=apex']) {
+    const page = await open(q);
+    let r = await fpReady(page);
+    const once = (r) => r.notices.filter((n) => /cannot start/.test(n)).length === 1;
+    assert(once(r) && /touchdown height/.test(r.notice), `${q}: ${JSON.stringify(r.notices)}`);
+    assert(r.statusKey === 'none' && !r.playing, `${q}: no valid start, Play not pressed: ${r.status} ${r.playing}`);
+    for (const id of ['#reset', '#play', '#play', '#reset']) await page.click(id);
+    r = await readouts(page);
+    assert(once(r), `${q} after retries: ${JSON.stringify(r.notices)}`);
+    assert(!r.playing, `${q}: Play does not show pressed without a valid run`);
+    await page._close();
+  }
+});
+
+test('a preset plays after any history, with the same outcome every time', async () => {
+  const page = await open('');
+  await fpReady(page);
+  const status = () => page.evaluate(() => document.getElementById('gait-status').dataset);
+  const pressed = async () => (await page.getAttribute('#play', 'aria-pressed')) === 'true';
+  const setNumber = async (id, v) => {
+    await page.fill(id, v);
+    await page.press(id, 'Enter');
+  };
+  // Each history ends in a different state of the run and of Play.
+  const histories = {
+    'took off': async () => {
+      await page.click('[data-preset="A"]');
+      await page.click('input[name=start][value=apex]');
+      await page.selectOption('#gait', 'walking');
+      await setNumber('#apex-y-num', '0.999');
+      if (!(await pressed())) await page.click('#play');
+      await page.waitForFunction(() => document.getElementById('gait-status').dataset.failure === 'took_off', null, { timeout: 10000 });
+      // The run goes on in flight until the body lands; then Play is released.
+      await page.waitForFunction(() => document.getElementById('play').getAttribute('aria-pressed') === 'false', null, { timeout: 15000 });
+    },
+    'turned back': async () => {
+      await page.click('[data-preset="A"]');
+      await page.click('input[name=start][value=apex]');
+      await page.selectOption('#gait', 'running');
+      await setNumber('#apex-y-num', '0.975');
+      if (!(await pressed())) await page.click('#play');
+      await page.waitForFunction(() => document.getElementById('gait-status').dataset.failure === 'turned_back', null, { timeout: 10000 });
+      await page.waitForFunction(() => document.getElementById('play').getAttribute('aria-pressed') === 'false', null, { timeout: 5000 });
+    },
+    live: async () => {
+      await page.click('[data-preset="A"]');
+      await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
+    },
+    paused: async () => {
+      await page.click('[data-preset="A"]');
+      await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
+      await page.click('#play');
+      assert(!(await pressed()), 'paused');
+    },
+    'no valid start': async () => {
+      await page.click('[data-preset="A"]');
+      await page.click('input[name=start][value=apex]');
+      await page.selectOption('#gait', 'walking');
+      await setNumber('#alpha-num', '89');
+      await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'none', null, { timeout: 10000 });
+      await page.click('#play');
+      assert(!(await pressed()), 'Play is not pressed without a valid run');
+    },
+  };
+  const outcomes = [];
+  for (let round = 0; round < 2; round++) {
+    for (const [name, history] of Object.entries(histories)) {
+      await history();
+      const before = await status();
+      await page.click('[data-preset="B"]');
+      // B starts from its stable fixed point and plays: walking, Play pressed, the clock running.
+      await page.waitForFunction(() => {
+        const st = document.getElementById('gait-status').dataset.status;
+        const t = parseFloat(document.getElementById('stage').dataset.time);
+        return st === 'walking' && t > 1 && document.getElementById('play').getAttribute('aria-pressed') === 'true';
+      }, null, { timeout: 15000 }).catch(async () => {
+        const r = await readouts(page);
+        throw new Error(`preset B after "${name}" (${JSON.stringify(before)}): ${r.status}, t = ${r.time}, Play pressed ${r.playing}`);
+      });
+      const r = await readouts(page);
+      outcomes.push({ name, fp: r.fp, statusKey: r.statusKey, stability: r.stability, alpha: r.alpha });
+    }
+  }
+  const ref = JSON.stringify({ ...outcomes[0], name: '' });
+  for (const o of outcomes) assert(JSON.stringify({ ...o, name: '' }) === ref, `after ${o.name}: ${JSON.stringify(o)} vs ${ref}`);
+  assert(outcomes[0].alpha === '73' && outcomes[0].stability === 'stable', `B: ${ref}`);
+  report.presetAfterHistories = outcomes.length;
+  await page._close();
+});
+
+/** Counts the page's Worker constructions and terminations (an init script). */
+function countWorkers() {
+  const W = window.Worker;
+  const n = { created: 0, terminated: 0 };
+  window.bslipWorkerCount = n;
+  window.Worker = class extends W {
+    constructor(...args) {
+      super(...args);
+      n.created++;
+    }
+    terminate() {
+      n.terminated++;
+      super.terminate();
+    }
+  };
+}
+
+test('the wasm is fetched once and each worker is started once', async () => {
+  const before = server.requests.length;
+  const page = await open('', { init: countWorkers });
+  await fpReady(page);
+  await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapCoarseMs > 0, null, { timeout: 30000 });
+  const wasm = server.requests.slice(before).filter((p) => p.endsWith('.wasm'));
+  const count = await page.evaluate(() => window.bslipWorkerCount);
+  report.wasmFetches = wasm.length;
+  report.workers = count;
+  // One fixed-point worker and two map workers, none replaced; they get the
+  // page's compiled module, so the wasm travels once.
+  assert(count.created === 3 && count.terminated === 0, `workers: ${JSON.stringify(count)}`);
+  assert(wasm.length === 1, `wasm fetches: ${wasm.length} (${wasm})`);
+  await page._close();
+});
+
+test('a failing worker is reported as a notice and the page carries on', async () => {
+  // The fixed-point worker cannot load: the page says so and computes on the main thread.
+  const fault = 'injected fault';
+  const page = await open('', {
+    init: [(f) => { window.bslipTestWorkerScript = { 'fixed-points': `throw new Error(${JSON.stringify(f)})` }; }, fault],
+    allowErrors: /injected fault/,
+  });
+  let r = await fpReady(page);
+  assert(r.stable === 'true' && r.stability === 'stable', `fixed point without its worker: ${r.fp}`);
+  assert(r.notices.some((n) => /fixed-point worker failed/.test(n) && n.includes(fault) && /main thread/.test(n)), `notice: ${JSON.stringify(r.notices)}`);
+  await page._close();
+  // A map worker that crashes on its first line: its line goes to the other
+  // worker, the coarse map completes, and the notice says so.
+  const crash = 'let n = 0; self.onmessage = () => { if (++n > 1) throw new Error("injected crash"); }; self.postMessage(JSON.stringify("Ready"));';
+  const page2 = await open('', { init: [(c) => { window.bslipTestWorkerScript = { 'map-2': c }; }, crash], allowErrors: /injected crash/ });
+  await page2.waitForFunction(() => /map worker 2 failed/.test(document.getElementById('notice-list').textContent), null, { timeout: 20000 });
+  r = await readouts(page2);
+  assert(r.notices.some((n) => /^map worker 2 failed \(.*injected crash.*\): the map goes on with 1 worker$/.test(n)), `notice: ${JSON.stringify(r.notices)}`);
+  await page2.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapCoarseMs > 0, null, { timeout: 30000 });
+  await page2._close();
+  // Both map workers fail to load: the map cannot be computed, and says so.
+  const page3 = await open('', {
+    init: () => { window.bslipTestWorkerScript = { 'map-1': 'throw new Error("injected map fault")', 'map-2': 'throw new Error("injected map fault")' }; },
+    allowErrors: /injected map fault/,
+  });
+  await page3.waitForFunction(() => /the map cannot be computed/.test(document.getElementById('notice-list').textContent), null, { timeout: 20000 });
+  r = await fpReady(page3);
+  assert(r.stable === 'true', 'the fixed point does not need the map workers');
+  await page3._close();
 });
 
 test('works from a sub-path and exports CSV and PNG', async () => {

@@ -93,6 +93,9 @@ impl Page {
     /// Handles a reply of the fixed-point worker.
     pub fn on_response(&mut self, r: Response) {
         if let Response::WorkerFailed { reason } = &r {
+            if !self.client.is_worker() {
+                return; // already replaced by the main thread
+            }
             let why = if dom::window().location().protocol().as_deref() == Ok("file:") {
                 "opened from disk".to_string()
             } else {
@@ -131,7 +134,13 @@ impl Page {
             }
             Response::WorkerFailed { reason } => {
                 if let Some(msg) = self.map.on_failed(i, &reason) {
-                    self.app.notice(msg);
+                    if dom::window().location().protocol().as_deref() == Ok("file:") {
+                        // Browsers refuse workers there: one sentence for both.
+                        self.app
+                            .notice("opened from disk: the map needs Web Workers (serve the page over HTTP)");
+                    } else {
+                        self.app.notice(msg);
+                    }
                 }
             }
             Response::Analysis { .. } => {}

@@ -487,44 +487,55 @@ test('a preset plays after any history, with the same outcome every time', async
   const page = await open('');
   await fpReady(page);
   const status = () => page.evaluate(() => document.getElementById('gait-status').dataset);
-  const pressed = async () => (await page.getAttribute('#play', 'aria-pressed')) === 'true';
+  // Play's state after the next frame (it is drawn there).
+  const pressed = async () => {
+    await frames(page, 2);
+    return (await page.getAttribute('#play', 'aria-pressed')) === 'true';
+  };
   const setNumber = async (id, v) => {
     await page.fill(id, v);
     await page.press(id, 'Enter');
   };
-  // Each history ends in a different state of the run and of Play.
+  // The readouts change on the next frame: wait for it, so that no check
+  // sees the state from before the click.
+  const preset = async (name) => {
+    await page.click(`[data-preset="${name}"]`);
+    await frames(page, 2);
+  };
+  const walkingAndPlaying = () => page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking'
+    && document.getElementById('play').getAttribute('aria-pressed') === 'true', null, { timeout: 10000 });
+  // Each history (each starts with a preset, which plays) ends in a
+  // different state of the run and of Play.
   const histories = {
     'took off': async () => {
-      await page.click('[data-preset="A"]');
+      await preset('A');
       await page.click('input[name=start][value=apex]');
       await page.selectOption('#gait', 'walking');
       await setNumber('#apex-y-num', '0.999');
-      if (!(await pressed())) await page.click('#play');
       await page.waitForFunction(() => document.getElementById('gait-status').dataset.failure === 'took_off', null, { timeout: 10000 });
       // The run goes on in flight until the body lands; then Play is released.
       await page.waitForFunction(() => document.getElementById('play').getAttribute('aria-pressed') === 'false', null, { timeout: 15000 });
     },
     'turned back': async () => {
-      await page.click('[data-preset="A"]');
+      await preset('A');
       await page.click('input[name=start][value=apex]');
       await page.selectOption('#gait', 'running');
       await setNumber('#apex-y-num', '0.975');
-      if (!(await pressed())) await page.click('#play');
       await page.waitForFunction(() => document.getElementById('gait-status').dataset.failure === 'turned_back', null, { timeout: 10000 });
       await page.waitForFunction(() => document.getElementById('play').getAttribute('aria-pressed') === 'false', null, { timeout: 5000 });
     },
     live: async () => {
-      await page.click('[data-preset="A"]');
-      await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
+      await preset('A');
+      await walkingAndPlaying();
     },
     paused: async () => {
-      await page.click('[data-preset="A"]');
-      await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
+      await preset('A');
+      await walkingAndPlaying();
       await page.click('#play');
       assert(!(await pressed()), 'paused');
     },
     'no valid start': async () => {
-      await page.click('[data-preset="A"]');
+      await preset('A');
       await page.click('input[name=start][value=apex]');
       await page.selectOption('#gait', 'walking');
       await setNumber('#alpha-num', '89');
@@ -538,7 +549,7 @@ test('a preset plays after any history, with the same outcome every time', async
     for (const [name, history] of Object.entries(histories)) {
       await history();
       const before = await status();
-      await page.click('[data-preset="B"]');
+      await preset('B');
       // B starts from its stable fixed point and plays: walking, Play pressed, the clock running.
       await page.waitForFunction(() => {
         const st = document.getElementById('gait-status').dataset.status;

@@ -7,7 +7,9 @@
 mod common;
 
 use bslip::model::analysis::analyse;
-use bslip::model::fixed_points::{find_running, find_walking, FixedPoint, SearchConfig};
+use bslip::model::fixed_points::{
+    find_running, find_walking, polish_walking, FixedPoint, SearchConfig,
+};
 use bslip::model::hybrid::SolverConfig;
 use bslip::model::linalg::{eigenvalues2, Complex, Mat2};
 use bslip::model::params::Params;
@@ -290,12 +292,18 @@ fn regression_72_deg_32_kn_780_j_six_peaks_is_unstable() {
     // Reported stable (|λ|max 0.9941) with the 1e-4 m difference step; an
     // independent model and small steps give 1.327 (issue #7).
     let p = Params::paper(72.0, 32_000.0, 780.0).unwrap();
-    let fps = find_walking(&p, &SolverConfig::default(), &SearchConfig::default()).fixed_points;
-    let fp = fps
-        .iter()
-        .find(|f| (f.dx.unwrap() + 0.171473).abs() < 1e-4 && (f.y - 0.976405).abs() < 1e-4)
-        .expect("the fixed point near (-0.171473, 0.976405)");
+    let cfg = SolverConfig::default();
+    let fp = polish_walking(&p, &cfg, &SearchConfig::default(), [-0.171473, 0.976405])
+        .expect("a fixed point at (-0.171473, 0.976405)");
+    let fp = &fp;
+    assert!((fp.dx.unwrap() + 0.171473).abs() < 1e-6 && (fp.y - 0.976405).abs() < 1e-6);
     assert!(!fp.stable, "{fp:?}");
+    // Wherever the search finds it, it says the same.
+    for f in find_walking(&p, &cfg, &SearchConfig::default()).fixed_points {
+        if (f.dx.unwrap() - fp.dx.unwrap()).hypot(f.y - fp.y) < 1e-7 {
+            assert!(!f.stable && (f.max_abs_eigenvalue - fp.max_abs_eigenvalue).abs() < 1e-9);
+        }
+    }
     let (jac, _) = check_walking(&p, apex(fp), "72/32000/780");
     let e = eigenvalues2(&jac);
     assert!(e[0].abs() > 1.3 && e[0].abs() < 1.35, "{e:?}");

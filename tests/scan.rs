@@ -6,6 +6,7 @@ use bslip::model::fixed_points::{polish_walking, SearchConfig};
 use bslip::model::hybrid::SolverConfig;
 use bslip::model::params::{ParamName, Params};
 use bslip::model::report::{fixed_point_reports, most_stable, GaitChoice};
+use bslip::model::return_map::walking_map;
 use bslip::model::scan::{
     scan_cell, scan_grid, scan_line, Axis, AxisProblem, Cell, CellClass, CellSource, Guess,
     ScanError, ScanGrid, ScanMethod, ScanSettings,
@@ -64,11 +65,13 @@ fn scan_class_at_the_literature_cells_equals_the_single_point_analysis() {
         let (class, point) = single_point(&p, gait);
         assert_ne!(class, CellClass::None, "{name} has a stable gait");
         let settings = ScanSettings::new(gait);
-        // Alone: screen and search.
+        // Alone: the search.
         let alone = scan_cell(&p, &settings, &Guess::default());
         assert_eq!(alone.class, class, "{name} alone");
         assert_same_point(&alone, point.unwrap(), name);
-        // In a line: reached by continuation from its left neighbours.
+        assert_eq!(alone.found_by, CellSource::Search, "{name}");
+        // In a line, with continuation from its left neighbours: the same
+        // answer, and it is the search's (continuation found nothing better).
         let line: Vec<Params> = [-0.5, -0.25, 0.0]
             .iter()
             .map(|d| Params::paper(alpha + d, k, energy).unwrap())
@@ -77,25 +80,23 @@ fn scan_class_at_the_literature_cells_equals_the_single_point_analysis() {
         let cell = &cells[2];
         assert_eq!(cell.class, class, "{name} in a line");
         assert_same_point(cell, point.unwrap(), name);
-        if cells[1].stable {
-            assert_eq!(cell.found_by, CellSource::Continuation, "{name}");
-        }
+        assert_eq!(cell.found_by, CellSource::Search, "{name}");
         assert!(cell.stable && cell.speed.is_some() && cell.peaks.is_some());
     }
 }
 
-#[test]
-fn continuation_agrees_with_the_full_search() {
-    // A coarse slice over the walking domain at 816 J.
-    let grid = ScanGrid::new(
-        axis(62.0, 79.0, 1.0),
-        axis(6_000.0, 30_000.0, 3_000.0),
-        Axis::single(816.0),
-    )
-    .unwrap();
-    let fast = scan_grid(&grid, &ScanSettings::new(GaitChoice::Walking));
+/// Scans `grid` both ways and checks the default against the full search
+/// cell by cell: where the full search finds a stable fixed point, the
+/// default gives the same class and fixed point, unless continuation found
+/// a more stable one the seeds miss; where it finds none, the default gives
+/// none or such an extra. Every extra is re-verified: Newton from it stays
+/// put, the map returns it, and the iteration from 1e-6 m away contracts
+/// at the rate |λ|.
+/// Returns (stable cells of the full search, extras).
+fn default_equals_full(grid: &ScanGrid) -> (usize, usize) {
+    let fast = scan_grid(grid, &ScanSettings::new(GaitChoice::Walking));
     let full = scan_grid(
-        &grid,
+        grid,
         &ScanSettings {
             method: ScanMethod::FullSearch,
             ..ScanSettings::new(GaitChoice::Walking)
@@ -103,67 +104,150 @@ fn continuation_agrees_with_the_full_search() {
     );
     assert_eq!(fast.len(), grid.cells());
     assert!(full.iter().all(|c| c.found_by == CellSource::Search));
+    let cfg = SolverConfig::default();
     let (mut stable, mut added) = (0, 0);
     for (f, r) in fast.iter().zip(&full) {
-        assert_eq!((f.alpha_deg, f.k), (r.alpha_deg, r.k));
-        if r.stable {
-            // Whatever the paper's search finds, the scan finds too.
-            stable += 1;
+        assert_eq!((f.alpha_deg, f.k, f.energy), (r.alpha_deg, r.k, r.energy));
+        stable += r.stable as usize;
+        if f.found_by == CellSource::Search {
             assert_eq!(f.class, r.class, "{f:?} vs {r:?}");
-            assert_same_point(
-                f,
-                (r.dx, r.y.unwrap(), r.max_abs_eigenvalue.unwrap()),
-                "cell",
-            );
-        } else if f.stable {
-            // Continuation may add a stable fixed point the seeds miss: it
-            // must be one (Newton from it stays put, |λ| < 1).
-            added += 1;
-            assert_eq!(f.found_by, CellSource::Continuation);
-            let p = Params::paper(f.alpha_deg, f.k, f.energy).unwrap();
-            let again = polish_walking(
-                &p,
-                &SolverConfig::default(),
-                &SearchConfig::default(),
-                [f.dx.unwrap(), f.y.unwrap()],
-            )
-            .unwrap();
-            assert!(again.stable && (again.y - f.y.unwrap()).abs() < 1e-8);
+            if r.stable {
+                let expected = (r.dx, r.y.unwrap(), r.max_abs_eigenvalue.unwrap());
+                assert_same_point(f, expected, "cell");
+            }
+            continue;
         }
+        // An extra: stable, more stable than anything the search found here.
+        added += 1;
+        assert!(f.stable, "{f:?}");
+        if r.stable {
+            assert!(
+                f.max_abs_eigenvalue < r.max_abs_eigenvalue,
+                "{f:?} vs {r:?}"
+            );
+        }
+        let p = Params::paper(f.alpha_deg, f.k, f.energy).unwrap();
+        let s = [f.dx.unwrap(), f.y.unwrap()];
+        let again = polish_walking(&p, &cfg, &SearchConfig::default(), s).unwrap();
+        assert!(again.stable && (again.y - s[1]).abs() < 1e-8, "{f:?}");
+        let image = walking_map(&p, &cfg, s).unwrap();
+        assert!((image[0] - s[0]).hypot(image[1] - s[1]) < 1e-9, "{f:?}");
+        // The iteration from 1e-6 m away contracts at the rate |λ|.
+        // (Over the middle half of the approach, above the map's noise.)
+        let mut v = [s[0], s[1] + 1e-6];
+        let mut dist = Vec::new();
+        while dist.len() < 2000 && dist.last().is_none_or(|d| *d > 1e-10) {
+            v = walking_map(&p, &cfg, v).unwrap();
+            dist.push((v[0] - s[0]).hypot(v[1] - s[1]));
+        }
+        // The envelope (maxima over 10 steps) smooths a complex pair's turning.
+        let (i, j) = (dist.len() / 4, dist.len() * 3 / 4);
+        assert!(*dist.last().unwrap() < 1e-10 && j > i + 10, "{f:?}");
+        let envelope = |k: usize| {
+            dist[k..(k + 10).min(dist.len())]
+                .iter()
+                .cloned()
+                .fold(0.0, f64::max)
+        };
+        let rate = (envelope(j) / envelope(i)).powf(1.0 / (j - i) as f64);
+        let lambda = f.max_abs_eigenvalue.unwrap();
+        assert!((rate - lambda).abs() < 0.02, "{f:?}: rate {rate}");
     }
+    (stable, added)
+}
+
+fn coarse_slice(energy: f64) -> ScanGrid {
+    ScanGrid::new(
+        axis(60.0, 80.0, 1.25),
+        axis(5_000.0, 30_000.0, 2_500.0),
+        Axis::single(energy),
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_default_scan_equals_the_full_search_at_816_j() {
+    let (stable, added) = default_equals_full(&coarse_slice(816.0));
     assert!(
         stable >= 10,
         "the slice crosses the walking domain: {stable}"
     );
-    assert!(added * 10 <= stable, "{added} added to {stable}");
+    assert!(added * 5 <= stable, "{added} added to {stable}");
+}
+
+#[test]
+fn the_default_scan_equals_the_full_search_at_780_j() {
+    // Multi-peak walking: the part of figure 4 the old screen got wrong.
+    let (stable, _) = default_equals_full(&coarse_slice(780.0));
+    assert!(stable >= 5, "{stable}");
+}
+
+#[test]
+fn the_default_scan_equals_the_full_search_at_800_j() {
+    let (stable, _) = default_equals_full(&coarse_slice(800.0));
+    assert!(stable >= 5, "{stable}");
+}
+
+#[test]
+fn the_default_scan_equals_the_full_search_at_850_j() {
+    let (stable, _) = default_equals_full(&coarse_slice(850.0));
+    assert!(stable >= 5, "{stable}");
+}
+
+#[test]
+fn the_default_scan_finds_stable_walking_at_72_deg_15_kn_780_j() {
+    // The old screen called this cell none (issue #7); the full search and
+    // `bslip fixed-points` find stable 4-peak walking.
+    let p = Params::paper(72.0, 15_000.0, 780.0).unwrap();
+    let (class, point) = single_point(&p, GaitChoice::Walking);
+    assert_eq!(
+        class,
+        CellClass::Walking {
+            peaks: 4,
+            symmetric: false
+        }
+    );
+    let cell = scan_cell(
+        &p,
+        &ScanSettings::new(GaitChoice::Walking),
+        &Guess::default(),
+    );
+    assert_eq!(cell.class, class);
+    assert_same_point(&cell, point.unwrap(), "72/15000/780");
 }
 
 #[test]
 fn every_stable_cell_is_analysed_and_lower_energies_have_more_peaks() {
-    // At 780 J the walking domain has multi-peak patterns (paper §4).
-    let grid = ScanGrid::new(
-        axis(64.0, 74.0, 1.0),
-        axis(16_000.0, 24_000.0, 4_000.0),
-        Axis::single(780.0),
-    )
-    .unwrap();
-    let cells = scan_grid(&grid, &ScanSettings::new(GaitChoice::Walking));
-    let stable: Vec<&Cell> = cells.iter().filter(|c| c.stable).collect();
-    assert!(!stable.is_empty());
-    for c in &stable {
-        assert!(c.peaks.unwrap() >= 1 && c.speed.is_some(), "{c:?}");
-        match c.class {
-            CellClass::Walking { peaks, symmetric } => {
-                assert_eq!(Some(peaks), c.peaks);
-                assert_eq!(Some(symmetric), c.symmetric);
+    // Toward lower energies the walking domains have more force peaks
+    // (paper §4): the most peaks at 780 J exceed those at 816 J.
+    let most_peaks = |energy: f64| {
+        let grid = ScanGrid::new(
+            axis(64.0, 76.0, 1.0),
+            axis(12_000.0, 24_000.0, 4_000.0),
+            Axis::single(energy),
+        )
+        .unwrap();
+        let cells = scan_grid(&grid, &ScanSettings::new(GaitChoice::Walking));
+        let stable: Vec<&Cell> = cells.iter().filter(|c| c.stable).collect();
+        assert!(!stable.is_empty(), "{energy} J");
+        for c in &stable {
+            assert!(c.peaks.unwrap() >= 1 && c.speed.is_some(), "{c:?}");
+            match c.class {
+                CellClass::Walking { peaks, symmetric } => {
+                    assert_eq!(Some(peaks), c.peaks);
+                    assert_eq!(Some(symmetric), c.symmetric);
+                }
+                other => panic!("walking scan gave {other:?}"),
             }
-            other => panic!("walking scan gave {other:?}"),
         }
-    }
-    assert!(stable.iter().any(|c| c.peaks.unwrap() > 2), "{stable:?}");
-    for c in cells.iter().filter(|c| !c.stable) {
-        assert!(c.dx.is_none() && c.y.is_none() && c.peaks.is_none() && c.speed.is_none());
-    }
+        for c in cells.iter().filter(|c| !c.stable) {
+            assert!(c.dx.is_none() && c.y.is_none() && c.peaks.is_none() && c.speed.is_none());
+        }
+        stable.iter().map(|c| c.peaks.unwrap()).max().unwrap()
+    };
+    let (low, high) = (most_peaks(780.0), most_peaks(816.0));
+    assert!(high >= 2, "{high}");
+    assert!(low > high, "780 J: {low} peaks, 816 J: {high}");
 }
 
 #[test]

@@ -114,8 +114,8 @@ impl Default for SearchConfig {
             dedupe_tol: 1e-7,
             capture: 1e-3,
             bracket_intervals: 100,
-            search_tol: 1e-10,
-            search_max_step: 0.1,
+            search_tol: 1e-8,
+            search_max_step: 0.2,
         }
     }
 }
@@ -138,6 +138,7 @@ impl SearchConfig {
         SolverConfig {
             tol: cfg.tol.max(self.search_tol),
             max_step: cfg.max_step.max(self.search_max_step),
+            event_tol: cfg.event_tol.max(1e-10),
             ..*cfg
         }
     }

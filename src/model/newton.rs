@@ -95,7 +95,7 @@ const BACKTRACKS: usize = 8;
 
 /// Halvings of a Broyden step with a fresh (exact) derivative before the
 /// run gives up, and with a carried estimate before it is refreshed.
-const BROYDEN_BACKTRACKS: [usize; 2] = [6, 2];
+const BROYDEN_BACKTRACKS: [usize; 2] = [4, 2];
 
 /// How a Newton run ended.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -39,13 +39,11 @@
 
 use super::analysis::GaitSummary;
 use super::fixed_points::{
-    find_running, find_walking, polish_running, polish_walking, running_seeds, walking_seeds,
-    FixedPoint, Gait, SearchConfig,
+    find_running, find_walking, polish_running, polish_walking, FixedPoint, Gait, SearchConfig,
 };
 use super::hybrid::SolverConfig;
 use super::params::{ParamName, ParamSpec, Params};
-use super::report::{analyse_fixed_point, most_stable, FixedPointReport, GaitChoice};
-use super::return_map::{running_map, walking_map};
+use super::report::{analyse_fixed_point, GaitChoice};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -367,9 +365,10 @@ impl ScanGrid {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ScanMethod {
-    /// Continuation, screen, then search (module docs).
+    /// The full search at every cell, and continuation from the neighbours'
+    /// stable fixed points where it finds none (module docs).
     Continuation,
-    /// The full search at every cell: exactly the single-point analysis.
+    /// The full search at every cell only: exactly the single-point analysis.
     FullSearch,
 }
 
@@ -378,30 +377,12 @@ pub enum ScanMethod {
 pub struct ScanSettings {
     /// Which gaits.
     pub gait: GaitChoice,
-    /// Continuation or the full search everywhere.
+    /// With or without continuation.
     pub method: ScanMethod,
     /// The integrator of every fixed point, search and analysis.
     pub solver: SolverConfig,
-    /// The integrator of the screen, which only decides whether the full
-    /// search runs (see [`screen_solver`]).
-    pub screen: SolverConfig,
     /// The search.
     pub search: SearchConfig,
-}
-
-/// The screen's integrator: tolerance 1e-9 and steps up to 0.2 sqrt(l0/g)
-/// instead of the core's 1e-12 and 0.05, 1.7 times faster. The screen's
-/// answer is whether any seed's iteration survives 99 steps, which is
-/// hardly sensitive to that: on the 816 J slice of figure 4b it passes every
-/// cell it passes at the core's settings and 3 more of 8181 (which then get
-/// the full search; `docs/reproduction.md`). Every fixed point reported is
-/// still computed with [`ScanSettings::solver`].
-pub fn screen_solver() -> SolverConfig {
-    SolverConfig {
-        tol: 1e-9,
-        max_step: 0.2,
-        ..SolverConfig::default()
-    }
 }
 
 impl ScanSettings {
@@ -411,7 +392,6 @@ impl ScanSettings {
             gait,
             method: ScanMethod::Continuation,
             solver: SolverConfig::default(),
-            screen: screen_solver(),
             search: SearchConfig::default(),
         }
     }
@@ -458,12 +438,11 @@ impl CellClass {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CellSource {
-    /// Newton from a neighbour's fixed point.
+    /// Newton from a neighbour's fixed point, where the cell's full search
+    /// found no stable one.
     Continuation,
-    /// The paper's full search.
+    /// The full search (as `bslip fixed-points`).
     Search,
-    /// Every seed's iteration failed: no search needed.
-    Screened,
 }
 
 /// One scanned cell. The fixed-point fields describe the reported fixed
@@ -565,6 +544,18 @@ struct Found {
 /// One gait's outcome: found, or not (and how that was decided).
 type Outcome = Result<Found, CellSource>;
 
+/// The more stable of `fps` (smallest max |λ|, the first of equals), as
+/// [`super::report::most_stable`] chooses.
+fn most_stable_of(fps: impl IntoIterator<Item = FixedPoint>) -> Option<FixedPoint> {
+    fps.into_iter().filter(|f| f.stable).reduce(|a, b| {
+        if b.max_abs_eigenvalue < a.max_abs_eigenvalue {
+            b
+        } else {
+            a
+        }
+    })
+}
+
 fn found(p: &Params, s: &ScanSettings, fp: FixedPoint, source: CellSource) -> Found {
     let summary = analyse_fixed_point(p, &s.solver, &fp, ANALYSIS_SAMPLES).map(|a| a.summary);
     Found {
@@ -574,8 +565,8 @@ fn found(p: &Params, s: &ScanSettings, fp: FixedPoint, source: CellSource) -> Fo
     }
 }
 
-/// Newton from each guess of `gait`; the most stable stable result.
-fn continue_gait(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Option<Found> {
+/// Newton from each guess of `gait`: the stable fixed points it verifies.
+fn continue_gait(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Vec<FixedPoint> {
     let (cfg, opts) = (&s.solver, &s.search);
     let fps: Vec<FixedPoint> = match gait {
         Gait::Walking => guess
@@ -589,75 +580,30 @@ fn continue_gait(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Opt
             .filter_map(|g| polish_running(p, cfg, opts, *g))
             .collect(),
     };
-    fps.into_iter()
-        .filter(|f| f.stable)
-        .min_by(|a, b| a.max_abs_eigenvalue.total_cmp(&b.max_abs_eigenvalue))
-        .map(|fp| found(p, s, fp, CellSource::Continuation))
+    fps.into_iter().filter(|f| f.stable).collect()
 }
 
-/// The screen: does any of the paper's seeds survive its iteration (the
-/// paper's 99 steps) without a failed step?
-pub fn seeds_survive(p: &Params, cfg: &SolverConfig, opts: &SearchConfig, gait: Gait) -> bool {
+/// The full search for one gait: every fixed point it finds.
+fn search_gait(p: &Params, s: &ScanSettings, gait: Gait) -> Vec<FixedPoint> {
     match gait {
-        Gait::Walking => walking_seeds(p, opts.seeds).into_iter().any(|y| {
-            let mut s = [0.0, y];
-            (0..opts.max_iterations).all(|_| match walking_map(p, cfg, s) {
-                Ok(v) => {
-                    s = v;
-                    true
-                }
-                Err(_) => false,
-            })
-        }),
-        Gait::Running => running_seeds(p, opts.seeds).into_iter().any(|y0| {
-            let mut y = y0;
-            (0..opts.max_iterations).all(|_| match running_map(p, cfg, y) {
-                Ok(v) => {
-                    y = v;
-                    true
-                }
-                Err(_) => false,
-            })
-        }),
-    }
-}
-
-/// The full search for one gait, reduced to its most stable stable fixed
-/// point exactly as [`super::report::fixed_point_reports`] + [`most_stable`] do.
-fn search_gait(p: &Params, s: &ScanSettings, gait: Gait) -> Outcome {
-    let fps = match gait {
         Gait::Walking => find_walking(p, &s.solver, &s.search).fixed_points,
         Gait::Running => find_running(p, &s.solver, &s.search).fixed_points,
-    };
-    let reports: Vec<FixedPointReport> = fps
-        .into_iter()
-        .filter(|f| f.stable)
-        .map(|fp| FixedPointReport {
-            summary: analyse_fixed_point(p, &s.solver, &fp, ANALYSIS_SAMPLES).map(|a| a.summary),
-            fixed_point: fp,
-        })
-        .collect();
-    match most_stable(&reports) {
-        Some(r) => Ok(Found {
-            fp: r.fixed_point.clone(),
-            summary: r.summary,
-            source: CellSource::Search,
-        }),
-        None => Err(CellSource::Search),
     }
 }
 
-/// One gait at one cell: continuation from `guess`, then screen and search.
+/// One gait at one cell: the full search's most stable fixed point; where
+/// it finds none, with [`ScanMethod::Continuation`], the most stable that
+/// Newton verifies from the neighbours' (`guess`).
 fn gait_outcome(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Outcome {
-    if s.method == ScanMethod::Continuation {
-        if let Some(f) = continue_gait(p, s, gait, guess) {
-            return Ok(f);
-        }
-        if !seeds_survive(p, &s.screen, &s.search, gait) {
-            return Err(CellSource::Screened);
-        }
+    if let Some(fp) = most_stable_of(search_gait(p, s, gait)) {
+        return Ok(found(p, s, fp, CellSource::Search));
     }
-    search_gait(p, s, gait)
+    match s.method {
+        ScanMethod::Continuation => most_stable_of(continue_gait(p, s, gait, guess))
+            .map(|fp| found(p, s, fp, CellSource::Continuation))
+            .ok_or(CellSource::Search),
+        ScanMethod::FullSearch => Err(CellSource::Search),
+    }
 }
 
 /// A cell's two gaits (`None`: not scanned).
@@ -692,21 +638,8 @@ fn cell_of(p: &Params, parts: &Parts) -> Cell {
         (None, None) => CellClass::None,
     };
     let shown = w.or(r);
-    // A `none` cell was decided by the screen only if every scanned gait was.
-    let source = match shown {
-        Some(f) => f.source,
-        None => {
-            let screened = [&parts.walking, &parts.running]
-                .into_iter()
-                .flatten()
-                .all(|o| *o == Err(CellSource::Screened));
-            if screened {
-                CellSource::Screened
-            } else {
-                CellSource::Search
-            }
-        }
-    };
+    // A `none` cell is the full search's answer.
+    let source = shown.map_or(CellSource::Search, |f| f.source);
     Cell {
         alpha_deg: p.alpha0_deg(),
         k: p.stiffness(),
@@ -748,8 +681,8 @@ fn continue_missing(p: &Params, s: &ScanSettings, parts: &mut Parts, guess: &Gue
         (&mut parts.running, Gait::Running, !guess.running.is_empty()),
     ] {
         if let (Some(Err(_)), true) = (&slot, any) {
-            if let Some(f) = continue_gait(p, s, gait, guess) {
-                *slot = Some(Ok(f));
+            if let Some(fp) = most_stable_of(continue_gait(p, s, gait, guess)) {
+                *slot = Some(Ok(found(p, s, fp, CellSource::Continuation)));
                 changed = true;
             }
         }
@@ -1122,7 +1055,7 @@ mod tests {
         assert_eq!((g.walking, g.running), (vec![[0.0, 0.97]], vec![0.9]));
         // Running only: its own numbers; a walking part found later merges in.
         let parts = Parts {
-            walking: Some(Err(CellSource::Screened)),
+            walking: Some(Err(CellSource::Search)),
             running: Some(Ok(run)),
         };
         let running = cell_of(&p, &parts);
@@ -1140,11 +1073,11 @@ mod tests {
             },
         );
         assert_eq!(merged, both);
-        // Nothing: `none`, screened only if every gait was.
+        // Nothing: `none`, the search's answer.
         let none = cell_of(
             &p,
             &Parts {
-                walking: Some(Err(CellSource::Screened)),
+                walking: Some(Err(CellSource::Search)),
                 running: Some(Err(CellSource::Search)),
             },
         );

@@ -75,22 +75,28 @@ impl Tangent {
         }
     }
 
-    /// The right-hand side of state and variational equations under `feet`.
+    /// The right-hand side of state and variational equations under `feet`
+    /// (appendix a for the state; each leg's length is computed once for
+    /// both).
     fn rhs(&self, feet: &Feet, y: &Augmented) -> Augmented {
         let p = &self.params;
-        let s = [y[0], y[1], y[2], y[3]];
-        let ds = derivative(p, feet, &s);
-        let mut out = [0.0; 4 + 4 * INPUTS];
-        out[..4].copy_from_slice(&ds);
-        // M of each stance leg: (k/m)[(l0/l − 1) I − (l0/l³) d dᵀ].
         let k_per_m = p.stiffness() / p.mass();
         let l0 = p.leg_length();
+        let mut out = [0.0; 4 + 4 * INPUTS];
+        out[0] = y[2];
+        out[1] = y[3];
+        out[3] = -p.gravity();
+        // Per stance leg: d = (x − x_f, y), the force factor c = (k/m)(l0/l − 1)
+        // and q = (k/m) l0/l³, so that M = c I − q d dᵀ.
         let mut legs = [(0.0, 0.0, 0.0, 0.0); 2];
         for (leg, foot) in legs.iter_mut().zip(feet) {
             if let Some(f) = foot {
-                let (dx, dy) = (s[0] - f, s[1]);
-                let l = dx.hypot(dy);
-                *leg = (dx, dy, k_per_m * (l0 / l - 1.0), k_per_m * l0 / (l * l * l));
+                let (dx, dy) = (y[0] - f, y[1]);
+                let inv = 1.0 / (dx * dx + dy * dy).sqrt();
+                let c = k_per_m * (l0 * inv - 1.0);
+                out[2] += c * dx;
+                out[3] += c * dy;
+                *leg = (dx, dy, c, k_per_m * l0 * inv * inv * inv);
             }
         }
         for (j, col) in self.cols.iter().enumerate() {

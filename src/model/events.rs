@@ -182,6 +182,16 @@ pub fn guard(event: EventKind, p: &Params, contacts: &Contacts, s: &Vec4) -> f64
     }
 }
 
+/// The components of the state `[x, y, vx, vy]` that the guard of `event` reads.
+pub fn guard_reads(event: EventKind) -> [bool; 4] {
+    match event {
+        EventKind::Touchdown(_) | EventKind::Ground => [false, true, false, false],
+        EventKind::Takeoff(_) => [true, true, false, false],
+        EventKind::Apex => [false, false, false, true],
+        EventKind::TurnBack => [false, false, true, false],
+    }
+}
+
 /// What an event does to the contacts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reset {
@@ -269,6 +279,25 @@ mod tests {
         }
         // flight: 1 lander + 3 marks; single: 1 TD + 1 TO + 3; double: 2 TO + 3.
         assert_eq!(armed, 4 + 4 + 5 + 5 + 5);
+    }
+
+    #[test]
+    fn a_guard_reads_only_the_components_it_names() {
+        let p = Params::paper(69.0, 14_000.0, 816.0).unwrap();
+        let c = Contacts {
+            feet: [Some(-0.3), Some(0.3)],
+            flight_lander: Leg::Left,
+        };
+        let s = [0.1, 0.9, 1.0, -0.1];
+        for e in EventKind::ALL {
+            let reads = guard_reads(e);
+            for i in 0..4 {
+                let mut t = s;
+                t[i] += 0.5;
+                let changed = guard(e, &p, &c, &t) != guard(e, &p, &c, &s);
+                assert_eq!(changed, reads[i], "{e:?} component {i}");
+            }
+        }
     }
 
     #[test]

@@ -634,7 +634,7 @@ type Sample = Option<(f64, f64)>;
 /// (y_TD, Es/(m g)), each with Newton's result from inside it.
 ///
 /// `g` and `g'` are sampled on `opts.bracket_intervals` equal intervals from
-/// y_TD + 1e-9 l0; an interval is halved again (to depth [`BRACKET_DEPTH`])
+/// y_TD + 1e-9 l0; an interval is halved again (to depth `BRACKET_DEPTH`, 40)
 /// while one end's step fails and the other's does not (the domain ends
 /// inside: a root can sit next to it, as just above y_TD), and while the
 /// cubic through both ends' values and slopes comes closer to zero than a

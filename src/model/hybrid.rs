@@ -10,7 +10,9 @@
 //! does not fire again at the instant it was handled.
 
 use super::dynamics::{derivative, State};
-use super::events::{apply, guard, transition, Contacts, Direction, EventKind, Phase, Reset};
+use super::events::{
+    apply, guard, guard_reads, transition, Contacts, Direction, EventKind, Phase, Reset,
+};
 use super::integrator::{Dense, IntegratorError, Method, Span, Stepper, Tolerances, Vec4};
 use super::params::Params;
 use serde::{Deserialize, Serialize};
@@ -328,7 +330,8 @@ impl Hybrid {
             if best.is_some_and(|(t, _)| t <= a) {
                 continue;
             }
-            let g = |t: f64| guard(e, &self.params, &self.contacts, &dense.eval(t));
+            let reads = guard_reads(e);
+            let g = |t: f64| guard(e, &self.params, &self.contacts, &dense.eval_only(t, reads));
             let te = locate(&g, dir, (a, ga), (b, gb), self.cfg.event_tol);
             if best.is_none_or(|(t, _)| te < t) {
                 best = Some((te, e));

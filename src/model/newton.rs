@@ -371,6 +371,36 @@ mod tests {
     }
 
     #[test]
+    fn broyden_converges_and_carries_its_estimate() {
+        // The same map as above; Broyden starts without an estimate, takes
+        // the exact derivative once, and reaches the root by secant updates.
+        let calls = std::cell::Cell::new((0, 0));
+        let value = |s: [f64; 2]| [s[0] + s[0] * s[0] - 2.0, s[1] + s[1] - 0.5 * s[0]];
+        let plain = |s: [f64; 2]| {
+            calls.set((calls.get().0 + 1, calls.get().1));
+            Ok(value(s))
+        };
+        let exact = |s: [f64; 2]| {
+            calls.set((calls.get().0, calls.get().1 + 1));
+            Ok((value(s), [[1.0 + 2.0 * s[0], 0.0], [-0.5, 2.0]]))
+        };
+        let s0 = [1.0, 0.0];
+        let mut jac = None;
+        match broyden(&plain, &exact, s0, Ok(value(s0)), &mut jac, &CFG, &[]) {
+            NewtonOutcome::Converged { s, residual, .. } => {
+                assert!((s[0] - 2f64.sqrt()).abs() < 1e-11, "{s:?}");
+                assert!(residual < CFG.residual_tol);
+            }
+            other => panic!("{other:?}"),
+        }
+        let (p, d) = calls.get();
+        assert_eq!(d, 1, "one exact derivative");
+        assert!(p > 3, "{p} secant steps");
+        // The estimate is kept for the next run.
+        assert!(jac.is_some());
+    }
+
+    #[test]
     fn failures_stalls_and_known_roots_are_reported() {
         // A 1-D map with no fixed point: R(y) = y + 1 + y².
         let no_root = |y: f64| Ok((y + 1.0 + y * y, 1.0 + 2.0 * y));

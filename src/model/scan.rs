@@ -6,19 +6,16 @@
 //! ([`super::report::fixed_point_reports`] + [`super::report::most_stable`], peaks and
 //! symmetry from [`GaitSummary`]).
 //!
-//! Finding each cell's fixed points by the paper's 50-seed search costs
-//! 5–40 ms; a scan does it only where it has to:
-//!
-//! 1. **Continuation.** Newton ([`polish_walking`], or its running twin) from
-//!    the stable fixed point of a neighbouring cell. A stable result is the
-//!    cell's answer.
-//! 2. **Screen.** Otherwise the paper's seeds are iterated, each until its
-//!    first failed step or for the paper's 99 steps. If every seed fails,
-//!    no seed lies in the basin of a stable fixed point: the cell is `none`
-//!    without the full search (whose Newton steps might still reach one from
-//!    outside its basin — continuation from the neighbours covers those).
-//! 3. **Search.** Otherwise the full search ([`find_walking`],
-//!    [`find_running`]) decides.
+//! Every cell gets the full search of the single-point analysis
+//! ([`find_walking`], [`find_running`]; about 2 ms a cell), so wherever that
+//! finds a stable fixed point the scan's answer is exactly
+//! `bslip fixed-points`'. Where it finds none, **continuation** may add one:
+//! Newton ([`polish_walking`], [`polish_running`]) from the stable fixed
+//! points of neighbouring cells, each verified by Newton and the exact
+//! Jacobian — the few cells on the domains' edges that no seed reaches.
+//! (Earlier versions skipped the search where every seed's iteration failed;
+//! that was unsound, since Newton from a seed can reach a stable fixed point
+//! whose basin holds no seed.)
 //!
 //! Along a line of cells ([`scan_line`]: constant Es and k, α0 ascending)
 //! continuation runs forward, then backward into the cells the forward pass
@@ -26,12 +23,8 @@
 //! indices, then the odd ones with guesses from the lines on either side
 //! ([`line_hints`]); [`refine`] finally continues across lines (a flood fill
 //! over each 2-D slice). [`scan_grid`] does all of it sequentially.
-//! Continuation only ever adds stable fixed points that Newton verified; it
-//! can disagree with the full search where the seeds miss a stable fixed
-//! point a neighbour's branch leads to, or where two stable fixed points
-//! coexist. The tests and `docs/reproduction.md` compare both methods cell by
-//! cell. [`ScanMethod::FullSearch`] skips steps 1 and 2 everywhere (the
-//! reference).
+//! [`ScanMethod::FullSearch`] skips continuation (the reference). The tests
+//! and `docs/reproduction.md` compare both methods cell by cell.
 //!
 //! Pure: no I/O, no clock, no threads. Callers parallelise over the lines of
 //! a phase (the CLI with rayon, the page with Web Workers: a worker can take
@@ -55,13 +48,12 @@ pub const ANALYSIS_SAMPLES: usize = 201;
 pub const MAX_AXIS_VALUES: usize = 100_000;
 
 /// Most cells in one grid: a scan this size finishes in minutes on two
-/// cores. Measured (native, opt-level 2, the 816 J slice of figure 4b at
-/// 8181 and 32361 cells): 1.5–1.7 ms of CPU per cell with continuation,
-/// 6.4 ms with the full search, and about 0.3 kB of memory per cell (the
-/// CLI holds the cells, not their CSV or JSON text). At 250 000 cells that is
-/// about 3.5 minutes (continuation) or 13 minutes (full search) on two cores
-/// and 80 MB; the former cap of 4 000 000 meant about an hour and, with the
-/// JSON built in memory at 3.2 kB per cell, 13 GB.
+/// cores. Measured on the 816 J slice of figure 4b (8181 cells, release
+/// build): about 2.3 ms of CPU per cell (the full search at every cell) and
+/// about 0.3 kB of memory per cell (the CLI holds the cells, not their CSV or
+/// JSON text). At 250 000 cells that is about 5 minutes on two cores and
+/// 80 MB; the former cap of 4 000 000 meant over an hour and, with the JSON
+/// built in memory at 3.2 kB per cell, 13 GB.
 pub const MAX_CELLS: usize = 250_000;
 
 /// One axis of a scan: the values `from, from + step, …` up to `to`

@@ -150,11 +150,21 @@ impl Dense {
     /// Interpolated state at `t` (meant for `t` inside the step).
     #[inline]
     pub fn eval(&self, t: f64) -> Vec4 {
+        self.eval_only(t, [true; 4])
+    }
+
+    /// The components of [`Dense::eval`] marked in `which` (the others are
+    /// zero): cheaper where only some are needed, as by an event's guard.
+    #[inline]
+    pub fn eval_only(&self, t: f64, which: [bool; 4]) -> Vec4 {
         let s = (t - self.t0) / self.h;
         let s1 = 1.0 - s;
         let r = &self.r;
         let mut out = [0.0; 4];
         for i in 0..4 {
+            if !which[i] {
+                continue;
+            }
             // Hairer's nested form; DOPRI5 leaves r[5..8] zero.
             let inner = r[4][i] + s * (r[5][i] + s1 * (r[6][i] + s * r[7][i]));
             out[i] = r[0][i] + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * inner)));

@@ -8,6 +8,7 @@ mod native {
     use bslip::model::hybrid::SolverConfig;
     use bslip::model::params::Params;
     use bslip::model::step::{walking_step, WalkingApex};
+    use bslip::model::variational::walking_step_jacobian;
     use criterion::{black_box, criterion_group, Criterion};
 
     /// Example A of the paper's figure 3 (Geyer, Seyfarth & Blickhan 2006;
@@ -33,6 +34,23 @@ mod native {
         });
     }
 
+    fn walking_step_with_jacobian_at_a(c: &mut Criterion) {
+        let p = params_a();
+        let cfg = SolverConfig::default();
+        let fp = find_walking(&p, &cfg, &SearchConfig::default())
+            .fixed_points
+            .into_iter()
+            .find(|f| f.stable)
+            .expect("A has a stable fixed point");
+        let apex = WalkingApex {
+            dx: fp.dx.unwrap_or(0.0),
+            y: fp.y,
+        };
+        c.bench_function("walking_step_with_exact_jacobian_A", |b| {
+            b.iter(|| walking_step_jacobian(black_box(&p), &cfg, black_box(apex)))
+        });
+    }
+
     fn search_at_a(c: &mut Criterion) {
         let p = params_a();
         let cfg = SolverConfig::default();
@@ -45,7 +63,7 @@ mod native {
     criterion_group! {
         name = benches;
         config = Criterion::default().sample_size(30);
-        targets = walking_step_at_a, search_at_a
+        targets = walking_step_at_a, walking_step_with_jacobian_at_a, search_at_a
     }
 }
 

@@ -4,11 +4,13 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
-    use bslip::model::fixed_points::{find_walking, SearchConfig};
-    use bslip::model::hybrid::SolverConfig;
-    use bslip::model::params::Params;
-    use bslip::model::step::{walking_step, WalkingApex};
-    use bslip::model::variational::walking_step_jacobian;
+    use bslip::model::maps::fixed_points::SearchConfig;
+    use bslip::model::maps::search::find_walking;
+    use bslip::model::maps::step::walking_step;
+    use bslip::model::maps::variational::walking_step_jacobian;
+    use bslip::model::plant::apex::WalkingApex;
+    use bslip::model::plant::hybrid::SolverConfig;
+    use bslip::model::plant::params::Params;
     use criterion::{black_box, criterion_group, Criterion};
 
     /// Example A of the paper's figure 3 (Geyer, Seyfarth & Blickhan 2006;

@@ -7,8 +7,8 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
-    use bslip::model::report::GaitChoice;
-    use bslip::model::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
+    use bslip::model::maps::gait::GaitChoice;
+    use bslip::model::studies::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
     use criterion::{black_box, criterion_group, Criterion};
 
     fn axis(from: f64, to: f64, step: f64) -> Axis {

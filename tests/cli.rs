@@ -2,10 +2,11 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamSpec, Params};
-use bslip::model::scan::MAX_CELLS;
-use bslip::model::step::{running_step, walking_step, WalkingApex};
+use bslip::model::maps::step::{running_step, walking_step};
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::studies::scan::MAX_CELLS;
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
 use std::thread;

@@ -3,14 +3,17 @@
 
 mod common;
 
-use bslip::model::analysis::analyse;
-use bslip::model::fixed_points::{find_walking, Gait, SearchConfig};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamSpec, Params};
-use bslip::model::return_map::walking_map;
-use bslip::model::step::{walking_step, WalkingApex};
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::gait::Gait;
+use bslip::model::maps::return_map::walking_map;
+use bslip::model::maps::search::find_walking;
+use bslip::model::maps::step::walking_step;
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::studies::analysis::analyse;
 
-fn apex_of(fp: &bslip::model::fixed_points::FixedPoint) -> WalkingApex {
+fn apex_of(fp: &bslip::model::maps::fixed_points::FixedPoint) -> WalkingApex {
     WalkingApex {
         dx: fp.dx.unwrap(),
         y: fp.y,
@@ -69,7 +72,7 @@ fn fixed_point_converges_as_tolerance_tightens() {
     };
     let at = |cfg: SolverConfig| common::stable_walking(&p, &cfg);
     let reference = at(uncapped.with_tol(1e-14));
-    let distance = |f: &bslip::model::fixed_points::FixedPoint| {
+    let distance = |f: &bslip::model::maps::fixed_points::FixedPoint| {
         (f.y - reference.y).abs() + (f.dx.unwrap() - reference.dx.unwrap()).abs()
     };
     let mut last = f64::INFINITY;
@@ -217,7 +220,7 @@ fn running_literature_set_runs_stably_at_about_5_m_per_s() {
     let fp = common::stable_running(&p, &cfg);
     assert_eq!(fp.gait, Gait::Running);
     assert!(fp.dx.is_none() && fp.eigenvalues.len() == 1);
-    let a = bslip::model::analysis::analyse_running(&p, &cfg, fp.y, 201).unwrap();
+    let a = bslip::model::studies::analysis::analyse_running(&p, &cfg, fp.y, 201).unwrap();
     assert_eq!(a.summary.peaks, 1);
     assert!(a.summary.symmetric);
     assert!((4.5..5.5).contains(&a.summary.speed), "{:?}", a.summary);

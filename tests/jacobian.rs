@@ -6,17 +6,16 @@
 
 mod common;
 
-use bslip::model::analysis::analyse;
-use bslip::model::fixed_points::{
-    find_running, find_walking, polish_walking, FixedPoint, SearchConfig,
-};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::linalg::{eigenvalues2, Complex, Mat2};
-use bslip::model::params::Params;
-use bslip::model::return_map::{
+use bslip::model::maps::fixed_points::{polish_walking, FixedPoint, SearchConfig};
+use bslip::model::maps::linalg::{eigenvalues2, Complex, Mat2};
+use bslip::model::maps::return_map::{
     running_map, running_map_derivative, walking_map, walking_map_jacobian,
 };
-use bslip::model::step::WalkingApex;
+use bslip::model::maps::search::{find_running, find_walking};
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::Params;
+use bslip::model::studies::analysis::analyse;
 
 /// Ridders' extrapolation of the central difference `(f(h) − f(−h)) / 2h`
 /// of every component of `f` (Richardson tableau with step ratio 1.4 from

@@ -4,15 +4,16 @@
 
 mod common;
 
-use bslip::model::dynamics::{energies, leg_length, Leg};
-use bslip::model::events::{EventKind, Phase};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::integrator::Method;
-use bslip::model::simulation::Simulation;
-use bslip::model::step::{running_step, walking_step, WalkingApex};
+use bslip::model::maps::step::{running_step, walking_step};
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::dynamics::{energies, leg_length, Leg};
+use bslip::model::plant::events::{EventKind, Phase};
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::integrator::Method;
+use bslip::model::plant::simulation::Simulation;
 
 /// Apex states that walk, fail in different ways, and run.
-fn walking_starts() -> Vec<(bslip::model::params::Params, WalkingApex)> {
+fn walking_starts() -> Vec<(bslip::model::plant::params::Params, WalkingApex)> {
     vec![
         (common::a(), WalkingApex { dx: 0.0, y: 0.97 }),
         (
@@ -164,7 +165,8 @@ fn running_step_goes_through_flight_and_stance() {
 
 #[test]
 fn failures_are_typed_and_never_the_input() {
-    use bslip::model::step::{ApexError, StepFailure};
+    use bslip::model::maps::failure::StepFailure;
+    use bslip::model::plant::apex::ApexError;
     let p = common::a();
     let cfg = SolverConfig::default();
     let cases = [
@@ -190,10 +192,10 @@ fn failures_are_typed_and_never_the_input() {
         Err(StepFailure::InvalidApex(ApexError::EnergyTooLow { .. }))
     ));
     // Physical failures of other kinds.
-    let steep = bslip::model::params::Params::paper(80.0, 14_000.0, 816.0).unwrap();
+    let steep = bslip::model::plant::params::Params::paper(80.0, 14_000.0, 816.0).unwrap();
     let err = walking_step(&steep, &cfg, WalkingApex { dx: 0.0, y: 0.99 }).unwrap_err();
     assert_eq!(err.code(), "fell", "{err}");
-    let flat = bslip::model::params::Params::paper(55.0, 14_000.0, 816.0).unwrap();
+    let flat = bslip::model::plant::params::Params::paper(55.0, 14_000.0, 816.0).unwrap();
     let err = walking_step(&flat, &cfg, WalkingApex { dx: 0.0, y: 0.95 }).unwrap_err();
     assert_eq!(err.code(), "turned_back", "{err}");
     // Below the touchdown height the swing leg would be in the ground.

@@ -3,11 +3,14 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-use bslip::model::dynamics::leg_length;
-use bslip::model::fixed_points::{find_running, find_walking, SearchConfig};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamSpec, Params};
-use bslip::model::step::{running_step, walking_step, StepFailure, WalkingApex, STEP_TIME_LIMIT};
+use bslip::model::maps::failure::StepFailure;
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::search::{find_running, find_walking};
+use bslip::model::maps::step::{running_step, walking_step, STEP_TIME_LIMIT};
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::dynamics::leg_length;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{ParamSpec, Params};
 use proptest::prelude::*;
 
 fn any_f64() -> impl Strategy<Value = f64> {
@@ -100,7 +103,7 @@ proptest! {
                 // The next apex is a real apex in right single support, different from the input.
                 prop_assert!(s.apex.dx.is_finite() && s.apex.y >= p.touchdown_height());
                 prop_assert!(s.apex_event.state.vel.y.abs() < 1e-8);
-                let foot = s.apex_event.contacts.foot(bslip::model::dynamics::Leg::Right).unwrap();
+                let foot = s.apex_event.contacts.foot(bslip::model::plant::dynamics::Leg::Right).unwrap();
                 prop_assert!(leg_length(s.apex_event.state.pos, foot) <= p.leg_length() + 1e-9);
                 prop_assert!(s.apex_event.time > 0.0);
                 prop_assert!(s.touchdown.time < s.takeoff.time && s.takeoff.time < s.apex_event.time);

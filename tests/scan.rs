@@ -2,12 +2,13 @@
 //! continuation against the full search, axis validation, and the CLI's
 //! `scan` and `figure` output.
 
-use bslip::model::fixed_points::{polish_walking, SearchConfig};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamName, Params};
-use bslip::model::report::{fixed_point_reports, most_stable, GaitChoice};
-use bslip::model::return_map::walking_map;
-use bslip::model::scan::{
+use bslip::model::maps::fixed_points::{polish_walking, SearchConfig};
+use bslip::model::maps::gait::GaitChoice;
+use bslip::model::maps::return_map::walking_map;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{ParamName, Params};
+use bslip::model::studies::report::{fixed_point_reports, most_stable};
+use bslip::model::studies::scan::{
     scan_cell, scan_grid, scan_line, Axis, AxisProblem, Cell, CellClass, CellSource, Guess,
     ScanError, ScanGrid, ScanMethod, ScanSettings,
 };
@@ -27,11 +28,11 @@ fn single_point(p: &Params, gait: GaitChoice) -> (CellClass, Option<(Option<f64>
             let fp = &r.fixed_point;
             let s = r.summary.expect("a stable gait is analysable");
             let class = match fp.gait {
-                bslip::model::fixed_points::Gait::Walking => CellClass::Walking {
+                bslip::model::maps::gait::Gait::Walking => CellClass::Walking {
                     peaks: s.peaks,
                     symmetric: s.symmetric,
                 },
-                bslip::model::fixed_points::Gait::Running => CellClass::Running,
+                bslip::model::maps::gait::Gait::Running => CellClass::Running,
             };
             (class, Some((fp.dx, fp.y, fp.max_abs_eigenvalue)))
         }

@@ -2,9 +2,9 @@
 //! headless Chromium (`scripts/test.sh`: `cargo test --target wasm32-unknown-unknown --test web`).
 #![cfg(target_arch = "wasm32")]
 
-use bslip::model::monitor::GaitStatus;
-use bslip::model::params::ParamSpec;
-use bslip::model::step::StepFailure;
+use bslip::model::maps::failure::StepFailure;
+use bslip::model::maps::monitor::GaitStatus;
+use bslip::model::plant::params::ParamSpec;
 use bslip::web::app::{App, Origin, Receipt, Ui};
 use bslip::web::config::{self, GaitPref, StartMode};
 use bslip::web::protocol::{self, Request};
@@ -256,7 +256,7 @@ fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
 
 #[wasm_bindgen_test]
 fn map_cells_travel_as_compact_data_and_keep_their_class() {
-    use bslip::model::scan::{scan_line, Axis, Cell, Guess, ScanGrid, ScanSettings};
+    use bslip::model::studies::scan::{scan_line, Axis, Cell, Guess, ScanGrid, ScanSettings};
     use bslip::web::protocol::CellData;
     let axis = |from, to, step| Axis { from, to, step };
     let grid = ScanGrid::new(
@@ -268,7 +268,7 @@ fn map_cells_travel_as_compact_data_and_keep_their_class() {
     let cells = scan_line(
         &grid.line(0),
         &[Guess::default(), Guess::default(), Guess::default()],
-        &ScanSettings::new(bslip::model::report::GaitChoice::Both),
+        &ScanSettings::new(bslip::model::maps::gait::GaitChoice::Both),
     );
     let data: Vec<CellData> = cells.iter().map(CellData::from).collect();
     let text = serde_json::to_string(&data).unwrap();
@@ -282,7 +282,7 @@ fn map_cells_travel_as_compact_data_and_keep_their_class() {
     // A at 69°, 14 kN/m walks with two symmetric peaks, as in the single-point analysis.
     assert_eq!(
         cells[1].class,
-        bslip::model::scan::CellClass::Walking {
+        bslip::model::studies::scan::CellClass::Walking {
             peaks: 2,
             symmetric: true
         }

@@ -1,19 +1,17 @@
 //! The physics of the bipedal spring–mass model. Pure: no I/O, no clock, no web.
+//!
+//! Three layers, each importing only the ones below it:
+//!
+//! - [`plant`]: the model itself — parameters, legs and forces, the hybrid
+//!   system's phases and events, the integrator, apex states, the
+//!   simulation the page steps, the literature's parameter sets.
+//! - [`maps`]: the apex return maps built on it — one step and its typed
+//!   failures, the step rules, the exact Jacobians, Newton and Broyden, the
+//!   fixed-point search and its stability.
+//! - [`studies`]: what is computed from the maps — the stance analysis of
+//!   figure 3, the reports the CLI prints and the page shows, the
+//!   parameter-domain scans of figure 4.
 
-pub mod analysis;
-pub mod dynamics;
-pub mod events;
-pub mod fixed_points;
-pub mod hybrid;
-pub mod integrator;
-pub mod linalg;
-pub mod monitor;
-pub mod newton;
-pub mod params;
-pub mod report;
-pub mod return_map;
-pub mod scan;
-pub mod simulation;
-pub mod step;
-pub mod trajectory;
-pub mod variational;
+pub mod maps;
+pub mod plant;
+pub mod studies;

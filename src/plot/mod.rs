@@ -5,8 +5,8 @@
 //! Pure drawing: no I/O, no native-only crate; only the plotters features
 //! both targets enable (`line_series`, `area_series`).
 
-use crate::model::analysis::StancePattern;
-use crate::model::scan::{Cell, CellClass, SpeedSummary};
+use crate::model::studies::analysis::StancePattern;
+use crate::model::studies::scan::{Cell, CellClass, SpeedSummary};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -475,7 +475,7 @@ fn legend_cell() -> Cell {
         max_abs_eigenvalue: None,
         speed: None,
         vertical_excursion: None,
-        found_by: crate::model::scan::CellSource::Search,
+        found_by: crate::model::studies::scan::CellSource::Search,
         running_y: None,
     }
 }

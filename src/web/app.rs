@@ -5,14 +5,14 @@
 use super::config::{self, GaitPref, Preset, StartMode};
 use super::protocol::{AnalyseResult, Request, Response};
 use super::text;
-use crate::model::dynamics::Leg;
-use crate::model::events::{Contacts, EventKind, Phase};
-use crate::model::fixed_points::FixedPoint;
-use crate::model::hybrid::{EventRecord, SolverConfig};
-use crate::model::monitor::{GaitStatus, GaitTracker, StepKind};
-use crate::model::params::{ParamSpec, Params};
-use crate::model::simulation::{Sample, Simulation};
-use crate::model::step::{apex_state, ApexError};
+use crate::model::maps::fixed_points::FixedPoint;
+use crate::model::maps::monitor::{GaitStatus, GaitTracker, StepKind};
+use crate::model::plant::apex::{apex_state, ApexError};
+use crate::model::plant::dynamics::Leg;
+use crate::model::plant::events::{Contacts, EventKind, Phase};
+use crate::model::plant::hybrid::{EventRecord, SolverConfig};
+use crate::model::plant::params::{ParamSpec, Params};
+use crate::model::plant::simulation::{Sample, Simulation};
 use std::collections::VecDeque;
 
 /// The user's choices.
@@ -357,7 +357,11 @@ impl App {
     fn start_at(&self, p: &Params, dx: f64, y: f64) -> Result<Run, ApexError> {
         let (sim, kind) = match self.ui.gait {
             GaitPref::Walking => (
-                Simulation::walking(p, &self.cfg, crate::model::step::WalkingApex { dx, y })?,
+                Simulation::walking(
+                    p,
+                    &self.cfg,
+                    crate::model::plant::apex::WalkingApex { dx, y },
+                )?,
                 StepKind::Walking { stance: Leg::Left },
             ),
             GaitPref::Running => (Simulation::running(p, &self.cfg, y)?, StepKind::Running),

@@ -11,8 +11,10 @@ use super::client;
 use super::dom;
 use super::protocol::{self, Request, Response};
 use super::theme::Palette;
-use crate::model::report::GaitChoice;
-use crate::model::scan::{line_hints, line_phases, Axis, Cell, CellClass, Guess, ScanGrid};
+use crate::model::maps::gait::GaitChoice;
+use crate::model::studies::scan::{
+    line_hints, line_phases, Axis, Cell, CellClass, Guess, ScanGrid,
+};
 use crate::plot::{class_color, class_label};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{Clamped, JsCast};

@@ -129,7 +129,10 @@ impl Page {
             Response::ScanLine {
                 id, line, cells, ..
             } => {
-                let cells = cells.iter().map(crate::model::scan::Cell::from).collect();
+                let cells = cells
+                    .iter()
+                    .map(crate::model::studies::scan::Cell::from)
+                    .collect();
                 self.map.on_line(i, id, line, cells, now())
             }
             Response::WorkerFailed { reason } => {
@@ -196,7 +199,12 @@ impl Page {
         self.perf.record(t, now() - t);
     }
 
-    fn pattern_view(&self) -> (Option<&crate::model::analysis::StancePattern>, String) {
+    fn pattern_view(
+        &self,
+    ) -> (
+        Option<&crate::model::studies::analysis::StancePattern>,
+        String,
+    ) {
         let gait = self.app.ui.gait;
         let Some(a) = self.app.analysis.as_ref() else {
             return (None, "Steady-state stance pattern: searching…".into());

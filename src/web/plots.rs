@@ -6,7 +6,7 @@ use super::app::App;
 use super::config;
 use super::dom;
 use super::theme::{rgb, Palette};
-use crate::model::analysis::StancePattern;
+use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;

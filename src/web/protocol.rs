@@ -4,11 +4,12 @@
 //! CLI's JSON uses them): those need buffered deserialization, which costs
 //! tens of kilobytes of wasm. Cells travel as [`CellData`].
 
-use crate::model::analysis::{Analysis, GaitSummary};
-use crate::model::fixed_points::FixedPoint;
-use crate::model::params::ParamSpec;
-use crate::model::report::{FixedPointReport, GaitChoice, ParamsReport};
-use crate::model::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
+use crate::model::maps::fixed_points::FixedPoint;
+use crate::model::maps::gait::GaitChoice;
+use crate::model::plant::params::ParamSpec;
+use crate::model::studies::analysis::{Analysis, GaitSummary};
+use crate::model::studies::report::{FixedPointReport, ParamsReport};
+use crate::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use serde::{Deserialize, Serialize};
 
 /// A fixed point with its gait's scalars (the CLI's `FixedPointReport`, unflattened).

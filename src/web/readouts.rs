@@ -4,8 +4,9 @@
 use super::app::{status_text, App, Origin};
 use super::dom;
 use super::text::{fixed, signed};
-use crate::model::fixed_points::{FixedPoint, Gait};
-use crate::model::monitor::GaitStatus;
+use crate::model::maps::fixed_points::FixedPoint;
+use crate::model::maps::gait::Gait;
+use crate::model::maps::monitor::GaitStatus;
 
 fn fmt_eig(fp: &FixedPoint) -> String {
     fp.eigenvalues

@@ -5,7 +5,7 @@
 use super::app::App;
 use super::dom;
 use super::theme::Palette;
-use crate::model::dynamics::Leg;
+use crate::model::plant::dynamics::Leg;
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 

@@ -2,11 +2,13 @@
 //! page's main thread.
 
 use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
-use crate::model::fixed_points::{Gait, SearchConfig};
-use crate::model::hybrid::SolverConfig;
-use crate::model::params::{ParamSpec, Params};
-use crate::model::report::{analyse_fixed_point, fixed_point_reports, GaitChoice};
-use crate::model::scan::{scan_line, ScanSettings};
+use crate::model::maps::fixed_points::SearchConfig;
+use crate::model::maps::gait::Gait;
+use crate::model::maps::gait::GaitChoice;
+use crate::model::plant::hybrid::SolverConfig;
+use crate::model::plant::params::{ParamSpec, Params};
+use crate::model::studies::report::{analyse_fixed_point, fixed_point_reports};
+use crate::model::studies::scan::{scan_line, ScanSettings};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
@@ -94,7 +96,7 @@ pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, 
     let walking_analysis = analysis(walking);
     let running_analysis = analysis(running);
     Ok(AnalyseResult {
-        params: crate::model::report::ParamsReport::of(&p),
+        params: crate::model::studies::report::ParamsReport::of(&p),
         fixed_points: fixed_points.into_iter().map(FixedPointData::from).collect(),
         walking,
         running,

@@ -3,9 +3,10 @@
 //! `docs/reproduction.md`, and spring–mass running.
 #![allow(dead_code)]
 
-use bslip::model::fixed_points::{find_running, find_walking, FixedPoint, SearchConfig};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::Params;
+use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
+use bslip::model::maps::search::{find_running, find_walking};
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::Params;
 
 /// Example A: α0 = 69°, k = 14 kN/m, Es = 816 J.
 pub fn a() -> Params {

@@ -9,7 +9,7 @@
 //! printed in the short form of [`Compact`]; an echoed argument is cut to
 //! [`MAX_ECHO`] characters.
 
-use bslip::model::params::{
+use bslip::model::plant::params::{
     Compact, ParamError, ParamName, ParamSpec, DEFAULT_GRAVITY, DEFAULT_LEG_LENGTH, DEFAULT_MASS,
 };
 use clap::error::{ContextKind, ContextValue, ErrorKind};

@@ -2,15 +2,18 @@
 //! exit code here, at the boundary.
 
 use crate::args::{integer, number, param, param_line, positive, usage_line, BodyArgs};
-use bslip::model::analysis::Analysis;
-use bslip::model::fixed_points::{Gait, SearchConfig};
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{Compact, ParamName, Params};
-use bslip::model::report::{
-    analyse_fixed_point, fixed_point_reports, most_stable, FixedPointReport, GaitChoice,
-    ParamsReport,
+use bslip::model::maps::failure::StepFailure;
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::gait::Gait;
+use bslip::model::maps::gait::GaitChoice;
+use bslip::model::maps::step::{running_step, walking_step};
+use bslip::model::plant::apex::{ApexError, WalkingApex};
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{Compact, ParamName, Params};
+use bslip::model::studies::analysis::Analysis;
+use bslip::model::studies::report::{
+    analyse_fixed_point, fixed_point_reports, most_stable, FixedPointReport, ParamsReport,
 };
-use bslip::model::step::{running_step, walking_step, ApexError, StepFailure, WalkingApex};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 use std::ffi::OsString;

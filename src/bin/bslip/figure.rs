@@ -3,12 +3,13 @@
 
 use crate::args::{param_line, BodyArgs};
 use crate::scan_cmd::{axis, scan, ScanGait};
-use bslip::model::analysis::Analysis;
-use bslip::model::fixed_points::SearchConfig;
-use bslip::model::hybrid::SolverConfig;
-use bslip::model::params::{ParamName, Params};
-use bslip::model::report::{analyse_fixed_point, fixed_point_reports, most_stable, GaitChoice};
-use bslip::model::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::gait::GaitChoice;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{ParamName, Params};
+use bslip::model::studies::analysis::Analysis;
+use bslip::model::studies::report::{analyse_fixed_point, fixed_point_reports, most_stable};
+use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
 use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
 use clap::{Args, ValueEnum};
 use plotters::prelude::*;

@@ -3,9 +3,9 @@
 
 use crate::args::{echo, param_line_with, BodyArgs, MAX_ECHO};
 use crate::cli::Failure;
-use bslip::model::params::{Compact, ParamName, Params};
-use bslip::model::report::GaitChoice;
-use bslip::model::scan::{
+use bslip::model::maps::gait::GaitChoice;
+use bslip::model::plant::params::{Compact, ParamName, Params};
+use bslip::model::studies::scan::{
     line_hints, line_phases, refine_grid, scan_line, Axis, Cell, ScanGrid, ScanMethod,
     ScanSettings, MAX_CELLS,
 };
@@ -186,7 +186,7 @@ pub fn run(args: &ScanArgs, out: &mut dyn Write) -> Result<(), Failure> {
 }
 
 /// Scans `grid`: the lines of each phase in parallel, then continuation
-/// across lines (as [`bslip::model::scan::scan_grid`] does sequentially).
+/// across lines (as [`bslip::model::studies::scan::scan_grid`] does sequentially).
 pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: bool) -> Vec<Cell> {
     let total = grid.lines();
     let done = AtomicUsize::new(0);

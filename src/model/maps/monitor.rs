@@ -1,11 +1,11 @@
 //! The rules that turn a stream of events into steps and failures
 //! (appendix b, d). The step maps and the animation share them.
 
-use super::dynamics::Leg;
-use super::events::{EventKind, Phase};
-use super::hybrid::EventRecord;
-use super::params::Params;
-use super::step::StepFailure;
+use super::failure::StepFailure;
+use crate::model::plant::dynamics::Leg;
+use crate::model::plant::events::{EventKind, Phase};
+use crate::model::plant::hybrid::EventRecord;
+use crate::model::plant::params::Params;
 use serde::{Deserialize, Serialize};
 
 /// The gait a step is measured in.
@@ -208,9 +208,10 @@ impl GaitTracker {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::hybrid::SolverConfig;
-    use crate::model::simulation::Simulation;
-    use crate::model::step::{walking_step, WalkingApex};
+    use crate::model::maps::step::walking_step;
+    use crate::model::plant::apex::WalkingApex;
+    use crate::model::plant::hybrid::SolverConfig;
+    use crate::model::plant::simulation::Simulation;
 
     #[test]
     fn tracker_agrees_with_the_step_map_over_several_steps() {

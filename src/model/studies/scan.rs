@@ -31,12 +31,13 @@
 //! `grid.line(i)` and its `line_hints` and return `scan_line`'s cells).
 
 use super::analysis::GaitSummary;
-use super::fixed_points::{
-    find_running, find_walking, polish_running, polish_walking, FixedPoint, Gait, SearchConfig,
-};
-use super::hybrid::SolverConfig;
-use super::params::{ParamName, ParamSpec, Params};
-use super::report::{analyse_fixed_point, GaitChoice};
+use super::report::analyse_fixed_point;
+use crate::model::maps::fixed_points::{polish_running, polish_walking, FixedPoint, SearchConfig};
+use crate::model::maps::gait::Gait;
+use crate::model::maps::gait::GaitChoice;
+use crate::model::maps::search::{find_running, find_walking};
+use crate::model::plant::hybrid::SolverConfig;
+use crate::model::plant::params::{ParamName, ParamSpec, Params};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -104,7 +105,7 @@ pub enum ScanError {
         cells: usize,
     },
     /// The body parameters (m, l0, g) are invalid.
-    Params(super::params::ParamError),
+    Params(crate::model::plant::params::ParamError),
 }
 
 impl fmt::Display for ScanError {
@@ -962,7 +963,7 @@ pub fn speed_summary(cells: &[Cell]) -> Vec<SpeedSummary> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::fixed_points::FoundBy;
+    use crate::model::maps::fixed_points::FoundBy;
 
     fn found(gait: Gait, dx: Option<f64>, y: f64, peaks: usize, speed: f64) -> Found {
         Found {

@@ -26,20 +26,21 @@
 //!
 //! The flow's variational equations are integrated with the same
 //! Runge–Kutta tableau and the same steps as the trajectory
-//! ([`super::integrator::fixed_step`]), so the result is the derivative of
+//! ([`crate::model::plant::integrator::fixed_step`]), so the result is the derivative of
 //! the computed map, without a difference step.
 
-use super::dynamics::{derivative, Feet, Leg};
-use super::events::{Contacts, EventKind};
-use super::hybrid::{EventRecord, Piece, SolverConfig};
-use super::integrator::fixed_step::rk_step;
-use super::integrator::{Method, Vec4};
+use super::failure::StepFailure;
 use super::linalg::Mat2;
-use super::params::Params;
 use super::step::{
-    running_start, running_step_observed, walking_start, walking_step_observed, RunningStep,
-    StepFailure, StepObserver, WalkingApex, WalkingStep,
+    running_step_observed, walking_step_observed, RunningStep, StepObserver, WalkingStep,
 };
+use crate::model::plant::apex::{running_start, walking_start, WalkingApex};
+use crate::model::plant::dynamics::{derivative, Feet, Leg};
+use crate::model::plant::events::{Contacts, EventKind};
+use crate::model::plant::hybrid::{EventRecord, Piece, SolverConfig};
+use crate::model::plant::integrator::fixed_step::rk_step;
+use crate::model::plant::integrator::{Method, Vec4};
+use crate::model::plant::params::Params;
 
 /// The derivative of the extended state with respect to one input.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

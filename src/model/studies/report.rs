@@ -3,23 +3,13 @@
 //! analysis of its gait.
 
 use super::analysis::{analyse, analyse_running, Analysis, GaitSummary};
-use super::fixed_points::{find_running, find_walking, FixedPoint, Gait, SearchConfig};
-use super::hybrid::SolverConfig;
-use super::params::Params;
-use super::step::WalkingApex;
+use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
+use crate::model::maps::gait::{Gait, GaitChoice};
+use crate::model::maps::search::{find_running, find_walking};
+use crate::model::plant::apex::WalkingApex;
+use crate::model::plant::hybrid::SolverConfig;
+use crate::model::plant::params::Params;
 use serde::{Deserialize, Serialize};
-
-/// Which gaits to search.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum GaitChoice {
-    /// Walking fixed points only.
-    Walking,
-    /// Running fixed points only.
-    Running,
-    /// Both.
-    Both,
-}
 
 /// The parameters as reported.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

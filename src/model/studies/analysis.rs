@@ -5,12 +5,13 @@
 //! i to its takeoff in step i+1, starting from the fixed point's apex in left
 //! single support. Time is in % of that stance.
 
-use super::dynamics::{leg_force, leg_length, Leg, State};
-use super::events::{Contacts, EventKind};
-use super::hybrid::{SimError, SolverConfig};
-use super::params::Params;
-use super::step::{running_start, walking_start, ApexError, WalkingApex, STEP_TIME_LIMIT};
-use super::trajectory::Trajectory;
+use crate::model::maps::step::STEP_TIME_LIMIT;
+use crate::model::plant::apex::{running_start, walking_start, ApexError, WalkingApex};
+use crate::model::plant::dynamics::{leg_force, leg_length, Leg, State};
+use crate::model::plant::events::{Contacts, EventKind};
+use crate::model::plant::hybrid::{SimError, SolverConfig};
+use crate::model::plant::params::Params;
+use crate::model::plant::trajectory::Trajectory;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use std::fmt;

@@ -2,11 +2,11 @@
 //! support, advanced by a time `dt` at a time, reporting each event as it
 //! happens and sampling the motion at a fixed interval for the plots.
 
+use super::apex::{running_start, walking_start, ApexError, WalkingApex};
 use super::dynamics::{energies, ground_reaction, Energies, Leg, State};
 use super::events::{Contacts, EventKind, Phase};
 use super::hybrid::{EventRecord, Hybrid, SimError, SolverConfig, Stop};
 use super::params::Params;
-use super::step::{running_start, walking_start, ApexError, WalkingApex};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 

@@ -4,11 +4,13 @@
 //! Derivatives are exact: the variational equations along the step
 //! ([`super::variational`]), not differences.
 
-use super::hybrid::SolverConfig;
+use super::failure::StepFailure;
 use super::linalg::Mat2;
-use super::params::Params;
-use super::step::{running_step, walking_step, StepFailure, WalkingApex};
+use super::step::{running_step, walking_step};
 use super::variational::{running_step_derivative, walking_step_jacobian};
+use crate::model::plant::apex::WalkingApex;
+use crate::model::plant::hybrid::SolverConfig;
+use crate::model::plant::params::Params;
 
 /// The walking apex return map.
 pub fn walking_map(p: &Params, cfg: &SolverConfig, s: [f64; 2]) -> Result<[f64; 2], StepFailure> {

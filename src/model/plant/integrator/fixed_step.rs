@@ -2,7 +2,7 @@
 //!
 //! The adaptive [`super::Stepper`] chooses the steps of the COM's motion;
 //! the variational equations of the return maps
-//! ([`crate::model::variational`]) are carried along exactly those steps with
+//! ([`crate::model::maps::variational`]) are carried along exactly those steps with
 //! the same tableau. Applying the same Runge–Kutta scheme with the same step
 //! sizes to the variational equations gives the derivative of the numerical
 //! flow itself (internal numerical differentiation), so the derivative is as

@@ -5,8 +5,8 @@
 //! with a 2×2 Jacobian, the running map's are heights `y` with a scalar
 //! derivative ([`MapPoint`]).
 
+use super::failure::StepFailure;
 use super::linalg::{solve2, Mat2};
-use super::step::StepFailure;
 
 /// A point of a return map's domain and what Newton needs of it.
 pub trait MapPoint: Copy {

@@ -1,0 +1,99 @@
+//! The typed outcome of a failed step (appendix b): why a step did not
+//! reach the next apex. Never the input state.
+
+use crate::model::plant::apex::ApexError;
+use crate::model::plant::hybrid::SimError;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// How a step failed (appendix b).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum StepFailure {
+    /// The start state is not a valid apex.
+    InvalidApex(ApexError),
+    /// The forward velocity reversed.
+    TurnedBack {
+        /// When (s).
+        time: f64,
+    },
+    /// A walking step entered flight: the stance leg took off in single support.
+    TookOff {
+        /// When (s).
+        time: f64,
+    },
+    /// The model fell: the next apex was below y_TD, the swing leg landed before
+    /// the apex, or the COM reached the ground.
+    Fell {
+        /// When (s).
+        time: f64,
+        /// COM height then (m).
+        y: f64,
+    },
+    /// In double support the leading leg lifted before the trailing leg.
+    LeadingLegLifted {
+        /// When (s).
+        time: f64,
+    },
+    /// A running step touched down with the second leg (double support).
+    DoubleSupport {
+        /// When (s).
+        time: f64,
+    },
+    /// No apex within [`super::step::STEP_TIME_LIMIT`].
+    NoApex {
+        /// The time bound (s).
+        limit: f64,
+    },
+    /// The numerics failed (should not happen for valid parameters).
+    Numerical(SimError),
+}
+
+impl StepFailure {
+    /// A short machine-readable name.
+    pub fn code(&self) -> &'static str {
+        match self {
+            StepFailure::InvalidApex(_) => "invalid_apex",
+            StepFailure::TurnedBack { .. } => "turned_back",
+            StepFailure::TookOff { .. } => "took_off",
+            StepFailure::Fell { .. } => "fell",
+            StepFailure::LeadingLegLifted { .. } => "leading_leg_lifted",
+            StepFailure::DoubleSupport { .. } => "double_support",
+            StepFailure::NoApex { .. } => "no_apex",
+            StepFailure::Numerical(_) => "numerical",
+        }
+    }
+}
+
+impl fmt::Display for StepFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepFailure::InvalidApex(e) => write!(f, "{e}"),
+            StepFailure::TurnedBack { time } => write!(f, "turned backward at t = {time:.4} s"),
+            StepFailure::TookOff { time } => {
+                write!(f, "took off in single support at t = {time:.4} s")
+            }
+            StepFailure::Fell { time, y } => {
+                write!(f, "fell at t = {time:.4} s (COM height {y:.4} m)")
+            }
+            StepFailure::LeadingLegLifted { time } => {
+                write!(f, "the leading leg lifted first at t = {time:.4} s")
+            }
+            StepFailure::DoubleSupport { time } => {
+                write!(
+                    f,
+                    "second leg touched down in a running step at t = {time:.4} s"
+                )
+            }
+            StepFailure::NoApex { limit } => write!(f, "no apex within {limit:.2} s"),
+            StepFailure::Numerical(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for StepFailure {}
+
+impl From<SimError> for StepFailure {
+    fn from(e: SimError) -> Self {
+        StepFailure::Numerical(e)
+    }
+}

@@ -1,0 +1,13 @@
+//! The apex return maps and their fixed points (appendix b–d).
+
+pub mod bracket;
+pub mod failure;
+pub mod fixed_points;
+pub mod gait;
+pub mod linalg;
+pub mod monitor;
+pub mod newton;
+pub mod return_map;
+pub mod search;
+pub mod step;
+pub mod variational;

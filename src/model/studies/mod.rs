@@ -1,0 +1,6 @@
+//! Studies of the maps: the stance analysis (figure 3), the reports, and
+//! the parameter-domain scans (figure 4).
+
+pub mod analysis;
+pub mod report;
+pub mod scan;

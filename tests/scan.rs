@@ -7,7 +7,7 @@ use bslip::model::maps::gait::GaitChoice;
 use bslip::model::maps::return_map::walking_map;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{ParamName, Params};
-use bslip::model::studies::report::{fixed_point_reports, most_stable};
+use bslip::model::studies::report::{best, fixed_point_reports};
 use bslip::model::studies::scan::{
     scan_cell, scan_grid, scan_line, Axis, AxisProblem, Cell, CellClass, CellSource, Guess,
     ScanError, ScanGrid, ScanMethod, ScanSettings,
@@ -22,7 +22,7 @@ fn axis(from: f64, to: f64, step: f64) -> Axis {
 /// The class the single-point analysis gives `p`: most stable stable fixed point's.
 fn single_point(p: &Params, gait: GaitChoice) -> (CellClass, Option<(Option<f64>, f64, f64)>) {
     let reports = fixed_point_reports(p, &SolverConfig::default(), &SearchConfig::default(), gait);
-    match most_stable(&reports) {
+    match best(&reports) {
         None => (CellClass::None, None),
         Some(r) => {
             let fp = &r.fixed_point;
@@ -293,8 +293,10 @@ fn bad_axes_are_typed_errors_naming_the_axis_and_range() {
             }
             other => panic!("{text}: {other:?}"),
         }
+        // Named in the model's terms; the CLI adds its flag syntax.
         let msg = err.to_string();
-        assert!(msg.contains(&format!("--{}", name.as_str())), "{msg}");
+        assert!(msg.contains(&format!("{} axis", name.as_str())), "{msg}");
+        assert!(!msg.contains("--"), "{msg}");
         assert!(msg.contains(text.trim()), "{msg}");
         if problem == OutOfRange {
             assert!(msg.contains(name.allowed()), "{msg}");

@@ -10,7 +10,8 @@
 //! [`MAX_ECHO`] characters.
 
 use bslip::model::plant::params::{
-    Compact, ParamError, ParamName, ParamSpec, DEFAULT_GRAVITY, DEFAULT_LEG_LENGTH, DEFAULT_MASS,
+    Body, Compact, ParamError, ParamName, ParamSpec, DEFAULT_GRAVITY, DEFAULT_LEG_LENGTH,
+    DEFAULT_MASS,
 };
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::Args;
@@ -37,14 +38,17 @@ pub struct BodyArgs {
 }
 
 impl BodyArgs {
-    /// A spec with these m, l0, g and the given α0 (deg), k (N/m), Es (J).
-    pub fn spec(&self, alpha0_deg: f64, stiffness: f64, energy: f64) -> ParamSpec {
-        ParamSpec {
+    /// The body of these flags.
+    pub fn body(&self) -> Body {
+        Body {
             mass: self.mass,
             leg_length: self.leg_length,
             gravity: self.gravity,
-            ..ParamSpec::new(alpha0_deg, stiffness, energy)
         }
+    }
+    /// A spec with these m, l0, g and the given α0 (deg), k (N/m), Es (J).
+    pub fn spec(&self, alpha0_deg: f64, stiffness: f64, energy: f64) -> ParamSpec {
+        self.body().spec(alpha0_deg, stiffness, energy)
     }
 }
 

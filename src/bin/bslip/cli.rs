@@ -12,7 +12,7 @@ use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{Compact, ParamName, Params};
 use bslip::model::studies::analysis::Analysis;
 use bslip::model::studies::report::{
-    analyse_fixed_point, fixed_point_reports, most_stable, FixedPointReport, ParamsReport,
+    analyse_fixed_point, best, fixed_point_reports, FixedPointReport, ParamsReport,
 };
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
@@ -209,7 +209,7 @@ fn execute(cmd: Command, out: &mut dyn std::io::Write) -> Result<(), Failure> {
         } => {
             let p = params.params()?;
             let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());
-            let Some(best) = most_stable(&reports) else {
+            let Some(best) = best(&reports) else {
                 return Err(Failure::Nothing(format!(
                     "no stable {} fixed point at alpha = {} deg, k = {} N/m, energy = {} J",
                     match gait {

@@ -8,7 +8,7 @@ use bslip::model::maps::gait::GaitChoice;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{ParamName, Params};
 use bslip::model::studies::analysis::Analysis;
-use bslip::model::studies::report::{analyse_fixed_point, fixed_point_reports, most_stable};
+use bslip::model::studies::report::{analyse_fixed_point, best, fixed_point_reports};
 use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
 use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
 use clap::{Args, ValueEnum};
@@ -120,7 +120,7 @@ fn draw_err<E: std::fmt::Display>(e: E) -> FigureError {
 fn pattern(p: &Params, label: &str) -> Result<Analysis, FigureError> {
     let cfg = SolverConfig::default();
     let reports = fixed_point_reports(p, &cfg, &SearchConfig::default(), GaitChoice::Walking);
-    let best = most_stable(&reports).ok_or_else(|| {
+    let best = best(&reports).ok_or_else(|| {
         FigureError::Failed(format!(
             "{label}: no stable walking fixed point at alpha = {} deg, k = {} N/m, energy = {} J",
             p.alpha0_deg(),

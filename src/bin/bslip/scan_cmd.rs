@@ -131,13 +131,7 @@ pub fn grid(
             Params::new(spec).map_err(|err| param_line_with(&err, &spec, &flag))?;
         }
     }
-    ScanGrid::with_body(
-        alpha,
-        k,
-        energy,
-        body.spec(alpha.value(0), k.from, energy.from),
-    )
-    .map_err(|e| e.to_string())
+    ScanGrid::with_body(alpha, k, energy, body.body()).map_err(|e| e.to_string())
 }
 
 /// The JSON of `bslip scan --json`.

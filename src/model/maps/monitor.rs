@@ -2,8 +2,8 @@
 //! (appendix b, d). The step maps and the animation share them.
 
 use super::failure::StepFailure;
-use crate::model::plant::dynamics::Leg;
-use crate::model::plant::events::{EventKind, Phase};
+use crate::model::plant::dynamics::{Leg, State};
+use crate::model::plant::events::{Contacts, EventKind, Phase};
 use crate::model::plant::hybrid::EventRecord;
 use crate::model::plant::params::Params;
 use serde::{Deserialize, Serialize};
@@ -156,21 +156,53 @@ pub enum GaitStatus {
     },
 }
 
-/// Follows a motion step after step; the verdicts are those of the step maps.
+/// The scalars of a live motion's last completed step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LiveStep {
+    /// Average forward speed (m/s) from the step's starting apex to its
+    /// ending one; `None` until a step with a known start has completed.
+    pub speed: Option<f64>,
+    /// Distance (m) between the last two foot points: the step length.
+    pub step_length: Option<f64>,
+}
+
+/// Follows a motion step after step; the verdicts are those of the step
+/// maps, and the step's speed and length those of a step of the map
+/// (apex to apex; foot point to foot point).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaitTracker {
     monitor: Option<StepMonitor>,
     status: GaitStatus,
     steps: u32,
+    /// The apex the current step started from: (time, x).
+    last_apex: Option<(f64, f64)>,
+    /// The last foot point planted.
+    last_foot: Option<f64>,
+    live: LiveStep,
 }
 
 impl GaitTracker {
-    /// A tracker for a motion that starts at an apex of a step of `kind`.
+    /// A tracker for a motion that starts at an apex of a step of `kind`
+    /// (where and when unknown: the first step has no speed).
     pub fn new(kind: StepKind) -> GaitTracker {
         GaitTracker {
             monitor: Some(StepMonitor::new(kind)),
             status: GaitStatus::Starting,
             steps: 0,
+            last_apex: None,
+            last_foot: None,
+            live: LiveStep::default(),
+        }
+    }
+
+    /// A tracker for a motion that starts at the apex `state` at `time` with
+    /// `contacts` (its stance foot, if any, counts as the last foot point).
+    pub fn from_apex(kind: StepKind, time: f64, state: &State, contacts: &Contacts) -> GaitTracker {
+        let stance = Leg::BOTH.iter().find_map(|l| contacts.foot(*l));
+        GaitTracker {
+            last_apex: Some((time, state.pos.x)),
+            last_foot: stance,
+            ..GaitTracker::new(kind)
         }
     }
 
@@ -179,13 +211,33 @@ impl GaitTracker {
         self.status
     }
 
+    /// The last completed step's speed and length.
+    pub fn live(&self) -> LiveStep {
+        self.live
+    }
+
     /// Feeds the next event; returns the new status when it changed.
     pub fn on_event(&mut self, p: &Params, e: &EventRecord) -> Option<GaitStatus> {
         let m = self.monitor.as_mut()?;
-        match m.on_event(p, e) {
+        let verdict = m.on_event(p, e);
+        if let EventKind::Touchdown(l) = e.kind {
+            if let Some(f) = e.contacts.foot(l) {
+                if let Some(prev) = self.last_foot {
+                    self.live.step_length = Some(f - prev);
+                }
+                self.last_foot = Some(f);
+            }
+        }
+        match verdict {
             Verdict::Continue => None,
             Verdict::Done => {
                 self.steps += 1;
+                if let Some((t0, x0)) = self.last_apex {
+                    if e.time > t0 {
+                        self.live.speed = Some((e.state.pos.x - x0) / (e.time - t0));
+                    }
+                }
+                self.last_apex = Some((e.time, e.state.pos.x));
                 self.status = match m.kind {
                     StepKind::Walking { .. } => GaitStatus::Walking { steps: self.steps },
                     StepKind::Running => GaitStatus::Running { steps: self.steps },
@@ -212,6 +264,51 @@ mod tests {
     use crate::model::plant::apex::WalkingApex;
     use crate::model::plant::hybrid::SolverConfig;
     use crate::model::plant::simulation::Simulation;
+
+    #[test]
+    fn live_speed_and_step_length_are_those_of_the_step_map() {
+        // At A's fixed point every step is the same: the tracker's speed and
+        // step length equal the map's step (computed separately).
+        let p = Params::paper(69.0, 14_000.0, 816.0).unwrap();
+        let cfg = SolverConfig::default();
+        let apex = WalkingApex {
+            dx: 0.0,
+            y: 0.970834667442457,
+        };
+        let step = walking_step(&p, &cfg, apex).unwrap();
+        let mut sim = Simulation::walking(&p, &cfg, apex).unwrap();
+        let start = sim.sample().state;
+        let mut tr = GaitTracker::from_apex(
+            StepKind::Walking { stance: Leg::Left },
+            0.0,
+            &start,
+            &Contacts::single(Leg::Left, 0.0),
+        );
+        assert_eq!(tr.live(), LiveStep::default());
+        let mut lives = Vec::new();
+        for e in sim.advance(2.0, 0.0, &mut Vec::new()).unwrap() {
+            if let Some(GaitStatus::Walking { .. }) = tr.on_event(&p, &e) {
+                lives.push(tr.live());
+            }
+        }
+        assert!(lives.len() >= 3, "{lives:?}");
+        let speed = step.distance() / step.duration();
+        for l in lives {
+            assert!((l.speed.unwrap() - speed).abs() < 1e-8, "{l:?} vs {speed}");
+            assert!(
+                (l.step_length.unwrap() - step.step_length).abs() < 1e-8,
+                "{l:?}"
+            );
+        }
+        // Without a known start the first step has no speed.
+        let mut sim = Simulation::walking(&p, &cfg, apex).unwrap();
+        let mut tr = GaitTracker::new(StepKind::Walking { stance: Leg::Left });
+        for e in sim.advance(0.5, 0.0, &mut Vec::new()).unwrap() {
+            tr.on_event(&p, &e);
+        }
+        assert_eq!(tr.status(), GaitStatus::Walking { steps: 1 });
+        assert_eq!(tr.live().speed, None);
+    }
 
     #[test]
     fn tracker_agrees_with_the_step_map_over_several_steps() {

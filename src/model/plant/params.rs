@@ -34,14 +34,54 @@ pub struct ParamSpec {
 impl ParamSpec {
     /// A spec with the paper's m, l0 and g.
     pub fn new(alpha0_deg: f64, stiffness: f64, energy: f64) -> Self {
+        Body::PAPER.spec(alpha0_deg, stiffness, energy)
+    }
+    /// Its body: m, l0 and g.
+    pub fn body(&self) -> Body {
+        Body {
+            mass: self.mass,
+            leg_length: self.leg_length,
+            gravity: self.gravity,
+        }
+    }
+}
+
+/// The body: the point mass, the legs' rest length and gravity — the
+/// parameters the paper fixes (§2) while α0, k and Es vary.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Body {
+    /// Body mass m in kg.
+    pub mass: f64,
+    /// Leg rest length l0 in m.
+    pub leg_length: f64,
+    /// Gravitational acceleration g in m/s².
+    pub gravity: f64,
+}
+
+impl Body {
+    /// The paper's body: m = 80 kg, l0 = 1 m, g = 9.81 m/s².
+    pub const PAPER: Body = Body {
+        mass: DEFAULT_MASS,
+        leg_length: DEFAULT_LEG_LENGTH,
+        gravity: DEFAULT_GRAVITY,
+    };
+
+    /// The spec of this body with α0 (deg), k (N/m) and Es (J).
+    pub fn spec(&self, alpha0_deg: f64, stiffness: f64, energy: f64) -> ParamSpec {
         ParamSpec {
             alpha0_deg,
             stiffness,
             energy,
-            mass: DEFAULT_MASS,
-            leg_length: DEFAULT_LEG_LENGTH,
-            gravity: DEFAULT_GRAVITY,
+            mass: self.mass,
+            leg_length: self.leg_length,
+            gravity: self.gravity,
         }
+    }
+}
+
+impl Default for Body {
+    fn default() -> Body {
+        Body::PAPER
     }
 }
 

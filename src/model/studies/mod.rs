@@ -2,5 +2,6 @@
 //! the parameter-domain scans (figure 4).
 
 pub mod analysis;
+pub mod presets;
 pub mod report;
 pub mod scan;

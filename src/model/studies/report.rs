@@ -97,7 +97,7 @@ pub fn fixed_point_reports(
     }
     fps.into_iter()
         .map(|fp| {
-            let summary = analyse_fixed_point(p, cfg, &fp, 201).map(|a| a.summary);
+            let summary = analyse_fixed_point(p, cfg, &fp, SUMMARY_SAMPLES).map(|a| a.summary);
             FixedPointReport {
                 fixed_point: fp,
                 summary,
@@ -106,14 +106,109 @@ pub fn fixed_point_reports(
         .collect()
 }
 
-/// The stable fixed point to show: the one with the smallest max |λ|.
-pub fn most_stable(reports: &[FixedPointReport]) -> Option<&FixedPointReport> {
-    reports
-        .iter()
-        .filter(|r| r.fixed_point.stable)
-        .min_by(|a, b| {
-            a.fixed_point
-                .max_abs_eigenvalue
-                .total_cmp(&b.fixed_point.max_abs_eigenvalue)
-        })
+/// Samples over the stance with which a fixed point's gait is summarised
+/// (peaks, symmetry, speed): one number for the CLI, the scan and the page,
+/// so that their peak counts agree.
+pub const SUMMARY_SAMPLES: usize = 201;
+
+/// Anything that carries a fixed point.
+pub trait HasFixedPoint {
+    /// The fixed point.
+    fn fixed_point(&self) -> &FixedPoint;
+}
+
+impl HasFixedPoint for FixedPoint {
+    fn fixed_point(&self) -> &FixedPoint {
+        self
+    }
+}
+
+impl HasFixedPoint for FixedPointReport {
+    fn fixed_point(&self) -> &FixedPoint {
+        &self.fixed_point
+    }
+}
+
+/// The one with the smallest max |λ| among `items` (the first of equals).
+fn smallest<'a, T: HasFixedPoint>(items: impl IntoIterator<Item = &'a T>) -> Option<&'a T> {
+    items.into_iter().reduce(|a, b| {
+        if b.fixed_point().max_abs_eigenvalue < a.fixed_point().max_abs_eigenvalue {
+            b
+        } else {
+            a
+        }
+    })
+}
+
+/// The stable fixed point to show: the stable one with the smallest max |λ|
+/// (the first of equals), or `None` when none is stable.
+pub fn best<T: HasFixedPoint>(items: &[T]) -> Option<&T> {
+    smallest(items.iter().filter(|i| i.fixed_point().stable))
+}
+
+/// [`best`] among those of `gait`.
+pub fn best_of_gait<T: HasFixedPoint>(items: &[T], gait: Gait) -> Option<&T> {
+    smallest(
+        items
+            .iter()
+            .filter(|i| i.fixed_point().stable && i.fixed_point().gait == gait),
+    )
+}
+
+/// The index in `items` of [`best`].
+pub fn best_index<T: HasFixedPoint>(items: &[T]) -> Option<usize> {
+    let b = best(items)?;
+    items.iter().position(|i| std::ptr::eq(i, b))
+}
+
+/// The fixed point to describe when none is stable: the one closest to
+/// stability (smallest max |λ|). [`best`] where there is a stable one.
+pub fn nearest_to_stable<T: HasFixedPoint>(items: &[T]) -> Option<&T> {
+    best(items).or_else(|| smallest(items))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::maps::fixed_points::FoundBy;
+
+    fn fp(gait: Gait, lambda: f64) -> FixedPoint {
+        FixedPoint {
+            gait,
+            dx: Some(0.0),
+            y: 0.97,
+            eigenvalues: Vec::new(),
+            max_abs_eigenvalue: lambda,
+            stable: lambda < 1.0,
+            residual: 0.0,
+            found_by: FoundBy::NewtonFromSeed,
+            seeds: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn best_is_the_stable_one_with_the_smallest_modulus() {
+        use Gait::*;
+        let fps = [
+            fp(Walking, 1.3),
+            fp(Walking, 0.9),
+            fp(Running, 0.5),
+            fp(Walking, 0.8),
+            fp(Walking, 0.8),
+        ];
+        assert_eq!(best_index(&fps), Some(2));
+        assert_eq!(
+            best_of_gait(&fps, Walking).map(|f| f.max_abs_eigenvalue),
+            Some(0.8)
+        );
+        // The first of equals.
+        assert!(std::ptr::eq(best_of_gait(&fps, Walking).unwrap(), &fps[3]));
+        let unstable = [fp(Walking, 1.3), fp(Walking, 1.1)];
+        assert_eq!(best(&unstable), None);
+        assert_eq!(
+            nearest_to_stable(&unstable).map(|f| f.max_abs_eigenvalue),
+            Some(1.1)
+        );
+        assert_eq!(best::<FixedPoint>(&[]), None);
+    }
 }

@@ -12,7 +12,7 @@ use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{Compact, ParamName, Params};
 use bslip::model::studies::analysis::Analysis;
 use bslip::model::studies::report::{
-    analyse_fixed_point, best, fixed_point_reports, FixedPointReport, ParamsReport,
+    analyse_fixed_point, best, best_index, fixed_point_reports, FixedPointReport, ParamsReport,
 };
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
@@ -182,7 +182,7 @@ fn execute(cmd: Command, out: &mut dyn std::io::Write) -> Result<(), Failure> {
             let p = params.params()?;
             let reports = fixed_point_reports(&p, &cfg, &opts, gait.into());
             if json {
-                let v = json!({ "params": ParamsReport::of(&p), "fixed_points": reports });
+                let v = json!({ "params": ParamsReport::of(&p), "fixed_points": reports, "best": best_index(&reports) });
                 format!(
                     "{}\n",
                     serde_json::to_string_pretty(&v).expect("serializable")

@@ -279,10 +279,6 @@ impl Stepper {
     pub fn y(&self) -> Vec4 {
         self.y
     }
-    /// The next trial step size.
-    pub fn next_h(&self) -> f64 {
-        self.h
-    }
 
     /// Moves the stepper to a new point (after an event's reset), keeping its step size.
     pub fn restart(&mut self, t: f64, y: Vec4, f: Vec4) {

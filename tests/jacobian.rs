@@ -393,3 +393,44 @@ fn regression_running_fixed_point_just_above_touchdown() {
     let rate = ((y - fp.y).abs() / eps).powf(1.0 / 8.0);
     assert!((rate - fp.max_abs_eigenvalue).abs() < 0.02, "{rate}");
 }
+
+#[test]
+fn a_push_along_a_real_eigenvector_comes_back_scaled_by_its_eigenvalue() {
+    // R(s* + ε v) − s* ≈ λ ε v for each real eigenpair (λ, v) and small ε:
+    // the reported eigenvectors are the map's own directions.
+    let cfg = SolverConfig::default();
+    let cases = [
+        (common::a(), None),
+        (Params::paper(72.0, 32_000.0, 780.0).unwrap(), Some([-0.171473, 0.976405])),
+    ];
+    let mut checked = 0;
+    for (p, guess) in cases {
+        let fps = match guess {
+            Some(g) => vec![polish_walking(&p, &cfg, &SearchConfig::default(), g).unwrap()],
+            None => find_walking(&p, &cfg, &SearchConfig::default()).fixed_points,
+        };
+        for fp in fps {
+            let star = apex(&fp);
+            for (l, v) in fp.eigenvalues.iter().zip(&fp.eigenvectors) {
+                if l.im != 0.0 {
+                    continue;
+                }
+                assert!(v.iter().all(|c| c.im == 0.0), "{v:?}");
+                let eps = 1e-6;
+                let s = [star[0] + eps * v[0].re, star[1] + eps * v[1].re];
+                let r = walking_map(&p, &cfg, s).unwrap();
+                for i in 0..2 {
+                    let got = r[i] - star[i];
+                    let want = l.re * eps * v[i].re;
+                    assert!(
+                        (got - want).abs() < 1e-3 * eps * l.re.abs().max(1.0),
+                        "λ {}: component {i}: {got:e} vs {want:e}",
+                        l.re
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 4, "{checked} real eigenpairs");
+}

@@ -17,7 +17,7 @@
 
 use super::failure::StepFailure;
 use super::gait::Gait;
-use super::linalg::{eigenvalues2, Complex, Mat2};
+use super::linalg::{eigenvalues2, eigenvectors2, Complex, Mat2};
 use super::newton::{newton, NewtonConfig, NewtonOutcome};
 use super::return_map::{running_map, running_map_derivative, walking_map, walking_map_jacobian};
 use crate::model::plant::hybrid::SolverConfig;
@@ -129,6 +129,10 @@ pub struct FixedPoint {
     pub y: f64,
     /// Eigenvalues of the Jacobian (two for walking, one for running), largest first.
     pub eigenvalues: Vec<Complex>,
+    /// A unit eigenvector for each eigenvalue, in the map's coordinates
+    /// ([Δx, y] for walking, [y] for running); complex components for a
+    /// complex pair.
+    pub eigenvectors: Vec<Vec<Complex>>,
     /// max |λ|.
     pub max_abs_eigenvalue: f64,
     /// Every |λ| < 1.
@@ -182,12 +186,14 @@ pub fn walking_fixed_point_of(
     found_by: FoundBy,
 ) -> FixedPoint {
     let eig = eigenvalues2(jac);
+    let vecs = eigenvectors2(jac, &eig);
     let max_abs = eig[0].abs().max(eig[1].abs());
     FixedPoint {
         gait: Gait::Walking,
         dx: Some(s[0]),
         y: s[1],
         eigenvalues: eig.to_vec(),
+        eigenvectors: vecs.iter().map(|v| v.to_vec()).collect(),
         max_abs_eigenvalue: max_abs,
         stable: max_abs < 1.0,
         residual,
@@ -203,6 +209,7 @@ pub fn running_fixed_point_of(y: f64, d: f64, residual: f64, found_by: FoundBy) 
         dx: None,
         y,
         eigenvalues: vec![Complex { re: d, im: 0.0 }],
+        eigenvectors: vec![vec![Complex { re: 1.0, im: 0.0 }]],
         max_abs_eigenvalue: d.abs(),
         stable: d.abs() < 1.0,
         residual,

@@ -77,6 +77,44 @@ pub fn eigenvalues2(m: &Mat2) -> [Complex; 2] {
     out
 }
 
+/// A unit eigenvector of `m` for its eigenvalue `l` (complex in general):
+/// `(b, λ − a)` or `(λ − d, c)`, whichever is longer, scaled to length 1 with
+/// its first non-zero component real and positive. For `m = λ I` (every
+/// vector is one) the unit vector along the axis `axis` (0 or 1).
+pub fn eigenvector2(m: &Mat2, l: Complex, axis: usize) -> [Complex; 2] {
+    let c = |re: f64, im: f64| Complex { re, im };
+    let (a, b, cc, d) = (m[0][0], m[0][1], m[1][0], m[1][1]);
+    let u = [c(b, 0.0), c(l.re - a, l.im)];
+    let v = [c(l.re - d, l.im), c(cc, 0.0)];
+    let norm = |w: &[Complex; 2]| (w[0].abs().powi(2) + w[1].abs().powi(2)).sqrt();
+    let w = if norm(&u) >= norm(&v) { u } else { v };
+    let n = norm(&w);
+    let scale = m
+        .iter()
+        .flatten()
+        .fold(0.0f64, |x, y| x.max(y.abs()))
+        .max(l.abs());
+    if n <= 1e-14 * scale.max(f64::MIN_POSITIVE) {
+        let mut e = [c(0.0, 0.0); 2];
+        e[axis.min(1)] = c(1.0, 0.0);
+        return e;
+    }
+    // Rotate so the first non-zero component is real and positive.
+    let lead = if w[0].abs() > 1e-12 * n { w[0] } else { w[1] };
+    let r = lead.abs();
+    let (cr, ci) = (lead.re / r, -lead.im / r); // the conjugate phase
+    let rot = |z: Complex| c((z.re * cr - z.im * ci) / n, (z.re * ci + z.im * cr) / n);
+    [rot(w[0]), rot(w[1])]
+}
+
+/// The eigenvectors of `m` for `eigenvalues` (as [`eigenvector2`]).
+pub fn eigenvectors2(m: &Mat2, eigenvalues: &[Complex; 2]) -> [[Complex; 2]; 2] {
+    [
+        eigenvector2(m, eigenvalues[0], 0),
+        eigenvector2(m, eigenvalues[1], 1),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -99,6 +137,33 @@ mod tests {
             let pi = a.re * b.im + a.im * b.re;
             assert!((pr - det).abs() < 1e-14 && pi.abs() < 1e-14, "{m:?}");
             assert!(a.abs() >= b.abs());
+        }
+    }
+
+    #[test]
+    fn eigenvectors_satisfy_m_v_equals_lambda_v() {
+        let cases: [Mat2; 6] = [
+            [[0.5, 0.2], [0.1, 0.3]],
+            [[0.0, -1.0], [1.0, 0.0]],
+            [[0.9, 0.5], [-0.4, 0.7]],
+            [[-2.0, 0.0], [0.0, 0.25]],
+            [[0.78, -3.4], [0.09, 0.83]],
+            [[0.7, 0.0], [0.0, 0.7]],
+        ];
+        for m in cases {
+            let e = eigenvalues2(&m);
+            for (l, v) in e.iter().zip(eigenvectors2(&m, &e)) {
+                let len = (v[0].abs().powi(2) + v[1].abs().powi(2)).sqrt();
+                assert!((len - 1.0).abs() < 1e-12, "{m:?}");
+                for row in 0..2 {
+                    // (m v)_row − λ v_row, complex.
+                    let re = m[row][0] * v[0].re + m[row][1] * v[1].re
+                        - (l.re * v[row].re - l.im * v[row].im);
+                    let im = m[row][0] * v[0].im + m[row][1] * v[1].im
+                        - (l.re * v[row].im + l.im * v[row].re);
+                    assert!(re.abs() < 1e-12 && im.abs() < 1e-12, "{m:?} {l:?} {v:?}");
+                }
+            }
         }
     }
 

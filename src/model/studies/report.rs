@@ -178,6 +178,7 @@ mod tests {
             dx: Some(0.0),
             y: 0.97,
             eigenvalues: Vec::new(),
+            eigenvectors: Vec::new(),
             max_abs_eigenvalue: lambda,
             stable: lambda < 1.0,
             residual: 0.0,

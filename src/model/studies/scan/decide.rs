@@ -261,6 +261,7 @@ mod tests {
                 dx,
                 y,
                 eigenvalues: Vec::new(),
+                eigenvectors: Vec::new(),
                 max_abs_eigenvalue: 0.5,
                 stable: true,
                 residual: 0.0,

@@ -401,7 +401,10 @@ fn a_push_along_a_real_eigenvector_comes_back_scaled_by_its_eigenvalue() {
     let cfg = SolverConfig::default();
     let cases = [
         (common::a(), None),
-        (Params::paper(72.0, 32_000.0, 780.0).unwrap(), Some([-0.171473, 0.976405])),
+        (
+            Params::paper(72.0, 32_000.0, 780.0).unwrap(),
+            Some([-0.171473, 0.976405]),
+        ),
     ];
     let mut checked = 0;
     for (p, guess) in cases {

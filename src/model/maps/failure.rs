@@ -48,19 +48,89 @@ pub enum StepFailure {
     Numerical(SimError),
 }
 
-impl StepFailure {
-    /// A short machine-readable name.
-    pub fn code(&self) -> &'static str {
+/// The kind of a [`StepFailure`], without its details: one colour in a
+/// basin map, one word in a legend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FailureKind {
+    /// Not a valid apex state.
+    InvalidApex,
+    /// The forward velocity reversed.
+    TurnedBack,
+    /// The stance leg took off in single support.
+    TookOff,
+    /// The model fell.
+    Fell,
+    /// The leading leg lifted first in double support.
+    LeadingLegLifted,
+    /// The second leg touched down in a running step.
+    DoubleSupport,
+    /// No apex within the time limit.
+    NoApex,
+    /// The numerics failed.
+    Numerical,
+}
+
+impl FailureKind {
+    /// Every kind, in the order of a legend.
+    pub const ALL: [FailureKind; 8] = [
+        FailureKind::Fell,
+        FailureKind::TookOff,
+        FailureKind::TurnedBack,
+        FailureKind::LeadingLegLifted,
+        FailureKind::DoubleSupport,
+        FailureKind::NoApex,
+        FailureKind::InvalidApex,
+        FailureKind::Numerical,
+    ];
+
+    /// The machine-readable name (as [`StepFailure::code`]).
+    pub fn code(self) -> &'static str {
         match self {
-            StepFailure::InvalidApex(_) => "invalid_apex",
-            StepFailure::TurnedBack { .. } => "turned_back",
-            StepFailure::TookOff { .. } => "took_off",
-            StepFailure::Fell { .. } => "fell",
-            StepFailure::LeadingLegLifted { .. } => "leading_leg_lifted",
-            StepFailure::DoubleSupport { .. } => "double_support",
-            StepFailure::NoApex { .. } => "no_apex",
-            StepFailure::Numerical(_) => "numerical",
+            FailureKind::InvalidApex => "invalid_apex",
+            FailureKind::TurnedBack => "turned_back",
+            FailureKind::TookOff => "took_off",
+            FailureKind::Fell => "fell",
+            FailureKind::LeadingLegLifted => "leading_leg_lifted",
+            FailureKind::DoubleSupport => "double_support",
+            FailureKind::NoApex => "no_apex",
+            FailureKind::Numerical => "numerical",
         }
+    }
+
+    /// A few words for a legend.
+    pub fn label(self) -> &'static str {
+        match self {
+            FailureKind::InvalidApex => "not an apex state",
+            FailureKind::TurnedBack => "turns back",
+            FailureKind::TookOff => "takes off",
+            FailureKind::Fell => "falls",
+            FailureKind::LeadingLegLifted => "leading leg lifts first",
+            FailureKind::DoubleSupport => "lands on both legs",
+            FailureKind::NoApex => "no apex",
+            FailureKind::Numerical => "numerical failure",
+        }
+    }
+}
+
+impl StepFailure {
+    /// Its kind.
+    pub fn kind(&self) -> FailureKind {
+        match self {
+            StepFailure::InvalidApex(_) => FailureKind::InvalidApex,
+            StepFailure::TurnedBack { .. } => FailureKind::TurnedBack,
+            StepFailure::TookOff { .. } => FailureKind::TookOff,
+            StepFailure::Fell { .. } => FailureKind::Fell,
+            StepFailure::LeadingLegLifted { .. } => FailureKind::LeadingLegLifted,
+            StepFailure::DoubleSupport { .. } => FailureKind::DoubleSupport,
+            StepFailure::NoApex { .. } => FailureKind::NoApex,
+            StepFailure::Numerical(_) => FailureKind::Numerical,
+        }
+    }
+
+    /// A short machine-readable name (its kind's).
+    pub fn code(&self) -> &'static str {
+        self.kind().code()
     }
 }
 

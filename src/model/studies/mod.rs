@@ -2,6 +2,8 @@
 //! the parameter-domain scans (figure 4).
 
 pub mod analysis;
+pub mod basin;
 pub mod presets;
 pub mod report;
 pub mod scan;
+pub mod stability;

@@ -69,15 +69,25 @@ pub enum ScanError {
 }
 
 impl AxisProblem {
-    /// What is wrong, in words, for an axis of the parameter `axis`.
+    /// What is wrong, in words, whatever the axis stands for.
+    pub fn words(&self) -> &'static str {
+        match self {
+            AxisProblem::Syntax => "expected from:to:step or a single value",
+            AxisProblem::NotFinite => "from, to and step must be finite numbers",
+            AxisProblem::StepNotPositive => "step must be > 0",
+            AxisProblem::Reversed => "to must be >= from",
+            AxisProblem::OutOfRange => "a value lies out of range",
+            AxisProblem::TooManyValues => "too many values",
+        }
+    }
+
+    /// What is wrong, in words, for an axis of the parameter `axis` (with
+    /// its range and the limit on values).
     pub fn describe(&self, axis: ParamName) -> String {
         match self {
-            AxisProblem::Syntax => "expected from:to:step or a single value".into(),
-            AxisProblem::NotFinite => "from, to and step must be finite numbers".into(),
-            AxisProblem::StepNotPositive => "step must be > 0".into(),
-            AxisProblem::Reversed => "to must be >= from".into(),
             AxisProblem::OutOfRange => format!("every value must lie in {}", axis.allowed()),
             AxisProblem::TooManyValues => format!("at most {MAX_AXIS_VALUES} values per axis"),
+            other => other.words().to_string(),
         }
     }
 }
@@ -143,6 +153,24 @@ impl Axis {
         self.check(name, &self.to_string())
     }
 
+    /// What is wrong with the axis as a list of values, whatever they
+    /// stand for: not finite, step not positive, reversed, too many values.
+    pub fn shape_problem(&self) -> Option<AxisProblem> {
+        if !(self.from.is_finite() && self.to.is_finite() && self.step.is_finite()) {
+            return Some(AxisProblem::NotFinite);
+        }
+        if self.step <= 0.0 {
+            return Some(AxisProblem::StepNotPositive);
+        }
+        if self.to < self.from {
+            return Some(AxisProblem::Reversed);
+        }
+        if (self.to - self.from) / self.step >= MAX_AXIS_VALUES as f64 {
+            return Some(AxisProblem::TooManyValues);
+        }
+        None
+    }
+
     /// [`Axis::validate`], naming the axis as the user wrote it (`text`).
     fn check(&self, name: ParamName, text: &str) -> Result<(), ScanError> {
         let err = |problem| ScanError::Axis {
@@ -150,17 +178,8 @@ impl Axis {
             text: text.to_string(),
             problem,
         };
-        if !(self.from.is_finite() && self.to.is_finite() && self.step.is_finite()) {
-            return Err(err(AxisProblem::NotFinite));
-        }
-        if self.step <= 0.0 {
-            return Err(err(AxisProblem::StepNotPositive));
-        }
-        if self.to < self.from {
-            return Err(err(AxisProblem::Reversed));
-        }
-        if (self.to - self.from) / self.step >= MAX_AXIS_VALUES as f64 {
-            return Err(err(AxisProblem::TooManyValues));
+        if let Some(problem) = self.shape_problem() {
+            return Err(err(problem));
         }
         let last = self.value(self.len() - 1);
         let in_range = |v: f64| match name {

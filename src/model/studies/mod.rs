@@ -3,6 +3,7 @@
 
 pub mod analysis;
 pub mod basin;
+pub mod cobweb;
 pub mod presets;
 pub mod report;
 pub mod scan;

@@ -10,51 +10,41 @@ mod native {
     use bslip::model::maps::variational::walking_step_jacobian;
     use bslip::model::plant::apex::WalkingApex;
     use bslip::model::plant::hybrid::SolverConfig;
-    use bslip::model::plant::params::Params;
+    use bslip::model::studies::presets::A;
+    use bslip::model::studies::report::best;
     use criterion::{black_box, criterion_group, Criterion};
 
-    /// Example A of the paper's figure 3 (Geyer, Seyfarth & Blickhan 2006;
-    /// parameters as in `docs/reproduction.md`): α0 = 69°, k = 14 kN/m, Es = 816 J.
-    fn params_a() -> Params {
-        Params::paper(69.0, 14_000.0, 816.0).expect("valid parameters")
+    /// The most stable walking fixed point of example A (the paper's figure
+    /// 3A, `model::studies::presets::A`) as an apex.
+    fn apex_at_a() -> WalkingApex {
+        let search = find_walking(
+            &A.params(),
+            &SolverConfig::default(),
+            &SearchConfig::default(),
+        );
+        let fp = best(&search.fixed_points).expect("A has a stable fixed point");
+        WalkingApex {
+            dx: fp.dx.unwrap_or(0.0),
+            y: fp.y,
+        }
     }
 
     fn walking_step_at_a(c: &mut Criterion) {
-        let p = params_a();
-        let cfg = SolverConfig::default();
-        let fp = find_walking(&p, &cfg, &SearchConfig::default())
-            .fixed_points
-            .into_iter()
-            .find(|f| f.stable)
-            .expect("A has a stable fixed point");
-        let apex = WalkingApex {
-            dx: fp.dx.unwrap_or(0.0),
-            y: fp.y,
-        };
+        let (p, cfg, apex) = (A.params(), SolverConfig::default(), apex_at_a());
         c.bench_function("walking_step_A", |b| {
             b.iter(|| walking_step(black_box(&p), &cfg, black_box(apex)))
         });
     }
 
     fn walking_step_with_jacobian_at_a(c: &mut Criterion) {
-        let p = params_a();
-        let cfg = SolverConfig::default();
-        let fp = find_walking(&p, &cfg, &SearchConfig::default())
-            .fixed_points
-            .into_iter()
-            .find(|f| f.stable)
-            .expect("A has a stable fixed point");
-        let apex = WalkingApex {
-            dx: fp.dx.unwrap_or(0.0),
-            y: fp.y,
-        };
+        let (p, cfg, apex) = (A.params(), SolverConfig::default(), apex_at_a());
         c.bench_function("walking_step_with_exact_jacobian_A", |b| {
             b.iter(|| walking_step_jacobian(black_box(&p), &cfg, black_box(apex)))
         });
     }
 
     fn search_at_a(c: &mut Criterion) {
-        let p = params_a();
+        let p = A.params();
         let cfg = SolverConfig::default();
         let opts = SearchConfig::default();
         c.bench_function("fixed_point_search_A", |b| {

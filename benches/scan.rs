@@ -8,6 +8,7 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
     use bslip::model::maps::gait::GaitChoice;
+    use bslip::model::studies::presets::{A, B, FIGURE_3};
     use bslip::model::studies::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
     use criterion::{black_box, criterion_group, Criterion};
 
@@ -17,10 +18,11 @@ mod native {
 
     /// One line of the slice: k = 14 kN/m (A and B), α0 60°–80° by 0.25°.
     fn line_through_a_and_b(c: &mut Criterion) {
+        assert_eq!((A.stiffness, A.energy), (B.stiffness, B.energy));
         let grid = ScanGrid::new(
             axis(60.0, 80.0, 0.25),
-            Axis::single(14_000.0),
-            Axis::single(816.0),
+            Axis::single(A.stiffness),
+            Axis::single(A.energy),
         )
         .expect("valid grid");
         let settings = ScanSettings::new(GaitChoice::Walking);
@@ -32,12 +34,12 @@ mod native {
 
     /// A 17 × 11 slice around A, B and C (α0 66°–78° by 0.75°, k 10–30 kN/m by 2 kN/m).
     fn small_slice(c: &mut Criterion) {
-        let grid = ScanGrid::new(
-            axis(66.0, 78.0, 0.75),
-            axis(10_000.0, 30_000.0, 2_000.0),
-            Axis::single(816.0),
-        )
-        .expect("valid grid");
+        let (alpha, k) = (axis(66.0, 78.0, 0.75), axis(10_000.0, 30_000.0, 2_000.0));
+        let inside = |a: &Axis, v: f64| (a.from..=a.to).contains(&v);
+        assert!(FIGURE_3.iter().all(|p| inside(&alpha, p.alpha_deg)
+            && inside(&k, p.stiffness)
+            && p.energy == A.energy));
+        let grid = ScanGrid::new(alpha, k, Axis::single(A.energy)).expect("valid grid");
         let settings = ScanSettings::new(GaitChoice::Walking);
         c.bench_function("scan_slice_17x11_816J", |b| {
             b.iter(|| scan_grid(black_box(&grid), &settings))

@@ -2,10 +2,12 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
+use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::maps::step::{running_step, walking_step};
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;
-use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::plant::params::Compact;
+use bslip::model::studies::presets::{Preset, A, B, C, RUNNING};
 use bslip::model::studies::scan::MAX_CELLS;
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
@@ -59,15 +61,36 @@ fn bslip(args: &[&str]) -> Output {
     bslip_within(args, SLOW)
 }
 
-const A: [&str; 6] = ["--alpha", "69", "--k", "14000", "--energy", "816"];
-
-fn with(base: &[&str], extra: &[&str]) -> Vec<String> {
-    base.iter().chain(extra).map(|s| s.to_string()).collect()
+/// A successful command's stdout.
+fn stdout_of(args: &[&str]) -> String {
+    let out = bslip(args);
+    assert!(out.status.success(), "{args:?}: {out:?}");
+    String::from_utf8(out.stdout).expect("utf-8")
 }
 
-fn run(args: Vec<String>) -> Output {
-    let refs: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
-    bslip(&refs)
+/// A successful command's stdout as JSON.
+fn json_of(args: &[&str]) -> serde_json::Value {
+    serde_json::from_str(&stdout_of(args)).expect("JSON")
+}
+
+/// `text` as an argument that lives as long as the test.
+fn arg(text: String) -> &'static str {
+    Box::leak(text.into_boxed_str())
+}
+
+/// `command`, the preset's `--alpha --k --energy` (numbers as a user types
+/// them, from `model::studies::presets`), then `extra`.
+fn at(command: &[&'static str], p: &Preset, extra: &[&'static str]) -> Vec<&'static str> {
+    let num = |v: f64| arg(Compact(v).to_string());
+    let point = [
+        "--alpha",
+        num(p.alpha_deg),
+        "--k",
+        num(p.stiffness),
+        "--energy",
+        num(p.energy),
+    ];
+    [command, &point, extra].concat()
 }
 
 /// `base` with each `--flag value` pair of `extra` replacing the flag's
@@ -103,13 +126,17 @@ fn assert_usage_error(out: &Output, args: &[&str], needles: &[&str]) -> String {
     err
 }
 
+/// [`assert_usage_error`], and the line is exactly `line`.
+fn assert_usage_line(args: &[&str], line: &str) {
+    let got = assert_usage_error(&bslip_within(args, QUICK), args, &[]);
+    assert_eq!(got.trim_end(), format!("error: {line}"), "{args:?}");
+}
+
 #[test]
 fn fixed_points_json_has_the_documented_shape() {
-    let out = run(with(&["fixed-points"], &[&A[..], &["--json"]].concat()));
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["params"]["alpha_deg"], 69.0);
-    assert!((v["params"]["k_hat"].as_f64().unwrap() - 14000.0 / (80.0 * 9.81)).abs() < 1e-9);
+    let v = json_of(&at(&["fixed-points"], &A, &["--json"]));
+    assert_eq!(v["params"]["alpha_deg"], A.alpha_deg);
+    assert!((v["params"]["k_hat"].as_f64().unwrap() - A.stiffness / (80.0 * 9.81)).abs() < 1e-9);
     let fps = v["fixed_points"].as_array().unwrap();
     assert!(!fps.is_empty());
     let stable: Vec<_> = fps.iter().filter(|f| f["stable"] == true).collect();
@@ -148,21 +175,70 @@ fn fixed_points_json_has_the_documented_shape() {
 }
 
 #[test]
+fn fixed_points_json_best_is_the_stable_point_with_the_smallest_max_abs_eigenvalue() {
+    // B: its stable fixed point is the third of three; A: the first of two;
+    // running; 71 deg, 16 kN/m: two fixed points, none stable; C's α0 at 3
+    // kN/m: none at all.
+    let unstable_only = ["--alpha", "71", "--k", "16000", "--energy", "816"];
+    let cases: [(Vec<&str>, Option<u64>); 5] = [
+        (at(&["fixed-points"], &B, &["--json"]), Some(2)),
+        (at(&["fixed-points"], &A, &["--json"]), Some(0)),
+        (
+            at(
+                &["fixed-points"],
+                &RUNNING,
+                &["--gait", "running", "--json"],
+            ),
+            Some(0),
+        ),
+        (
+            [&["fixed-points", "--json"][..], &unstable_only].concat(),
+            None,
+        ),
+        (
+            set(&at(&["fixed-points"], &C, &["--json"]), &["--k", "3000"]),
+            None,
+        ),
+    ];
+    for (args, expected) in cases {
+        let v = json_of(&args);
+        let fps = v["fixed_points"].as_array().unwrap();
+        let lambda = |i: usize| fps[i]["max_abs_eigenvalue"].as_f64().unwrap();
+        let stable: Vec<usize> = (0..fps.len())
+            .filter(|&i| fps[i]["stable"] == true)
+            .collect();
+        assert_eq!(v["best"].as_u64(), expected, "{args:?}: {v}");
+        match v["best"].as_u64() {
+            Some(best) => {
+                let best = best as usize;
+                assert!(
+                    stable.contains(&best),
+                    "{args:?}: best {best} is not stable"
+                );
+                // No stable point has a smaller max |λ|, nor an equal one before it.
+                for &i in &stable {
+                    assert!(
+                        lambda(i) > lambda(best) || (lambda(i) == lambda(best) && i >= best),
+                        "{args:?}: #{i} is more stable than best #{best}"
+                    );
+                }
+                assert!(fps.len() > 1 || best == 0);
+            }
+            None => {
+                assert!(v["best"].is_null(), "{args:?}: {v}");
+                assert!(stable.is_empty(), "{args:?}: stable points but no best");
+            }
+        }
+    }
+}
+
+#[test]
 fn running_fixed_points_have_no_dx_and_one_eigenvalue() {
-    let out = bslip(&[
-        "fixed-points",
-        "--alpha",
-        "68",
-        "--k",
-        "20000",
-        "--energy",
-        "1785",
-        "--gait",
-        "running",
-        "--json",
-    ]);
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(&at(
+        &["fixed-points"],
+        &RUNNING,
+        &["--gait", "running", "--json"],
+    ));
     let f = &v["fixed_points"][0];
     assert_eq!(f["gait"], "running");
     assert!(f["dx"].is_null());
@@ -171,7 +247,7 @@ fn running_fixed_points_have_no_dx_and_one_eigenvalue() {
 
 #[test]
 fn no_fixed_point_is_an_empty_list_and_success() {
-    let out = bslip(&[
+    let v = json_of(&[
         "fixed-points",
         "--alpha",
         "60",
@@ -181,93 +257,35 @@ fn no_fixed_point_is_an_empty_list_and_success() {
         "816",
         "--json",
     ]);
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["fixed_points"].as_array().unwrap().len(), 0);
+    assert!(v["best"].is_null());
+    let text = stdout_of(&[
+        "fixed-points",
+        "--alpha",
+        "60",
+        "--k",
+        "3000",
+        "--energy",
+        "816",
+    ]);
+    assert!(text.ends_with("no fixed point found\n"), "{text}");
 }
 
 #[test]
 fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
-    let cases: [(&[&str], &str); 7] = [
-        (
-            &[
-                "fixed-points",
-                "--alpha",
-                "95",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-            ],
-            "0 < alpha < 90 deg",
-        ),
-        (
-            &[
-                "fixed-points",
-                "--alpha",
-                "abc",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-            ],
-            "0 < alpha < 90 deg",
-        ),
-        (
-            &[
-                "fixed-points",
-                "--alpha",
-                "69",
-                "--k",
-                "-5",
-                "--energy",
-                "816",
-            ],
-            "k > 0 N/m",
-        ),
-        (
-            &[
-                "fixed-points",
-                "--alpha",
-                "69",
-                "--k",
-                "14000",
-                "--energy",
-                "nan",
-            ],
-            "energy > 0 J",
-        ),
-        (
-            &[
-                "fixed-points",
-                "--alpha",
-                "69",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-                "--mass",
-                "0",
-            ],
-            "1e-6 <= mass <= 1e6 kg",
-        ),
-        (
-            &[
-                "step", "--alpha", "69", "--k", "14000", "--energy", "816", "--dx", "0.5", "--y",
-                "0.99",
-            ],
-            "exceeds l0",
-        ),
-        (
-            &[
-                "step", "--alpha", "69", "--k", "14000", "--energy", "816", "--dx", "0", "--y",
-                "0.5",
-            ],
-            "y_TD",
-        ),
+    let fp = at(&["fixed-points"], &A, &[]);
+    let step = at(&["step"], &A, &[]);
+    let cases: [(Vec<&str>, &str); 7] = [
+        (set(&fp, &["--alpha", "95"]), "0 < alpha < 90 deg"),
+        (set(&fp, &["--alpha", "abc"]), "0 < alpha < 90 deg"),
+        (set(&fp, &["--k", "-5"]), "k > 0 N/m"),
+        (set(&fp, &["--energy", "nan"]), "energy > 0 J"),
+        (set(&fp, &["--mass", "0"]), "1e-6 <= mass <= 1e6 kg"),
+        (set(&step, &["--dx", "0.5", "--y", "0.99"]), "exceeds l0"),
+        (set(&step, &["--dx", "0", "--y", "0.5"]), "y_TD"),
     ];
     for (args, needle) in cases {
-        assert_usage_error(&bslip_within(args, QUICK), args, &[needle]);
+        assert_usage_error(&bslip_within(&args, QUICK), &args, &[needle]);
     }
     // A missing argument is a usage error too.
     let args = ["fixed-points", "--alpha", "69"];
@@ -275,13 +293,76 @@ fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
 }
 
 #[test]
+fn an_invalid_axis_is_one_line_naming_its_flag_in_the_models_terms() {
+    // The model's ScanError, in flag syntax: the flag and the axis as given,
+    // then the problem; no second "invalid alpha axis" inside.
+    let scan = |extra: &[&'static str]| [&["scan", "--energy", "816"][..], extra].concat();
+    assert_usage_line(
+        &scan(&["--alpha", "60:95:1", "--k", "5000"]),
+        "invalid --alpha 60:95:1: every value must lie in 0 < alpha < 90 deg",
+    );
+    assert_usage_line(
+        &scan(&["--alpha", "60:80:-1", "--k", "5000"]),
+        "invalid --alpha 60:80:-1: step must be > 0; allowed: FROM:TO:STEP or one value, 0 < alpha < 90 deg",
+    );
+    assert_usage_line(
+        &scan(&["--alpha", "60", "--k", "1:2:3:4"]),
+        "invalid --k 1:2:3:4: expected from:to:step or a single value; allowed: FROM:TO:STEP or one value, k > 0 N/m",
+    );
+    // An energy axis by the flag it was given with.
+    assert_usage_line(
+        &[
+            "figure",
+            "4a",
+            "--out",
+            "never-written.svg",
+            "--walking-energy",
+            "0:800:100",
+        ],
+        "invalid --walking-energy 0:800:100: every value must lie in energy > 0 J",
+    );
+}
+
+#[test]
+fn gait_flags_list_the_models_gait_names() {
+    for (command, names) in [
+        ("fixed-points", "walking, running"),
+        ("step", "walking, running"),
+        ("pattern", "walking, running"),
+        ("scan", "walking, running, both"),
+    ] {
+        let help = stdout_of(&[command, "--help"]);
+        assert!(
+            help.contains(&format!("[possible values: {names}]")),
+            "{command} --help: {help}"
+        );
+        let args = [command, "--gait", "hopping"];
+        assert_usage_error(
+            &bslip_within(&args, QUICK),
+            &args,
+            &[&format!(
+                "invalid --gait 'hopping': allowed values are {names}"
+            )],
+        );
+    }
+    // The model's names, as printed back.
+    let listed: Vec<&str> = GaitChoice::ALL.iter().map(|g| g.as_str()).collect();
+    assert_eq!(listed.join(", "), "walking, running, both");
+    for gait in Gait::BOTH {
+        let preset = if gait == Gait::Walking { A } else { RUNNING };
+        let text = stdout_of(&at(&["pattern"], &preset, &["--gait", gait.as_str()]));
+        assert!(
+            text.starts_with(&format!("stable {gait} fixed point at")),
+            "{text}"
+        );
+        let text = stdout_of(&at(&["fixed-points"], &preset, &["--gait", gait.as_str()]));
+        assert!(text.contains(&format!("#1 {gait} ")), "{text}");
+    }
+}
+
+#[test]
 fn step_reports_the_next_apex_or_the_failure() {
-    let out = run(with(
-        &["step"],
-        &[&A[..], &["--dx", "0", "--y", "0.97", "--json"]].concat(),
-    ));
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(&at(&["step"], &A, &["--dx", "0", "--y", "0.97", "--json"]));
     assert_eq!(v["ok"], true);
     let events: Vec<&str> = v["step"]["events"]
         .as_array()
@@ -290,31 +371,104 @@ fn step_reports_the_next_apex_or_the_failure() {
         .map(|e| e["event"].as_str().unwrap())
         .collect();
     assert_eq!(events, ["touchdown right", "takeoff left", "apex"]);
-    let out = run(with(
+    for key in [
+        "next_apex",
+        "events",
+        "right_foot_x",
+        "step_time",
+        "double_support_time",
+    ] {
+        assert!(v["step"].get(key).is_some(), "missing {key}: {v}");
+    }
+    let v = json_of(&at(
         &["step"],
-        &[&A[..], &["--dx", "0", "--y", "0.999", "--json"]].concat(),
+        &RUNNING,
+        &["--gait", "running", "--y", "0.94", "--json"],
     ));
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["ok"], true);
+    assert!(v["apex"].get("dx").is_none() && v["step"]["next_apex"].get("dx").is_none());
+    assert!(v["step"].get("right_foot_x").is_none() && v["step"]["step_time"].is_f64());
+    // A physical failure is a result (exit 0), the same reason in JSON and text.
+    let failing = at(&["step"], &A, &["--dx", "0", "--y", "0.999"]);
+    let v = json_of(&[&failing[..], &["--json"]].concat());
     assert_eq!(v["ok"], false);
     assert_eq!(v["step"]["failure"], "took_off");
-    let text = run(with(
-        &["step"],
-        &[&A[..], &["--dx", "0", "--y", "0.97"]].concat(),
-    ));
-    assert!(String::from_utf8(text.stdout)
-        .unwrap()
-        .contains("next apex"));
+    assert_eq!(
+        v["step"]["reason"],
+        "took off in single support at t = 0.3819 s"
+    );
+    assert_eq!(
+        stdout_of(&failing),
+        "step failed (took_off): took off in single support at t = 0.3819 s\n"
+    );
+    let text = stdout_of(&at(&["step"], &A, &["--dx", "0", "--y", "0.97"]));
+    assert!(text.contains("next apex"));
+}
+
+#[test]
+fn an_apex_that_cannot_start_a_step_is_one_line_with_short_numbers() {
+    // The user's numbers as given, the model's (leg length, y_TD, energy) in
+    // six digits; y_TD rounded up, so that the printed bound is accepted.
+    let step = at(&["step"], &A, &[]);
+    assert_usage_line(
+        &set(&step, &["--dx", "0.5", "--y", "0.99"]),
+        "invalid --dx 0.5 --y 0.99: the stance leg sqrt(dx^2 + y^2) = 1.1091 m exceeds l0 = 1 m; allowed range is dx^2 + y^2 <= l0^2",
+    );
+    assert_usage_line(
+        &set(&step, &["--dx", "0", "--y", "0.5"]),
+        "invalid --y 0.5: allowed range is y >= y_TD = l0 sin(alpha) = 0.933581 m",
+    );
+    let out = bslip(&set(&step, &["--dx", "0", "--y", "0.933581"]));
+    assert!(out.status.success(), "{out:?}");
+    assert_usage_line(
+        &at(&["step"], &RUNNING, &["--gait", "running", "--y", "5"]),
+        "invalid --y 5: the potential and spring energy there, 3924 J, leave nothing of --energy 1785 J for the speed; allowed range is m g y + k (l0 - sqrt(dx^2 + y^2))^2 / 2 < energy",
+    );
+}
+
+/// The numbers of `text` that are a zero with a sign (`-0.000`, `+0.0`).
+fn signed_zeros(text: &str) -> Vec<&str> {
+    text.split(|c: char| !(c.is_ascii_digit() || ".+-".contains(c)))
+        .filter(|t| t.starts_with(['-', '+']) && t.parse::<f64>() == Ok(0.0))
+        .collect()
+}
+
+#[test]
+fn zero_is_printed_without_a_sign() {
+    // Before: B and C printed `dx = -0.000000000 m` (symmetric fixed points
+    // whose dx is -1e-11), running at 2000 J `recovery -0.0 %`, the pattern
+    // `-0.0000` and `+0.000` at the ends of stance, the scan `-0.000000000`.
+    let running_2000 = set(
+        &at(&["fixed-points"], &RUNNING, &["--gait", "running"]),
+        &["--energy", "2000"],
+    );
+    let outputs = [
+        at(&["fixed-points"], &B, &[]),
+        at(&["fixed-points"], &C, &[]),
+        running_2000,
+        at(&["pattern"], &A, &[]),
+        at(&["pattern"], &B, &[]),
+        at(&["pattern"], &A, &["--csv", "--samples", "51"]),
+        at(
+            &["pattern"],
+            &RUNNING,
+            &["--gait", "running", "--csv", "--samples", "21"],
+        ),
+        at(&["step"], &A, &["--dx", "0", "--y", "0.97"]),
+        vec![
+            "scan", "--energy", "816", "--alpha", "68:70:1", "--k", "14000",
+        ],
+    ];
+    for args in outputs {
+        let text = stdout_of(&args);
+        assert_eq!(signed_zeros(&text), Vec::<&str>::new(), "{args:?}:\n{text}");
+    }
+    assert!(stdout_of(&at(&["fixed-points"], &C, &[])).contains("dx = 0.000000000 m"));
 }
 
 #[test]
 fn pattern_csv_has_named_columns_with_units() {
-    let out = run(with(
-        &["pattern"],
-        &[&A[..], &["--csv", "--samples", "51"]].concat(),
-    ));
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = stdout_of(&at(&["pattern"], &A, &["--csv", "--samples", "51"]));
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
@@ -331,11 +485,23 @@ fn pattern_csv_has_named_columns_with_units() {
     assert_eq!(rows[25][8], 0.0);
     assert_eq!(rows[50][8], 1.0);
     // No stable gait: exit code 1 and a message.
-    let out = bslip(&["pattern", "--alpha", "60", "--k", "3000", "--energy", "816"]);
-    assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8(out.stderr)
-        .unwrap()
-        .contains("no stable walking fixed point"));
+    for (gait, message) in [
+        (
+            "walking",
+            "no stable walking fixed point at alpha = 60 deg, k = 3000 N/m, energy = 816 J\n",
+        ),
+        (
+            "running",
+            "no stable running fixed point at alpha = 60 deg, k = 3000 N/m, energy = 816 J\n",
+        ),
+    ] {
+        let out = bslip(&[
+            "pattern", "--alpha", "60", "--k", "3000", "--energy", "816", "--gait", gait,
+        ]);
+        assert_eq!(out.status.code(), Some(1));
+        assert!(out.stdout.is_empty());
+        assert_eq!(String::from_utf8(out.stderr).unwrap(), message);
+    }
 }
 
 /// The `"key": number` tokens of a JSON text, as printed.
@@ -351,44 +517,28 @@ fn printed(text: &str, key: &str, value: f64) -> String {
 #[test]
 fn every_printed_fixed_point_is_accepted_back_by_step() {
     let cfg = SolverConfig::default();
-    let sets: [(&str, &str, &str, &str); 4] = [
-        ("69", "14000", "816", "walking"),   // A: dx 1.1e-10 and -0.054
-        ("73", "14000", "816", "walking"),   // B: dx -7.8e-12
-        ("76.5", "20000", "816", "walking"), // C
-        ("68", "20000", "1785", "running"),  // running: y only
-    ];
+    // A: dx 1.1e-10 and -0.054; B: dx -7.8e-12; C; running: y only.
     let (mut negative, mut exponent, mut points) = (0, 0, 0);
-    for (alpha, k, energy, gait) in sets {
-        let base = [
-            "--alpha", alpha, "--k", k, "--energy", energy, "--gait", gait,
-        ];
-        let out = run(with(&["fixed-points"], &[&base[..], &["--json"]].concat()));
-        assert!(out.status.success(), "{out:?}");
-        let text = String::from_utf8(out.stdout).unwrap();
+    for preset in [A, B, C, RUNNING] {
+        let base = at(&[], &preset, &["--gait", preset.gait.as_str()]);
+        let text = stdout_of(&[&["fixed-points"][..], &base, &["--json"]].concat());
         let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-        let p = Params::new(ParamSpec::new(
-            alpha.parse().unwrap(),
-            k.parse().unwrap(),
-            energy.parse().unwrap(),
-        ))
-        .unwrap();
+        let p = preset.params();
         for fp in v["fixed_points"].as_array().unwrap() {
             points += 1;
             let y = fp["y"].as_f64().unwrap();
             let residual = fp["residual"].as_f64().unwrap();
             let y_text = printed(&text, "y", y);
             let dx = fp["dx"].as_f64();
-            let mut args = with(&["step"], &base);
+            let mut args = [&["step"][..], &base].concat();
             if let Some(dx) = dx {
                 let dx_text = printed(&text, "dx", dx);
                 negative += usize::from(dx_text.starts_with('-'));
                 exponent += usize::from(dx_text.contains('e'));
-                args.extend(["--dx".to_string(), dx_text]);
+                args.extend(["--dx", arg(dx_text)]);
             }
-            args.extend(["--y".to_string(), y_text, "--json".to_string()]);
-            let out = run(args.clone());
-            assert!(out.status.success(), "{args:?}: {out:?}");
-            let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            args.extend(["--y", arg(y_text), "--json"]);
+            let s = json_of(&args);
             assert_eq!(s["ok"], true, "{args:?}");
             // The CLI parsed the printed numbers to the very same f64.
             assert_eq!(s["apex"]["y"].as_f64().unwrap().to_bits(), y.to_bits());
@@ -421,19 +571,17 @@ fn every_printed_fixed_point_is_accepted_back_by_step() {
         "{negative} negative, {exponent} in exponent form"
     );
     // The form of the issue: a negative number in exponent form.
-    let args = with(
+    let s = json_of(&at(
         &["step"],
-        &[&A[..], &["--dx", "-1.5e-9", "--y", "0.97", "--json"]].concat(),
-    );
-    let out = run(args);
-    assert!(out.status.success(), "{out:?}");
-    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        &A,
+        &["--dx", "-1.5e-9", "--y", "0.97", "--json"],
+    ));
     assert_eq!(
         s["apex"]["dx"].as_f64().unwrap().to_bits(),
         (-1.5e-9f64).to_bits()
     );
     let lib = walking_step(
-        &Params::paper(69.0, 14_000.0, 816.0).unwrap(),
+        &A.params(),
         &cfg,
         WalkingApex {
             dx: -1.5e-9,
@@ -474,7 +622,7 @@ fn parameters_that_used_to_hang_or_print_nan_are_quick_usage_errors() {
             &["--k 1e300", "1e-6 <= k l0/(m g) <= 1e6"],
         ),
     ];
-    let point = ["--alpha", "69", "--k", "14000", "--energy", "816"];
+    let point = at(&[], &A, &[]);
     for (body, needles) in bodies {
         for command in [
             &["fixed-points"][..],
@@ -488,20 +636,10 @@ fn parameters_that_used_to_hang_or_print_nan_are_quick_usage_errors() {
         }
     }
     // At the accepted extremes everything printed is a finite number.
-    let out = bslip(&[
-        "fixed-points",
-        "--alpha",
-        "69",
-        "--k",
-        "0.01",
-        "--energy",
-        "0.001",
-        "--mass",
-        "1e-6",
-        "--json",
-    ]);
-    assert!(out.status.success(), "{out:?}");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(&set(
+        &at(&["fixed-points"], &A, &["--json"]),
+        &["--k", "0.01", "--energy", "0.001", "--mass", "1e-6"],
+    ));
     for key in ["k_hat", "energy_hat", "mass", "gravity"] {
         assert!(
             v["params"][key].as_f64().is_some_and(f64::is_finite),
@@ -513,37 +651,10 @@ fn parameters_that_used_to_hang_or_print_nan_are_quick_usage_errors() {
 #[test]
 fn hostile_arguments_give_one_line_naming_the_flag_and_range() {
     let alpha = "0 < alpha < 90 deg";
-    // fixed-points at A with `extra` flags replacing or adding to A's.
-    let pt = |extra: &[&'static str]| {
-        set(
-            &[
-                "fixed-points",
-                "--alpha",
-                "69",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-            ],
-            extra,
-        )
-    };
-    let with_alpha = |a: &'static str| -> Vec<&'static str> {
-        vec![
-            "fixed-points",
-            "--alpha",
-            a,
-            "--k",
-            "14000",
-            "--energy",
-            "816",
-        ]
-    };
-    let step = |extra: &[&'static str]| -> Vec<&'static str> {
-        let mut v = vec!["step", "--alpha", "69", "--k", "14000", "--energy", "816"];
-        v.extend(extra);
-        v
-    };
+    // fixed-points and step at A with `extra` flags replacing or adding to A's.
+    let pt = |extra: &[&'static str]| set(&at(&["fixed-points"], &A, &[]), extra);
+    let with_alpha = |a: &'static str| pt(&["--alpha", a]);
+    let step = |extra: &[&'static str]| set(&at(&["step"], &A, &[]), extra);
     let scan = |extra: &[&'static str]| -> Vec<&'static str> {
         let mut v = vec!["scan", "--energy", "816"];
         v.extend(extra);
@@ -605,31 +716,11 @@ fn hostile_arguments_give_one_line_naming_the_flag_and_range() {
             vec!["--y 5", "--energy"],
         ),
         (
-            vec![
-                "pattern",
-                "--alpha",
-                "69",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-                "--samples",
-                "-1",
-            ],
+            at(&["pattern"], &A, &["--samples", "-1"]),
             vec!["--samples", "2 <= samples <= 100000"],
         ),
         (
-            vec![
-                "pattern",
-                "--alpha",
-                "69",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-                "--samples",
-                "1e9",
-            ],
+            at(&["pattern"], &A, &["--samples", "1e9"]),
             vec!["--samples", "2 <= samples <= 100000"],
         ),
         (
@@ -691,7 +782,7 @@ fn a_negative_number_in_exponent_form_reaches_every_numeric_flag() {
     // argument '-1' found"). Now each flag's own parser or range check
     // answers, naming the flag; --dx accepts it.
     let body = ["--mass", "--leg-length", "--gravity"];
-    let point = ["--alpha", "69", "--k", "14000", "--energy", "816"];
+    let point = at(&[], &A, &[]);
     let commands: [(Vec<&str>, Vec<&str>); 5] = [
         (
             [&["fixed-points"][..], &point].concat(),

@@ -1,45 +1,46 @@
-//! Shared fixtures: the literature parameter sets — the examples A–C of the
-//! paper's figure 3 (Geyer, Seyfarth & Blickhan 2006) as listed in
-//! `docs/reproduction.md`, and spring–mass running.
+//! Shared fixtures: the literature parameter sets of `model::studies::presets`
+//! — the examples A–C of the paper's figure 3 (Geyer, Seyfarth & Blickhan
+//! 2006) and spring–mass running — and their most stable fixed points
+//! (`model::studies::report::best`, as the CLI and the page choose them).
 #![allow(dead_code)]
 
-use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
+use bslip::model::maps::fixed_points::{FixedPoint, Search, SearchConfig};
 use bslip::model::maps::search::{find_running, find_walking};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
+use bslip::model::studies::presets::{A, B, C, RUNNING};
+use bslip::model::studies::report::best;
 
 /// Example A: α0 = 69°, k = 14 kN/m, Es = 816 J.
 pub fn a() -> Params {
-    Params::paper(69.0, 14_000.0, 816.0).unwrap()
+    A.params()
 }
 /// Example B: α0 = 73°, k = 14 kN/m, Es = 816 J.
 pub fn b() -> Params {
-    Params::paper(73.0, 14_000.0, 816.0).unwrap()
+    B.params()
 }
 /// Example C: α0 = 76.5°, k = 20 kN/m, Es = 816 J.
 pub fn c() -> Params {
-    Params::paper(76.5, 20_000.0, 816.0).unwrap()
+    C.params()
 }
 /// Spring–mass running (Seyfarth et al. 2002): α0 = 68°, k = 20 kN/m, Es = 1785 J.
 pub fn running() -> Params {
-    Params::paper(68.0, 20_000.0, 1785.0).unwrap()
+    RUNNING.params()
+}
+
+/// The most stable fixed point of a search; panics naming `what` if none is stable.
+fn most_stable(search: Search, what: &str) -> FixedPoint {
+    best(&search.fixed_points)
+        .cloned()
+        .unwrap_or_else(|| panic!("a stable {what} fixed point"))
 }
 
 /// The stable walking fixed point with the smallest max |λ|.
 pub fn stable_walking(p: &Params, cfg: &SolverConfig) -> FixedPoint {
-    find_walking(p, cfg, &SearchConfig::default())
-        .fixed_points
-        .into_iter()
-        .filter(|f| f.stable)
-        .min_by(|a, b| a.max_abs_eigenvalue.total_cmp(&b.max_abs_eigenvalue))
-        .expect("a stable walking fixed point")
+    most_stable(find_walking(p, cfg, &SearchConfig::default()), "walking")
 }
 
-/// The stable running fixed point.
+/// The stable running fixed point with the smallest max |λ|.
 pub fn stable_running(p: &Params, cfg: &SolverConfig) -> FixedPoint {
-    find_running(p, cfg, &SearchConfig::default())
-        .fixed_points
-        .into_iter()
-        .find(|f| f.stable)
-        .expect("a stable running fixed point")
+    most_stable(find_running(p, cfg, &SearchConfig::default()), "running")
 }

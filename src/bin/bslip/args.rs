@@ -9,13 +9,14 @@
 //! printed in the short form of [`Compact`]; an echoed argument is cut to
 //! [`MAX_ECHO`] characters.
 
-use bslip::model::plant::params::{
-    Body, Compact, ParamError, ParamName, ParamSpec, DEFAULT_GRAVITY, DEFAULT_LEG_LENGTH,
-    DEFAULT_MASS,
-};
+use crate::cli::Failure;
+use bslip::model::plant::params::{Body, Compact, ParamError, ParamName, ParamSpec, Params};
+use bslip::model::studies::scan::ScanError;
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::Args;
 use std::error::Error as _;
+use std::str::FromStr;
 
 /// Longest echo of an argument in an error line (characters).
 pub const MAX_ECHO: usize = 24;
@@ -27,13 +28,13 @@ const COMMANDS: &str = "fixed-points, step, pattern, scan, figure";
 #[derive(Args, Debug, Clone, Copy)]
 pub struct BodyArgs {
     /// Body mass m (kg), 1e-6 to 1e6.
-    #[arg(long, value_name = "KG", allow_hyphen_values = true, default_value_t = DEFAULT_MASS, value_parser = param(ParamName::Mass))]
+    #[arg(long, value_name = "KG", allow_hyphen_values = true, default_value_t = Body::PAPER.mass, value_parser = param(ParamName::Mass))]
     pub mass: f64,
     /// Leg rest length l0 (m), 1e-6 to 1e6.
-    #[arg(long, value_name = "M", allow_hyphen_values = true, default_value_t = DEFAULT_LEG_LENGTH, value_parser = param(ParamName::LegLength))]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, default_value_t = Body::PAPER.leg_length, value_parser = param(ParamName::LegLength))]
     pub leg_length: f64,
     /// Gravitational acceleration g (m/s²), with 1e-3 s <= sqrt(l0/g) <= 1e6 s.
-    #[arg(long, value_name = "M_PER_S2", allow_hyphen_values = true, default_value_t = DEFAULT_GRAVITY, value_parser = param(ParamName::Gravity))]
+    #[arg(long, value_name = "M_PER_S2", allow_hyphen_values = true, default_value_t = Body::PAPER.gravity, value_parser = param(ParamName::Gravity))]
     pub gravity: f64,
 }
 
@@ -46,10 +47,54 @@ impl BodyArgs {
             gravity: self.gravity,
         }
     }
-    /// A spec with these m, l0, g and the given α0 (deg), k (N/m), Es (J).
-    pub fn spec(&self, alpha0_deg: f64, stiffness: f64, energy: f64) -> ParamSpec {
-        self.body().spec(alpha0_deg, stiffness, energy)
+
+    /// The parameters of this body with α0 (deg), k (N/m) and Es (J), or
+    /// the usage error naming the flags (the flag of Es is `--energy`).
+    pub fn params(&self, alpha0_deg: f64, stiffness: f64, energy: f64) -> Result<Params, Failure> {
+        let spec = self.body().spec(alpha0_deg, stiffness, energy);
+        Params::new(spec).map_err(|e| Failure::Usage(param_line(&e, &spec)))
     }
+}
+
+/// The model parameters of `fixed-points`, `step` and `pattern`: α0, k, Es
+/// and the body.
+#[derive(Args, Debug, Clone, Copy)]
+pub struct ParamArgs {
+    /// Angle of attack α0 (degrees).
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, value_parser = param(ParamName::Alpha0))]
+    pub alpha: f64,
+    /// Leg stiffness k (N/m).
+    #[arg(long, value_name = "N_PER_M", allow_hyphen_values = true, value_parser = param(ParamName::Stiffness))]
+    pub k: f64,
+    /// System energy Es (J).
+    #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = param(ParamName::Energy))]
+    pub energy: f64,
+    #[command(flatten)]
+    pub body: BodyArgs,
+}
+
+impl ParamArgs {
+    /// The validated parameters, or the usage error naming the flags.
+    pub fn params(&self) -> Result<Params, Failure> {
+        self.body.params(self.alpha, self.k, self.energy)
+    }
+}
+
+/// A value parser for a name of the model (a [`Gait`], a [`GaitChoice`]):
+/// `--help` lists `values` by `name`, a value not among them is refused by
+/// clap naming them, and one among them is parsed by the model's `FromStr`.
+///
+/// [`Gait`]: bslip::model::maps::gait::Gait
+/// [`GaitChoice`]: bslip::model::maps::gait::GaitChoice
+pub fn named<T, const N: usize>(
+    values: [T; N],
+    name: fn(T) -> &'static str,
+) -> impl TypedValueParser<Value = T>
+where
+    T: FromStr + Clone + Send + Sync + 'static,
+    T::Err: std::error::Error + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(values.map(name)).try_map(|s| s.parse::<T>())
 }
 
 /// A value parser for a model parameter: any finite number (the range is
@@ -166,8 +211,8 @@ fn allowed_of(flag: &str) -> Option<&'static str> {
     .find(|n| n.as_str() == name)
     .map(|n| n.allowed())
     .or(match name {
-        "y" => Some(crate::cli::Y_ALLOWED),
-        "dx" => Some(crate::cli::DX_ALLOWED),
+        "y" => Some(crate::step_cmd::Y_ALLOWED),
+        "dx" => Some(crate::step_cmd::DX_ALLOWED),
         "out" => Some("a file to write"),
         "<WHICH>" => Some("3, 4a or 4b"),
         _ => None,
@@ -199,21 +244,24 @@ pub fn usage_line(e: &clap::Error) -> String {
             let flag = first(ContextKind::InvalidArg);
             let flag = flag_of(&flag);
             let value = echo(&first(ContextKind::InvalidValue));
-            let why = match e.source() {
-                Some(s) => s.to_string(),
+            let source = e.source();
+            match source.and_then(|s| s.downcast_ref::<ScanError>()) {
+                // The model's typed error of an axis, in flag syntax.
+                Some(scan) => crate::scan_cmd::scan_error_line(scan, &|_| flag.to_string()),
                 None => {
-                    let valid = strings(e, ContextKind::ValidValue);
-                    if valid.is_empty() {
-                        "not allowed".to_string()
-                    } else {
-                        format!("allowed values are {}", valid.join(", "))
-                    }
+                    let why = match source {
+                        Some(s) => s.to_string(),
+                        None => {
+                            let valid = strings(e, ContextKind::ValidValue);
+                            if valid.is_empty() {
+                                "not allowed".to_string()
+                            } else {
+                                format!("allowed values are {}", valid.join(", "))
+                            }
+                        }
+                    };
+                    format!("invalid {flag} '{value}': {why}")
                 }
-            };
-            if why.starts_with(&format!("invalid {flag} ")) {
-                why
-            } else {
-                format!("invalid {flag} '{value}': {why}")
             }
         }
         ErrorKind::MissingRequiredArgument => {

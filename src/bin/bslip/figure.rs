@@ -1,14 +1,14 @@
 //! `bslip figure 3|4a|4b --out FILE.svg`: the paper's figures, drawn by
 //! `bslip::plot` into plotters' SVG backend.
 
-use crate::args::{param_line, BodyArgs};
-use crate::scan_cmd::{axis, scan, ScanGait};
-use bslip::model::maps::fixed_points::SearchConfig;
-use bslip::model::maps::gait::GaitChoice;
-use bslip::model::plant::hybrid::SolverConfig;
-use bslip::model::plant::params::{ParamName, Params};
-use bslip::model::studies::analysis::Analysis;
-use bslip::model::studies::report::{analyse_fixed_point, best, fixed_point_reports};
+use crate::args::BodyArgs;
+use crate::cli::Failure;
+use crate::fixed_points_cmd::symmetry;
+use crate::pattern_cmd::most_stable;
+use crate::scan_cmd::{axis, scan};
+use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::plant::params::ParamName;
+use bslip::model::studies::presets::FIGURE_3;
 use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
 use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
 use clap::{Args, ValueEnum};
@@ -16,17 +16,8 @@ use plotters::prelude::*;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-/// The examples A, B, C of the paper's figure 3 (Geyer, Seyfarth & Blickhan
-/// 2006) at Es = 816 J, as listed in `docs/reproduction.md`: label, α0
-/// (deg), k (N/m).
-pub const EXAMPLES: [(&str, f64, f64); 3] = [
-    ("A", 69.0, 14_000.0),
-    ("B", 73.0, 14_000.0),
-    ("C", 76.5, 20_000.0),
-];
-
-/// Es of the examples and of figure 4b (J).
-pub const EXAMPLE_ENERGY: f64 = 816.0;
+/// Samples over the stance of each pattern of figure 3.
+const PATTERN_SAMPLES: usize = 401;
 
 /// Which figure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -73,14 +64,6 @@ pub struct FigureArgs {
     pub body: BodyArgs,
 }
 
-/// Why a figure was not drawn.
-pub enum FigureError {
-    /// Bad arguments (exit 2).
-    Usage(String),
-    /// Computing, drawing or writing failed (exit 1).
-    Failed(String),
-}
-
 fn size(s: &str) -> Result<(u32, u32), String> {
     let bad = || "expected W:H; allowed range is 100 <= W, H <= 10000 px".to_string();
     let (w, h) = s.split_once(':').ok_or_else(bad)?;
@@ -92,9 +75,11 @@ fn size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// Draws the figure and writes it; returns a one-line note for stdout.
-pub fn run(args: &FigureArgs) -> Result<String, FigureError> {
-    type Draw = fn(&FigureArgs, (u32, u32)) -> Result<String, FigureError>;
+/// Draws the figure and writes it; returns a one-line note for stdout. Bad
+/// arguments are a usage error (exit 2); computing, drawing or writing
+/// failed, [`Failure::Nothing`] (exit 1).
+pub fn run(args: &FigureArgs) -> Result<String, Failure> {
+    type Draw = fn(&FigureArgs, (u32, u32)) -> Result<String, Failure>;
     let (default_size, svg): ((u32, u32), Draw) = match args.which {
         Which::Fig3 => ((1200, 900), figure3),
         Which::Fig4a => ((1500, 1000), figure4a),
@@ -103,50 +88,28 @@ pub fn run(args: &FigureArgs) -> Result<String, FigureError> {
     let dims = args.size.unwrap_or(default_size);
     let text = svg(args, dims)?;
     std::fs::write(&args.out, text)
-        .map_err(|e| FigureError::Failed(format!("cannot write {}: {e}", args.out.display())))?;
+        .map_err(|e| Failure::Nothing(format!("cannot write {}: {e}", args.out.display())))?;
     Ok(format!("wrote {}\n", args.out.display()))
 }
 
-fn body(args: &FigureArgs, alpha: f64, k: f64, energy: f64) -> Result<Params, FigureError> {
-    let spec = args.body.spec(alpha, k, energy);
-    Params::new(spec).map_err(|e| FigureError::Usage(param_line(&e, &spec)))
+fn draw_err<E: std::fmt::Display>(e: E) -> Failure {
+    Failure::Nothing(format!("drawing failed: {e}"))
 }
 
-fn draw_err<E: std::fmt::Display>(e: E) -> FigureError {
-    FigureError::Failed(format!("drawing failed: {e}"))
-}
-
-/// The stance pattern of the most stable walking fixed point at `p`.
-fn pattern(p: &Params, label: &str) -> Result<Analysis, FigureError> {
-    let cfg = SolverConfig::default();
-    let reports = fixed_point_reports(p, &cfg, &SearchConfig::default(), GaitChoice::Walking);
-    let best = best(&reports).ok_or_else(|| {
-        FigureError::Failed(format!(
-            "{label}: no stable walking fixed point at alpha = {} deg, k = {} N/m, energy = {} J",
-            p.alpha0_deg(),
-            p.stiffness(),
-            p.energy()
-        ))
-    })?;
-    analyse_fixed_point(p, &cfg, &best.fixed_point, 401)
-        .ok_or_else(|| FigureError::Failed(format!("{label}: the gait could not be analysed")))
-}
-
-fn figure3(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
+fn figure3(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     let mut columns = Vec::new();
-    for (label, alpha, k) in EXAMPLES {
-        let p = body(args, alpha, k, EXAMPLE_ENERGY)?;
-        let a = pattern(&p, label)?;
+    for ex in FIGURE_3 {
+        let p = args.body.params(ex.alpha_deg, ex.stiffness, ex.energy)?;
+        let (_, a) = most_stable(&p, Gait::Walking, PATTERN_SAMPLES)
+            .map_err(|e| Failure::Nothing(format!("{}: {e}", ex.name)))?;
         let title = format!(
-            "{label}: α0 = {alpha}°, k = {} kN/m, {:.2} m/s, {} peaks, {}",
-            k / 1000.0,
+            "{}: α0 = {}°, k = {} kN/m, {:.2} m/s, {} peaks, {}",
+            ex.name,
+            ex.alpha_deg,
+            ex.stiffness / 1000.0,
             a.summary.speed,
             a.summary.peaks,
-            if a.summary.symmetric {
-                "symmetric"
-            } else {
-                "asymmetric"
-            }
+            symmetry(a.summary.symmetric)
         );
         columns.push((title, a.pattern));
     }
@@ -166,22 +129,22 @@ fn grid(
     k: Axis,
     energy: Axis,
     energy_flag: &str,
-) -> Result<ScanGrid, FigureError> {
-    crate::scan_cmd::grid(alpha, k, energy, energy_flag, &args.body).map_err(FigureError::Usage)
+) -> Result<ScanGrid, Failure> {
+    crate::scan_cmd::grid(alpha, k, energy, energy_flag, args.body.body()).map_err(Failure::Usage)
 }
 
-fn run_scan(grid: &ScanGrid, gait: ScanGait) -> Vec<Cell> {
+fn run_scan(grid: &ScanGrid, gait: GaitChoice) -> Vec<Cell> {
     scan(
         grid,
-        &ScanSettings::new(gait.into()),
+        &ScanSettings::new(gait),
         std::io::stderr().is_terminal(),
     )
 }
 
-fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
-    let energy = args.energy.unwrap_or(Axis::single(EXAMPLE_ENERGY));
+fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
+    let energy = args.energy.unwrap_or(Axis::single(FIGURE_3[0].energy));
     if energy.len() != 1 {
-        return Err(FigureError::Usage(format!(
+        return Err(Failure::Usage(format!(
             "invalid --energy {}: figure 4b is one slice; allowed is one value, {}",
             crate::scan_cmd::axis_text(&energy),
             ParamName::Energy.allowed()
@@ -202,7 +165,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
         energy,
         "--energy",
     )?;
-    let cells = run_scan(&g, ScanGait::Walking);
+    let cells = run_scan(&g, GaitChoice::Walking);
     let speed = speed_summary(&cells)
         .first()
         .map(|s| format!(", average speed {:.2} m/s", s.mean))
@@ -211,12 +174,11 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
         &cells,
         &format!("stable walking at Es = {} J{speed}", energy.from),
     );
-    if energy.from == EXAMPLE_ENERGY {
-        map.marks = EXAMPLES
-            .iter()
-            .map(|(l, a, k)| (l.to_string(), *a, *k))
-            .collect();
-    }
+    map.marks = FIGURE_3
+        .iter()
+        .filter(|ex| ex.energy == energy.from)
+        .map(|ex| (ex.name.to_string(), ex.alpha_deg, ex.stiffness))
+        .collect();
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
@@ -227,7 +189,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
     Ok(out)
 }
 
-fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> {
+fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     let alpha = args.alpha.unwrap_or(Axis {
         from: 55.0,
         to: 85.0,
@@ -242,11 +204,11 @@ fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, FigureError> 
     let grids = [
         (
             grid(args, alpha, k, args.walking_energy, "--walking-energy")?,
-            ScanGait::Walking,
+            GaitChoice::Walking,
         ),
         (
             grid(args, alpha, k, args.running_energy, "--running-energy")?,
-            ScanGait::Running,
+            GaitChoice::Running,
         ),
     ];
     let mut all: Vec<Cell> = Vec::new();

@@ -1,7 +1,13 @@
 //! `bslip`: the command line of the bipedal spring–mass model.
 //!
 //! Exit codes: 0 success (also when no fixed point exists: an empty list),
-//! 1 nothing to show (`pattern` without a stable fixed point), 2 bad arguments.
+//! 1 nothing to show (`pattern` without a stable fixed point) or the output
+//! could not be written, 2 bad arguments.
+//!
+//! `cli` parses and dispatches; each command has its file (`fixed_points_cmd`,
+//! `step_cmd`, `pattern_cmd`, `scan_cmd`, `figure`); `args` holds what they
+//! share (value parsers, the body and model flags, the usage line) and
+//! `numbers` how they write numbers.
 
 #[cfg(not(target_arch = "wasm32"))]
 mod args;
@@ -10,7 +16,15 @@ mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod figure;
 #[cfg(not(target_arch = "wasm32"))]
+mod fixed_points_cmd;
+#[cfg(not(target_arch = "wasm32"))]
+mod numbers;
+#[cfg(not(target_arch = "wasm32"))]
+mod pattern_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod scan_cmd;
+#[cfg(not(target_arch = "wasm32"))]
+mod step_cmd;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

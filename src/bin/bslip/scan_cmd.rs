@@ -1,13 +1,14 @@
 //! `bslip scan`: the parameter-domain scan over α0 × k (× Es), lines in
 //! parallel (rayon), with a progress line on stderr when it is a terminal.
 
-use crate::args::{echo, param_line_with, BodyArgs, MAX_ECHO};
+use crate::args::{echo, named, param_line_with, BodyArgs};
 use crate::cli::Failure;
+use crate::numbers::fixed;
 use bslip::model::maps::gait::GaitChoice;
-use bslip::model::plant::params::{Compact, ParamName, Params};
+use bslip::model::plant::params::{Body, Compact, ParamName, Params};
 use bslip::model::studies::scan::{
-    line_hints, line_phases, refine_grid, scan_line, Axis, Cell, ScanGrid, ScanMethod,
-    ScanSettings, MAX_CELLS,
+    line_hints, line_phases, refine_grid, scan_line, Axis, AxisProblem, Cell, ScanError, ScanGrid,
+    ScanMethod, ScanSettings, MAX_CELLS,
 };
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
@@ -30,8 +31,8 @@ pub struct ScanArgs {
     #[command(flatten)]
     pub body: BodyArgs,
     /// Which gaits to look for.
-    #[arg(long, value_enum, default_value_t = ScanGait::Walking)]
-    pub gait: ScanGait,
+    #[arg(long, default_value_t = GaitChoice::Walking, value_parser = named(GaitChoice::ALL, GaitChoice::as_str))]
+    pub gait: GaitChoice,
     /// `continuation` (fast) or `full`: the paper's search at every cell (the reference).
     #[arg(long, value_enum, default_value_t = MethodArg::Continuation)]
     pub method: MethodArg,
@@ -43,24 +44,6 @@ pub struct ScanArgs {
     pub json: bool,
 }
 
-/// Gaits of a scan.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ScanGait {
-    Walking,
-    Running,
-    Both,
-}
-
-impl From<ScanGait> for GaitChoice {
-    fn from(g: ScanGait) -> Self {
-        match g {
-            ScanGait::Walking => GaitChoice::Walking,
-            ScanGait::Running => GaitChoice::Running,
-            ScanGait::Both => GaitChoice::Both,
-        }
-    }
-}
-
 /// Scan method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
@@ -69,22 +52,42 @@ pub enum MethodArg {
 }
 
 /// A value parser for an axis (`FROM:TO:STEP` or one value) of the
-/// parameter `name`; its error names the flag and the allowed values.
-pub fn axis(name: ParamName) -> impl Fn(&str) -> Result<Axis, String> + Clone {
-    move |s: &str| {
-        Axis::parse(name, s).map_err(|e| {
-            let mut msg = e.to_string();
-            if s.chars().count() > MAX_ECHO {
-                msg = msg.replace(s, &echo(s));
-            }
-            if !msg.contains(name.allowed()) {
-                msg.push_str(&format!(
+/// parameter `name`: the model's parser, whose typed error
+/// [`scan_error_line`] puts in flag syntax.
+pub fn axis(name: ParamName) -> impl Fn(&str) -> Result<Axis, ScanError> + Clone {
+    move |s: &str| Axis::parse(name, s)
+}
+
+/// The line of a rejected axis, naming its flag (`flag` of its parameter):
+/// `invalid --alpha 60:95:1: every value must lie in 0 < alpha < 90 deg`;
+/// where the problem is not the range, the allowed values follow. Other
+/// scan errors: [`grid`] words them (they need the whole grid).
+pub fn scan_error_line(e: &ScanError, flag: &dyn Fn(ParamName) -> String) -> String {
+    match e {
+        ScanError::Axis {
+            axis,
+            text,
+            problem,
+        } => {
+            let shown = if text.is_empty() {
+                "''".into()
+            } else {
+                echo(text)
+            };
+            let mut line = format!(
+                "invalid {} {shown}: {}",
+                flag(*axis),
+                problem.describe(*axis)
+            );
+            if *problem != AxisProblem::OutOfRange {
+                line.push_str(&format!(
                     "; allowed: FROM:TO:STEP or one value, {}",
-                    name.allowed()
+                    axis.allowed()
                 ));
             }
-            msg
-        })
+            line
+        }
+        other => other.to_string(),
     }
 }
 
@@ -97,41 +100,41 @@ pub fn axis_text(a: &Axis) -> String {
     }
 }
 
-/// The grid of a scan or a figure, or the usage error: more than
-/// [`MAX_CELLS`] cells, or parameters out of range at a corner of the grid
-/// (k̂ and Ês are monotonic in k and Es, so the corners bound every cell).
-/// `energy_flag` is the flag of the Es axis (`--energy`, `--walking-energy`…).
+/// The grid of a scan or a figure with the body `body`, or the usage error
+/// of the model's [`ScanError`] in flag syntax: an axis, the parameters at a
+/// corner of the grid (k̂ and Ês are monotonic in k and Es, so the corners
+/// bound every cell), or more than [`MAX_CELLS`] cells. `energy_flag` is the
+/// flag of the Es axis (`--energy`, `--walking-energy`…).
 pub fn grid(
     alpha: Axis,
     k: Axis,
     energy: Axis,
     energy_flag: &str,
-    body: &BodyArgs,
+    body: Body,
 ) -> Result<ScanGrid, String> {
     let flag = |n: ParamName| match n {
         ParamName::Energy => energy_flag.to_string(),
         _ => format!("--{}", n.as_str()),
     };
-    let cells = alpha
-        .len()
-        .saturating_mul(k.len())
-        .saturating_mul(energy.len());
-    if cells > MAX_CELLS {
-        return Err(format!(
+    ScanGrid::with_body(alpha, k, energy, body).map_err(|e| match e {
+        ScanError::TooManyCells { cells } => format!(
             "invalid grid --alpha {} --k {} {energy_flag} {}: {cells} cells; allowed are at most {MAX_CELLS} cells per scan",
             axis_text(&alpha),
             axis_text(&k),
             axis_text(&energy)
-        ));
-    }
-    let ends = |a: &Axis| [a.value(0), a.value(a.len() - 1)];
-    for kk in ends(&k) {
-        for e in ends(&energy) {
-            let spec = body.spec(alpha.value(0), kk, e);
-            Params::new(spec).map_err(|err| param_line_with(&err, &spec, &flag))?;
+        ),
+        ScanError::Params(err) => {
+            // The corner it was found at, for the values of the flags.
+            let ends = |a: &Axis| [a.value(0), a.value(a.len() - 1)];
+            let corner = ends(&k)
+                .into_iter()
+                .flat_map(|kk| ends(&energy).map(|e| body.spec(alpha.value(0), kk, e)))
+                .find(|spec| Params::new(*spec).err() == Some(err))
+                .unwrap_or_else(|| body.spec(alpha.from, k.from, energy.from));
+            param_line_with(&err, &corner, &flag)
         }
-    }
-    ScanGrid::with_body(alpha, k, energy, body.body()).map_err(|e| e.to_string())
+        axis => scan_error_line(&axis, &flag),
+    })
 }
 
 /// The JSON of `bslip scan --json`.
@@ -152,9 +155,15 @@ struct GridJson {
 
 /// Runs `scan`, writing the CSV rows or the JSON to `out` as it goes.
 pub fn run(args: &ScanArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let grid =
-        grid(args.alpha, args.k, args.energy, "--energy", &args.body).map_err(Failure::Usage)?;
-    let mut settings = ScanSettings::new(args.gait.into());
+    let grid = grid(
+        args.alpha,
+        args.k,
+        args.energy,
+        "--energy",
+        args.body.body(),
+    )
+    .map_err(Failure::Usage)?;
+    let mut settings = ScanSettings::new(args.gait);
     settings.method = match args.method {
         MethodArg::Continuation => ScanMethod::Continuation,
         MethodArg::Full => ScanMethod::FullSearch,
@@ -228,7 +237,7 @@ pub const CSV_HEADER: &str =
 /// has no value).
 pub fn write_csv(out: &mut dyn Write, cells: &[Cell]) -> std::io::Result<()> {
     writeln!(out, "{CSV_HEADER}")?;
-    let num = |v: Option<f64>| v.map(|x| format!("{x:.9}")).unwrap_or_default();
+    let num = |v: Option<f64>, decimals| v.map(|x| fixed(x, decimals)).unwrap_or_default();
     for c in cells {
         writeln!(
             out,
@@ -240,12 +249,10 @@ pub fn write_csv(out: &mut dyn Write, cells: &[Cell]) -> std::io::Result<()> {
             c.peaks.map(|p| p.to_string()).unwrap_or_default(),
             c.symmetric.map(|s| s.to_string()).unwrap_or_default(),
             c.stable,
-            num(c.dx),
-            num(c.y),
-            c.max_abs_eigenvalue
-                .map(|x| format!("{x:.6}"))
-                .unwrap_or_default(),
-            c.speed.map(|x| format!("{x:.6}")).unwrap_or_default(),
+            num(c.dx, 9),
+            num(c.y, 9),
+            num(c.max_abs_eigenvalue, 6),
+            num(c.speed, 6),
         )?;
     }
     Ok(())

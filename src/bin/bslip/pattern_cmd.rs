@@ -1,0 +1,130 @@
+//! `bslip pattern`: the stance-phase pattern (the paper's figure 3) of the
+//! most stable fixed point ([`best`]): one leg from touchdown to takeoff, as
+//! a table or CSV.
+
+use crate::args::{integer, named, ParamArgs};
+use crate::cli::Failure;
+use crate::fixed_points_cmd::symmetry;
+use crate::numbers::{fixed, given, signed};
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::gait::Gait;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::Params;
+use bslip::model::studies::analysis::Analysis;
+use bslip::model::studies::report::{
+    analyse_fixed_point, best, fixed_point_reports, FixedPointReport,
+};
+use clap::Args;
+use std::fmt::Write as _;
+
+/// Arguments of `bslip pattern`.
+#[derive(Args, Debug, Clone, Copy)]
+pub struct PatternArgs {
+    #[command(flatten)]
+    params: ParamArgs,
+    /// Which gait's fixed points to consider.
+    #[arg(long, default_value_t = Gait::Walking, value_parser = named(Gait::BOTH, Gait::as_str))]
+    gait: Gait,
+    /// Number of samples over the stance.
+    #[arg(long, default_value_t = 101, allow_hyphen_values = true, value_parser = integer("samples", 2, 100_000))]
+    samples: u32,
+    /// Print CSV instead of a table.
+    #[arg(long)]
+    csv: bool,
+}
+
+/// Runs `pattern`.
+pub fn run(args: &PatternArgs) -> Result<String, Failure> {
+    let p = args.params.params()?;
+    let (r, a) = most_stable(&p, args.gait, args.samples as usize).map_err(Failure::Nothing)?;
+    Ok(if args.csv { csv(&a) } else { table(&p, &r, &a) })
+}
+
+/// The most stable fixed point of `gait` at `p` ([`best`]) and its gait
+/// analysed with `samples` points over the stance, or why there is none.
+pub fn most_stable(
+    p: &Params,
+    gait: Gait,
+    samples: usize,
+) -> Result<(FixedPointReport, Analysis), String> {
+    let cfg = SolverConfig::default();
+    let reports = fixed_point_reports(p, &cfg, &SearchConfig::default(), gait.into());
+    let Some(best) = best(&reports) else {
+        return Err(format!("no stable {gait} fixed point at {}", given(p)));
+    };
+    let a = analyse_fixed_point(p, &cfg, &best.fixed_point, samples)
+        .ok_or_else(|| "the fixed point's gait could not be analysed".to_string())?;
+    Ok((best.clone(), a))
+}
+
+/// The CSV columns of `bslip pattern --csv`.
+const CSV_HEADER: &str =
+    "percent_stance,time_s,fx_bw,fy_bw,dy_m,d_ek_x_J,d_ep_J,pendulum_dy_m,double_support";
+
+fn csv(a: &Analysis) -> String {
+    let pat = &a.pattern;
+    let mut out = String::from(CSV_HEADER);
+    out.push('\n');
+    for i in 0..pat.percent.len() {
+        let columns = [
+            fixed(pat.percent[i], 6),
+            fixed(pat.time[i], 9),
+            fixed(pat.fx[i], 9),
+            fixed(pat.fy[i], 9),
+            fixed(pat.dy[i], 9),
+            fixed(pat.d_ek_x[i], 9),
+            fixed(pat.d_ep[i], 9),
+            fixed(pat.pendulum_dy[i], 9),
+            u8::from(pat.in_double_support(i)).to_string(),
+        ];
+        let _ = writeln!(out, "{}", columns.join(","));
+    }
+    out
+}
+
+fn table(p: &Params, r: &FixedPointReport, a: &Analysis) -> String {
+    let mut out = String::new();
+    let s = &a.summary;
+    let fp = &r.fixed_point;
+    let _ = writeln!(
+        out,
+        "stable {} fixed point at {}: y* = {} m{}",
+        fp.gait,
+        given(p),
+        fixed(fp.y, 6),
+        fp.dx
+            .map(|d| format!(", dx* = {} m", signed(d, 6)))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(
+        out,
+        "stance {} s, {} vertical GRF peak(s), {}, recovery {} %, COM excursion {} m",
+        fixed(a.pattern.stance_time, 4),
+        s.peaks,
+        symmetry(s.symmetric),
+        fixed(s.recovery_percent, 1),
+        fixed(s.vertical_excursion, 4)
+    );
+    let _ = writeln!(
+        out,
+        "{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  DS",
+        "%stance", "Fx[bw]", "Fy[bw]", "dy[m]", "dEkx[J]", "dEp[J]", "IPdy[m]"
+    );
+    let pat = &a.pattern;
+    let stride = (pat.percent.len() / 20).max(1);
+    for i in (0..pat.percent.len()).step_by(stride) {
+        let _ = writeln!(
+            out,
+            "{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  {}",
+            fixed(pat.percent[i], 1),
+            signed(pat.fx[i], 3),
+            fixed(pat.fy[i], 3),
+            signed(pat.dy[i], 4),
+            signed(pat.d_ek_x[i], 2),
+            signed(pat.d_ep[i], 2),
+            signed(pat.pendulum_dy[i], 4),
+            if pat.in_double_support(i) { "*" } else { "" }
+        );
+    }
+    out
+}

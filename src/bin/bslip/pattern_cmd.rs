@@ -10,7 +10,7 @@ use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
-use bslip::model::studies::analysis::Analysis;
+use bslip::model::studies::analysis::{Analysis, StancePattern};
 use bslip::model::studies::report::{
     analyse_fixed_point, best, fixed_point_reports, FixedPointReport,
 };
@@ -61,22 +61,34 @@ pub fn most_stable(
 const CSV_HEADER: &str =
     "percent_stance,time_s,fx_bw,fy_bw,dy_m,d_ek_x_J,d_ep_J,pendulum_dy_m,double_support";
 
+/// Decimals of the numeric CSV columns.
+const CSV_DECIMALS: [usize; 8] = [6, 9, 9, 9, 9, 9, 9, 9];
+
+/// Sample `i` of the pattern: the numeric CSV columns, in their order.
+fn sample(pat: &StancePattern, i: usize) -> [f64; 8] {
+    [
+        pat.percent[i],
+        pat.time[i],
+        pat.fx[i],
+        pat.fy[i],
+        pat.dy[i],
+        pat.d_ek_x[i],
+        pat.d_ep[i],
+        pat.pendulum_dy[i],
+    ]
+}
+
 fn csv(a: &Analysis) -> String {
     let pat = &a.pattern;
     let mut out = String::from(CSV_HEADER);
     out.push('\n');
     for i in 0..pat.percent.len() {
-        let columns = [
-            fixed(pat.percent[i], 6),
-            fixed(pat.time[i], 9),
-            fixed(pat.fx[i], 9),
-            fixed(pat.fy[i], 9),
-            fixed(pat.dy[i], 9),
-            fixed(pat.d_ek_x[i], 9),
-            fixed(pat.d_ep[i], 9),
-            fixed(pat.pendulum_dy[i], 9),
-            u8::from(pat.in_double_support(i)).to_string(),
-        ];
+        let mut columns: Vec<String> = sample(pat, i)
+            .iter()
+            .zip(CSV_DECIMALS)
+            .map(|(v, decimals)| fixed(*v, decimals))
+            .collect();
+        columns.push(u8::from(pat.in_double_support(i)).to_string());
         let _ = writeln!(out, "{}", columns.join(","));
     }
     out
@@ -113,16 +125,17 @@ fn table(p: &Params, r: &FixedPointReport, a: &Analysis) -> String {
     let pat = &a.pattern;
     let stride = (pat.percent.len() / 20).max(1);
     for i in (0..pat.percent.len()).step_by(stride) {
+        let [percent, _, fx, fy, dy, d_ek_x, d_ep, pendulum_dy] = sample(pat, i);
         let _ = writeln!(
             out,
             "{:>8} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9}  {}",
-            fixed(pat.percent[i], 1),
-            signed(pat.fx[i], 3),
-            fixed(pat.fy[i], 3),
-            signed(pat.dy[i], 4),
-            signed(pat.d_ek_x[i], 2),
-            signed(pat.d_ep[i], 2),
-            signed(pat.pendulum_dy[i], 4),
+            fixed(percent, 1),
+            signed(fx, 3),
+            fixed(fy, 3),
+            signed(dy, 4),
+            signed(d_ek_x, 2),
+            signed(d_ep, 2),
+            signed(pendulum_dy, 4),
             if pat.in_double_support(i) { "*" } else { "" }
         );
     }

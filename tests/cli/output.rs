@@ -1,0 +1,343 @@
+//! What the commands print: the shapes of JSON, CSV and text, `best`, the
+//! step's result, zero without a sign, printed numbers accepted back.
+
+use crate::{arg, at, bslip, json_of, set, stdout_of, NO_FIXED_POINT};
+use bslip::model::maps::step::{running_step, walking_step};
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::studies::presets::{A, B, C, RUNNING};
+
+#[test]
+fn fixed_points_json_has_the_documented_shape() {
+    let v = json_of(&at(&["fixed-points"], &A, &["--json"]));
+    assert_eq!(v["params"]["alpha_deg"], A.alpha_deg);
+    assert!((v["params"]["k_hat"].as_f64().unwrap() - A.stiffness / (80.0 * 9.81)).abs() < 1e-9);
+    let fps = v["fixed_points"].as_array().unwrap();
+    assert!(!fps.is_empty());
+    let stable: Vec<_> = fps.iter().filter(|f| f["stable"] == true).collect();
+    assert_eq!(stable.len(), 1);
+    let f = stable[0];
+    for key in [
+        "gait",
+        "dx",
+        "y",
+        "eigenvalues",
+        "max_abs_eigenvalue",
+        "stable",
+        "speed",
+        "step_length",
+        "step_time",
+        "double_support_time",
+        "peaks",
+        "symmetric",
+        "recovery_percent",
+    ] {
+        assert!(f.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(f["gait"], "walking");
+    assert_eq!(f["peaks"], 2);
+    assert_eq!(f["symmetric"], true);
+    let eig = f["eigenvalues"].as_array().unwrap();
+    assert_eq!(eig.len(), 2);
+    let modulus = eig
+        .iter()
+        .map(|l| l[0].as_f64().unwrap().hypot(l[1].as_f64().unwrap()))
+        .fold(0.0, f64::max);
+    assert!((modulus - f["max_abs_eigenvalue"].as_f64().unwrap()).abs() < 1e-12);
+    // speed = step length / step time
+    let speed = f["step_length"].as_f64().unwrap() / f["step_time"].as_f64().unwrap();
+    assert!((speed - f["speed"].as_f64().unwrap()).abs() < 1e-12);
+}
+
+#[test]
+fn fixed_points_json_best_is_the_stable_point_with_the_smallest_max_abs_eigenvalue() {
+    // B: its stable fixed point is the third of three; A: the first of two;
+    // running; 71 deg, 16 kN/m: two fixed points, none stable;
+    // NO_FIXED_POINT: none at all.
+    let unstable_only = ["--alpha", "71", "--k", "16000", "--energy", "816"];
+    let cases: [(Vec<&str>, Option<u64>); 5] = [
+        (at(&["fixed-points"], &B, &["--json"]), Some(2)),
+        (at(&["fixed-points"], &A, &["--json"]), Some(0)),
+        (
+            at(
+                &["fixed-points"],
+                &RUNNING,
+                &["--gait", "running", "--json"],
+            ),
+            Some(0),
+        ),
+        (
+            [&["fixed-points", "--json"][..], &unstable_only].concat(),
+            None,
+        ),
+        (
+            set(&at(&["fixed-points"], &C, &["--json"]), &["--k", "3000"]),
+            None,
+        ),
+    ];
+    for (args, expected) in cases {
+        let v = json_of(&args);
+        let fps = v["fixed_points"].as_array().unwrap();
+        let lambda = |i: usize| fps[i]["max_abs_eigenvalue"].as_f64().unwrap();
+        let stable: Vec<usize> = (0..fps.len())
+            .filter(|&i| fps[i]["stable"] == true)
+            .collect();
+        assert_eq!(v["best"].as_u64(), expected, "{args:?}: {v}");
+        match v["best"].as_u64() {
+            Some(best) => {
+                let best = best as usize;
+                assert!(
+                    stable.contains(&best),
+                    "{args:?}: best {best} is not stable"
+                );
+                // No stable point has a smaller max |λ|, nor an equal one before it.
+                for &i in &stable {
+                    assert!(
+                        lambda(i) > lambda(best) || (lambda(i) == lambda(best) && i >= best),
+                        "{args:?}: #{i} is more stable than best #{best}"
+                    );
+                }
+                assert!(fps.len() > 1 || best == 0);
+            }
+            None => {
+                assert!(v["best"].is_null(), "{args:?}: {v}");
+                assert!(stable.is_empty(), "{args:?}: stable points but no best");
+            }
+        }
+    }
+}
+
+#[test]
+fn running_fixed_points_have_no_dx_and_one_eigenvalue() {
+    let v = json_of(&at(
+        &["fixed-points"],
+        &RUNNING,
+        &["--gait", "running", "--json"],
+    ));
+    let f = &v["fixed_points"][0];
+    assert_eq!(f["gait"], "running");
+    assert!(f["dx"].is_null());
+    assert_eq!(f["eigenvalues"].as_array().unwrap().len(), 1);
+}
+
+#[test]
+fn no_fixed_point_is_an_empty_list_and_success() {
+    let fp = [&["fixed-points"][..], &NO_FIXED_POINT].concat();
+    let v = json_of(&[&fp[..], &["--json"]].concat());
+    assert_eq!(v["fixed_points"].as_array().unwrap().len(), 0);
+    assert!(v["best"].is_null());
+    let text = stdout_of(&fp);
+    assert!(text.ends_with("no fixed point found\n"), "{text}");
+}
+
+#[test]
+fn step_reports_the_next_apex_or_the_failure() {
+    let v = json_of(&at(&["step"], &A, &["--dx", "0", "--y", "0.97", "--json"]));
+    assert_eq!(v["ok"], true);
+    let events: Vec<&str> = v["step"]["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["event"].as_str().unwrap())
+        .collect();
+    assert_eq!(events, ["touchdown right", "takeoff left", "apex"]);
+    for key in [
+        "next_apex",
+        "events",
+        "right_foot_x",
+        "step_time",
+        "double_support_time",
+    ] {
+        assert!(v["step"].get(key).is_some(), "missing {key}: {v}");
+    }
+    let v = json_of(&at(
+        &["step"],
+        &RUNNING,
+        &["--gait", "running", "--y", "0.94", "--json"],
+    ));
+    assert_eq!(v["ok"], true);
+    assert!(v["apex"].get("dx").is_none() && v["step"]["next_apex"].get("dx").is_none());
+    assert!(v["step"].get("right_foot_x").is_none() && v["step"]["step_time"].is_f64());
+    // A physical failure is a result (exit 0), the same reason in JSON and text.
+    let failing = at(&["step"], &A, &["--dx", "0", "--y", "0.999"]);
+    let v = json_of(&[&failing[..], &["--json"]].concat());
+    assert_eq!(v["ok"], false);
+    assert_eq!(v["step"]["failure"], "took_off");
+    assert_eq!(
+        v["step"]["reason"],
+        "took off in single support at t = 0.3819 s"
+    );
+    assert_eq!(
+        stdout_of(&failing),
+        "step failed (took_off): took off in single support at t = 0.3819 s\n"
+    );
+    let text = stdout_of(&at(&["step"], &A, &["--dx", "0", "--y", "0.97"]));
+    assert!(text.contains("next apex"));
+}
+
+/// The numbers of `text` that are a zero with a sign (`-0.000`, `+0.0`).
+fn signed_zeros(text: &str) -> Vec<&str> {
+    text.split(|c: char| !(c.is_ascii_digit() || ".+-".contains(c)))
+        .filter(|t| t.starts_with(['-', '+']) && t.parse::<f64>() == Ok(0.0))
+        .collect()
+}
+
+#[test]
+fn zero_is_printed_without_a_sign() {
+    // Before: B and C printed `dx = -0.000000000 m` (symmetric fixed points
+    // whose dx is -1e-11), running at 2000 J `recovery -0.0 %`, the pattern
+    // `-0.0000` and `+0.000` at the ends of stance, the scan `-0.000000000`.
+    let running_2000 = set(
+        &at(&["fixed-points"], &RUNNING, &["--gait", "running"]),
+        &["--energy", "2000"],
+    );
+    let outputs = [
+        at(&["fixed-points"], &B, &[]),
+        at(&["fixed-points"], &C, &[]),
+        running_2000,
+        at(&["pattern"], &A, &[]),
+        at(&["pattern"], &B, &[]),
+        at(&["pattern"], &A, &["--csv", "--samples", "51"]),
+        at(
+            &["pattern"],
+            &RUNNING,
+            &["--gait", "running", "--csv", "--samples", "21"],
+        ),
+        at(&["step"], &A, &["--dx", "0", "--y", "0.97"]),
+        vec![
+            "scan", "--energy", "816", "--alpha", "68:70:1", "--k", "14000",
+        ],
+    ];
+    for args in outputs {
+        let text = stdout_of(&args);
+        assert_eq!(signed_zeros(&text), Vec::<&str>::new(), "{args:?}:\n{text}");
+    }
+    assert!(stdout_of(&at(&["fixed-points"], &C, &[])).contains("dx = 0.000000000 m"));
+}
+
+#[test]
+fn pattern_csv_has_named_columns_with_units() {
+    let text = stdout_of(&at(&["pattern"], &A, &["--csv", "--samples", "51"]));
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "percent_stance,time_s,fx_bw,fy_bw,dy_m,d_ek_x_J,d_ep_J,pendulum_dy_m,double_support"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 51);
+    assert_eq!(rows[0][0], 0.0);
+    assert_eq!(rows[50][0], 100.0);
+    // Double support at both ends of stance, single support in the middle.
+    assert_eq!(rows[0][8], 1.0);
+    assert_eq!(rows[25][8], 0.0);
+    assert_eq!(rows[50][8], 1.0);
+    // No stable gait: exit code 1 and a message.
+    for (gait, message) in [
+        (
+            "walking",
+            "no stable walking fixed point at alpha = 60 deg, k = 3000 N/m, energy = 816 J\n",
+        ),
+        (
+            "running",
+            "no stable running fixed point at alpha = 60 deg, k = 3000 N/m, energy = 816 J\n",
+        ),
+    ] {
+        let out = bslip(&[&["pattern"][..], &NO_FIXED_POINT, &["--gait", gait]].concat());
+        assert_eq!(out.status.code(), Some(1));
+        assert!(out.stdout.is_empty());
+        assert_eq!(String::from_utf8(out.stderr).unwrap(), message);
+    }
+}
+
+/// The `"key": number` tokens of a JSON text, as printed.
+fn printed(text: &str, key: &str, value: f64) -> String {
+    let token = serde_json::to_string(&value).unwrap();
+    assert!(
+        text.contains(&format!("\"{key}\": {token}")),
+        "{key} = {token} is not printed as such"
+    );
+    token
+}
+
+#[test]
+fn every_printed_fixed_point_is_accepted_back_by_step() {
+    let cfg = SolverConfig::default();
+    // A: dx 1.1e-10 and -0.054; B: dx -7.8e-12; C; running: y only.
+    let (mut negative, mut exponent, mut points) = (0, 0, 0);
+    for preset in [A, B, C, RUNNING] {
+        let base = at(&[], &preset, &["--gait", preset.gait.as_str()]);
+        let text = stdout_of(&[&["fixed-points"][..], &base, &["--json"]].concat());
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let p = preset.params();
+        for fp in v["fixed_points"].as_array().unwrap() {
+            points += 1;
+            let y = fp["y"].as_f64().unwrap();
+            let residual = fp["residual"].as_f64().unwrap();
+            let y_text = printed(&text, "y", y);
+            let dx = fp["dx"].as_f64();
+            let mut args = [&["step"][..], &base].concat();
+            if let Some(dx) = dx {
+                let dx_text = printed(&text, "dx", dx);
+                negative += usize::from(dx_text.starts_with('-'));
+                exponent += usize::from(dx_text.contains('e'));
+                args.extend(["--dx", arg(dx_text)]);
+            }
+            args.extend(["--y", arg(y_text), "--json"]);
+            let s = json_of(&args);
+            assert_eq!(s["ok"], true, "{args:?}");
+            // The CLI parsed the printed numbers to the very same f64.
+            assert_eq!(s["apex"]["y"].as_f64().unwrap().to_bits(), y.to_bits());
+            let next_y = s["step"]["next_apex"]["y"].as_f64().unwrap();
+            let (next, start, lib) = match dx {
+                Some(dx) => {
+                    assert_eq!(s["apex"]["dx"].as_f64().unwrap().to_bits(), dx.to_bits());
+                    let next_dx = s["step"]["next_apex"]["dx"].as_f64().unwrap();
+                    let lib = walking_step(&p, &cfg, WalkingApex { dx, y }).unwrap().apex;
+                    ([next_dx, next_y], [dx, y], [lib.dx, lib.y])
+                }
+                None => {
+                    let lib = running_step(&p, &cfg, y).unwrap().y;
+                    ([0.0, next_y], [0.0, y], [0.0, lib])
+                }
+            };
+            // Bit-identical to the step from the original numbers …
+            assert_eq!(next.map(f64::to_bits), lib.map(f64::to_bits), "{args:?}");
+            // … and a fixed point: the next apex is the input to within its residual.
+            let moved = (next[0] - start[0]).hypot(next[1] - start[1]);
+            assert!(
+                moved <= residual * (1.0 + 1e-6) + 1e-15,
+                "{args:?}: moved {moved:e}, residual {residual:e}"
+            );
+        }
+    }
+    assert!(points >= 6, "{points} fixed points");
+    assert!(
+        negative >= 2 && exponent >= 2,
+        "{negative} negative, {exponent} in exponent form"
+    );
+    // The form of the issue: a negative number in exponent form.
+    let s = json_of(&at(
+        &["step"],
+        &A,
+        &["--dx", "-1.5e-9", "--y", "0.97", "--json"],
+    ));
+    assert_eq!(
+        s["apex"]["dx"].as_f64().unwrap().to_bits(),
+        (-1.5e-9f64).to_bits()
+    );
+    let lib = walking_step(
+        &A.params(),
+        &cfg,
+        WalkingApex {
+            dx: -1.5e-9,
+            y: 0.97,
+        },
+    )
+    .unwrap();
+    assert_eq!(
+        s["step"]["next_apex"]["dx"].as_f64().unwrap().to_bits(),
+        lib.apex.dx.to_bits()
+    );
+}

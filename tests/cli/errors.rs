@@ -198,14 +198,8 @@ fn hostile_arguments_give_one_line_naming_the_flag_and_range() {
             vec!["--alpha", alpha],
         ),
         (
-            vec![
-                "fixed-points",
-                "--alpha=",
-                "--k",
-                "14000",
-                "--energy",
-                "816",
-            ],
+            // `--alpha=`, then A's --k and --energy.
+            [&["fixed-points", "--alpha="][..], &at(&[], &A, &[])[2..]].concat(),
             vec!["--alpha", alpha],
         ),
         (pt(&["--k", "-1e308"]), vec!["--k", "k > 0 N/m"]),

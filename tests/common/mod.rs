@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 use bslip::model::maps::fixed_points::{FixedPoint, Search, SearchConfig};
+use bslip::model::maps::gait::Gait;
 use bslip::model::maps::search::{find_running, find_walking};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
@@ -28,19 +29,25 @@ pub fn running() -> Params {
     RUNNING.params()
 }
 
-/// The most stable fixed point of a search; panics naming `what` if none is stable.
-fn most_stable(search: Search, what: &str) -> FixedPoint {
+/// The most stable fixed point of a search of `gait`; panics if none is stable.
+fn most_stable(search: Search, gait: Gait) -> FixedPoint {
     best(&search.fixed_points)
         .cloned()
-        .unwrap_or_else(|| panic!("a stable {what} fixed point"))
+        .unwrap_or_else(|| panic!("a stable {gait} fixed point"))
 }
 
 /// The stable walking fixed point with the smallest max |λ|.
 pub fn stable_walking(p: &Params, cfg: &SolverConfig) -> FixedPoint {
-    most_stable(find_walking(p, cfg, &SearchConfig::default()), "walking")
+    most_stable(
+        find_walking(p, cfg, &SearchConfig::default()),
+        Gait::Walking,
+    )
 }
 
 /// The stable running fixed point with the smallest max |λ|.
 pub fn stable_running(p: &Params, cfg: &SolverConfig) -> FixedPoint {
-    most_stable(find_running(p, cfg, &SearchConfig::default()), "running")
+    most_stable(
+        find_running(p, cfg, &SearchConfig::default()),
+        Gait::Running,
+    )
 }

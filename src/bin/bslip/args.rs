@@ -184,39 +184,24 @@ pub fn param_line_with(
 }
 
 fn input_value(spec: &ParamSpec, name: ParamName) -> f64 {
-    match name {
-        ParamName::Alpha0 => spec.alpha0_deg,
-        ParamName::Stiffness => spec.stiffness,
-        ParamName::Energy => spec.energy,
-        ParamName::Mass => spec.mass,
-        ParamName::LegLength => spec.leg_length,
-        ParamName::Gravity => spec.gravity,
-        ParamName::TimeScale | ParamName::KHat | ParamName::EnergyHat => f64::NAN,
-    }
+    spec.get(name).unwrap_or(f64::NAN)
 }
 
 /// The allowed values of a flag as `--help` would state them, for the line
 /// that says the flag is missing.
 fn allowed_of(flag: &str) -> Option<&'static str> {
     let name = flag.trim_start_matches('-');
-    [
-        ParamName::Alpha0,
-        ParamName::Stiffness,
-        ParamName::Energy,
-        ParamName::Mass,
-        ParamName::LegLength,
-        ParamName::Gravity,
-    ]
-    .into_iter()
-    .find(|n| n.as_str() == name)
-    .map(|n| n.allowed())
-    .or(match name {
-        "y" => Some(crate::step_cmd::Y_ALLOWED),
-        "dx" => Some(crate::step_cmd::DX_ALLOWED),
-        "out" => Some("a file to write"),
-        "<WHICH>" => Some("3, 4a or 4b"),
-        _ => None,
-    })
+    ParamName::INPUTS
+        .into_iter()
+        .find(|n| n.as_str() == name)
+        .map(|n| n.allowed())
+        .or(match name {
+            "y" => Some(crate::step_cmd::Y_ALLOWED),
+            "dx" => Some(crate::step_cmd::DX_ALLOWED),
+            "out" => Some("a file to write"),
+            "<WHICH>" => Some("3, 4a or 4b"),
+            _ => None,
+        })
 }
 
 fn strings(e: &clap::Error, kind: ContextKind) -> Vec<String> {

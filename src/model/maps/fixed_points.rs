@@ -6,7 +6,7 @@
 //! also finds unstable fixed points and polishes slowly converging ones.
 //!
 //! **Running** does the same with its seeds and adds a bracket search
-//! ([`bracket_running`]): `R(y) − y` on a grid of heights from just above
+//! ([`super::bracket::bracket_running`]): `R(y) − y` on a grid of heights from just above
 //! y_TD, refined towards the ends of the map's domain and wherever the
 //! residual turns back towards zero, each sign change polished by Newton.
 //! A 1-D map has no other place for a fixed point to hide.
@@ -130,7 +130,7 @@ pub struct FixedPoint {
     /// Eigenvalues of the Jacobian (two for walking, one for running), largest first.
     pub eigenvalues: Vec<Complex>,
     /// A unit eigenvector for each eigenvalue, in the map's coordinates
-    /// ([Δx, y] for walking, [y] for running); complex components for a
+    /// (`[Δx, y]` for walking, `[y]` for running); complex components for a
     /// complex pair.
     pub eigenvectors: Vec<Vec<Complex>>,
     /// max |λ|.

@@ -36,6 +36,19 @@ impl ParamSpec {
     pub fn new(alpha0_deg: f64, stiffness: f64, energy: f64) -> Self {
         Body::PAPER.spec(alpha0_deg, stiffness, energy)
     }
+    /// The value of the input `name`; `None` for a derived quantity.
+    pub fn get(&self, name: ParamName) -> Option<f64> {
+        match name {
+            ParamName::Alpha0 => Some(self.alpha0_deg),
+            ParamName::Stiffness => Some(self.stiffness),
+            ParamName::Energy => Some(self.energy),
+            ParamName::Mass => Some(self.mass),
+            ParamName::LegLength => Some(self.leg_length),
+            ParamName::Gravity => Some(self.gravity),
+            ParamName::TimeScale | ParamName::KHat | ParamName::EnergyHat => None,
+        }
+    }
+
     /// Its body: m, l0 and g.
     pub fn body(&self) -> Body {
         Body {
@@ -137,6 +150,16 @@ pub enum ParamName {
 }
 
 impl ParamName {
+    /// The six inputs of a [`ParamSpec`], in its order.
+    pub const INPUTS: [ParamName; 6] = [
+        ParamName::Alpha0,
+        ParamName::Stiffness,
+        ParamName::Energy,
+        ParamName::Mass,
+        ParamName::LegLength,
+        ParamName::Gravity,
+    ];
+
     /// The name: for an input as used by the CLI and the page, for a derived
     /// quantity as in the JSON reports (`k_hat`, `energy_hat`, `time_scale`).
     pub fn as_str(self) -> &'static str {

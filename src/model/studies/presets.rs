@@ -5,7 +5,7 @@
 //! One table for the CLI, the page and the tests.
 
 use crate::model::maps::gait::Gait;
-use crate::model::plant::params::{ParamError, ParamSpec, Params};
+use crate::model::plant::params::{Body, ParamError, ParamSpec, Params};
 
 /// A named parameter set.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,14 +33,9 @@ impl Preset {
     pub fn params(&self) -> Params {
         Params::new(self.spec()).expect("the presets are valid")
     }
-    /// The parameters with the body (m, l0, g) of `body`.
-    pub fn params_with_body(&self, body: &ParamSpec) -> Result<Params, ParamError> {
-        Params::new(ParamSpec {
-            alpha0_deg: self.alpha_deg,
-            stiffness: self.stiffness,
-            energy: self.energy,
-            ..*body
-        })
+    /// The parameters with another body (m, l0, g).
+    pub fn params_with(&self, body: Body) -> Result<Params, ParamError> {
+        Params::new(body.spec(self.alpha_deg, self.stiffness, self.energy))
     }
 }
 

@@ -3,14 +3,14 @@
 //! Over a grid of α0 × k (× Es), each cell gets the class of its most stable
 //! stable fixed point — none, walking with n vertical-force peaks (symmetric
 //! or not), running — with the same semantics as the single-point analysis
-//! ([`super::report::fixed_point_reports`] + [`super::report::most_stable`], peaks and
-//! symmetry from [`GaitSummary`]).
+//! ([`crate::model::studies::report::fixed_point_reports`] + [`crate::model::studies::report::best`], peaks and
+//! symmetry from [`crate::model::studies::analysis::GaitSummary`]).
 //!
 //! Every cell gets the full search of the single-point analysis
-//! ([`find_walking`], [`find_running`]; about 2 ms a cell), so wherever that
+//! ([`crate::model::maps::search::find_walking`], [`crate::model::maps::search::find_running`]; about 2 ms a cell), so wherever that
 //! finds a stable fixed point the scan's answer is exactly
 //! `bslip fixed-points`'. Where it finds none, **continuation** may add one:
-//! Newton ([`polish_walking`], [`polish_running`]) from the stable fixed
+//! Newton ([`crate::model::maps::fixed_points::polish_walking`], [`crate::model::maps::fixed_points::polish_running`]) from the stable fixed
 //! points of neighbouring cells, each verified by Newton and the exact
 //! Jacobian — the few cells on the domains' edges that no seed reaches.
 //! (Earlier versions skipped the search where every seed's iteration failed;

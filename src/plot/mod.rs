@@ -5,6 +5,8 @@
 //! Pure drawing: no I/O, no native-only crate; only the plotters features
 //! both targets enable (`line_series`, `area_series`).
 
+pub mod basin;
+
 use crate::model::studies::analysis::StancePattern;
 use crate::model::studies::scan::{Cell, CellClass, SpeedSummary};
 use plotters::coord::Shift;

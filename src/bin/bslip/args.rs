@@ -11,6 +11,7 @@
 
 use crate::cli::Failure;
 use bslip::model::plant::params::{Body, Compact, ParamError, ParamName, ParamSpec, Params};
+use bslip::model::studies::basin::BasinError;
 use bslip::model::studies::scan::ScanError;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
@@ -22,7 +23,7 @@ use std::str::FromStr;
 pub const MAX_ECHO: usize = 24;
 
 /// The commands, for the line that asks for one.
-const COMMANDS: &str = "fixed-points, step, pattern, scan, figure";
+const COMMANDS: &str = "fixed-points, step, pattern, scan, basin, figure";
 
 /// m, l0 and g (the paper's values by default).
 #[derive(Args, Debug, Clone, Copy)]
@@ -199,7 +200,7 @@ fn allowed_of(flag: &str) -> Option<&'static str> {
             "y" => Some(crate::step_cmd::Y_ALLOWED),
             "dx" => Some(crate::step_cmd::DX_ALLOWED),
             "out" => Some("a file to write"),
-            "<WHICH>" => Some("3, 4a or 4b"),
+            "<WHICH>" => Some("3, 4a, 4b or basin"),
             _ => None,
         })
 }
@@ -228,12 +229,16 @@ pub fn usage_line(e: &clap::Error) -> String {
         ErrorKind::ValueValidation | ErrorKind::InvalidValue => {
             let flag = first(ContextKind::InvalidArg);
             let flag = flag_of(&flag);
-            let value = echo(&first(ContextKind::InvalidValue));
+            let raw = first(ContextKind::InvalidValue);
+            let value = echo(&raw);
             let source = e.source();
-            match source.and_then(|s| s.downcast_ref::<ScanError>()) {
-                // The model's typed error of an axis, in flag syntax.
-                Some(scan) => crate::scan_cmd::scan_error_line(scan, &|_| flag.to_string()),
-                None => {
+            let scan = source.and_then(|s| s.downcast_ref::<ScanError>());
+            let basin = source.and_then(|s| s.downcast_ref::<BasinError>());
+            match (scan, basin) {
+                // The model's typed errors of an axis, in flag syntax.
+                (Some(scan), _) => crate::scan_cmd::scan_error_line(scan, &|_| flag.to_string()),
+                (None, Some(basin)) => crate::basin_cmd::basin_error_line(basin, &raw),
+                (None, None) => {
                     let why = match source {
                         Some(s) => s.to_string(),
                         None => {

@@ -3,6 +3,7 @@
 //! boundary. Each command lives in its own file.
 
 use crate::args::usage_line;
+use crate::basin_cmd::BasinArgs;
 use crate::figure::FigureArgs;
 use crate::fixed_points_cmd::FixedPointsArgs;
 use crate::pattern_cmd::PatternArgs;
@@ -30,7 +31,9 @@ enum Command {
     Pattern(PatternArgs),
     /// Scan α0 × k (× Es) for stable walking and running: one CSV/JSON row per cell.
     Scan(ScanArgs),
-    /// Draw one of the paper's figures (3, 4a, 4b) as SVG.
+    /// The basin of attraction: where each apex state of a grid goes within N steps.
+    Basin(BasinArgs),
+    /// Draw one of the paper's figures (3, 4a, 4b) or a basin as SVG.
     Figure(FigureArgs),
 }
 
@@ -88,6 +91,7 @@ fn execute(cmd: Command, out: &mut dyn std::io::Write) -> Result<(), Failure> {
         Command::Step(args) => crate::step_cmd::run(&args)?,
         Command::Pattern(args) => crate::pattern_cmd::run(&args)?,
         Command::Scan(args) => return crate::scan_cmd::run(&args, out),
+        Command::Basin(args) => return crate::basin_cmd::run(&args, out),
         Command::Figure(args) => crate::figure::run(&args)?,
     };
     out.write_all(text.as_bytes())?;

@@ -1,15 +1,20 @@
-//! `bslip figure 3|4a|4b --out FILE.svg`: the paper's figures, drawn by
-//! `bslip::plot` into plotters' SVG backend.
+//! `bslip figure 3|4a|4b|basin --out FILE.svg`: the paper's figures and a
+//! basin of attraction, drawn by `bslip::plot` into plotters' SVG backend.
 
 use crate::args::BodyArgs;
+use crate::basin_cmd::BasinGridArgs;
 use crate::cli::Failure;
 use crate::fixed_points_cmd::symmetry;
 use crate::pattern_cmd::most_stable;
 use crate::scan_cmd::{axis, scan};
+use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::{Gait, GaitChoice};
-use bslip::model::plant::params::ParamName;
-use bslip::model::studies::presets::FIGURE_3;
+use bslip::model::maps::search::find_walking;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{Compact, ParamName};
+use bslip::model::studies::presets::{A, FIGURE_3};
 use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
+use bslip::plot::basin::{draw_basin, BasinView};
 use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
 use clap::{Args, ValueEnum};
 use plotters::prelude::*;
@@ -31,24 +36,27 @@ pub enum Which {
     /// The α0 × k slice at 816 J, by class, with A, B, C marked.
     #[value(name = "4b")]
     Fig4b,
+    /// The basin of attraction of walking at one parameter set (preset A by default).
+    #[value(name = "basin")]
+    Basin,
 }
 
 /// Arguments of `bslip figure`.
 #[derive(Args, Debug, Clone)]
 pub struct FigureArgs {
-    /// Which figure: 3, 4a or 4b.
+    /// Which figure: 3, 4a, 4b or basin.
     #[arg(value_enum)]
     pub which: Which,
     /// The SVG file to write.
     #[arg(long, value_name = "FILE.svg")]
     pub out: PathBuf,
-    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 55:85:0.5].
+    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 55:85:0.5]; basin: one value [default: A's 69].
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = axis(ParamName::Alpha0))]
     pub alpha: Option<Axis>,
-    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:60000:1000].
+    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:60000:1000]; basin: one value [default: A's 14000].
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = axis(ParamName::Stiffness))]
     pub k: Option<Axis>,
-    /// Es of the slice (4b) [default: 816].
+    /// Es of the slice (4b) and of the basin [default: 816].
     #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = axis(ParamName::Energy))]
     pub energy: Option<Axis>,
     /// Es of the walking slices of 4a.
@@ -62,6 +70,8 @@ pub struct FigureArgs {
     pub size: Option<(u32, u32)>,
     #[command(flatten)]
     pub body: BodyArgs,
+    #[command(flatten)]
+    pub basin: BasinGridArgs,
 }
 
 fn size(s: &str) -> Result<(u32, u32), String> {
@@ -84,6 +94,7 @@ pub fn run(args: &FigureArgs) -> Result<String, Failure> {
         Which::Fig3 => ((1200, 900), figure3),
         Which::Fig4a => ((1500, 1000), figure4a),
         Which::Fig4b => ((900, 700), figure4b),
+        Which::Basin => ((1100, 760), figure_basin),
     };
     let dims = args.size.unwrap_or(default_size);
     let text = svg(args, dims)?;
@@ -141,15 +152,33 @@ fn run_scan(grid: &ScanGrid, gait: GaitChoice) -> Vec<Cell> {
     )
 }
 
-fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
-    let energy = args.energy.unwrap_or(Axis::single(FIGURE_3[0].energy));
-    if energy.len() != 1 {
+/// The one value of the axis of `name` given as `given`, or `default`; an
+/// axis of more than one value is a usage error (`what`: why one).
+fn one_value(
+    given: Option<Axis>,
+    name: ParamName,
+    what: &str,
+    default: f64,
+) -> Result<f64, Failure> {
+    let axis = given.unwrap_or(Axis::single(default));
+    if axis.len() != 1 {
         return Err(Failure::Usage(format!(
-            "invalid --energy {}: figure 4b is one slice; allowed is one value, {}",
-            crate::scan_cmd::axis_text(&energy),
-            ParamName::Energy.allowed()
+            "invalid --{} {}: {what}; allowed is one value, {}",
+            name.as_str(),
+            crate::scan_cmd::axis_text(&axis),
+            name.allowed()
         )));
     }
+    Ok(axis.from)
+}
+
+fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
+    let energy = Axis::single(one_value(
+        args.energy,
+        ParamName::Energy,
+        "figure 4b is one slice",
+        FIGURE_3[0].energy,
+    )?);
     let g = grid(
         args,
         args.alpha.unwrap_or(Axis {
@@ -227,6 +256,46 @@ fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     {
         let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
         draw_energy_domains(&root, &refs, &speeds, 4).map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(out)
+}
+
+/// The basin of walking at `--alpha`, `--k`, `--energy` (each one value;
+/// preset A's where not given) over `--dx` × `--y` (by default the region
+/// of apex states, 101 × 101), with every fixed point of `find_walking`.
+fn figure_basin(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
+    let one = "a basin is at one parameter set";
+    let alpha = one_value(args.alpha, ParamName::Alpha0, one, A.alpha_deg)?;
+    let k = one_value(args.k, ParamName::Stiffness, one, A.stiffness)?;
+    let energy = one_value(args.energy, ParamName::Energy, one, A.energy)?;
+    let p = args.body.params(alpha, k, energy)?;
+    let (grid, settings) = crate::basin_cmd::request(&p, Gait::Walking, &args.basin)?;
+    let basin = crate::basin_cmd::compute(&p, &grid, &settings, std::io::stderr().is_terminal());
+    let fixed_points =
+        find_walking(&p, &SolverConfig::default(), &SearchConfig::default()).fixed_points;
+    let name = FIGURE_3
+        .iter()
+        .find(|ex| (ex.alpha_deg, ex.stiffness, ex.energy) == (alpha, k, energy))
+        .map(|ex| format!("{}: ", ex.name))
+        .unwrap_or_default();
+    let title = format!(
+        "basin of attraction, {name}α0 = {}°, k = {} kN/m, Es = {} J (radius {} l0)",
+        Compact(alpha),
+        Compact(k / 1000.0),
+        Compact(energy),
+        Compact(settings.radius)
+    );
+    let view = BasinView {
+        basin: &basin,
+        fixed_points: &fixed_points,
+        steps: settings.steps,
+        title: &title,
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
+        draw_basin(&root, &view).map_err(draw_err)?;
         root.present().map_err(draw_err)?;
     }
     Ok(out)

@@ -68,6 +68,7 @@ fn gait_flags_list_the_models_gait_names() {
         ("step", "walking, running"),
         ("pattern", "walking, running"),
         ("scan", "walking, running, both"),
+        ("basin", "walking, running"),
     ] {
         let help = stdout_of(&[command, "--help"]);
         assert!(
@@ -154,6 +155,7 @@ fn parameters_that_used_to_hang_or_print_nan_are_quick_usage_errors() {
             &["step", "--dx", "0", "--y", "0.97"],
             &["pattern"],
             &["scan"],
+            &["basin"],
         ] {
             let args = set(&[command, &point[..]].concat(), body);
             assert_usage_error(&bslip_within(&args, QUICK), &args, needles);
@@ -301,7 +303,7 @@ fn a_negative_number_in_exponent_form_reaches_every_numeric_flag() {
     // answers, naming the flag; --dx accepts it.
     let body = ["--mass", "--leg-length", "--gravity"];
     let point = at(&[], &A, &[]);
-    let commands: [(Vec<&str>, Vec<&str>); 5] = [
+    let commands: [(Vec<&str>, Vec<&str>); 6] = [
         (
             [&["fixed-points"][..], &point].concat(),
             [&["--alpha", "--k", "--energy"][..], &body].concat(),
@@ -317,6 +319,15 @@ fn a_negative_number_in_exponent_form_reaches_every_numeric_flag() {
         (
             [&["scan"][..], &point].concat(),
             [&["--alpha", "--k", "--energy"][..], &body].concat(),
+        ),
+        (
+            // (--dx -1.5e-9 is a valid axis: one value.)
+            [&["basin"][..], &point].concat(),
+            [
+                &["--alpha", "--k", "--energy", "--y", "--steps", "--radius"][..],
+                &body,
+            ]
+            .concat(),
         ),
         (
             vec!["figure", "4b", "--out", "never-written.svg"],
@@ -347,6 +358,11 @@ fn a_negative_number_in_exponent_form_reaches_every_numeric_flag() {
     }
     let args = set(
         &[&["step", "--y", "0.97"][..], &point].concat(),
+        &["--dx", "-1.5e-9"],
+    );
+    assert!(bslip(&args).status.success());
+    let args = set(
+        &[&["basin", "--y", "0.97", "--steps", "1"][..], &point].concat(),
         &["--dx", "-1.5e-9"],
     );
     assert!(bslip(&args).status.success());

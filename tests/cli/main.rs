@@ -1,10 +1,12 @@
 //! The real `bslip` binary: commands, output shapes, errors and exit codes
-//! (`output`: what the commands print; `errors`: the one-line usage errors).
+//! (`output`: what the commands print; `errors`: the one-line usage errors;
+//! `basin`: the basin command and its figure).
 //! Here: running the binary, arguments from `model::studies::presets`, and
 //! the usage-error assertions.
 
 #![cfg(not(target_arch = "wasm32"))]
 
+mod basin;
 mod errors;
 mod output;
 

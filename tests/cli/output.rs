@@ -22,6 +22,7 @@ fn fixed_points_json_has_the_documented_shape() {
         "dx",
         "y",
         "eigenvalues",
+        "eigenvectors",
         "max_abs_eigenvalue",
         "stable",
         "speed",
@@ -31,6 +32,7 @@ fn fixed_points_json_has_the_documented_shape() {
         "peaks",
         "symmetric",
         "recovery_percent",
+        "stability",
     ] {
         assert!(f.get(key).is_some(), "missing {key}");
     }
@@ -47,6 +49,53 @@ fn fixed_points_json_has_the_documented_shape() {
     // speed = step length / step time
     let speed = f["step_length"].as_f64().unwrap() / f["step_time"].as_f64().unwrap();
     assert!((speed - f["speed"].as_f64().unwrap()).abs() < 1e-12);
+}
+
+#[test]
+fn fixed_points_say_their_stability_in_words() {
+    // Text: the words under each fixed point; JSON: the same words and
+    // numbers (`model::studies::stability::describe`) per fixed point.
+    let text = stdout_of(&at(&["fixed-points"], &A, &[]));
+    let lines: Vec<&str> = text.lines().collect();
+    let under = |n: &str| {
+        let i = lines.iter().position(|l| l.starts_with(n)).unwrap();
+        lines[i + 1]
+    };
+    assert_eq!(
+        under("#1 walking STABLE"),
+        "   a disturbance shrinks to half in 31.2 steps and turns 35° per step"
+    );
+    assert_eq!(
+        under("#2 walking unstable"),
+        "   unstable: a 1 mm error grows ×1.43 per step"
+    );
+    let v = json_of(&at(&["fixed-points"], &A, &["--json"]));
+    for (i, f) in v["fixed_points"].as_array().unwrap().iter().enumerate() {
+        let s = &f["stability"];
+        assert_eq!(
+            format!("   {}", s["sentence"].as_str().unwrap()),
+            under(&format!("#{} ", i + 1))
+        );
+        let lambda = f["max_abs_eigenvalue"].as_f64().unwrap();
+        assert_eq!(s["factor"].as_f64(), Some(lambda));
+        match (s["halving_steps"].as_f64(), s["doubling_steps"].as_f64()) {
+            (Some(h), None) => assert!((lambda.powf(h) - 0.5).abs() < 1e-9, "{s}"),
+            (None, Some(d)) => assert!((lambda.powf(d) - 2.0).abs() < 1e-9, "{s}"),
+            other => panic!("{other:?}"),
+        }
+        // A complex pair turns by arg λ per step; A's unstable point has a real pair.
+        let eig = &f["eigenvalues"][0];
+        let arg = eig[1]
+            .as_f64()
+            .unwrap()
+            .atan2(eig[0].as_f64().unwrap())
+            .abs();
+        match s["turn_deg"].as_f64() {
+            Some(t) => assert!((t - arg.to_degrees()).abs() < 1e-9 && i == 0, "{s}"),
+            None => assert!(eig[1] == 0.0 && i == 1, "{s}"),
+        }
+        assert_eq!(f["eigenvectors"].as_array().unwrap().len(), 2);
+    }
 }
 
 #[test]
@@ -207,6 +256,8 @@ fn zero_is_printed_without_a_sign() {
         vec![
             "scan", "--energy", "816", "--alpha", "68:70:1", "--k", "14000",
         ],
+        at(&["basin"], &C, &["--steps", "2"]),
+        at(&["basin"], &C, &["--steps", "2", "--csv"]),
     ];
     for args in outputs {
         let text = stdout_of(&args);

@@ -239,10 +239,7 @@ fn csv_json_and_summary_describe_the_same_cells() {
     // The summary: the attractor with its words, then the counts of the CSV.
     let text = stdout_of(&c_basin(&[]));
     let words = attractors[0]["stability"]["sentence"].as_str().unwrap();
-    assert!(
-        text.contains(&format!("target 0: walking STABLE")),
-        "{text}"
-    );
+    assert!(text.contains("target 0: walking STABLE"), "{text}");
     assert!(text.contains(&format!("\n   {words}\n")), "{text}");
     let mut counts: BTreeMap<String, usize> = BTreeMap::new();
     for r in &rows {

@@ -36,7 +36,7 @@ const SEGMENT_PX: f64 = 28.0;
 const SEGMENT_MAX_PX: f64 = 90.0;
 
 /// Pixels from a fixed point to the start of its one-step arc.
-const ARC_PX: f64 = 30.0;
+const ARC_PX: f64 = 36.0;
 
 /// The colour of attractor `i` (cells that arrive there at once).
 pub fn attractor_color(i: usize) -> RGBColor {
@@ -184,27 +184,37 @@ fn draw_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, view: &BasinView)
         (px.end - px.start) as f64 / (x1 - x0),
         -((py.end - py.start) as f64) / (y1 - y0),
     );
-    for (k, fp) in view.fixed_points.iter().enumerate() {
-        let at = (fp.dx.unwrap_or(0.0), fp.y);
-        if !(x0..=x1).contains(&at.0) || !(y0..=y1).contains(&at.1) {
-            continue;
-        }
-        for element in eigen_directions(fp, scale) {
-            chart.draw_series(std::iter::once(EmptyElement::at(at) + element))?;
-        }
-        let fill = if fp.stable { BLACK } else { WHITE };
-        let words = describe(fp);
-        let turn = words
+    // The fixed points in the plot: labels first, then the eigen-directions
+    // over them, then the markers on top.
+    let shown: Vec<(usize, &FixedPoint, (f64, f64))> = view
+        .fixed_points
+        .iter()
+        .enumerate()
+        .map(|(k, fp)| (k, fp, (fp.dx.unwrap_or(0.0), fp.y)))
+        .filter(|(_, _, at)| (x0..=x1).contains(&at.0) && (y0..=y1).contains(&at.1))
+        .collect();
+    for &(k, fp, at) in &shown {
+        let turn = describe(fp)
             .turn_deg
             .map(|t| format!(", turns {t:.0}°/step"))
             .unwrap_or_default();
         let label = format!("#{} |λ|max {:.3}{turn}", k + 1, fp.max_abs_eigenvalue);
         let width = (6.6 * label.chars().count() as f64) as i32 + 6;
-        let marker = EmptyElement::at(at)
-            + Circle::new((0, 0), 6, fill.filled())
-            + Circle::new((0, 0), 6, BLACK.stroke_width(2))
+        let tag = EmptyElement::at(at)
             + Rectangle::new([(8, -22), (8 + width, -5)], WHITE.mix(0.75).filled())
             + Text::new(label, (11, -20), (FONT, 13).into_font().color(&BLACK));
+        chart.draw_series(std::iter::once(tag))?;
+    }
+    for &(_, fp, at) in &shown {
+        for element in eigen_directions(fp, scale) {
+            chart.draw_series(std::iter::once(EmptyElement::at(at) + element))?;
+        }
+    }
+    for &(_, fp, at) in &shown {
+        let fill = if fp.stable { BLACK } else { WHITE };
+        let marker = EmptyElement::at(at)
+            + Circle::new((0, 0), 6, fill.filled())
+            + Circle::new((0, 0), 6, BLACK.stroke_width(2));
         chart.draw_series(std::iter::once(marker))?;
     }
     Ok(())
@@ -232,8 +242,9 @@ fn pixel(v: (f64, f64)) -> (i32, i32) {
 /// eigenvector, |λ| · [`SEGMENT_PX`] to each side (at most
 /// [`SEGMENT_MAX_PX`]); a complex pair λ = r e^{iθ}
 /// with eigenvector a + ib as the path of one step of the linearised map
-/// from a disturbance along a, r^t (cos tθ · a − sin tθ · b) for t from 0
-/// to 1, with an arrowhead, and the ellipse it turns on, dotted. Red where
+/// from a disturbance cos φ0 · a − sin φ0 · b on the ellipse it turns on
+/// (dotted): r^t (cos(φ0 + tθ) · a − sin(φ0 + tθ) · b) for t from 0 to 1,
+/// with an arrowhead. Red where
 /// |λ| > 1.
 fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
     let on_screen =
@@ -249,18 +260,16 @@ fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
         let a = on_screen(v, |c| c.re);
         let b = on_screen(v, |c| c.im);
         let (r, theta) = (lead.abs(), lead.im.atan2(lead.re));
-        let point = |t: f64, c: f64| {
-            let (cos, sin) = ((t * theta).cos(), (t * theta).sin());
-            let s = c * r.powf(t);
-            (s * (cos * a.0 - sin * b.0), s * (cos * a.1 - sin * b.1))
+        // The disturbance cos φ · a − sin φ · b; one step takes φ to φ + θ
+        // and shrinks (or grows) it by r.
+        let ellipse = |phi: f64| {
+            let (cos, sin) = (phi.cos(), phi.sin());
+            (cos * a.0 - sin * b.0, cos * a.1 - sin * b.1)
         };
-        let reach = (0..72)
-            .map(|k| {
-                let phi = k as f64 * std::f64::consts::PI / 36.0;
-                let (x, y) = (
-                    phi.cos() * a.0 - phi.sin() * b.0,
-                    phi.cos() * a.1 - phi.sin() * b.1,
-                );
+        let angles = |n: usize| (0..n).map(move |k| k as f64 * std::f64::consts::TAU / n as f64);
+        let reach = angles(72)
+            .map(|phi| {
+                let (x, y) = ellipse(phi);
                 x.hypot(y)
             })
             .fold(0.0, f64::max);
@@ -268,25 +277,32 @@ fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
             return out;
         }
         let c = ARC_PX / reach;
-        let ring: Vec<(i32, i32)> = (0..=72)
-            .filter(|k| k % 2 == 0)
-            .map(|k| {
-                let phi = k as f64 * std::f64::consts::PI / 36.0;
-                pixel((
-                    c * (phi.cos() * a.0 - phi.sin() * b.0),
-                    c * (phi.cos() * a.1 - phi.sin() * b.1),
-                ))
+        let point = |phi0: f64, t: f64| {
+            let (x, y) = ellipse(phi0 + t * theta);
+            (c * r.powf(t) * x, c * r.powf(t) * y)
+        };
+        // Start where the arc's middle lies lowest and leftmost on the
+        // screen, away from the label (above right).
+        let phi0 = angles(8)
+            .max_by(|p, q| {
+                let score = |phi: f64| {
+                    let (x, y) = point(phi, 0.5);
+                    y - x
+                };
+                score(*p).total_cmp(&score(*q))
             })
-            .collect();
+            .unwrap_or(0.0);
+        let ring: Vec<(i32, i32)> = angles(36).map(|phi| pixel(point(phi, 0.0))).collect();
         for pair in ring.chunks(2) {
             out.push(PathElement::new(
                 pair.to_vec(),
                 BLACK.mix(0.45).stroke_width(1),
             ));
         }
-        let arc: Vec<(i32, i32)> = (0..=24).map(|k| pixel(point(k as f64 / 24.0, c))).collect();
-        let end = point(1.0, c);
-        let before = point(0.9, c);
+        let arc: Vec<(i32, i32)> = (0..=24)
+            .map(|k| pixel(point(phi0, k as f64 / 24.0)))
+            .collect();
+        let (end, before) = (point(phi0, 1.0), point(phi0, 0.9));
         let (dx, dy) = (end.0 - before.0, end.1 - before.1);
         let len = dx.hypot(dy).max(1e-9);
         let (ux, uy) = (dx / len, dy / len);

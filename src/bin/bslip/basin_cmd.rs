@@ -82,18 +82,10 @@ pub fn coordinate(coordinate: &'static str) -> impl Fn(&str) -> Result<Axis, Bas
             coordinate,
             problem,
         };
-        let num = |s: &str| {
-            s.trim()
-                .parse::<f64>()
-                .map_err(|_| err(AxisProblem::Syntax))
-        };
-        let axis = match text.split(':').collect::<Vec<_>>().as_slice() {
-            [v] => Axis::single(num(v)?),
-            [from, to, step] => Axis {
-                from: num(from)?,
-                to: num(to)?,
-                step: num(step)?,
-            },
+        let numbers: Result<Vec<f64>, _> = text.split(':').map(|s| s.trim().parse()).collect();
+        let axis = match numbers.map_err(|_| err(AxisProblem::Syntax))?[..] {
+            [v] => Axis::single(v),
+            [from, to, step] => Axis { from, to, step },
             _ => return Err(err(AxisProblem::Syntax)),
         };
         if let Some(problem) = axis.shape_problem() {

@@ -160,7 +160,7 @@ pub fn request(
     let default = BasinGrid::default_for(p, gait, DEFAULT_VALUES);
     let (dx, y) = (args.dx.unwrap_or(default.dx), args.y.unwrap_or(default.y));
     let grid = BasinGrid::new(gait, dx, y).map_err(|e| {
-        Failure::Usage(match e {
+        Failure::Usage(match e.clone() {
             BasinError::TooManyCells { cells } => {
                 let flag = |name: &str, given: Option<Axis>, a: &Axis| match given {
                     Some(g) => format!("--{name} {} ({} values)", axis_text(&g), a.len()),
@@ -171,6 +171,10 @@ pub fn request(
                     flag("dx", args.dx, &dx),
                     flag("y", args.y, &y)
                 )
+            }
+            BasinError::Axis { coordinate, .. } => {
+                let axis = if coordinate == "dx" { &dx } else { &y };
+                basin_error_line(&e, &axis_text(axis))
             }
             other => basin_error_line(&other, ""),
         })

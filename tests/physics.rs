@@ -202,3 +202,41 @@ fn failures_are_typed_and_never_the_input() {
     let err = walking_step(&steep, &cfg, WalkingApex { dx: 0.0, y: 0.9 }).unwrap_err();
     assert_eq!(err.code(), "invalid_apex", "{err}");
 }
+
+#[test]
+fn no_step_ends_with_a_leg_longer_than_its_rest_length() {
+    // A leg that reaches l0 in single support takes off (appendix b), even
+    // when it only just reaches it and shortens again within one integrator
+    // step: over the whole apex section of A, B and C, every completed step
+    // ends at an apex whose stance leg is no longer than l0, and the case
+    // that once slipped through (a leg 1.00004 m long at the apex) fails.
+    let cfg = SolverConfig::default();
+    for p in [common::a(), common::b(), common::c()] {
+        let (lo, reach) = (p.touchdown_height(), p.touchdown_offset());
+        let n = 61;
+        for i in 0..n {
+            for j in 0..n {
+                let dx = -reach + 2.0 * reach * i as f64 / (n - 1) as f64;
+                let y = lo + (p.leg_length() - lo) * j as f64 / (n - 1) as f64;
+                if let Ok(s) = walking_step(&p, &cfg, WalkingApex { dx, y }) {
+                    let foot = s.apex_event.contacts.foot(Leg::Right).unwrap();
+                    let l = leg_length(s.apex_event.state.pos, foot);
+                    assert!(l <= p.leg_length() + 1e-9, "from ({dx}, {y}): leg {l}");
+                }
+            }
+        }
+    }
+    let a = common::a();
+    let grazing = WalkingApex {
+        dx: 0.1361798208272,
+        y: 0.9780815407441,
+    };
+    assert!(
+        matches!(
+            walking_step(&a, &cfg, grazing),
+            Err(bslip::model::maps::failure::StepFailure::TookOff { .. })
+        ),
+        "{:?}",
+        walking_step(&a, &cfg, grazing)
+    );
+}

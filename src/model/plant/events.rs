@@ -146,6 +146,14 @@ pub enum Direction {
 }
 
 impl Direction {
+    /// True when `g` lies strictly on the side a guard has before its event.
+    #[inline]
+    pub fn is_before(self, g: f64) -> bool {
+        match self {
+            Direction::Falling => g > 0.0,
+            Direction::Rising => g < 0.0,
+        }
+    }
     /// Sign a guard has just after its event.
     pub fn after(self) -> f64 {
         match self {
@@ -179,6 +187,21 @@ pub fn guard(event: EventKind, p: &Params, contacts: &Contacts, s: &Vec4) -> f64
         EventKind::Apex => s[3],
         EventKind::TurnBack => s[2],
         EventKind::Ground => s[1],
+    }
+}
+
+/// The time derivative of the guard of `event` at state `s` moving with
+/// `f = ṡ` (∇g · f): what tells a guard that turns back inside a step.
+#[inline]
+pub fn guard_rate(event: EventKind, contacts: &Contacts, s: &Vec4, f: &Vec4) -> f64 {
+    match event {
+        EventKind::Touchdown(_) | EventKind::Ground => f[1],
+        EventKind::Takeoff(leg) => match contacts.foot(leg) {
+            Some(foot) => 2.0 * ((s[0] - foot) * f[0] + s[1] * f[1]),
+            None => f64::NAN,
+        },
+        EventKind::Apex => f[3],
+        EventKind::TurnBack => f[2],
     }
 }
 
@@ -297,6 +320,29 @@ mod tests {
                 let changed = guard(e, &p, &c, &t) != guard(e, &p, &c, &s);
                 assert_eq!(changed, reads[i], "{e:?} component {i}");
             }
+        }
+    }
+
+    #[test]
+    fn a_guards_rate_is_its_derivative_along_the_motion() {
+        let p = Params::paper(69.0, 14_000.0, 816.0).unwrap();
+        let c = Contacts {
+            feet: [Some(-0.3), Some(0.3)],
+            flight_lander: Leg::Left,
+        };
+        let s = [0.1, 0.9, 1.0, -0.1];
+        let f = [1.0, -0.1, 0.4, 2.5];
+        let h = 1e-7;
+        let moved = [
+            s[0] + h * f[0],
+            s[1] + h * f[1],
+            s[2] + h * f[2],
+            s[3] + h * f[3],
+        ];
+        for e in EventKind::ALL {
+            let fd = (guard(e, &p, &c, &moved) - guard(e, &p, &c, &s)) / h;
+            let r = guard_rate(e, &c, &s, &f);
+            assert!((fd - r).abs() < 1e-5, "{e:?}: {fd} vs {r}");
         }
     }
 

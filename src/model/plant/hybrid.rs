@@ -11,7 +11,7 @@
 
 use super::dynamics::{derivative, State};
 use super::events::{
-    apply, guard, guard_reads, transition, Contacts, Direction, EventKind, Phase, Reset,
+    apply, guard, guard_rate, guard_reads, transition, Contacts, Direction, EventKind, Phase, Reset,
 };
 use super::integrator::{Dense, IntegratorError, Method, Span, Stepper, Tolerances, Vec4};
 use super::params::Params;
@@ -286,59 +286,205 @@ impl Hybrid {
     }
 
     /// The earliest crossing of an armed guard inside `span`: its time, kind
-    /// and state. Sign changes are screened on the end points and a cubic
-    /// Hermite midpoint; only a step that shows one builds the continuous
-    /// extension and locates the crossing on it.
+    /// and state.
+    ///
+    /// The screen is cheap: a guard is suspect when it changes sign between
+    /// the step's ends and a cubic Hermite midpoint of the state, or when
+    /// the cubic through its values and rates (∇g · f) at the ends turns
+    /// back inside the step and comes close to zero — a guard that dips
+    /// through zero and recovers within one step, as a leg that just
+    /// reaches its rest length before the apex. Only a step with a suspect
+    /// builds the continuous extension; on it each suspect's sign change is
+    /// bracketed at the midpoint (or, for a turning guard, at its extremum)
+    /// and located by [`locate`].
     fn first_crossing<F: Fn(&Vec4) -> Vec4>(
         &self,
         span: &Span,
         rhs: &F,
     ) -> Option<(f64, EventKind, Vec4)> {
         let tm = span.t0 + 0.5 * span.h;
-        self.crossing(span, &span.hermite(tm), None)?;
-        let dense = span.dense(rhs);
-        let (te, kind) = self.crossing(span, &dense.eval(tm), Some(&dense))?;
-        Some((te, kind, dense.eval(te)))
-    }
-
-    /// The earliest crossing given the state `ym` at the step's midpoint.
-    /// With `dense`, crossings are located on it; without, the first bracket
-    /// found is returned (its start time), for screening.
-    fn crossing(&self, span: &Span, ym: &Vec4, dense: Option<&Dense>) -> Option<(f64, EventKind)> {
-        let tm = span.t0 + 0.5 * span.h;
-        let mut best: Option<(f64, EventKind)> = None;
+        let ym = span.hermite(tm);
+        let mut suspects = [Suspect::No; N_EVENTS];
+        let mut any = false;
         for e in EventKind::ALL {
             if !self.armed[e.index()] {
                 continue;
             }
             let dir = e.direction();
             let g0 = self.guards[e.index()];
-            let gm = guard(e, &self.params, &self.contacts, ym);
-            // The midpoint catches a guard that dips and recovers within a step.
-            let bracket = if dir.crossed(g0, gm) {
-                Some((span.t0, g0, tm, gm))
+            let gm = guard(e, &self.params, &self.contacts, &ym);
+            let g1 = guard(e, &self.params, &self.contacts, &span.y1);
+            let suspect = if dir.crossed(g0, gm) || dir.crossed(gm, g1) {
+                Suspect::Crosses
+            } else if dir.is_before(g0) && dir.is_before(g1) {
+                let r0 = guard_rate(e, &self.contacts, &span.y0, &span.f0);
+                let r1 = guard_rate(e, &self.contacts, &span.y1, &span.f1);
+                match turning_point(dir, g0, r0, g1, r1, span.h) {
+                    Some(s) => Suspect::Turns(span.t0 + s * span.h),
+                    None => Suspect::No,
+                }
             } else {
-                let g1 = guard(e, &self.params, &self.contacts, &span.y1);
-                dir.crossed(gm, g1).then_some((tm, gm, span.t1(), g1))
+                Suspect::No
             };
-            let Some((a, ga, b, gb)) = bracket else {
-                continue;
-            };
-            let Some(dense) = dense else {
-                return Some((a, e));
-            };
-            if best.is_some_and(|(t, _)| t <= a) {
+            any |= suspect != Suspect::No;
+            suspects[e.index()] = suspect;
+        }
+        if !any {
+            return None;
+        }
+        let dense = span.dense(rhs);
+        let mut best: Option<(f64, EventKind)> = None;
+        for e in EventKind::ALL {
+            let suspect = suspects[e.index()];
+            if suspect == Suspect::No {
                 continue;
             }
+            let dir = e.direction();
             let reads = guard_reads(e);
             let g = |t: f64| guard(e, &self.params, &self.contacts, &dense.eval_only(t, reads));
-            let te = locate(&g, dir, (a, ga), (b, gb), self.cfg.event_tol);
+            let Some((a, b)) = self.first_bracket(span, dir, &g, self.guards[e.index()], suspect)
+            else {
+                continue;
+            };
+            if best.is_some_and(|(t, _)| t <= a.0) {
+                continue;
+            }
+            let te = locate(&g, dir, a, b, self.cfg.event_tol);
             if best.is_none_or(|(t, _)| te < t) {
                 best = Some((te, e));
             }
         }
-        best
+        let (te, kind) = best?;
+        Some((te, kind, dense.eval(te)))
     }
+
+    /// The first bracket `((a, g(a)), (b, g(b)))` of a sign change of `g` in
+    /// direction `dir` inside the step, `g0` its value at the start: on the
+    /// continuous extension at the step's midpoint and end, and for a
+    /// turning guard from its extremum (golden-section search around the
+    /// cubic's estimate).
+    #[allow(clippy::type_complexity)]
+    fn first_bracket<G: Fn(f64) -> f64>(
+        &self,
+        span: &Span,
+        dir: Direction,
+        g: &G,
+        g0: f64,
+        suspect: Suspect,
+    ) -> Option<((f64, f64), (f64, f64))> {
+        let (tm, t1) = (span.t0 + 0.5 * span.h, span.t1());
+        let (gm, g1) = (g(tm), g(t1));
+        if dir.crossed(g0, gm) {
+            return Some(((span.t0, g0), (tm, gm)));
+        }
+        if dir.crossed(gm, g1) {
+            return Some(((tm, gm), (t1, g1)));
+        }
+        let Suspect::Turns(tc) = suspect else {
+            return None;
+        };
+        // Towards the side after the event: a maximum of a rising guard, a
+        // minimum of a falling one.
+        let toward = |t: f64| match dir {
+            Direction::Rising => g(t),
+            Direction::Falling => -g(t),
+        };
+        let half = 0.25 * span.h;
+        let (lo, hi) = ((tc - half).max(span.t0), (tc + half).min(span.t1()));
+        let te = golden_max(&toward, lo, hi, 1e-4 * span.h);
+        let ge = g(te);
+        dir.crossed(g0, ge).then_some(((span.t0, g0), (te, ge)))
+    }
+}
+
+/// What the screen thinks of a guard in a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Suspect {
+    /// No sign change expected.
+    No,
+    /// A sign change between samples of the cubic Hermite state.
+    Crosses,
+    /// The guard turns back towards zero near this time.
+    Turns(f64),
+}
+
+/// Where (as a fraction of the step) the cubic with values `g0`, `g1` and
+/// rates `r0`, `r1` at the ends of a step of length `h` has an interior
+/// extremum on the side of zero the event lies on, or within half of the
+/// smaller end value of zero; `None` when it has none.
+fn turning_point(dir: Direction, g0: f64, r0: f64, g1: f64, r1: f64, h: f64) -> Option<f64> {
+    if !(r0.is_finite() && r1.is_finite()) {
+        return None;
+    }
+    // The Hermite basis bounds the cubic: it stays within (4/27) h (|r0| +
+    // |r1|) of the ends' convex combination, so a guard farther than that
+    // from zero at both ends cannot come near it (most steps end here).
+    let near = 0.5 * g0.abs().min(g1.abs());
+    if near >= 4.0 / 27.0 * h * (r0.abs() + r1.abs()) {
+        return None;
+    }
+    // p(s) = a s³ + b s² + c s + d on [0, 1], p(0) = g0, p(1) = g1,
+    // p'(0) = h r0, p'(1) = h r1.
+    let (c, d) = (h * r0, g0);
+    let a = 2.0 * (g0 - g1) + h * (r0 + r1);
+    let b = 3.0 * (g1 - g0) - h * (2.0 * r0 + r1);
+    let p = |s: f64| ((a * s + b) * s + c) * s + d;
+    // p'(s) = 3a s² + 2b s + c = 0.
+    let mut roots = [f64::NAN; 2];
+    if a.abs() < 1e-300 {
+        if b != 0.0 {
+            roots[0] = -c / (2.0 * b);
+        }
+    } else {
+        let disc = b * b - 3.0 * a * c;
+        if disc >= 0.0 {
+            let q = disc.sqrt();
+            roots = [(-b - q) / (3.0 * a), (-b + q) / (3.0 * a)];
+        }
+    }
+    roots
+        .into_iter()
+        .filter(|s| *s > 0.0 && *s < 1.0)
+        .find(|&s| {
+            let v = p(s);
+            match dir {
+                Direction::Rising => v > -near,
+                Direction::Falling => v < near,
+            }
+        })
+}
+
+/// The maximum of `f` on `[a, b]` by golden-section search (to `tol`),
+/// assuming it is unimodal there; the better end if that is higher.
+fn golden_max<F: Fn(f64) -> f64>(f: &F, mut a: f64, mut b: f64, tol: f64) -> f64 {
+    const R: f64 = 0.618_033_988_749_894_9;
+    let (ends_a, ends_b) = (a, b);
+    let mut x1 = b - R * (b - a);
+    let mut x2 = a + R * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..100 {
+        if b - a <= tol {
+            break;
+        }
+        if f1 < f2 {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + R * (b - a);
+            f2 = f(x2);
+        } else {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - R * (b - a);
+            f1 = f(x1);
+        }
+    }
+    let mid = if f1 > f2 { x1 } else { x2 };
+    [ends_a, ends_b, mid]
+        .into_iter()
+        .max_by(|x, y| f(*x).total_cmp(&f(*y)))
+        .unwrap_or(mid)
 }
 
 /// Finds where `g` crosses zero in direction `dir` inside `[a, b]`, given

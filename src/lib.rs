@@ -3,6 +3,7 @@
 
 pub mod model;
 pub mod plot;
+pub mod schedule;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -1,0 +1,291 @@
+//! The stance pattern of the paper's figure 3, one implementation for the
+//! CLI's SVG and the page's canvas: three panels — Fx and Fy; Δy with the
+//! inverted pendulum's Δy dashed; ΔEk,x and ΔEp — double supports shaded.
+//! A [`PatternStyle`] says what differs: colours (the page's themes), the
+//! size of fonts and lines (device pixels), and the x axis (time since
+//! touchdown, or % of stance). Its default is the CLI's figure.
+
+use super::{DrawResult, FONT};
+use crate::model::studies::analysis::StancePattern;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Horizontal GRF, forward kinetic energy.
+pub const COLOR_X: RGBColor = RGBColor(31, 119, 180);
+/// Vertical GRF, potential energy, COM height.
+pub const COLOR_Y: RGBColor = RGBColor(214, 39, 40);
+/// The inverted pendulum's Δy (dashed).
+pub const COLOR_PENDULUM: RGBColor = RGBColor(90, 90, 90);
+/// Double-support shading.
+pub const COLOR_DOUBLE_SUPPORT: RGBColor = RGBColor(225, 225, 225);
+
+/// Common axis ranges of several stance patterns, so that panels compare.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StanceAxes {
+    /// Longest stance (s): the time axis of every column.
+    pub time_max: f64,
+    /// GRF range (body weights).
+    pub force: (f64, f64),
+    /// Δy range (m).
+    pub dy: (f64, f64),
+    /// Energy-change range (J).
+    pub energy: (f64, f64),
+}
+
+impl StanceAxes {
+    /// Ranges that hold every pattern of `patterns`, with a margin.
+    pub fn fit(patterns: &[&StancePattern]) -> StanceAxes {
+        let range = |f: &dyn Fn(&StancePattern) -> Vec<f64>| {
+            let (lo, hi) = patterns
+                .iter()
+                .flat_map(|p| f(p))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                });
+            let pad = 0.08 * (hi - lo).max(1e-9);
+            (lo - pad, hi + pad)
+        };
+        StanceAxes {
+            time_max: patterns
+                .iter()
+                .map(|p| p.stance_time)
+                .fold(0.0, f64::max)
+                .max(1e-6),
+            force: range(&|p| p.fx.iter().chain(&p.fy).copied().collect()),
+            dy: range(&|p| p.dy.iter().chain(&p.pendulum_dy).copied().collect()),
+            energy: range(&|p| p.d_ek_x.iter().chain(&p.d_ep).copied().collect()),
+        }
+    }
+}
+
+/// The x axis of a stance pattern.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StanceX {
+    /// Seconds since touchdown, to the longest stance of the figure.
+    Time,
+    /// Per cent of the stance, 0 to 100.
+    Percent,
+}
+
+/// The colours of a stance pattern.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatternColors {
+    /// Background (the legend's, lightened).
+    pub background: RGBColor,
+    /// Text, axes; the zero line and the legend's border, lightened.
+    pub ink: RGBColor,
+    /// Fx.
+    pub fx: RGBColor,
+    /// Fy.
+    pub fy: RGBColor,
+    /// Δy.
+    pub dy: RGBColor,
+    /// The inverted pendulum's Δy.
+    pub pendulum: RGBColor,
+    /// ΔEk,x.
+    pub kinetic: RGBColor,
+    /// ΔEp.
+    pub potential: RGBColor,
+    /// Double-support shading.
+    pub double_support: RGBColor,
+    /// Grid lines (none when `None`).
+    pub grid: Option<RGBColor>,
+}
+
+/// How a stance pattern is drawn; [`PatternStyle::default`] is the CLI's
+/// `bslip figure 3`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatternStyle {
+    /// Colours.
+    pub colors: PatternColors,
+    /// Device pixels per pixel of the default: multiplies every font size,
+    /// margin, label area, line width and dash.
+    pub scale: f64,
+    /// The x axis.
+    pub x: StanceX,
+}
+
+impl Default for PatternStyle {
+    fn default() -> PatternStyle {
+        PatternStyle {
+            colors: PatternColors {
+                background: WHITE,
+                ink: BLACK,
+                fx: COLOR_X,
+                fy: COLOR_Y,
+                dy: COLOR_Y,
+                pendulum: COLOR_PENDULUM,
+                kinetic: COLOR_X,
+                potential: COLOR_Y,
+                double_support: COLOR_DOUBLE_SUPPORT,
+                grid: None,
+            },
+            scale: 1.0,
+            x: StanceX::Time,
+        }
+    }
+}
+
+impl PatternStyle {
+    /// `px` pixels, scaled, rounded to whole device pixels.
+    fn px(&self, px: f64) -> i32 {
+        (px * self.scale).round() as i32
+    }
+
+    /// A line `px` wide, scaled (at least one device pixel).
+    fn line(&self, px: f64) -> u32 {
+        (px * self.scale).round().max(1.0) as u32
+    }
+
+    /// The label font at `px` pixels, scaled, in ink.
+    pub fn font(&self, px: f64) -> TextStyle<'static> {
+        (FONT, px * self.scale).into_font().color(&self.colors.ink)
+    }
+}
+
+/// One series of a panel: legend label, values, colour, dashed.
+type Series<'a> = (&'a str, &'a [f64], RGBColor, bool);
+
+/// One column of figure 3: the stance pattern of one solution in three
+/// panels — Fx and Fy; Δy with the inverted pendulum's Δy dashed; ΔEk,x and
+/// ΔEp — over the time since touchdown (or % of stance), double supports
+/// shaded, under `title`.
+pub fn draw_stance_pattern<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    pattern: &StancePattern,
+    title: &str,
+    axes: &StanceAxes,
+    style: &PatternStyle,
+) -> DrawResult<DB> {
+    let c = &style.colors;
+    let area = area.titled(title, style.font(16.0))?;
+    let panels = area.split_evenly((3, 1));
+    let (xs, x_max, x_desc, ds): (&[f64], f64, &str, Vec<(f64, f64)>) = match style.x {
+        StanceX::Time => (
+            &pattern.time,
+            axes.time_max,
+            "time since touchdown (s)",
+            pattern
+                .double_support
+                .iter()
+                .map(|(a, b)| {
+                    (
+                        a / 100.0 * pattern.stance_time,
+                        b / 100.0 * pattern.stance_time,
+                    )
+                })
+                .collect(),
+        ),
+        StanceX::Percent => (
+            &pattern.percent,
+            100.0,
+            "stance (%)",
+            pattern.double_support.clone(),
+        ),
+    };
+    let x_end = match style.x {
+        StanceX::Time => pattern.stance_time,
+        StanceX::Percent => 100.0,
+    };
+    let specs: [(&str, (f64, f64), Vec<Series>); 3] = [
+        (
+            "GRF (bw)",
+            axes.force,
+            vec![
+                ("Fx", &pattern.fx, c.fx, false),
+                ("Fy", &pattern.fy, c.fy, false),
+            ],
+        ),
+        (
+            "Δy (m)",
+            axes.dy,
+            vec![
+                ("Δy", &pattern.dy, c.dy, false),
+                ("inverted pendulum", &pattern.pendulum_dy, c.pendulum, true),
+            ],
+        ),
+        (
+            "ΔE (J)",
+            axes.energy,
+            vec![
+                ("ΔEk,x", &pattern.d_ek_x, c.kinetic, false),
+                ("ΔEp", &pattern.d_ep, c.potential, false),
+            ],
+        ),
+    ];
+    let width = style.line(2.0);
+    for (panel, (desc, range, series)) in panels.iter().zip(specs) {
+        let mut chart = ChartBuilder::on(panel)
+            .margin(style.px(6.0))
+            .x_label_area_size(style.px(36.0))
+            .y_label_area_size(style.px(48.0))
+            .build_cartesian_2d(0.0..x_max, range.0..range.1)?;
+        let mut mesh = chart.configure_mesh();
+        match c.grid {
+            Some(g) => mesh.bold_line_style(g).light_line_style(g.mix(0.6)),
+            None => mesh.disable_mesh(),
+        };
+        mesh.x_desc(x_desc)
+            .y_desc(desc)
+            .x_labels(5)
+            .y_labels(5)
+            .label_style(style.font(11.0))
+            .axis_desc_style(style.font(12.0))
+            .axis_style(c.ink)
+            .draw()?;
+        chart.draw_series(ds.iter().map(|&(a, b)| {
+            Rectangle::new([(a, range.0), (b, range.1)], c.double_support.filled())
+        }))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (x_end, 0.0)],
+            c.ink.mix(0.3),
+        )))?;
+        for (label, values, color, dashed) in series {
+            let points = xs.iter().copied().zip(values.iter().copied());
+            let line = color.stroke_width(width);
+            let key = style.px(if dashed { 8.0 } else { 16.0 });
+            let drawn = if dashed {
+                chart.draw_series(DashedLineSeries::new(
+                    points,
+                    style.px(6.0) as u32,
+                    style.px(4.0) as u32,
+                    line,
+                ))?
+            } else {
+                chart.draw_series(LineSeries::new(points, line))?
+            };
+            drawn
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + key, y)], line));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .margin(style.px(10.0))
+            .legend_area_size(style.px(30.0))
+            .label_font(style.font(11.0))
+            .background_style(c.background.mix(0.8))
+            .border_style(c.ink.mix(0.3))
+            .draw()?;
+    }
+    Ok(())
+}
+
+/// The paper's figure 3: one column per (label, pattern), on common axes,
+/// in the default style.
+pub fn draw_stance_patterns<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    columns: &[(&str, &StancePattern)],
+) -> DrawResult<DB> {
+    let style = PatternStyle::default();
+    area.fill(&style.colors.background)?;
+    if columns.is_empty() {
+        return Ok(());
+    }
+    let patterns: Vec<&StancePattern> = columns.iter().map(|(_, p)| *p).collect();
+    let axes = StanceAxes::fit(&patterns);
+    for (cell, (label, pattern)) in area.split_evenly((1, columns.len())).iter().zip(columns) {
+        draw_stance_pattern(cell, pattern, label, &axes, &style)?;
+    }
+    Ok(())
+}

@@ -76,10 +76,11 @@ pub fn legend_classes<'a>(classes: impl IntoIterator<Item = &'a CellClass>) -> V
             other => other,
         };
         if class != CellClass::None && !out.contains(&class) {
-            out.push(class);
+            // In rank order, after any of equal rank (a few classes: no sort).
+            let at = out.partition_point(|c| legend_rank(c) <= legend_rank(&class));
+            out.insert(at, class);
         }
     }
-    out.sort_by_key(legend_rank);
     out
 }
 

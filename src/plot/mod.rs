@@ -31,3 +31,10 @@ pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>
 
 /// Font family of every label.
 const FONT: &str = "sans-serif";
+
+/// The labels' font (sans-serif) at `px` pixels. Named by its
+/// [`FontFamily`] variant, not parsed from its name: parsing lowercases the
+/// name, which would put Unicode case tables into the page's wasm.
+pub fn font(px: f64) -> FontDesc<'static> {
+    FontDesc::new(FontFamily::SansSerif, px, FontStyle::Normal)
+}

@@ -5,7 +5,7 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::{DrawResult, FONT};
+use super::{font, DrawResult};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -139,12 +139,51 @@ impl PatternStyle {
 
     /// The label font at `px` pixels, scaled, in ink.
     pub fn font(&self, px: f64) -> TextStyle<'static> {
-        (FONT, px * self.scale).into_font().color(&self.colors.ink)
+        font(px * self.scale).color(&self.colors.ink)
     }
 }
 
 /// One series of a panel: legend label, values, colour, dashed.
 type Series<'a> = (&'a str, &'a [f64], RGBColor, bool);
+
+/// The legend of a panel in its upper right corner, laid out as plotters'
+/// series labels: a box (background, border) holding each series' label
+/// after a stretch of its line (`keys`: label, line, length of the stretch).
+/// Drawn here rather than by plotters, whose series labels parse a default
+/// font name and so carry Unicode case tables into the page's wasm.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    keys: &[(&str, ShapeStyle, i32)],
+    style: &PatternStyle,
+) -> DrawResult<DB> {
+    let font = style.font(11.0);
+    let layout = |_| DrawingAreaErrorKind::LayoutError;
+    // Lines 1.25 font sizes apart, as plotters' multi-line text.
+    let line_y = |i: usize| (i as f64 * font.font.get_size() * 1.25).round() as i32;
+    let mut sizes = Vec::with_capacity(keys.len());
+    let (mut w, mut h) = (0, 0);
+    for (i, (label, _, _)) in keys.iter().enumerate() {
+        let (dx, dy) = font.font.box_size(label).map_err(layout)?;
+        (w, h) = (w.max(dx as i32), h.max(line_y(i) + dy as i32));
+        sizes.push(dy as i32);
+    }
+    let (margin, key_area, inset) = (style.px(10.0), style.px(30.0), style.px(5.0));
+    let (w, h) = (w + key_area + 2 * margin, h + 2 * margin);
+    let (x, y) = (area.dim_in_pixel().0 as i32 - w - inset, inset);
+    let corners = [(x, y), (x + w, y + h)];
+    let c = &style.colors;
+    area.draw(&Rectangle::new(corners, c.background.mix(0.8).filled()))?;
+    area.draw(&Rectangle::new(corners, c.ink.mix(0.3)))?;
+    let (tx, ty) = (x + key_area + margin, y + margin);
+    for (i, (label, _, _)) in keys.iter().enumerate() {
+        area.draw(&Text::new(*label, (tx, ty + line_y(i)), &font))?;
+    }
+    for (i, ((_, line, length), dy)) in keys.iter().zip(sizes).enumerate() {
+        let (kx, ky) = (x + margin, ty + line_y(i) + dy / 2);
+        area.draw(&PathElement::new(vec![(kx, ky), (kx + length, ky)], *line))?;
+    }
+    Ok(())
+}
 
 /// One column of figure 3: the stance pattern of one solution in three
 /// panels — Fx and Fy; Δy with the inverted pendulum's Δy dashed; ΔEk,x and
@@ -187,11 +226,11 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         StanceX::Time => pattern.stance_time,
         StanceX::Percent => 100.0,
     };
-    let specs: [(&str, (f64, f64), Vec<Series>); 3] = [
+    let specs: [(&str, (f64, f64), [Series; 2]); 3] = [
         (
             "GRF (bw)",
             axes.force,
-            vec![
+            [
                 ("Fx", &pattern.fx, c.fx, false),
                 ("Fy", &pattern.fy, c.fy, false),
             ],
@@ -199,7 +238,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         (
             "Δy (m)",
             axes.dy,
-            vec![
+            [
                 ("Δy", &pattern.dy, c.dy, false),
                 ("inverted pendulum", &pattern.pendulum_dy, c.pendulum, true),
             ],
@@ -207,7 +246,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         (
             "ΔE (J)",
             axes.energy,
-            vec![
+            [
                 ("ΔEk,x", &pattern.d_ek_x, c.kinetic, false),
                 ("ΔEp", &pattern.d_ep, c.potential, false),
             ],
@@ -240,33 +279,19 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             vec![(0.0, 0.0), (x_end, 0.0)],
             c.ink.mix(0.3),
         )))?;
+        let mut keys = Vec::new();
         for (label, values, color, dashed) in series {
             let points = xs.iter().copied().zip(values.iter().copied());
             let line = color.stroke_width(width);
-            let key = style.px(if dashed { 8.0 } else { 16.0 });
-            let drawn = if dashed {
-                chart.draw_series(DashedLineSeries::new(
-                    points,
-                    style.px(6.0) as u32,
-                    style.px(4.0) as u32,
-                    line,
-                ))?
+            if dashed {
+                let (dash, gap) = (style.px(6.0) as u32, style.px(4.0) as u32);
+                chart.draw_series(DashedLineSeries::new(points, dash, gap, line))?;
             } else {
-                chart.draw_series(LineSeries::new(points, line))?
-            };
-            drawn
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + key, y)], line));
+                chart.draw_series(LineSeries::new(points, line))?;
+            }
+            keys.push((label, line, style.px(if dashed { 8.0 } else { 16.0 })));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .margin(style.px(10.0))
-            .legend_area_size(style.px(30.0))
-            .label_font(style.font(11.0))
-            .background_style(c.background.mix(0.8))
-            .border_style(c.ink.mix(0.3))
-            .draw()?;
+        draw_legend(&chart.plotting_area().strip_coord_spec(), &keys, style)?;
     }
     Ok(())
 }

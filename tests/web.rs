@@ -3,68 +3,104 @@
 #![cfg(target_arch = "wasm32")]
 
 use bslip::model::maps::failure::StepFailure;
+use bslip::model::maps::gait::Gait;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::plant::params::ParamSpec;
-use bslip::web::app::{App, Origin, Receipt, Ui};
-use bslip::web::config::{self, GaitPref, StartMode};
+use bslip::model::studies::presets;
+use bslip::web::app::{App, Receipt};
+use bslip::web::choices::{Choice, Choices, Panels, StartMode};
+use bslip::web::config::{self, Units};
 use bslip::web::protocol::{self, Request};
+use bslip::web::run::{status_text, Origin};
 use bslip::web::text;
-use bslip::web::url::{self, ShareState};
+use bslip::web::url;
 use bslip::web::worker;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn ui_a() -> Ui {
-    Ui {
-        alpha: 69.0,
-        k_kn: 14.0,
-        energy: 816.0,
-        gait: GaitPref::Walking,
-        start: StartMode::FixedPoint,
-        apex_y: 0.97,
-        speed: 1.0,
-        push: 0.005,
+/// Preset A from its fixed point, paused (the page plays it; the tests
+/// say when).
+fn a() -> Choices {
+    Choices {
+        play: false,
+        ..Choices::default()
     }
 }
 
-#[wasm_bindgen_test]
-fn share_links_round_trip() {
-    let s = ShareState {
-        alpha: 73.2,
-        k: 14_500.0,
-        energy: 900.0,
-        gait: GaitPref::Running,
-        start: StartMode::Apex,
-        apex_y: 0.975,
-        speed: 0.5,
-        autoplay: true,
-        projector: true,
-    };
-    let q = url::query(&s, &[("embed", "1")]);
-    let pairs: Vec<(String, String)> = q
-        .split('&')
+/// The query pairs of `q` ("k=v&k=v").
+fn pairs(q: &str) -> Vec<(String, String)> {
+    q.split('&')
         .map(|kv| {
             let (k, v) = kv.split_once('=').unwrap();
             (k.to_string(), v.to_string())
         })
-        .collect();
-    let (u, notices) = url::parse(pairs);
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn share_links_round_trip() {
+    let c = Choices {
+        alpha_deg: 73.2,
+        stiffness: 14_500.0,
+        energy: 900.0,
+        gait: Gait::Running,
+        start: StartMode::Apex,
+        apex_y: 0.975,
+        speed: 0.5,
+        play: true,
+        projector: true,
+        ..Choices::default()
+    };
+    let q = url::query(&c, &[("embed", "1")]);
+    let (changes, notices) = url::parse(pairs(&q));
     assert!(notices.is_empty(), "{notices:?}");
-    assert_eq!(u.alpha, Some(73.2));
-    assert_eq!(u.k, Some(14_500.0));
-    assert_eq!(u.energy, Some(900.0));
-    assert_eq!(u.apex_y, Some(0.975));
-    assert_eq!(u.speed, Some(0.5));
-    assert_eq!(u.autoplay, Some(true));
-    assert_eq!(u.start, Some(StartMode::Apex));
-    assert_eq!(u.gait, Some(GaitPref::Running));
-    assert!(u.projector && u.embed);
+    // The link reproduces every choice it carries (k in N/m, not kN/m),
+    // and autoplay=1 plays the embedded page.
+    assert_eq!(
+        Choices::default().with(changes),
+        Choices { embed: true, ..c },
+        "{q}"
+    );
+    assert!(q.contains("k=14500") && q.contains("alpha=73.2"), "{q}");
+    // A paused page's link, and one from the fixed point, too (it carries
+    // no apex height: that of the page it opens is kept).
+    let paused = Choices {
+        play: false,
+        start: StartMode::FixedPoint,
+        apex_y: 0.97,
+        ..c
+    };
+    let q = url::query(&paused, &[]);
+    assert!(!pairs(&q).iter().any(|(k, _)| k == "y"), "{q}");
+    assert_eq!(Choices::default().with(url::parse(pairs(&q)).0), paused);
+}
+
+#[wasm_bindgen_test]
+fn a_preset_in_the_url_comes_first_and_an_embed_waits_for_play() {
+    // Explicit values override the preset wherever it stands.
+    let (changes, notices) = url::parse([("alpha", "71"), ("preset", "b"), ("embed", "1")]);
+    assert!(notices.is_empty(), "{notices:?}");
+    let c = Choices::default().with(changes);
+    assert_eq!(
+        (c.alpha_deg, c.stiffness, c.energy),
+        (71.0, 14_000.0, 816.0)
+    );
+    assert_eq!(c.gait, presets::B.gait);
+    assert!(c.embed && !c.play, "an embedded page waits for Play");
+    let (changes, _) = url::parse([("autoplay", "1"), ("embed", "1")]);
+    assert!(
+        Choices::default().with(changes).play,
+        "unless autoplay says so"
+    );
+    let (changes, _) = url::parse([("preset", "running")]);
+    let c = Choices::default().with(changes);
+    assert_eq!((c.gait, c.energy, c.play), (Gait::Running, 1785.0, true));
 }
 
 #[wasm_bindgen_test]
 fn hostile_and_out_of_range_queries_are_clamped_or_ignored() {
-    let (u, notices) = url::parse([
+    let (changes, notices) = url::parse([
         ("alpha", "120"),
         ("k", "<script>alert(1)</script>"),
         ("energy", "NaN"),
@@ -73,18 +109,60 @@ fn hostile_and_out_of_range_queries_are_clamped_or_ignored() {
         ("panels", "stage,<img src=x>,plots"),
         ("utm_source", "x"),
     ]);
-    assert_eq!(u.alpha, Some(89.0));
-    assert_eq!(u.k, None);
-    assert_eq!(u.energy, None);
-    assert_eq!(u.speed, Some(2.0));
-    assert_eq!(u.preset, None);
-    assert_eq!(u.panels, Some(vec!["stage", "plots"]));
+    assert_eq!(
+        changes,
+        [
+            Choice::Alpha(89.0),
+            Choice::Speed(2.0),
+            Choice::Panels(Panels::of(&["stage", "plots"])),
+        ]
+    );
+    let panels = Choices::default().with(changes).panels.unwrap();
+    assert!(panels.contains("stage") && panels.contains("plots") && !panels.contains("map"));
     assert_eq!(notices.len(), 6, "{notices:?}");
+    assert!(notices.contains(&"ignored preset: expected A, B, C or running".to_string()));
     // Notices never echo hostile text.
     assert!(notices.iter().all(|n| !n.contains('<')));
-    let (u, _) = url::parse([("k", "1e6"), ("y", "-3")]);
-    assert_eq!(u.k, Some(60_000.0));
-    assert_eq!(u.apex_y, Some(0.7));
+    let (changes, _) = url::parse([("k", "1e6"), ("y", "-3")]);
+    assert_eq!(changes, [Choice::Stiffness(60_000.0), Choice::ApexY(0.7)]);
+    let (changes, notices) = url::parse([("gait", "flying"), ("start", "nope")]);
+    assert!(changes.is_empty());
+    assert_eq!(
+        notices,
+        [
+            "ignored gait: expected walking or running",
+            "ignored start: expected fp or apex"
+        ]
+    );
+}
+
+#[wasm_bindgen_test]
+fn k_is_in_n_per_m_everywhere_but_on_its_slider() {
+    let k = config::STIFFNESS;
+    // The slider and number box show kN/m; the choices hold N/m.
+    assert_eq!(k.text(14_350.0), "14.35");
+    assert_eq!(k.si(14.35), 14_350.0);
+    assert_eq!((k.choice)(k.si(20.0)), Choice::Stiffness(20_000.0));
+    assert_eq!((k.get)(&a()), 14_000.0);
+    // A number box clamps in the units it shows, the URL in SI units.
+    assert_eq!(
+        k.limit("k", 100.0, Units::Shown),
+        (
+            60.0,
+            Some("k = 100 is outside 2–60 kN/m: using 60".to_string())
+        )
+    );
+    assert_eq!(k.limit("k", 14_000.0, Units::Si), (14_000.0, None));
+    assert_eq!(k.allowed(Units::Si), "2000–60000 N/m");
+    assert_eq!(config::APEX_Y.text(0.975), "0.975");
+    assert_eq!(config::ENERGY.text(816.0), "816");
+    // A map click and a slider make the same choice of the same k.
+    let mut by_slider = App::new(a());
+    by_slider.choose([(k.choice)(k.si(7.25))]);
+    let mut by_click = App::new(a());
+    by_click.choose([Choice::Stiffness(7_250.0)]);
+    assert_eq!(by_slider.choices, by_click.choices);
+    assert_eq!(by_slider.params, by_click.params);
 }
 
 #[wasm_bindgen_test]
@@ -116,10 +194,14 @@ fn numbers_in_messages_are_compact_and_never_negative_zero() {
 
 #[wasm_bindgen_test]
 fn every_clamp_of_a_hostile_link_has_its_own_compact_notice() {
-    let (u, notices) = url::parse([("alpha", "1e309"), ("k", "1e-400"), ("energy", "-0")]);
+    let (changes, notices) = url::parse([("alpha", "1e309"), ("k", "1e-400"), ("energy", "-0")]);
     assert_eq!(
-        (u.alpha, u.k, u.energy),
-        (Some(89.0), Some(2_000.0), Some(500.0))
+        changes,
+        [
+            Choice::Alpha(89.0),
+            Choice::Stiffness(2_000.0),
+            Choice::Energy(500.0)
+        ]
     );
     assert_eq!(
         notices,
@@ -146,17 +228,56 @@ fn every_clamp_of_a_hostile_link_has_its_own_compact_notice() {
 }
 
 #[wasm_bindgen_test]
+fn a_failed_step_is_worded_by_its_kind() {
+    let cases = [
+        (
+            StepFailure::Fell { time: 1.0, y: 0.5 },
+            "fell after 3 steps: fell at t",
+        ),
+        (
+            StepFailure::TookOff { time: 1.0 },
+            "took off after 3 steps: took off in",
+        ),
+        (
+            StepFailure::TurnedBack { time: 1.0 },
+            "turned back after 3 steps: turned backward",
+        ),
+        (
+            StepFailure::LeadingLegLifted { time: 1.0 },
+            "stumbled after 3 steps: the leading leg",
+        ),
+        (
+            StepFailure::DoubleSupport { time: 1.0 },
+            "landed on both legs after 3 steps: the second leg",
+        ),
+        (
+            StepFailure::NoApex { limit: 5.0 },
+            "stopped after 3 steps: no apex within 5.00 s",
+        ),
+    ];
+    for (failure, want) in cases {
+        let text = status_text(&GaitStatus::Failed { failure, steps: 3 });
+        assert!(text.starts_with(want), "{text} (wanted {want}…)");
+    }
+    assert_eq!(
+        status_text(&GaitStatus::Walking { steps: 2 }),
+        "walking (2 steps)"
+    );
+    assert_eq!(status_text(&GaitStatus::Starting), "starting");
+}
+
+#[wasm_bindgen_test]
 fn the_app_keeps_every_distinct_notice_once() {
-    let mut app = App::new(ui_a());
+    let mut app = App::new(a());
     for m in ["a", "b", "a", "c", "b"] {
         app.notice(m);
     }
     assert_eq!(app.notices, ["a", "b", "c"]);
     // A start that cannot be made is said once, however often it is retried.
-    let mut app = App::new(Ui {
-        alpha: 89.0,
+    let mut app = App::new(Choices {
+        alpha_deg: 89.0,
         start: StartMode::Apex,
-        ..ui_a()
+        ..a()
     });
     for _ in 0..3 {
         app.restart();
@@ -175,7 +296,7 @@ fn the_app_keeps_every_distinct_notice_once() {
     assert_eq!(cannot.len(), 1, "{:?}", app.notices);
     assert!(cannot[0].contains("touchdown height"), "{}", cannot[0]);
     // Play never shows pressed without a valid run.
-    assert!(app.run.is_none() && app.playing && !app.is_playing());
+    assert!(app.run.is_none() && app.choices.play && !app.is_playing());
 }
 
 #[wasm_bindgen_test]
@@ -207,7 +328,7 @@ fn worker_reply(req: &Request) -> String {
 
 #[wasm_bindgen_test]
 fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
-    let mut app = App::new(ui_a());
+    let mut app = App::new(a());
     app.restart();
     assert!(app.pending_fixed_point());
     assert_eq!(app.run.as_ref().unwrap().origin, Origin::Pending);
@@ -227,10 +348,7 @@ fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
     // parameters have changed: the reply for A does not become B's analysis.
     assert_eq!(app.receive(reply), Receipt::Stale);
     let b = app.analysis_request().unwrap();
-    app.set_ui(Ui {
-        alpha: 73.0,
-        ..ui_a()
-    });
+    app.choose([Choice::Alpha(73.0)]);
     assert_eq!(app.awaiting, None);
     assert_eq!(
         app.receive(protocol::decode_response(&worker_reply(&b)).unwrap()),
@@ -238,7 +356,7 @@ fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
     );
     assert!(app.analysis.is_none());
     // A rejected request is a notice, naming the parameter.
-    let mut bad = App::new(ui_a());
+    let mut bad = App::new(a());
     let Some(Request::Analyse { id, .. }) = bad.analysis_request() else {
         panic!()
     };
@@ -304,8 +422,8 @@ fn play(app: &mut App, seconds: f64) {
 
 #[wasm_bindgen_test]
 fn the_app_restarts_from_the_fixed_point_and_keeps_walking() {
-    let mut app = App::new(ui_a());
-    app.playing = true;
+    let mut app = App::new(a());
+    app.choices.play = true;
     app.restart();
     // The placeholder does not move before the fixed point is known.
     play(&mut app, 0.5);
@@ -315,10 +433,26 @@ fn the_app_restarts_from_the_fixed_point_and_keeps_walking() {
     assert_eq!(app.run.as_ref().unwrap().origin, Origin::FixedPoint);
     assert!(app.is_playing());
     play(&mut app, 4.0);
-    match app.run.as_ref().unwrap().tracker.status() {
+    let run = app.run.as_ref().unwrap();
+    match run.tracker.status() {
         GaitStatus::Walking { steps } => assert!(steps >= 6, "{steps}"),
         s => panic!("{s:?}"),
     }
+    // The live speed and step length are the steady state's (the model's
+    // tracker, apex to apex, as the step map), not the page's own sums.
+    let a = app.analysis.as_ref().unwrap();
+    let steady = a.fixed_points[a.stable_index(Gait::Walking).unwrap()]
+        .summary
+        .unwrap();
+    let live = run.live();
+    assert!(
+        (live.speed.unwrap() - steady.speed).abs() < 1e-6,
+        "{live:?} vs {steady:?}"
+    );
+    assert!(
+        (live.step_length.unwrap() - steady.step_length).abs() < 1e-6,
+        "{live:?}"
+    );
     // The plot window holds at most its span of samples.
     let h = &app.history;
     assert!(h.back().unwrap().time - h.front().unwrap().time <= 3.0 + 1e-9);
@@ -328,8 +462,8 @@ fn the_app_restarts_from_the_fixed_point_and_keeps_walking() {
 fn a_big_push_at_a_makes_it_take_off_two_steps_later() {
     // bslip step from (0, y* + 0.02) at A: two steps, then the stance leg
     // takes off in single support (walking → flight).
-    let mut app = App::new(ui_a());
-    app.playing = true;
+    let mut app = App::new(a());
+    app.choices.play = true;
     app.restart();
     answer(&mut app);
     app.push_pending = Some(0.02);
@@ -353,8 +487,8 @@ fn a_big_push_at_a_makes_it_take_off_two_steps_later() {
 
 #[wasm_bindgen_test]
 fn a_small_push_at_a_is_absorbed() {
-    let mut app = App::new(ui_a());
-    app.playing = true;
+    let mut app = App::new(a());
+    app.choices.play = true;
     app.restart();
     answer(&mut app);
     app.push_pending = Some(-0.005);
@@ -370,8 +504,8 @@ fn a_small_push_at_a_is_absorbed() {
 /// The state of the run after the history `h` and then preset B (with a
 /// frame before the worker answers, as in the page), 2 s into B.
 fn preset_b_after(h: &str) -> (bool, f64, GaitStatus, (f64, f64)) {
-    let mut app = App::new(ui_a());
-    app.playing = true;
+    let mut app = App::new(a());
+    app.choices.play = true;
     app.restart();
     answer(&mut app);
     match h {
@@ -381,17 +515,16 @@ fn preset_b_after(h: &str) -> (bool, f64, GaitStatus, (f64, f64)) {
             app.toggle_play();
         }
         "took off" | "turned back" => {
-            let ui = Ui {
-                start: StartMode::Apex,
-                apex_y: 0.999,
-                gait: if h == "took off" {
-                    GaitPref::Walking
-                } else {
-                    GaitPref::Running
-                },
-                ..ui_a()
+            let gait = if h == "took off" {
+                Gait::Walking
+            } else {
+                Gait::Running
             };
-            app.set_ui(ui);
+            app.choose([
+                Choice::Start(StartMode::Apex),
+                Choice::ApexY(0.999),
+                Choice::Gait(gait),
+            ]);
             play(&mut app, 6.0);
             let st = app.run.as_ref().unwrap().tracker.status();
             assert!(matches!(st, GaitStatus::Failed { .. }), "{h}: {st:?}");
@@ -401,11 +534,7 @@ fn preset_b_after(h: &str) -> (bool, f64, GaitStatus, (f64, f64)) {
             );
         }
         "no start" => {
-            app.set_ui(Ui {
-                alpha: 89.0,
-                start: StartMode::Apex,
-                ..ui_a()
-            });
+            app.choose([Choice::Alpha(89.0), Choice::Start(StartMode::Apex)]);
             answer(&mut app);
             assert!(app.run.is_none());
             app.toggle_play();
@@ -413,8 +542,8 @@ fn preset_b_after(h: &str) -> (bool, f64, GaitStatus, (f64, f64)) {
         }
         _ => panic!("{h}"),
     }
-    let b = config::preset("B").unwrap();
-    app.apply_preset(&b);
+    let b = presets::preset("B").unwrap();
+    app.choose([Choice::Preset(b)]);
     play(&mut app, 1.0 / 60.0); // the frame before the worker's answer
     assert_eq!(answer(&mut app), Receipt::Accepted);
     play(&mut app, 2.0);
@@ -444,13 +573,13 @@ fn a_preset_plays_the_same_whatever_came_before() {
 
 #[wasm_bindgen_test]
 fn play_restarts_a_run_that_is_over() {
-    let mut app = App::new(Ui {
+    let mut app = App::new(Choices {
         start: StartMode::Apex,
         apex_y: 0.999,
-        gait: GaitPref::Running,
-        ..ui_a()
+        gait: Gait::Running,
+        ..a()
     });
-    app.playing = true;
+    app.choices.play = true;
     app.restart();
     play(&mut app, 3.0);
     assert!(app.run.as_ref().unwrap().finished && !app.is_playing());
@@ -458,19 +587,18 @@ fn play_restarts_a_run_that_is_over() {
     assert!(app.is_playing());
     assert_eq!(app.run.as_ref().unwrap().sim.time(), 0.0);
     app.toggle_play();
-    assert!(!app.is_playing() && !app.playing);
+    assert!(!app.is_playing() && !app.choices.play);
 }
 
 #[wasm_bindgen_test]
 fn without_a_fixed_point_the_run_starts_from_the_apex_height_and_says_why() {
     // At 60°, 3 kN/m there is no stable walking fixed point; the apex start
     // at 0.97 m is valid.
-    let ui = Ui {
-        alpha: 60.0,
-        k_kn: 3.0,
-        ..ui_a()
-    };
-    let mut app = App::new(ui);
+    let mut app = App::new(Choices {
+        alpha_deg: 60.0,
+        stiffness: 3_000.0,
+        ..a()
+    });
     app.restart();
     answer(&mut app);
     assert!(app.stable_fixed_point().is_none());

@@ -3,13 +3,13 @@
 //! natively (`cargo test`); the page's map (`src/web/map.rs`) only posts
 //! what it is told to and hands back what its Web Workers answer.
 //!
-//! - [`pool`]: [`Scheduler`], generic over the job: which job goes to which
+//! - [`mod@pool`]: [`Scheduler`], generic over the job: which job goes to which
 //!   of N workers and in what order, at most one job per worker, what is in
 //!   flight (each hand-out a [`Ticket`] whose id the reply echoes), results
 //!   of an older generation dropped, a failed worker's job requeued for the
 //!   others, progress. Jobs can be added while it runs ([`Scheduler::push`]),
 //!   e.g. cells to refine where neighbouring results differ.
-//! - [`slice`]: [`SliceScan`], the page's α0 × k map at one Es: a coarse grid
+//! - [`mod@slice`]: [`SliceScan`], the page's α0 × k map at one Es: a coarse grid
 //!   first, then the fine grid in the order of
 //!   [`crate::model::studies::scan::line_phases`], each line with its
 //!   continuation hints ([`crate::model::studies::scan::line_hints`] and the

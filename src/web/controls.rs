@@ -1,67 +1,35 @@
-//! DOM wiring: sliders and number boxes, presets, playback, sharing,
-//! embedding, export, theme, help and keyboard.
+//! DOM wiring: sliders and number boxes, presets, selects, playback,
+//! sharing, embedding, export, theme, help and keyboard. Every change of a
+//! choice goes through [`super::Page::choose`]; [`sync`] then shows the
+//! choices in the inputs.
 
-use super::app::Ui;
-use super::config::{self, GaitPref, Range, StartMode};
-use super::url::{self, ShareState, UrlState};
-use super::{dom, export, text, Shared};
+use super::app::App;
+use super::choices::{Choice, Choices, StartMode};
+use super::config::{self, Quantity, Units};
+use super::{dom, export, map, text, url, Shared};
+use crate::model::maps::gait::Gait;
+use crate::model::studies::presets;
 use wasm_bindgen::JsCast;
 use web_sys::{
     Element, Event, HtmlElement, HtmlInputElement, HtmlSelectElement, HtmlTextAreaElement,
     KeyboardEvent,
 };
 
-/// The URL's state and notices.
-pub fn read_url() -> (UrlState, Vec<String>) {
-    let search = dom::window().location().search().unwrap_or_default();
-    let mut pairs = Vec::new();
-    if let Ok(params) = web_sys::UrlSearchParams::new_with_str(&search) {
-        if let Ok(Some(iter)) = js_sys::try_iter(&params) {
-            for entry in iter.flatten() {
-                let arr = js_sys::Array::from(&entry);
-                let k = arr.get(0).as_string().unwrap_or_default();
-                let v = arr.get(1).as_string().unwrap_or_default();
-                pairs.push((k, v));
-            }
-        }
-    }
-    url::parse(pairs)
-}
-
-/// The first choices: preset A, then the URL's preset, then its explicit values.
-pub fn initial_ui(u: &UrlState) -> Ui {
-    let base = u.preset.unwrap_or(config::PRESETS[0]);
-    Ui {
-        alpha: u.alpha.unwrap_or(base.alpha),
-        k_kn: u.k.map(|k| k / 1000.0).unwrap_or(base.k_kn),
-        energy: u.energy.unwrap_or(base.energy),
-        gait: u.gait.unwrap_or(base.gait),
-        start: u.start.unwrap_or(StartMode::FixedPoint),
-        apex_y: u.apex_y.unwrap_or(0.97),
-        speed: u.speed.unwrap_or(1.0),
-        push: 0.005,
-    }
-}
-
-/// Theme, embed view and panel visibility from the URL.
-pub fn apply_view(u: &UrlState) {
+/// The embed view and panel visibility (from the URL, at the start).
+pub fn apply_view(c: &Choices) {
     let Some(body) = dom::document().body() else {
         return;
     };
     let cl = body.class_list();
-    if u.embed {
+    if c.embed {
         let _ = cl.add_1("embed");
     }
-    if u.projector {
-        let _ = cl.add_1("projector");
-        dom::set_attr("theme", "aria-pressed", "true");
-    }
-    if let Some(list) = &u.panels {
+    if let Some(panels) = c.panels {
         for e in dom::all("[data-panel]") {
             let name = e.get_attribute("data-panel").unwrap_or_default();
-            let show = list.iter().any(|p| *p == name);
+            let show = panels.contains(&name);
             let _ = e.class_list().toggle_with_force("hidden-panel", !show);
-            if show && u.embed {
+            if show && c.embed {
                 let _ = cl.add_1(&format!("show-{name}"));
             }
         }
@@ -72,136 +40,101 @@ fn input(id: &str) -> HtmlInputElement {
     dom::by_id(id)
 }
 
-fn fmt(v: f64, step: f64) -> String {
-    let digits = if step >= 1.0 {
-        0
-    } else {
-        (-step.log10()).ceil() as usize
-    };
-    format!("{v:.digits$}")
+/// Sets the value of an input or select unless it already shows `value`.
+fn set_value(id: &str, value: &str) {
+    let e: Element = dom::by_id(id);
+    if let Some(i) = e.dyn_ref::<HtmlInputElement>() {
+        if i.value() != value {
+            i.set_value(value);
+        }
+    } else if let Some(s) = e.dyn_ref::<HtmlSelectElement>() {
+        if s.value() != value {
+            s.set_value(value);
+        }
+    }
 }
 
-/// Puts `ui` into the inputs.
-pub fn sync_inputs(ui: &Ui) {
-    for (id, v, r) in [
-        ("alpha", ui.alpha, config::ALPHA),
-        ("k", ui.k_kn, config::K_KN),
-        ("energy", ui.energy, config::ENERGY),
-        ("apex-y", ui.apex_y, config::APEX_Y),
-    ] {
-        let text = fmt(v, r.step);
-        input(id).set_value(&text);
-        input(&format!("{id}-num")).set_value(&text);
+/// Shows `c` in the inputs, the selects and the theme.
+pub fn sync(c: &Choices) {
+    for q in &config::QUANTITIES {
+        let text = q.text((q.get)(c));
+        set_value(q.input, &text);
+        set_value(&format!("{}-num", q.input), &text);
     }
-    dom::by_id::<HtmlSelectElement>("gait").set_value(ui.gait.as_str());
+    set_value("gait", c.gait.as_str());
     let speed = config::SPEEDS
         .iter()
-        .find(|s| (**s - ui.speed).abs() < 1e-9)
+        .find(|s| (**s - c.speed).abs() < 1e-9)
         .copied()
         .unwrap_or(1.0);
-    dom::by_id::<HtmlSelectElement>("speed").set_value(&format!("{speed}"));
+    set_value("speed", &format!("{speed}"));
+    set_value("push-size", &format!("{}", c.push));
     for e in dom::all("input[name=start]") {
         if let Ok(r) = e.dyn_into::<HtmlInputElement>() {
-            r.set_checked(r.value() == ui.start.as_str());
+            r.set_checked(r.value() == c.start.as_str());
         }
+    }
+    if let Some(body) = dom::document().body() {
+        let _ = body
+            .class_list()
+            .toggle_with_force("projector", c.projector);
+    }
+    dom::set_attr("theme", "aria-pressed", bool_text(c.projector));
+}
+
+fn bool_text(on: bool) -> &'static str {
+    if on {
+        "true"
+    } else {
+        "false"
     }
 }
 
 /// Shows the play state on the play button: pressed only while a valid
 /// run plays.
-pub fn sync_playing(app: &super::app::App) {
+pub fn sync_playing(app: &App) {
     let on = app.is_playing();
     dom::set_text("play", if on { "Pause" } else { "Play" });
-    dom::set_attr("play", "aria-pressed", if on { "true" } else { "false" });
+    dom::set_attr("play", "aria-pressed", bool_text(on));
 }
 
-#[derive(Clone, Copy)]
-enum Param {
-    Alpha,
-    K,
-    Energy,
-    ApexY,
-}
-
-fn set_param(page: &Shared, which: Param, v: f64) {
-    page.borrow_mut().change(|app| {
-        let mut ui = app.ui;
-        match which {
-            Param::Alpha => ui.alpha = v,
-            Param::K => ui.k_kn = v,
-            Param::Energy => ui.energy = v,
-            Param::ApexY => ui.apex_y = v,
-        }
-        app.set_ui(ui);
-    });
-}
-
-fn set_ui(page: &Shared, f: impl FnOnce(&mut Ui)) {
-    let mut p = page.borrow_mut();
-    p.change(|app| {
-        let mut ui = app.ui;
-        f(&mut ui);
-        app.set_ui(ui);
-    });
-    sync_inputs(&p.app.ui);
-}
-
-fn wire_param(
-    page: &Shared,
-    id: &'static str,
-    which: Param,
-    range: Range,
-    label: &'static str,
-    unit: &'static str,
-) {
-    let slider = input(id);
-    let number = input(&format!("{id}-num"));
+/// The slider and the number box of `q`: a value read (in the units shown)
+/// becomes its choice in SI units.
+fn wire_quantity(page: &Shared, q: &'static Quantity) {
+    let slider = input(q.input);
+    let number = input(&format!("{}-num", q.input));
     {
         let page = page.clone();
-        let number = number.clone();
         let s = slider.clone();
         dom::on(&slider, "input", move |_: Event| {
-            let Ok(v) = s.value().parse::<f64>() else {
-                return;
-            };
-            number.set_value(&fmt(v, range.step));
-            set_param(&page, which, v);
-        });
-    }
-    {
-        let page = page.clone();
-        let n = number.clone();
-        dom::on(&number, "change", move |_: Event| {
-            let raw = n.value();
-            let current = slider.value();
-            match raw.trim().parse::<f64>() {
-                Ok(v) if v.is_finite() => {
-                    let c = range.clamp(v);
-                    if c != v {
-                        page.borrow_mut().app.notice(format!(
-                            "{label} = {} is outside {}–{} {unit}: using {}",
-                            text::num(v),
-                            text::num(range.min),
-                            text::num(range.max),
-                            text::num(c)
-                        ));
-                    }
-                    let text = fmt(c, range.step);
-                    n.set_value(&text);
-                    slider.set_value(&text);
-                    set_param(&page, which, c);
-                }
-                _ => {
-                    page.borrow_mut().app.notice(format!(
-                        "{label}: not a number (allowed {}–{} {unit}); kept {current}",
-                        text::num(range.min),
-                        text::num(range.max)
-                    ));
-                    n.set_value(&current);
-                }
+            if let Ok(v) = s.value().parse::<f64>() {
+                page.borrow_mut().choose([(q.choice)(q.si(v))]);
             }
         });
     }
+    let page = page.clone();
+    let n = number.clone();
+    dom::on(&number, "change", move |_: Event| {
+        let mut p = page.borrow_mut();
+        match n.value().trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => {
+                let (c, notice) = q.limit(q.label, v, Units::Shown);
+                if let Some(msg) = notice {
+                    p.app.notice(msg);
+                }
+                p.choose([(q.choice)(q.si(c))]);
+            }
+            _ => {
+                let current = slider.value();
+                p.app.notice(format!(
+                    "{}: not a number (allowed {}); kept {current}",
+                    q.label,
+                    q.allowed(Units::Shown)
+                ));
+                n.set_value(&current);
+            }
+        }
+    });
 }
 
 /// Calls `f` with the new value of the select `#id`.
@@ -210,6 +143,15 @@ fn on_select(page: &Shared, id: &str, f: impl Fn(&Shared, &str) + 'static) {
     let sel: HtmlSelectElement = dom::by_id(id);
     let s = sel.clone();
     dom::on(&sel, "change", move |_: Event| f(&page, &s.value()));
+}
+
+/// The choice a select makes of its value, if any.
+fn select_choice(page: &Shared, id: &str, choice: fn(&str) -> Option<Choice>) {
+    on_select(page, id, move |page, v| {
+        if let Some(c) = choice(v) {
+            page.borrow_mut().choose([c]);
+        }
+    });
 }
 
 fn button(page: &Shared, id: &str, f: impl Fn(&Shared) + 'static) {
@@ -237,7 +179,7 @@ fn reset(page: &Shared) {
 
 fn push(page: &Shared) {
     let mut p = page.borrow_mut();
-    let dy = p.app.ui.push;
+    let dy = p.app.choices.push;
     p.app.push_pending = Some(dy);
     p.app.announce = Some(format!(
         "push of {} mm at the next apex",
@@ -246,26 +188,16 @@ fn push(page: &Shared) {
     p.app.dirty = true;
 }
 
-fn share_state(page: &Shared) -> ShareState {
-    let p = page.borrow();
-    let ui = p.app.ui;
-    ShareState {
-        alpha: ui.alpha,
-        k: ui.k_kn * 1000.0,
-        energy: ui.energy,
-        gait: ui.gait,
-        start: ui.start,
-        apex_y: ui.apex_y,
-        speed: ui.speed,
-        autoplay: p.app.playing,
-        projector: p.projector,
-    }
-}
-
 fn base_url() -> String {
     let href = dom::window().location().href().unwrap_or_default();
     let end = href.find(['?', '#']).unwrap_or(href.len());
     href[..end].to_string()
+}
+
+/// The link to the page's state, with `extra` pairs.
+fn share_link(page: &Shared, extra: &[(&str, &str)]) -> String {
+    let q = url::query(&page.borrow().app.choices, extra);
+    format!("{}?{q}", base_url())
 }
 
 fn show_share(label: &str, text: &str) {
@@ -282,27 +214,17 @@ fn show_share(label: &str, text: &str) {
 
 /// Wires every control to the page.
 pub fn wire(page: &Shared) {
-    wire_param(page, "alpha", Param::Alpha, config::ALPHA, "alpha", "deg");
-    wire_param(page, "k", Param::K, config::K_KN, "k", "kN/m");
-    wire_param(page, "energy", Param::Energy, config::ENERGY, "energy", "J");
-    wire_param(
-        page,
-        "apex-y",
-        Param::ApexY,
-        config::APEX_Y,
-        "apex height",
-        "m",
-    );
-
+    for q in &config::QUANTITIES {
+        wire_quantity(page, q);
+    }
     for b in dom::all("[data-preset]") {
         let page = page.clone();
         let name = b.get_attribute("data-preset").unwrap_or_default();
         dom::on(&b, "click", move |_: Event| {
-            if let Some(pr) = config::preset(&name) {
+            if let Some(pr) = presets::preset(&name) {
                 let mut p = page.borrow_mut();
-                p.change(|app| app.apply_preset(&pr));
+                p.choose([Choice::Preset(pr)]);
                 p.resume_clock();
-                sync_inputs(&p.app.ui);
             }
         });
     }
@@ -310,38 +232,24 @@ pub fn wire(page: &Shared) {
         let page = page.clone();
         let r: HtmlInputElement = e.clone().unchecked_into();
         dom::on(&e, "change", move |_: Event| {
-            if let Some(m) = StartMode::parse(&r.value()) {
-                set_ui(&page, |ui| ui.start = m);
+            if let Ok(m) = r.value().parse::<StartMode>() {
+                page.borrow_mut().choose([Choice::Start(m)]);
             }
         });
     }
-    on_select(page, "gait", |page, v| {
-        if let Some(g) = GaitPref::parse(v) {
-            set_ui(page, |ui| ui.gait = g);
-        }
-    });
-    on_select(page, "speed", |page, v| {
-        if let Ok(v) = v.parse::<f64>() {
-            page.borrow_mut().app.ui.speed = v;
-        }
-    });
-    on_select(page, "push-size", |page, v| {
-        if let Ok(v) = v.parse::<f64>() {
-            page.borrow_mut().app.ui.push = v;
-        }
-    });
+    select_choice(page, "gait", |v| v.parse::<Gait>().ok().map(Choice::Gait));
+    select_choice(page, "speed", |v| v.parse().ok().map(Choice::Speed));
+    select_choice(page, "push-size", |v| v.parse().ok().map(Choice::Push));
     button(page, "play", toggle_play);
     button(page, "step-event", |p| step(p, false));
     button(page, "step-apex", |p| step(p, true));
     button(page, "reset", reset);
     button(page, "push", push);
     button(page, "share", |page| {
-        let q = url::query(&share_state(page), &[]);
-        show_share("Link to this state", &format!("{}?{q}", base_url()));
+        show_share("Link to this state", &share_link(page, &[]));
     });
     button(page, "embed", |page| {
-        let q = url::query(&share_state(page), &[("embed", "1")]);
-        let src = format!("{}?{q}", base_url())
+        let src = share_link(page, &[("embed", "1")])
             .replace('&', "&amp;")
             .replace('"', "&quot;");
         let snippet = format!(
@@ -361,34 +269,24 @@ pub fn wire(page: &Shared) {
     });
     button(page, "export-png", |page| {
         let p = page.borrow();
-        let pal = p.palette();
-        let pattern: web_sys::HtmlCanvasElement = dom::by_id("pattern");
-        if let Some(url) = export::png(
-            &[p.stage.canvas(), p.plots.canvas(), &pattern],
-            pal.background,
-        ) {
+        let canvases = [p.stage.canvas(), p.plots.canvas(), p.pattern.canvas()];
+        if let Some(url) = export::png(&canvases, p.palette().background) {
             export::download(&url, "bslip.png");
         }
     });
     button(page, "theme", |page| {
         let mut p = page.borrow_mut();
-        p.projector = !p.projector;
-        if let Some(body) = dom::document().body() {
-            let _ = body
-                .class_list()
-                .toggle_with_force("projector", p.projector);
-        }
-        dom::set_attr(
-            "theme",
-            "aria-pressed",
-            if p.projector { "true" } else { "false" },
-        );
-        p.pattern_dirty = true;
+        let on = !p.app.choices.projector;
+        p.choose([Choice::Projector(on)]);
     });
     button(page, "help-toggle", |_| toggle_help());
-    wire_map(page);
+    map::input::wire(page);
+    wire_keys(page);
+}
 
-    // Keyboard: Space plays/pauses unless a control that uses Space has focus.
+/// Keyboard: Space plays/pauses unless a control that uses Space has
+/// focus; N, A, R, P and ? as the help says.
+fn wire_keys(page: &Shared) {
     let page = page.clone();
     dom::on(&dom::document(), "keydown", move |e: KeyboardEvent| {
         if e.ctrl_key() || e.meta_key() || e.alt_key() {
@@ -422,117 +320,9 @@ pub fn wire(page: &Shared) {
     });
 }
 
-/// Hover, click and keyboard on the map.
-fn wire_map(page: &Shared) {
-    let canvas: web_sys::HtmlCanvasElement = dom::by_id("map");
-    let pixel = {
-        let canvas = canvas.clone();
-        move |e: &web_sys::MouseEvent| {
-            let rect = canvas.get_bounding_client_rect();
-            let dpr = dom::dpr();
-            (
-                (e.client_x() as f64 - rect.left()) * dpr,
-                (e.client_y() as f64 - rect.top()) * dpr,
-            )
-        }
-    };
-    let show = |page: &Shared| {
-        let p = page.borrow();
-        let text = match p.map.cursor {
-            Some((a, k)) => p.map.describe(a, k),
-            None => {
-                "Hover over the map for a cell; click (or Enter) to move the sliders there.".into()
-            }
-        };
-        dom::set_text("map-info", &text);
-    };
-    {
-        let page = page.clone();
-        let pixel = pixel.clone();
-        dom::on(&canvas, "mousemove", move |e: web_sys::MouseEvent| {
-            let (x, y) = pixel(&e);
-            {
-                let mut p = page.borrow_mut();
-                let at = p.map.at_pixel(x, y);
-                if at != p.map.cursor {
-                    p.map.cursor = at;
-                    p.map.dirty = true;
-                }
-            }
-            show(&page);
-        });
-    }
-    {
-        let page = page.clone();
-        dom::on(&canvas, "mouseleave", move |_: web_sys::MouseEvent| {
-            let mut p = page.borrow_mut();
-            p.map.cursor = None;
-            p.map.dirty = true;
-        });
-    }
-    let jump = |page: &Shared, (a, k): (f64, f64)| {
-        set_ui(page, |ui| {
-            ui.alpha = a;
-            ui.k_kn = k / 1000.0;
-        });
-        page.borrow_mut().app.announce =
-            Some(format!("moved to α0 {a:.2}°, k {:.2} kN/m", k / 1000.0));
-    };
-    {
-        let page = page.clone();
-        dom::on(&canvas, "click", move |e: web_sys::MouseEvent| {
-            let (x, y) = pixel(&e);
-            let at = page.borrow().map.at_pixel(x, y);
-            if let Some(at) = at {
-                jump(&page, at);
-            }
-        });
-    }
-    {
-        let page = page.clone();
-        let c2 = canvas.clone();
-        dom::on(&canvas, "keydown", move |e: KeyboardEvent| {
-            let (da, dk) = match e.key().as_str() {
-                "ArrowLeft" => (-super::map::ALPHA.2, 0.0),
-                "ArrowRight" => (super::map::ALPHA.2, 0.0),
-                "ArrowUp" => (0.0, super::map::K.2),
-                "ArrowDown" => (0.0, -super::map::K.2),
-                "Enter" => {
-                    let at = page.borrow().map.cursor;
-                    if let Some(at) = at {
-                        jump(&page, at);
-                    }
-                    e.prevent_default();
-                    return;
-                }
-                _ => return,
-            };
-            e.prevent_default();
-            e.stop_propagation();
-            {
-                let mut p = page.borrow_mut();
-                let start = p
-                    .map
-                    .cursor
-                    .unwrap_or((p.app.ui.alpha, p.app.ui.k_kn * 1000.0));
-                let (a0, a1, _) = super::map::ALPHA;
-                let (k0, k1, _) = super::map::K;
-                p.map.cursor = Some(((start.0 + da).clamp(a0, a1), (start.1 + dk).clamp(k0, k1)));
-                p.map.dirty = true;
-            }
-            show(&page);
-            let _ = c2.focus();
-        });
-    }
-}
-
 fn toggle_help() {
     let help: HtmlElement = dom::by_id("help");
     let open = help.hidden();
     help.set_hidden(!open);
-    dom::set_attr(
-        "help-toggle",
-        "aria-expanded",
-        if open { "true" } else { "false" },
-    );
+    dom::set_attr("help-toggle", "aria-expanded", bool_text(open));
 }

@@ -79,3 +79,16 @@ pub fn context_2d(canvas: &web_sys::HtmlCanvasElement) -> web_sys::CanvasRenderi
         .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
         .expect("a 2d canvas context")
 }
+
+/// Makes the canvas's pixel size match its CSS size times the device pixel ratio.
+pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) {
+    let dpr = dpr();
+    let w = (canvas.client_width() as f64 * dpr).round().max(50.0) as u32;
+    let h = (canvas.client_height() as f64 * dpr).round().max(50.0) as u32;
+    if canvas.width() != w {
+        canvas.set_width(w);
+    }
+    if canvas.height() != h {
+        canvas.set_height(h);
+    }
+}

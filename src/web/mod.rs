@@ -1,14 +1,19 @@
 //! The browser app (wasm32 only). No physics here: it calls [`crate::model`]
 //! and draws.
 //!
-//! - [`app`]: the page's state and its transitions.
-//! - [`controls`]: DOM wiring of sliders, buttons and keys; [`url`]: URL state.
-//! - [`stage`], [`plots`], [`readouts`]: drawing.
-//! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points, map).
+//! - [`choices`]: what the user chose, held once in SI units, and the one
+//!   way it changes; [`app`]: the page's state and its transitions;
+//!   [`run`]: the live run.
+//! - [`controls`]: DOM wiring of sliders, buttons and keys; [`url`]: the
+//!   choices in the URL and share links.
+//! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
+//! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
+//!   map; the map's scheduling is [`crate::schedule`]).
 //! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
 //!   [`config`], [`dom`]: helpers.
 
 pub mod app;
+pub mod choices;
 pub mod client;
 pub mod config;
 pub mod controls;
@@ -19,15 +24,19 @@ pub mod perf;
 pub mod plots;
 pub mod protocol;
 pub mod readouts;
+pub mod run;
 pub mod stage;
 pub mod text;
 pub mod theme;
 pub mod url;
 pub mod worker;
 
+use crate::model::studies::analysis::StancePattern;
+use crate::model::studies::scan::Cell;
 use app::{App, Receipt};
+use choices::{Choice, Choices};
 use client::Client;
-use map::MapPanel;
+use map::{MapPanel, MapPoint};
 use perf::Perf;
 use plots::{LivePlots, PatternPlot};
 use protocol::Response;
@@ -51,11 +60,9 @@ pub struct Page {
     pub pattern: PatternPlot,
     /// Parameter map.
     pub map: MapPanel,
-    map_drawn_at: (f64, f64),
+    map_drawn_at: Option<MapPoint>,
     /// Frame timing.
     pub perf: Perf,
-    /// Projector theme on.
-    pub projector: bool,
     /// The stance pattern must be redrawn.
     pub pattern_dirty: bool,
     last_frame: Option<f64>,
@@ -72,7 +79,7 @@ fn now() -> f64 {
 impl Page {
     /// The palette of the current theme.
     pub fn palette(&self) -> theme::Palette {
-        if self.projector {
+        if self.app.choices.projector {
             theme::PROJECTOR
         } else {
             theme::LIGHT
@@ -129,10 +136,7 @@ impl Page {
             Response::ScanLine {
                 id, line, cells, ..
             } => {
-                let cells = cells
-                    .iter()
-                    .map(crate::model::studies::scan::Cell::from)
-                    .collect();
+                let cells = cells.iter().map(Cell::from).collect();
                 self.map.on_line(i, id, line, cells, now())
             }
             Response::WorkerFailed { reason } => {
@@ -151,13 +155,13 @@ impl Page {
     }
 
     fn update_map(&mut self, t: f64) {
-        self.map.scan(self.app.ui.energy, t);
-        let current = (self.app.ui.alpha, self.app.ui.k_kn * 1000.0);
-        if self.map.dirty || current != self.map_drawn_at {
-            self.map_drawn_at = current;
+        self.map.scan(self.app.choices.energy, t);
+        let current = MapPoint::of(&self.app.choices);
+        if self.map.dirty || Some(current) != self.map_drawn_at {
+            self.map_drawn_at = Some(current);
             let pal = self.palette();
             self.map.draw(current, &pal);
-            self.perf.map_ms = (self.map.coarse_ms, self.map.full_ms);
+            self.perf.map = self.map.times;
         }
     }
 
@@ -167,7 +171,7 @@ impl Page {
             .last_frame
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
         self.last_frame = Some(t);
-        self.app.advance(dt * self.app.ui.speed);
+        self.app.advance(dt * self.app.choices.speed);
         let pal = self.palette();
         let t_stage = now();
         self.stage.draw(&self.app, &pal);
@@ -199,21 +203,12 @@ impl Page {
         self.perf.record(t, now() - t);
     }
 
-    fn pattern_view(
-        &self,
-    ) -> (
-        Option<&crate::model::studies::analysis::StancePattern>,
-        String,
-    ) {
-        let gait = self.app.ui.gait;
+    fn pattern_view(&self) -> (Option<&StancePattern>, String) {
+        let gait = self.app.choices.gait;
         let Some(a) = self.app.analysis.as_ref() else {
             return (None, "Steady-state stance pattern: searching…".into());
         };
-        let an = match gait {
-            config::GaitPref::Walking => a.walking_analysis.as_ref(),
-            config::GaitPref::Running => a.running_analysis.as_ref(),
-        };
-        match an {
+        match a.analysis(gait) {
             Some(an) => (
                 Some(&an.pattern),
                 format!(
@@ -223,10 +218,7 @@ impl Page {
             ),
             None => (
                 None,
-                format!(
-                    "No stable {} fixed point: no steady-state pattern",
-                    gait.as_str()
-                ),
+                format!("No stable {gait} fixed point: no steady-state pattern"),
             ),
         }
     }
@@ -265,15 +257,18 @@ impl Page {
         }
     }
 
-    /// Applies `f` to the app; asks the worker again if the parameters changed.
-    pub fn change(&mut self, f: impl FnOnce(&mut App)) {
-        let before = self.app.ui.spec();
-        f(&mut self.app);
-        if self.app.ui.spec() != before {
+    /// Applies `changes` to the choices ([`App::choose`]): asks the worker
+    /// again if the parameters changed, and shows the choices in the inputs.
+    pub fn choose(&mut self, changes: impl IntoIterator<Item = Choice>) {
+        let effect = self.app.choose(changes);
+        if effect.params {
             self.request_analysis();
         }
-        self.stage.recenter();
+        if effect.restarted {
+            self.stage.recenter();
+        }
         self.pattern_dirty = true;
+        controls::sync(&self.app.choices);
     }
 
     /// Resets the frame clock (after a pause, so the first frame does not jump).
@@ -286,13 +281,12 @@ impl Page {
 /// (once each) and runs the animation loop.
 pub fn start() {
     console_error_panic_hook::set_once();
-    let (url_state, notices) = controls::read_url();
-    let ui = controls::initial_ui(&url_state);
-    let mut app = App::new(ui);
+    let (changes, notices) = url::parse(url::pairs());
+    let choices = Choices::default().with(changes);
+    let mut app = App::new(choices);
     for n in notices {
         app.notice(n);
     }
-    app.playing = url_state.autoplay.unwrap_or(!url_state.embed);
     // The workers answer into the page, which they reach through a weak
     // reference (they only call back later, from their message events).
     let page: Shared = Rc::new_cyclic(|weak: &std::rc::Weak<RefCell<Page>>| {
@@ -315,9 +309,8 @@ pub fn start() {
             plots: LivePlots::attach(),
             pattern: PatternPlot::attach(),
             map,
-            map_drawn_at: (f64::NAN, f64::NAN),
+            map_drawn_at: None,
             perf: Perf::default(),
-            projector: url_state.projector,
             pattern_dirty: true,
             last_frame: None,
             shown_notices: None,
@@ -334,9 +327,9 @@ pub fn start() {
         p.app.restart();
         p.request_analysis();
     }
-    controls::apply_view(&url_state);
+    controls::apply_view(&choices);
     controls::wire(&page);
-    controls::sync_inputs(&page.borrow().app.ui);
+    controls::sync(&choices);
     run_loop(page);
 }
 

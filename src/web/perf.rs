@@ -2,6 +2,7 @@
 //! for anyone curious (medians over the last frames).
 
 use super::dom;
+use super::map::MapTimes;
 use std::collections::VecDeque;
 use wasm_bindgen::JsValue;
 
@@ -19,8 +20,8 @@ pub struct Perf {
     pub worker_ms: Option<f64>,
     stage: VecDeque<f64>,
     plots: VecDeque<f64>,
-    /// Time of the map to its coarse picture and to full resolution (ms).
-    pub map_ms: (Option<f64>, Option<f64>),
+    /// Time of the map to its coarse picture and to full resolution.
+    pub map: MapTimes,
 }
 
 fn median(v: &VecDeque<f64>) -> f64 {
@@ -86,8 +87,8 @@ impl Perf {
         set("frames", self.frames as f64);
         set("samples", self.work.len() as f64);
         set("workerMs", self.worker_ms.unwrap_or(f64::NAN));
-        set("mapCoarseMs", self.map_ms.0.unwrap_or(f64::NAN));
-        set("mapFullMs", self.map_ms.1.unwrap_or(f64::NAN));
+        set("mapCoarseMs", self.map.coarse_ms.unwrap_or(f64::NAN));
+        set("mapFullMs", self.map.full_ms.unwrap_or(f64::NAN));
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

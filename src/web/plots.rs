@@ -1,37 +1,25 @@
 //! The live plots (GRF per leg and their sum, Δy, ΔEk,x and ΔEp over a
-//! scrolling window) and the steady-state stance pattern of the current fixed
-//! point (the paper's figure 3), drawn with plotters on canvases.
+//! scrolling window), drawn with plotters on a canvas, and the steady-state
+//! stance pattern of the current fixed point (the paper's figure 3), drawn
+//! by [`crate::plot::draw_stance_pattern`] in the page's style.
 
 use super::app::App;
 use super::config;
 use super::dom;
 use super::theme::{rgb, Palette};
 use crate::model::studies::analysis::StancePattern;
+use crate::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-/// Makes the canvas's pixel size match its CSS size times the device pixel ratio.
-pub fn fit_canvas(canvas: &HtmlCanvasElement) {
-    let dpr = dom::dpr();
-    let w = (canvas.client_width() as f64 * dpr).round().max(50.0) as u32;
-    let h = (canvas.client_height() as f64 * dpr).round().max(50.0) as u32;
-    if canvas.width() != w {
-        canvas.set_width(w);
-    }
-    if canvas.height() != h {
-        canvas.set_height(h);
-    }
-}
-
 type Area = DrawingArea<CanvasBackend, Shift>;
 type Fail = Box<dyn std::error::Error>;
 
 fn font(px: f64, color: RGBColor) -> TextStyle<'static> {
-    ("sans-serif", (px * dom::dpr()).round())
-        .into_font()
-        .color(&color)
+    crate::plot::font((px * dom::dpr()).round()).color(&color)
 }
 
 /// Range of `values` padded by 10 %, at least `min_span` wide around their middle.
@@ -54,28 +42,19 @@ fn span<I: Iterator<Item = f64>>(values: I, min_span: f64) -> (f64, f64) {
     (lo, hi)
 }
 
+/// A chart of the live plots (one type, so that [`chart`] is compiled once).
+type Chart<'a> = ChartContext<'a, CanvasBackend, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
 /// One chart of one panel: axes, a y label, and the series drawn by `draw`.
-fn chart<F>(
+fn chart(
     area: &Area,
     pal: &Palette,
     x: (f64, f64),
     y: (f64, f64),
     x_desc: &str,
     y_desc: &str,
-    draw: F,
-) -> Result<(), Fail>
-where
-    F: FnOnce(
-        &mut ChartContext<
-            '_,
-            CanvasBackend,
-            Cartesian2d<
-                plotters::coord::types::RangedCoordf64,
-                plotters::coord::types::RangedCoordf64,
-            >,
-        >,
-    ) -> Result<(), Fail>,
-{
+    draw: &mut dyn FnMut(&mut Chart<'_>) -> Result<(), Fail>,
+) -> Result<(), Fail> {
     let dpr = dom::dpr();
     let x_area = if x_desc.is_empty() { 22.0 } else { 36.0 };
     let mut ch = ChartBuilder::on(area)
@@ -143,7 +122,7 @@ impl LivePlots {
 
     /// Draws the window of history.
     pub fn draw(&self, app: &App, pal: &Palette) -> Result<(), Fail> {
-        fit_canvas(&self.canvas);
+        dom::fit_canvas(&self.canvas);
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
@@ -177,8 +156,11 @@ impl LivePlots {
             1.6,
         );
         let yr = (yr.0.min(-0.4), yr.1.max(1.4));
-        chart(&rows[0], pal, x, yr, "", "GRF [bw]", |ch| {
-            ch.draw_series(LineSeries::new(fy_sum, rgb(pal.sum).stroke_width(lw(1.0))))?;
+        chart(&rows[0], pal, x, yr, "", "GRF [bw]", &mut |ch| {
+            ch.draw_series(LineSeries::new(
+                fy_sum.clone(),
+                rgb(pal.sum).stroke_width(lw(1.0)),
+            ))?;
             ch.draw_series(LineSeries::new(
                 grf(0, true),
                 rgb(pal.left).stroke_width(lw(2.2)),
@@ -215,7 +197,7 @@ impl LivePlots {
         // Vertical displacement relative to the landing height.
         let y_td = p.touchdown_height();
         let yr = span(h.iter().map(|s| s.state.pos.y - y_td), 0.02);
-        chart(&rows[1], pal, x, yr, "", "Δy [m]", |ch| {
+        chart(&rows[1], pal, x, yr, "", "Δy [m]", &mut |ch| {
             ch.draw_series(LineSeries::new(
                 h.iter().map(|s| (s.time, s.state.pos.y - y_td)),
                 rgb(pal.ink).stroke_width(lw(2.0)),
@@ -225,7 +207,7 @@ impl LivePlots {
         legend(&rows[1], pal, &[("Δy = y − l0 sin α0", pal.ink)])?;
 
         // Forward kinetic and potential energy, relative to the run's start.
-        let (ek0, ep0) = run.energy_ref;
+        let (ek0, ep0) = (run.energy_zero.kinetic_x, run.energy_zero.potential);
         let ekx = h.iter().map(|s| (s.time, s.energies.kinetic_x - ek0));
         let ep = h.iter().map(|s| (s.time, s.energies.potential - ep0));
         let yr = span(
@@ -233,9 +215,15 @@ impl LivePlots {
                 .flat_map(|s| [s.energies.kinetic_x - ek0, s.energies.potential - ep0]),
             20.0,
         );
-        chart(&rows[2], pal, x, yr, "time [s]", "ΔE [J]", |ch| {
-            ch.draw_series(LineSeries::new(ekx, rgb(pal.series3).stroke_width(lw(2.0))))?;
-            ch.draw_series(LineSeries::new(ep, rgb(pal.series4).stroke_width(lw(2.0))))?;
+        chart(&rows[2], pal, x, yr, "time [s]", "ΔE [J]", &mut |ch| {
+            ch.draw_series(LineSeries::new(
+                ekx.clone(),
+                rgb(pal.series3).stroke_width(lw(2.0)),
+            ))?;
+            ch.draw_series(LineSeries::new(
+                ep.clone(),
+                rgb(pal.series4).stroke_width(lw(2.0)),
+            ))?;
             Ok(())
         })?;
         legend(
@@ -253,6 +241,27 @@ pub struct PatternPlot {
     canvas: HtmlCanvasElement,
 }
 
+/// Figure 3's style in the theme `pal`, at the device's pixel ratio, over
+/// % of stance.
+fn pattern_style(pal: &Palette) -> PatternStyle {
+    PatternStyle {
+        colors: PatternColors {
+            background: rgb(pal.background),
+            ink: rgb(pal.ink),
+            fx: rgb(pal.left),
+            fy: rgb(pal.right),
+            dy: rgb(pal.ink),
+            pendulum: rgb(pal.muted),
+            kinetic: rgb(pal.series3),
+            potential: rgb(pal.series4),
+            double_support: rgb(pal.shade),
+            grid: Some(rgb(pal.shade)),
+        },
+        scale: dom::dpr(),
+        x: StanceX::Percent,
+    }
+}
+
 impl PatternPlot {
     /// On `#pattern`.
     pub fn attach() -> PatternPlot {
@@ -261,98 +270,31 @@ impl PatternPlot {
         }
     }
 
-    /// Draws `pattern` (or a note when there is none).
+    /// The canvas (for the PNG export).
+    pub fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    /// Draws `pattern` under `title` (only the title when there is none),
+    /// as `bslip figure 3` draws a column.
     pub fn draw(
         &self,
         pattern: Option<&StancePattern>,
         title: &str,
         pal: &Palette,
     ) -> Result<(), Fail> {
-        fit_canvas(&self.canvas);
+        dom::fit_canvas(&self.canvas);
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
         root.fill(&rgb(pal.background))?;
-        let dpr = dom::dpr();
-        let (top, body) = root.split_vertically((22.0 * dpr) as u32);
-        top.draw(&Text::new(
-            title.to_string(),
-            ((8.0 * dpr) as i32, (4.0 * dpr) as i32),
-            font(13.0, rgb(pal.ink)),
-        ))?;
-        let Some(pat) = pattern else {
-            root.present()?;
-            return Ok(());
-        };
-        let lw = |w: f64| (w * dpr).max(1.0) as u32;
-        let rows = body.split_evenly((3, 1));
-        let x = (0.0, 100.0);
-        let pts = |v: &Vec<f64>| {
-            pat.percent
-                .iter()
-                .copied()
-                .zip(v.iter().copied())
-                .collect::<Vec<_>>()
-        };
-        let shade =
-            |ch: &mut ChartContext<'_, CanvasBackend, _>, y: (f64, f64)| -> Result<(), Fail> {
-                ch.draw_series(pat.double_support.iter().map(|(a, b)| {
-                    Rectangle::new([(*a, y.0), (*b, y.1)], rgb(pal.shade).filled())
-                }))?;
-                Ok(())
-            };
-        let yr = span(pat.fx.iter().chain(&pat.fy).copied(), 1.0);
-        chart(&rows[0], pal, x, yr, "", "F [bw]", |ch| {
-            shade(ch, yr)?;
-            ch.draw_series(LineSeries::new(
-                pts(&pat.fy),
-                rgb(pal.right).stroke_width(lw(2.2)),
-            ))?;
-            ch.draw_series(LineSeries::new(
-                pts(&pat.fx),
-                rgb(pal.left).stroke_width(lw(2.2)),
-            ))?;
-            Ok(())
-        })?;
-        legend(&rows[0], pal, &[("Fy", pal.right), ("Fx", pal.left)])?;
-        let yr = span(pat.dy.iter().chain(&pat.pendulum_dy).copied(), 0.02);
-        chart(&rows[1], pal, x, yr, "", "Δy [m]", |ch| {
-            shade(ch, yr)?;
-            ch.draw_series(DashedLineSeries::new(
-                pts(&pat.pendulum_dy),
-                (6.0 * dpr) as i32,
-                (4.0 * dpr) as i32,
-                rgb(pal.muted).stroke_width(lw(1.8)),
-            ))?;
-            ch.draw_series(LineSeries::new(
-                pts(&pat.dy),
-                rgb(pal.ink).stroke_width(lw(2.2)),
-            ))?;
-            Ok(())
-        })?;
-        legend(
-            &rows[1],
-            pal,
-            &[("Δy", pal.ink), ("inverted pendulum (dashed)", pal.muted)],
-        )?;
-        let yr = span(pat.d_ek_x.iter().chain(&pat.d_ep).copied(), 10.0);
-        chart(&rows[2], pal, x, yr, "stance [%]", "ΔE [J]", |ch| {
-            shade(ch, yr)?;
-            ch.draw_series(LineSeries::new(
-                pts(&pat.d_ek_x),
-                rgb(pal.series3).stroke_width(lw(2.2)),
-            ))?;
-            ch.draw_series(LineSeries::new(
-                pts(&pat.d_ep),
-                rgb(pal.series4).stroke_width(lw(2.2)),
-            ))?;
-            Ok(())
-        })?;
-        legend(
-            &rows[2],
-            pal,
-            &[("ΔEk,x", pal.series3), ("ΔEp", pal.series4)],
-        )?;
+        let style = pattern_style(pal);
+        match pattern {
+            Some(p) => draw_stance_pattern(&root, p, title, &StanceAxes::fit(&[p]), &style)?,
+            None => {
+                root.titled(title, style.font(16.0))?;
+            }
+        }
         root.present()?;
         Ok(())
     }

@@ -5,10 +5,10 @@
 //! tens of kilobytes of wasm. Cells travel as [`CellData`].
 
 use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::gait::GaitChoice;
+use crate::model::maps::gait::{Gait, GaitChoice};
 use crate::model::plant::params::ParamSpec;
 use crate::model::studies::analysis::{Analysis, GaitSummary};
-use crate::model::studies::report::{FixedPointReport, ParamsReport};
+use crate::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
 use crate::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use serde::{Deserialize, Serialize};
 
@@ -19,6 +19,18 @@ pub struct FixedPointData {
     pub fixed_point: FixedPoint,
     /// The gait's scalars.
     pub summary: Option<GaitSummary>,
+}
+
+impl HasFixedPoint for FixedPointData {
+    fn fixed_point(&self) -> &FixedPoint {
+        &self.fixed_point
+    }
+}
+
+impl HasFixedPoint for &FixedPointData {
+    fn fixed_point(&self) -> &FixedPoint {
+        &self.fixed_point
+    }
 }
 
 impl From<FixedPointReport> for FixedPointData {
@@ -107,7 +119,7 @@ pub enum Request {
     },
     /// The cells of one line (fixed k, α0 varying) of a map slice.
     ScanLine {
-        /// The scan's number; the reply carries it back.
+        /// The hand-out's number (`schedule::Ticket::id`); the reply carries it back.
         id: u32,
         /// The grid.
         grid: ScanGrid,
@@ -139,6 +151,24 @@ pub struct AnalyseResult {
     pub elapsed_ms: f64,
 }
 
+impl AnalyseResult {
+    /// Index into `fixed_points` of the most stable stable point of `gait`.
+    pub fn stable_index(&self, gait: Gait) -> Option<usize> {
+        match gait {
+            Gait::Walking => self.walking,
+            Gait::Running => self.running,
+        }
+    }
+
+    /// The stance analysis of the most stable stable point of `gait`.
+    pub fn analysis(&self, gait: Gait) -> Option<&Analysis> {
+        match gait {
+            Gait::Walking => self.walking_analysis.as_ref(),
+            Gait::Running => self.running_analysis.as_ref(),
+        }
+    }
+}
+
 /// A reply from the worker.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Response {
@@ -159,7 +189,7 @@ pub enum Response {
     },
     /// The answer to [`Request::ScanLine`].
     ScanLine {
-        /// The scan's number.
+        /// The request's number.
         id: u32,
         /// The line.
         line: usize,

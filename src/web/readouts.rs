@@ -1,12 +1,14 @@
 //! The text readouts: gait, phase, speed, step length, the fixed point, its
 //! eigenvalues and stability; k̂ and Ês; the live region.
 
-use super::app::{status_text, App, Origin};
+use super::app::App;
 use super::dom;
+use super::protocol::FixedPointData;
+use super::run::{status_text, Origin};
 use super::text::{fixed, signed};
 use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::gait::Gait;
 use crate::model::maps::monitor::GaitStatus;
+use crate::model::studies::report::nearest_to_stable;
 
 fn fmt_eig(fp: &FixedPoint) -> String {
     fp.eigenvalues
@@ -65,8 +67,9 @@ pub fn update(app: &mut App) {
             let show = |v: Option<f64>, unit: &str| {
                 v.map_or("–".to_string(), |v| format!("{} {unit}", fixed(v, 3)))
             };
-            dom::set_text("speed-out", &show(run.speed, "m/s"));
-            dom::set_text("step-length", &show(run.step_length, "m"));
+            let live = run.live();
+            dom::set_text("speed-out", &show(live.speed, "m/s"));
+            dom::set_text("step-length", &show(live.step_length, "m"));
         }
         None => {
             dom::set_text("gait-status", "no valid start");
@@ -90,25 +93,20 @@ pub fn update(app: &mut App) {
             dom::set_attr("fp", "data-stable", "none");
         }
         (Some(a), _) => {
-            let gait = match app.ui.gait {
-                super::config::GaitPref::Walking => Gait::Walking,
-                super::config::GaitPref::Running => Gait::Running,
-            };
-            let stable = app.stable_fixed_point().cloned();
-            let shown = stable.clone().or_else(|| {
-                a.fixed_points
-                    .iter()
-                    .filter(|r| r.fixed_point.gait == gait)
-                    .map(|r| r.fixed_point.clone())
-                    .min_by(|x, y| x.max_abs_eigenvalue.total_cmp(&y.max_abs_eigenvalue))
-            });
-            let others = a
+            let gait = app.choices.gait;
+            let of_gait: Vec<&FixedPointData> = a
                 .fixed_points
                 .iter()
                 .filter(|r| r.fixed_point.gait == gait)
-                .count();
+                .collect();
+            // The stable one the run starts from, else the nearest to stability.
+            let shown = nearest_to_stable(&of_gait);
+            let others = of_gait.len();
             match shown {
-                Some(fp) => {
+                Some(&&FixedPointData {
+                    fixed_point: ref fp,
+                    summary,
+                }) => {
                     let text = match fp.dx {
                         Some(dx) => {
                             format!("Δx* = {} m, y* = {} m", signed(dx, 4), fixed(fp.y, 4))
@@ -125,7 +123,7 @@ pub fn update(app: &mut App) {
                         "eigen",
                         &format!(
                             "{}   (|λ|max = {})",
-                            fmt_eig(&fp),
+                            fmt_eig(fp),
                             fixed(fp.max_abs_eigenvalue, 4)
                         ),
                     );
@@ -134,11 +132,6 @@ pub fn update(app: &mut App) {
                     if let Some(e) = dom::document().get_element_by_id("stability") {
                         e.set_class_name(cls);
                     }
-                    let summary = a
-                        .fixed_points
-                        .iter()
-                        .find(|r| r.fixed_point == fp)
-                        .and_then(|r| r.summary);
                     // Only a stable fixed point is a steady state the model
                     // settles into; an unstable one is a periodic gait that
                     // perturbations carry it away from.
@@ -166,13 +159,13 @@ pub fn update(app: &mut App) {
                     if others > 1 {
                         note.push_str(&format!(
                             " · {others} {} fixed points in all",
-                            gait_name(gait)
+                            gait.as_str()
                         ));
                     }
                     dom::set_text("fp-note", &note);
                 }
                 None => {
-                    dom::set_text("fp", &format!("no {} fixed point", gait_name(gait)));
+                    dom::set_text("fp", &format!("no {gait} fixed point"));
                     dom::set_attr("fp", "data-stable", "none");
                     dom::set_text("eigen", "–");
                     dom::set_text("stability", "no periodic gait");
@@ -197,12 +190,5 @@ pub fn update(app: &mut App) {
     }
     if let Some(text) = app.announce.take() {
         dom::set_text("live", &text);
-    }
-}
-
-fn gait_name(g: Gait) -> &'static str {
-    match g {
-        Gait::Walking => "walking",
-        Gait::Running => "running",
     }
 }

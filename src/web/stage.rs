@@ -40,7 +40,7 @@ impl Stage {
 
     /// Draws the current state.
     pub fn draw(&mut self, app: &App, pal: &Palette) {
-        super::plots::fit_canvas(&self.canvas);
+        dom::fit_canvas(&self.canvas);
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
         let c = &self.ctx;
         let dpr = dom::dpr();

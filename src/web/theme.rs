@@ -7,6 +7,8 @@ use plotters::style::RGBColor;
 pub struct Palette {
     /// Canvas background.
     pub background: &'static str,
+    /// Background of a plot's area (the map's empty cells).
+    pub panel: &'static str,
     /// Text, axes, ground.
     pub ink: &'static str,
     /// Secondary text and grid.
@@ -32,6 +34,7 @@ pub struct Palette {
 /// The light default.
 pub const LIGHT: Palette = Palette {
     background: "#ffffff",
+    panel: "#f4f4f4",
     ink: "#1b1b1b",
     muted: "#8a8a8a",
     left: "#1f5fbf",
@@ -47,6 +50,7 @@ pub const LIGHT: Palette = Palette {
 /// High contrast on black, for projectors.
 pub const PROJECTOR: Palette = Palette {
     background: "#000000",
+    panel: "#111111",
     ink: "#ffffff",
     muted: "#bbbbbb",
     left: "#5ab0ff",

@@ -1,37 +1,29 @@
-//! The page's state in its URL: parsing (clamping out-of-range values with a
-//! notice, ignoring garbage) and writing share links. Plain text only: nothing
-//! read from the URL is ever inserted as HTML.
+//! The page's state in its URL: reading it as [`Choice`]s (clamping
+//! out-of-range values with a notice, ignoring garbage) and writing share
+//! links from [`Choices`]. Plain text only: nothing read from the URL is
+//! ever inserted as HTML.
 
-use super::config::{self, GaitPref, Preset, StartMode};
-use super::text;
+use super::choices::{Choice, Choices, Panels, StartMode};
+use super::config::{self, Quantity, Units};
+use super::{dom, text};
+use crate::model::maps::gait::Gait;
+use crate::model::studies::presets;
 
-/// What the URL asks for. `None` means "not given" (or given as garbage).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct UrlState {
-    /// α0 (deg).
-    pub alpha: Option<f64>,
-    /// k (N/m).
-    pub k: Option<f64>,
-    /// Es (J).
-    pub energy: Option<f64>,
-    /// A preset, applied before the explicit values.
-    pub preset: Option<Preset>,
-    /// Start playing at once.
-    pub autoplay: Option<bool>,
-    /// Playback speed.
-    pub speed: Option<f64>,
-    /// Panels to show (all when `None`).
-    pub panels: Option<Vec<&'static str>>,
-    /// Compact view for an iframe.
-    pub embed: bool,
-    /// High-contrast projector colours.
-    pub projector: bool,
-    /// Restart mode.
-    pub start: Option<StartMode>,
-    /// Apex height for the apex start mode (m).
-    pub apex_y: Option<f64>,
-    /// Gait to show.
-    pub gait: Option<GaitPref>,
+/// The query pairs of the page's own URL.
+pub fn pairs() -> Vec<(String, String)> {
+    let search = dom::window().location().search().unwrap_or_default();
+    let mut pairs = Vec::new();
+    if let Ok(params) = web_sys::UrlSearchParams::new_with_str(&search) {
+        if let Ok(Some(iter)) = js_sys::try_iter(&params) {
+            for entry in iter.flatten() {
+                let arr = js_sys::Array::from(&entry);
+                let k = arr.get(0).as_string().unwrap_or_default();
+                let v = arr.get(1).as_string().unwrap_or_default();
+                pairs.push((k, v));
+            }
+        }
+    }
+    pairs
 }
 
 /// A number from the URL: NaN and garbage are ignored with a notice; a
@@ -46,51 +38,32 @@ fn number(key: &str, raw: &str, allowed: &str, notices: &mut Vec<String>) -> Opt
     }
 }
 
-/// The allowed range of a parameter as the notices say it.
-fn range_text(r: config::Range, scale: f64, unit: &str) -> String {
-    format!(
-        "{}–{} {unit}",
-        text::num(r.min * scale),
-        text::num(r.max * scale)
-    )
+/// The choice of the quantity `q` from the URL (SI units), clamped with a notice.
+fn quantity(q: &Quantity, raw: &str, notices: &mut Vec<String>) -> Option<Choice> {
+    let v = number(q.key, raw, &q.allowed(Units::Si), notices)?;
+    let (v, notice) = q.limit(q.key, v, Units::Si);
+    notices.extend(notice);
+    Some((q.choice)(v))
 }
 
-/// `v` limited to `r` (scaled), with a notice naming the parameter, the
-/// value (compact: never hundreds of digits) and the range.
-fn clamped(
-    key: &str,
-    unit: &str,
-    v: f64,
-    r: config::Range,
-    scale: f64,
-    notices: &mut Vec<String>,
-) -> f64 {
-    let (lo, hi) = (r.min * scale, r.max * scale);
-    if v < lo || v > hi {
-        let c = v.clamp(lo, hi);
+/// The offered speed nearest the URL's, with a notice if it is not offered.
+fn speed(raw: &str, notices: &mut Vec<String>) -> Option<f64> {
+    let offered = config::SPEEDS.map(text::num).join(", ");
+    let v = number("speed", raw, &offered, notices)?;
+    let c = v.clamp(config::SPEEDS[0], config::SPEEDS[config::SPEEDS.len() - 1]);
+    let near = config::SPEEDS
+        .iter()
+        .copied()
+        .min_by(|a, b| (a - c).abs().total_cmp(&(b - c).abs()))
+        .unwrap_or(1.0);
+    if (near - v).abs() > 1e-9 {
         notices.push(format!(
-            "{key} = {} is outside {}: using {}",
+            "speed = {} is not offered ({offered}): using {}×",
             text::num(v),
-            range_text(r, scale, unit),
-            text::num(c)
+            text::num(near)
         ));
-        c
-    } else {
-        v
     }
-}
-
-/// A number of the range `r` (scaled) from the URL, clamped with a notice.
-fn ranged(
-    key: &str,
-    unit: &str,
-    raw: &str,
-    r: config::Range,
-    scale: f64,
-    notices: &mut Vec<String>,
-) -> Option<f64> {
-    let allowed = range_text(r, scale, unit);
-    number(key, raw, &allowed, notices).map(|v| clamped(key, unit, v, r, scale, notices))
+    Some(near)
 }
 
 fn flag(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<bool> {
@@ -104,14 +77,25 @@ fn flag(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<bool> {
     }
 }
 
-/// Parses the query pairs; returns the state and the notices to show.
-pub fn parse<I, K, V>(pairs: I) -> (UrlState, Vec<String>)
+/// "A, B, C or running": the presets' names.
+fn preset_names() -> String {
+    let names: Vec<&str> = presets::PRESETS.iter().map(|p| p.name).collect();
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        _ => names.join(""),
+    }
+}
+
+/// Parses the query pairs: the choices they make, to be applied in order
+/// (a preset first, then the embed view, then the rest as given, so that
+/// explicit values override the preset), and the notices to show.
+pub fn parse<I, K, V>(pairs: I) -> (Vec<Choice>, Vec<String>)
 where
     I: IntoIterator<Item = (K, V)>,
     K: AsRef<str>,
     V: AsRef<str>,
 {
-    let mut s = UrlState::default();
+    let (mut preset, mut embed, mut rest) = (None, None, Vec::new());
     let mut notices = Vec::new();
     for (k, v) in pairs {
         let (key, raw) = (k.as_ref(), v.as_ref());
@@ -123,120 +107,78 @@ where
             continue;
         }
         let n = &mut notices;
+        if let Some(q) = config::QUANTITIES.iter().find(|q| q.key == key) {
+            rest.extend(quantity(q, raw, n));
+            continue;
+        }
         match key {
-            "alpha" => s.alpha = ranged(key, "deg", raw, config::ALPHA, 1.0, n),
-            "k" => s.k = ranged(key, "N/m", raw, config::K_KN, 1000.0, n),
-            "energy" => s.energy = ranged(key, "J", raw, config::ENERGY, 1.0, n),
-            "y" => s.apex_y = ranged(key, "m", raw, config::APEX_Y, 1.0, n),
-            "speed" => {
-                let offered = config::SPEEDS.map(text::num).join(", ");
-                s.speed = number(key, raw, &offered, n).map(|v| {
-                    let c = v.clamp(config::SPEEDS[0], config::SPEEDS[config::SPEEDS.len() - 1]);
-                    // The nearest offered speed.
-                    let near = config::SPEEDS
-                        .iter()
-                        .copied()
-                        .min_by(|a, b| (a - c).abs().total_cmp(&(b - c).abs()))
-                        .unwrap_or(1.0);
-                    if (near - v).abs() > 1e-9 {
-                        n.push(format!(
-                            "speed = {} is not offered ({offered}): using {}×",
-                            text::num(v),
-                            text::num(near)
-                        ));
-                    }
-                    near
-                })
-            }
+            "speed" => rest.extend(speed(raw, n).map(Choice::Speed)),
             "preset" => {
-                s.preset = config::preset(raw.trim());
-                if s.preset.is_none() {
-                    n.push("ignored preset: expected A, B, C or running".to_string());
+                preset = presets::preset(raw.trim()).map(Choice::Preset);
+                if preset.is_none() {
+                    n.push(format!("ignored preset: expected {}", preset_names()));
                 }
             }
-            "autoplay" => s.autoplay = flag(key, raw, n),
-            "embed" => s.embed = flag(key, raw, n).unwrap_or(false),
+            "autoplay" => rest.extend(flag(key, raw, n).map(Choice::Play)),
+            "embed" => embed = Some(Choice::Embed(flag(key, raw, n).unwrap_or(false))),
             "theme" | "colorProfile" => match raw.trim() {
-                "projector" => s.projector = true,
-                "default" | "light" => s.projector = false,
+                "projector" => rest.push(Choice::Projector(true)),
+                "default" | "light" => rest.push(Choice::Projector(false)),
                 _ => n.push(format!("ignored {key}: expected projector or default")),
             },
-            "start" => {
-                s.start = StartMode::parse(raw.trim());
-                if s.start.is_none() {
-                    n.push("ignored start: expected fp or apex".to_string());
-                }
-            }
-            "gait" => {
-                s.gait = GaitPref::parse(raw.trim());
-                if s.gait.is_none() {
-                    n.push("ignored gait: expected walking or running".to_string());
-                }
-            }
+            "start" => match raw.trim().parse::<StartMode>() {
+                Ok(m) => rest.push(Choice::Start(m)),
+                Err(expected) => n.push(format!("ignored start: {expected}")),
+            },
+            "gait" => match raw.trim().parse::<Gait>() {
+                Ok(g) => rest.push(Choice::Gait(g)),
+                Err(e) => n.push(format!("ignored gait: expected {}", e.expected)),
+            },
             "panels" => {
-                let mut list = Vec::new();
+                let mut names = Vec::new();
                 for name in raw.split(',').map(str::trim).filter(|x| !x.is_empty()) {
-                    match config::PANELS.iter().find(|p| **p == name) {
-                        Some(p) if !list.contains(p) => list.push(*p),
-                        Some(_) => {}
-                        None => n.push("ignored an unknown panel name".to_string()),
+                    if config::PANELS.contains(&name) {
+                        names.push(name);
+                    } else {
+                        n.push("ignored an unknown panel name".to_string());
                     }
                 }
-                s.panels = if list.is_empty() { None } else { Some(list) };
+                let panels = Panels::of(&names);
+                if !panels.is_empty() {
+                    rest.push(Choice::Panels(panels));
+                }
             }
             _ => {} // Unknown keys belong to someone else (e.g. the host page).
         }
     }
-    (s, notices)
+    let mut changes: Vec<Choice> = preset.into_iter().chain(embed).collect();
+    changes.extend(rest);
+    (changes, notices)
 }
 
-/// The state a share link carries.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ShareState {
-    /// α0 (deg).
-    pub alpha: f64,
-    /// k (N/m).
-    pub k: f64,
-    /// Es (J).
-    pub energy: f64,
-    /// Gait shown.
-    pub gait: GaitPref,
-    /// Restart mode.
-    pub start: StartMode,
-    /// Apex height (m).
-    pub apex_y: f64,
-    /// Playback speed.
-    pub speed: f64,
-    /// Playing.
-    pub autoplay: bool,
-    /// Projector theme.
-    pub projector: bool,
-}
-
-fn num(v: f64) -> String {
+fn short(v: f64) -> String {
     // Short but exact enough for the sliders' steps.
     let s = format!("{:.4}", v);
     let s = s.trim_end_matches('0').trim_end_matches('.');
     s.to_string()
 }
 
-/// The query string (without `?`) for `s`, plus `extra` pairs.
-pub fn query(s: &ShareState, extra: &[(&str, &str)]) -> String {
-    let mut parts = vec![
-        format!("alpha={}", num(s.alpha)),
-        format!("k={}", num(s.k)),
-        format!("energy={}", num(s.energy)),
-        format!("gait={}", s.gait.as_str()),
-        format!("start={}", s.start.as_str()),
-    ];
-    if s.start == StartMode::Apex {
-        parts.push(format!("y={}", num(s.apex_y)));
+/// The query string (without `?`) of a share link to `c`, plus `extra` pairs.
+pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
+    let mut parts: Vec<String> = [config::ALPHA, config::STIFFNESS, config::ENERGY]
+        .iter()
+        .map(|q| format!("{}={}", q.key, short((q.get)(c))))
+        .collect();
+    parts.push(format!("gait={}", c.gait.as_str()));
+    parts.push(format!("start={}", c.start.as_str()));
+    if c.start == StartMode::Apex {
+        parts.push(format!("{}={}", config::APEX_Y.key, short(c.apex_y)));
     }
-    if (s.speed - 1.0).abs() > 1e-9 {
-        parts.push(format!("speed={}", num(s.speed)));
+    if (c.speed - 1.0).abs() > 1e-9 {
+        parts.push(format!("speed={}", short(c.speed)));
     }
-    parts.push(format!("autoplay={}", u8::from(s.autoplay)));
-    if s.projector {
+    parts.push(format!("autoplay={}", u8::from(c.play)));
+    if c.projector {
         parts.push("theme=projector".to_string());
     }
     for (k, v) in extra {

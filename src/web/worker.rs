@@ -3,11 +3,12 @@
 
 use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
 use crate::model::maps::fixed_points::SearchConfig;
-use crate::model::maps::gait::Gait;
-use crate::model::maps::gait::GaitChoice;
+use crate::model::maps::gait::{Gait, GaitChoice};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::{ParamSpec, Params};
-use crate::model::studies::report::{analyse_fixed_point, fixed_point_reports};
+use crate::model::studies::report::{
+    analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
+};
 use crate::model::studies::scan::{scan_line, ScanSettings};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -76,27 +77,20 @@ pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, 
     let p = Params::new(spec).map_err(|e| e.to_string())?;
     let cfg = SolverConfig::default();
     let fixed_points = fixed_point_reports(&p, &cfg, &SearchConfig::default(), GaitChoice::Both);
+    // The index of the most stable stable point of `gait` (the model's choice).
     let best = |gait: Gait| {
-        fixed_points
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| r.fixed_point.gait == gait && r.fixed_point.stable)
-            .min_by(|a, b| {
-                a.1.fixed_point
-                    .max_abs_eigenvalue
-                    .total_cmp(&b.1.fixed_point.max_abs_eigenvalue)
-            })
-            .map(|(i, _)| i)
+        let b = best_of_gait(&fixed_points, gait)?;
+        fixed_points.iter().position(|r| std::ptr::eq(r, b))
     };
     let walking = best(Gait::Walking);
     let running = best(Gait::Running);
     let analysis = |i: Option<usize>| {
-        i.and_then(|i| analyse_fixed_point(&p, &cfg, &fixed_points[i].fixed_point, 201))
+        i.and_then(|i| analyse_fixed_point(&p, &cfg, &fixed_points[i].fixed_point, SUMMARY_SAMPLES))
     };
     let walking_analysis = analysis(walking);
     let running_analysis = analysis(running);
     Ok(AnalyseResult {
-        params: crate::model::studies::report::ParamsReport::of(&p),
+        params: ParamsReport::of(&p),
         fixed_points: fixed_points.into_iter().map(FixedPointData::from).collect(),
         walking,
         running,

@@ -36,9 +36,9 @@ function cli(args) {
 }
 function cliStable(alpha, k, energy, gait = 'walking') {
   const out = cli(['fixed-points', '--alpha', `${alpha}`, '--k', `${k}`, '--energy', `${energy}`, '--gait', gait, '--json']);
-  const stable = out.fixed_points.filter((f) => f.stable);
-  stable.sort((a, b) => a.max_abs_eigenvalue - b.max_abs_eigenvalue);
-  return stable[0];
+  // The CLI's own choice: "best" is the index of the most stable stable
+  // fixed point (report::best), or null when none is stable.
+  return out.best === null ? undefined : out.fixed_points[out.best];
 }
 
 /** `bslip step` from a walking apex (dx, y): {ok, next: {dx, y}} or {ok: false, failure}. */

@@ -1,0 +1,196 @@
+//! The user's choices, held once, in SI units (α0 in deg, k in N/m, Es in
+//! J, heights in m), and the one way they change: [`Choices::apply`] of a
+//! [`Choice`]. Sliders, number boxes, selects, presets, map clicks, the URL
+//! and share links all make `Choice`s; [`super::app::App::choose`] applies
+//! them and does what follows (new parameters, a restart).
+
+use super::config::PANELS;
+use crate::model::maps::gait::Gait;
+use crate::model::plant::params::ParamSpec;
+use crate::model::studies::presets::{self, Preset};
+use std::str::FromStr;
+
+/// Where a restart begins.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StartMode {
+    /// The most stable fixed point, when there is one.
+    FixedPoint,
+    /// The chosen apex height.
+    Apex,
+}
+
+impl StartMode {
+    /// Both, in the order of the radio buttons.
+    pub const ALL: [StartMode; 2] = [StartMode::FixedPoint, StartMode::Apex];
+
+    /// The name used in the URL and the radio buttons.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            StartMode::FixedPoint => "fp",
+            StartMode::Apex => "apex",
+        }
+    }
+}
+
+impl FromStr for StartMode {
+    /// What is allowed, in words.
+    type Err = &'static str;
+    fn from_str(s: &str) -> Result<StartMode, &'static str> {
+        StartMode::ALL
+            .into_iter()
+            .find(|m| m.as_str() == s)
+            .ok_or("expected fp or apex")
+    }
+}
+
+/// A set of the page's panels ([`PANELS`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Panels([bool; PANELS.len()]);
+
+impl Panels {
+    /// The panels named in `names` (unknown names are not panels).
+    pub fn of(names: &[&str]) -> Panels {
+        Panels(PANELS.map(|p| names.contains(&p)))
+    }
+
+    /// Whether `name` is one of them.
+    pub fn contains(&self, name: &str) -> bool {
+        PANELS.iter().zip(self.0).any(|(p, on)| on && *p == name)
+    }
+
+    /// None at all.
+    pub fn is_empty(&self) -> bool {
+        !self.0.contains(&true)
+    }
+}
+
+/// Everything the user chooses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Choices {
+    /// α0 (deg).
+    pub alpha_deg: f64,
+    /// k (N/m).
+    pub stiffness: f64,
+    /// Es (J).
+    pub energy: f64,
+    /// The gait to show and start.
+    pub gait: Gait,
+    /// Where a restart begins.
+    pub start: StartMode,
+    /// Apex height of the apex start (m).
+    pub apex_y: f64,
+    /// The user wants the animation to play (Play pressed, a preset chosen,
+    /// autoplay). A run that ends does not change it; the run plays only
+    /// while [`super::app::App::is_playing`].
+    pub play: bool,
+    /// Playback speed (simulated seconds per second).
+    pub speed: f64,
+    /// Height of a push (m).
+    pub push: f64,
+    /// High-contrast projector theme.
+    pub projector: bool,
+    /// Compact view for an iframe.
+    pub embed: bool,
+    /// Panels to show (`None`: the layout's own, all or the embed's).
+    pub panels: Option<Panels>,
+}
+
+impl Default for Choices {
+    /// Preset A from its fixed point, playing.
+    fn default() -> Choices {
+        let mut c = Choices {
+            alpha_deg: 0.0,
+            stiffness: 0.0,
+            energy: 0.0,
+            gait: Gait::Walking,
+            start: StartMode::FixedPoint,
+            apex_y: 0.97,
+            play: true,
+            speed: 1.0,
+            push: 0.005,
+            projector: false,
+            embed: false,
+            panels: None,
+        };
+        c.apply(Choice::Preset(presets::A));
+        c
+    }
+}
+
+/// One change of the choices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Choice {
+    /// α0 (deg).
+    Alpha(f64),
+    /// k (N/m).
+    Stiffness(f64),
+    /// Es (J).
+    Energy(f64),
+    /// Apex height of the apex start (m).
+    ApexY(f64),
+    /// The gait.
+    Gait(Gait),
+    /// The start mode.
+    Start(StartMode),
+    /// A preset: its parameters and gait, from the fixed point, playing.
+    Preset(Preset),
+    /// Play or pause.
+    Play(bool),
+    /// Playback speed.
+    Speed(f64),
+    /// Push height (m).
+    Push(f64),
+    /// Projector theme on or off.
+    Projector(bool),
+    /// The compact view for an iframe; it waits for Play (unless a later
+    /// `Play` says otherwise).
+    Embed(bool),
+    /// The panels to show.
+    Panels(Panels),
+}
+
+impl Choices {
+    /// The parameters chosen (with the paper's body).
+    pub fn spec(&self) -> ParamSpec {
+        ParamSpec::new(self.alpha_deg, self.stiffness, self.energy)
+    }
+
+    /// Applies `c`.
+    pub fn apply(&mut self, c: Choice) {
+        match c {
+            Choice::Alpha(v) => self.alpha_deg = v,
+            Choice::Stiffness(v) => self.stiffness = v,
+            Choice::Energy(v) => self.energy = v,
+            Choice::ApexY(v) => self.apex_y = v,
+            Choice::Gait(g) => self.gait = g,
+            Choice::Start(m) => self.start = m,
+            Choice::Preset(p) => {
+                self.alpha_deg = p.alpha_deg;
+                self.stiffness = p.stiffness;
+                self.energy = p.energy;
+                self.gait = p.gait;
+                self.start = StartMode::FixedPoint;
+                self.play = true;
+            }
+            Choice::Play(on) => self.play = on,
+            Choice::Speed(v) => self.speed = v,
+            Choice::Push(v) => self.push = v,
+            Choice::Projector(on) => self.projector = on,
+            Choice::Embed(on) => {
+                self.embed = on;
+                if on {
+                    self.play = false;
+                }
+            }
+            Choice::Panels(p) => self.panels = Some(p),
+        }
+    }
+
+    /// The choices after `changes`, in order.
+    pub fn with(mut self, changes: impl IntoIterator<Item = Choice>) -> Choices {
+        for c in changes {
+            self.apply(c);
+        }
+        self
+    }
+}

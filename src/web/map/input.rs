@@ -1,0 +1,110 @@
+//! Hover, click and keyboard on the map: the cell under the pointer (or
+//! the keyboard cursor, moved by the arrows) is described below the map; a
+//! click, or Enter, moves the sliders there.
+
+use super::MapPoint;
+use crate::web::choices::Choice;
+use crate::web::{dom, Shared};
+use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
+
+/// The hint shown while no cell is under the pointer or the cursor.
+const HINT: &str = "Hover over the map for a cell; click (or Enter) to move the sliders there.";
+
+/// Writes the description of the cursor's cell (or the hint) below the map.
+fn show(page: &Shared) {
+    let p = page.borrow();
+    let text = match p.map.cursor {
+        Some(at) => p.map.describe(at),
+        None => HINT.into(),
+    };
+    dom::set_text("map-info", &text);
+}
+
+/// Moves the sliders to `at`.
+fn jump(page: &Shared, at: MapPoint) {
+    let mut p = page.borrow_mut();
+    p.choose([Choice::Alpha(at.alpha_deg), Choice::Stiffness(at.stiffness)]);
+    p.app.announce = Some(format!(
+        "moved to α0 {:.2}°, k {:.2} kN/m",
+        at.alpha_deg,
+        at.stiffness / 1000.0
+    ));
+}
+
+/// Wires the map's canvas to the page.
+pub fn wire(page: &Shared) {
+    let canvas: HtmlCanvasElement = dom::by_id("map");
+    let pixel = {
+        let canvas = canvas.clone();
+        move |e: &MouseEvent| {
+            let rect = canvas.get_bounding_client_rect();
+            let dpr = dom::dpr();
+            (
+                (e.client_x() as f64 - rect.left()) * dpr,
+                (e.client_y() as f64 - rect.top()) * dpr,
+            )
+        }
+    };
+    {
+        let page = page.clone();
+        let pixel = pixel.clone();
+        dom::on(&canvas, "mousemove", move |e: MouseEvent| {
+            let (x, y) = pixel(&e);
+            {
+                let mut p = page.borrow_mut();
+                let at = p.map.at_pixel(x, y);
+                if at != p.map.cursor {
+                    p.map.cursor = at;
+                    p.map.dirty = true;
+                }
+            }
+            show(&page);
+        });
+    }
+    {
+        let page = page.clone();
+        dom::on(&canvas, "mouseleave", move |_: MouseEvent| {
+            let mut p = page.borrow_mut();
+            p.map.cursor = None;
+            p.map.dirty = true;
+        });
+    }
+    {
+        let page = page.clone();
+        dom::on(&canvas, "click", move |e: MouseEvent| {
+            let (x, y) = pixel(&e);
+            let at = page.borrow().map.at_pixel(x, y);
+            if let Some(at) = at {
+                jump(&page, at);
+            }
+        });
+    }
+    let page = page.clone();
+    let focus = canvas.clone();
+    dom::on(&canvas, "keydown", move |e: KeyboardEvent| {
+        let (dx, dy) = match e.key().as_str() {
+            "ArrowLeft" => (-1.0, 0.0),
+            "ArrowRight" => (1.0, 0.0),
+            "ArrowUp" => (0.0, 1.0),
+            "ArrowDown" => (0.0, -1.0),
+            "Enter" => {
+                let at = page.borrow().map.cursor;
+                if let Some(at) = at {
+                    jump(&page, at);
+                }
+                e.prevent_default();
+                return;
+            }
+            _ => return,
+        };
+        e.prevent_default();
+        e.stop_propagation();
+        {
+            let mut p = page.borrow_mut();
+            let current = MapPoint::of(&p.app.choices);
+            p.map.step_cursor(current, dx, dy);
+        }
+        show(&page);
+        let _ = focus.focus();
+    });
+}

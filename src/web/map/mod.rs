@@ -1,0 +1,243 @@
+//! The parameter map: the α0 × k slice at the current Es, coloured by the
+//! class of each cell (the paper's figure 4b), computed by Web Workers,
+//! coarse to fine. Which line goes to which worker, in what order, and what
+//! counts of their replies is [`crate::schedule::SliceScan`]'s to decide;
+//! this is the view and the wiring: the workers, the canvas (`draw.rs`), and
+//! hover, click and keyboard ([`input`]).
+//!
+//! Each cell is drawn as one pixel of an offscreen canvas (one per grid),
+//! scaled up onto the visible one, so a redraw is two image copies and the
+//! axes whatever the number of cells.
+
+mod draw;
+pub mod input;
+
+use super::choices::Choices;
+use super::client;
+use super::config::{MAP_SLICE, MAP_WORKERS};
+use super::dom;
+use super::protocol::{self, Request, Response};
+use crate::model::maps::gait::GaitChoice;
+use crate::model::studies::scan::{Cell, CellClass, ScanGrid};
+use crate::plot::{class_color, class_label};
+use crate::schedule::{Resolution, SliceScan};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::{Clamped, JsCast};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData, Worker};
+
+/// A point of the map.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapPoint {
+    /// α0 (deg).
+    pub alpha_deg: f64,
+    /// k (N/m).
+    pub stiffness: f64,
+}
+
+impl MapPoint {
+    /// The parameters chosen.
+    pub fn of(c: &Choices) -> MapPoint {
+        MapPoint {
+            alpha_deg: c.alpha_deg,
+            stiffness: c.stiffness,
+        }
+    }
+}
+
+/// How long the current scan took (ms), once it got there.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MapTimes {
+    /// To the complete coarse picture.
+    pub coarse_ms: Option<f64>,
+    /// To full resolution.
+    pub full_ms: Option<f64>,
+}
+
+/// An offscreen canvas with one pixel per cell of a grid, k growing upwards.
+struct Image {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    rows: usize,
+}
+
+impl Image {
+    fn new(grid: &ScanGrid) -> Option<Image> {
+        let canvas: HtmlCanvasElement = dom::document()
+            .create_element("canvas")
+            .ok()?
+            .dyn_into()
+            .ok()?;
+        canvas.set_width(grid.alpha().len() as u32);
+        canvas.set_height(grid.k().len() as u32);
+        let ctx = canvas.get_context("2d").ok()??.dyn_into().ok()?;
+        Some(Image {
+            canvas,
+            ctx,
+            rows: grid.k().len(),
+        })
+    }
+
+    /// Paints line `line` as its row of pixels (`none` cells transparent).
+    fn paint(&self, line: usize, cells: &[Cell]) {
+        let mut px = Vec::with_capacity(cells.len() * 4);
+        for c in cells {
+            let col = class_color(&c.class);
+            let alpha = if c.class == CellClass::None { 0 } else { 255 };
+            px.extend_from_slice(&[col.0, col.1, col.2, alpha]);
+        }
+        if let Ok(img) = ImageData::new_with_u8_clamped_array(Clamped(&px), cells.len() as u32) {
+            let row = self.rows - 1 - line;
+            let _ = self.ctx.put_image_data(&img, 0.0, row as f64);
+        }
+    }
+}
+
+/// The map panel.
+pub struct MapPanel {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    /// The workers that started, by the scan's worker index.
+    workers: Vec<Worker>,
+    scan: SliceScan,
+    /// The coarse and the fine image of the current scan.
+    images: Option<[Image; 2]>,
+    started_ms: f64,
+    /// How long the current scan took.
+    pub times: MapTimes,
+    /// The map must be redrawn.
+    pub dirty: bool,
+    /// The cell under the pointer or the keyboard cursor.
+    pub cursor: Option<MapPoint>,
+}
+
+impl MapPanel {
+    /// The map on `#map`, with its workers (none if they cannot start:
+    /// then the map stays empty and says why). Their replies, and their
+    /// failures as [`Response::WorkerFailed`], go to `on_reply` with the
+    /// worker's index.
+    pub fn attach<F: Fn(usize, Response) + Clone + 'static>(on_reply: F) -> MapPanel {
+        let canvas: HtmlCanvasElement = dom::by_id("map");
+        let ctx = dom::context_2d(&canvas);
+        let mut workers = Vec::new();
+        for index in 0..MAP_WORKERS {
+            let f = on_reply.clone();
+            let role = format!("map-{}", index + 1);
+            let Some(w) = client::spawn_worker(&role, move |r| f(index, r)) else {
+                break;
+            };
+            workers.push(w);
+        }
+        MapPanel {
+            canvas,
+            ctx,
+            scan: SliceScan::new(MAP_SLICE, workers.len()),
+            workers,
+            images: None,
+            started_ms: 0.0,
+            times: MapTimes::default(),
+            dirty: true,
+            cursor: None,
+        }
+    }
+
+    /// Starts (or restarts) the scan of the slice at `energy`, unless it is
+    /// the current one; results of a scan in progress become stale.
+    pub fn scan(&mut self, energy: f64, now: f64) {
+        if self.scan.energy() == Some(energy) {
+            return;
+        }
+        self.started_ms = now;
+        self.times = MapTimes::default();
+        self.images = None;
+        if self.scan.start(energy).is_ok() {
+            let image = |r| self.scan.layer(r).and_then(|l| Image::new(l.grid()));
+            if let (Some(c), Some(f)) = (image(Resolution::Coarse), image(Resolution::Fine)) {
+                self.images = Some([c, f]);
+            }
+        }
+        self.dirty = true;
+        self.post();
+    }
+
+    /// Posts the lines the scan hands out now.
+    fn post(&mut self) {
+        for r in self.scan.requests() {
+            let req = Request::ScanLine {
+                id: r.id,
+                grid: r.grid,
+                line: r.line,
+                hints: r.hints,
+                gait: GaitChoice::Both,
+            };
+            let _ =
+                self.workers[r.worker].post_message(&JsValue::from_str(&protocol::encode(&req)));
+        }
+    }
+
+    /// Worker `i` has loaded: give it work.
+    pub fn on_ready(&mut self, i: usize) {
+        self.scan.ready(i);
+        self.post();
+    }
+
+    /// Worker `i` failed: it is stopped, its line goes to another worker,
+    /// and the returned sentence says so (None if it had failed already).
+    pub fn on_failed(&mut self, i: usize, reason: &str) -> Option<String> {
+        if !self.scan.fail(i) {
+            return None;
+        }
+        if let Some(w) = self.workers.get(i) {
+            w.terminate();
+        }
+        self.dirty = true;
+        self.post();
+        let left = self.scan.alive();
+        let what = match left {
+            0 => "the map cannot be computed".to_string(),
+            1 => "the map goes on with 1 worker".to_string(),
+            _ => format!("the map goes on with {left} workers"),
+        };
+        Some(format!("map worker {} failed ({reason}): {what}", i + 1))
+    }
+
+    /// Worker `i` replied to request `id` with the cells of `line`.
+    pub fn on_line(&mut self, i: usize, id: u32, line: usize, cells: Vec<Cell>, now: f64) {
+        if let Some(job) = self.scan.on_line(i, id, line, cells) {
+            let layer = self.scan.layer(job.resolution);
+            if let (Some(images), Some(cells)) = (&self.images, layer.and_then(|l| l.line(line))) {
+                images[job.resolution as usize].paint(line, cells);
+            }
+            let complete = |r| self.scan.layer(r).is_some_and(|l| l.is_complete());
+            if self.times.coarse_ms.is_none() && complete(Resolution::Coarse) {
+                self.times.coarse_ms = Some(now - self.started_ms);
+            }
+            if self.times.full_ms.is_none() && complete(Resolution::Fine) {
+                self.times.full_ms = Some(now - self.started_ms);
+            }
+            self.dirty = true;
+        }
+        self.post();
+    }
+
+    /// A sentence about the cell at `at`.
+    pub fn describe(&self, at: MapPoint) -> String {
+        let head = format!(
+            "α0 = {:.2}°, k = {:.2} kN/m: ",
+            at.alpha_deg,
+            at.stiffness / 1000.0
+        );
+        match self.scan.cell_at(at.alpha_deg, at.stiffness) {
+            None => format!("{head}not computed yet"),
+            Some(c) => {
+                let mut s = format!("{head}{}", class_label(&c.class));
+                if let Some(l) = c.max_abs_eigenvalue {
+                    s.push_str(&format!(", |λ|max = {l:.3}"));
+                }
+                if let Some(v) = c.speed {
+                    s.push_str(&format!(", v = {v:.2} m/s"));
+                }
+                s
+            }
+        }
+    }
+}

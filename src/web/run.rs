@@ -1,0 +1,163 @@
+//! The live run: a [`Simulation`] with its [`GaitTracker`] (the step maps'
+//! verdicts, and the live step's speed and length), where it started, and
+//! whether it is over. The physics is the model's; this only starts,
+//! pushes and words it.
+
+use super::text;
+use crate::model::maps::failure::StepFailure;
+use crate::model::maps::gait::Gait;
+use crate::model::maps::monitor::{GaitStatus, GaitTracker, LiveStep, StepKind};
+use crate::model::plant::apex::{apex_state, ApexError, WalkingApex};
+use crate::model::plant::dynamics::Leg;
+use crate::model::plant::events::{EventKind, Phase};
+use crate::model::plant::hybrid::{EventRecord, SolverConfig};
+use crate::model::plant::params::Params;
+use crate::model::plant::simulation::Simulation;
+
+/// Where the current run started and why.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Origin {
+    /// From the stable fixed point.
+    FixedPoint,
+    /// From the chosen apex height (with the reason when a fixed point was wanted).
+    Apex(Option<String>),
+    /// A placeholder at the apex height, held at t = 0 while the worker
+    /// searches the fixed point it should start from; never advanced.
+    Pending,
+}
+
+/// The zero of the energy plot: the energies at the run's start (J).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnergyZero {
+    /// Forward kinetic energy ½ m vx².
+    pub kinetic_x: f64,
+    /// Potential energy m g y.
+    pub potential: f64,
+}
+
+/// The live run.
+pub struct Run {
+    /// The simulation.
+    pub sim: Simulation,
+    /// Its step-by-step verdicts and the live step's speed and length.
+    pub tracker: GaitTracker,
+    /// Where it started.
+    pub origin: Origin,
+    /// The motion is over (the COM reached the ground, it turned back, or
+    /// the numerics stopped): nothing more to play.
+    pub finished: bool,
+    /// The energies at the start.
+    pub energy_zero: EnergyZero,
+}
+
+/// A tracker for a simulation that is at an apex of a step of `kind` now.
+fn tracker_at(sim: &Simulation, kind: StepKind) -> GaitTracker {
+    let s = sim.sample();
+    GaitTracker::from_apex(kind, s.time, &s.state, &s.contacts)
+}
+
+impl Run {
+    /// A run of `gait` from the apex (Δx, y) (running: from the flight apex
+    /// at height `y`), at t = 0.
+    pub fn start(
+        p: &Params,
+        cfg: &SolverConfig,
+        gait: Gait,
+        dx: f64,
+        y: f64,
+        origin: Origin,
+    ) -> Result<Run, ApexError> {
+        let (sim, kind) = match gait {
+            Gait::Walking => (
+                Simulation::walking(p, cfg, WalkingApex { dx, y })?,
+                StepKind::Walking { stance: Leg::Left },
+            ),
+            Gait::Running => (Simulation::running(p, cfg, y)?, StepKind::Running),
+        };
+        let e = sim.sample().energies;
+        Ok(Run {
+            energy_zero: EnergyZero {
+                kinetic_x: e.kinetic_x,
+                potential: e.potential,
+            },
+            tracker: tracker_at(&sim, kind),
+            sim,
+            origin,
+            finished: false,
+        })
+    }
+
+    /// The last completed step's speed and step length.
+    pub fn live(&self) -> LiveStep {
+        self.tracker.live()
+    }
+
+    /// Feeds event `e` to the tracker: the new status when it changed. A
+    /// failed step that turned back, and the COM on the ground, end the run.
+    pub fn on_event(&mut self, p: &Params, e: &EventRecord) -> Option<GaitStatus> {
+        let status = self.tracker.on_event(p, e);
+        let turned_back =
+            matches!(status, Some(GaitStatus::Failed { .. })) && e.kind == EventKind::TurnBack;
+        if turned_back || e.kind == EventKind::Ground {
+            self.finished = true;
+        }
+        status
+    }
+
+    /// Whether `e` is an apex from which a push can restart the motion (in
+    /// single support or flight).
+    pub fn can_push_at(e: &EventRecord) -> bool {
+        e.kind == EventKind::Apex && matches!(e.contacts.phase(), Phase::Single(_) | Phase::Flight)
+    }
+
+    /// Restarts the motion at the apex `e` raised (or lowered) by `dy` at
+    /// the same Es, with a new tracker from there.
+    pub fn push(
+        &mut self,
+        p: &Params,
+        cfg: &SolverConfig,
+        e: &EventRecord,
+        dy: f64,
+    ) -> Result<(), ApexError> {
+        let stance = match e.contacts.phase() {
+            Phase::Single(l) => Some(l),
+            _ => None,
+        };
+        let foot = stance.and_then(|l| e.contacts.foot(l));
+        let state = apex_state(p, e.state.pos.x, foot, e.state.pos.y + dy)?;
+        let kind = match stance {
+            Some(l) => StepKind::Walking { stance: l },
+            None => StepKind::Running,
+        };
+        let mut sim = Simulation::new(p, cfg, state, e.contacts, Some(EventKind::Apex));
+        sim.set_time(e.time);
+        self.tracker = tracker_at(&sim, kind);
+        self.sim = sim;
+        Ok(())
+    }
+}
+
+/// A sentence for the gait status.
+pub fn status_text(s: &GaitStatus) -> String {
+    match s {
+        GaitStatus::Starting => "starting".to_string(),
+        GaitStatus::Walking { steps } => format!("walking ({steps} steps)"),
+        GaitStatus::Running { steps } => format!("running ({steps} steps)"),
+        GaitStatus::Failed { failure, steps } => {
+            let what = match failure {
+                StepFailure::Fell { .. } => "fell",
+                StepFailure::TookOff { .. } => "took off",
+                StepFailure::TurnedBack { .. } => "turned back",
+                StepFailure::LeadingLegLifted { .. } => "stumbled",
+                StepFailure::DoubleSupport { .. } => "landed on both legs",
+                StepFailure::InvalidApex(_)
+                | StepFailure::NoApex { .. }
+                | StepFailure::Numerical(_) => "stopped",
+            };
+            format!(
+                "{what} after {steps} steps: {}",
+                text::step_failure(failure)
+            )
+        }
+    }
+}

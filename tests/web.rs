@@ -142,8 +142,8 @@ fn k_is_in_n_per_m_everywhere_but_on_its_slider() {
     // The slider and number box show kN/m; the choices hold N/m.
     assert_eq!(k.text(14_350.0), "14.35");
     assert_eq!(k.si(14.35), 14_350.0);
-    assert_eq!((k.choice)(k.si(20.0)), Choice::Stiffness(20_000.0));
-    assert_eq!((k.get)(&a()), 14_000.0);
+    assert_eq!(k.choice(k.si(20.0)), Choice::Stiffness(20_000.0));
+    assert_eq!(k.get(&a()), 14_000.0);
     // A number box clamps in the units it shows, the URL in SI units.
     assert_eq!(
         k.limit("k", 100.0, Units::Shown),
@@ -158,7 +158,7 @@ fn k_is_in_n_per_m_everywhere_but_on_its_slider() {
     assert_eq!(config::ENERGY.text(816.0), "816");
     // A map click and a slider make the same choice of the same k.
     let mut by_slider = App::new(a());
-    by_slider.choose([(k.choice)(k.si(7.25))]);
+    by_slider.choose([k.choice(k.si(7.25))]);
     let mut by_click = App::new(a());
     by_click.choose([Choice::Stiffness(7_250.0)]);
     assert_eq!(by_slider.choices, by_click.choices);

@@ -6,8 +6,12 @@ use super::classes::{
 };
 use super::{DrawResult, FONT};
 use crate::model::studies::scan::{Cell, CellClass, SpeedSummary};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+
+/// A chart of figure 4 (both axes in f64).
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// Layout of a domain map (α0 horizontal in degrees, k vertical in kN/m).
 #[derive(Clone, Debug, PartialEq)]
@@ -103,14 +107,11 @@ pub fn draw_domain_map<DB: DrawingBackend>(
         map.alpha_range.0..map.alpha_range.1,
         kn(map.k_range.0)..kn(map.k_range.1),
     )?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("angle of attack α0 (deg)")
-        .y_desc("leg stiffness k (kN/m)")
-        .label_style((FONT, 12))
-        .axis_desc_style((FONT, 13))
-        .draw()?;
+    axes(
+        &mut chart,
+        "angle of attack α0 (deg)",
+        "leg stiffness k (kN/m)",
+    )?;
     let (da, dk) = (map.alpha_step / 2.0, kn(map.k_step) / 2.0);
     chart.draw_series(class_runs(cells, map.alpha_step).into_iter().map(
         |(a0, a1, k, class)| {
@@ -154,13 +155,7 @@ pub fn draw_domain_map<DB: DrawingBackend>(
         )))?;
     }
     if map.legend {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FONT, 12))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.5))
-            .draw()?;
+        series_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
     }
     Ok(())
 }
@@ -217,14 +212,7 @@ pub fn draw_speed_panel<DB: DrawingBackend>(
         .x_label_area_size(36)
         .y_label_area_size(46)
         .build_cartesian_2d((e0 - pad)..(e1 + pad), 0.0..(1.15 * v1))?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("system energy Es (J)")
-        .y_desc("speed (m/s)")
-        .label_style((FONT, 12))
-        .axis_desc_style((FONT, 13))
-        .draw()?;
+    axes(&mut chart, "system energy Es (J)", "speed (m/s)")?;
     for (name, color) in [
         (
             "walking",
@@ -253,12 +241,35 @@ pub fn draw_speed_panel<DB: DrawingBackend>(
             .label(name)
             .legend(move |(x, y)| Circle::new((x + 6, y), 4, color.filled()));
     }
+    series_legend(&mut chart, SeriesLabelPosition::UpperLeft)
+}
+
+/// The axes of a figure 4 chart, described by `x` and `y`, without a grid.
+fn axes<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    x: &str,
+    y: &str,
+) -> DrawResult<DB> {
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(x)
+        .y_desc(y)
+        .label_style((FONT, 12))
+        .axis_desc_style((FONT, 13))
+        .draw()
+}
+
+/// The legend of the labelled series of a figure 4 chart, at `position`.
+fn series_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    position: SeriesLabelPosition,
+) -> DrawResult<DB> {
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
+        .position(position)
         .label_font((FONT, 12))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.5))
-        .draw()?;
-    Ok(())
+        .draw()
 }

@@ -372,6 +372,21 @@ mod tests {
         0.5 + line as f64 / 64.0
     }
 
+    /// A scan of the slice at 816 J with `workers` workers, all ready.
+    fn started(workers: usize) -> SliceScan {
+        let mut s = SliceScan::new(AXES, workers);
+        s.start(816.0).unwrap();
+        for w in 0..workers {
+            s.ready(w);
+        }
+        s
+    }
+
+    /// The requests' labels.
+    fn labels(rs: &[LineRequest]) -> Vec<String> {
+        rs.iter().map(label).collect()
+    }
+
     fn label(r: &LineRequest) -> String {
         let res = if r.grid.alpha().step == 1.0 { "C" } else { "F" };
         format!("{res}{}", r.line)
@@ -412,10 +427,7 @@ mod tests {
 
     #[test]
     fn fine_lines_continue_from_their_neighbours_and_the_nearest_coarse_cell() {
-        let mut s = SliceScan::new(AXES, 2);
-        s.start(816.0).unwrap();
-        s.ready(0);
-        s.ready(1);
+        let mut s = started(2);
         // Run until the request for fine line 1 (k = 5250) goes out.
         let mut f1 = None;
         while f1.is_none() {
@@ -435,19 +447,14 @@ mod tests {
         ys.sort_by(f64::total_cmp);
         assert_eq!(ys, [y_of(0), y_of(1), y_of(2)], "{h:?}");
         // Coarse lines have no coarser layer: only their own neighbours.
-        let mut s = SliceScan::new(AXES, 1);
-        s.start(816.0).unwrap();
-        s.ready(0);
+        let mut s = started(1);
         let r = s.requests().remove(0);
         assert!(r.hints.iter().all(Guess::is_empty));
     }
 
     #[test]
     fn a_new_energy_drops_the_old_scans_results() {
-        let mut s = SliceScan::new(AXES, 2);
-        s.start(816.0).unwrap();
-        s.ready(0);
-        s.ready(1);
+        let mut s = started(2);
         let old = s.requests();
         assert_eq!(old.len(), 2);
         s.start(800.0).unwrap();
@@ -460,18 +467,15 @@ mod tests {
         assert_eq!(c.done(), 0, "nothing of 816 J is stored for 800 J");
         // The workers go on with the new scan from its first line.
         let new = s.requests();
-        assert_eq!(new.iter().map(label).collect::<Vec<_>>(), ["C0", "C2"]);
+        assert_eq!(labels(&new), ["C0", "C2"]);
         assert_eq!(new[0].grid.energy().from, 800.0);
     }
 
     #[test]
     fn a_failed_workers_line_is_computed_by_another() {
-        let mut s = SliceScan::new(AXES, 2);
-        s.start(816.0).unwrap();
-        s.ready(0);
-        s.ready(1);
+        let mut s = started(2);
         let rs = s.requests();
-        assert_eq!(rs.iter().map(label).collect::<Vec<_>>(), ["C0", "C2"]);
+        assert_eq!(labels(&rs), ["C0", "C2"]);
         assert!(s.fail(1));
         assert!(!s.fail(1));
         assert_eq!(s.alive(), 1);

@@ -117,6 +117,19 @@ impl Default for Choices {
     }
 }
 
+/// The numbers among the choices that have a slider.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Number {
+    /// α0 (deg).
+    Alpha,
+    /// k (N/m).
+    Stiffness,
+    /// Es (J).
+    Energy,
+    /// Apex height of the apex start (m).
+    ApexY,
+}
+
 /// One change of the choices.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Choice {
@@ -149,7 +162,29 @@ pub enum Choice {
     Panels(Panels),
 }
 
+impl Choice {
+    /// The choice of the value `v` of `n`.
+    pub fn number(n: Number, v: f64) -> Choice {
+        match n {
+            Number::Alpha => Choice::Alpha(v),
+            Number::Stiffness => Choice::Stiffness(v),
+            Number::Energy => Choice::Energy(v),
+            Number::ApexY => Choice::ApexY(v),
+        }
+    }
+}
+
 impl Choices {
+    /// The value of `n`.
+    pub fn number(&self, n: Number) -> f64 {
+        match n {
+            Number::Alpha => self.alpha_deg,
+            Number::Stiffness => self.stiffness,
+            Number::Energy => self.energy,
+            Number::ApexY => self.apex_y,
+        }
+    }
+
     /// The parameters chosen (with the paper's body).
     pub fn spec(&self) -> ParamSpec {
         ParamSpec::new(self.alpha_deg, self.stiffness, self.energy)

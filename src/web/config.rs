@@ -1,7 +1,7 @@
 //! The page's constants: the numbers the user chooses (their ranges, units
 //! and inputs), playback speeds, panels, the map's slice.
 
-use super::choices::{Choice, Choices};
+use super::choices::{Choice, Choices, Number};
 use super::text;
 use crate::model::studies::scan::Axis;
 use crate::schedule::SliceAxes;
@@ -46,13 +46,65 @@ pub struct Quantity {
     pub per_shown: f64,
     /// The slider's step (shown units).
     pub step: f64,
-    /// The value in the choices (SI).
-    pub get: fn(&Choices) -> f64,
-    /// The choice of the value `v` (SI).
-    pub choice: fn(f64) -> Choice,
+    /// Which of the choices it is.
+    pub number: Number,
 }
 
 impl Quantity {
+    /// The choices' `number`, called `key` (in the URL, in notices and as
+    /// its slider's id), in `unit` (also as shown), in `range`, with the
+    /// slider's `step`.
+    const fn new(
+        number: Number,
+        key: &'static str,
+        unit: &'static str,
+        range: (f64, f64),
+        step: f64,
+    ) -> Quantity {
+        Quantity {
+            key,
+            label: key,
+            input: key,
+            range: Range {
+                min: range.0,
+                max: range.1,
+            },
+            unit,
+            shown_unit: unit,
+            per_shown: 1.0,
+            step,
+            number,
+        }
+    }
+
+    /// Shown in `unit`, of which one is `per_shown` SI units.
+    const fn shown_in(self, unit: &'static str, per_shown: f64) -> Quantity {
+        Quantity {
+            shown_unit: unit,
+            per_shown,
+            ..self
+        }
+    }
+
+    /// Named `label` in notices, with the slider `input`.
+    const fn named(self, label: &'static str, input: &'static str) -> Quantity {
+        Quantity {
+            label,
+            input,
+            ..self
+        }
+    }
+
+    /// Its value in `c` (SI).
+    pub fn get(&self, c: &Choices) -> f64 {
+        c.number(self.number)
+    }
+
+    /// The choice of its value `v` (SI).
+    pub fn choice(&self, v: f64) -> Choice {
+        Choice::number(self.number, v)
+    }
+
     /// `si` in the units shown.
     pub fn shown(&self, si: f64) -> f64 {
         si / self.per_shown
@@ -110,72 +162,18 @@ impl Quantity {
 }
 
 /// α0 in degrees (must match index.html).
-pub const ALPHA: Quantity = Quantity {
-    key: "alpha",
-    label: "alpha",
-    input: "alpha",
-    range: Range {
-        min: 45.0,
-        max: 89.0,
-    },
-    unit: "deg",
-    shown_unit: "deg",
-    per_shown: 1.0,
-    step: 0.05,
-    get: |c| c.alpha_deg,
-    choice: Choice::Alpha,
-};
+pub const ALPHA: Quantity = Quantity::new(Number::Alpha, "alpha", "deg", (45.0, 89.0), 0.05);
 
 /// k: N/m in the state and the URL, kN/m on the slider.
-pub const STIFFNESS: Quantity = Quantity {
-    key: "k",
-    label: "k",
-    input: "k",
-    range: Range {
-        min: 2_000.0,
-        max: 60_000.0,
-    },
-    unit: "N/m",
-    shown_unit: "kN/m",
-    per_shown: 1000.0,
-    step: 0.05,
-    get: |c| c.stiffness,
-    choice: Choice::Stiffness,
-};
+pub const STIFFNESS: Quantity =
+    Quantity::new(Number::Stiffness, "k", "N/m", (2e3, 6e4), 0.05).shown_in("kN/m", 1000.0);
 
 /// Es in J.
-pub const ENERGY: Quantity = Quantity {
-    key: "energy",
-    label: "energy",
-    input: "energy",
-    range: Range {
-        min: 500.0,
-        max: 3000.0,
-    },
-    unit: "J",
-    shown_unit: "J",
-    per_shown: 1.0,
-    step: 1.0,
-    get: |c| c.energy,
-    choice: Choice::Energy,
-};
+pub const ENERGY: Quantity = Quantity::new(Number::Energy, "energy", "J", (500.0, 3000.0), 1.0);
 
-/// The starting apex height in m (for l0 = 1 m).
-pub const APEX_Y: Quantity = Quantity {
-    key: "y",
-    label: "apex height",
-    input: "apex-y",
-    range: Range {
-        min: 0.70,
-        max: 1.00,
-    },
-    unit: "m",
-    shown_unit: "m",
-    per_shown: 1.0,
-    step: 0.001,
-    get: |c| c.apex_y,
-    choice: Choice::ApexY,
-};
+/// The starting apex height in m (for l0 = 1 m): `y` in the URL.
+pub const APEX_Y: Quantity =
+    Quantity::new(Number::ApexY, "y", "m", (0.70, 1.00), 0.001).named("apex height", "apex-y");
 
 /// Every number with a slider and a number box.
 pub const QUANTITIES: [Quantity; 4] = [ALPHA, STIFFNESS, ENERGY, APEX_Y];

@@ -57,7 +57,7 @@ fn set_value(id: &str, value: &str) {
 /// Shows `c` in the inputs, the selects and the theme.
 pub fn sync(c: &Choices) {
     for q in &config::QUANTITIES {
-        let text = q.text((q.get)(c));
+        let text = q.text(q.get(c));
         set_value(q.input, &text);
         set_value(&format!("{}-num", q.input), &text);
     }
@@ -108,7 +108,7 @@ fn wire_quantity(page: &Shared, q: &'static Quantity) {
         let s = slider.clone();
         dom::on(&slider, "input", move |_: Event| {
             if let Ok(v) = s.value().parse::<f64>() {
-                page.borrow_mut().choose([(q.choice)(q.si(v))]);
+                page.borrow_mut().choose([q.choice(q.si(v))]);
             }
         });
     }
@@ -122,7 +122,7 @@ fn wire_quantity(page: &Shared, q: &'static Quantity) {
                 if let Some(msg) = notice {
                     p.app.notice(msg);
                 }
-                p.choose([(q.choice)(q.si(c))]);
+                p.choose([q.choice(q.si(c))]);
             }
             _ => {
                 let current = slider.value();

@@ -9,7 +9,6 @@ use super::dom;
 use super::theme::{rgb, Palette};
 use crate::model::studies::analysis::StancePattern;
 use crate::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
-use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -42,18 +41,37 @@ fn span<I: Iterator<Item = f64>>(values: I, min_span: f64) -> (f64, f64) {
     (lo, hi)
 }
 
-/// A chart of the live plots (one type, so that [`chart`] is compiled once).
-type Chart<'a> = ChartContext<'a, CanvasBackend, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+/// One curve of a live plot: its points, colour, width (px) and dashing.
+struct Curve {
+    points: Vec<(f64, f64)>,
+    color: &'static str,
+    width: f64,
+    dashed: bool,
+}
 
-/// One chart of one panel: axes, a y label, and the series drawn by `draw`.
+fn curve(points: impl Iterator<Item = (f64, f64)>, color: &'static str, width: f64) -> Curve {
+    Curve {
+        points: points.collect(),
+        color,
+        width,
+        dashed: false,
+    }
+}
+
+fn dashed(points: impl Iterator<Item = (f64, f64)>, color: &'static str, width: f64) -> Curve {
+    Curve {
+        dashed: true,
+        ..curve(points, color, width)
+    }
+}
+
+/// One chart of one panel: axes, a y label, and the curves.
 fn chart(
     area: &Area,
     pal: &Palette,
-    x: (f64, f64),
-    y: (f64, f64),
-    x_desc: &str,
-    y_desc: &str,
-    draw: &mut dyn FnMut(&mut Chart<'_>) -> Result<(), Fail>,
+    (x, y): ((f64, f64), (f64, f64)),
+    (x_desc, y_desc): (&str, &str),
+    curves: &[Curve],
 ) -> Result<(), Fail> {
     let dpr = dom::dpr();
     let x_area = if x_desc.is_empty() { 22.0 } else { 36.0 };
@@ -73,7 +91,16 @@ fn chart(
         .light_line_style(rgb(pal.shade).mix(0.6))
         .bold_line_style(rgb(pal.shade))
         .draw()?;
-    draw(&mut ch)?;
+    for c in curves {
+        let style = rgb(c.color).stroke_width((c.width * dpr).max(1.0) as u32);
+        let points = c.points.iter().copied();
+        if c.dashed {
+            let (dash, gap) = ((5.0 * dpr) as i32, (3.0 * dpr) as i32);
+            ch.draw_series(DashedLineSeries::new(points, dash, gap, style))?;
+        } else {
+            ch.draw_series(LineSeries::new(points, style))?;
+        }
+    }
     Ok(())
 }
 
@@ -136,8 +163,6 @@ impl LivePlots {
         let bw = p.body_weight();
         let h = &app.history;
         let rows = root.split_evenly((3, 1));
-        let dpr = dom::dpr();
-        let lw = |w: f64| (w * dpr).max(1.0) as u32;
 
         // Ground reaction forces in body weights.
         let grf = |i: usize, vertical: bool| {
@@ -156,33 +181,14 @@ impl LivePlots {
             1.6,
         );
         let yr = (yr.0.min(-0.4), yr.1.max(1.4));
-        chart(&rows[0], pal, x, yr, "", "GRF [bw]", &mut |ch| {
-            ch.draw_series(LineSeries::new(
-                fy_sum.clone(),
-                rgb(pal.sum).stroke_width(lw(1.0)),
-            ))?;
-            ch.draw_series(LineSeries::new(
-                grf(0, true),
-                rgb(pal.left).stroke_width(lw(2.2)),
-            ))?;
-            ch.draw_series(LineSeries::new(
-                grf(1, true),
-                rgb(pal.right).stroke_width(lw(2.2)),
-            ))?;
-            ch.draw_series(DashedLineSeries::new(
-                grf(0, false),
-                (5.0 * dpr) as i32,
-                (3.0 * dpr) as i32,
-                rgb(pal.left).stroke_width(lw(1.5)),
-            ))?;
-            ch.draw_series(DashedLineSeries::new(
-                grf(1, false),
-                (5.0 * dpr) as i32,
-                (3.0 * dpr) as i32,
-                rgb(pal.right).stroke_width(lw(1.5)),
-            ))?;
-            Ok(())
-        })?;
+        let forces = [
+            curve(fy_sum, pal.sum, 1.0),
+            curve(grf(0, true), pal.left, 2.2),
+            curve(grf(1, true), pal.right, 2.2),
+            dashed(grf(0, false), pal.left, 1.5),
+            dashed(grf(1, false), pal.right, 1.5),
+        ];
+        chart(&rows[0], pal, (x, yr), ("", "GRF [bw]"), &forces)?;
         legend(
             &rows[0],
             pal,
@@ -197,13 +203,12 @@ impl LivePlots {
         // Vertical displacement relative to the landing height.
         let y_td = p.touchdown_height();
         let yr = span(h.iter().map(|s| s.state.pos.y - y_td), 0.02);
-        chart(&rows[1], pal, x, yr, "", "Δy [m]", &mut |ch| {
-            ch.draw_series(LineSeries::new(
-                h.iter().map(|s| (s.time, s.state.pos.y - y_td)),
-                rgb(pal.ink).stroke_width(lw(2.0)),
-            ))?;
-            Ok(())
-        })?;
+        let dy = [curve(
+            h.iter().map(|s| (s.time, s.state.pos.y - y_td)),
+            pal.ink,
+            2.0,
+        )];
+        chart(&rows[1], pal, (x, yr), ("", "Δy [m]"), &dy)?;
         legend(&rows[1], pal, &[("Δy = y − l0 sin α0", pal.ink)])?;
 
         // Forward kinetic and potential energy, relative to the run's start.
@@ -215,17 +220,8 @@ impl LivePlots {
                 .flat_map(|s| [s.energies.kinetic_x - ek0, s.energies.potential - ep0]),
             20.0,
         );
-        chart(&rows[2], pal, x, yr, "time [s]", "ΔE [J]", &mut |ch| {
-            ch.draw_series(LineSeries::new(
-                ekx.clone(),
-                rgb(pal.series3).stroke_width(lw(2.0)),
-            ))?;
-            ch.draw_series(LineSeries::new(
-                ep.clone(),
-                rgb(pal.series4).stroke_width(lw(2.0)),
-            ))?;
-            Ok(())
-        })?;
+        let energies = [curve(ekx, pal.series3, 2.0), curve(ep, pal.series4, 2.0)];
+        chart(&rows[2], pal, (x, yr), ("time [s]", "ΔE [J]"), &energies)?;
         legend(
             &rows[2],
             pal,

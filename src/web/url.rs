@@ -43,7 +43,7 @@ fn quantity(q: &Quantity, raw: &str, notices: &mut Vec<String>) -> Option<Choice
     let v = number(q.key, raw, &q.allowed(Units::Si), notices)?;
     let (v, notice) = q.limit(q.key, v, Units::Si);
     notices.extend(notice);
-    Some((q.choice)(v))
+    Some(q.choice(v))
 }
 
 /// The offered speed nearest the URL's, with a notice if it is not offered.
@@ -167,7 +167,7 @@ fn short(v: f64) -> String {
 pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
     let mut parts: Vec<String> = [config::ALPHA, config::STIFFNESS, config::ENERGY]
         .iter()
-        .map(|q| format!("{}={}", q.key, short((q.get)(c))))
+        .map(|q| format!("{}={}", q.key, short(q.get(c))))
         .collect();
     parts.push(format!("gait={}", c.gait.as_str()));
     parts.push(format!("start={}", c.start.as_str()));

@@ -128,13 +128,17 @@ impl MapPanel {
         c.set_image_smoothing_enabled(false);
         let fine = self.scan.layer(Resolution::Fine);
         if let Some([coarse_image, fine_image]) = &self.images {
-            let _ = c.draw_image_with_html_canvas_element_and_dw_and_dh(
-                &coarse_image.canvas,
-                l,
-                t,
-                pw,
-                ph,
-            );
+            // Each image's pixels scaled up onto the plot.
+            let blit = |image: &super::Image| {
+                let _ = c.draw_image_with_html_canvas_element_and_dw_and_dh(
+                    &image.canvas,
+                    l,
+                    t,
+                    pw,
+                    ph,
+                );
+            };
+            blit(coarse_image);
             // Where a fine line is done, it alone counts (its empty cells too).
             c.set_fill_style_str(pal.panel);
             if let Some(fine) = fine {
@@ -144,13 +148,7 @@ impl MapPanel {
                     c.fill_rect(l, t + row / n * ph, pw, (ph / n).ceil());
                 }
             }
-            let _ = c.draw_image_with_html_canvas_element_and_dw_and_dh(
-                &fine_image.canvas,
-                l,
-                t,
-                pw,
-                ph,
-            );
+            blit(fine_image);
         }
         // Axes.
         c.set_stroke_style_str(pal.ink);

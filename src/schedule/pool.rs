@@ -367,6 +367,7 @@ mod tests {
         assert!(!s.is_complete());
         let a = s.assign();
         assert_eq!(jobs(&a), [(0, 9)]);
+        assert!(!s.is_complete(), "a job in flight is not done yet");
         assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Accepted(9));
         assert!(s.is_complete());
         assert_eq!(

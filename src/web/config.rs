@@ -161,7 +161,8 @@ impl Quantity {
     }
 }
 
-/// α0 in degrees (must match index.html).
+/// α0 in degrees. (The inputs of index.html get their ranges and steps
+/// from here.)
 pub const ALPHA: Quantity = Quantity::new(Number::Alpha, "alpha", "deg", (45.0, 89.0), 0.05);
 
 /// k: N/m in the state and the URL, kN/m on the slider.

@@ -103,6 +103,12 @@ pub fn sync_playing(app: &App) {
 fn wire_quantity(page: &Shared, q: &'static Quantity) {
     let slider = input(q.input);
     let number = input(&format!("{}-num", q.input));
+    // The range and step are the configuration's, whatever index.html says.
+    for i in [&slider, &number] {
+        i.set_min(&text::num(q.shown(q.range.min)));
+        i.set_max(&text::num(q.shown(q.range.max)));
+        i.set_step(&text::num(q.step));
+    }
     {
         let page = page.clone();
         let s = slider.clone();
@@ -218,14 +224,23 @@ pub fn wire(page: &Shared) {
         wire_quantity(page, q);
     }
     for b in dom::all("[data-preset]") {
-        let page = page.clone();
         let name = b.get_attribute("data-preset").unwrap_or_default();
+        let Some(pr) = presets::preset(&name) else {
+            continue;
+        };
+        let title = format!(
+            "α0 {}°, k {} kN/m, Es {} J: {}",
+            text::num(pr.alpha_deg),
+            text::num(config::STIFFNESS.shown(pr.stiffness)),
+            text::num(pr.energy),
+            pr.description
+        );
+        let _ = b.set_attribute("title", &title);
+        let page = page.clone();
         dom::on(&b, "click", move |_: Event| {
-            if let Some(pr) = presets::preset(&name) {
-                let mut p = page.borrow_mut();
-                p.choose([Choice::Preset(pr)]);
-                p.resume_clock();
-            }
+            let mut p = page.borrow_mut();
+            p.choose([Choice::Preset(pr)]);
+            p.resume_clock();
         });
     }
     for e in dom::all("input[name=start]") {

@@ -21,12 +21,6 @@ pub struct FixedPointData {
     pub summary: Option<GaitSummary>,
 }
 
-impl HasFixedPoint for FixedPointData {
-    fn fixed_point(&self) -> &FixedPoint {
-        &self.fixed_point
-    }
-}
-
 impl HasFixedPoint for &FixedPointData {
     fn fixed_point(&self) -> &FixedPoint {
         &self.fixed_point

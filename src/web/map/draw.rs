@@ -6,6 +6,7 @@ use super::{MapPanel, MapPoint};
 use crate::model::studies::scan::Axis;
 use crate::plot::{class_color, class_label, legend_classes};
 use crate::schedule::Resolution;
+use crate::web::config::STIFFNESS;
 use crate::web::dom;
 use crate::web::theme::Palette;
 
@@ -165,7 +166,7 @@ impl MapPanel {
             );
         }
         for k in ticks(f.k.value(0), last(&f.k), TICK_K) {
-            let label = format!("{:.0}", k / 1000.0);
+            let label = format!("{:.0}", STIFFNESS.shown(k));
             let _ = c.fill_text(&label, l - 24.0 * dpr, f.y_of(k) + 4.0 * dpr);
         }
         let _ = c.fill_text("α0 [deg]", l + pw / 2.0 - 20.0 * dpr, t + ph + 32.0 * dpr);

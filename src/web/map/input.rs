@@ -4,6 +4,7 @@
 
 use super::MapPoint;
 use crate::web::choices::Choice;
+use crate::web::config::STIFFNESS;
 use crate::web::{dom, Shared};
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
 
@@ -27,7 +28,7 @@ fn jump(page: &Shared, at: MapPoint) {
     p.app.announce = Some(format!(
         "moved to α0 {:.2}°, k {:.2} kN/m",
         at.alpha_deg,
-        at.stiffness / 1000.0
+        STIFFNESS.shown(at.stiffness)
     ));
 }
 

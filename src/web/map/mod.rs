@@ -14,7 +14,7 @@ pub mod input;
 
 use super::choices::Choices;
 use super::client;
-use super::config::{MAP_SLICE, MAP_WORKERS};
+use super::config::{MAP_SLICE, MAP_WORKERS, STIFFNESS};
 use super::dom;
 use super::protocol::{self, Request, Response};
 use crate::model::maps::gait::GaitChoice;
@@ -224,7 +224,7 @@ impl MapPanel {
         let head = format!(
             "α0 = {:.2}°, k = {:.2} kN/m: ",
             at.alpha_deg,
-            at.stiffness / 1000.0
+            STIFFNESS.shown(at.stiffness)
         );
         match self.scan.cell_at(at.alpha_deg, at.stiffness) {
             None => format!("{head}not computed yet"),

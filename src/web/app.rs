@@ -212,12 +212,12 @@ impl App {
     /// again if the run is over.
     pub fn toggle_play(&mut self) {
         if self.is_playing() {
-            self.choices.play = false;
+            self.choices.apply(Choice::Play(false));
         } else {
             if self.run.as_ref().is_some_and(|r| r.finished) {
                 self.restart();
             }
-            self.choices.play = true;
+            self.choices.apply(Choice::Play(true));
             if self.run.is_none() && !self.pending_fixed_point() {
                 self.announce = Some("no valid start: nothing to play".into());
             }
@@ -316,7 +316,7 @@ impl App {
     /// Pauses and advances to the next event (or `until_apex`: to the next
     /// apex). Nothing moves while the fixed point is being searched.
     pub fn step_to_event(&mut self, until_apex: bool) {
-        self.choices.play = false;
+        self.choices.apply(Choice::Play(false));
         self.dirty = true;
         if self.pending_fixed_point() {
             return;

@@ -21,6 +21,8 @@ pub struct FixedPointData {
     pub summary: Option<GaitSummary>,
 }
 
+/// (By reference: the readouts choose among the fixed points of one gait
+/// without copying them.)
 impl HasFixedPoint for &FixedPointData {
     fn fixed_point(&self) -> &FixedPoint {
         &self.fixed_point

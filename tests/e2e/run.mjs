@@ -184,6 +184,9 @@ test('preset A walks stably at the speed bslip fixed-points prints', async () =>
 test('each preset shows the gait the core computes for it', async () => {
   const page = await open('');
   await fpReady(page);
+  // The buttons' titles are the model's presets (studies::presets), not the page's copy.
+  const titles = await page.evaluate(() => [...document.querySelectorAll('[data-preset]')].map((b) => b.title));
+  assert(titles.length === 4 && titles[0].startsWith('α0 69°, k 14 kN/m, Es 816 J: ') && titles[3].startsWith('α0 68°, k 20 kN/m, Es 1785 J: '), `preset titles: ${titles}`);
   for (const [name, a, k, e, gait] of [['B', 73, 14000, 816, 'walking'], ['C', 76.5, 20000, 816, 'walking'], ['running', 68, 20000, 1785, 'running'], ['A', 69, 14000, 816, 'walking']]) {
     await page.click(`[data-preset="${name}"]`);
     await page.waitForFunction((want) => document.getElementById('alpha').value == want, `${a}`);

@@ -254,16 +254,25 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     ];
     let width = style.line(2.0);
     for (panel, (desc, range, series)) in panels.iter().zip(specs) {
-        let mut chart = ChartBuilder::on(panel)
+        let mut builder = ChartBuilder::on(panel);
+        builder
             .margin(style.px(6.0))
             .x_label_area_size(style.px(36.0))
-            .y_label_area_size(style.px(48.0))
-            .build_cartesian_2d(0.0..x_max, range.0..range.1)?;
+            .y_label_area_size(style.px(48.0));
+        if style.x == StanceX::Percent {
+            // Room for the last label, "100".
+            builder.margin_right(style.px(14.0));
+        }
+        let mut chart = builder.build_cartesian_2d(0.0..x_max, range.0..range.1)?;
         let mut mesh = chart.configure_mesh();
         match c.grid {
             Some(g) => mesh.bold_line_style(g).light_line_style(g.mix(0.6)),
             None => mesh.disable_mesh(),
         };
+        let whole = |v: &f64| format!("{v:.0}");
+        if style.x == StanceX::Percent {
+            mesh.x_label_formatter(&whole);
+        }
         mesh.x_desc(x_desc)
             .y_desc(desc)
             .x_labels(5)

@@ -212,13 +212,13 @@ impl Page {
             Some(an) => (
                 Some(&an.pattern),
                 format!(
-                    "Stance of one leg at the stable fixed point ({:.3} s; double support shaded)",
+                    "Stance at the stable fixed point ({:.3} s)",
                     an.pattern.stance_time
                 ),
             ),
             None => (
                 None,
-                format!("No stable {gait} fixed point: no steady-state pattern"),
+                format!("No stable {gait} fixed point: no steady state"),
             ),
         }
     }

@@ -36,9 +36,9 @@ function cli(args) {
 }
 function cliStable(alpha, k, energy, gait = 'walking') {
   const out = cli(['fixed-points', '--alpha', `${alpha}`, '--k', `${k}`, '--energy', `${energy}`, '--gait', gait, '--json']);
-  const stable = out.fixed_points.filter((f) => f.stable);
-  stable.sort((a, b) => a.max_abs_eigenvalue - b.max_abs_eigenvalue);
-  return stable[0];
+  // The CLI's own choice: "best" is the index of the most stable stable
+  // fixed point (report::best), or null when none is stable.
+  return out.best === null ? undefined : out.fixed_points[out.best];
 }
 
 /** `bslip step` from a walking apex (dx, y): {ok, next: {dx, y}} or {ok: false, failure}. */
@@ -184,6 +184,9 @@ test('preset A walks stably at the speed bslip fixed-points prints', async () =>
 test('each preset shows the gait the core computes for it', async () => {
   const page = await open('');
   await fpReady(page);
+  // The buttons' titles are the model's presets (studies::presets), not the page's copy.
+  const titles = await page.evaluate(() => [...document.querySelectorAll('[data-preset]')].map((b) => b.title));
+  assert(titles.length === 4 && titles[0].startsWith('α0 69°, k 14 kN/m, Es 816 J: ') && titles[3].startsWith('α0 68°, k 20 kN/m, Es 1785 J: '), `preset titles: ${titles}`);
   for (const [name, a, k, e, gait] of [['B', 73, 14000, 816, 'walking'], ['C', 76.5, 20000, 816, 'walking'], ['running', 68, 20000, 1785, 'running'], ['A', 69, 14000, 816, 'walking']]) {
     await page.click(`[data-preset="${name}"]`);
     await page.waitForFunction((want) => document.getElementById('alpha').value == want, `${a}`);

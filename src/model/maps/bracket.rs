@@ -172,7 +172,6 @@ mod tests {
         let cfg = NewtonConfig {
             iterations: 50,
             residual_tol: 1e-14,
-            capture: 1e-9,
             max_move: 0.1,
         };
         let found = bracket_running(&p, &SearchConfig::default(), &map_d, &cfg);

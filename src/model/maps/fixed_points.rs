@@ -40,6 +40,18 @@ pub struct SearchConfig {
     /// An iterate this close (units of l0) to a known stable fixed point is
     /// taken to converge to it.
     pub capture: f64,
+    /// A Broyden iterate this close (units of l0) to a known unstable fixed
+    /// point is taken for it; and a root of the search phase this close to
+    /// a known fixed point is that one (the search phase's roots are good to
+    /// about that: residuals of 1e-6 l0). Small: two fixed points can lie a
+    /// fraction of a millimetre apart (at 72°, 15.75 kN/m, 780 J a stable
+    /// and an unstable one 0.37 mm), and a capture wider than that would hide
+    /// the second behind the first.
+    pub same_root: f64,
+    /// Broyden runs from every `seed_newton_stride`-th seed before its
+    /// iteration (1: from every seed). Every seed is still iterated as in
+    /// the paper; the Broyden runs only find fixed points sooner.
+    pub seed_newton_stride: usize,
     /// Grid intervals of the running bracket search over [y_TD, Es/(m g)].
     pub bracket_intervals: usize,
     /// Integrator tolerance of the search phase (seeds, iteration, Broyden;
@@ -61,6 +73,8 @@ impl Default for SearchConfig {
             residual_tol: 1e-10,
             dedupe_tol: 1e-7,
             capture: 1e-3,
+            same_root: 1e-4,
+            seed_newton_stride: 2,
             bracket_intervals: 100,
             search_tol: 1e-8,
             search_max_step: 0.2,
@@ -75,7 +89,6 @@ impl SearchConfig {
         NewtonConfig {
             iterations: self.newton_iterations,
             residual_tol: self.residual_tol * l0,
-            capture: self.capture * l0,
             max_move: 0.1 * l0,
         }
     }

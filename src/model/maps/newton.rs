@@ -77,6 +77,21 @@ impl MapPoint for [f64; 2] {
     }
 }
 
+/// A root already known, and how close an iterate must come to it to be
+/// taken for it (and end the run).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Known<S> {
+    /// Where it is.
+    pub at: S,
+    /// The capture distance (m).
+    pub radius: f64,
+}
+
+/// The first of `known` that `s` lies within the radius of.
+fn captured<S: MapPoint>(known: &[Known<S>], s: S) -> Option<usize> {
+    known.iter().position(|k| k.at.minus(s).norm() < k.radius)
+}
+
 /// Settings of a Newton run (lengths in m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NewtonConfig {
@@ -84,8 +99,6 @@ pub struct NewtonConfig {
     pub iterations: usize,
     /// |R(s) − s| at which the run has converged.
     pub residual_tol: f64,
-    /// An iterate this close to a known fixed point stops the run there.
-    pub capture: f64,
     /// Longest Newton step.
     pub max_move: f64,
 }
@@ -95,7 +108,7 @@ const BACKTRACKS: usize = 8;
 
 /// Halvings of a Broyden step with a fresh (exact) derivative before the
 /// run gives up, and with a carried estimate before it is refreshed.
-const BROYDEN_BACKTRACKS: [usize; 2] = [4, 2];
+const BROYDEN_BACKTRACKS: [usize; 2] = [3, 1];
 
 /// How a Newton run ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -109,7 +122,7 @@ pub enum NewtonOutcome<S: MapPoint> {
         /// The map's derivative at `s`.
         jacobian: S::Jacobian,
     },
-    /// Came within the capture distance of the known root with this index.
+    /// Came within the capture radius of the known root with this index.
     NearKnown(usize),
     /// The map failed at the start.
     StartFailed(StepFailure),
@@ -124,14 +137,14 @@ pub enum NewtonOutcome<S: MapPoint> {
 /// Each iteration takes the Newton step (at most `max_move` long) and halves
 /// it until the residual decreases (Armijo's condition), trying each point
 /// with `map` alone and taking the derivative only at the point accepted;
-/// an iterate within `capture` of one of `known` ends the run there.
+/// an iterate within the radius of one of `known` ends the run there.
 pub fn newton<S, M, D>(
     map: &M,
     map_d: &D,
     s0: S,
     start: Result<(S, S::Jacobian), StepFailure>,
     cfg: &NewtonConfig,
-    known: &[S],
+    known: &[Known<S>],
 ) -> NewtonOutcome<S>
 where
     S: MapPoint,
@@ -144,7 +157,7 @@ where
     };
     let mut s = s0;
     for _ in 0..cfg.iterations {
-        if let Some(i) = known.iter().position(|k| k.minus(s).norm() < cfg.capture) {
+        if let Some(i) = captured(known, s) {
             return NewtonOutcome::NearKnown(i);
         }
         let r = rs.minus(s);
@@ -218,7 +231,7 @@ pub fn broyden<S, M, D>(
     start: Result<S, StepFailure>,
     jac: &mut Option<S::Jacobian>,
     cfg: &NewtonConfig,
-    known: &[S],
+    known: &[Known<S>],
 ) -> NewtonOutcome<S>
 where
     S: MapPoint,
@@ -231,7 +244,7 @@ where
     };
     let mut s = s0;
     for _ in 0..cfg.iterations {
-        if let Some(i) = known.iter().position(|k| k.minus(s).norm() < cfg.capture) {
+        if let Some(i) = captured(known, s) {
             return NewtonOutcome::NearKnown(i);
         }
         let r = rs.minus(s);
@@ -346,9 +359,15 @@ mod tests {
     const CFG: NewtonConfig = NewtonConfig {
         iterations: 30,
         residual_tol: 1e-12,
-        capture: 1e-6,
         max_move: 1.0,
     };
+
+    fn known(points: &[f64]) -> Vec<Known<f64>> {
+        points
+            .iter()
+            .map(|&at| Known { at, radius: 1e-6 })
+            .collect()
+    }
 
     #[test]
     fn converges_quadratically_on_a_smooth_map() {
@@ -413,7 +432,7 @@ mod tests {
         let lin = |y: f64| Ok((0.5 * y + 1.0, 0.5));
         let plain = |y: f64| lin(y).map(|(v, _)| v);
         assert_eq!(
-            newton(&plain, &lin, 0.0, lin(0.0), &CFG, &[5.0, 2.0]),
+            newton(&plain, &lin, 0.0, lin(0.0), &CFG, &known(&[5.0, 2.0])),
             NewtonOutcome::NearKnown(1)
         );
         let fail = Err(StepFailure::NoApex { limit: 1.0 });

@@ -9,7 +9,7 @@ use super::fixed_points::{
     polish_running, polish_walking, running_seeds, walking_seeds, FixedPoint, FoundBy, Search,
     SearchConfig, SeedOutcome,
 };
-use super::newton::{broyden, MapPoint, NewtonConfig, NewtonOutcome};
+use super::newton::{broyden, Known, MapPoint, NewtonConfig, NewtonOutcome};
 use super::return_map::{running_map, running_map_derivative, walking_map, walking_map_jacobian};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
@@ -50,6 +50,8 @@ struct Problem<'a, S: Located> {
     newton: NewtonConfig,
     dedupe: f64,
     capture: f64,
+    same_root: f64,
+    seed_newton_stride: usize,
     max_iterations: usize,
     /// The derivative estimate Broyden carries from run to run.
     jac: std::cell::RefCell<Option<S::Jacobian>>,
@@ -68,6 +70,13 @@ impl<S: Located> Problem<'_, S> {
         let idx = match out {
             NewtonOutcome::NearKnown(i) => i,
             NewtonOutcome::Converged { s, .. } => {
+                // A root of the search phase on a known fixed point is it.
+                if let Some(i) = fps
+                    .iter()
+                    .position(|f| S::of(f).minus(s).norm() < self.same_root)
+                {
+                    return self.attribute(fps, i, seed);
+                }
                 let mut fp = (self.polish)(s)?;
                 let at = S::of(&fp);
                 match fps
@@ -84,6 +93,11 @@ impl<S: Located> Problem<'_, S> {
             }
             _ => return None,
         };
+        self.attribute(fps, idx, seed)
+    }
+
+    /// Notes that `seed` led to fixed point `idx`; returns `idx`.
+    fn attribute(&self, fps: &mut [FixedPoint], idx: usize, seed: Option<usize>) -> Option<usize> {
         if let Some(seed) = seed {
             if !fps[idx].seeds.contains(&seed) {
                 fps[idx].seeds.push(seed);
@@ -98,7 +112,20 @@ impl<S: Located> Problem<'_, S> {
         start: Result<S, StepFailure>,
         fps: &[FixedPoint],
     ) -> NewtonOutcome<S> {
-        let known: Vec<S> = fps.iter().map(S::of).collect();
+        // A run ends near a known stable point (Broyden converges there from
+        // so close); near an unstable one only within `same_root`, since a
+        // stable point may lie just beside it.
+        let known: Vec<Known<S>> = fps
+            .iter()
+            .map(|f| Known {
+                at: S::of(f),
+                radius: if f.stable {
+                    self.capture
+                } else {
+                    self.same_root
+                },
+            })
+            .collect();
         let mut jac = self.jac.borrow_mut();
         broyden(
             &self.map,
@@ -111,7 +138,7 @@ impl<S: Located> Problem<'_, S> {
         )
     }
 
-    /// The seed loop: Broyden from each seed; unless that found a stable
+    /// The seed loop: Broyden from every `seed_newton_stride`-th seed; unless that found a stable
     /// fixed point, the paper's iteration, stopped early when it fails,
     /// stalls or comes within `capture` of a known stable fixed point, with
     /// Broyden from the iterate every [`NEWTON_EVERY`] steps; an undecided
@@ -126,11 +153,13 @@ impl<S: Located> Problem<'_, S> {
                     continue;
                 }
             };
-            let out = self.broyden_from(s0, Ok(first), fps);
-            if let Some(i) = self.record(fps, out, FoundBy::NewtonFromSeed, Some(j)) {
-                if fps[i].stable {
-                    outcomes.push(SeedOutcome::Found { index: i });
-                    continue;
+            if j % self.seed_newton_stride == 0 {
+                let out = self.broyden_from(s0, Ok(first), fps);
+                if let Some(i) = self.record(fps, out, FoundBy::NewtonFromSeed, Some(j)) {
+                    if fps[i].stable {
+                        outcomes.push(SeedOutcome::Found { index: i });
+                        continue;
+                    }
                 }
             }
             outcomes.push(self.iterate(j, first, fps));
@@ -264,6 +293,8 @@ fn run<S: Located>(
         newton: opts.search_newton(p, cfg),
         dedupe: opts.dedupe_tol * p.leg_length(),
         capture: opts.capture * p.leg_length(),
+        same_root: opts.same_root * p.leg_length(),
+        seed_newton_stride: opts.seed_newton_stride.max(1),
         max_iterations: opts.max_iterations,
         jac: std::cell::RefCell::new(None),
     };

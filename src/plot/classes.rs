@@ -6,12 +6,15 @@ use crate::model::studies::scan::{Cell, CellClass};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+/// Walking with this many peaks or more has one colour and one legend entry.
+pub const SHARED_PEAKS: usize = 8;
+
 /// The colour of a class on the domain maps. Walking by number of peaks
 /// (symmetric dark, asymmetric light; 8 and more share one), running red,
 /// both black.
 pub fn class_color(class: &CellClass) -> RGBColor {
-    // (symmetric, asymmetric) per number of peaks 1, 2, …, ≥ 8.
-    const WALK: [(RGBColor, RGBColor); 8] = [
+    // (symmetric, asymmetric) per number of peaks 1, 2, …, ≥ SHARED_PEAKS.
+    const WALK: [(RGBColor, RGBColor); SHARED_PEAKS] = [
         (RGBColor(140, 140, 140), RGBColor(190, 190, 190)),
         (RGBColor(31, 119, 180), RGBColor(255, 127, 14)),
         (RGBColor(44, 160, 44), RGBColor(152, 223, 138)),
@@ -52,6 +55,19 @@ pub fn class_label(class: &CellClass) -> String {
     }
 }
 
+/// The legend text of a legend entry ([`legend_classes`]): as
+/// [`class_label`], but the entry of walking with [`SHARED_PEAKS`] peaks
+/// stands for every count from there on ("8+ peaks").
+pub fn legend_label(class: &CellClass) -> String {
+    match *class {
+        CellClass::Walking { peaks, symmetric } if peaks >= SHARED_PEAKS => format!(
+            "walking, {SHARED_PEAKS}+ peaks, {}",
+            if symmetric { "symmetric" } else { "asymmetric" }
+        ),
+        _ => class_label(class),
+    }
+}
+
 /// Where a class stands in a legend: walking by number of peaks (symmetric
 /// before asymmetric), then running, then walking and running.
 pub fn legend_rank(class: &CellClass) -> (u8, usize, bool) {
@@ -63,8 +79,10 @@ pub fn legend_rank(class: &CellClass) -> (u8, usize, bool) {
     }
 }
 
-/// The distinct classes among `classes` other than `none`, in legend order
-/// ([`legend_rank`]); the overlap class is not split by its walking gait.
+/// The distinct legend entries among `classes` other than `none`, in legend
+/// order ([`legend_rank`]): the overlap class is not split by its walking
+/// gait, and walking with [`SHARED_PEAKS`] peaks or more (one colour) is one
+/// entry per symmetry, shown by [`legend_label`].
 pub fn legend_classes<'a>(classes: impl IntoIterator<Item = &'a CellClass>) -> Vec<CellClass> {
     let mut out: Vec<CellClass> = Vec::new();
     for c in classes {
@@ -72,6 +90,10 @@ pub fn legend_classes<'a>(classes: impl IntoIterator<Item = &'a CellClass>) -> V
             CellClass::WalkingAndRunning { .. } => CellClass::WalkingAndRunning {
                 peaks: 0,
                 symmetric: false,
+            },
+            CellClass::Walking { peaks, symmetric } if peaks > SHARED_PEAKS => CellClass::Walking {
+                peaks: SHARED_PEAKS,
+                symmetric,
             },
             other => other,
         };
@@ -102,7 +124,50 @@ pub fn draw_class_legend<DB: DrawingBackend>(
             [(20, y), (36, y + 12)],
             class_color(class).filled(),
         ))?;
-        area.draw(&Text::new(class_label(class), (44, y - 1), font.clone()))?;
+        area.draw(&Text::new(legend_label(class), (44, y - 1), font.clone()))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn walk(peaks: usize, symmetric: bool) -> CellClass {
+        CellClass::Walking { peaks, symmetric }
+    }
+
+    #[test]
+    fn a_legend_lists_one_entry_per_colour() {
+        let classes = [
+            walk(11, false),
+            walk(2, true),
+            walk(9, false),
+            walk(8, false),
+            walk(10, true),
+            CellClass::None,
+            walk(2, true),
+        ];
+        let legend = legend_classes(&classes);
+        assert_eq!(
+            legend,
+            vec![
+                walk(2, true),
+                walk(SHARED_PEAKS, true),
+                walk(SHARED_PEAKS, false)
+            ]
+        );
+        // Every class has the colour of its entry, and entries' colours differ.
+        for c in &classes[..5] {
+            let entry = legend.iter().find(|e| class_color(e) == class_color(c));
+            assert!(entry.is_some(), "{c:?} has no entry of its colour");
+        }
+        for (i, a) in legend.iter().enumerate() {
+            for b in &legend[i + 1..] {
+                assert_ne!(class_color(a), class_color(b));
+            }
+        }
+        assert_eq!(legend_label(&legend[2]), "walking, 8+ peaks, asymmetric");
+        assert_eq!(legend_label(&legend[0]), class_label(&legend[0]));
+    }
 }

@@ -2,7 +2,7 @@
 //! (4b), small multiples over Es with the average speed (4a).
 
 use super::classes::{
-    class_color, class_label, classes_present, draw_class_legend, legend_classes,
+    class_color, classes_present, draw_class_legend, legend_classes, legend_label,
 };
 use super::{DrawResult, FONT};
 use crate::model::studies::scan::{Cell, CellClass, SpeedSummary};
@@ -126,7 +126,7 @@ pub fn draw_domain_map<DB: DrawingBackend>(
             let color = class_color(&class);
             chart
                 .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-                .label(class_label(&class))
+                .label(legend_label(&class))
                 .legend(move |(x, y)| {
                     Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled())
                 });

@@ -17,7 +17,8 @@ pub mod domains;
 pub mod pattern;
 
 pub use classes::{
-    class_color, class_label, classes_present, draw_class_legend, legend_classes, legend_rank,
+    class_color, class_label, classes_present, draw_class_legend, legend_classes, legend_label,
+    legend_rank,
 };
 pub use domains::{draw_domain_map, draw_energy_domains, draw_speed_panel, DomainMap};
 pub use pattern::{

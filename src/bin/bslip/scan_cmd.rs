@@ -33,7 +33,9 @@ pub struct ScanArgs {
     /// Which gaits to look for.
     #[arg(long, default_value_t = GaitChoice::Walking, value_parser = named(GaitChoice::ALL, GaitChoice::as_str))]
     pub gait: GaitChoice,
-    /// `continuation` (fast) or `full`: the paper's search at every cell (the reference).
+    /// `continuation`: the paper's search at every cell, then continuation
+    /// from the neighbours where it finds no stable gait (each find verified
+    /// by Newton and the exact Jacobian); `full`: the search alone.
     #[arg(long, value_enum, default_value_t = MethodArg::Continuation)]
     pub method: MethodArg,
     /// CSV output (the default).

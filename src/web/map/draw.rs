@@ -4,7 +4,7 @@
 
 use super::{MapPanel, MapPoint};
 use crate::model::studies::scan::Axis;
-use crate::plot::{class_color, class_label, legend_classes};
+use crate::plot::{class_color, legend_classes, legend_label};
 use crate::schedule::Resolution;
 use crate::web::config::STIFFNESS;
 use crate::web::dom;
@@ -213,7 +213,7 @@ impl MapPanel {
             c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
             c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
             c.set_fill_style_str(pal.ink);
-            let _ = c.fill_text(&class_label(class), x0 + 20.0 * dpr, y + 12.0 * dpr);
+            let _ = c.fill_text(&legend_label(class), x0 + 20.0 * dpr, y + 12.0 * dpr);
             y += 20.0 * dpr;
         }
         if classes.is_empty() && self.times.full_ms.is_some() {

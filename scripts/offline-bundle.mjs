@@ -6,10 +6,12 @@
 //   HTTP, imports the wasm-bindgen glue and starts the wasm as usual, and,
 //   from disk, loads bslip-offline.js instead.
 // - Writes bslip-offline.js: a classic script carrying the glue and the wasm
-//   (base64) that starts them from blob: URLs. Only file:// pages load it.
+//   (base64) that starts them from blob: URLs, and the source of a classic
+//   worker script with the glue inline. Only file:// pages load it.
 // - Tells the page where its module is (window.bslipModuleUrls), so that its
 //   Web Worker can load the same module.
 // - Drops the integrity and preload attributes that break file:// loading.
+// - Writes bslip.html: the page, its CSS, icon, glue and wasm in one file.
 import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 
@@ -45,17 +47,69 @@ writeFileSync(htmlPath, html);
 
 const glueSrc = readFileSync(join(dir, glue), 'utf8');
 const wasmB64 = readFileSync(join(dir, wasm)).toString('base64');
-const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and the wasm module inline.
+
+// The worker of a page opened from disk must be a classic script carrying
+// the glue inline (there Chromium refuses module workers, and a worker cannot
+// import the page's blob: URLs). The glue is an ES module; the page turns it
+// into a classic script with these two exact replacements, checked here so
+// that a new wasm-bindgen cannot break them silently.
+const glueExport = 'export { initSync, __wbg_init as default };';
+const count = (s, sub) => s.split(sub).length - 1;
+if (count(glueSrc, glueExport) !== 1) throw new Error(`the glue does not end with ${glueExport}`);
+if (count(glueSrc, 'import.meta.url') > 1) throw new Error('the glue uses import.meta.url more than once');
+const rest = glueSrc.replace(glueExport, '').replace('import.meta.url', '');
+if (/^\s*(import|export)\b/m.test(rest) || rest.includes('import.meta')) throw new Error('the glue has imports or exports beyond the known ones');
+
+// JSON as a JS literal that is also safe inside an inline <script>.
+const literal = (v) => JSON.stringify(v).replace(/</g, '\\u003c');
+const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and the wasm module
+// inline, started from blob: URLs (scripts/offline-bundle.mjs).
 (function () {
-  var glue = ${JSON.stringify(glueSrc)};
+  var glue = ${literal(glueSrc)};
   var b64 = "${wasmB64}";
   var bin = atob(b64), bytes = new Uint8Array(bin.length);
   for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
   var glueUrl = URL.createObjectURL(new Blob([glue], { type: 'text/javascript' }));
   var wasmUrl = URL.createObjectURL(new Blob([bytes], { type: 'application/wasm' }));
-  window.bslipModuleUrls = { glue: glueUrl, wasm: wasmUrl };
-  import(glueUrl).then(function (m) { return m.default({ module_or_path: bytes }); });
+  // The workers' classic script: the glue without its export, then a start
+  // from the compiled module the page posts first, failing loudly like
+  // client.rs's module worker (a failed start, no module, no start in 15 s).
+  var worker = glue.replace(${literal(glueExport)}, 'var bslipGlue = { initSync: initSync, default: __wbg_init };')
+    .replace('import.meta.url', 'self.location.href') +
+    "\\nvar fail = function (err) { setTimeout(function () { throw err; }); };" +
+    "\\nvar late = setTimeout(function () { fail(new Error('it did not start within 15 s')); }, 15000);" +
+    "\\nself.onmessageerror = function () { fail(new Error('the wasm module could not be received')); };" +
+    "\\nself.onmessage = function (e) { self.onmessage = null;" +
+    " bslipGlue.default({ module_or_path: e.data }).then(function () { clearTimeout(late); }, fail); };\\n";
+  window.bslipModuleUrls = { glue: glueUrl, wasm: wasmUrl, worker: worker };
+  var go = function () { import(glueUrl).then(function (m) { return m.default({ module_or_path: bytes }); }); };
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', go);
+  else go();
 })();
 `;
 writeFileSync(join(dir, 'bslip-offline.js'), offline);
-console.log(`offline-bundle: ${glue} + ${wasm} → index.html loader, bslip-offline.js (${(offline.length / 1024).toFixed(0)} KiB)`);
+
+// bslip.html: the whole page in one file (CSS, icon, glue and wasm inline)
+// that needs no folder and makes no request: for a USB stick, an upload to
+// a learning-management system, an e-mail attachment.
+const asset = (re, what) => {
+  const m = re.exec(html);
+  if (!m) throw new Error(`no ${what} link in index.html`);
+  return m;
+};
+const css = asset(/<link rel="stylesheet" href="\.\/([^"]+\.css)"\/?>/, 'stylesheet');
+const icon = asset(/<link rel="icon" href="\.\/([^"]+\.svg)"\/?>/, 'icon');
+const cssSrc = readFileSync(join(dir, css[1]), 'utf8');
+if (/<\/style/i.test(cssSrc)) throw new Error('the stylesheet contains </style');
+const iconUrl = 'data:image/svg+xml;base64,' + readFileSync(join(dir, icon[1])).toString('base64');
+let single = html
+  .replace(css[0], () => `<style>\n${cssSrc}</style>`)
+  .replace(icon[0], () => `<link rel="icon" href="${iconUrl}">`)
+  .replace(boot, '')
+  .replace('</body>', () => `<script>\n${offline}</script>\n</body>`);
+if (/\b(src|href)="(?!data:|#)/.test(single.replace(/<script>[\s\S]*?<\/script>/g, ''))) {
+  throw new Error('bslip.html still refers to a file');
+}
+writeFileSync(join(dir, 'bslip.html'), single);
+const kib = (n) => `${(n / 1024).toFixed(0)} KiB`;
+console.log(`offline-bundle: ${glue} + ${wasm} → index.html loader, bslip-offline.js (${kib(offline.length)}), bslip.html (${kib(single.length)})`);

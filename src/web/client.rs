@@ -1,16 +1,16 @@
 //! The page's side of its Web Workers.
 //!
-//! [`spawn_worker`] starts one: a module worker that runs this page's own
-//! wasm module, handed over as the compiled `WebAssembly.Module` (one
-//! download and one compilation for the page and all its workers), with an
-//! error path: a worker that fails to load or throws reports
-//! [`Response::WorkerFailed`].
+//! [`spawn_worker`] starts one: a worker that runs this page's own wasm
+//! module, handed over as the compiled `WebAssembly.Module` (one download
+//! and one compilation for the page and all its workers), with an error
+//! path: a worker that fails to load, throws, or does not start in time
+//! reports [`Response::WorkerFailed`]. Opened from disk, the page starts
+//! its workers the same way, from the offline bundle's classic script.
 //!
 //! [`Client`] is the fixed-point worker: at most one request in flight, and
 //! of the requests made meanwhile only the latest is sent next ("latest
-//! wins"), so a dragged slider never builds a queue. Without a worker (e.g.
-//! a page opened from disk, or after the worker failed) requests are
-//! answered on the main thread.
+//! wins"), so a dragged slider never builds a queue. Without a worker (none
+//! could be created, or it failed) requests are answered on the main thread.
 
 use super::dom;
 use super::protocol::{self, Request, Response};
@@ -36,10 +36,22 @@ pub enum Client {
     Local,
 }
 
-/// The URLs of this page's wasm-bindgen glue and wasm module: from
-/// `window.bslipModuleUrls` (set by the loader of the release build), else
-/// from the preload links Trunk writes into index.html (`trunk serve`).
-fn module_urls() -> Option<(String, String)> {
+/// How this page's module reaches a worker: the URLs of its wasm-bindgen
+/// glue and wasm module, and, from the offline bundle
+/// (scripts/offline-bundle.mjs), the source of a classic worker script that
+/// carries the glue inline. Pages opened from disk need the latter: there
+/// Chromium refuses module workers and imports of the page's `blob:` URLs
+/// inside a worker, but runs a classic worker from a `blob:` URL.
+struct ModuleUrls {
+    glue: String,
+    wasm: String,
+    classic: Option<String>,
+}
+
+/// The module's URLs: from `window.bslipModuleUrls` (set by the loader of
+/// the release build and by the offline bundle), else from the preload links
+/// Trunk writes into index.html (`trunk serve`).
+fn module_urls() -> Option<ModuleUrls> {
     let global = js_sys::Reflect::get(&dom::window(), &JsValue::from_str("bslipModuleUrls")).ok();
     if let Some(o) = global.filter(|o| o.is_object()) {
         let get = |k: &str| {
@@ -47,8 +59,13 @@ fn module_urls() -> Option<(String, String)> {
                 .ok()?
                 .as_string()
         };
-        if let (Some(g), Some(w)) = (get("glue"), get("wasm")) {
-            return Some((g, w));
+        if let (Some(glue), Some(wasm)) = (get("glue"), get("wasm")) {
+            let classic = get("worker");
+            return Some(ModuleUrls {
+                glue,
+                wasm,
+                classic,
+            });
         }
     }
     let doc = dom::document();
@@ -57,10 +74,11 @@ fn module_urls() -> Option<(String, String)> {
         let href = doc.query_selector(sel).ok()??.get_attribute("href")?;
         Some(web_sys::Url::new_with_base(&href, &base).ok()?.href())
     };
-    Some((
-        abs("link[rel=modulepreload][href$='.js']")?,
-        abs("link[rel=preload][href$='.wasm']")?,
-    ))
+    Some(ModuleUrls {
+        glue: abs("link[rel=modulepreload][href$='.js']")?,
+        wasm: abs("link[rel=preload][href$='.wasm']")?,
+        classic: None,
+    })
 }
 
 /// A test hook: `window.bslipTestWorkerScript[role]`, when a string, replaces
@@ -74,29 +92,37 @@ fn test_script(role: &str) -> Option<String> {
         .as_string()
 }
 
-/// The worker's script: imports the glue, waits for the module (or its URL)
-/// in the first message and starts it; a failed start is thrown as an
-/// uncaught error, which reaches the page's `onerror`.
+/// The module worker's script: imports the glue, waits for the module (or
+/// its URL) in the first message and starts it. A failed start, a module
+/// that cannot be received, or no start within 15 s is thrown as an
+/// uncaught error, which reaches the page's `onerror`. (The offline bundle's
+/// classic script does the same: scripts/offline-bundle.mjs.)
 fn bootstrap(glue: &str) -> Option<String> {
     let glue = serde_json::to_string(glue).ok()?;
     Some(format!(
         "import init from {glue};\n\
+         const fail = (err) => setTimeout(() => {{ throw err; }});\n\
+         const late = setTimeout(() => fail(new Error('it did not start within 15 s')), 15000);\n\
+         self.onmessageerror = () => fail(new Error('the wasm module could not be received'));\n\
          self.onmessage = (e) => {{\n\
          \x20 self.onmessage = null;\n\
-         \x20 init({{ module_or_path: e.data }}).catch((err) => setTimeout(() => {{ throw err; }}));\n\
+         \x20 init({{ module_or_path: e.data }}).then(() => clearTimeout(late), fail);\n\
          }};\n"
     ))
 }
 
-/// Starts a module worker running this page's wasm module (in a worker its
-/// `main` runs [`worker::start`] instead of the page). Its replies go to
-/// `on_reply`, its failure (it cannot load, or it throws) to `on_reply` as
+/// Starts a worker running this page's wasm module (in a worker its `main`
+/// runs [`worker::start`] instead of the page): a module worker that imports
+/// the glue, or, where the offline bundle provides one, a classic worker
+/// with the glue inline. Its replies go to `on_reply`, its failure (it
+/// cannot load, it throws, or it does not start in time) to `on_reply` as
 /// [`Response::WorkerFailed`]. `role` names it for the test hook.
 pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Option<Worker> {
-    let (glue, wasm) = module_urls()?;
-    let source = match test_script(role) {
-        Some(s) => s,
-        None => bootstrap(&glue)?,
+    let urls = module_urls()?;
+    let (source, kind) = match (test_script(role), urls.classic) {
+        (Some(s), _) => (s, web_sys::WorkerType::Module),
+        (None, Some(s)) => (s, web_sys::WorkerType::Classic),
+        (None, None) => (bootstrap(&urls.glue)?, web_sys::WorkerType::Module),
     };
     let parts = js_sys::Array::of1(&JsValue::from_str(&source));
     let opts = web_sys::BlobPropertyBag::new();
@@ -104,7 +130,7 @@ pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Op
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).ok()?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).ok()?;
     let wopts = web_sys::WorkerOptions::new();
-    wopts.set_type(web_sys::WorkerType::Module);
+    wopts.set_type(kind);
     let worker = Worker::new_with_options(&url, &wopts).ok()?;
 
     let f = std::rc::Rc::new(std::cell::RefCell::new(on_reply));
@@ -138,7 +164,7 @@ pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Op
     if module.is_instance_of::<js_sys::WebAssembly::Module>() {
         let _ = worker.post_message(&module);
     } else {
-        let _ = worker.post_message(&JsValue::from_str(&wasm));
+        let _ = worker.post_message(&JsValue::from_str(&urls.wasm));
     }
     Some(worker)
 }

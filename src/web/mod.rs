@@ -72,6 +72,11 @@ pub struct Page {
 /// The page, shared by the event handlers.
 pub type Shared = Rc<RefCell<Page>>;
 
+/// The page was opened from disk (`file:`).
+fn from_disk() -> bool {
+    dom::window().location().protocol().as_deref() == Ok("file:")
+}
+
 fn now() -> f64 {
     dom::window().performance().map(|p| p.now()).unwrap_or(0.0)
 }
@@ -103,8 +108,8 @@ impl Page {
             if !self.client.is_worker() {
                 return; // already replaced by the main thread
             }
-            let why = if dom::window().location().protocol().as_deref() == Ok("file:") {
-                "opened from disk".to_string()
+            let why = if from_disk() {
+                format!("opened from disk, the fixed-point worker failed ({reason})")
             } else {
                 format!("the fixed-point worker failed ({reason})")
             };
@@ -123,6 +128,13 @@ impl Page {
             _ => None,
         };
         if self.app.receive(r) == Receipt::Accepted {
+            // Where the shown analysis was computed (for tests and the curious).
+            let by = if self.client.is_worker() {
+                "worker"
+            } else {
+                "main-thread"
+            };
+            dom::set_attr("fp", "data-computed-by", by);
             self.perf.worker_ms = elapsed;
             self.stage.recenter();
             self.pattern_dirty = true;
@@ -141,10 +153,8 @@ impl Page {
             }
             Response::WorkerFailed { reason } => {
                 if let Some(msg) = self.map.on_failed(i, &reason) {
-                    if dom::window().location().protocol().as_deref() == Ok("file:") {
-                        // Browsers refuse workers there: one sentence for both.
-                        self.app
-                            .notice("opened from disk: the map needs Web Workers (serve the page over HTTP)");
+                    if from_disk() {
+                        self.app.notice(format!("opened from disk, {msg}"));
                     } else {
                         self.app.notice(msg);
                     }

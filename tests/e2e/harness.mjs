@@ -6,7 +6,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { serve } from './serve.mjs';
 
 export const here = dirname(fileURLToPath(import.meta.url));
@@ -67,12 +67,14 @@ export async function frames(page, n = 2) {
 
 /**
  * Opens the page with `query`. Options: `base` (serve under a sub-path),
- * `file` (open dist/ from disk), `viewport`, `init` (a function run in the
+ * `file` (open from disk: `true` for dist/index.html, or the absolute path
+ * of an HTML file), `viewport`, `init` (a function run in the
  * page before its scripts, e.g. a test hook), `allowErrors` (a RegExp of
  * console errors this page is expected to log, e.g. an injected worker fault).
  */
 export async function open(query = '', { base, file, viewport, init, allowErrors } = {}) {
-  const srv = file ? { url: `file://${DIST}/index.html`, close: async () => {} } : base ? await serve(DIST, base) : server;
+  const path = file === true ? join(DIST, 'index.html') : file;
+  const srv = file ? { url: pathToFileURL(path).href, close: async () => {} } : base ? await serve(DIST, base) : server;
   const context = await browser.newContext({ viewport: viewport ?? { width: 1400, height: 1000 }, acceptDownloads: true });
   if (init) await context.addInitScript(...(Array.isArray(init) ? init : [init]));
   const page = await context.newPage();
@@ -88,8 +90,10 @@ export async function open(query = '', { base, file, viewport, init, allowErrors
     errors.push(`${page.url()}: unexpected dialog: ${d.message()}`);
     await d.dismiss();
   });
+  page._requests = []; // every URL this page requested
   page.on('request', (r) => {
     const u = r.url();
+    page._requests.push(u);
     if (!(u.startsWith(origin) || u.startsWith('blob:') || u.startsWith('data:'))) {
       errors.push(`network request outside loopback: ${u}`);
     }

@@ -506,11 +506,12 @@ test('the built folder works opened from disk', async () => {
   const ref = cliStable(69, 14000, 816);
   assert(r.stable === 'true', `from disk: ${r.fp}`);
   near(parseFp(r.fp).y, ref.y, 6e-5, 'y* from disk');
-  // Browsers refuse workers there: the page says so, once for the search and once for the map.
-  await page.waitForFunction(() => /the map needs Web Workers/.test(document.getElementById('notice-list').textContent), null, { timeout: 10000 });
+  // The workers start from blob: URLs there too (offline.test.mjs goes further): no notice.
+  const by = await page.evaluate(() => document.getElementById('fp').dataset.computedBy);
+  assert(by === 'worker', `from disk the fixed point comes from the worker: ${by}`);
+  await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapCoarseMs > 0, null, { timeout: 30000 });
   const notices = (await readouts(page)).notices;
-  const has = (re) => notices.filter((n) => re.test(n)).length === 1;
-  assert(notices.length === 2 && has(/^opened from disk: fixed points are computed on the main thread/) && has(/^opened from disk: the map needs Web Workers/), `from disk: ${JSON.stringify(notices)}`);
+  assert(notices.length === 0, `from disk: ${JSON.stringify(notices)}`);
   await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
   await shot(page, 'from-disk');
   await page._close();

@@ -1,0 +1,131 @@
+// End-to-end tests of bslip without a server: the built folder opened from
+// disk runs its workers as when served, and dist/bslip.html, the page in one
+// file, works alone in an empty folder without any request (issue #11).
+import {
+  assert, near, cliStable, open, fpReady, readouts, parseFp, shot, test, report, errors, DIST,
+} from './harness.mjs';
+import { copyFileSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+/** Where the shown analysis was computed: "worker" or "main-thread" (#fp's data-computed-by). */
+const computedBy = (page) => page.evaluate(() => document.getElementById('fp').dataset.computedBy);
+
+/** The readouts of preset A match `bslip fixed-points --json`: y*, Δx*, |λ| and the speed. */
+function matchesPresetA(r, where) {
+  const ref = cliStable(69, 14000, 816);
+  assert(r.stable === 'true' && r.stability === 'stable', `${where}: ${r.fp} ${r.stability}`);
+  const fp = parseFp(r.fp);
+  near(fp.y, ref.y, 6e-5, `${where}: y*`);
+  near(fp.dx, ref.dx, 6e-5, `${where}: Δx*`);
+  assert(r.eigen.includes(ref.max_abs_eigenvalue.toFixed(4)), `${where}: |λ| ${r.eigen} vs ${ref.max_abs_eigenvalue}`);
+  const speed = parseFloat(/([0-9.]+) m\/s/.exec(r.note)[1]);
+  near(speed, ref.speed, 6e-4, `${where}: steady-state speed`);
+}
+
+/**
+ * Waits until the map is complete; checks it filled coarse to fine (the
+ * coarse layer complete first, the fine one later) and samples the median
+ * frame interval once a second while it filled. Returns the map's times.
+ */
+async function mapFills(page, where, timeout = 240000) {
+  const start = Date.now();
+  const intervals = [];
+  let coarseSeenBeforeFull = false;
+  for (;;) {
+    const perf = await page.evaluate(() => window.bslipPerf);
+    if (perf && perf.mapCoarseMs > 0 && !(perf.mapFullMs > 0)) coarseSeenBeforeFull = true;
+    if (perf && perf.frames > 60) intervals.push(perf.intervalMedianMs);
+    if (perf && perf.mapFullMs > 0) {
+      assert(coarseSeenBeforeFull && perf.mapCoarseMs < perf.mapFullMs, `${where}: the map fills coarse to fine (${perf.mapCoarseMs} then ${perf.mapFullMs} ms)`);
+      return { coarseMs: perf.mapCoarseMs, fullMs: perf.mapFullMs, intervalMedianMs: intervals };
+    }
+    assert(Date.now() - start < timeout, `${where}: the map did not fill within ${timeout / 1000} s: ${JSON.stringify(perf)}`);
+    await page.waitForTimeout(1000);
+  }
+}
+
+test('dist/index.html from disk: fixed points and map from workers, coarse to fine, frames ≤ 17 ms', async () => {
+  const page = await open('', { file: true });
+  const r = await fpReady(page);
+  matchesPresetA(r, 'from disk');
+  assert(await computedBy(page) === 'worker', `from disk the analysis comes from the worker, not the main thread: ${await computedBy(page)}`);
+  const workers = page.workers().map((w) => w.url());
+  assert(workers.length === 3 && workers.every((u) => u.startsWith('blob:')), `a fixed-point and two map workers from blob: URLs: ${workers}`);
+  const map = await mapFills(page, 'from disk');
+  report.fromDiskMap = { coarseMs: map.coarseMs, fullMs: map.fullMs, worstIntervalMedianMs: Math.max(...map.intervalMedianMs) };
+  // The frame loop stayed at the display's rate while two workers scanned.
+  assert(map.intervalMedianMs.length > 0 && map.intervalMedianMs.every((ms) => ms <= 17), `median frame interval while the map filled: ${map.intervalMedianMs}`);
+  const after = await readouts(page);
+  assert(after.noticeHidden && after.notices.length === 0, `no notice from disk: ${JSON.stringify(after.notices)}`);
+  await shot(page, 'from-disk-workers');
+  await page._close();
+});
+
+test('from disk, a worker that never starts is detected: main thread and a notice that says why', async () => {
+  // The page posts each worker its compiled module first; dropping it leaves
+  // the real worker script waiting, so only the start timeout can notice.
+  const drop = () => {
+    const post = Worker.prototype.postMessage;
+    Worker.prototype.postMessage = function (m, ...rest) {
+      if (m instanceof WebAssembly.Module) return undefined;
+      return post.call(this, m, ...rest);
+    };
+  };
+  const page = await open('', { file: true, init: drop, allowErrors: /did not start within 15 s/ });
+  await page.waitForFunction(() => /fixed points are computed on the main thread/.test(document.getElementById('notice-list').textContent), null, { timeout: 40000 });
+  const r = await fpReady(page);
+  matchesPresetA(r, 'main-thread fallback');
+  assert(await computedBy(page) === 'main-thread', `after the failure the main thread computes: ${await computedBy(page)}`);
+  await page.waitForFunction(() => /the map cannot be computed/.test(document.getElementById('notice-list').textContent), null, { timeout: 20000 });
+  const notices = (await readouts(page)).notices;
+  assert(notices.some((n) => /^opened from disk, the fixed-point worker failed \(.*did not start within 15 s\): fixed points are computed on the main thread/.test(n)), `the notice names the failure: ${JSON.stringify(notices)}`);
+  await page._close();
+});
+
+test('dist/bslip.html alone in an empty folder: preset A as the CLI, the map, URL parameters, no requests', async () => {
+  const src = join(DIST, 'bslip.html');
+  const bytes = readFileSync(src);
+  report.singleFile = { rawKB: +(bytes.length / 1024).toFixed(1), gzipKB: +(gzipSync(bytes, { level: 9 }).length / 1024).toFixed(1) };
+  const dir = mkdtempSync(join(tmpdir(), 'bslip-single-'));
+  try {
+    const file = join(dir, 'bslip.html');
+    copyFileSync(src, file);
+    assert(readdirSync(dir).length === 1, 'the folder holds the one file');
+    const self = pathToFileURL(file).href;
+    const errorsBefore = errors.length;
+    const page = await open('?preset=A', { file });
+    const r = await fpReady(page);
+    matchesPresetA(r, 'bslip.html');
+    assert(await computedBy(page) === 'worker', `bslip.html: the analysis comes from a worker: ${await computedBy(page)}`);
+    assert(r.noticeHidden, `bslip.html: no notice: ${r.notice}`);
+    await mapFills(page, 'bslip.html');
+    // A share link names the single file.
+    await page.click('#share');
+    const link = await page.inputValue('#share-text');
+    assert(link.startsWith(`${self}?`) && link.includes('alpha=69'), `share link ${link}`);
+    await shot(page, 'single-file');
+    const requests = page._requests;
+    await page._close();
+    // URL parameters work as on the served page.
+    const q = '?preset=running&theme=projector&autoplay=0&embed=1';
+    const run = await open(q, { file });
+    const rr = await fpReady(run);
+    const ref = cliStable(68, 20000, 1785, 'running');
+    near(parseFp(rr.fp).y, ref.y, 6e-5, `bslip.html${q}: running y*`);
+    assert(rr.alpha === '68' && rr.energy === '1785' && !rr.playing, `bslip.html${q}: ${rr.alpha} ${rr.energy} playing=${rr.playing}`);
+    assert(await run.evaluate(() => getComputedStyle(document.body).backgroundColor) === 'rgb(0, 0, 0)', 'theme=projector');
+    assert(await run.locator('header.bar').isHidden(), 'embed=1 hides the header');
+    requests.push(...run._requests);
+    await run._close();
+    const outside = requests.filter((u) => !(u.startsWith(self) || u.startsWith('blob:') || u.startsWith('data:')));
+    assert(outside.length === 0, `requests beyond the file, blob: and data:: ${outside}`);
+    assert(requests.filter((u) => u.startsWith('file:')).length === 2, `the file itself, once per open: ${requests.filter((u) => u.startsWith('file:'))}`);
+    const mine = errors.slice(errorsBefore);
+    assert(mine.length === 0, `console errors: ${mine}`);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});

@@ -64,9 +64,9 @@ test('dist/index.html from disk: fixed points and map from workers, coarse to fi
   await page._close();
 });
 
-test('from disk, a worker that never starts is detected: main thread and a notice that says why', async () => {
+test('a worker that never starts is detected, from disk and served: main thread and a notice that says why', async () => {
   // The page posts each worker its compiled module first; dropping it leaves
-  // the real worker script waiting, so only the start timeout can notice.
+  // the real worker script waiting, so only its start timeout can notice.
   const drop = () => {
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (m, ...rest) {
@@ -74,15 +74,25 @@ test('from disk, a worker that never starts is detected: main thread and a notic
       return post.call(this, m, ...rest);
     };
   };
-  const page = await open('', { file: true, init: drop, allowErrors: /did not start within 15 s/ });
-  await page.waitForFunction(() => /fixed points are computed on the main thread/.test(document.getElementById('notice-list').textContent), null, { timeout: 40000 });
-  const r = await fpReady(page);
-  matchesPresetA(r, 'main-thread fallback');
-  assert(await computedBy(page) === 'main-thread', `after the failure the main thread computes: ${await computedBy(page)}`);
-  await page.waitForFunction(() => /the map cannot be computed/.test(document.getElementById('notice-list').textContent), null, { timeout: 20000 });
-  const notices = (await readouts(page)).notices;
-  assert(notices.some((n) => /^opened from disk, the fixed-point worker failed \(.*did not start within 15 s\): fixed points are computed on the main thread/.test(n)), `the notice names the failure: ${JSON.stringify(notices)}`);
-  await page._close();
+  const late = /did not start within 15 s/;
+  // From disk (the offline bundle's classic worker) and served (client.rs's
+  // module worker), side by side with a healthy served page.
+  const disk = await open('', { file: true, init: drop, allowErrors: late });
+  const served = await open('', { init: drop, allowErrors: late });
+  const healthy = await open('');
+  for (const [page, where, prefix] of [[disk, 'from disk', 'opened from disk, the'], [served, 'served', 'the']]) {
+    await page.waitForFunction(() => /the map cannot be computed/.test(document.getElementById('notice-list').textContent), null, { timeout: 40000 });
+    const r = await fpReady(page);
+    matchesPresetA(r, `${where}, main-thread fallback`);
+    assert(await computedBy(page) === 'main-thread', `${where}: after the failure the main thread computes: ${await computedBy(page)}`);
+    const want = new RegExp(`^${prefix} fixed-point worker failed \\(.*did not start within 15 s\\): fixed points are computed on the main thread`);
+    assert(r.notices.some((n) => want.test(n)), `${where}: the notice names the failure: ${JSON.stringify(r.notices)}`);
+    await page._close();
+  }
+  // A worker that started is not failed by the timeout later.
+  const r = await readouts(healthy);
+  assert(r.noticeHidden && await computedBy(healthy) === 'worker', `healthy page after 15 s: ${r.notice}`);
+  await healthy._close();
 });
 
 test('dist/bslip.html alone in an empty folder: preset A as the CLI, the map, URL parameters, no requests', async () => {

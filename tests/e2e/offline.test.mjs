@@ -26,26 +26,39 @@ function matchesPresetA(r, where) {
 }
 
 /**
- * Waits until the map is complete; checks it filled coarse to fine (the
- * coarse layer complete first, the fine one later) and samples the median
- * frame interval once a second while it filled. Returns the map's times.
+ * Waits until the map is complete and checks it filled coarse to fine (the
+ * coarse layer complete first, the fine one later). Meanwhile records every
+ * frame interval in the page (requestAnimationFrame). Returns the map's times
+ * and the intervals (ms).
  */
 async function mapFills(page, where, timeout = 240000) {
+  await page.evaluate(() => {
+    window.bslipTestIntervals = [];
+    let last;
+    const tick = (t) => {
+      if (last !== undefined) window.bslipTestIntervals.push(t - last);
+      last = t;
+      if (!window.bslipTestStop) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
   const start = Date.now();
-  const intervals = [];
   let coarseSeenBeforeFull = false;
   for (;;) {
     const perf = await page.evaluate(() => window.bslipPerf);
     if (perf && perf.mapCoarseMs > 0 && !(perf.mapFullMs > 0)) coarseSeenBeforeFull = true;
-    if (perf && perf.frames > 60) intervals.push(perf.intervalMedianMs);
     if (perf && perf.mapFullMs > 0) {
       assert(coarseSeenBeforeFull && perf.mapCoarseMs < perf.mapFullMs, `${where}: the map fills coarse to fine (${perf.mapCoarseMs} then ${perf.mapFullMs} ms)`);
-      return { coarseMs: perf.mapCoarseMs, fullMs: perf.mapFullMs, intervalMedianMs: intervals };
+      const intervals = await page.evaluate(() => { window.bslipTestStop = true; return window.bslipTestIntervals; });
+      return { coarseMs: perf.mapCoarseMs, fullMs: perf.mapFullMs, intervals };
     }
     assert(Date.now() - start < timeout, `${where}: the map did not fill within ${timeout / 1000} s: ${JSON.stringify(perf)}`);
     await page.waitForTimeout(1000);
   }
 }
+
+/** The q-quantile of `v`. */
+const quantile = (v, q) => [...v].sort((a, b) => a - b)[Math.min(v.length - 1, Math.floor(q * v.length))];
 
 test('dist/index.html from disk: fixed points and map from workers, coarse to fine, frames ≤ 17 ms', async () => {
   const page = await open('', { file: true });
@@ -55,9 +68,15 @@ test('dist/index.html from disk: fixed points and map from workers, coarse to fi
   const workers = page.workers().map((w) => w.url());
   assert(workers.length === 3 && workers.every((u) => u.startsWith('blob:')), `a fixed-point and two map workers from blob: URLs: ${workers}`);
   const map = await mapFills(page, 'from disk');
-  report.fromDiskMap = { coarseMs: map.coarseMs, fullMs: map.fullMs, worstIntervalMedianMs: Math.max(...map.intervalMedianMs) };
-  // The frame loop stayed at the display's rate while two workers scanned.
-  assert(map.intervalMedianMs.length > 0 && map.intervalMedianMs.every((ms) => ms <= 17), `median frame interval while the map filled: ${map.intervalMedianMs}`);
+  const iv = map.intervals;
+  report.fromDiskMap = {
+    coarseMs: map.coarseMs, fullMs: map.fullMs, frames: iv.length,
+    intervalMedianMs: quantile(iv, 0.5), intervalP95Ms: quantile(iv, 0.95), intervalMaxMs: Math.max(...iv),
+  };
+  // The frame loop stayed at the display's rate while two workers scanned
+  // (a scan on the main thread takes ~100 ms a line). The median is asserted;
+  // the tail is reported: it depends on the machine's other load.
+  assert(iv.length > 60 && quantile(iv, 0.5) <= 17, `median frame interval while the map filled: ${JSON.stringify(report.fromDiskMap)}`);
   const after = await readouts(page);
   assert(after.noticeHidden && after.notices.length === 0, `no notice from disk: ${JSON.stringify(after.notices)}`);
   await shot(page, 'from-disk-workers');

@@ -72,9 +72,14 @@ pub struct Page {
 /// The page, shared by the event handlers.
 pub type Shared = Rc<RefCell<Page>>;
 
-/// The page was opened from disk (`file:`).
-fn from_disk() -> bool {
-    dom::window().location().protocol().as_deref() == Ok("file:")
+/// "opened from disk, " when the page was (`file:`), else nothing: the start
+/// of a worker's failure notice.
+fn disk_prefix() -> &'static str {
+    if dom::window().location().protocol().as_deref() == Ok("file:") {
+        "opened from disk, "
+    } else {
+        ""
+    }
 }
 
 fn now() -> f64 {
@@ -108,14 +113,10 @@ impl Page {
             if !self.client.is_worker() {
                 return; // already replaced by the main thread
             }
-            let why = if from_disk() {
-                format!("opened from disk, the fixed-point worker failed ({reason})")
-            } else {
-                format!("the fixed-point worker failed ({reason})")
-            };
             self.client.on_response(&r);
             self.app.notice(format!(
-                "{why}: fixed points are computed on the main thread (the animation may pause briefly)"
+                "{}the fixed-point worker failed ({reason}): fixed points are computed on the main thread (the animation may pause briefly)",
+                disk_prefix()
             ));
             self.request_analysis();
             return;
@@ -153,11 +154,7 @@ impl Page {
             }
             Response::WorkerFailed { reason } => {
                 if let Some(msg) = self.map.on_failed(i, &reason) {
-                    if from_disk() {
-                        self.app.notice(format!("opened from disk, {msg}"));
-                    } else {
-                        self.app.notice(msg);
-                    }
+                    self.app.notice(format!("{}{msg}", disk_prefix()));
                 }
             }
             Response::Analysis { .. } => {}

@@ -13,7 +13,7 @@
 // - Drops the integrity and preload attributes that break file:// loading.
 // - Writes bslip.html: the page, its CSS, icon, glue and wasm in one file.
 import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 
 const dir = process.env.TRUNK_STAGING_DIR || process.argv[2];
 if (!dir) throw new Error('TRUNK_STAGING_DIR is not set (run as a Trunk post_build hook)');
@@ -22,13 +22,15 @@ let html = readFileSync(htmlPath, 'utf8');
 
 const loader = /<script type="module">[\s\S]*?<\/script>/.exec(html);
 if (!loader) throw new Error('no Trunk module loader in index.html');
-const glue = /from '\.\/([^']+\.js)'/.exec(loader[0])?.[1];
-const wasm = /module_or_path: '\.\/([^']+\.wasm)'/.exec(loader[0])?.[1];
-if (!glue || !wasm) throw new Error('cannot find the glue and wasm names in the loader');
+// As Trunk wrote them: './name' with --public-url ./, '/name' by default (trunk serve).
+const glueHref = /from '([^']+\.js)'/.exec(loader[0])?.[1];
+const wasmHref = /module_or_path: '([^']+\.wasm)'/.exec(loader[0])?.[1];
+if (!glueHref || !wasmHref) throw new Error('cannot find the glue and wasm names in the loader');
+const glue = basename(glueHref), wasm = basename(wasmHref);
 
 const boot = `<script>
 (function () {
-  var glue = ${JSON.stringify('./' + glue)}, wasm = ${JSON.stringify('./' + wasm)};
+  var glue = ${JSON.stringify(glueHref)}, wasm = ${JSON.stringify(wasmHref)};
   if (location.protocol === 'file:') {
     var s = document.createElement('script');
     s.src = 'bslip-offline.js';
@@ -97,11 +99,11 @@ const asset = (re, what) => {
   if (!m) throw new Error(`no ${what} link in index.html`);
   return m;
 };
-const css = asset(/<link rel="stylesheet" href="\.\/([^"]+\.css)"\/?>/, 'stylesheet');
-const icon = asset(/<link rel="icon" href="\.\/([^"]+\.svg)"\/?>/, 'icon');
-const cssSrc = readFileSync(join(dir, css[1]), 'utf8');
+const css = asset(/<link rel="stylesheet" href="([^"]+\.css)"\/?>/, 'stylesheet');
+const icon = asset(/<link rel="icon" href="([^"]+\.svg)"\/?>/, 'icon');
+const cssSrc = readFileSync(join(dir, basename(css[1])), 'utf8');
 if (/<\/style/i.test(cssSrc)) throw new Error('the stylesheet contains </style');
-const iconUrl = 'data:image/svg+xml;base64,' + readFileSync(join(dir, icon[1])).toString('base64');
+const iconUrl = 'data:image/svg+xml;base64,' + readFileSync(join(dir, basename(icon[1]))).toString('base64');
 let single = html
   .replace(css[0], () => `<style>\n${cssSrc}</style>`)
   .replace(icon[0], () => `<link rel="icon" href="${iconUrl}">`)

@@ -72,6 +72,16 @@ pub struct Page {
 /// The page, shared by the event handlers.
 pub type Shared = Rc<RefCell<Page>>;
 
+/// "opened from disk, " when the page was (`file:`), else nothing: the start
+/// of a worker's failure notice.
+fn disk_prefix() -> &'static str {
+    if dom::window().location().protocol().as_deref() == Ok("file:") {
+        "opened from disk, "
+    } else {
+        ""
+    }
+}
+
 fn now() -> f64 {
     dom::window().performance().map(|p| p.now()).unwrap_or(0.0)
 }
@@ -103,14 +113,10 @@ impl Page {
             if !self.client.is_worker() {
                 return; // already replaced by the main thread
             }
-            let why = if dom::window().location().protocol().as_deref() == Ok("file:") {
-                "opened from disk".to_string()
-            } else {
-                format!("the fixed-point worker failed ({reason})")
-            };
             self.client.on_response(&r);
             self.app.notice(format!(
-                "{why}: fixed points are computed on the main thread (the animation may pause briefly)"
+                "{}the fixed-point worker failed ({reason}): fixed points are computed on the main thread (the animation may pause briefly)",
+                disk_prefix()
             ));
             self.request_analysis();
             return;
@@ -123,6 +129,13 @@ impl Page {
             _ => None,
         };
         if self.app.receive(r) == Receipt::Accepted {
+            // Where the shown analysis was computed (for tests and the curious).
+            let by = if self.client.is_worker() {
+                "worker"
+            } else {
+                "main-thread"
+            };
+            dom::set_attr("fp", "data-computed-by", by);
             self.perf.worker_ms = elapsed;
             self.stage.recenter();
             self.pattern_dirty = true;
@@ -141,13 +154,7 @@ impl Page {
             }
             Response::WorkerFailed { reason } => {
                 if let Some(msg) = self.map.on_failed(i, &reason) {
-                    if dom::window().location().protocol().as_deref() == Ok("file:") {
-                        // Browsers refuse workers there: one sentence for both.
-                        self.app
-                            .notice("opened from disk: the map needs Web Workers (serve the page over HTTP)");
-                    } else {
-                        self.app.notice(msg);
-                    }
+                    self.app.notice(format!("{}{msg}", disk_prefix()));
                 }
             }
             Response::Analysis { .. } => {}

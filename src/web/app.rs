@@ -73,7 +73,13 @@ pub struct App {
     pub notices_dropped: usize,
     /// Bumped whenever `notices` changes (the page redraws the bar then).
     pub notices_rev: u64,
+    /// The apexes passed since the embedding host last took them
+    /// ([`super::embed::Host::after_frame`]; at most [`MAX_APEX_LOG`]).
+    pub apex_log: Vec<EventRecord>,
 }
+
+/// The most apexes [`App::apex_log`] keeps.
+pub const MAX_APEX_LOG: usize = 64;
 
 impl App {
     /// A page with `choices`, not yet started.
@@ -94,6 +100,7 @@ impl App {
             notices: Vec::new(),
             notices_dropped: 0,
             notices_rev: 0,
+            apex_log: Vec::new(),
         }
     }
 
@@ -392,6 +399,9 @@ impl App {
             }
         }
         self.dirty = true;
+        if e.kind == EventKind::Apex && self.apex_log.len() < MAX_APEX_LOG {
+            self.apex_log.push(*e);
+        }
         if !Run::can_push_at(e) {
             return;
         }

@@ -15,7 +15,8 @@ use web_sys::{
     KeyboardEvent,
 };
 
-/// The embed view and panel visibility (from the URL, at the start).
+/// The embed view and panel visibility (from the URL at the start, and
+/// again when a host page changes the panels).
 pub fn apply_view(c: &Choices) {
     let Some(body) = dom::document().body() else {
         return;
@@ -29,9 +30,7 @@ pub fn apply_view(c: &Choices) {
             let name = e.get_attribute("data-panel").unwrap_or_default();
             let show = panels.contains(&name);
             let _ = e.class_list().toggle_with_force("hidden-panel", !show);
-            if show && c.embed {
-                let _ = cl.add_1(&format!("show-{name}"));
-            }
+            let _ = cl.toggle_with_force(&format!("show-{name}"), show && c.embed);
         }
     }
 }

@@ -9,6 +9,7 @@
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
 //!   map; the map's scheduling is [`crate::schedule`]).
+//! - [`embed`]: the message API for host pages and the focus rules of an embed.
 //! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
 //!   [`config`], [`dom`]: helpers.
 
@@ -18,6 +19,7 @@ pub mod client;
 pub mod config;
 pub mod controls;
 pub mod dom;
+pub mod embed;
 pub mod export;
 pub mod map;
 pub mod perf;
@@ -67,6 +69,8 @@ pub struct Page {
     pub pattern_dirty: bool,
     last_frame: Option<f64>,
     shown_notices: Option<u64>,
+    /// The page's side of an embedding host page.
+    pub host: embed::Host,
 }
 
 /// The page, shared by the event handlers.
@@ -122,7 +126,11 @@ impl Page {
             } => Some(res.elapsed_ms),
             _ => None,
         };
-        if self.app.receive(r) == Receipt::Accepted {
+        let receipt = self.app.receive(r);
+        if matches!(receipt, Receipt::Accepted | Receipt::Rejected(_)) {
+            self.host.analysed();
+        }
+        if receipt == Receipt::Accepted {
             self.perf.worker_ms = elapsed;
             self.stage.recenter();
             self.pattern_dirty = true;
@@ -199,6 +207,7 @@ impl Page {
         }
         controls::sync_playing(&self.app);
         self.update_map(t);
+        self.host.after_frame(&mut self.app);
         self.show_notices();
         self.perf.record(t, now() - t);
     }
@@ -314,6 +323,7 @@ pub fn start() {
             pattern_dirty: true,
             last_frame: None,
             shown_notices: None,
+            host: embed::Host::new(),
         })
     });
     {
@@ -330,6 +340,7 @@ pub fn start() {
     controls::apply_view(&choices);
     controls::wire(&page);
     controls::sync(&choices);
+    embed::attach(&page);
     run_loop(page);
 }
 

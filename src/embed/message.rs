@@ -1,0 +1,286 @@
+//! The host's messages to bslip (`docs/embedding.md`): a JSON object with
+//! a `type` that starts with `bslip:`, parsed into a typed [`Command`].
+//!
+//! Everything here is untrusted input. A value is only ever a number or a
+//! short string handed on for validation (the parameters go through the
+//! page's URL parser, with its ranges, clamping and notices); nothing is
+//! evaluated, and a message that is not understood is an [`Rejected`] with
+//! a sentence naming the field and what is allowed.
+
+use serde_json::{Map, Value};
+
+/// The protocol's version, sent in `bslip:ready` and accepted in `version`.
+pub const VERSION: u64 = 1;
+
+/// The keys of `bslip:set`'s `params`, as in the page's URL.
+pub const SET_KEYS: [&str; 7] = ["alpha", "k", "energy", "gait", "start", "y", "speed"];
+
+/// The largest push (m) either way: a push moves the next apex by at most this.
+pub const MAX_PUSH: f64 = 0.05;
+
+/// The longest string value accepted (characters).
+pub const MAX_TEXT: usize = 64;
+
+/// The longest message accepted (bytes of its JSON).
+pub const MAX_BYTES: usize = 8192;
+
+/// What the host asks.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// `bslip:set`: the parameters as the URL's query pairs, in order.
+    Set(Vec<(String, String)>),
+    /// `bslip:preset` `{name}`.
+    Preset(String),
+    /// `bslip:play`.
+    Play,
+    /// `bslip:pause`.
+    Pause,
+    /// `bslip:reset`.
+    Reset,
+    /// `bslip:step` `{until: "event" | "apex"}`.
+    Step {
+        /// To the next apex (else to the next event).
+        until_apex: bool,
+    },
+    /// `bslip:push` `{height}` (m), within ±[`MAX_PUSH`].
+    Push(f64),
+    /// `bslip:panels` `{list}`: panel names, as in `panels=`.
+    Panels(Vec<String>),
+    /// `bslip:theme` `{name}`: `projector` or `default`.
+    Theme(String),
+    /// `bslip:get`: answered by `bslip:state`.
+    Get,
+}
+
+/// A message understood: its command, the `id` to echo in the reply, and
+/// notices about parts that were ignored or clamped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inbound {
+    /// The host's `id` (a short string or a number), echoed in replies.
+    pub id: Option<Value>,
+    /// What to do.
+    pub command: Command,
+    /// Parts ignored or clamped, in words.
+    pub notices: Vec<String>,
+}
+
+/// A `bslip:` message that cannot be carried out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rejected {
+    /// The host's `id`, if it was valid.
+    pub id: Option<Value>,
+    /// The message's `type`, if it was a string.
+    pub about: Option<String>,
+    /// Why, naming the field and what is allowed.
+    pub message: String,
+}
+
+/// The outcome of reading one message.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Parsed {
+    /// Not a bslip message (no `type` starting with `bslip:`): someone
+    /// else's, ignored without a reply.
+    NotOurs,
+    /// A command to carry out.
+    Command(Inbound),
+    /// A bslip message that cannot be carried out: answered by `bslip:error`.
+    Rejected(Rejected),
+}
+
+/// A number written compactly (`1e308`, not 309 digits).
+pub fn compact(v: f64) -> String {
+    if v == 0.0 || (1e-6..1e15).contains(&v.abs()) {
+        return format!("{v}");
+    }
+    serde_json::Number::from_f64(v).map_or_else(|| format!("{v}"), |n| n.to_string())
+}
+
+/// Reads the message `text` (JSON, as `JSON.stringify` gives it).
+pub fn parse_text(text: &str) -> Parsed {
+    if text.len() > MAX_BYTES {
+        // Too large to be ours; say so only if it claims to be.
+        if text.contains("\"bslip:") {
+            return Parsed::Rejected(Rejected {
+                id: None,
+                about: None,
+                message: format!("message too large: at most {MAX_BYTES} bytes"),
+            });
+        }
+        return Parsed::NotOurs;
+    }
+    match serde_json::from_str::<Value>(text) {
+        Ok(v) => parse(&v),
+        Err(_) => Parsed::NotOurs,
+    }
+}
+
+/// Reads the message `v`.
+pub fn parse(v: &Value) -> Parsed {
+    let Some(obj) = v.as_object() else {
+        return Parsed::NotOurs;
+    };
+    let Some(ty) = obj.get("type").and_then(Value::as_str) else {
+        return Parsed::NotOurs;
+    };
+    let Some(name) = ty.strip_prefix("bslip:") else {
+        return Parsed::NotOurs;
+    };
+    let about = Some(short(ty));
+    let reject = |id: Option<Value>, message: String| {
+        Parsed::Rejected(Rejected {
+            id,
+            about: about.clone(),
+            message,
+        })
+    };
+    let id = match obj.get("id") {
+        None | Some(Value::Null) => None,
+        Some(Value::String(s)) if s.chars().count() <= MAX_TEXT => Some(Value::String(s.clone())),
+        Some(Value::Number(n)) if n.as_f64().is_some_and(f64::is_finite) => {
+            Some(Value::Number(n.clone()))
+        }
+        Some(_) => {
+            return reject(
+                None,
+                format!("id: expected a number or a string of at most {MAX_TEXT} characters"),
+            )
+        }
+    };
+    match obj.get("version") {
+        None => {}
+        Some(Value::Number(n)) if n.as_u64() == Some(VERSION) => {}
+        Some(_) => return reject(id, format!("version: this page speaks version {VERSION}")),
+    }
+    let mut notices = Vec::new();
+    let command = match command(name, obj, &mut notices) {
+        Ok(c) => c,
+        Err(message) => return reject(id, message),
+    };
+    Parsed::Command(Inbound {
+        id,
+        command,
+        notices,
+    })
+}
+
+/// At most [`MAX_TEXT`] characters of `s`, for messages about it.
+fn short(s: &str) -> String {
+    s.chars().take(MAX_TEXT).collect()
+}
+
+/// The string field `key`, at most [`MAX_TEXT`] characters.
+fn text(obj: &Map<String, Value>, key: &str, what: &str) -> Result<String, String> {
+    match obj.get(key) {
+        Some(Value::String(s)) if s.chars().count() <= MAX_TEXT => Ok(s.clone()),
+        Some(Value::String(_)) => Err(format!("{key}: too long (at most {MAX_TEXT} characters)")),
+        Some(_) => Err(format!("{key}: expected a string ({what})")),
+        None => Err(format!("missing {key} ({what})")),
+    }
+}
+
+fn command(
+    name: &str,
+    obj: &Map<String, Value>,
+    notices: &mut Vec<String>,
+) -> Result<Command, String> {
+    Ok(match name {
+        "set" => Command::Set(set_pairs(obj.get("params"), notices)?),
+        "preset" => Command::Preset(text(obj, "name", "A, B, C or running")?),
+        "play" => Command::Play,
+        "pause" => Command::Pause,
+        "reset" => Command::Reset,
+        "get" => Command::Get,
+        "step" => match obj.get("until") {
+            None => Command::Step { until_apex: false },
+            Some(Value::String(s)) if s == "event" => Command::Step { until_apex: false },
+            Some(Value::String(s)) if s == "apex" => Command::Step { until_apex: true },
+            Some(_) => return Err("until: expected \"event\" or \"apex\"".into()),
+        },
+        "push" => Command::Push(push_height(obj.get("height"), notices)?),
+        "panels" => Command::Panels(panel_list(obj.get("list"))?),
+        "theme" => Command::Theme(text(obj, "name", "projector or default")?),
+        _ => {
+            return Err(format!(
+                "unknown type bslip:{}: expected bslip:set, preset, play, pause, reset, step, push, panels, theme or get",
+                short(name)
+            ))
+        }
+    })
+}
+
+/// `params` as query pairs: numbers written compactly, short strings as
+/// they are; unknown keys and other values are ignored with a notice.
+fn set_pairs(
+    params: Option<&Value>,
+    notices: &mut Vec<String>,
+) -> Result<Vec<(String, String)>, String> {
+    let allowed = SET_KEYS.join(", ");
+    let Some(params) = params.and_then(Value::as_object) else {
+        return Err(format!("params: expected an object with any of {allowed}"));
+    };
+    let mut pairs = Vec::new();
+    for (key, v) in params {
+        let Some(key) = SET_KEYS.iter().find(|k| **k == key) else {
+            notices.push(format!(
+                "ignored params.{}: expected one of {allowed}",
+                short(key)
+            ));
+            continue;
+        };
+        match v {
+            Value::Number(n) => pairs.push((key.to_string(), n.to_string())),
+            Value::String(s) if s.chars().count() <= MAX_TEXT => {
+                pairs.push((key.to_string(), s.clone()))
+            }
+            _ => notices.push(format!(
+                "ignored params.{key}: expected a number or a short string"
+            )),
+        }
+    }
+    Ok(pairs)
+}
+
+/// The push height (m), clamped to ±[`MAX_PUSH`] with a notice.
+fn push_height(v: Option<&Value>, notices: &mut Vec<String>) -> Result<f64, String> {
+    let range = format!("{}–{} m", compact(-MAX_PUSH), compact(MAX_PUSH));
+    // A number too large for a float (1e309) fails here as a string would.
+    let h = v
+        .and_then(Value::as_f64)
+        .filter(|h| h.is_finite())
+        .ok_or_else(|| format!("height: expected a number of metres ({range})"))?;
+    if h.abs() > MAX_PUSH {
+        let c = h.clamp(-MAX_PUSH, MAX_PUSH);
+        notices.push(format!(
+            "push height = {} is outside {range}: using {}",
+            compact(h),
+            compact(c)
+        ));
+        return Ok(c);
+    }
+    Ok(h)
+}
+
+/// The panel names: an array of strings or one comma-separated string.
+fn panel_list(v: Option<&Value>) -> Result<Vec<String>, String> {
+    const WHAT: &str = "list: expected panel names, e.g. [\"stage\", \"plots\"]";
+    let names: Vec<String> = match v {
+        Some(Value::String(s)) if s.len() <= 4 * MAX_TEXT => {
+            s.split(',').map(|x| x.trim().to_string()).collect()
+        }
+        Some(Value::Array(a)) if a.len() <= 16 => a
+            .iter()
+            .map(|x| {
+                x.as_str()
+                    .filter(|s| s.len() <= MAX_TEXT)
+                    .map(str::to_string)
+            })
+            .collect::<Option<_>>()
+            .ok_or(WHAT)?,
+        _ => return Err(WHAT.into()),
+    };
+    let names: Vec<String> = names.into_iter().filter(|n| !n.is_empty()).collect();
+    if names.is_empty() {
+        return Err(WHAT.into());
+    }
+    Ok(names)
+}

@@ -1,0 +1,288 @@
+// End-to-end tests of embedding (issue #10, docs/embedding.md): host pages
+// on their own loopback origin with <bslip-lab> elements and raw iframes,
+// the bslip: message API both ways, origin= restriction, focus and keys,
+// auto height, and the scroll of the host page.
+import { assert, near, cliStable, cliSteps, test, errors, openPages, server, browser } from './harness.mjs';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { serve } from './serve.mjs';
+
+/**
+ * Serves `files` ({name: html}) from a new loopback origin and opens
+ * `files`' first page there; the page's `BSLIP` is bslip's URL. Console
+ * errors and requests outside the two loopback origins fail the run.
+ */
+async function host(files, { viewport } = {}) {
+  const dir = mkdtempSync(join(tmpdir(), 'bslip-host-'));
+  writeFileSync(join(dir, 'favicon.ico'), '');
+  for (const [name, html] of Object.entries(files)) writeFileSync(join(dir, name), html.replaceAll('BSLIP/', server.url));
+  const srv = await serve(dir);
+  const context = await browser.newContext({ viewport: viewport ?? { width: 1300, height: 900 } });
+  const page = await context.newPage();
+  const origins = [new URL(srv.url).origin, new URL(server.url).origin];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`${page.url()}: console error: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`${page.url()}: page error: ${e.message}`));
+  page.on('dialog', async (d) => { errors.push(`${page.url()}: unexpected dialog: ${d.message()}`); await d.dismiss(); });
+  page.on('request', (r) => {
+    if (!origins.some((o) => r.url().startsWith(o)) && !/^(blob|data):/.test(r.url())) errors.push(`network request outside loopback: ${r.url()}`);
+  });
+  await page.goto(srv.url + Object.keys(files)[0]);
+  page._close = async () => {
+    openPages.splice(openPages.indexOf(page), 1);
+    await context.close();
+    await srv.close();
+  };
+  page.origin = origins[0];
+  openPages.push(page);
+  return page;
+}
+
+// Every bslip-* event of every element, in order, in window.log.
+const LOG = `<script>
+window.log = [];
+for (const t of ['ready', 'state', 'fixed-point', 'apex', 'gait', 'resize', 'error', 'escape']) {
+  document.addEventListener('bslip-' + t, (e) => log.push({ el: e.target.id, type: t, d: e.detail }), true);
+}
+</script>`;
+
+const TWO_LABS = `<!DOCTYPE html><html><head><meta charset="utf-8"><title>host</title>
+<script src="BSLIP/bslip-embed.js"></script>${LOG}</head><body>
+<input id="notes" autofocus>
+<div style="display:flex;gap:8px;align-items:flex-start">
+<bslip-lab id="a" style="flex:1" alpha="69" k="14000" energy="816" autoplay height="auto"></bslip-lab>
+<bslip-lab id="c" style="flex:1" alpha="76.5" k="20000" energy="816" panels="stage,readouts" autoplay height="500"></bslip-lab>
+</div>
+<div style="height:3000px"></div>
+</body></html>`;
+
+const events = (page, el, type) => page.evaluate(([el, type]) => log.filter((e) => e.el === el && e.type === type).map((e) => e.d), [el, type]);
+async function waitEvent(page, el, type, pred = 'true', timeout = 20000) {
+  try {
+    await page.waitForFunction(([el, type, pred]) => log.some((e) => e.el === el && e.type === type && new Function('d', `return ${pred}`)(e.d)), [el, type, pred], { timeout });
+  } catch (e) {
+    const seen = await page.evaluate(() => log.map((e) => `${e.el}:${e.type}:${JSON.stringify(e.d).slice(0, 120)}`).slice(-12));
+    throw new Error(`no bslip-${type} on #${el} with ${pred}; last events:\n    ${seen.join('\n    ')}`);
+  }
+}
+const state = (page, el) => page.evaluate((el) => document.getElementById(el).state(), el);
+const frameOf = async (page, sel) => (await page.$(`${sel} iframe`)).contentFrame();
+
+test('embed: two <bslip-lab> elements take attributes and set(), answer state(), and keep their events apart', async () => {
+  const page = await host({ 'host.html': TWO_LABS });
+  await waitEvent(page, 'a', 'ready');
+  await waitEvent(page, 'c', 'ready');
+  const ready = await events(page, 'a', 'ready');
+  assert(ready[0].version === 1, `ready ${JSON.stringify(ready)}`);
+  // Loading did not take the focus from the host's input.
+  assert(await page.evaluate(() => document.activeElement.id) === 'notes', 'focus stayed on the host page');
+  // The analysis of each element's parameters, as the CLI computes it.
+  await waitEvent(page, 'a', 'fixed-point', 'd.fixed_point !== null');
+  await waitEvent(page, 'c', 'fixed-point', 'd.fixed_point !== null');
+  for (const [el, a, k] of [['a', 69, 14000], ['c', 76.5, 20000]]) {
+    const fp = (await events(page, el, 'fixed-point')).at(-1);
+    const ref = cliStable(a, k, 816);
+    assert(fp.params.alpha === a && fp.params.k === k && fp.params.energy === 816, `${el} params ${JSON.stringify(fp.params)}`);
+    near(fp.fixed_point.y, ref.y, 1e-9, `${el} y*`);
+    near(fp.fixed_point.dx, ref.dx, 1e-9, `${el} dx*`);
+    near(fp.fixed_point.max_abs_eigenvalue, ref.max_abs_eigenvalue, 1e-9, `${el} |λ|max`);
+    assert(fp.fixed_point.stable === true, `${el} stable`);
+    const s = await state(page, el);
+    assert(s.type === 'bslip:state' && s.params.alpha === a && s.params.k === k, `${el} state ${JSON.stringify(s.params)}`);
+    near(s.fixed_point.y, ref.y, 1e-9, `${el} state y*`);
+  }
+  // Apexes arrive at the element whose lab passed them: A's at A's y*, C's at C's.
+  await page.waitForFunction(() => ['a', 'c'].every((el) => log.filter((e) => e.el === el && e.type === 'apex').length >= 3), null, { timeout: 20000 });
+  for (const [el, a, k] of [['a', 69, 14000], ['c', 76.5, 20000]]) {
+    const ref = cliStable(a, k, 816);
+    const apexes = await events(page, el, 'apex');
+    for (const ap of apexes) near(ap.y, ref.y, 2e-6, `${el} apex height (t = ${ap.t})`);
+    const gait = (await events(page, el, 'gait')).at(-1);
+    assert(gait.status === 'walking', `${el} gait ${JSON.stringify(gait)}`);
+  }
+  const yA = cliStable(69, 14000, 816).y, yC = cliStable(76.5, 20000, 816).y;
+  assert(Math.abs(yA - yC) > 1e-3, 'the two labs walk at different heights');
+  // set() on A changes A only.
+  await page.evaluate(() => document.getElementById('a').set({ alpha: 70 }));
+  await waitEvent(page, 'a', 'fixed-point', 'd.params.alpha === 70 && d.fixed_point !== null');
+  const sA = await state(page, 'a'), sC = await state(page, 'c');
+  assert(sA.params.alpha === 70 && sC.params.alpha === 76.5, `A ${sA.params.alpha}, C ${sC.params.alpha}`);
+  near(sA.fixed_point.y, cliStable(70, 14000, 816).y, 1e-9, 'A y* at 70°');
+  // An attribute change on C becomes bslip:set, for C only.
+  await page.evaluate(() => document.getElementById('c').setAttribute('k', '19000'));
+  await waitEvent(page, 'c', 'fixed-point', 'd.params.k === 19000');
+  assert((await state(page, 'c')).params.k === 19000 && (await state(page, 'a')).params.k === 14000, 'k of C only');
+  // The lab shows it in its own inputs.
+  const frameC = await frameOf(page, '#c');
+  assert(await frameC.inputValue('#k-num') === '19.00', `C's k box ${await frameC.inputValue('#k-num')}`);
+  assert(await (await frameOf(page, '#a')).inputValue('#alpha-num') === '70.00', "A's α0 box");
+  await page._close();
+});
+
+test('embed: a push that fails is reported by bslip:gait; play, pause and step work', async () => {
+  const page = await host({ 'host.html': TWO_LABS });
+  await waitEvent(page, 'a', 'fixed-point', 'd.fixed_point !== null');
+  const ref = cliStable(69, 14000, 816);
+  // The CLI's step map from the pushed apex: it fails.
+  const expected = cliSteps(69, 14000, 816, 0, ref.y + 0.02);
+  assert(expected.failure, `the CLI says +2 cm at A fails: ${JSON.stringify(expected)}`);
+  await page.evaluate(() => document.getElementById('a').push(0.02));
+  await waitEvent(page, 'a', 'gait', `d.status === ${JSON.stringify(expected.failure)}`);
+  const g = (await events(page, 'a', 'gait')).at(-1);
+  assert(/took off|fell|turned back/.test(g.reason), `reason: ${g.reason}`);
+  assert((await events(page, 'c', 'gait')).every((e) => e.status !== expected.failure), 'C did not fail');
+  // Pause, then step to the next apex: the time moves to an apex and stops.
+  await page.evaluate(() => document.getElementById('c').pause());
+  let s = await state(page, 'c');
+  assert(s.playing === false, 'paused');
+  const n = (await events(page, 'c', 'apex')).length;
+  await page.evaluate(() => document.getElementById('c')._post({ type: 'bslip:step', until: 'apex' }));
+  await page.waitForFunction((n) => log.filter((e) => e.el === 'c' && e.type === 'apex').length === n + 1, n);
+  const t1 = (await state(page, 'c')).time;
+  await page.waitForTimeout(300);
+  s = await state(page, 'c');
+  assert(s.time === t1 && !s.playing, `still at the apex: ${t1} → ${s.time}`);
+  near(s.time, (await events(page, 'c', 'apex')).at(-1).t, 1e-12, 'stopped at the apex');
+  await page.evaluate(() => document.getElementById('c').play());
+  await page.waitForFunction(async () => (await document.getElementById('c').state()).playing);
+  await page._close();
+});
+
+test('embed: unknown types and hostile values get bslip:error; values are clamped with the page\'s notice', async () => {
+  const page = await host({ 'host.html': TWO_LABS });
+  await waitEvent(page, 'a', 'fixed-point');
+  const post = (msg) => page.evaluate((msg) => document.getElementById('a').iframe.contentWindow.postMessage(msg, '*'), msg);
+  await post({ type: 'bslip:explode', id: 'x1' });
+  await waitEvent(page, 'a', 'error', "d.id === 'x1'");
+  let err = (await events(page, 'a', 'error')).at(-1);
+  assert(err.about === 'bslip:explode' && /^unknown type bslip:explode/.test(err.message), JSON.stringify(err));
+  // Out of range: clamped, with the URL's notice, in the reply and on the page.
+  await post({ type: 'bslip:set', id: 'x2', params: { alpha: 1e308, mass: 5 } });
+  await waitEvent(page, 'a', 'error', "d.id === 'x2'");
+  err = (await events(page, 'a', 'error')).at(-1);
+  assert(err.notices.includes('alpha = 1e308 is outside 45–89 deg: using 89'), JSON.stringify(err.notices));
+  assert(err.notices.some((n) => n.startsWith('ignored params.mass')), JSON.stringify(err.notices));
+  assert((await state(page, 'a')).params.alpha === 89, 'alpha clamped to 89');
+  const frame = await frameOf(page, '#a');
+  const notice = await frame.textContent('#notice-list');
+  assert(notice.includes('alpha = 1e308 is outside 45–89 deg: using 89'), `notice bar: ${notice}`);
+  // Markup is text, never HTML; a wrong type changes nothing.
+  const before = await state(page, 'a');
+  await post({ type: 'bslip:set', id: 'x3', params: { gait: '<img src=x onerror="parent.pwned=1">', k: { valueOf: 1 } } });
+  await post({ type: 'bslip:theme', id: 'x4', name: ['projector'] });
+  await post({ type: 'bslip:push', id: 'x5', height: 'Infinity' });
+  await waitEvent(page, 'a', 'error', "d.id === 'x5'");
+  const errs = (await events(page, 'a', 'error')).filter((e) => ['x3', 'x4', 'x5'].includes(e.id));
+  assert(errs.length === 3, JSON.stringify(errs));
+  assert(errs[0].notices.some((n) => n.startsWith('ignored gait')) && errs[0].notices.some((n) => n.startsWith('ignored params.k')), JSON.stringify(errs[0]));
+  assert(/^name: expected a string/.test(errs[1].message) && /^height: expected a number/.test(errs[2].message), JSON.stringify(errs));
+  const after = await state(page, 'a');
+  assert(JSON.stringify(after.params) === JSON.stringify(before.params) && after.theme === 'default', `unchanged: ${JSON.stringify(after.params)}`);
+  assert(await frame.evaluate(() => document.querySelectorAll('img').length === 0 && !window.pwned), 'no markup inserted');
+  assert((await frame.textContent('#notice-list')).includes('ignored gait: expected walking or running'), 'the notice, as text');
+  // Someone else's messages get no reply.
+  const nErr = (await events(page, 'a', 'error')).length;
+  await post({ type: 'reveal:slidechanged' });
+  await post('bslip:play');
+  await page.waitForTimeout(300);
+  assert((await events(page, 'a', 'error')).length === nErr, 'no reply to messages that are not bslip:');
+  await page._close();
+});
+
+test('embed: origin= accepts only the given origin', async () => {
+  // The lab accepts only the host origin given; a page elsewhere embeds it with that origin= and is ignored.
+  const page = await host({
+    'evil.html': `<!DOCTYPE html><html><body><iframe id="f" style="width:900px;height:600px" src="BSLIP/?embed=1&autoplay=0&origin=http://127.0.0.1:1"></iframe>
+<script>window.replies = []; addEventListener('message', (e) => replies.push(e.data));</script></body></html>`,
+  });
+  const frame = await (await page.$('#f')).contentFrame();
+  await frame.waitForFunction(() => document.getElementById('fp').dataset.stable === 'true', null, { timeout: 20000 });
+  await page.evaluate(() => {
+    const w = document.getElementById('f').contentWindow;
+    w.postMessage({ type: 'bslip:set', params: { alpha: 72 } }, '*');
+    w.postMessage({ type: 'bslip:get', id: 1 }, '*');
+    w.postMessage({ type: 'bslip:explode' }, '*');
+  });
+  await page.waitForTimeout(500);
+  assert(await frame.inputValue('#alpha-num') === '69.00', `alpha ${await frame.inputValue('#alpha-num')}`);
+  const replies = await page.evaluate(() => replies);
+  // Its broadcasts go to the accepted origin only, so this page hears nothing either.
+  assert(replies.length === 0, `replies to another origin: ${JSON.stringify(replies)}`);
+  await page._close();
+  // The same page with its own origin accepted is obeyed.
+  const ok = await host({
+    'ok.html': `<!DOCTYPE html><html><body><iframe id="f" style="width:900px;height:600px"></iframe>
+<script>window.replies = []; addEventListener('message', (e) => replies.push(e.data));
+document.getElementById('f').src = 'BSLIP/?embed=1&autoplay=0&origin=' + location.origin;</script></body></html>`,
+  });
+  await ok.waitForFunction(() => replies.some((d) => d.type === 'bslip:ready'), null, { timeout: 20000 });
+  await ok.evaluate(() => document.getElementById('f').contentWindow.postMessage({ type: 'bslip:set', params: { alpha: 72 } }, '*'));
+  const f2 = await (await ok.$('#f')).contentFrame();
+  await f2.waitForFunction(() => document.getElementById('alpha-num').value === '72.00');
+  await ok._close();
+});
+
+test('embed: keys act only while bslip has focus, Esc hands it back with a hint, the host keeps its arrows', async () => {
+  const page = await host({
+    'deck.html': `<!DOCTYPE html><html><head><script src="BSLIP/bslip-embed.js"></script>${LOG}</head><body>
+<button id="deck">deck</button><bslip-lab id="a" autoplay="0" height="600"></bslip-lab>
+<script>window.keys = []; document.addEventListener('keydown', (e) => keys.push(e.key));</script></body></html>`,
+  });
+  await waitEvent(page, 'a', 'fixed-point');
+  const frame = await frameOf(page, '#a');
+  // The deck has focus: arrows are the host's, and bslip does not step.
+  await page.focus('#deck');
+  const t0 = (await state(page, 'a')).time;
+  for (const k of ['ArrowRight', 'ArrowLeft', 'n', ' ']) await page.keyboard.press(k);
+  assert(JSON.stringify(await page.evaluate(() => keys)) === JSON.stringify(['ArrowRight', 'ArrowLeft', 'n', ' ']), `host keys ${await page.evaluate(() => keys)}`);
+  assert((await state(page, 'a')).time === t0, 'bslip ignored the keys of the host');
+  assert(await frame.evaluate(() => document.getElementById('focus-hint').hidden), 'no hint while bslip is not focused');
+  // Focus bslip: its keys act there, and the host hears none of them.
+  await frame.click('#stage');
+  await page.keyboard.press('n');
+  await page.waitForFunction(async (t0) => (await document.getElementById('a').state()).time > t0, t0);
+  assert(await frame.evaluate(() => !document.getElementById('focus-hint').hidden), 'the hint shows while bslip has focus');
+  const hint = await frame.textContent('#focus-hint');
+  assert(/Esc/.test(hint), hint);
+  const nKeys = (await page.evaluate(() => keys)).length;
+  // Esc: the focus goes back to the host (the element), which hears its arrows again.
+  await page.keyboard.press('Escape');
+  await waitEvent(page, 'a', 'escape');
+  await page.waitForFunction(() => document.activeElement && document.activeElement.id === 'a');
+  assert(await frame.evaluate(() => document.getElementById('focus-hint').hidden), 'the hint is gone');
+  await page.keyboard.press('ArrowRight');
+  const keys = await page.evaluate(() => keys);
+  assert(keys.length === nKeys + 1 && keys.at(-1) === 'ArrowRight', `host keys after Esc: ${keys}`);
+  await page._close();
+});
+
+test('embed: height="auto" follows the content; wheel scrolls the host; full screen is offered', async () => {
+  const page = await host({ 'host.html': TWO_LABS });
+  await waitEvent(page, 'a', 'resize');
+  const frame = await frameOf(page, '#a');
+  const sizes = async () => ({
+    iframe: await page.evaluate(() => document.querySelector('#a iframe').getBoundingClientRect().height),
+    content: await frame.evaluate(() => document.body.getBoundingClientRect().height),
+  });
+  await page.waitForFunction(() => { const d = log.filter((e) => e.el === 'a' && e.type === 'resize').at(-1)?.d; return d && Math.abs(document.querySelector('#a iframe').getBoundingClientRect().height - d.height) < 1; });
+  let s = await sizes();
+  near(s.iframe, Math.ceil(s.content), 1, 'iframe height = content height');
+  const tall = s.iframe;
+  // Fewer panels: the content shrinks and the element follows.
+  await page.evaluate(() => document.getElementById('a').panels(['stage']));
+  await page.waitForFunction((tall) => document.querySelector('#a iframe').getBoundingClientRect().height < tall - 100, tall);
+  s = await sizes();
+  near(s.iframe, Math.ceil(s.content), 1, 'after panels: iframe height = content height');
+  // C has a fixed height.
+  assert(await page.evaluate(() => document.querySelector('#c iframe').getBoundingClientRect().height) === 500, 'height="500"');
+  // The wheel over the lab scrolls the host page (no trap).
+  const box = await (await page.$('#a iframe')).boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const y0 = await page.evaluate(() => scrollY);
+  await page.mouse.wheel(0, 400);
+  await page.waitForFunction((y0) => scrollY > y0, y0);
+  // A Fullscreen button in the embed (the element's iframe allows it).
+  assert(await page.evaluate(() => document.querySelector('#a iframe').hasAttribute('allowfullscreen')), 'allowfullscreen');
+  assert(await frame.isVisible('#fullscreen'), 'the Full screen button shows in the embed');
+  await page._close();
+});

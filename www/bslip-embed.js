@@ -1,0 +1,171 @@
+// <bslip-lab>: bslip in a course page (docs/embedding.md). Include once:
+//   <script src="https://example.org/bslip/bslip-embed.js"></script>
+//   <bslip-lab alpha="69" k="14000" energy="816" panels="stage,plots" autoplay height="auto"></bslip-lab>
+// The element creates the iframe, talks to it with the bslip: message API
+// (window.postMessage, version 1), follows its height (height="auto"),
+// turns attribute changes into bslip:set and re-dispatches bslip's
+// messages as DOM events (bslip-ready, bslip-state, bslip-fixed-point,
+// bslip-apex, bslip-gait, bslip-resize, bslip-error, bslip-escape).
+// No dependencies; nothing received is inserted as HTML.
+(function () {
+  'use strict';
+  if (!window.customElements || customElements.get('bslip-lab')) return;
+  var script = document.currentScript;
+  var BASE = script && script.src ? new URL('./', script.src).href : new URL('./', location.href).href;
+  var PARAMS = ['alpha', 'k', 'energy', 'gait', 'start', 'y', 'speed'];
+  var TIMEOUT_MS = 10000;
+  var labs = new Set();
+
+  // One listener for every element: a message belongs to the element whose
+  // iframe sent it (event.source), so several elements never mix.
+  window.addEventListener('message', function (e) {
+    var d = e.data;
+    if (!d || typeof d !== 'object' || typeof d.type !== 'string' || d.type.indexOf('bslip:') !== 0) return;
+    labs.forEach(function (lab) {
+      if (lab._frame && e.source === lab._frame.contentWindow && (lab._origin === '*' || e.origin === lab._origin)) {
+        lab._receive(d);
+      }
+    });
+  });
+
+  function BslipLab() {
+    return Reflect.construct(HTMLElement, [], BslipLab);
+  }
+  BslipLab.prototype = Object.create(HTMLElement.prototype);
+  BslipLab.prototype.constructor = BslipLab;
+  Object.setPrototypeOf(BslipLab, HTMLElement);
+  Object.defineProperty(BslipLab, 'observedAttributes', {
+    get: function () { return PARAMS.concat(['panels', 'theme', 'preset', 'src', 'height', 'autoplay', 'origin', 'lesson', 'scene']); },
+  });
+
+  var P = BslipLab.prototype;
+
+  P.connectedCallback = function () {
+    labs.add(this);
+    if (!this.hasAttribute('tabindex')) this.setAttribute('tabindex', '-1'); // Esc in the lab focuses the element
+    if (!this.style.display) this.style.display = 'block';
+    if (!this._frame) this._build();
+  };
+
+  P.disconnectedCallback = function () {
+    labs.delete(this);
+  };
+
+  // The iframe's URL: the attributes as bslip's URL parameters.
+  P._url = function () {
+    var u = new URL(this.getAttribute('src') || BASE, location.href);
+    var q = u.searchParams;
+    var self = this;
+    ['preset'].concat(PARAMS, ['panels', 'theme', 'lesson', 'scene']).forEach(function (a) {
+      if (self.hasAttribute(a)) q.set(a, self.getAttribute(a));
+    });
+    q.set('embed', '1');
+    if (this.hasAttribute('autoplay')) q.set('autoplay', this.getAttribute('autoplay') === '0' ? '0' : '1');
+    // Only this page may drive the lab (unless origin="…" says otherwise).
+    var origin = this.getAttribute('origin') || (location.origin !== 'null' ? location.origin : '');
+    if (origin) q.set('origin', origin);
+    return u;
+  };
+
+  P._build = function () {
+    var u = this._url();
+    this._origin = u.protocol === 'file:' || u.origin === 'null' ? '*' : u.origin;
+    this._ready = false;
+    this._queue = [];
+    this._pending = new Map();
+    this._ids = 0;
+    var f = document.createElement('iframe');
+    f.title = this.getAttribute('title') || 'bslip: bipedal spring-mass model';
+    f.setAttribute('allowfullscreen', '');
+    f.setAttribute('allow', 'fullscreen');
+    f.setAttribute('loading', 'lazy');
+    f.style.cssText = 'display:block;width:100%;border:0;';
+    f.src = u.href;
+    if (this._frame) this._frame.remove();
+    this._frame = f;
+    this._height();
+    this.appendChild(f);
+  };
+
+  P._height = function () {
+    var h = this.getAttribute('height');
+    if (h === 'auto') {
+      if (!this._frame.style.height) this._frame.style.height = '600px';
+    } else {
+      this._frame.style.height = h && /^\d+(\.\d+)?$/.test(h) ? h + 'px' : h || '600px';
+    }
+  };
+
+  P.attributeChangedCallback = function (name, old, value) {
+    if (!this._frame || old === value) return;
+    if (name === 'src' || name === 'origin' || name === 'lesson' || name === 'scene') return this._build();
+    if (name === 'height') return this._height();
+    if (PARAMS.indexOf(name) >= 0 && value !== null) {
+      var params = {};
+      params[name] = value;
+      return this.set(params);
+    }
+    if (name === 'panels' && value) return this._post({ type: 'bslip:panels', list: value });
+    if (name === 'theme' && value) return this._post({ type: 'bslip:theme', name: value });
+    if (name === 'preset' && value) return this._post({ type: 'bslip:preset', name: value });
+    if (name === 'autoplay') return this._post({ type: value === null || value === '0' ? 'bslip:pause' : 'bslip:play' });
+  };
+
+  P._post = function (msg) {
+    msg.version = 1;
+    if (!this._ready) this._queue.push(msg);
+    else this._frame.contentWindow.postMessage(msg, this._origin);
+  };
+
+  P._receive = function (d) {
+    var kind = d.type.slice(6);
+    if (kind === 'ready') {
+      this._ready = true;
+      var q = this._queue;
+      this._queue = [];
+      for (var i = 0; i < q.length; i++) this._post(q[i]);
+    } else if (kind === 'resize' && this.getAttribute('height') === 'auto' && typeof d.height === 'number' && d.height > 0) {
+      this._frame.style.height = Math.ceil(d.height) + 'px';
+    } else if (kind === 'escape') {
+      this.focus();
+    }
+    if (d.id !== undefined && this._pending.has(d.id)) {
+      var p = this._pending.get(d.id);
+      this._pending.delete(d.id);
+      clearTimeout(p.timer);
+      if (kind === 'error') p.reject(new Error(String(d.message)));
+      else p.resolve(d);
+    }
+    this.dispatchEvent(new CustomEvent('bslip-' + kind, { detail: d }));
+  };
+
+  // A request answered by a reply with its id.
+  P._ask = function (msg) {
+    var self = this;
+    var id = 'bslip-lab-' + ++this._ids;
+    msg.id = id;
+    return new Promise(function (resolve, reject) {
+      var timer = setTimeout(function () {
+        self._pending.delete(id);
+        reject(new Error('bslip did not answer ' + msg.type));
+      }, TIMEOUT_MS);
+      self._pending.set(id, { resolve: resolve, reject: reject, timer: timer });
+      self._post(msg);
+    });
+  };
+
+  P.play = function () { this._post({ type: 'bslip:play' }); };
+  P.pause = function () { this._post({ type: 'bslip:pause' }); };
+  P.reset = function () { this._post({ type: 'bslip:reset' }); };
+  P.step = function (until) { this._post({ type: 'bslip:step', until: until === 'apex' ? 'apex' : 'event' }); };
+  P.push = function (height) { this._post({ type: 'bslip:push', height: height }); };
+  P.preset = function (name) { this._post({ type: 'bslip:preset', name: name }); };
+  P.panels = function (list) { this._post({ type: 'bslip:panels', list: list }); };
+  P.theme = function (name) { this._post({ type: 'bslip:theme', name: name }); };
+  P.set = function (params) { this._post({ type: 'bslip:set', params: params }); };
+  /** A promise of the lab's state (the bslip:state message). */
+  P.state = function () { return this._ask({ type: 'bslip:get' }).then(function (d) { return d; }); };
+  Object.defineProperty(P, 'iframe', { get: function () { return this._frame; } });
+
+  customElements.define('bslip-lab', BslipLab);
+})();

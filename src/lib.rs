@@ -2,6 +2,7 @@
 //! (Geyer, Seyfarth & Blickhan 2006).
 
 pub mod embed;
+pub mod lesson;
 pub mod model;
 pub mod plot;
 pub mod schedule;

@@ -9,6 +9,7 @@
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
 //!   map; the map's scheduling is [`crate::schedule`]).
+//! - [`lesson`]: guided scenes (`lesson=paper`).
 //! - [`embed`]: the message API for host pages and the focus rules of an embed.
 //! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
 //!   [`config`], [`dom`]: helpers.
@@ -21,6 +22,7 @@ pub mod controls;
 pub mod dom;
 pub mod embed;
 pub mod export;
+pub mod lesson;
 pub mod map;
 pub mod perf;
 pub mod plots;
@@ -341,6 +343,7 @@ pub fn start() {
     controls::wire(&page);
     controls::sync(&choices);
     embed::attach(&page);
+    lesson::start(&page);
     run_loop(page);
 }
 

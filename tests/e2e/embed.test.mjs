@@ -2,8 +2,8 @@
 // on their own loopback origin with <bslip-lab> elements and raw iframes,
 // the bslip: message API both ways, origin= restriction, focus and keys,
 // auto height, and the scroll of the host page.
-import { assert, near, cliStable, cliSteps, test, errors, openPages, server, browser } from './harness.mjs';
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { assert, near, cliStable, cliSteps, open, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
+import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { serve } from './serve.mjs';
@@ -285,4 +285,105 @@ test('embed: height="auto" follows the content; wheel scrolls the host; full scr
   assert(await page.evaluate(() => document.querySelector('#a iframe').hasAttribute('allowfullscreen')), 'allowfullscreen');
   assert(await frame.isVisible('#fullscreen'), 'the Full screen button shows in the embed');
   await page._close();
+});
+
+// ---------------------------------------------------------------------------
+// Guided scenes (lesson=…).
+
+const PAPER = JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8'));
+const PRESET_ALPHA = { A: '69.00', B: '73.00', C: '76.50', running: '68.00' };
+
+async function scene(page) {
+  await page.waitForFunction(() => !document.getElementById('lesson').hidden);
+  return page.evaluate(() => ({
+    n: +document.getElementById('lesson').dataset.scene,
+    title: document.getElementById('lesson-scene').textContent,
+    text: [...document.querySelectorAll('#lesson-text p')].map((p) => p.textContent),
+    question: document.getElementById('lesson-question').textContent,
+    highlighted: [...document.querySelectorAll('.lesson-highlight')].map((e) => e.id),
+    alpha: document.getElementById('alpha-num').value,
+    gait: document.getElementById('gait').value,
+    shown: [...document.querySelectorAll('[data-panel]')].filter((e) => getComputedStyle(e).display !== 'none').map((e) => e.dataset.panel),
+    url: location.search,
+  }));
+}
+
+function expectScene(s, i, what) {
+  const want = PAPER.scenes[i];
+  assert(s.n === i + 1 && s.title === want.title, `${what}: scene ${s.n} "${s.title}", expected ${i + 1} "${want.title}"`);
+  assert(JSON.stringify(s.text) === JSON.stringify(want.text) && s.question === want.question, `${what}: text of scene ${i + 1}`);
+  assert(s.highlighted.length === 1 && s.highlighted[0] === want.try, `${what}: highlighted ${s.highlighted}`);
+  const preset = /preset=([A-Za-z]+)/.exec(want.set)[1];
+  assert(s.alpha === PRESET_ALPHA[preset], `${what}: α0 ${s.alpha} for preset ${preset}`);
+  assert(s.gait === (preset === 'running' ? 'running' : 'walking'), `${what}: gait ${s.gait}`);
+  assert(JSON.stringify([...s.shown].sort()) === JSON.stringify(want.panels.split(',').sort()), `${what}: panels ${s.shown} vs ${want.panels}`);
+  assert(new URLSearchParams(s.url).get('scene') === `${i + 1}`, `${what}: URL ${s.url}`);
+}
+
+test('lesson: every scene of lesson=paper opens with its parameters, panels and text; Next, Back and keys move', async () => {
+  assert(PAPER.scenes.length === 6, 'six scenes');
+  for (let i = 0; i < PAPER.scenes.length; i++) {
+    const page = await open(`?lesson=paper&scene=${i + 1}`);
+    expectScene(await scene(page), i, `scene=${i + 1}`);
+    await page._close();
+  }
+  const page = await open('?lesson=paper&scene=4');
+  expectScene(await scene(page), 3, 'opened at 4');
+  await page.click('#lesson-next');
+  await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '5');
+  expectScene(await scene(page), 4, 'Next');
+  await page.keyboard.press('PageDown');
+  await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '6');
+  expectScene(await scene(page), 5, 'PageDown');
+  assert(await page.isDisabled('#lesson-next'), 'Next is off at the last scene');
+  await page.click('#lesson-back');
+  await page.keyboard.press('PageUp');
+  await page.keyboard.press('[');
+  await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '3');
+  expectScene(await scene(page), 2, 'Back, PageUp, [');
+  await page._close();
+  // A scene out of range opens the first, with a notice.
+  const out = await open('?lesson=paper&scene=99');
+  expectScene(await scene(out), 0, 'scene=99');
+  assert((await out.textContent('#notice-list')).includes('ignored scene: expected 1–6'), 'notice for scene=99');
+  await out._close();
+});
+
+test('lesson: a broken lesson file names the field; files from elsewhere are refused', async () => {
+  // bslip's build with two lesson files of a lecturer beside it.
+  const dir = mkdtempSync(join(tmpdir(), 'bslip-lessons-'));
+  for (const f of readdirSync(DIST)) symlinkSync(join(DIST, f), join(dir, f));
+  const good = { lesson: 1, title: 'Mine', scenes: [{ title: 'One', set: 'alpha=71&k=15000', text: ['First.'], question: 'Why?', try: 'alpha' }] };
+  writeFileSync(join(dir, 'mine.json'), JSON.stringify(good));
+  writeFileSync(join(dir, 'broken.json'), JSON.stringify({ ...good, scenes: [good.scenes[0], { ...good.scenes[0], question: 5 }] }));
+  writeFileSync(join(dir, 'syntax.json'), '{\n "lesson": 1,\n "title": "x"\n "scenes": []\n}\n');
+  const srv = await serve(dir);
+  const at = async (q) => {
+    const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
+    const page = await context.newPage();
+    page.on('request', (r) => { if (!r.url().startsWith(new URL(srv.url).origin) && !/^(blob|data):/.test(r.url())) errors.push(`network request outside loopback: ${r.url()}`); });
+    page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+    await page.goto(srv.url + q);
+    openPages.push(page);
+    page._close = async () => { openPages.splice(openPages.indexOf(page), 1); await context.close(); };
+    return page;
+  };
+  const notice = async (page, re) => {
+    await page.waitForFunction((re) => new RegExp(re).test(document.getElementById('notice-list').textContent), re.source, { timeout: 10000 });
+    assert(await page.evaluate(() => document.getElementById('lesson').hidden), 'no lesson shown');
+  };
+  let page = await at('?lesson=broken.json');
+  await notice(page, /lesson broken\.json: scenes\[1\]\.question: expected a string/);
+  await page._close();
+  page = await at('?lesson=syntax.json');
+  await notice(page, /lesson syntax\.json: not JSON: .*line 4/);
+  await page._close();
+  page = await at('?lesson=https://example.org/evil.json');
+  await notice(page, /only lesson files from this page's own site are allowed/);
+  await page._close();
+  page = await at('?lesson=mine.json');
+  await page.waitForFunction(() => document.getElementById('lesson-scene').textContent === 'One');
+  assert(await page.inputValue('#alpha-num') === '71.00' && await page.inputValue('#k-num') === '15.00', "the lecturer's parameters");
+  await page._close();
+  await srv.close();
 });

@@ -73,7 +73,7 @@ fn chart(
     (x_desc, y_desc): (&str, &str),
     curves: &[Curve],
 ) -> Result<(), Fail> {
-    let dpr = dom::dpr();
+    let dpr = dom::dpr() * pal.scale;
     let x_area = if x_desc.is_empty() { 22.0 } else { 36.0 };
     let mut ch = ChartBuilder::on(area)
         .margin((6.0 * dpr) as i32)
@@ -85,14 +85,15 @@ fn chart(
         .y_labels(5)
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .label_style(font(11.0, rgb(pal.ink)))
-        .axis_desc_style(font(12.0, rgb(pal.ink)))
+        .label_style(font(11.0 * pal.scale, rgb(pal.ink)))
+        .axis_desc_style(font(12.0 * pal.scale, rgb(pal.ink)))
         .axis_style(rgb(pal.ink))
         .light_line_style(rgb(pal.shade).mix(0.6))
         .bold_line_style(rgb(pal.shade))
         .draw()?;
     for c in curves {
-        let style = rgb(c.color).stroke_width((c.width * dpr).max(1.0) as u32);
+        let width = (c.width * dpr).max(pal.min_line * dom::dpr()).round();
+        let style = rgb(c.color).stroke_width(width as u32);
         let points = c.points.iter().copied();
         if c.dashed {
             let (dash, gap) = ((5.0 * dpr) as i32, (3.0 * dpr) as i32);
@@ -105,7 +106,7 @@ fn chart(
 }
 
 fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail> {
-    let dpr = dom::dpr();
+    let dpr = dom::dpr() * pal.scale;
     let (w, _) = area.dim_in_pixel();
     let mut x = (60.0 * dpr) as i32;
     for (label, color) in items {
@@ -120,7 +121,7 @@ fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail
         area.draw(&Text::new(
             label.to_string(),
             (x + (20.0 * dpr) as i32, (4.0 * dpr) as i32),
-            font(11.0, rgb(pal.ink)),
+            font(11.0 * pal.scale, rgb(pal.ink)),
         ))?;
         x += ((label.len() as f64 * 7.0 + 34.0) * dpr) as i32;
         if x > w as i32 {
@@ -253,7 +254,7 @@ fn pattern_style(pal: &Palette) -> PatternStyle {
             double_support: rgb(pal.shade),
             grid: Some(rgb(pal.shade)),
         },
-        scale: dom::dpr(),
+        scale: dom::dpr() * pal.scale,
         x: StanceX::Percent,
     }
 }

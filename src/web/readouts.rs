@@ -10,6 +10,8 @@ use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::monitor::GaitStatus;
 use crate::model::studies::report::nearest_to_stable;
 
+/// The eigenvalues, each one unbreakable (no-break spaces), so that a
+/// narrow readout wraps between them, never inside a number.
 fn fmt_eig(fp: &FixedPoint) -> String {
     fp.eigenvalues
         .iter()
@@ -18,7 +20,7 @@ fn fmt_eig(fp: &FixedPoint) -> String {
                 fixed(l.re, 4)
             } else {
                 format!(
-                    "{} {} {}i",
+                    "{}\u{a0}{}\u{a0}{}i",
                     fixed(l.re, 4),
                     if l.im < 0.0 { "−" } else { "+" },
                     fixed(l.im.abs(), 4)
@@ -122,7 +124,8 @@ pub fn update(app: &mut App) {
                     dom::set_text(
                         "eigen",
                         &format!(
-                            "{}   (|λ|max = {})",
+                            // Word joiners keep "(|λ|max" whole (a bar allows a break after it).
+                            "{}   (|\u{2060}λ|\u{2060}max\u{a0}=\u{a0}{})",
                             fmt_eig(fp),
                             fixed(fp.max_abs_eigenvalue, 4)
                         ),

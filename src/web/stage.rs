@@ -43,7 +43,8 @@ impl Stage {
         dom::fit_canvas(&self.canvas);
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
         let c = &self.ctx;
-        let dpr = dom::dpr();
+        // Marks, lines and text in the theme's size.
+        let dpr = dom::dpr() * pal.scale;
         c.set_fill_style_str(pal.background);
         c.fill_rect(0.0, 0.0, w, h);
         let Some(run) = app.run.as_ref() else {
@@ -63,7 +64,7 @@ impl Stage {
         let s = run.sim.sample();
         let l0 = p.leg_length();
         // 1.4 leg lengths of height fill the canvas; the ground sits low.
-        let scale = (h / (1.45 * l0)).min(w / (3.0 * l0));
+        let scale = (h / (1.45 * l0)).min(w / (pal.stage_span * l0));
         let ground = h - 0.12 * h;
         // The camera follows the COM smoothly.
         let target = s.state.pos.x;

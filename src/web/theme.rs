@@ -29,6 +29,13 @@ pub struct Palette {
     pub series3: &'static str,
     /// Fourth series.
     pub series4: &'static str,
+    /// Size of text, marks and lines on the canvases relative to the
+    /// default (the projector's are read from the back of a lecture hall).
+    pub scale: f64,
+    /// The thinnest curve of a plot (CSS px).
+    pub min_line: f64,
+    /// Leg lengths across the stage's width (fewer: a larger walker).
+    pub stage_span: f64,
 }
 
 /// The light default.
@@ -45,6 +52,9 @@ pub const LIGHT: Palette = Palette {
     shade: "#e4e4e4",
     series3: "#117733",
     series4: "#aa3377",
+    scale: 1.0,
+    min_line: 1.0,
+    stage_span: 3.0,
 };
 
 /// High contrast on black, for projectors.
@@ -61,6 +71,10 @@ pub const PROJECTOR: Palette = Palette {
     shade: "#333333",
     series3: "#66ff66",
     series4: "#ff77cc",
+    // Tick labels 11 → 16.5 px, axis titles 12 → 18 px, legends 16.5 px.
+    scale: 1.5,
+    min_line: 2.5,
+    stage_span: 2.2,
 };
 
 /// Parses `#rrggbb` (the palette's own constants).

@@ -2,7 +2,7 @@
 // on their own loopback origin with <bslip-lab> elements and raw iframes,
 // the bslip: message API both ways, origin= restriction, focus and keys,
 // auto height, and the scroll of the host page.
-import { assert, near, cliStable, cliSteps, open, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
+import { assert, near, cliStable, cliSteps, open, report, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
 import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -386,4 +386,90 @@ test('lesson: a broken lesson file names the field; files from elsewhere are ref
   assert(await page.inputValue('#alpha-num') === '71.00' && await page.inputValue('#k-num') === '15.00', "the lecturer's parameters");
   await page._close();
   await srv.close();
+});
+
+// ---------------------------------------------------------------------------
+// Projector legibility (theme=projector at 1280 × 720), measured on what the
+// canvases draw: every fillText's font, every curve's line width, the walker.
+
+function recordCanvas() {
+  window.drawn = { text: [], strokes: [], arcs: [] };
+  const P = CanvasRenderingContext2D.prototype;
+  const fillText = P.fillText, stroke = P.stroke, arc = P.arc;
+  const id = (ctx) => ctx.canvas.id;
+  P.fillText = function (t, x, y, ...r) {
+    drawn.text.push({ id: id(this), t: String(t), px: parseFloat(/([0-9.]+)px/.exec(this.font)?.[1]) / devicePixelRatio });
+    if (drawn.text.length > 20000) drawn.text.splice(0, 10000);
+    return fillText.call(this, t, x, y, ...r);
+  };
+  P.stroke = function (...a) {
+    drawn.strokes.push({ id: id(this), color: this.strokeStyle, w: this.lineWidth / devicePixelRatio });
+    if (drawn.strokes.length > 20000) drawn.strokes.splice(0, 10000);
+    return stroke.apply(this, a);
+  };
+  P.arc = function (x, y, r, ...a) {
+    if (id(this) === 'stage') drawn.arcs.push({ x, y, r, h: this.canvas.height });
+    if (drawn.arcs.length > 2000) drawn.arcs.splice(0, 1000);
+    return arc.call(this, x, y, r, ...a);
+  };
+}
+
+async function legibility(query) {
+  const page = await open(query, { viewport: { width: 1280, height: 720 }, init: recordCanvas });
+  await page.waitForFunction(() => document.getElementById('fp').dataset.stable === 'true', null, { timeout: 20000 });
+  await page.evaluate(() => { drawn.text = []; drawn.strokes = []; drawn.arcs = []; });
+  await page.waitForTimeout(1500);
+  const m = await page.evaluate(() => {
+    const isNumber = (t) => /^[−-]?[0-9.]+$/.test(t.trim());
+    const min = (a) => (a.length ? Math.min(...a) : NaN);
+    const texts = (ids, pred) => drawn.text.filter((d) => ids.includes(d.id) && pred(d.t)).map((d) => d.px);
+    // Curves: strokes in the series' colours (not ink, grid or shading).
+    const series = ['#5ab0ff', '#ffa040', '#66ff66', '#ff77cc', '#1f5fbf', '#d2600f', '#117733', '#aa3377'];
+    // The walker: in single support, the foot's disc sits on the ground and the mass's on the COM.
+    let com = NaN;
+    const a = drawn.arcs;
+    for (let i = 1; i < a.length; i++) {
+      if (a[i].r > a[i - 1].r && Math.abs(a[i].x - a[i - 1].x) < 0.2 * a[i].h) com = Math.max(com || 0, (a[i - 1].y - a[i].y) / a[i].h);
+    }
+    const readouts = [...document.querySelectorAll('.readouts dd')].map((e) => parseFloat(getComputedStyle(e).fontSize));
+    return {
+      ticks: min(texts(['plots', 'pattern'], isNumber)),
+      titles: min(texts(['plots', 'pattern'], (t) => !isNumber(t) && t.length > 1)),
+      curves: min(drawn.strokes.filter((s) => s.id === 'plots' && series.includes(s.color)).map((s) => s.w)),
+      comHeight: com,
+      readouts: min(readouts),
+      // Each eigenvalue and "(|λ|max = …)" on one line: the line (top) of every character.
+      eigenSplit: (() => {
+        const node = document.getElementById('eigen').firstChild;
+        const text = node.textContent;
+        const top = (i) => { const r = document.createRange(); r.setStart(node, i); r.setEnd(node, i + 1); return Math.round(r.getBoundingClientRect().top); };
+        const chunks = text.split(/, | {3}/);
+        let at = 0;
+        const split = [];
+        for (const c of chunks) {
+          const i = text.indexOf(c, at);
+          at = i + c.length;
+          const tops = new Set([...c].map((_, j) => top(i + j)));
+          if (tops.size > 1) split.push(c);
+        }
+        return split;
+      })(),
+      eigenText: document.getElementById('eigen').textContent,
+    };
+  });
+  await page._close();
+  return m;
+}
+
+test('projector: at 1280 × 720 tick labels ≥ 14 px, titles and legends ≥ 16 px, curves ≥ 2.5 px, readouts ≥ 20 px, walker ≥ 35 % of the stage', async () => {
+  const q = '?preset=A&theme=projector&panels=controls,readouts,stage,plots,pattern';
+  const m = await legibility(q);
+  const d = await legibility('?preset=A&panels=controls,readouts,stage,plots,pattern');
+  report.projector = { projector: m, default: d };
+  assert(m.ticks >= 14, `tick labels ${m.ticks} px (default theme: ${d.ticks})`);
+  assert(m.titles >= 16, `axis titles and legends ${m.titles} px (default: ${d.titles})`);
+  assert(m.curves >= 2.5, `curves ${m.curves} px (default: ${d.curves})`);
+  assert(m.readouts >= 20, `readouts ${m.readouts} px`);
+  assert(m.comHeight >= 0.35, `COM height / stage height ${m.comHeight} (default: ${d.comHeight})`);
+  for (const r of [m, d]) assert(r.eigenSplit.length === 0, `the eigenvalue readout "${r.eigenText}" wraps inside ${JSON.stringify(r.eigenSplit)}`);
 });

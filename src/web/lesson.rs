@@ -58,6 +58,7 @@ fn resolve(name: &str) -> Result<String, String> {
 }
 
 /// Starts the lesson of the URL's `lesson=`, if any, at `scene=` (1-based).
+#[inline(never)]
 pub fn start(page: &Shared) {
     let Some(name) = param("lesson") else {
         return;
@@ -144,6 +145,7 @@ fn fetch_text(file: &str, done: impl FnOnce(Result<String, String>) + 'static) {
 
 /// Shows the tour's current scene: its parameters, panels, text, the
 /// control to try, and `scene=` in the URL.
+#[inline(never)]
 fn show(page: &Shared, tour: &SharedTour) {
     let t = tour.borrow();
     let Some(t) = t.as_ref() else {
@@ -154,7 +156,7 @@ fn show(page: &Shared, tour: &SharedTour) {
     let panels = s.panels.clone().unwrap_or_else(|| config::PANELS.join(","));
     let mut pairs = s.set.clone();
     pairs.push(("panels".into(), panels));
-    let (changes, notices) = url::parse(pairs);
+    let (changes, notices) = url::parse(pairs); // Vec<(String, String)>, as the page's URL
     {
         let mut p = page.borrow_mut();
         for msg in notices {

@@ -17,7 +17,8 @@ pub enum Answer {
 
 /// The choices of the query `pairs`, applied; their notices added to `notices`.
 fn choose_pairs(p: &mut Page, pairs: &[(String, String)], notices: &mut Vec<String>) {
-    let (changes, n) = url::parse(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())));
+    // The same instantiation as the page's own URL (one copy in the wasm).
+    let (changes, n) = url::parse(pairs.to_vec());
     notices.extend(n);
     if !changes.is_empty() {
         p.choose(changes);

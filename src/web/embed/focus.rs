@@ -11,7 +11,6 @@
 
 use super::super::{dom, Shared};
 use super::outbound;
-use serde_json::json;
 use wasm_bindgen::JsCast;
 use web_sys::{Event, HtmlElement, KeyboardEvent};
 
@@ -61,8 +60,7 @@ pub fn wire(page: &Shared, embedded: bool) {
         }
         show(false);
         let p = page.borrow();
-        p.host
-            .broadcast(&outbound::message("escape", json!({}), None));
+        p.host.broadcast(&outbound::Obj::message("escape").done());
         if let Ok(Some(parent)) = dom::window().parent() {
             let _ = parent.focus();
         }

@@ -18,7 +18,6 @@ pub mod outbound;
 
 use super::{dom, url, App, Shared};
 use crate::embed::{self as protocol, Parsed};
-use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{MessageEvent, Window};
@@ -52,11 +51,9 @@ fn parent_window() -> Option<Window> {
 }
 
 /// Posts `v` to `target` with `origin` as the target origin.
-fn post(target: &Window, origin: &str, v: &Value) {
-    if let Ok(obj) = js_sys::JSON::parse(&v.to_string()) {
-        // A closed or navigated-away window refuses: nothing to tell.
-        let _ = target.post_message(&obj, origin);
-    }
+fn post(target: &Window, origin: &str, v: &JsValue) {
+    // A closed or navigated-away window refuses: nothing to tell.
+    let _ = target.post_message(v, origin);
 }
 
 impl Host {
@@ -86,7 +83,7 @@ impl Host {
     }
 
     /// Sends `v` to the embedding window, if any.
-    pub fn broadcast(&self, v: &Value) {
+    pub fn broadcast(&self, v: &JsValue) {
         if let Some(p) = &self.parent {
             post(p, self.target_origin(), v);
         }
@@ -103,6 +100,7 @@ impl Host {
     }
 
     /// After a frame: the apexes passed, a change of gait, a new analysis.
+    #[inline(never)]
     pub fn after_frame(&mut self, app: &mut App) {
         let apexes = std::mem::take(&mut app.apex_log);
         if self.parent.is_none() {
@@ -125,6 +123,7 @@ impl Host {
 }
 
 /// Reads one `message` event and answers it.
+#[inline(never)]
 fn on_message(page: &Shared, e: &MessageEvent) {
     let origin = e.origin();
     if !page.borrow().host.accepts(&origin) {
@@ -203,11 +202,7 @@ pub fn attach(page: &Shared) {
         watch_height(page);
     }
     let p = page.borrow();
-    p.host.broadcast(&outbound::message(
-        "ready",
-        json!({"version": protocol::VERSION}),
-        None,
-    ));
+    p.host.broadcast(&outbound::Obj::message("ready").done());
 }
 
 /// Sends `bslip:resize` with the content's height (CSS px) whenever it changes.
@@ -224,7 +219,7 @@ fn watch_height(page: &Shared) {
             if let Ok(p) = page.try_borrow() {
                 last.set(h);
                 p.host
-                    .broadcast(&outbound::message("resize", json!({"height": h}), None));
+                    .broadcast(&outbound::Obj::message("resize").num("height", h).done());
             }
         }
     });

@@ -473,3 +473,16 @@ test('projector: at 1280 × 720 tick labels ≥ 14 px, titles and legends ≥ 16
   assert(m.comHeight >= 0.35, `COM height / stage height ${m.comHeight} (default: ${d.comHeight})`);
   for (const r of [m, d]) assert(r.eigenSplit.length === 0, `the eigenvalue readout "${r.eigenText}" wraps inside ${JSON.stringify(r.eigenSplit)}`);
 });
+
+test('embed: the lecture example drives A and C through the API', async () => {
+  const page = await open('examples/lecture.html', { viewport: { width: 1400, height: 900 } });
+  await page.waitForFunction(() => /^0\.\d{4}$/.test(document.getElementById('a-lambda').textContent) && /^0\.\d{4}$/.test(document.getElementById('c-lambda').textContent), null, { timeout: 30000 });
+  const lam = await page.evaluate(() => [document.getElementById('a-lambda').textContent, document.getElementById('c-lambda').textContent]);
+  assert(lam[0] === cliStable(69, 14000, 816).max_abs_eigenvalue.toFixed(4) && lam[1] === cliStable(76.5, 20000, 816).max_abs_eigenvalue.toFixed(4), `|λ|max ${lam}`);
+  await page.click('#play');
+  await page.waitForFunction(() => /^walking/.test(document.getElementById('a-gait').textContent) && /^walking/.test(document.getElementById('c-gait').textContent), null, { timeout: 20000 });
+  await page.click('#push');
+  await page.waitForFunction(() => /^took off/.test(document.getElementById('a-gait').textContent), null, { timeout: 20000 });
+  assert(/^walking/.test(await page.textContent('#c-gait')), 'C walks on');
+  await page._close();
+});

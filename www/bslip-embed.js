@@ -10,162 +10,152 @@
 (function () {
   'use strict';
   if (!window.customElements || customElements.get('bslip-lab')) return;
-  var script = document.currentScript;
-  var BASE = script && script.src ? new URL('./', script.src).href : new URL('./', location.href).href;
-  var PARAMS = ['alpha', 'k', 'energy', 'gait', 'start', 'y', 'speed'];
-  var TIMEOUT_MS = 10000;
-  var labs = new Set();
+  const script = document.currentScript;
+  const BASE = script && script.src ? new URL('./', script.src).href : new URL('./', location.href).href;
+  const PARAMS = ['alpha', 'k', 'energy', 'gait', 'start', 'y', 'speed'];
+  const TIMEOUT_MS = 10000;
+  const labs = new Set();
 
   // One listener for every element: a message belongs to the element whose
   // iframe sent it (event.source), so several elements never mix.
   window.addEventListener('message', function (e) {
-    var d = e.data;
+    const d = e.data;
     if (!d || typeof d !== 'object' || typeof d.type !== 'string' || d.type.indexOf('bslip:') !== 0) return;
-    labs.forEach(function (lab) {
+    for (const lab of labs) {
       if (lab._frame && e.source === lab._frame.contentWindow && (lab._origin === '*' || e.origin === lab._origin)) {
         lab._receive(d);
       }
-    });
+    }
   });
 
-  function BslipLab() {
-    return Reflect.construct(HTMLElement, [], BslipLab);
-  }
-  BslipLab.prototype = Object.create(HTMLElement.prototype);
-  BslipLab.prototype.constructor = BslipLab;
-  Object.setPrototypeOf(BslipLab, HTMLElement);
-  Object.defineProperty(BslipLab, 'observedAttributes', {
-    get: function () { return PARAMS.concat(['panels', 'theme', 'preset', 'src', 'height', 'autoplay', 'origin', 'lesson', 'scene']); },
-  });
-
-  var P = BslipLab.prototype;
-
-  P.connectedCallback = function () {
-    labs.add(this);
-    if (!this.hasAttribute('tabindex')) this.setAttribute('tabindex', '-1'); // Esc in the lab focuses the element
-    if (!this.style.display) this.style.display = 'block';
-    if (!this._frame) this._build();
-  };
-
-  P.disconnectedCallback = function () {
-    labs.delete(this);
-  };
-
-  // The iframe's URL: the attributes as bslip's URL parameters.
-  P._url = function () {
-    var u = new URL(this.getAttribute('src') || BASE, location.href);
-    var q = u.searchParams;
-    var self = this;
-    ['preset'].concat(PARAMS, ['panels', 'theme', 'lesson', 'scene']).forEach(function (a) {
-      if (self.hasAttribute(a)) q.set(a, self.getAttribute(a));
-    });
-    q.set('embed', '1');
-    if (this.hasAttribute('autoplay')) q.set('autoplay', this.getAttribute('autoplay') === '0' ? '0' : '1');
-    // Only this page may drive the lab (unless origin="…" says otherwise).
-    var origin = this.getAttribute('origin') || (location.origin !== 'null' ? location.origin : '');
-    if (origin) q.set('origin', origin);
-    return u;
-  };
-
-  P._build = function () {
-    var u = this._url();
-    this._origin = u.protocol === 'file:' || u.origin === 'null' ? '*' : u.origin;
-    this._ready = false;
-    this._queue = [];
-    this._pending = new Map();
-    this._ids = 0;
-    var f = document.createElement('iframe');
-    f.title = this.getAttribute('title') || 'bslip: bipedal spring-mass model';
-    f.setAttribute('allowfullscreen', '');
-    f.setAttribute('allow', 'fullscreen');
-    f.setAttribute('loading', 'lazy');
-    f.style.cssText = 'display:block;width:100%;border:0;';
-    f.src = u.href;
-    if (this._frame) this._frame.remove();
-    this._frame = f;
-    this._height();
-    this.appendChild(f);
-  };
-
-  P._height = function () {
-    var h = this.getAttribute('height');
-    if (h === 'auto') {
-      if (!this._frame.style.height) this._frame.style.height = '600px';
-    } else {
-      this._frame.style.height = h && /^\d+(\.\d+)?$/.test(h) ? h + 'px' : h || '600px';
+  class BslipLab extends HTMLElement {
+    static get observedAttributes() {
+      return PARAMS.concat(['panels', 'theme', 'preset', 'src', 'height', 'autoplay', 'origin', 'lesson', 'scene']);
     }
-  };
 
-  P.attributeChangedCallback = function (name, old, value) {
-    if (!this._frame || old === value) return;
-    if (name === 'src' || name === 'origin' || name === 'lesson' || name === 'scene') return this._build();
-    if (name === 'height') return this._height();
-    if (PARAMS.indexOf(name) >= 0 && value !== null) {
-      var params = {};
-      params[name] = value;
-      return this.set(params);
+    connectedCallback() {
+      labs.add(this);
+      if (!this.hasAttribute('tabindex')) this.setAttribute('tabindex', '-1'); // Esc in the lab focuses the element
+      if (!this.style.display) this.style.display = 'block';
+      if (!this._frame) this._build();
     }
-    if (name === 'panels' && value) return this._post({ type: 'bslip:panels', list: value });
-    if (name === 'theme' && value) return this._post({ type: 'bslip:theme', name: value });
-    if (name === 'preset' && value) return this._post({ type: 'bslip:preset', name: value });
-    if (name === 'autoplay') return this._post({ type: value === null || value === '0' ? 'bslip:pause' : 'bslip:play' });
-  };
 
-  P._post = function (msg) {
-    msg.version = 1;
-    if (!this._ready) this._queue.push(msg);
-    else this._frame.contentWindow.postMessage(msg, this._origin);
-  };
+    disconnectedCallback() {
+      labs.delete(this);
+    }
 
-  P._receive = function (d) {
-    var kind = d.type.slice(6);
-    if (kind === 'ready') {
-      this._ready = true;
-      var q = this._queue;
+    // The iframe's URL: the attributes as bslip's URL parameters.
+    _url() {
+      const u = new URL(this.getAttribute('src') || BASE, location.href);
+      const q = u.searchParams;
+      for (const a of ['preset'].concat(PARAMS, ['panels', 'theme', 'lesson', 'scene'])) {
+        if (this.hasAttribute(a)) q.set(a, this.getAttribute(a));
+      }
+      q.set('embed', '1');
+      if (this.hasAttribute('autoplay')) q.set('autoplay', this.getAttribute('autoplay') === '0' ? '0' : '1');
+      // Only this page may drive the lab (unless origin="…" says otherwise).
+      const origin = this.getAttribute('origin') || (location.origin !== 'null' ? location.origin : '');
+      if (origin) q.set('origin', origin);
+      return u;
+    }
+
+    _build() {
+      const u = this._url();
+      this._origin = u.protocol === 'file:' || u.origin === 'null' ? '*' : u.origin;
+      this._ready = false;
       this._queue = [];
-      for (var i = 0; i < q.length; i++) this._post(q[i]);
-    } else if (kind === 'resize' && this.getAttribute('height') === 'auto' && typeof d.height === 'number' && d.height > 0) {
-      this._frame.style.height = Math.ceil(d.height) + 'px';
-    } else if (kind === 'escape') {
-      this.focus();
+      this._pending = new Map();
+      this._ids = 0;
+      const f = document.createElement('iframe');
+      f.title = this.getAttribute('title') || 'bslip: bipedal spring-mass model';
+      f.setAttribute('allowfullscreen', '');
+      f.setAttribute('allow', 'fullscreen');
+      f.setAttribute('loading', 'lazy');
+      f.style.cssText = 'display:block;width:100%;border:0;';
+      f.src = u.href;
+      if (this._frame) this._frame.remove();
+      this._frame = f;
+      this._height();
+      this.appendChild(f);
     }
-    if (d.id !== undefined && this._pending.has(d.id)) {
-      var p = this._pending.get(d.id);
-      this._pending.delete(d.id);
-      clearTimeout(p.timer);
-      if (kind === 'error') p.reject(new Error(String(d.message)));
-      else p.resolve(d);
+
+    _height() {
+      const h = this.getAttribute('height');
+      if (h === 'auto') {
+        if (!this._frame.style.height) this._frame.style.height = '600px';
+      } else {
+        this._frame.style.height = h && /^\d+(\.\d+)?$/.test(h) ? h + 'px' : h || '600px';
+      }
     }
-    this.dispatchEvent(new CustomEvent('bslip-' + kind, { detail: d }));
-  };
 
-  // A request answered by a reply with its id.
-  P._ask = function (msg) {
-    var self = this;
-    var id = 'bslip-lab-' + ++this._ids;
-    msg.id = id;
-    return new Promise(function (resolve, reject) {
-      var timer = setTimeout(function () {
-        self._pending.delete(id);
-        reject(new Error('bslip did not answer ' + msg.type));
-      }, TIMEOUT_MS);
-      self._pending.set(id, { resolve: resolve, reject: reject, timer: timer });
-      self._post(msg);
-    });
-  };
+    attributeChangedCallback(name, old, value) {
+      if (!this._frame || old === value) return;
+      if (name === 'src' || name === 'origin' || name === 'lesson' || name === 'scene') return this._build();
+      if (name === 'height') return this._height();
+      if (PARAMS.includes(name) && value !== null) return this.set({ [name]: value });
+      if (name === 'panels' && value) return this._post({ type: 'bslip:panels', list: value });
+      if (name === 'theme' && value) return this._post({ type: 'bslip:theme', name: value });
+      if (name === 'preset' && value) return this._post({ type: 'bslip:preset', name: value });
+      if (name === 'autoplay') return this._post({ type: value === null || value === '0' ? 'bslip:pause' : 'bslip:play' });
+    }
 
-  P.play = function () { this._post({ type: 'bslip:play' }); };
-  P.pause = function () { this._post({ type: 'bslip:pause' }); };
-  P.reset = function () { this._post({ type: 'bslip:reset' }); };
-  P.step = function (until) { this._post({ type: 'bslip:step', until: until === 'apex' ? 'apex' : 'event' }); };
-  P.push = function (height) { this._post({ type: 'bslip:push', height: height }); };
-  P.preset = function (name) { this._post({ type: 'bslip:preset', name: name }); };
-  P.panels = function (list) { this._post({ type: 'bslip:panels', list: list }); };
-  P.theme = function (name) { this._post({ type: 'bslip:theme', name: name }); };
-  P.set = function (params) { this._post({ type: 'bslip:set', params: params }); };
-  /** A promise of the lab's state (the bslip:state message). */
-  P.state = function () { return this._ask({ type: 'bslip:get' }).then(function (d) { return d; }); };
-  Object.defineProperty(P, 'iframe', { get: function () { return this._frame; } });
+    // Sends now, or when the lab says bslip:ready.
+    _post(msg) {
+      msg.version = 1;
+      if (!this._ready) this._queue.push(msg);
+      else this._frame.contentWindow.postMessage(msg, this._origin);
+    }
+
+    _receive(d) {
+      const kind = d.type.slice('bslip:'.length);
+      if (kind === 'ready') {
+        this._ready = true;
+        const q = this._queue;
+        this._queue = [];
+        for (const m of q) this._post(m);
+      } else if (kind === 'resize' && this.getAttribute('height') === 'auto' && typeof d.height === 'number' && d.height > 0) {
+        this._frame.style.height = Math.ceil(d.height) + 'px';
+      } else if (kind === 'escape') {
+        this.focus();
+      }
+      if (d.id !== undefined && this._pending.has(d.id)) {
+        const p = this._pending.get(d.id);
+        this._pending.delete(d.id);
+        clearTimeout(p.timer);
+        if (kind === 'error') p.reject(new Error(String(d.message)));
+        else p.resolve(d);
+      }
+      this.dispatchEvent(new CustomEvent('bslip-' + kind, { detail: d }));
+    }
+
+    // A request answered by the reply with its id.
+    _ask(msg) {
+      const id = 'bslip-lab-' + ++this._ids;
+      msg.id = id;
+      return new Promise((resolve, reject) => {
+        const timer = setTimeout(() => {
+          this._pending.delete(id);
+          reject(new Error('bslip did not answer ' + msg.type));
+        }, TIMEOUT_MS);
+        this._pending.set(id, { resolve, reject, timer });
+        this._post(msg);
+      });
+    }
+
+    play() { this._post({ type: 'bslip:play' }); }
+    pause() { this._post({ type: 'bslip:pause' }); }
+    reset() { this._post({ type: 'bslip:reset' }); }
+    step(until) { this._post({ type: 'bslip:step', until: until === 'apex' ? 'apex' : 'event' }); }
+    push(height) { this._post({ type: 'bslip:push', height }); }
+    preset(name) { this._post({ type: 'bslip:preset', name }); }
+    panels(list) { this._post({ type: 'bslip:panels', list }); }
+    theme(name) { this._post({ type: 'bslip:theme', name }); }
+    set(params) { this._post({ type: 'bslip:set', params }); }
+    /** A promise of the lab's state (the bslip:state message). */
+    state() { return this._ask({ type: 'bslip:get' }); }
+    /** The lab's iframe. */
+    get iframe() { return this._frame; }
+  }
 
   customElements.define('bslip-lab', BslipLab);
 })();

@@ -7,6 +7,7 @@ import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } fr
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { serve } from './serve.mjs';
+import { gzipSync } from 'node:zlib';
 
 /**
  * Serves `files` ({name: html}) from a new loopback origin and opens
@@ -69,6 +70,7 @@ const state = (page, el) => page.evaluate((el) => document.getElementById(el).st
 const frameOf = async (page, sel) => (await page.$(`${sel} iframe`)).contentFrame();
 
 test('embed: two <bslip-lab> elements take attributes and set(), answer state(), and keep their events apart', async () => {
+  report.embedScriptGzipBytes = gzipSync(readFileSync(join(DIST, 'bslip-embed.js')), { level: 9 }).length;
   const page = await host({ 'host.html': TWO_LABS });
   await waitEvent(page, 'a', 'ready');
   await waitEvent(page, 'c', 'ready');

@@ -2,7 +2,6 @@
 //! (Geyer, Seyfarth & Blickhan 2006).
 
 pub mod embed;
-pub mod lesson;
 pub mod model;
 pub mod plot;
 pub mod schedule;

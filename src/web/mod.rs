@@ -9,7 +9,7 @@
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
 //!   map; the map's scheduling is [`crate::schedule`]).
-//! - [`lesson`]: guided scenes (`lesson=paper`).
+//! - [`lesson`]: guided scenes (`lesson=paper`, loads `bslip-lesson.js`).
 //! - [`embed`]: the message API for host pages and the focus rules of an embed.
 //! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
 //!   [`config`], [`dom`]: helpers.
@@ -343,7 +343,7 @@ pub fn start() {
     controls::wire(&page);
     controls::sync(&choices);
     embed::attach(&page);
-    lesson::start(&page);
+    lesson::start();
     run_loop(page);
 }
 

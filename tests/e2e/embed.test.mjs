@@ -295,8 +295,15 @@ test('embed: height="auto" follows the content; wheel scrolls the host; full scr
 const PAPER = JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8'));
 const PRESET_ALPHA = { A: '69.00', B: '73.00', C: '76.50', running: '68.00' };
 
-async function scene(page) {
-  await page.waitForFunction(() => !document.getElementById('lesson').hidden);
+async function scene(page, n) {
+  const want = PAPER.scenes[n - 1];
+  const preset = /preset=([A-Za-z]+)/.exec(want.set)[1];
+  // The scene's messages reach the page a moment after its text.
+  await page.waitForFunction(([n, alpha, panels]) => {
+    const shown = [...document.querySelectorAll('[data-panel]')].filter((e) => getComputedStyle(e).display !== 'none').map((e) => e.dataset.panel);
+    return document.getElementById('lesson').dataset.scene === `${n}` && document.getElementById('alpha-num').value === alpha
+      && shown.sort().join() === panels.split(',').sort().join();
+  }, [n, PRESET_ALPHA[preset], want.panels], { timeout: 10000 }).catch(() => {});
   return page.evaluate(() => ({
     n: +document.getElementById('lesson').dataset.scene,
     title: document.getElementById('lesson-scene').textContent,
@@ -323,31 +330,41 @@ function expectScene(s, i, what) {
 }
 
 test('lesson: every scene of lesson=paper opens with its parameters, panels and text; Next, Back and keys move', async () => {
+  // The paper's story: six scenes of two to four sentences, each citing the paper and asking one question.
   assert(PAPER.scenes.length === 6, 'six scenes');
+  for (const [i, s] of PAPER.scenes.entries()) {
+    assert(s.text.length >= 2 && s.text.length <= 4 && s.text.some((p) => /figure|appendix/.test(p)) && s.question.endsWith('?') && s.try, `scene ${i + 1} of paper.json`);
+  }
   for (let i = 0; i < PAPER.scenes.length; i++) {
     const page = await open(`?lesson=paper&scene=${i + 1}`);
-    expectScene(await scene(page), i, `scene=${i + 1}`);
+    expectScene(await scene(page, i + 1), i, `scene=${i + 1}`);
     await page._close();
   }
   const page = await open('?lesson=paper&scene=4');
-  expectScene(await scene(page), 3, 'opened at 4');
+  expectScene(await scene(page, 4), 3, 'opened at 4');
   await page.click('#lesson-next');
   await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '5');
-  expectScene(await scene(page), 4, 'Next');
+  expectScene(await scene(page, 5), 4, 'Next');
   await page.keyboard.press('PageDown');
   await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '6');
-  expectScene(await scene(page), 5, 'PageDown');
+  expectScene(await scene(page, 6), 5, 'PageDown');
   assert(await page.isDisabled('#lesson-next'), 'Next is off at the last scene');
   await page.click('#lesson-back');
   await page.keyboard.press('PageUp');
   await page.keyboard.press('[');
   await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '3');
-  expectScene(await scene(page), 2, 'Back, PageUp, [');
+  expectScene(await scene(page, 3), 2, 'Back, PageUp, [');
   await page._close();
   // A scene out of range opens the first, with a notice.
   const out = await open('?lesson=paper&scene=99');
-  expectScene(await scene(out), 0, 'scene=99');
-  assert((await out.textContent('#notice-list')).includes('ignored scene: expected 1–6'), 'notice for scene=99');
+  expectScene(await scene(out, 1), 0, 'scene=99');
+  assert((await out.textContent('#lesson-note')).includes('ignored scene: expected 1–6'), 'note for scene=99');
+  // A scene's values are clamped with the page's own notice.
+  const clamped = await open('?lesson=paper');
+  await scene(clamped, 1);
+  await clamped.evaluate(() => window.postMessage({ type: 'bslip:set', params: { k: 1 } }, location.origin));
+  await clamped.waitForFunction(() => document.getElementById('notice-list').textContent.includes('k = 1 is outside 2000–60000 N/m: using 2000'));
+  await clamped._close();
   await out._close();
 });
 
@@ -370,15 +387,17 @@ test('lesson: a broken lesson file names the field; files from elsewhere are ref
     page._close = async () => { openPages.splice(openPages.indexOf(page), 1); await context.close(); };
     return page;
   };
+  // The error in the lesson's place, with no scene.
   const notice = async (page, re) => {
-    await page.waitForFunction((re) => new RegExp(re).test(document.getElementById('notice-list').textContent), re.source, { timeout: 10000 });
-    assert(await page.evaluate(() => document.getElementById('lesson').hidden), 'no lesson shown');
+    await page.waitForFunction((re) => new RegExp(re).test(document.getElementById('lesson').dataset.error || ''), re.source, { timeout: 10000 });
+    const shown = await page.evaluate(() => ({ text: document.getElementById('lesson-text').textContent, scene: document.getElementById('lesson').dataset.scene }));
+    assert(re.test(shown.text) && shown.scene === undefined, `shown: ${JSON.stringify(shown)}`);
   };
   let page = await at('?lesson=broken.json');
   await notice(page, /lesson broken\.json: scenes\[1\]\.question: expected a string/);
   await page._close();
   page = await at('?lesson=syntax.json');
-  await notice(page, /lesson syntax\.json: not JSON: .*line 4/);
+  await notice(page, /lesson syntax\.json: not JSON \(line 4\)/);
   await page._close();
   page = await at('?lesson=https://example.org/evil.json');
   await notice(page, /only lesson files from this page's own site are allowed/);

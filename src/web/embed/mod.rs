@@ -31,6 +31,9 @@ const MAX_APEXES: usize = 16;
 pub struct Host {
     /// The accepted origin (`origin=`), None for any.
     accepted: Option<String>,
+    /// The page's own origin (its own scripts, e.g. the lesson, are
+    /// always accepted; not for `null`, the origin of every file:// page).
+    own: String,
     /// The window that embeds the page, if any.
     parent: Option<Window>,
     /// The gait key last reported.
@@ -66,6 +69,7 @@ impl Host {
             .filter(|v| !v.is_empty() && v != "*");
         Host {
             accepted,
+            own: dom::window().location().origin().unwrap_or_default(),
             parent: parent_window(),
             gait: None,
             analysed: false,
@@ -92,6 +96,7 @@ impl Host {
     /// A message from `origin` is accepted.
     fn accepts(&self, origin: &str) -> bool {
         self.accepted.as_deref().is_none_or(|a| a == origin)
+            || (origin == self.own && origin != "null")
     }
 
     /// An analysis arrived (or was refused): the host hears of it after the frame.

@@ -375,6 +375,7 @@ test('lesson: a broken lesson file names the field; files from elsewhere are ref
   const good = { lesson: 1, title: 'Mine', scenes: [{ title: 'One', set: 'alpha=71&k=15000', text: ['First.'], question: 'Why?', try: 'alpha' }] };
   writeFileSync(join(dir, 'mine.json'), JSON.stringify(good));
   writeFileSync(join(dir, 'broken.json'), JSON.stringify({ ...good, scenes: [good.scenes[0], { ...good.scenes[0], question: 5 }] }));
+  writeFileSync(join(dir, 'key.json'), JSON.stringify({ ...good, scenes: [{ ...good.scenes[0], set: 'alpha=70&mass=3' }] }));
   writeFileSync(join(dir, 'syntax.json'), '{\n "lesson": 1,\n "title": "x"\n "scenes": []\n}\n');
   const srv = await serve(dir);
   const at = async (q) => {
@@ -395,6 +396,9 @@ test('lesson: a broken lesson file names the field; files from elsewhere are ref
   };
   let page = await at('?lesson=broken.json');
   await notice(page, /lesson broken\.json: scenes\[1\]\.question: expected a string/);
+  await page._close();
+  page = await at('?lesson=key.json');
+  await notice(page, /lesson key\.json: scenes\[0\]\.set: unknown parameter "mass" \(allowed: alpha, k, energy/);
   await page._close();
   page = await at('?lesson=syntax.json');
   await notice(page, /lesson syntax\.json: not JSON \(line 4\)/);

@@ -14,9 +14,14 @@
 //!   [`crate::model::studies::scan::line_phases`], each line with its
 //!   continuation hints ([`crate::model::studies::scan::line_hints`] and the
 //!   nearest coarse cell), the results kept per line.
+//! - [`mod@basin`]: [`BasinFill`], a basin of attraction at one parameter set,
+//!   in batches of cells, coarse first, then refined where neighbouring
+//!   cells differ.
 
+pub mod basin;
 pub mod pool;
 pub mod slice;
 
+pub use basin::{BasinFill, BatchRequest, Filled};
 pub use pool::{Assignment, Outcome, Progress, Scheduler, Ticket, WorkerState};
 pub use slice::{Layer, LineJob, LineRequest, Resolution, SliceAxes, SliceScan};

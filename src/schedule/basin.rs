@@ -1,0 +1,506 @@
+//! [`BasinFill`]: a basin of attraction ([`crate::model::studies::basin`])
+//! filled by a pool of workers, coarse to fine, on a [`Scheduler`].
+//!
+//! The grid's cells are visited in levels of halving spacing. Level 0 is
+//! every cell whose indices are multiples of the coarse spacing s0 (a power
+//! of two): the first picture. A level of spacing s ends when all its
+//! batches are back; then every block of s × s cells whose four corners are
+//! known is looked at: where its corners' outcomes differ
+//! ([`alike`]), the cells of spacing s/2 inside it (edge midpoints and
+//! centre) are pushed as the next level's batches; where they agree, the
+//! block is taken to be uniform and is not refined further (its cells
+//! keep the outcome of their nearest computed cell, [`BasinFill::painted`]).
+//! The last level has spacing 1. A running basin (one column) does the
+//! same on intervals of y.
+//!
+//! A small island inside a block whose corners agree is missed: the
+//! price of refining only where neighbours differ.
+
+use super::pool::{Outcome as Reply, Progress, Scheduler};
+use crate::model::studies::basin::{BasinGrid, Outcome};
+
+/// A batch of cells (Δx index, y index), all of one level.
+pub type Cells = Vec<(u16, u16)>;
+
+/// What to post to a worker: the outcomes of `cells` of the current grid;
+/// the reply carries `id` back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BatchRequest {
+    /// The worker's index.
+    pub worker: usize,
+    /// The hand-out's id.
+    pub id: u32,
+    /// The cells.
+    pub cells: Cells,
+}
+
+/// A batch that came back and counts: its cells (now stored) and the
+/// spacing of its level (each cell stands for the s × s cells around it
+/// until finer ones arrive).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Filled {
+    /// The cells, in the order of the request.
+    pub cells: Cells,
+    /// The level's spacing, in cells.
+    pub spacing: usize,
+}
+
+/// Two outcomes that need no cell between them: the same attractor in the
+/// same number of steps, the same kind of failure, or both wandering.
+pub fn alike(a: &Outcome, b: &Outcome) -> bool {
+    match (a, b) {
+        (
+            Outcome::Converged { target, steps },
+            Outcome::Converged {
+                target: t,
+                steps: s,
+            },
+        ) => target == t && steps == s,
+        (Outcome::Failed { failure, .. }, Outcome::Failed { failure: f, .. }) => failure == f,
+        (Outcome::Wandering, Outcome::Wandering) => true,
+        _ => false,
+    }
+}
+
+/// Most cells per batch (a wandering cell costs N steps).
+pub const MAX_BATCH: usize = 96;
+
+/// A basin filled coarse to fine; see the module documentation.
+#[derive(Clone, Debug)]
+pub struct BasinFill {
+    grid: Option<BasinGrid>,
+    /// The first level's spacing.
+    coarse: usize,
+    /// The current level's spacing.
+    spacing: usize,
+    /// Computed outcomes, at `j * cols + i`.
+    outcomes: Vec<Option<Outcome>>,
+    /// Asked for in this fill (computed or in a batch).
+    requested: Vec<bool>,
+    batches: Vec<Cells>,
+    scheduler: Scheduler<u32>,
+}
+
+impl BasinFill {
+    /// A fill for `workers` workers (all loading), not started.
+    pub fn new(workers: usize) -> BasinFill {
+        BasinFill {
+            grid: None,
+            coarse: 1,
+            spacing: 1,
+            outcomes: Vec::new(),
+            requested: Vec::new(),
+            batches: Vec::new(),
+            scheduler: Scheduler::new(workers),
+        }
+    }
+
+    /// The grid of the current fill.
+    pub fn grid(&self) -> Option<&BasinGrid> {
+        self.grid.as_ref()
+    }
+
+    /// Starts filling `grid` with coarse spacing `coarse` (rounded down to
+    /// a power of two, at least 1), dropping the fill in progress (its
+    /// results will be stale). A grid with more than 65 536 values on an
+    /// axis (cells are indexed by u16) leaves nothing to compute.
+    pub fn start(&mut self, grid: BasinGrid, coarse: usize) {
+        if grid.dx.len() > 1 << 16 || grid.y.len() > 1 << 16 {
+            self.stop();
+            return;
+        }
+        let mut s = 1;
+        while s * 2 <= coarse.max(1) {
+            s *= 2;
+        }
+        let (cols, rows) = (grid.dx.len(), grid.y.len());
+        self.grid = Some(grid);
+        self.coarse = s;
+        self.spacing = s;
+        self.outcomes = vec![None; cols * rows];
+        self.requested = vec![false; cols * rows];
+        self.batches.clear();
+        let mut first = Vec::new();
+        for j in (0..rows).step_by(s) {
+            for i in (0..cols).step_by(s) {
+                first.push((i as u16, j as u16));
+            }
+        }
+        self.scheduler.restart([]);
+        self.queue(first);
+    }
+
+    /// Forgets the grid and the work (nothing to compute).
+    pub fn stop(&mut self) {
+        self.grid = None;
+        self.outcomes.clear();
+        self.requested.clear();
+        self.batches.clear();
+        self.scheduler.restart([]);
+    }
+
+    /// Queues `cells` as batches: at least one per worker where there are
+    /// enough, at most [`MAX_BATCH`] cells each.
+    fn queue(&mut self, cells: Cells) {
+        let cols = self.cols();
+        let mut fresh = Vec::with_capacity(cells.len());
+        for c in cells {
+            let n = c.1 as usize * cols + c.0 as usize;
+            if !self.requested[n] {
+                self.requested[n] = true;
+                fresh.push(c);
+            }
+        }
+        if fresh.is_empty() {
+            return;
+        }
+        let workers = self.scheduler.alive().max(1);
+        let size = fresh.len().div_ceil(2 * workers).clamp(8, MAX_BATCH);
+        for chunk in fresh.chunks(size) {
+            let id = self.batches.len() as u32;
+            self.batches.push(chunk.to_vec());
+            self.scheduler.push(id);
+        }
+    }
+
+    fn cols(&self) -> usize {
+        self.grid.map_or(0, |g| g.dx.len())
+    }
+
+    fn rows(&self) -> usize {
+        self.grid.map_or(0, |g| g.y.len())
+    }
+
+    /// Worker `worker` has loaded.
+    pub fn ready(&mut self, worker: usize) {
+        self.scheduler.ready(worker);
+    }
+
+    /// Worker `worker` failed: its batch goes to another worker. False if
+    /// it had failed already.
+    pub fn fail(&mut self, worker: usize) -> bool {
+        self.scheduler.fail(worker)
+    }
+
+    /// Workers that have not failed.
+    pub fn alive(&self) -> usize {
+        self.scheduler.alive()
+    }
+
+    /// The batches to post now, one to each idle worker.
+    pub fn requests(&mut self) -> Vec<BatchRequest> {
+        self.scheduler
+            .assign()
+            .into_iter()
+            .map(|a| BatchRequest {
+                worker: a.worker,
+                id: a.ticket.id,
+                cells: self.batches[a.ticket.job as usize].clone(),
+            })
+            .collect()
+    }
+
+    /// Worker `worker` answered hand-out `id` with `outcomes`, one per
+    /// cell of its batch: the batch, if it counts (stored now; when it
+    /// was the last of its level, the next level is queued).
+    pub fn on_batch(&mut self, worker: usize, id: u32, outcomes: &[Outcome]) -> Option<Filled> {
+        let Reply::Accepted(job) = self.scheduler.finish(worker, id) else {
+            return None;
+        };
+        let cells = self.batches.get(job as usize)?.clone();
+        if cells.len() != outcomes.len() {
+            // Not the batch asked for (never from a real worker): ask again.
+            self.scheduler.push(job);
+            return None;
+        }
+        let cols = self.cols();
+        for (c, o) in cells.iter().zip(outcomes) {
+            self.outcomes[c.1 as usize * cols + c.0 as usize] = Some(*o);
+        }
+        let spacing = self.spacing;
+        if self.scheduler.is_complete() {
+            self.refine();
+        }
+        Some(Filled { cells, spacing })
+    }
+
+    /// The level of spacing `self.spacing` is done: queues the next one
+    /// (blocks whose corners differ), if any.
+    fn refine(&mut self) {
+        while self.spacing > 1 && self.scheduler.is_complete() {
+            let s = self.spacing;
+            let h = s / 2;
+            let (cols, rows) = (self.cols(), self.rows());
+            let at = |i: usize, j: usize| self.outcomes[j * cols + i];
+            let mut next = Vec::new();
+            let one_column = cols == 1;
+            let mut j = 0;
+            while j + s < rows {
+                let mut i = 0;
+                loop {
+                    let corners: Vec<Option<Outcome>> = if one_column {
+                        vec![at(0, j), at(0, j + s)]
+                    } else {
+                        if i + s >= cols {
+                            break;
+                        }
+                        vec![at(i, j), at(i + s, j), at(i, j + s), at(i + s, j + s)]
+                    };
+                    let known: Option<Vec<Outcome>> = corners.into_iter().collect();
+                    if let Some(k) = known {
+                        if !k.iter().all(|o| alike(o, &k[0])) {
+                            if one_column {
+                                next.push((0, (j + h) as u16));
+                            } else {
+                                for (di, dj) in [(h, 0), (0, h), (h, h), (s, h), (h, s)] {
+                                    next.push(((i + di) as u16, (j + dj) as u16));
+                                }
+                            }
+                        }
+                    }
+                    if one_column {
+                        break;
+                    }
+                    i += s;
+                }
+                j += s;
+            }
+            self.spacing = h;
+            self.queue(next);
+        }
+    }
+
+    /// The spacing of the level being computed (1: the finest).
+    pub fn spacing(&self) -> usize {
+        self.spacing
+    }
+
+    /// Every level is done.
+    pub fn is_complete(&self) -> bool {
+        self.grid.is_some() && self.spacing == 1 && self.scheduler.is_complete()
+    }
+
+    /// The first level (the coarse picture) is done.
+    pub fn has_first_picture(&self) -> bool {
+        self.grid.is_some() && (self.spacing < self.coarse || self.is_complete())
+    }
+
+    /// The computed outcome of cell (i, j).
+    pub fn outcome(&self, i: usize, j: usize) -> Option<Outcome> {
+        let cols = self.cols();
+        (i < cols && j < self.rows())
+            .then(|| self.outcomes[j * cols + i])
+            .flatten()
+    }
+
+    /// Cells computed so far.
+    pub fn computed(&self) -> usize {
+        self.outcomes.iter().filter(|o| o.is_some()).count()
+    }
+
+    /// The current fill's progress, in batches.
+    pub fn progress(&self) -> Progress {
+        self.scheduler.progress()
+    }
+
+    /// Every cell's outcome as drawn: its own if computed (`true`), else
+    /// that of the nearest computed cell of the coarsest level around it
+    /// (`false`); None where nothing near is known yet. Row-major, rows of
+    /// constant y.
+    pub fn painted(&self) -> Vec<Option<(Outcome, bool)>> {
+        let (cols, rows) = (self.cols(), self.rows());
+        let mut out = vec![None; cols * rows];
+        // Coarse to fine, each computed cell covering the cells nearer to
+        // it than half its level's spacing.
+        let s = self.coarse;
+        let spacing_of = |i: usize, j: usize| {
+            let mut t = s;
+            while t > 1 && !(i % t == 0 && j % t == 0) {
+                t /= 2;
+            }
+            t
+        };
+        let mut order: Vec<(usize, usize, usize)> = Vec::new();
+        for j in 0..rows {
+            for i in 0..cols {
+                if self.outcomes[j * cols + i].is_some() {
+                    order.push((spacing_of(if cols == 1 { 0 } else { i }, j), i, j));
+                }
+            }
+        }
+        order.sort_by(|a, b| b.0.cmp(&a.0));
+        for (t, i, j) in order {
+            let o = self.outcomes[j * cols + i].unwrap_or(Outcome::Wandering);
+            for (jj, ii) in square(i, j, t, cols, rows) {
+                out[jj * cols + ii] = Some((o, ii == i && jj == j));
+            }
+        }
+        out
+    }
+}
+
+/// The cells (y index, Δx index) that cell (i, j) of a level of spacing
+/// `s` stands for: those within half a spacing (the upper half open), in
+/// a grid of `cols` × `rows`; one column stays one column.
+pub fn square(
+    i: usize,
+    j: usize,
+    s: usize,
+    cols: usize,
+    rows: usize,
+) -> impl Iterator<Item = (usize, usize)> {
+    let h = s / 2;
+    let span = |c: usize, n: usize| c.saturating_sub(h)..(c + s - h).min(n);
+    let is = if cols == 1 { 0..1 } else { span(i, cols) };
+    let js = span(j, rows);
+    js.flat_map(move |jj| is.clone().map(move |ii| (jj, ii)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::maps::failure::FailureKind;
+    use crate::model::maps::gait::Gait;
+    use crate::model::studies::scan::Axis;
+
+    fn grid(cols: usize, rows: usize) -> BasinGrid {
+        let axis = |n: usize| Axis {
+            from: 0.0,
+            to: (n - 1) as f64,
+            step: 1.0,
+        };
+        BasinGrid::new(Gait::Walking, axis(cols), axis(rows)).unwrap()
+    }
+
+    /// A made-up basin: converged inside a disc, failed outside.
+    fn truth(i: u16, j: u16) -> Outcome {
+        let (x, y) = (i as f64 - 20.0, j as f64 - 12.0);
+        if x.hypot(y) < 7.0 {
+            Outcome::Converged {
+                target: 0,
+                steps: 2,
+            }
+        } else {
+            Outcome::Failed {
+                failure: FailureKind::TookOff,
+                step: 0,
+            }
+        }
+    }
+
+    /// Runs a fill with `workers` workers answering from `truth`, worker
+    /// `round % workers` replying each round; the batches' spacings.
+    fn run(fill: &mut BasinFill, workers: usize) -> Vec<usize> {
+        for w in 0..workers {
+            fill.ready(w);
+        }
+        let mut held: Vec<Option<BatchRequest>> = vec![None; workers];
+        let mut spacings = Vec::new();
+        for round in 0..100_000 {
+            for r in fill.requests() {
+                assert!(held[r.worker].is_none(), "two batches for one worker");
+                let w = r.worker;
+                held[w] = Some(r);
+            }
+            let w = round % workers;
+            if let Some(r) = held[w].take() {
+                let out: Vec<Outcome> = r.cells.iter().map(|c| truth(c.0, c.1)).collect();
+                let f = fill.on_batch(w, r.id, &out).expect("accepted");
+                spacings.push(f.spacing);
+            }
+            if fill.is_complete() && held.iter().all(Option::is_none) {
+                return spacings;
+            }
+        }
+        panic!("the fill never completed");
+    }
+
+    #[test]
+    fn it_fills_coarse_to_fine_and_refines_only_where_neighbours_differ() {
+        let (cols, rows) = (41, 25);
+        let mut fill = BasinFill::new(2);
+        fill.start(grid(cols, rows), 8);
+        // The first picture: every 8th cell, 6 × 4 of them, in 3 batches
+        // of 8 (at least 8 a batch, at least one per worker).
+        assert_eq!(fill.progress().total, 3);
+        let spacings = run(&mut fill, 2);
+        assert_eq!(spacings[0], 8);
+        assert!(spacings.windows(2).all(|w| w[1] <= w[0]), "{spacings:?}");
+        assert_eq!(*spacings.last().unwrap(), 1);
+        // Far fewer cells than the grid, yet every cell drawn is right
+        // (the disc is larger than a coarse block).
+        let computed = fill.computed();
+        assert!(computed < cols * rows / 2, "{computed} of {}", cols * rows);
+        let painted = fill.painted();
+        for j in 0..rows {
+            for i in 0..cols {
+                let (o, own) = painted[j * cols + i].expect("every cell is drawn");
+                assert!(alike(&o, &truth(i as u16, j as u16)), "cell ({i}, {j})");
+                assert_eq!(own, fill.outcome(i, j).is_some());
+            }
+        }
+        // Every cell next to a different one was computed (the boundary).
+        for j in 0..rows {
+            for i in 0..cols - 1 {
+                if !alike(&truth(i as u16, j as u16), &truth(i as u16 + 1, j as u16)) {
+                    assert!(fill.outcome(i, j).is_some() && fill.outcome(i + 1, j).is_some());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_restart_drops_the_old_fill_and_its_late_replies() {
+        let mut fill = BasinFill::new(1);
+        fill.ready(0);
+        fill.start(grid(17, 17), 4);
+        let old = fill.requests();
+        assert_eq!(old.len(), 1);
+        fill.start(grid(9, 9), 4);
+        assert!(fill.requests().is_empty(), "the worker is still busy");
+        let out: Vec<Outcome> = old[0].cells.iter().map(|_| Outcome::Wandering).collect();
+        assert!(fill.on_batch(0, old[0].id, &out).is_none(), "stale");
+        assert_eq!(fill.computed(), 0);
+        let new = fill.requests();
+        // 3 × 3 coarse cells of the new grid, in batches of at least 8.
+        assert_eq!(new[0].cells.len(), 8);
+        assert_eq!(fill.progress().total, 2);
+        // A reply of the wrong length is asked again, not stored.
+        assert!(fill.on_batch(0, new[0].id, &[]).is_none());
+        let last = fill.requests().pop().unwrap();
+        assert_eq!(last.cells, [(8, 8)]);
+        assert!(fill.on_batch(0, last.id, &[Outcome::Wandering]).is_some());
+        assert_eq!(fill.requests()[0].cells, new[0].cells, "asked again");
+    }
+
+    #[test]
+    fn a_running_basin_refines_along_y() {
+        let axis = Axis {
+            from: 0.0,
+            to: 64.0,
+            step: 1.0,
+        };
+        let g = BasinGrid::new(Gait::Running, Axis::single(0.0), axis).unwrap();
+        let mut fill = BasinFill::new(1);
+        fill.start(g, 16);
+        fill.ready(0);
+        let mut n = 0;
+        while !fill.is_complete() {
+            let r = fill.requests().pop().expect("work");
+            assert!(r.cells.iter().all(|c| c.0 == 0));
+            let out: Vec<Outcome> = r
+                .cells
+                .iter()
+                .map(|c| if c.1 < 37 { Outcome::Wandering } else { truth(0, 0) })
+                .collect();
+            fill.on_batch(0, r.id, &out).unwrap();
+            n += 1;
+            assert!(n < 100);
+        }
+        // 5 coarse cells, then one cell per level between 32 and 48.
+        assert!(fill.computed() <= 5 + 4, "{}", fill.computed());
+        assert!(fill.outcome(0, 36).is_some() && fill.outcome(0, 37).is_some());
+        let painted = fill.painted();
+        assert!(painted.iter().all(Option::is_some));
+    }
+}

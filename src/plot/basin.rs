@@ -237,16 +237,41 @@ fn pixel(v: (f64, f64)) -> (i32, i32) {
     (v.0.round() as i32, v.1.round() as i32)
 }
 
-/// The eigen-directions of `fp` as paths in pixels around it (`scale`:
-/// pixels per metre along Δx and y): a real pair as segments along each
-/// eigenvector, |λ| · [`SEGMENT_PX`] to each side (at most
-/// [`SEGMENT_MAX_PX`]); a complex pair λ = r e^{iθ}
-/// with eigenvector a + ib as the path of one step of the linearised map
-/// from a disturbance cos φ0 · a − sin φ0 · b on the ellipse it turns on
-/// (dotted): r^t (cos(φ0 + tθ) · a − sin(φ0 + tθ) · b) for t from 0 to 1,
-/// with an arrowhead. Red where
-/// |λ| > 1.
-fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
+/// What a stroke of the eigen-directions is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StrokeKind {
+    /// A segment along a real eigenvector.
+    Segment,
+    /// A dash of the dotted ellipse a complex pair turns on.
+    Ring,
+    /// The arc one step turns through (complex pair).
+    Arc,
+    /// The arrowhead at the arc's end.
+    Head,
+}
+
+/// One stroke of a fixed point's eigen-directions, in pixels relative to
+/// the fixed point (y downwards, as on a screen).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stroke {
+    /// What it is.
+    pub kind: StrokeKind,
+    /// Its points.
+    pub points: Vec<(f64, f64)>,
+    /// Along a direction where |λ| > 1 (drawn red).
+    pub unstable: bool,
+}
+
+/// The eigen-directions of `fp` as strokes around it (`scale`: pixels
+/// per metre along Δx and y, negative y for a screen), for `px` pixels
+/// per unit of the figure (1 in the CLI's SVG; the device pixel ratio in
+/// the page): a real pair as segments along each eigenvector,
+/// |λ| · [`SEGMENT_PX`] to each side (at most [`SEGMENT_MAX_PX`]); a
+/// complex pair λ = r e^{iθ} with eigenvector a + ib as the path of one
+/// step of the linearised map from a disturbance cos φ0 · a − sin φ0 · b
+/// on the ellipse it turns on (dotted): r^t (cos(φ0 + tθ) · a − sin(φ0 +
+/// tθ) · b) for t from 0 to 1, with an arrowhead.
+pub fn eigen_strokes(fp: &FixedPoint, scale: (f64, f64), px: f64) -> Vec<Stroke> {
     let on_screen =
         |v: &[Complex], part: fn(&Complex) -> f64| (part(&v[0]) * scale.0, part(&v[1]) * scale.1);
     let mut out = Vec::new();
@@ -276,7 +301,7 @@ fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
         if reach <= 0.0 || !reach.is_finite() {
             return out;
         }
-        let c = ARC_PX / reach;
+        let c = ARC_PX * px / reach;
         let point = |phi0: f64, t: f64| {
             let (x, y) = ellipse(phi0 + t * theta);
             (c * r.powf(t) * x, c * r.powf(t) * y)
@@ -292,32 +317,36 @@ fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
                 score(*p).total_cmp(&score(*q))
             })
             .unwrap_or(0.0);
-        let ring: Vec<(i32, i32)> = angles(36).map(|phi| pixel(point(phi, 0.0))).collect();
+        let ring: Vec<(f64, f64)> = angles(36).map(|phi| point(phi, 0.0)).collect();
         for pair in ring.chunks(2) {
-            out.push(PathElement::new(
-                pair.to_vec(),
-                BLACK.mix(0.45).stroke_width(1),
-            ));
+            out.push(Stroke {
+                kind: StrokeKind::Ring,
+                points: pair.to_vec(),
+                unstable: false,
+            });
         }
-        let arc: Vec<(i32, i32)> = (0..=24)
-            .map(|k| pixel(point(phi0, k as f64 / 24.0)))
-            .collect();
+        let arc: Vec<(f64, f64)> = (0..=24).map(|k| point(phi0, k as f64 / 24.0)).collect();
         let (end, before) = (point(phi0, 1.0), point(phi0, 0.9));
         let (dx, dy) = (end.0 - before.0, end.1 - before.1);
         let len = dx.hypot(dy).max(1e-9);
         let (ux, uy) = (dx / len, dy / len);
         let head = |side: f64| {
-            pixel((
-                end.0 - 8.0 * ux + side * 4.5 * uy,
-                end.1 - 8.0 * uy - side * 4.5 * ux,
-            ))
+            (
+                end.0 - 8.0 * px * ux + side * 4.5 * px * uy,
+                end.1 - 8.0 * px * uy - side * 4.5 * px * ux,
+            )
         };
-        let color = if r > 1.0 { UNSTABLE } else { BLACK };
-        out.push(PathElement::new(arc, color.stroke_width(2)));
-        out.push(PathElement::new(
-            vec![head(1.0), pixel(end), head(-1.0)],
-            color.stroke_width(2),
-        ));
+        let unstable = r > 1.0;
+        out.push(Stroke {
+            kind: StrokeKind::Arc,
+            points: arc,
+            unstable,
+        });
+        out.push(Stroke {
+            kind: StrokeKind::Head,
+            points: vec![head(1.0), end, head(-1.0)],
+            unstable,
+        });
     } else {
         for (l, v) in fp.eigenvalues.iter().zip(&fp.eigenvectors) {
             let d = on_screen(v, |c| c.re);
@@ -325,18 +354,31 @@ fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
             if v.len() < 2 || norm <= 0.0 || !norm.is_finite() {
                 continue;
             }
-            let half = (SEGMENT_PX * l.abs()).min(SEGMENT_MAX_PX) / norm;
-            let color = if l.abs() > 1.0 { UNSTABLE } else { BLACK };
-            out.push(PathElement::new(
-                vec![
-                    pixel((-half * d.0, -half * d.1)),
-                    pixel((half * d.0, half * d.1)),
-                ],
-                color.stroke_width(2),
-            ));
+            let half = (SEGMENT_PX * l.abs()).min(SEGMENT_MAX_PX) * px / norm;
+            out.push(Stroke {
+                kind: StrokeKind::Segment,
+                points: vec![(-half * d.0, -half * d.1), (half * d.0, half * d.1)],
+                unstable: l.abs() > 1.0,
+            });
         }
     }
     out
+}
+
+/// The eigen-directions of `fp` as plotters paths ([`eigen_strokes`]).
+fn eigen_directions(fp: &FixedPoint, scale: (f64, f64)) -> Vec<Path> {
+    eigen_strokes(fp, scale, 1.0)
+        .into_iter()
+        .map(|s| {
+            let points: Vec<(i32, i32)> = s.points.into_iter().map(pixel).collect();
+            let style = match (s.kind, s.unstable) {
+                (StrokeKind::Ring, _) => BLACK.mix(0.45).stroke_width(1),
+                (_, true) => UNSTABLE.stroke_width(2),
+                (_, false) => BLACK.stroke_width(2),
+            };
+            PathElement::new(points, style)
+        })
+        .collect()
 }
 
 /// The legend: the outcomes present, then the marks.

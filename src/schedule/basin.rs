@@ -224,6 +224,19 @@ impl BasinFill {
         Some(Filled { cells, spacing })
     }
 
+    /// Worker `worker` could not compute hand-out `id` (it refused the
+    /// parameters): the worker is free again. True if the hand-out was of
+    /// the current fill, which then stops (nothing is asked again).
+    pub fn on_refused(&mut self, worker: usize, id: u32) -> bool {
+        match self.scheduler.finish(worker, id) {
+            Reply::Accepted(_) => {
+                self.stop();
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// The level of spacing `self.spacing` is done: queues the next one
     /// (blocks whose corners differ), if any.
     fn refine(&mut self) {
@@ -315,7 +328,7 @@ impl BasinFill {
         let s = self.coarse;
         let spacing_of = |i: usize, j: usize| {
             let mut t = s;
-            while t > 1 && !(i % t == 0 && j % t == 0) {
+            while t > 1 && !(i.is_multiple_of(t) && j.is_multiple_of(t)) {
                 t /= 2;
             }
             t
@@ -328,7 +341,7 @@ impl BasinFill {
                 }
             }
         }
-        order.sort_by(|a, b| b.0.cmp(&a.0));
+        order.sort_by_key(|o| std::cmp::Reverse(o.0));
         for (t, i, j) in order {
             let o = self.outcomes[j * cols + i].unwrap_or(Outcome::Wandering);
             for (jj, ii) in square(i, j, t, cols, rows) {
@@ -491,7 +504,13 @@ mod tests {
             let out: Vec<Outcome> = r
                 .cells
                 .iter()
-                .map(|c| if c.1 < 37 { Outcome::Wandering } else { truth(0, 0) })
+                .map(|c| {
+                    if c.1 < 37 {
+                        Outcome::Wandering
+                    } else {
+                        truth(0, 0)
+                    }
+                })
                 .collect();
             fill.on_batch(0, r.id, &out).unwrap();
             n += 1;

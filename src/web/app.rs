@@ -8,10 +8,12 @@ use super::protocol::{AnalyseResult, Request, Response};
 use super::run::{status_text, Origin, Run};
 use super::text;
 use crate::model::maps::fixed_points::FixedPoint;
+use crate::model::maps::monitor::GaitStatus;
 use crate::model::plant::events::EventKind;
+use crate::model::plant::events::Phase;
 use crate::model::plant::hybrid::{EventRecord, SolverConfig};
 use crate::model::plant::params::Params;
-use crate::model::plant::simulation::Sample;
+use crate::model::plant::simulation::{Sample, Simulation};
 use std::collections::VecDeque;
 
 /// What became of a worker reply.
@@ -73,6 +75,14 @@ pub struct App {
     pub notices_dropped: usize,
     /// Bumped whenever `notices` changes (the page redraws the bar then).
     pub notices_rev: u64,
+    /// The live run's apex states on the return map's section, in order:
+    /// the start, every completed step's apex ([Δx, y]; running [0, y]),
+    /// and after a push the pushed apex (at most
+    /// [`config::SECTION_TRAIL`]).
+    pub section: VecDeque<[f64; 2]>,
+    /// The ghost: a second simulation on the stable fixed point's orbit,
+    /// from the same start time as the run (when `choices.ghost`).
+    pub ghost: Option<Simulation>,
 }
 
 impl App {
@@ -94,6 +104,8 @@ impl App {
             notices: Vec::new(),
             notices_dropped: 0,
             notices_rev: 0,
+            section: VecDeque::new(),
+            ghost: None,
         }
     }
 
@@ -191,7 +203,8 @@ impl App {
             || preset.is_some()
             || now.gait != before.gait
             || now.start != before.start
-            || now.apex_y != before.apex_y;
+            || now.apex_y != before.apex_y
+            || (now.ghost && !before.ghost);
         if params {
             self.params = Params::new(now.spec()).ok();
             self.analysis = None;
@@ -200,6 +213,9 @@ impl App {
         }
         if restarted {
             self.restart();
+        }
+        if !now.ghost {
+            self.ghost = None;
         }
         if let Some(p) = preset {
             self.announce = Some(format!("preset {}", p.name));
@@ -264,20 +280,80 @@ impl App {
             ),
             (StartMode::Apex, _) => ((0.0, c.apex_y), Origin::Apex(None)),
         };
-        match Run::start(&p, &self.cfg, c.gait, dx, y, origin) {
+        self.begin(&p, dx, y, origin, !pending);
+    }
+
+    /// Starts the run at the apex (Δx, y) of the shown gait, playing
+    /// (a click on the return map's section): the fixed point, if any,
+    /// stays what the ghost follows.
+    pub fn start_from_apex(&mut self, dx: f64, y: f64) {
+        self.history.clear();
+        self.trail.clear();
+        self.push_pending = None;
+        self.dirty = true;
+        let Some(p) = self.params else {
+            return;
+        };
+        if self.begin(&p, dx, y, Origin::Apex(None), true) {
+            self.choices.apply(Choice::Play(true));
+        }
+    }
+
+    /// The run from (Δx, y) with its section trail and ghost; false (and
+    /// a notice when `tell`) if it cannot start there.
+    fn begin(&mut self, p: &Params, dx: f64, y: f64, origin: Origin, tell: bool) -> bool {
+        let c = self.choices;
+        self.section.clear();
+        self.ghost = None;
+        match Run::start(p, &self.cfg, c.gait, dx, y, origin) {
             Ok(run) => {
                 let s = run.sim.sample();
                 self.trail.push_back((s.state.pos.x, s.state.pos.y));
                 self.history.push_back(s);
+                self.section.push_back(match c.gait {
+                    crate::model::maps::gait::Gait::Walking => [dx, y],
+                    crate::model::maps::gait::Gait::Running => [0.0, y],
+                });
                 self.run = Some(run);
+                if c.ghost {
+                    self.ghost = self.stable_fixed_point().and_then(|fp| {
+                        Run::start(
+                            p,
+                            &self.cfg,
+                            c.gait,
+                            fp.dx.unwrap_or(0.0),
+                            fp.y,
+                            Origin::FixedPoint,
+                        )
+                        .ok()
+                        .map(|r| r.sim)
+                    });
+                }
+                true
             }
             Err(e) => {
                 self.run = None;
                 // A placeholder that cannot start says nothing: the real
                 // start follows with the worker's answer.
-                if !pending {
+                if tell {
                     self.notice(format!("cannot start: {}", text::apex_error(&e)));
                 }
+                false
+            }
+        }
+    }
+
+    /// Brings the ghost to the run's time (it stops where its own
+    /// simulation would fail, which at a fixed point it does not).
+    fn sync_ghost(&mut self) {
+        let (Some(run), Some(g)) = (self.run.as_ref(), self.ghost.as_mut()) else {
+            return;
+        };
+        let dt = run.sim.time() - g.time();
+        if dt > 0.0 && !g.ended() {
+            let mut none = Vec::new();
+            if g.advance(dt, f64::INFINITY, &mut none).is_err() {
+                self.ghost = None;
             }
         }
     }
@@ -311,6 +387,7 @@ impl App {
             self.notice(format!("simulation stopped: {e}"));
         }
         self.absorb(samples, &events);
+        self.sync_ghost();
     }
 
     /// Pauses and advances to the next event (or `until_apex`: to the next
@@ -348,6 +425,7 @@ impl App {
             };
             let is_apex = e.kind == EventKind::Apex;
             self.absorb(samples, &[e]);
+            self.sync_ghost();
             if !until_apex || is_apex {
                 return;
             }
@@ -371,6 +449,9 @@ impl App {
             while self.trail.len() > config::TRAIL_POINTS {
                 self.trail.pop_front();
             }
+            while self.section.len() > config::SECTION_TRAIL {
+                self.section.pop_front();
+            }
         }
         for e in events {
             self.on_event(e);
@@ -390,6 +471,14 @@ impl App {
             if std::mem::discriminant(&status) != before {
                 self.announce = Some(status_text(&status));
             }
+            if matches!(
+                status,
+                GaitStatus::Walking { .. } | GaitStatus::Running { .. }
+            ) {
+                if let Some(at) = section_point(e) {
+                    self.section.push_back(at);
+                }
+            }
         }
         self.dirty = true;
         if !Run::can_push_at(e) {
@@ -400,9 +489,23 @@ impl App {
         };
         match run.push(&p, &self.cfg, e, dy) {
             Ok(()) => {
+                if let Some(at) = section_point(e) {
+                    self.section.push_back([at[0], at[1] + dy]);
+                }
                 self.announce = Some(format!("pushed: apex {} mm", text::signed(dy * 1000.0, 1)));
             }
             Err(err) => self.notice(format!("push not applied: {}", text::apex_error(&err))),
         }
+    }
+}
+
+/// The point of the return map's section of an apex event `e`: walking
+/// [Δx, y] with Δx = x_COM − x_foot of the stance leg (appendix b), running
+/// [0, y] (appendix d); None for an apex in double support.
+pub fn section_point(e: &EventRecord) -> Option<[f64; 2]> {
+    match e.contacts.phase() {
+        Phase::Single(l) => Some([e.state.pos.x - e.contacts.foot(l)?, e.state.pos.y]),
+        Phase::Flight => Some([0.0, e.state.pos.y]),
+        Phase::Double => None,
     }
 }

@@ -58,6 +58,16 @@ impl Panels {
         PANELS.iter().zip(self.0).any(|(p, on)| on && *p == name)
     }
 
+    /// Whether `name` is shown by the choices `c` (`panels=`, else the
+    /// layout's own: every panel, or in the embed view the stage,
+    /// controls, readouts and plots).
+    pub fn shows(c: &Choices, name: &str) -> bool {
+        match c.panels {
+            Some(p) => p.contains(name),
+            None => !c.embed || ["controls", "readouts", "stage", "plots"].contains(&name),
+        }
+    }
+
     /// None at all.
     pub fn is_empty(&self) -> bool {
         !self.0.contains(&true)
@@ -93,6 +103,14 @@ pub struct Choices {
     pub embed: bool,
     /// Panels to show (`None`: the layout's own, all or the embed's).
     pub panels: Option<Panels>,
+    /// A faint second walker on the fixed point's own orbit.
+    pub ghost: bool,
+    /// N, the most steps per cell of the return map's basin.
+    pub basin_steps: u32,
+    /// The return map's view of the apex section, [Δx from, Δx to, y
+    /// from, y to] (m; running uses y only); `None`: the whole region
+    /// where apex states exist.
+    pub section: Option<[f64; 4]>,
 }
 
 impl Default for Choices {
@@ -111,6 +129,9 @@ impl Default for Choices {
             projector: false,
             embed: false,
             panels: None,
+            ghost: false,
+            basin_steps: 30,
+            section: None,
         };
         c.apply(Choice::Preset(presets::A));
         c
@@ -160,6 +181,12 @@ pub enum Choice {
     Embed(bool),
     /// The panels to show.
     Panels(Panels),
+    /// The ghost walker on or off (on: the run starts again with it).
+    Ghost(bool),
+    /// N of the return map's basin.
+    BasinSteps(u32),
+    /// The return map's view (`None`: the whole section).
+    Section(Option<[f64; 4]>),
 }
 
 impl Choice {
@@ -218,6 +245,9 @@ impl Choices {
                 }
             }
             Choice::Panels(p) => self.panels = Some(p),
+            Choice::Ghost(on) => self.ghost = on,
+            Choice::BasinSteps(n) => self.basin_steps = n,
+            Choice::Section(v) => self.section = v,
         }
     }
 

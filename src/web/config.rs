@@ -183,7 +183,35 @@ pub const QUANTITIES: [Quantity; 4] = [ALPHA, STIFFNESS, ENERGY, APEX_Y];
 pub const SPEEDS: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
 
 /// The page's panels, as named in `panels=` and `data-panel`.
-pub const PANELS: [&str; 6] = ["controls", "readouts", "stage", "plots", "pattern", "map"];
+pub const PANELS: [&str; 7] = [
+    "controls",
+    "readouts",
+    "stage",
+    "plots",
+    "pattern",
+    "map",
+    "returnmap",
+];
+
+/// The return map's N on offer (the basin's most steps per cell).
+pub const BASIN_STEPS: [u32; 6] = [5, 10, 20, 30, 50, 100];
+
+/// The largest N a link may ask of the return map's basin (the CLI
+/// allows more; the page keeps a basin within seconds).
+pub const MAX_BASIN_STEPS: u32 = 500;
+
+/// The return map's basin grid: `BASIN_BLOCKS` blocks of
+/// `BASIN_COARSE` cells along Δx and y (walking; running: y only,
+/// `BASIN_RUNNING_BLOCKS`), computed first at the blocks' corners.
+pub const BASIN_COARSE: usize = 16;
+/// Blocks along (Δx, y) of a walking basin: 193 × 129 cells.
+pub const BASIN_BLOCKS: (usize, usize) = (12, 8);
+/// Blocks along y of a running basin: 257 cells.
+pub const BASIN_RUNNING_BLOCKS: usize = 16;
+/// Points of the running map's graph in the cobweb.
+pub const COBWEB_POINTS: u32 = 240;
+/// Apexes the return map's trail keeps.
+pub const SECTION_TRAIL: usize = 400;
 
 /// Seconds of simulated time the live plots show.
 pub const PLOT_WINDOW: f64 = 3.0;

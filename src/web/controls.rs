@@ -80,6 +80,7 @@ pub fn sync(c: &Choices) {
             .toggle_with_force("projector", c.projector);
     }
     dom::set_attr("theme", "aria-pressed", bool_text(c.projector));
+    super::returnmap::input::sync(c);
 }
 
 fn bool_text(on: bool) -> &'static str {
@@ -296,6 +297,7 @@ pub fn wire(page: &Shared) {
     });
     button(page, "help-toggle", |_| toggle_help());
     map::input::wire(page);
+    super::returnmap::input::wire(page);
     wire_keys(page);
 }
 

@@ -24,6 +24,7 @@ pub mod perf;
 pub mod plots;
 pub mod protocol;
 pub mod readouts;
+pub mod returnmap;
 pub mod run;
 pub mod stage;
 pub mod text;
@@ -40,6 +41,7 @@ use map::{MapPanel, MapPoint};
 use perf::Perf;
 use plots::{LivePlots, PatternPlot};
 use protocol::Response;
+use returnmap::ReturnMap;
 use stage::Stage;
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -60,6 +62,8 @@ pub struct Page {
     pub pattern: PatternPlot,
     /// Parameter map.
     pub map: MapPanel,
+    /// The return map: apex section or cobweb, basin of attraction.
+    pub returnmap: ReturnMap,
     map_drawn_at: Option<MapPoint>,
     /// Frame timing.
     pub perf: Perf,
@@ -131,8 +135,15 @@ impl Page {
 
     /// A reply (or the failure) of map worker `i`.
     pub fn on_map_reply(&mut self, i: usize, r: Response) {
+        let steps = self.app.choices.basin_steps;
         match r {
-            Response::Ready => self.map.on_ready(i),
+            Response::Ready => {
+                self.map.on_ready(i);
+                self.returnmap.on_ready(i, &self.map, steps);
+            }
+            Response::Basin { id, result } => {
+                self.returnmap.on_basin(i, id, result, now(), &self.map);
+            }
             Response::ScanLine {
                 id, line, cells, ..
             } => {
@@ -140,6 +151,7 @@ impl Page {
                 self.map.on_line(i, id, line, cells, now())
             }
             Response::WorkerFailed { reason } => {
+                self.returnmap.on_failed(i, &self.map, steps);
                 if let Some(msg) = self.map.on_failed(i, &reason) {
                     if dom::window().location().protocol().as_deref() == Ok("file:") {
                         // Browsers refuse workers there: one sentence for both.
@@ -151,6 +163,18 @@ impl Page {
                 }
             }
             Response::Analysis { .. } => {}
+        }
+    }
+
+    fn update_returnmap(&mut self, t: f64) {
+        let shown = choices::Panels::shows(&self.app.choices, "returnmap");
+        self.returnmap.update(&self.app, shown, t, &mut self.map);
+        if shown {
+            let pal = self.palette();
+            if let Some(ms) = self.returnmap.draw(&self.app, &pal, now) {
+                self.perf.returnmap(ms);
+            }
+            self.perf.basin = self.returnmap.times;
         }
     }
 
@@ -199,6 +223,7 @@ impl Page {
         }
         controls::sync_playing(&self.app);
         self.update_map(t);
+        self.update_returnmap(t);
         self.show_notices();
         self.perf.record(t, now() - t);
     }
@@ -308,6 +333,7 @@ pub fn start() {
             stage: Stage::attach(),
             plots: LivePlots::attach(),
             pattern: PatternPlot::attach(),
+            returnmap: ReturnMap::attach(map.workers()),
             map,
             map_drawn_at: None,
             perf: Perf::default(),

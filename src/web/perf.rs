@@ -3,6 +3,7 @@
 
 use super::dom;
 use super::map::MapTimes;
+use super::returnmap::BasinTimes;
 use std::collections::VecDeque;
 use wasm_bindgen::JsValue;
 
@@ -22,6 +23,10 @@ pub struct Perf {
     plots: VecDeque<f64>,
     /// Time of the map to its coarse picture and to full resolution.
     pub map: MapTimes,
+    /// Time of the return map's basin to its first picture and to full resolution.
+    pub basin: BasinTimes,
+    /// Redraws of the return map's canvas (ms).
+    returnmap: VecDeque<f64>,
 }
 
 fn median(v: &VecDeque<f64>) -> f64 {
@@ -36,6 +41,15 @@ fn median(v: &VecDeque<f64>) -> f64 {
 impl Perf {
     /// Records a frame that started at `start` (ms) and took `work` ms.
     pub fn record(&mut self, start: f64, work: f64) {
+        // A test hook: `window.bslipPerfReset = true` starts the statistics
+        // afresh at this frame (e.g. when a basin starts filling).
+        let w = dom::window();
+        let key = JsValue::from_str("bslipPerfReset");
+        if js_sys::Reflect::get(&w, &key).is_ok_and(|v| v.is_truthy()) {
+            let _ = js_sys::Reflect::set(&w, &key, &JsValue::FALSE);
+            self.reset();
+            self.returnmap.clear();
+        }
         if let Some(prev) = self.last_start {
             self.intervals.push_back(start - prev);
         }
@@ -67,6 +81,14 @@ impl Perf {
         }
     }
 
+    /// Records a redraw of the return map's canvas that took `ms`.
+    pub fn returnmap(&mut self, ms: f64) {
+        self.returnmap.push_back(ms);
+        while self.returnmap.len() > KEEP {
+            self.returnmap.pop_front();
+        }
+    }
+
     /// Forgets the statistics (e.g. when a test starts measuring).
     pub fn reset(&mut self) {
         self.work.clear();
@@ -89,6 +111,21 @@ impl Perf {
         set("workerMs", self.worker_ms.unwrap_or(f64::NAN));
         set("mapCoarseMs", self.map.coarse_ms.unwrap_or(f64::NAN));
         set("mapFullMs", self.map.full_ms.unwrap_or(f64::NAN));
+        set("basinFirstMs", self.basin.first_ms.unwrap_or(f64::NAN));
+        set("basinFullMs", self.basin.full_ms.unwrap_or(f64::NAN));
+        set("returnmapDrawMedianMs", median(&self.returnmap));
+        set(
+            "returnmapDrawMaxMs",
+            self.returnmap.iter().copied().fold(f64::NAN, f64::max),
+        );
+        set(
+            "workMaxMs",
+            self.work.iter().copied().fold(f64::NAN, f64::max),
+        );
+        set(
+            "intervalMaxMs",
+            self.intervals.iter().copied().fold(f64::NAN, f64::max),
+        );
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

@@ -87,6 +87,7 @@ pub fn update(app: &mut App) {
             dom::set_attr("fp", "data-stable", "pending");
             dom::set_text("eigen", "–");
             dom::set_text("stability", "–");
+            dom::set_text("stability-words", "–");
         }
         (None, None) => {
             dom::set_text("fp", "invalid parameters");
@@ -128,6 +129,11 @@ pub fn update(app: &mut App) {
                         ),
                     );
                     dom::set_text("stability", if fp.stable { "stable" } else { "unstable" });
+                    // The same eigenvalues in words, as the CLI prints them.
+                    dom::set_text(
+                        "stability-words",
+                        &crate::model::studies::stability::describe(fp).sentence,
+                    );
                     let cls = if fp.stable { "stable" } else { "unstable" };
                     if let Some(e) = dom::document().get_element_by_id("stability") {
                         e.set_class_name(cls);
@@ -169,6 +175,7 @@ pub fn update(app: &mut App) {
                     dom::set_attr("fp", "data-stable", "none");
                     dom::set_text("eigen", "–");
                     dom::set_text("stability", "no periodic gait");
+                    dom::set_text("stability-words", "–");
                     if let Some(e) = dom::document().get_element_by_id("stability") {
                         e.set_class_name("unstable");
                     }

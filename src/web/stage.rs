@@ -6,6 +6,8 @@ use super::app::App;
 use super::dom;
 use super::theme::Palette;
 use crate::model::plant::dynamics::Leg;
+use crate::model::plant::params::Params;
+use crate::model::plant::simulation::Sample;
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -119,55 +121,22 @@ impl Stage {
         }
         c.stroke();
 
-        // Legs: stance legs as springs, swing legs dashed at α0.
-        let com = (sx(s.state.pos.x), sy(s.state.pos.y));
-        for leg in Leg::BOTH {
-            let color = match leg {
-                Leg::Left => pal.left,
-                Leg::Right => pal.right,
-            };
-            match s.contacts.foot(leg) {
-                Some(f) => {
-                    let foot = (sx(f), sy(0.0));
-                    spring(c, foot, com, 0.05 * l0 * scale, color, 3.0 * dpr);
-                    c.set_fill_style_str(color);
-                    c.begin_path();
-                    let _ = c.arc(foot.0, foot.1, 5.0 * dpr, 0.0, std::f64::consts::TAU);
-                    c.fill();
-                }
-                None => {
-                    let tip = (
-                        sx(s.state.pos.x + p.touchdown_offset()),
-                        sy(s.state.pos.y - p.touchdown_height()),
-                    );
-                    let dash =
-                        js_sys::Array::of2(&JsValue::from(8.0 * dpr), &JsValue::from(6.0 * dpr));
-                    let _ = c.set_line_dash(&dash);
-                    c.set_stroke_style_str(color);
-                    c.set_line_width(2.5 * dpr);
-                    c.begin_path();
-                    c.move_to(com.0, com.1);
-                    c.line_to(tip.0, tip.1);
-                    c.stroke();
-                    let _ = c.set_line_dash(&js_sys::Array::new());
-                }
-            }
+        // The ghost on the fixed point's orbit, faint, behind the walker.
+        let ghost = app.ghost.as_ref().map(|g| g.sample());
+        if let Some(g) = &ghost {
+            c.set_global_alpha(0.3);
+            body(c, g, &p, pal, &sx, &sy, scale);
+            c.set_global_alpha(1.0);
         }
-
-        // The point mass.
-        c.set_fill_style_str(pal.mass);
-        c.begin_path();
-        let _ = c.arc(
-            com.0,
-            com.1,
-            (0.07 * l0 * scale).max(6.0 * dpr),
-            0.0,
-            std::f64::consts::TAU,
+        dom::set_attr(
+            "stage",
+            "data-ghost",
+            if ghost.is_some() { "on" } else { "off" },
         );
-        c.fill();
-        c.set_stroke_style_str(pal.ink);
-        c.set_line_width(1.5 * dpr);
-        c.stroke();
+        if let Some(g) = &ghost {
+            dom::set_attr("stage", "data-ghost-x", &format!("{:.4}", g.state.pos.x));
+        }
+        body(c, &s, &p, pal, &sx, &sy, scale);
 
         // Clock and phase in a corner.
         c.set_fill_style_str(pal.ink);
@@ -183,6 +152,68 @@ impl Stage {
             22.0 * dpr,
         );
     }
+}
+
+/// The legs (stance legs as springs, swing legs dashed at α0), the feet
+/// and the point mass of sample `s`, with `sx`, `sy` from metres to pixels.
+fn body(
+    c: &CanvasRenderingContext2d,
+    s: &Sample,
+    p: &Params,
+    pal: &Palette,
+    sx: &dyn Fn(f64) -> f64,
+    sy: &dyn Fn(f64) -> f64,
+    scale: f64,
+) {
+    let dpr = dom::dpr();
+    let l0 = p.leg_length();
+    let com = (sx(s.state.pos.x), sy(s.state.pos.y));
+    for leg in Leg::BOTH {
+        let color = match leg {
+            Leg::Left => pal.left,
+            Leg::Right => pal.right,
+        };
+        match s.contacts.foot(leg) {
+            Some(f) => {
+                let foot = (sx(f), sy(0.0));
+                spring(c, foot, com, 0.05 * l0 * scale, color, 3.0 * dpr);
+                c.set_fill_style_str(color);
+                c.begin_path();
+                let _ = c.arc(foot.0, foot.1, 5.0 * dpr, 0.0, std::f64::consts::TAU);
+                c.fill();
+            }
+            None => {
+                let tip = (
+                    sx(s.state.pos.x + p.touchdown_offset()),
+                    sy(s.state.pos.y - p.touchdown_height()),
+                );
+                let dash = js_sys::Array::of2(&JsValue::from(8.0 * dpr), &JsValue::from(6.0 * dpr));
+                let _ = c.set_line_dash(&dash);
+                c.set_stroke_style_str(color);
+                c.set_line_width(2.5 * dpr);
+                c.begin_path();
+                c.move_to(com.0, com.1);
+                c.line_to(tip.0, tip.1);
+                c.stroke();
+                let _ = c.set_line_dash(&js_sys::Array::new());
+            }
+        }
+    }
+
+    // The point mass.
+    c.set_fill_style_str(pal.mass);
+    c.begin_path();
+    let _ = c.arc(
+        com.0,
+        com.1,
+        (0.07 * l0 * scale).max(6.0 * dpr),
+        0.0,
+        std::f64::consts::TAU,
+    );
+    c.fill();
+    c.set_stroke_style_str(pal.ink);
+    c.set_line_width(1.5 * dpr);
+    c.stroke();
 }
 
 /// A zigzag spring from `a` (foot) to `b` (COM) with a fixed number of coils,

@@ -77,6 +77,45 @@ fn flag(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<bool> {
     }
 }
 
+/// The return map's N from the URL: a whole number of steps, clamped to
+/// 1–[`config::MAX_BASIN_STEPS`] with a notice.
+fn basin_steps(raw: &str, notices: &mut Vec<String>) -> Option<u32> {
+    let max = config::MAX_BASIN_STEPS;
+    let allowed = format!("whole numbers 1–{max}");
+    let v = number("basin_n", raw, &allowed, notices)?;
+    if v.fract() != 0.0 {
+        notices.push(format!(
+            "ignored basin_n = {}: not a whole number (allowed {allowed})",
+            text::num(v)
+        ));
+        return None;
+    }
+    let c = v.clamp(1.0, max as f64);
+    if c != v {
+        notices.push(format!(
+            "basin_n = {} is outside 1–{max}: using {}",
+            text::num(v),
+            text::num(c)
+        ));
+    }
+    Some(c as u32)
+}
+
+/// The return map's view from the URL: `dx_from,dx_to,y_from,y_to` (m),
+/// finite, each from below its to, y above the ground, none beyond 10 m.
+fn section(raw: &str) -> Option<[f64; 4]> {
+    let v: Vec<f64> = raw
+        .split(',')
+        .map(|x| x.trim().parse::<f64>().ok())
+        .collect::<Option<_>>()?;
+    let v: [f64; 4] = v.try_into().ok()?;
+    let ok = v.iter().all(|x| x.is_finite() && x.abs() <= 10.0)
+        && v[0] < v[1]
+        && v[2] < v[3]
+        && v[2] > 0.0;
+    ok.then_some(v)
+}
+
 /// "A, B, C or running": the presets' names.
 fn preset_names() -> String {
     let names: Vec<&str> = presets::PRESETS.iter().map(|p| p.name).collect();
@@ -148,6 +187,15 @@ where
                     rest.push(Choice::Panels(panels));
                 }
             }
+            "ghost" => rest.extend(flag(key, raw, n).map(Choice::Ghost)),
+            "basin_n" => rest.extend(basin_steps(raw, n).map(Choice::BasinSteps)),
+            "section" => match section(raw) {
+                Some(v) => rest.push(Choice::Section(Some(v))),
+                None => n.push(
+                    "ignored section: expected four numbers dx_from,dx_to,y_from,y_to (m), from < to, y > 0"
+                        .to_string(),
+                ),
+            },
             _ => {} // Unknown keys belong to someone else (e.g. the host page).
         }
     }
@@ -180,6 +228,16 @@ pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
     parts.push(format!("autoplay={}", u8::from(c.play)));
     if c.projector {
         parts.push("theme=projector".to_string());
+    }
+    if c.ghost {
+        parts.push("ghost=1".to_string());
+    }
+    if c.basin_steps != Choices::default().basin_steps {
+        parts.push(format!("basin_n={}", c.basin_steps));
+    }
+    if let Some(v) = c.section {
+        let v: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
+        parts.push(format!("section={}", v.join(",")));
     }
     for (k, v) in extra {
         parts.push(format!("{k}={v}"));

@@ -47,6 +47,21 @@ pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
             id,
             result: analyse(spec, now).map(Box::new),
         },
+        Request::Basin {
+            id,
+            spec,
+            grid,
+            steps,
+            radius,
+            cells,
+            graph,
+        } => Response::Basin {
+            id,
+            result: super::returnmap::compute::basin_cells(
+                spec, &grid, steps, radius, &cells, graph, now,
+            )
+            .map(Box::new),
+        },
         Request::ScanLine {
             id,
             grid,

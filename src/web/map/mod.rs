@@ -108,6 +108,8 @@ pub struct MapPanel {
     pub dirty: bool,
     /// The cell under the pointer or the keyboard cursor.
     pub cursor: Option<MapPoint>,
+    /// New lines are held back (the return map's basin goes first).
+    held: bool,
 }
 
 impl MapPanel {
@@ -137,6 +139,27 @@ impl MapPanel {
             times: MapTimes::default(),
             dirty: true,
             cursor: None,
+            held: false,
+        }
+    }
+
+    /// Worker `i`, for other work that shares the map's workers (the
+    /// return map's basin, `super::returnmap`).
+    pub fn worker(&self, i: usize) -> Option<&Worker> {
+        self.workers.get(i)
+    }
+
+    /// The number of workers that started.
+    pub fn workers(&self) -> usize {
+        self.workers.len()
+    }
+
+    /// Holds back new lines while `held` (lines in flight finish); posts
+    /// again when released.
+    pub fn hold(&mut self, held: bool) {
+        self.held = held;
+        if !held {
+            self.post();
         }
     }
 
@@ -161,6 +184,9 @@ impl MapPanel {
 
     /// Posts the lines the scan hands out now.
     fn post(&mut self) {
+        if self.held {
+            return;
+        }
         for r in self.scan.requests() {
             let req = Request::ScanLine {
                 id: r.id,

@@ -1,0 +1,83 @@
+//! The worker's side of the basin: the outcomes of a batch of cells
+//! (`model::studies::basin::outcome`) and, for running, the graph of the
+//! map (`model::studies::cobweb::running_graph`). The attractors (the
+//! stable fixed points, `model::studies::basin::attractors`) are searched
+//! once per parameter set and gait and kept for the next batches.
+
+use super::super::protocol::{outcome_data, BasinData};
+use crate::model::maps::fixed_points::FixedPoint;
+use crate::model::maps::gait::Gait;
+use crate::model::plant::params::{ParamSpec, Params};
+use crate::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
+use crate::model::studies::cobweb::running_graph;
+use std::cell::RefCell;
+
+thread_local! {
+    /// The attractors of the last parameter set and gait asked about.
+    static ATTRACTORS: RefCell<Option<(ParamSpec, Gait, Vec<FixedPoint>)>> = const { RefCell::new(None) };
+}
+
+/// Most points of the running graph a request may ask for.
+pub const MAX_GRAPH: u32 = 2000;
+
+/// The outcomes of `cells` of `grid` at `spec` with N = `steps` and
+/// `radius`, and `graph` points of the running map; an error names the
+/// parameter that is wrong.
+pub fn basin_cells(
+    spec: ParamSpec,
+    grid: &BasinGrid,
+    steps: u32,
+    radius: f64,
+    cells: &[(u16, u16)],
+    graph: u32,
+    now: impl Fn() -> f64,
+) -> Result<BasinData, String> {
+    let t0 = now();
+    let p = Params::new(spec).map_err(|e| e.to_string())?;
+    let settings = BasinSettings {
+        steps,
+        radius,
+        ..BasinSettings::default()
+    };
+    check_settings(&settings).map_err(|e| e.to_string())?;
+    if graph > MAX_GRAPH {
+        return Err(format!(
+            "invalid graph {graph}: allowed are 0 to {MAX_GRAPH} points"
+        ));
+    }
+    let grid = BasinGrid::new(grid.gait, grid.dx, grid.y).map_err(|e| e.to_string())?;
+    let gait = grid.gait;
+    let fps = ATTRACTORS.with(|a| {
+        let mut a = a.borrow_mut();
+        match &*a {
+            Some((s, g, f)) if *s == spec && *g == gait => f.clone(),
+            _ => {
+                let f = attractors(&p, &settings.solver, gait);
+                *a = Some((spec, gait, f.clone()));
+                f
+            }
+        }
+    });
+    let (cols, rows) = (grid.dx.len(), grid.y.len());
+    let outcomes = cells
+        .iter()
+        .map(|&(i, j)| {
+            let (i, j) = ((i as usize).min(cols - 1), (j as usize).min(rows - 1));
+            outcome_data(&outcome(&p, gait, &fps, &settings, grid.state(i, j)))
+        })
+        .collect();
+    let graph = if graph >= 2 && gait == Gait::Running {
+        running_graph(&p, &settings.solver, graph as usize)
+            .into_iter()
+            .map(|g| (g.y, g.next))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    Ok(BasinData {
+        outcomes,
+        attractors: fps.iter().map(|f| [f.dx.unwrap_or(0.0), f.y]).collect(),
+        graph,
+        elapsed_ms: now() - t0,
+    })
+}

@@ -1,0 +1,412 @@
+//! Drawing the return map: the basin image scaled onto the plot, axes, the
+//! fixed points (stable filled, unstable hollow, labelled with |λ|max) with
+//! their eigen-directions (`plot::basin::eigen_strokes`, the CLI figure's
+//! geometry), the live apexes joined step to step, and the keyboard
+//! cursor. Running: the cobweb of y_{i+1} = R(y_i) with the diagonal, the
+//! graph, the live iterates as a staircase (`model::studies::cobweb`) and
+//! the basin as a band along the y axis.
+
+use super::ReturnMap;
+use crate::model::maps::fixed_points::FixedPoint;
+use crate::model::maps::gait::Gait;
+use crate::model::plant::params::ParamSpec;
+use crate::model::studies::cobweb::cobweb;
+use crate::plot::basin::{eigen_strokes, StrokeKind};
+use crate::web::app::App;
+use crate::web::dom;
+use crate::web::theme::Palette;
+use web_sys::CanvasRenderingContext2d;
+
+/// Red of an unstable direction (as the CLI's figure).
+const UNSTABLE: &str = "#c80000";
+
+/// What the canvas shows: it is redrawn only when this changes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shown {
+    revision: u64,
+    apexes: usize,
+    last: Option<[f64; 2]>,
+    cursor: Option<(usize, usize)>,
+    size: (u32, u32),
+    background: &'static str,
+    analysis: Option<(ParamSpec, usize)>,
+    gait: Gait,
+    problem: bool,
+}
+
+impl Shown {
+    /// What `rm` would show now (fits the canvas to its box first).
+    pub fn of(rm: &ReturnMap, app: &App, pal: &Palette) -> Shown {
+        dom::fit_canvas(&rm.canvas);
+        Shown {
+            revision: rm.revision,
+            apexes: app.section.len(),
+            last: app.section.back().copied(),
+            cursor: rm.cursor,
+            size: (rm.canvas.width(), rm.canvas.height()),
+            background: pal.background,
+            analysis: app
+                .analysis
+                .as_ref()
+                .map(|a| (app.choices.spec(), a.fixed_points.len())),
+            gait: app.choices.gait,
+            problem: rm.problem.is_some(),
+        }
+    }
+}
+
+/// The plot's rectangle on the canvas (device pixels) and the data range
+/// it spans.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    /// Left edge.
+    pub left: f64,
+    /// Top edge.
+    pub top: f64,
+    /// Width.
+    pub width: f64,
+    /// Height.
+    pub height: f64,
+    /// Data x from, to.
+    pub x: (f64, f64),
+    /// Data y from, to.
+    pub y: (f64, f64),
+}
+
+impl Frame {
+    /// Pixel x of data x.
+    pub fn px(&self, x: f64) -> f64 {
+        self.left + (x - self.x.0) / (self.x.1 - self.x.0) * self.width
+    }
+
+    /// Pixel y of data y (up).
+    pub fn py(&self, y: f64) -> f64 {
+        self.top + (self.y.1 - y) / (self.y.1 - self.y.0) * self.height
+    }
+
+    /// Data (x, y) at pixel (x, y), if inside.
+    pub fn at(&self, x: f64, y: f64) -> Option<(f64, f64)> {
+        let inside = (self.left..=self.left + self.width).contains(&x)
+            && (self.top..=self.top + self.height).contains(&y);
+        inside.then(|| {
+            (
+                self.x.0 + (x - self.left) / self.width * (self.x.1 - self.x.0),
+                self.y.1 - (y - self.top) / self.height * (self.y.1 - self.y.0),
+            )
+        })
+    }
+
+    /// Pixels per metre along x and y (y negative: screens grow down).
+    pub fn scale(&self) -> (f64, f64) {
+        (
+            self.width / (self.x.1 - self.x.0),
+            -self.height / (self.y.1 - self.y.0),
+        )
+    }
+}
+
+/// The plot's frame on a canvas of `w` × `h` device pixels for the
+/// current grid (cell-centred extents) and gait.
+pub fn frame(rm: &ReturnMap, w: f64, h: f64) -> Option<Frame> {
+    let g = rm.grid()?;
+    let dpr = dom::dpr();
+    let half = |a: &crate::model::studies::scan::Axis| {
+        if a.len() > 1 {
+            a.step / 2.0
+        } else {
+            0.0
+        }
+    };
+    let yr = (g.y.from - half(&g.y), g.y.to + half(&g.y));
+    let (left, bottom) = (64.0 * dpr, 40.0 * dpr);
+    let (top, right) = (12.0 * dpr, 14.0 * dpr);
+    let x = match g.gait {
+        Gait::Walking => (g.dx.from - half(&g.dx), g.dx.to + half(&g.dx)),
+        Gait::Running => yr,
+    };
+    let width = (w - left - right).max(10.0);
+    let height = (h - top - bottom).max(10.0);
+    Some(Frame {
+        left,
+        top,
+        width,
+        height,
+        x,
+        y: yr,
+    })
+}
+
+/// Tick values: about `n` round numbers from `lo` to `hi`.
+fn ticks(lo: f64, hi: f64, n: f64) -> Vec<f64> {
+    let raw = (hi - lo) / n;
+    if !(raw.is_finite() && raw > 0.0) {
+        return Vec::new();
+    }
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last).map(|i| i as f64 * step).collect()
+}
+
+/// A tick label: up to three decimals, no sign on zero.
+fn label(v: f64, step: f64) -> String {
+    let d = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10()).ceil().clamp(0.0, 4.0) as usize
+    };
+    let t = format!("{v:.d$}");
+    if t.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        format!("{:.d$}", 0.0)
+    } else {
+        t.replace('-', "−")
+    }
+}
+
+fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: &str, ys: &str) {
+    let dpr = dom::dpr();
+    c.set_stroke_style_str(pal.ink);
+    c.set_line_width(1.0 * dpr);
+    c.stroke_rect(f.left, f.top, f.width, f.height);
+    c.set_fill_style_str(pal.ink);
+    c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+    let xt = ticks(f.x.0, f.x.1, 6.0);
+    let xstep = xt.get(1).zip(xt.first()).map_or(1.0, |(b, a)| b - a);
+    for x in &xt {
+        let px = f.px(*x);
+        c.begin_path();
+        c.move_to(px, f.top + f.height);
+        c.line_to(px, f.top + f.height + 5.0 * dpr);
+        c.stroke();
+        let _ = c.fill_text(
+            &label(*x, xstep),
+            px - 14.0 * dpr,
+            f.top + f.height + 18.0 * dpr,
+        );
+    }
+    let yt = ticks(f.y.0, f.y.1, 5.0);
+    let ystep = yt.get(1).zip(yt.first()).map_or(1.0, |(b, a)| b - a);
+    for y in &yt {
+        let py = f.py(*y);
+        c.begin_path();
+        c.move_to(f.left - 5.0 * dpr, py);
+        c.line_to(f.left, py);
+        c.stroke();
+        let _ = c.fill_text(&label(*y, ystep), f.left - 50.0 * dpr, py + 4.0 * dpr);
+    }
+    let _ = c.fill_text(
+        xs,
+        f.left + f.width / 2.0 - 80.0 * dpr,
+        f.top + f.height + 34.0 * dpr,
+    );
+    c.save();
+    let _ = c.translate(14.0 * dpr, f.top + f.height / 2.0 + 50.0 * dpr);
+    let _ = c.rotate(-std::f64::consts::FRAC_PI_2);
+    let _ = c.fill_text(ys, 0.0, 0.0);
+    c.restore();
+}
+
+/// A fixed point's marker at (x, y) pixels with its label `#n |λ|max`.
+fn marker(c: &CanvasRenderingContext2d, at: (f64, f64), fp: &FixedPoint, n: usize, pal: &Palette) {
+    let dpr = dom::dpr();
+    c.begin_path();
+    let _ = c.arc(at.0, at.1, 6.0 * dpr, 0.0, std::f64::consts::TAU);
+    c.set_fill_style_str(if fp.stable { pal.ink } else { pal.background });
+    c.fill();
+    c.set_stroke_style_str(pal.ink);
+    c.set_line_width(2.0 * dpr);
+    c.stroke();
+    let text = format!("#{n} |λ|max {:.3}", fp.max_abs_eigenvalue);
+    c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+    let w = text.chars().count() as f64 * 6.6 * dpr + 6.0 * dpr;
+    c.set_fill_style_str(pal.background);
+    c.set_global_alpha(0.8);
+    c.fill_rect(at.0 + 8.0 * dpr, at.1 - 22.0 * dpr, w, 16.0 * dpr);
+    c.set_global_alpha(1.0);
+    c.set_fill_style_str(pal.ink);
+    let _ = c.fill_text(&text, at.0 + 11.0 * dpr, at.1 - 10.0 * dpr);
+}
+
+/// The eigen-directions of `fp` at pixel `at`.
+fn eigen(c: &CanvasRenderingContext2d, at: (f64, f64), fp: &FixedPoint, f: &Frame, pal: &Palette) {
+    let dpr = dom::dpr();
+    for s in eigen_strokes(fp, f.scale(), dpr) {
+        let (color, width, alpha) = match (s.kind, s.unstable) {
+            (StrokeKind::Ring, _) => (pal.ink, 1.0, 0.45),
+            (_, true) => (UNSTABLE, 2.0, 1.0),
+            (_, false) => (pal.ink, 2.0, 1.0),
+        };
+        c.set_global_alpha(alpha);
+        c.set_stroke_style_str(color);
+        c.set_line_width(width * dpr);
+        c.begin_path();
+        for (k, p) in s.points.iter().enumerate() {
+            if k == 0 {
+                c.move_to(at.0 + p.0, at.1 + p.1);
+            } else {
+                c.line_to(at.0 + p.0, at.1 + p.1);
+            }
+        }
+        c.stroke();
+    }
+    c.set_global_alpha(1.0);
+}
+
+/// The fixed points of the shown gait, numbered as in the panel's list.
+pub fn fixed_points(app: &App) -> Vec<&FixedPoint> {
+    app.analysis.as_ref().map_or(Vec::new(), |a| {
+        a.fixed_points
+            .iter()
+            .map(|d| &d.fixed_point)
+            .filter(|f| f.gait == app.choices.gait)
+            .collect()
+    })
+}
+
+/// Draws the panel.
+pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
+    let c = &rm.ctx;
+    let (w, h) = (rm.canvas.width() as f64, rm.canvas.height() as f64);
+    let dpr = dom::dpr();
+    c.set_fill_style_str(pal.background);
+    c.fill_rect(0.0, 0.0, w, h);
+    let Some(f) = frame(rm, w, h) else {
+        c.set_fill_style_str(pal.ink);
+        c.set_font(&format!("{}px sans-serif", (14.0 * dpr).round()));
+        let _ = c.fill_text(
+            rm.problem.as_deref().unwrap_or("no basin"),
+            12.0 * dpr,
+            24.0 * dpr,
+        );
+        return;
+    };
+    c.set_fill_style_str(pal.panel);
+    c.fill_rect(f.left, f.top, f.width, f.height);
+    let gait = app.choices.gait;
+    // The basin: walking over the plot, running as a band along the y axis.
+    if let Some(img) = &rm.image {
+        c.set_image_smoothing_enabled(false);
+        let (x, wd) = match gait {
+            Gait::Walking => (f.left, f.width),
+            Gait::Running => (f.left, 12.0 * dpr),
+        };
+        let _ = c.draw_image_with_html_canvas_element_and_dw_and_dh(
+            &img.canvas,
+            x,
+            f.top,
+            wd,
+            f.height,
+        );
+    }
+    let line = |pts: &mut dyn Iterator<Item = (f64, f64)>, color: &str, width: f64| {
+        c.set_stroke_style_str(color);
+        c.set_line_width(width * dpr);
+        c.begin_path();
+        let mut first = true;
+        for (x, y) in pts {
+            if first {
+                c.move_to(x, y);
+                first = false;
+            } else {
+                c.line_to(x, y);
+            }
+        }
+        c.stroke();
+    };
+    c.save();
+    c.begin_path();
+    c.rect(f.left, f.top, f.width, f.height);
+    c.clip();
+    let fps = fixed_points(app);
+    match gait {
+        Gait::Walking => {
+            for (n, fp) in fps.iter().enumerate() {
+                let at = (f.px(fp.dx.unwrap_or(0.0)), f.py(fp.y));
+                eigen(c, at, fp, &f, pal);
+                marker(c, at, fp, n + 1, pal);
+            }
+            // The live apexes, joined step to step.
+            let pts: Vec<(f64, f64)> = app
+                .section
+                .iter()
+                .map(|p| (f.px(p[0]), f.py(p[1])))
+                .collect();
+            line(&mut pts.iter().copied(), pal.left, 1.5);
+            c.set_fill_style_str(pal.left);
+            for (k, p) in pts.iter().enumerate() {
+                let r = if k + 1 == pts.len() { 5.0 } else { 3.0 };
+                c.begin_path();
+                let _ = c.arc(p.0, p.1, r * dpr, 0.0, std::f64::consts::TAU);
+                c.fill();
+            }
+        }
+        Gait::Running => {
+            // The diagonal, the graph of R, the fixed points on the diagonal.
+            line(
+                &mut [(f.x.0, f.x.0), (f.x.1, f.x.1)]
+                    .into_iter()
+                    .map(|(a, b)| (f.px(a), f.py(b))),
+                pal.muted,
+                1.0,
+            );
+            let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+            for &(y, next) in &rm.graph {
+                match next {
+                    Some(n) => runs
+                        .last_mut()
+                        .map(|r| r.push((f.px(y), f.py(n))))
+                        .unwrap_or(()),
+                    None => runs.push(Vec::new()),
+                }
+            }
+            for r in runs.iter().filter(|r| r.len() > 1) {
+                line(&mut r.iter().copied(), pal.ink, 2.0);
+            }
+            let ys: Vec<f64> = app.section.iter().map(|p| p[1]).collect();
+            let stairs: Vec<(f64, f64)> = cobweb(&ys)
+                .into_iter()
+                .map(|p| (f.px(p[0]), f.py(p[1])))
+                .collect();
+            line(&mut stairs.iter().copied(), pal.left, 1.5);
+            c.set_fill_style_str(pal.left);
+            if let Some(p) = stairs.last() {
+                c.begin_path();
+                let _ = c.arc(p.0, p.1, 5.0 * dpr, 0.0, std::f64::consts::TAU);
+                c.fill();
+            }
+            for (n, fp) in fps.iter().enumerate() {
+                marker(c, (f.px(fp.y), f.py(fp.y)), fp, n + 1, pal);
+            }
+        }
+    }
+    // The keyboard cursor.
+    if let (Some((i, j)), Some(g)) = (rm.cursor, rm.grid()) {
+        let s = g.state(i, j);
+        let (x, y) = match gait {
+            Gait::Walking => (f.px(s[0]), f.py(s[1])),
+            Gait::Running => (f.px(s[1]), f.py(s[1])),
+        };
+        c.set_stroke_style_str(pal.right);
+        c.set_line_width(2.0 * dpr);
+        c.stroke_rect(x - 6.0 * dpr, y - 6.0 * dpr, 12.0 * dpr, 12.0 * dpr);
+    }
+    c.restore();
+    match gait {
+        Gait::Walking => axes(
+            c,
+            &f,
+            pal,
+            "Δx = x_COM − x_foot at apex (m)",
+            "apex height y (m)",
+        ),
+        Gait::Running => axes(c, &f, pal, "apex height y_i (m)", "next apex y_i+1 (m)"),
+    }
+}

@@ -1,0 +1,455 @@
+//! The return map panel: the apex section (walking: the plane (Δx, y);
+//! running: the cobweb of y_{i+1} = R(y_i)) at the current α0, k and Es,
+//! with the live run's apexes, the fixed points and their
+//! eigen-directions, and the basin of attraction behind them
+//! (`model::studies::basin`), computed by the map's two Web Workers,
+//! coarse to fine, as [`crate::schedule::BasinFill`] hands it out.
+//!
+//! - [`compute`]: the worker's side (outcomes of a batch of cells).
+//! - [`draw`]: the section and the cobweb on the canvas.
+//! - [`input`]: click, tap and keyboard (restart from an apex state),
+//!   zoom, N, ghost, export.
+//! - [`csv`]: the basin grid as CSV.
+//!
+//! The basin is painted cell by cell into an offscreen image (one pixel
+//! per cell, each computed cell covering the cells of its level's spacing
+//! until finer ones arrive) that is put to its canvas only when it changed;
+//! the visible canvas is redrawn only when something it shows changed.
+
+pub mod compute;
+pub mod csv;
+pub mod draw;
+pub mod input;
+
+use super::app::App;
+use super::choices::Choices;
+use super::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
+use super::dom;
+use super::map::MapPanel;
+use super::protocol::{self, outcome_of, BasinData, Request};
+use crate::model::maps::failure::FailureKind;
+use crate::model::maps::gait::Gait;
+use crate::model::plant::params::{ParamSpec, Params};
+use crate::model::studies::basin::{BasinGrid, Outcome};
+use crate::model::studies::scan::Axis;
+use crate::plot::basin::outcome_color;
+use crate::schedule::basin::square;
+use crate::schedule::{BasinFill, Filled};
+use wasm_bindgen::{Clamped, JsCast, JsValue};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
+
+/// How long the current basin took (ms from its start), once it got there.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BasinTimes {
+    /// To the first (coarse) picture.
+    pub first_ms: Option<f64>,
+    /// To full resolution.
+    pub full_ms: Option<f64>,
+}
+
+/// What a fill is of: parameters, grid, N.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Key {
+    spec: ParamSpec,
+    grid: BasinGrid,
+    steps: u32,
+}
+
+/// The basin's pixels: one per cell, y growing upwards.
+struct Image {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    cols: usize,
+    rows: usize,
+    rgba: Vec<u8>,
+    /// The buffer holds pixels the canvas does not yet.
+    stale: bool,
+}
+
+impl Image {
+    fn new(cols: usize, rows: usize) -> Option<Image> {
+        let canvas: HtmlCanvasElement = dom::document()
+            .create_element("canvas")
+            .ok()?
+            .dyn_into()
+            .ok()?;
+        canvas.set_width(cols as u32);
+        canvas.set_height(rows as u32);
+        let ctx = canvas.get_context("2d").ok()??.dyn_into().ok()?;
+        Some(Image {
+            canvas,
+            ctx,
+            cols,
+            rows,
+            rgba: vec![0; cols * rows * 4],
+            stale: false,
+        })
+    }
+
+    /// Paints cell (i, j), computed at a level of `spacing`, over the cells
+    /// it stands for.
+    fn paint(&mut self, i: usize, j: usize, spacing: usize, o: &Outcome, n: u32) {
+        let c = outcome_color(o, n);
+        for (jj, ii) in square(i, j, spacing, self.cols, self.rows) {
+            let k = ((self.rows - 1 - jj) * self.cols + ii) * 4;
+            self.rgba[k..k + 4].copy_from_slice(&[c.0, c.1, c.2, 255]);
+        }
+        self.stale = true;
+    }
+
+    /// Puts the buffer to the canvas if it changed.
+    fn flush(&mut self) {
+        if !self.stale {
+            return;
+        }
+        self.stale = false;
+        if let Ok(img) = ImageData::new_with_u8_clamped_array(Clamped(&self.rgba), self.cols as u32)
+        {
+            let _ = self.ctx.put_image_data(&img, 0.0, 0.0);
+        }
+    }
+}
+
+/// Which outcomes the basin holds so far (for the legend).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Present {
+    /// Attractor `i` is bit `i` (the first 16).
+    pub targets: u16,
+    /// Failure kind `FailureKind::ALL[k]` is bit `k`.
+    pub failures: u16,
+    /// Some cell wandered for N steps.
+    pub wandering: bool,
+}
+
+impl Present {
+    fn add(&mut self, o: &Outcome) {
+        match *o {
+            Outcome::Converged { target, .. } => self.targets |= 1 << target.min(15),
+            Outcome::Failed { failure, .. } => {
+                if let Some(k) = FailureKind::ALL.iter().position(|f| *f == failure) {
+                    self.failures |= 1 << k;
+                }
+            }
+            Outcome::Wandering => self.wandering = true,
+        }
+    }
+}
+
+/// The return map panel.
+pub struct ReturnMap {
+    canvas: HtmlCanvasElement,
+    ctx: CanvasRenderingContext2d,
+    fill: BasinFill,
+    key: Option<Key>,
+    image: Option<Image>,
+    /// The basin's attractors [Δx, y], numbered as the outcomes' targets.
+    pub attractors: Vec<[f64; 2]>,
+    /// The running map's graph (y, R(y)).
+    pub graph: Vec<(f64, Option<f64>)>,
+    /// The hand-out that carries the graph request.
+    graph_pending: Option<u32>,
+    /// Outcomes in the basin so far.
+    pub present: Present,
+    /// Bumped at every change of the basin.
+    pub revision: u64,
+    started_ms: f64,
+    /// How long the current basin took.
+    pub times: BasinTimes,
+    /// The cell under the pointer or the keyboard cursor (Δx index, y index).
+    pub cursor: Option<(usize, usize)>,
+    /// What the canvas shows now (it is redrawn when this changes).
+    drawn: Option<draw::Shown>,
+    /// The map's workers can take basin work.
+    workers: usize,
+    /// Why there is no basin (no workers, invalid parameters), if so.
+    pub problem: Option<String>,
+    /// The map's lines are held back while the basin fills.
+    holding: bool,
+    /// What the legend shows.
+    legend_key: Option<(Present, u32, usize, usize)>,
+    /// What the list of fixed points shows.
+    points_key: Option<(ParamSpec, Gait, usize, bool)>,
+}
+
+/// The whole region where apex states of `gait` exist at `p`:
+/// [Δx from, Δx to, y from, y to] (`BasinGrid::default_for`).
+pub fn whole_section(p: &Params, gait: Gait) -> [f64; 4] {
+    let g = BasinGrid::default_for(p, gait, 2);
+    [g.dx.from, g.dx.to, g.y.from, g.y.to]
+}
+
+/// The view chosen, or the whole section.
+pub fn view(c: &Choices, p: &Params) -> [f64; 4] {
+    c.section.unwrap_or_else(|| whole_section(p, c.gait))
+}
+
+/// The basin grid of the view `v` for `gait`: `BASIN_BLOCKS` blocks of
+/// `BASIN_COARSE` cells (running: y only).
+pub fn grid_of(gait: Gait, v: [f64; 4]) -> Option<BasinGrid> {
+    let axis = |from: f64, to: f64, blocks: usize| {
+        let n = blocks * BASIN_COARSE;
+        Axis {
+            from,
+            to,
+            step: (to - from) / n as f64,
+        }
+    };
+    let (dx, y) = match gait {
+        Gait::Walking => (
+            axis(v[0], v[1], BASIN_BLOCKS.0),
+            axis(v[2], v[3], BASIN_BLOCKS.1),
+        ),
+        Gait::Running => (Axis::single(0.0), axis(v[2], v[3], BASIN_RUNNING_BLOCKS)),
+    };
+    BasinGrid::new(gait, dx, y).ok()
+}
+
+impl ReturnMap {
+    /// The panel on `#returnmap`, for the map's `workers` workers.
+    pub fn attach(workers: usize) -> ReturnMap {
+        let canvas: HtmlCanvasElement = dom::by_id("returnmap");
+        let ctx = dom::context_2d(&canvas);
+        ReturnMap {
+            canvas,
+            ctx,
+            fill: BasinFill::new(workers),
+            key: None,
+            image: None,
+            attractors: Vec::new(),
+            graph: Vec::new(),
+            graph_pending: None,
+            present: Present::default(),
+            revision: 0,
+            started_ms: 0.0,
+            times: BasinTimes::default(),
+            cursor: None,
+            drawn: None,
+            workers,
+            problem: None,
+            holding: false,
+            legend_key: None,
+            points_key: None,
+        }
+    }
+
+    /// The canvas (for the PNG export).
+    pub fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    /// The current fill's grid.
+    pub fn grid(&self) -> Option<&BasinGrid> {
+        self.fill.grid()
+    }
+
+    /// The fill.
+    pub fn fill(&self) -> &BasinFill {
+        &self.fill
+    }
+
+    /// Worker `i` has loaded.
+    pub fn on_ready(&mut self, i: usize, map: &MapPanel, steps: u32) {
+        self.fill.ready(i);
+        self.post(map, steps);
+    }
+
+    /// Worker `i` failed: its batch goes to the other one.
+    pub fn on_failed(&mut self, i: usize, map: &MapPanel, steps: u32) {
+        if self.fill.fail(i) {
+            self.graph_pending = None;
+        }
+        if self.fill.alive() == 0 {
+            self.problem =
+                Some("the basin needs the map's Web Workers, and none is running".into());
+        }
+        self.post(map, steps);
+    }
+
+    /// Starts (or restarts) the basin for the choices in `app` if they
+    /// changed and the panel is `shown`; posts work; holds the map's lines
+    /// back while the basin fills.
+    pub fn update(&mut self, app: &App, shown: bool, now: f64, map: &mut MapPanel) {
+        let c = &app.choices;
+        let key = app.params.and_then(|p| {
+            Some(Key {
+                spec: p.spec(),
+                grid: grid_of(c.gait, view(c, &p))?,
+                steps: c.basin_steps,
+            })
+        });
+        if shown && key != self.key {
+            self.key = key;
+            self.restart(now);
+            self.post(map, c.basin_steps);
+        }
+        let hold = shown && self.key.is_some() && !self.fill.is_complete() && self.fill.alive() > 0;
+        if hold != self.holding {
+            self.holding = hold;
+            map.hold(hold);
+        }
+    }
+
+    fn restart(&mut self, now: f64) {
+        self.attractors.clear();
+        self.graph.clear();
+        self.graph_pending = None;
+        self.present = Present::default();
+        self.times = BasinTimes::default();
+        self.started_ms = now;
+        self.revision += 1;
+        self.image = None;
+        self.problem = None;
+        match self.key {
+            Some(k) => {
+                self.fill.start(k.grid, BASIN_COARSE);
+                self.image = Image::new(k.grid.dx.len(), k.grid.y.len());
+                if self.workers == 0 || self.fill.alive() == 0 {
+                    self.problem =
+                        Some("the basin needs Web Workers (serve the page over HTTP)".to_string());
+                }
+            }
+            None => {
+                self.fill.stop();
+                self.problem = Some("no basin: the parameters are invalid".to_string());
+            }
+        }
+    }
+
+    /// Posts the batches the fill hands out now.
+    fn post(&mut self, map: &MapPanel, steps: u32) {
+        let Some(key) = self.key else {
+            return;
+        };
+        for r in self.fill.requests() {
+            let graph = if key.grid.gait == Gait::Running
+                && self.graph.is_empty()
+                && self.graph_pending.is_none()
+            {
+                self.graph_pending = Some(r.id);
+                COBWEB_POINTS
+            } else {
+                0
+            };
+            let req = Request::Basin {
+                id: r.id,
+                spec: key.spec,
+                grid: key.grid,
+                steps,
+                radius: crate::model::studies::basin::BasinSettings::default().radius,
+                cells: r.cells,
+                graph,
+            };
+            if let Some(w) = map.worker(r.worker) {
+                let _ = w.post_message(&JsValue::from_str(&protocol::encode(&req)));
+            }
+        }
+    }
+
+    /// Worker `i` answered hand-out `id`.
+    pub fn on_basin(
+        &mut self,
+        i: usize,
+        id: u32,
+        result: Result<Box<BasinData>, String>,
+        now: f64,
+        map: &MapPanel,
+    ) {
+        let steps = self.key.map_or(30, |k| k.steps);
+        if self.graph_pending == Some(id) {
+            self.graph_pending = None;
+        }
+        match result {
+            Err(msg) => {
+                // The worker refused the parameters: say so, stop asking.
+                if self.fill.on_refused(i, id) {
+                    self.problem = Some(format!("no basin: {msg}"));
+                    self.revision += 1;
+                }
+            }
+            Ok(data) => {
+                let outcomes: Vec<Outcome> = data
+                    .outcomes
+                    .iter()
+                    .filter_map(|d| outcome_of(*d))
+                    .collect();
+                if !data.graph.is_empty() && self.graph.is_empty() {
+                    self.graph = data.graph.clone();
+                }
+                if let Some(Filled { cells, spacing }) = self.fill.on_batch(i, id, &outcomes) {
+                    self.attractors = data.attractors.clone();
+                    if let Some(img) = self.image.as_mut() {
+                        for (c, o) in cells.iter().zip(&outcomes) {
+                            img.paint(c.0 as usize, c.1 as usize, spacing, o, steps);
+                            self.present.add(o);
+                        }
+                    }
+                    self.revision += 1;
+                    if self.times.first_ms.is_none() && self.fill.has_first_picture() {
+                        self.times.first_ms = Some(now - self.started_ms);
+                    }
+                    if self.times.full_ms.is_none() && self.fill.is_complete() {
+                        self.times.full_ms = Some(now - self.started_ms);
+                    }
+                }
+            }
+        }
+        self.post(map, steps);
+    }
+
+    /// Publishes the test hooks (data attributes of the canvas).
+    fn hooks(&self, app: &App) {
+        let id = "returnmap";
+        let mode = match app.choices.gait {
+            Gait::Walking => "section",
+            Gait::Running => "cobweb",
+        };
+        dom::set_attr(id, "data-mode", mode);
+        dom::set_attr(id, "data-apexes", &app.section.len().to_string());
+        let pair = |p: Option<&[f64; 2]>| p.map_or(String::new(), |p| format!("{},{}", p[0], p[1]));
+        dom::set_attr(id, "data-first", &pair(app.section.front()));
+        dom::set_attr(id, "data-last", &pair(app.section.back()));
+        dom::set_attr(id, "data-computed", &self.fill.computed().to_string());
+        dom::set_attr(id, "data-spacing", &self.fill.spacing().to_string());
+        dom::set_attr(
+            id,
+            "data-complete",
+            if self.fill.is_complete() {
+                "true"
+            } else {
+                "false"
+            },
+        );
+        if let Some(g) = self.fill.grid() {
+            dom::set_attr(id, "data-cells", &format!("{}x{}", g.dx.len(), g.y.len()));
+        }
+        dom::set_attr(id, "data-graph", &self.graph.len().to_string());
+    }
+
+    /// Redraws the canvas if what it shows changed; the time it took (ms)
+    /// when it did.
+    pub fn draw(
+        &mut self,
+        app: &App,
+        pal: &super::theme::Palette,
+        now: impl Fn() -> f64,
+    ) -> Option<f64> {
+        let t0 = now();
+        if let Some(img) = self.image.as_mut() {
+            img.flush();
+        }
+        let shown = draw::Shown::of(self, app, pal);
+        if self.drawn.as_ref() == Some(&shown) {
+            return None;
+        }
+        self.drawn = Some(shown);
+        self.hooks(app);
+        draw::draw(self, app, pal);
+        input::show_info(self, app);
+        Some(now() - t0)
+    }
+
+    /// Forces a redraw at the next frame.
+    pub fn touch(&mut self) {
+        self.drawn = None;
+    }
+}

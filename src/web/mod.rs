@@ -168,11 +168,14 @@ impl Page {
 
     fn update_returnmap(&mut self, t: f64) {
         let shown = choices::Panels::shows(&self.app.choices, "returnmap");
+        let t0 = now();
         self.returnmap.update(&self.app, shown, t, &mut self.map);
+        self.perf.part("returnmapUpdate", now() - t0);
         if shown {
             let pal = self.palette();
             if let Some(ms) = self.returnmap.draw(&self.app, &pal, now) {
                 self.perf.returnmap(ms);
+                self.perf.part("returnmapDraw", ms);
             }
             self.perf.basin = self.returnmap.times;
         }
@@ -195,8 +198,13 @@ impl Page {
             .last_frame
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
         self.last_frame = Some(t);
+        let t0 = now();
         self.app.advance(dt * self.app.choices.speed);
+        self.perf.part("advance", now() - t0);
         let pal = self.palette();
+        // Before anything writes to the DOM this frame (a layout read then is free).
+        self.returnmap
+            .fit(choices::Panels::shows(&self.app.choices, "returnmap"));
         let t_stage = now();
         self.stage.draw(&self.app, &pal);
         let t_plots = now();
@@ -210,6 +218,7 @@ impl Page {
         }
         let t_after = now();
         self.perf.parts(t_plots - t_stage, t_after - t_plots);
+        let pattern_drawn = self.pattern_dirty;
         if self.pattern_dirty {
             self.pattern_dirty = false;
             let (pat, title) = self.pattern_view();
@@ -219,13 +228,21 @@ impl Page {
         }
         if self.app.dirty {
             self.app.dirty = false;
+            let t0 = now();
             readouts::update(&mut self.app);
+            self.perf.part("readouts", now() - t0);
         }
         controls::sync_playing(&self.app);
+        let t0 = now();
         self.update_map(t);
+        self.perf.part("map", now() - t0);
+        self.perf.part("beforeMap", t0 - t);
         self.update_returnmap(t);
         self.show_notices();
         self.perf.record(t, now() - t);
+        if !pattern_drawn {
+            self.perf.plain(now() - t);
+        }
     }
 
     fn pattern_view(&self) -> (Option<&StancePattern>, String) {

@@ -27,6 +27,12 @@ pub struct Perf {
     pub basin: BasinTimes,
     /// Redraws of the return map's canvas (ms).
     returnmap: VecDeque<f64>,
+    /// Work of the frames that did not redraw the stance pattern (ms):
+    /// the frames of the animation and of the maps filling, without the
+    /// one plotters redraw that follows each new fixed point.
+    plain: VecDeque<f64>,
+    /// The longest time of named parts of a frame since the last reset (ms).
+    part_max: Vec<(&'static str, f64)>,
 }
 
 fn median(v: &VecDeque<f64>) -> f64 {
@@ -36,6 +42,16 @@ fn median(v: &VecDeque<f64>) -> f64 {
     let mut s: Vec<f64> = v.iter().copied().collect();
     s.sort_by(f64::total_cmp);
     s[s.len() / 2]
+}
+
+/// The `q` quantile (0–1) of `v` (NaN when empty).
+fn quantile(v: &VecDeque<f64>, q: f64) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    let mut s: Vec<f64> = v.iter().copied().collect();
+    s.sort_by(f64::total_cmp);
+    s[((s.len() - 1) as f64 * q).round() as usize]
 }
 
 impl Perf {
@@ -49,6 +65,8 @@ impl Perf {
             let _ = js_sys::Reflect::set(&w, &key, &JsValue::FALSE);
             self.reset();
             self.returnmap.clear();
+            self.plain.clear();
+            self.part_max.clear();
         }
         if let Some(prev) = self.last_start {
             self.intervals.push_back(start - prev);
@@ -78,6 +96,22 @@ impl Perf {
         while self.stage.len() > KEEP {
             self.stage.pop_front();
             self.plots.pop_front();
+        }
+    }
+
+    /// Records that part `name` of a frame took `ms`.
+    pub fn part(&mut self, name: &'static str, ms: f64) {
+        match self.part_max.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, m)) => *m = m.max(ms),
+            None => self.part_max.push((name, ms)),
+        }
+    }
+
+    /// Records the work of a frame that did not redraw the stance pattern.
+    pub fn plain(&mut self, ms: f64) {
+        self.plain.push_back(ms);
+        while self.plain.len() > KEEP {
+            self.plain.pop_front();
         }
     }
 
@@ -121,6 +155,14 @@ impl Perf {
         set(
             "workMaxMs",
             self.work.iter().copied().fold(f64::NAN, f64::max),
+        );
+        set("workP95PlainMs", quantile(&self.plain, 0.95));
+        for (name, ms) in &self.part_max {
+            set(&format!("{name}MaxMs"), *ms);
+        }
+        set(
+            "workMaxPlainMs",
+            self.plain.iter().copied().fold(f64::NAN, f64::max),
         );
         set(
             "intervalMaxMs",

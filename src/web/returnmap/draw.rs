@@ -37,7 +37,6 @@ pub struct Shown {
 impl Shown {
     /// What `rm` would show now (fits the canvas to its box first).
     pub fn of(rm: &ReturnMap, app: &App, pal: &Palette) -> Shown {
-        dom::fit_canvas(&rm.canvas);
         Shown {
             revision: rm.revision,
             apexes: app.section.len(),
@@ -375,8 +374,8 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
                 .into_iter()
                 .map(|p| (f.px(p[0]), f.py(p[1])))
                 .collect();
-            line(&mut stairs.iter().copied(), pal.left, 1.5);
-            c.set_fill_style_str(pal.left);
+            line(&mut stairs.iter().copied(), pal.right, 1.5);
+            c.set_fill_style_str(pal.right);
             if let Some(p) = stairs.last() {
                 c.begin_path();
                 let _ = c.arc(p.0, p.1, 5.0 * dpr, 0.0, std::f64::consts::TAU);

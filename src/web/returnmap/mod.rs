@@ -423,6 +423,52 @@ impl ReturnMap {
             dom::set_attr(id, "data-cells", &format!("{}x{}", g.dx.len(), g.y.len()));
         }
         dom::set_attr(id, "data-graph", &self.graph.len().to_string());
+        // The last apexes, "Δx,y;Δx,y;…" in full precision.
+        let skip = app.section.len().saturating_sub(60);
+        let trail: Vec<String> = app
+            .section
+            .iter()
+            .skip(skip)
+            .map(|p| format!("{},{}", p[0], p[1]))
+            .collect();
+        dom::set_attr(id, "data-trail", &trail.join(";"));
+        if let Some(g) = self.fill.grid() {
+            let a = |x: &Axis| format!("{}:{}:{}", x.from, x.to, x.step);
+            dom::set_attr(id, "data-grid", &format!("{},{}", a(&g.dx), a(&g.y)));
+            let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
+            if let Some(f) = draw::frame(self, w, h) {
+                dom::set_attr(
+                    id,
+                    "data-frame",
+                    &format!(
+                        "{},{},{},{},{},{},{},{}",
+                        f.left, f.top, f.width, f.height, f.x.0, f.x.1, f.y.0, f.y.1
+                    ),
+                );
+            }
+        }
+        let cursor = self.cursor.and_then(|(i, j)| {
+            let s = self.fill.grid()?.state(i, j);
+            let o = self.fill.outcome(i, j).map_or(String::new(), |o| {
+                let d = protocol::outcome_data(&o);
+                format!("{},{},{}", d.0, d.1, d.2)
+            });
+            Some((format!("{},{}", s[0], s[1]), o))
+        });
+        dom::set_attr(
+            id,
+            "data-cursor",
+            &cursor.as_ref().map_or(String::new(), |c| c.0.clone()),
+        );
+        dom::set_attr(id, "data-outcome", &cursor.map_or(String::new(), |c| c.1));
+    }
+
+    /// Fits the canvas to its box (call before anything writes to the
+    /// DOM in a frame: reading the layout then costs nothing extra).
+    pub fn fit(&self, shown: bool) {
+        if shown {
+            dom::fit_canvas(&self.canvas);
+        }
     }
 
     /// Redraws the canvas if what it shows changed; the time it took (ms)

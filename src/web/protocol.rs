@@ -4,12 +4,10 @@
 //! CLI's JSON uses them): those need buffered deserialization, which costs
 //! tens of kilobytes of wasm. Cells travel as [`CellData`].
 
-use crate::model::maps::failure::FailureKind;
 use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::gait::{Gait, GaitChoice};
 use crate::model::plant::params::ParamSpec;
 use crate::model::studies::analysis::{Analysis, GaitSummary};
-use crate::model::studies::basin::{BasinGrid, Outcome};
 use crate::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
 use crate::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use serde::{Deserialize, Serialize};
@@ -129,73 +127,18 @@ pub enum Request {
         gait: GaitChoice,
     },
     /// The basin outcomes of some cells (`model::studies::basin::outcome`),
-    /// and for running the graph of the map.
+    /// and for running the graph of the map: the job packed as numbers
+    /// (`super::returnmap::wire`; serde for its own types would cost the
+    /// page tens of kilobytes of wasm).
     Basin {
         /// The hand-out's number; the reply carries it back.
         id: u32,
         /// The parameters.
         spec: ParamSpec,
-        /// The grid (its gait is the basin's).
-        grid: BasinGrid,
-        /// N, the most steps per cell.
-        steps: u32,
-        /// Radius of arrival (units of l0).
-        radius: f64,
-        /// The cells (Δx index, y index).
-        cells: Vec<(u16, u16)>,
-        /// Points of the running graph y → R(y) to add (0: none).
-        graph: u32,
+        /// The grid, N, the radius, the graph's points and the cells
+        /// (`wire::BasinJob::pack`).
+        job: Vec<f64>,
     },
-}
-
-/// A basin cell's outcome as it travels: (0 converged, target, steps),
-/// (1 failed, kind's index in `FailureKind::ALL`, step), (2 wandering, 0, 0).
-pub type OutcomeData = (u8, u16, u32);
-
-/// An outcome for the wire.
-pub fn outcome_data(o: &Outcome) -> OutcomeData {
-    match *o {
-        Outcome::Converged { target, steps } => (0, target.min(u16::MAX as usize) as u16, steps),
-        Outcome::Failed { failure, step } => (
-            1,
-            FailureKind::ALL
-                .iter()
-                .position(|k| *k == failure)
-                .unwrap_or(0) as u16,
-            step,
-        ),
-        Outcome::Wandering => (2, 0, 0),
-    }
-}
-
-/// An outcome from the wire (None for a code that is none).
-pub fn outcome_of(d: OutcomeData) -> Option<Outcome> {
-    match d.0 {
-        0 => Some(Outcome::Converged {
-            target: d.1 as usize,
-            steps: d.2,
-        }),
-        1 => Some(Outcome::Failed {
-            failure: *FailureKind::ALL.get(d.1 as usize)?,
-            step: d.2,
-        }),
-        2 => Some(Outcome::Wandering),
-        _ => None,
-    }
-}
-
-/// The answer to [`Request::Basin`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct BasinData {
-    /// One per cell of the request, in its order.
-    pub outcomes: Vec<OutcomeData>,
-    /// The attractors' apex states [Δx, y] (running: [0, y]), numbered as
-    /// the outcomes' targets.
-    pub attractors: Vec<[f64; 2]>,
-    /// The running graph (y, R(y) or None where the step fails), if asked.
-    pub graph: Vec<(f64, Option<f64>)>,
-    /// Time the worker spent (ms).
-    pub elapsed_ms: f64,
 }
 
 /// The worker's analysis of one parameter set.
@@ -253,12 +196,13 @@ pub enum Response {
         /// The result, or the parameter error's message.
         result: Result<Box<AnalyseResult>, String>,
     },
-    /// The answer to [`Request::Basin`], or why there is none.
+    /// The answer to [`Request::Basin`] (`wire::BasinData::pack`), or
+    /// why there is none.
     Basin {
         /// The request's number.
         id: u32,
-        /// The outcomes, or the parameter error's message.
-        result: Result<Box<BasinData>, String>,
+        /// The outcomes packed as numbers, or the parameter error's message.
+        result: Result<Vec<f64>, String>,
     },
     /// The answer to [`Request::ScanLine`].
     ScanLine {

@@ -47,20 +47,9 @@ pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
             id,
             result: analyse(spec, now).map(Box::new),
         },
-        Request::Basin {
+        Request::Basin { id, spec, job } => Response::Basin {
             id,
-            spec,
-            grid,
-            steps,
-            radius,
-            cells,
-            graph,
-        } => Response::Basin {
-            id,
-            result: super::returnmap::compute::basin_cells(
-                spec, &grid, steps, radius, &cells, graph, now,
-            )
-            .map(Box::new),
+            result: super::returnmap::compute::basin_cells(spec, &job, now),
         },
         Request::ScanLine {
             id,

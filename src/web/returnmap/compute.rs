@@ -4,7 +4,7 @@
 //! stable fixed points, `model::studies::basin::attractors`) are searched
 //! once per parameter set and gait and kept for the next batches.
 
-use super::super::protocol::{outcome_data, BasinData};
+use super::wire::{BasinData, BasinJob};
 use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::gait::Gait;
 use crate::model::plant::params::{ParamSpec, Params};
@@ -20,19 +20,25 @@ thread_local! {
 /// Most points of the running graph a request may ask for.
 pub const MAX_GRAPH: u32 = 2000;
 
-/// The outcomes of `cells` of `grid` at `spec` with N = `steps` and
-/// `radius`, and `graph` points of the running map; an error names the
-/// parameter that is wrong.
+/// The answer to the packed `job` at `spec`: the outcomes of its cells,
+/// and its graph points of the running map, packed; an error names what
+/// is wrong.
 pub fn basin_cells(
     spec: ParamSpec,
-    grid: &BasinGrid,
-    steps: u32,
-    radius: f64,
-    cells: &[(u16, u16)],
-    graph: u32,
+    job: &[f64],
     now: impl Fn() -> f64,
-) -> Result<BasinData, String> {
+) -> Result<Vec<f64>, String> {
     let t0 = now();
+    let Some(BasinJob {
+        grid,
+        steps,
+        radius,
+        cells,
+        graph,
+    }) = BasinJob::unpack(job)
+    else {
+        return Err("invalid basin job: not a list of cells of a grid".to_string());
+    };
     let p = Params::new(spec).map_err(|e| e.to_string())?;
     let settings = BasinSettings {
         steps,
@@ -63,7 +69,7 @@ pub fn basin_cells(
         .iter()
         .map(|&(i, j)| {
             let (i, j) = ((i as usize).min(cols - 1), (j as usize).min(rows - 1));
-            outcome_data(&outcome(&p, gait, &fps, &settings, grid.state(i, j)))
+            outcome(&p, gait, &fps, &settings, grid.state(i, j))
         })
         .collect();
     let graph = if graph >= 2 && gait == Gait::Running {
@@ -79,5 +85,6 @@ pub fn basin_cells(
         attractors: fps.iter().map(|f| [f.dx.unwrap_or(0.0), f.y]).collect(),
         graph,
         elapsed_ms: now() - t0,
-    })
+    }
+    .pack())
 }

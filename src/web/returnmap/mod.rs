@@ -9,7 +9,7 @@
 //! - [`draw`]: the section and the cobweb on the canvas.
 //! - [`input`]: click, tap and keyboard (restart from an apex state),
 //!   zoom, N, ghost, export.
-//! - [`csv`]: the basin grid as CSV.
+//! - [`csv`]: the basin grid as CSV; [`wire`]: the basin's messages as numbers.
 //!
 //! The basin is painted cell by cell into an offscreen image (one pixel
 //! per cell, each computed cell covering the cells of its level's spacing
@@ -20,13 +20,14 @@ pub mod compute;
 pub mod csv;
 pub mod draw;
 pub mod input;
+pub mod wire;
 
 use super::app::App;
 use super::choices::Choices;
 use super::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
 use super::dom;
 use super::map::MapPanel;
-use super::protocol::{self, outcome_of, BasinData, Request};
+use super::protocol::{self, Request};
 use crate::model::maps::failure::FailureKind;
 use crate::model::maps::gait::Gait;
 use crate::model::plant::params::{ParamSpec, Params};
@@ -37,6 +38,7 @@ use crate::schedule::basin::square;
 use crate::schedule::{BasinFill, Filled};
 use wasm_bindgen::{Clamped, JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
+use wire::{BasinData, BasinJob};
 
 /// How long the current basin took (ms from its start), once it got there.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -330,14 +332,17 @@ impl ReturnMap {
             } else {
                 0
             };
-            let req = Request::Basin {
-                id: r.id,
-                spec: key.spec,
+            let job = BasinJob {
                 grid: key.grid,
                 steps,
                 radius: crate::model::studies::basin::BasinSettings::default().radius,
-                cells: r.cells,
                 graph,
+                cells: r.cells,
+            };
+            let req = Request::Basin {
+                id: r.id,
+                spec: key.spec,
+                job: job.pack(),
             };
             if let Some(w) = map.worker(r.worker) {
                 let _ = w.post_message(&JsValue::from_str(&protocol::encode(&req)));
@@ -350,7 +355,7 @@ impl ReturnMap {
         &mut self,
         i: usize,
         id: u32,
-        result: Result<Box<BasinData>, String>,
+        result: Result<Vec<f64>, String>,
         now: f64,
         map: &MapPanel,
     ) {
@@ -366,19 +371,22 @@ impl ReturnMap {
                     self.revision += 1;
                 }
             }
-            Ok(data) => {
-                let outcomes: Vec<Outcome> = data
-                    .outcomes
-                    .iter()
-                    .filter_map(|d| outcome_of(*d))
-                    .collect();
+            Ok(numbers) => {
+                // A reply that is none frees the worker; its batch is asked again.
+                let data = BasinData::unpack(&numbers).unwrap_or(BasinData {
+                    outcomes: Vec::new(),
+                    attractors: Vec::new(),
+                    graph: Vec::new(),
+                    elapsed_ms: 0.0,
+                });
+                let outcomes = &data.outcomes;
                 if !data.graph.is_empty() && self.graph.is_empty() {
                     self.graph = data.graph.clone();
                 }
-                if let Some(Filled { cells, spacing }) = self.fill.on_batch(i, id, &outcomes) {
+                if let Some(Filled { cells, spacing }) = self.fill.on_batch(i, id, outcomes) {
                     self.attractors = data.attractors.clone();
                     if let Some(img) = self.image.as_mut() {
-                        for (c, o) in cells.iter().zip(&outcomes) {
+                        for (c, o) in cells.iter().zip(outcomes) {
                             img.paint(c.0 as usize, c.1 as usize, spacing, o, steps);
                             self.present.add(o);
                         }
@@ -449,10 +457,10 @@ impl ReturnMap {
         }
         let cursor = self.cursor.and_then(|(i, j)| {
             let s = self.fill.grid()?.state(i, j);
-            let o = self.fill.outcome(i, j).map_or(String::new(), |o| {
-                let d = protocol::outcome_data(&o);
-                format!("{},{},{}", d.0, d.1, d.2)
-            });
+            let o = self
+                .fill
+                .outcome(i, j)
+                .map_or(String::new(), |o| wire::outcome_text(&o));
             Some((format!("{},{}", s[0], s[1]), o))
         });
         dom::set_attr(

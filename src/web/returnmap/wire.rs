@@ -1,0 +1,203 @@
+//! The basin's messages as flat lists of numbers (inside the JSON of
+//! [`crate::web::protocol`]): a job ([`BasinJob`]) and its answer
+//! ([`BasinData`]). Packing by hand keeps serde's per-type code out of the
+//! page's wasm; every unpack checks lengths and ranges and fails with
+//! `None` rather than guess.
+
+use crate::model::maps::failure::FailureKind;
+use crate::model::maps::gait::Gait;
+use crate::model::studies::basin::{BasinGrid, Outcome};
+use crate::model::studies::scan::Axis;
+
+/// What a worker computes: the outcomes of `cells` of `grid` with N =
+/// `steps` and `radius`, and `graph` points of the running map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BasinJob {
+    /// The grid (its gait is the basin's).
+    pub grid: BasinGrid,
+    /// N, the most steps per cell.
+    pub steps: u32,
+    /// Radius of arrival (units of l0).
+    pub radius: f64,
+    /// Points of the running graph y → R(y) to add (0: none).
+    pub graph: u32,
+    /// The cells (Δx index, y index).
+    pub cells: Vec<(u16, u16)>,
+}
+
+/// The numbers before the cells of a packed job.
+const JOB_HEAD: usize = 10;
+
+/// A whole number in `0..=max` (exactly), or None.
+fn whole(v: f64, max: f64) -> Option<f64> {
+    (v.fract() == 0.0 && (0.0..=max).contains(&v)).then_some(v)
+}
+
+impl BasinJob {
+    /// As numbers: gait (0 walking, 1 running), the Δx axis (from, to,
+    /// step), the y axis, N, radius, graph points, then i, j of each cell.
+    pub fn pack(&self) -> Vec<f64> {
+        let g = &self.grid;
+        let mut v = vec![
+            match g.gait {
+                Gait::Walking => 0.0,
+                Gait::Running => 1.0,
+            },
+            g.dx.from,
+            g.dx.to,
+            g.dx.step,
+            g.y.from,
+            g.y.to,
+            g.y.step,
+            self.steps as f64,
+            self.radius,
+            self.graph as f64,
+        ];
+        for &(i, j) in &self.cells {
+            v.push(i as f64);
+            v.push(j as f64);
+        }
+        v
+    }
+
+    /// The job packed in `v`; None if it is no job (the grid itself is
+    /// checked by the worker, `BasinGrid::new`).
+    pub fn unpack(v: &[f64]) -> Option<BasinJob> {
+        if v.len() < JOB_HEAD || !(v.len() - JOB_HEAD).is_multiple_of(2) {
+            return None;
+        }
+        let gait = match whole(v[0], 1.0)? as u8 {
+            0 => Gait::Walking,
+            _ => Gait::Running,
+        };
+        let axis = |k: usize| Axis {
+            from: v[k],
+            to: v[k + 1],
+            step: v[k + 2],
+        };
+        let cells = v[JOB_HEAD..]
+            .chunks(2)
+            .map(|c| Some((whole(c[0], 65535.0)? as u16, whole(c[1], 65535.0)? as u16)))
+            .collect::<Option<Vec<_>>>()?;
+        Some(BasinJob {
+            grid: BasinGrid {
+                gait,
+                dx: axis(1),
+                y: axis(4),
+            },
+            steps: whole(v[7], u32::MAX as f64)? as u32,
+            radius: v[8],
+            graph: whole(v[9], u32::MAX as f64)? as u32,
+            cells,
+        })
+    }
+}
+
+/// A worker's answer to a [`BasinJob`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct BasinData {
+    /// One per cell of the job, in its order.
+    pub outcomes: Vec<Outcome>,
+    /// The attractors' apex states [Δx, y] (running: [0, y]), numbered as
+    /// the outcomes' targets.
+    pub attractors: Vec<[f64; 2]>,
+    /// The running graph (y, R(y) or None where the step fails), if asked.
+    pub graph: Vec<(f64, Option<f64>)>,
+    /// Time the worker spent (ms).
+    pub elapsed_ms: f64,
+}
+
+/// An outcome as three numbers: (0, target, steps), (1, the failure
+/// kind's index in `FailureKind::ALL`, step), (2, 0, 0) for wandering.
+fn outcome_numbers(o: &Outcome) -> [f64; 3] {
+    match *o {
+        Outcome::Converged { target, steps } => [0.0, target as f64, steps as f64],
+        Outcome::Failed { failure, step } => [
+            1.0,
+            FailureKind::ALL
+                .iter()
+                .position(|k| *k == failure)
+                .unwrap_or(0) as f64,
+            step as f64,
+        ],
+        Outcome::Wandering => [2.0, 0.0, 0.0],
+    }
+}
+
+/// The outcome of three numbers, None for numbers that are none.
+pub fn outcome_of(v: &[f64]) -> Option<Outcome> {
+    let a = whole(*v.get(1)?, u32::MAX as f64)?;
+    let b = whole(*v.get(2)?, u32::MAX as f64)? as u32;
+    match whole(*v.first()?, 2.0)? as u8 {
+        0 => Some(Outcome::Converged {
+            target: a as usize,
+            steps: b,
+        }),
+        1 => Some(Outcome::Failed {
+            failure: *FailureKind::ALL.get(a as usize)?,
+            step: b,
+        }),
+        _ => Some(Outcome::Wandering),
+    }
+}
+
+/// The outcome as a test hook's text: "kind,a,b" of [`outcome_of`]'s numbers.
+pub fn outcome_text(o: &Outcome) -> String {
+    let n = outcome_numbers(o);
+    format!("{},{},{}", n[0], n[1], n[2])
+}
+
+impl BasinData {
+    /// As numbers: elapsed ms; the number of attractors, then Δx, y of
+    /// each; the number of outcomes, then three numbers each; the number of
+    /// graph points, then y, R(y) of each (R(y) = −1 where the step fails;
+    /// heights are positive).
+    pub fn pack(&self) -> Vec<f64> {
+        let mut v = vec![self.elapsed_ms, self.attractors.len() as f64];
+        for a in &self.attractors {
+            v.extend_from_slice(a);
+        }
+        v.push(self.outcomes.len() as f64);
+        for o in &self.outcomes {
+            v.extend_from_slice(&outcome_numbers(o));
+        }
+        v.push(self.graph.len() as f64);
+        for &(y, next) in &self.graph {
+            v.push(y);
+            v.push(next.unwrap_or(-1.0));
+        }
+        v
+    }
+
+    /// The answer packed in `v`; None if it is none.
+    pub fn unpack(v: &[f64]) -> Option<BasinData> {
+        let mut k = 0;
+        let mut take = |n: usize| {
+            let s = v.get(k..k + n)?;
+            k += n;
+            Some(s)
+        };
+        let elapsed_ms = take(1)?[0];
+        let na = whole(take(1)?[0], 1e6)? as usize;
+        let attractors = (0..na)
+            .map(|_| take(2).map(|s| [s[0], s[1]]))
+            .collect::<Option<Vec<_>>>()?;
+        let no = whole(take(1)?[0], 1e7)? as usize;
+        let outcomes = (0..no)
+            .map(|_| outcome_of(take(3)?))
+            .collect::<Option<Vec<_>>>()?;
+        let ng = whole(take(1)?[0], 1e7)? as usize;
+        let graph = (0..ng)
+            .map(|_| take(2).map(|s| (s[0], (s[1] >= 0.0).then_some(s[1]))))
+            .collect::<Option<Vec<_>>>()?;
+        if k != v.len() {
+            return None;
+        }
+        Some(BasinData {
+            outcomes,
+            attractors,
+            graph,
+            elapsed_ms,
+        })
+    }
+}

@@ -609,3 +609,197 @@ fn without_a_fixed_point_the_run_starts_from_the_apex_height_and_says_why() {
         run.origin
     );
 }
+
+/// The worker's reply to `req`, through JSON as on the wire.
+fn through_worker(req: &Request) -> protocol::Response {
+    protocol::decode_response(&worker::handle(&protocol::encode(req), || 0.0).unwrap()).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn basin_messages_round_trip_and_garbage_is_refused() {
+    use bslip::model::maps::failure::FailureKind;
+    use bslip::model::studies::basin::{BasinGrid, Outcome};
+    use bslip::model::studies::scan::Axis;
+    use bslip::web::returnmap::wire::{BasinData, BasinJob};
+    let job = BasinJob {
+        grid: BasinGrid::new(
+            Gait::Walking,
+            Axis {
+                from: -0.3,
+                to: 0.3,
+                step: 0.1,
+            },
+            Axis::single(0.97),
+        )
+        .unwrap(),
+        steps: 30,
+        radius: 0.01,
+        graph: 0,
+        cells: vec![(0, 0), (6, 0), (3, 0)],
+    };
+    assert_eq!(BasinJob::unpack(&job.pack()), Some(job.clone()));
+    let data = BasinData {
+        outcomes: vec![
+            Outcome::Converged {
+                target: 1,
+                steps: 7,
+            },
+            Outcome::Failed {
+                failure: FailureKind::LeadingLegLifted,
+                step: 2,
+            },
+            Outcome::Wandering,
+        ],
+        attractors: vec![[0.0, 0.97], [-0.01, 0.98]],
+        graph: vec![(0.95, Some(0.96)), (1.2, None)],
+        elapsed_ms: 3.5,
+    };
+    assert_eq!(BasinData::unpack(&data.pack()), Some(data.clone()));
+    // Wrong lengths, fractions, unknown codes: none.
+    let mut packed = data.pack();
+    packed.push(1.0);
+    assert_eq!(BasinData::unpack(&packed), None);
+    assert_eq!(BasinJob::unpack(&job.pack()[..11]), None);
+    let mut j = job.pack();
+    j[10] = 0.5;
+    assert_eq!(BasinJob::unpack(&j), None);
+    let mut d = data.pack();
+    d[6] = 7.0; // the first outcome's kind
+    assert_eq!(BasinData::unpack(&d), None);
+}
+
+#[wasm_bindgen_test]
+fn the_worker_answers_a_basin_job_as_the_model() {
+    use bslip::model::plant::hybrid::SolverConfig;
+    use bslip::model::plant::params::Params;
+    use bslip::model::studies::basin::{self, BasinGrid, BasinSettings, Outcome};
+    use bslip::model::studies::scan::Axis;
+    use bslip::web::returnmap::wire::{BasinData, BasinJob};
+    let spec = ParamSpec::new(69.0, 14_000.0, 816.0);
+    let p = Params::new(spec).unwrap();
+    let grid = BasinGrid::new(
+        Gait::Walking,
+        Axis {
+            from: -0.04,
+            to: 0.04,
+            step: 0.02,
+        },
+        Axis {
+            from: 0.90,
+            to: 0.98,
+            step: 0.01,
+        },
+    )
+    .unwrap();
+    let cells: Vec<(u16, u16)> = (0..5).flat_map(|i| (0..9).map(move |j| (i, j))).collect();
+    let job = BasinJob {
+        grid,
+        steps: 30,
+        radius: 0.01,
+        graph: 0,
+        cells: cells.clone(),
+    };
+    let reply = through_worker(&Request::Basin {
+        id: 7,
+        spec,
+        job: job.pack(),
+    });
+    let protocol::Response::Basin { id, result } = reply else {
+        panic!("not a basin reply");
+    };
+    assert_eq!(id, 7);
+    let data = BasinData::unpack(&result.unwrap()).unwrap();
+    let settings = BasinSettings::default();
+    let att = basin::attractors(&p, &SolverConfig::default(), Gait::Walking);
+    assert_eq!(data.attractors.len(), att.len());
+    for (&(i, j), o) in cells.iter().zip(&data.outcomes) {
+        let want = basin::outcome(
+            &p,
+            Gait::Walking,
+            &att,
+            &settings,
+            grid.state(i as usize, j as usize),
+        );
+        assert_eq!(*o, want, "cell ({i}, {j})");
+    }
+    // Below y_TD (0.934 m at 69°): not an apex state, at step 0.
+    assert!(matches!(data.outcomes[0], Outcome::Failed { step: 0, .. }));
+    // Bad parameters and bad jobs are refused with a message.
+    let bad = through_worker(&Request::Basin {
+        id: 8,
+        spec: ParamSpec::new(95.0, 14_000.0, 816.0),
+        job: job.pack(),
+    });
+    assert!(
+        matches!(bad, protocol::Response::Basin { result: Err(ref m), .. } if m.contains("alpha"))
+    );
+    let bad = through_worker(&Request::Basin {
+        id: 9,
+        spec,
+        job: vec![1.0, 2.0],
+    });
+    assert!(matches!(
+        bad,
+        protocol::Response::Basin { result: Err(_), .. }
+    ));
+}
+
+#[wasm_bindgen_test]
+fn the_return_map_view_n_and_ghost_are_url_state() {
+    let (changes, notices) = url::parse(pairs("section=-0.1,0.1,0.95,0.99&basin_n=50&ghost=1"));
+    assert!(notices.is_empty(), "{notices:?}");
+    let c = a().with(changes);
+    assert_eq!(c.section, Some([-0.1, 0.1, 0.95, 0.99]));
+    assert_eq!(c.basin_steps, 50);
+    assert!(c.ghost);
+    let (back, _) = url::parse(pairs(&url::query(&c, &[])));
+    let c2 = a().with(back);
+    assert_eq!(
+        (c2.section, c2.basin_steps, c2.ghost),
+        (c.section, c.basin_steps, c.ghost)
+    );
+    let (changes, notices) = url::parse(pairs("section=0.1,-0.1,0.9,1&basin_n=9999&ghost=maybe"));
+    let c = a().with(changes);
+    assert_eq!(c.section, None);
+    assert_eq!(c.basin_steps, config::MAX_BASIN_STEPS);
+    assert!(!c.ghost);
+    assert_eq!(notices.len(), 3, "{notices:?}");
+    assert!(Panels::of(&["returnmap"]).contains("returnmap"));
+}
+
+#[wasm_bindgen_test]
+fn the_section_trail_and_the_ghost_follow_the_model() {
+    use bslip::model::maps::return_map::walking_map;
+    use bslip::model::plant::hybrid::SolverConfig;
+    let mut app = App::new(Choices { ghost: true, ..a() });
+    app.restart();
+    let req = app.analysis_request().unwrap();
+    assert_eq!(app.receive(through_worker(&req)), Receipt::Accepted);
+    assert!(app.ghost.is_some(), "the ghost starts with the run");
+    // From an apex off the fixed point: the trail is the map's iterates.
+    app.start_from_apex(0.02, 0.965);
+    assert!(app.is_playing());
+    for _ in 0..120 {
+        app.advance(1.0 / 60.0);
+    }
+    let trail: Vec<[f64; 2]> = app.section.iter().copied().collect();
+    assert!(trail.len() >= 3, "{trail:?}");
+    assert_eq!(trail[0], [0.02, 0.965]);
+    let p = app.params.unwrap();
+    let cfg = SolverConfig::default();
+    for w in trail.windows(2) {
+        let next = walking_map(&p, &cfg, w[0]).unwrap();
+        assert!(
+            (next[0] - w[1][0]).abs() < 1e-9 && (next[1] - w[1][1]).abs() < 1e-9,
+            "{w:?} vs {next:?}"
+        );
+    }
+    // The ghost keeps the run's time and stays on the fixed point's orbit.
+    let g = app.ghost.as_ref().unwrap();
+    let run = app.run.as_ref().unwrap();
+    assert!((g.time() - run.sim.time()).abs() < 1e-12);
+    let fp = app.stable_fixed_point().unwrap();
+    assert!(g.sample().state.pos.y <= 1.0 && g.sample().state.pos.y > fp.y - 0.1);
+    app.choose([Choice::Ghost(false)]);
+    assert!(app.ghost.is_none());
+}

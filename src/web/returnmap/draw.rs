@@ -24,6 +24,8 @@ const UNSTABLE: &str = "#c80000";
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shown {
     revision: u64,
+    spacing: usize,
+    complete: bool,
     apexes: usize,
     last: Option<[f64; 2]>,
     cursor: Option<(usize, usize)>,
@@ -39,6 +41,8 @@ impl Shown {
     pub fn of(rm: &ReturnMap, app: &App, pal: &Palette) -> Shown {
         Shown {
             revision: rm.revision,
+            spacing: rm.fill().spacing(),
+            complete: rm.fill().is_complete(),
             apexes: app.section.len(),
             last: app.section.back().copied(),
             cursor: rm.cursor,
@@ -51,6 +55,21 @@ impl Shown {
             gait: app.choices.gait,
             problem: rm.problem.is_some(),
         }
+    }
+}
+
+impl Shown {
+    /// The same but for new cells of the basin at the same level.
+    pub fn same_but_basin(&self, other: &Shown) -> bool {
+        Shown {
+            revision: other.revision,
+            ..self.clone()
+        } == *other
+    }
+
+    /// The basin's level and whether it is complete.
+    pub fn level(&self) -> (usize, bool) {
+        (self.spacing, self.complete)
     }
 }
 

@@ -161,6 +161,8 @@ pub struct ReturnMap {
     pub cursor: Option<(usize, usize)>,
     /// What the canvas shows now (it is redrawn when this changes).
     drawn: Option<draw::Shown>,
+    /// When it was last drawn (ms).
+    drawn_at: f64,
     /// The map's workers can take basin work.
     workers: usize,
     /// Why there is no basin (no workers, invalid parameters), if so.
@@ -172,6 +174,9 @@ pub struct ReturnMap {
     /// What the list of fixed points shows.
     points_key: Option<(ParamSpec, Gait, usize, bool)>,
 }
+
+/// While the basin fills, its new cells are drawn at most this often (ms).
+const BASIN_REDRAW_MS: f64 = 50.0;
 
 /// The whole region where apex states of `gait` exist at `p`:
 /// [Δx from, Δx to, y from, y to] (`BasinGrid::default_for`).
@@ -226,6 +231,7 @@ impl ReturnMap {
             times: BasinTimes::default(),
             cursor: None,
             drawn: None,
+            drawn_at: f64::NEG_INFINITY,
             workers,
             problem: None,
             holding: false,
@@ -488,17 +494,32 @@ impl ReturnMap {
         now: impl Fn() -> f64,
     ) -> Option<f64> {
         let t0 = now();
-        if let Some(img) = self.image.as_mut() {
-            img.flush();
-        }
         let shown = draw::Shown::of(self, app, pal);
         if self.drawn.as_ref() == Some(&shown) {
             return None;
         }
+        // While the basin fills, its new cells alone are shown at most
+        // every BASIN_REDRAW_MS (the first picture and the last at once).
+        let only_basin = self
+            .drawn
+            .as_ref()
+            .is_some_and(|d| d.same_but_basin(&shown));
+        let filling = !self.fill.is_complete() && self.fill.has_first_picture();
+        if only_basin && filling && t0 - self.drawn_at < BASIN_REDRAW_MS {
+            return None;
+        }
+        if let Some(img) = self.image.as_mut() {
+            img.flush();
+        }
+        let steps_changed = self.drawn.as_ref().map(|d| d.level()) != Some(shown.level());
         self.drawn = Some(shown);
+        self.drawn_at = t0;
         self.hooks(app);
         draw::draw(self, app, pal);
-        input::show_info(self, app);
+        // The texts below change with the level, the cursor, the run, not each batch.
+        if !(only_basin && !steps_changed && filling) {
+            input::show_info(self, app);
+        }
         Some(now() - t0)
     }
 

@@ -114,7 +114,8 @@ test('return map: a click on the section restarts there, and the apexes match bs
   await complete(page);
   await page.locator('#returnmap').scrollIntoViewIfNeeded();
   const at = await pixelOf(page, 0.03, 0.962);
-  const old = (await rm(page)).first.join(',');
+  // The attribute as the page wrote it (Rust's digits, not JavaScript's).
+  const old = await page.getAttribute('#returnmap', 'data-first');
   await page.mouse.click(at.x, at.y);
   await page.waitForFunction((o) => {
     const d = document.getElementById('returnmap').dataset;
@@ -325,7 +326,7 @@ test('return map: running shows the cobweb of R(y) with the live iterates and th
   // Start from a clicked height: the staircase's iterates are `bslip step --gait running`'s.
   await page.locator('#returnmap').scrollIntoViewIfNeeded();
   const at = await pixelOf(page, 1.05, 1.05);
-  const old = r.first.join(',');
+  const old = await page.getAttribute('#returnmap', 'data-first');
   await page.mouse.click(at.x, at.y);
   await page.waitForFunction((o) => {
     const d = document.getElementById('returnmap').dataset;
@@ -364,7 +365,7 @@ test('return map: the view, N and the ghost are URL state; bad values are refuse
   await page.click('#rm-whole');
   await page._close();
   const bad = await open('?section=1,0,2&basin_n=0');
-  const st = await readouts(bad);
+  const st = await fpReady(bad);
   assert(st.notices.some((n) => n.startsWith('ignored section')), st.notice);
   assert(st.notices.some((n) => n === 'basin_n = 0 is outside 1–500: using 1'), st.notice);
   await bad._close();

@@ -266,7 +266,7 @@ pub struct Stroke {
 /// per metre along Δx and y, negative y for a screen), for `px` pixels
 /// per unit of the figure (1 in the CLI's SVG; the device pixel ratio in
 /// the page): a real pair as segments along each eigenvector,
-/// |λ| · [`SEGMENT_PX`] to each side (at most [`SEGMENT_MAX_PX`]); a
+/// |λ| · 28 px to each side (at most 90 px); a
 /// complex pair λ = r e^{iθ} with eigenvector a + ib as the path of one
 /// step of the linearised map from a disturbance cos φ0 · a − sin φ0 · b
 /// on the ellipse it turns on (dotted): r^t (cos(φ0 + tθ) · a − sin(φ0 +

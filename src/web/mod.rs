@@ -177,7 +177,12 @@ impl Page {
                 self.perf.returnmap(ms);
                 self.perf.part("returnmapDraw", ms);
             }
+            let done = self.returnmap.times.full_ms.is_some() && self.perf.basin.full_ms.is_none();
             self.perf.basin = self.returnmap.times;
+            if done {
+                // The frames of the fill, as they were when it completed.
+                self.perf.publish();
+            }
         }
     }
 

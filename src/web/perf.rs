@@ -130,7 +130,8 @@ impl Perf {
         self.last_start = None;
     }
 
-    fn publish(&self) {
+    /// Publishes `window.bslipPerf` now (also done every 30 frames).
+    pub fn publish(&self) {
         let o = js_sys::Object::new();
         let set = |k: &str, v: f64| {
             let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));

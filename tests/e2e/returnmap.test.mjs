@@ -187,21 +187,25 @@ test('return map: the basin fills coarse to fine in the workers, agrees with bsl
       };
       requestAnimationFrame(tick);
     });
+    const fill = await page.getAttribute('#returnmap', 'data-fill');
     await page.click(`[data-preset="${preset}"]`);
     const spacings = [];
     const computed = [];
     const t0 = Date.now();
     while (Date.now() - t0 < 30000) {
-      const d = await page.evaluate(() => ({ ...document.getElementById('returnmap').dataset }));
-      if (d.grid && +d.computed > 0) {
+      const d = await page.evaluate(() => ({ ...document.getElementById('returnmap').dataset, full: window.bslipPerf?.basinFullMs }));
+      if (d.fill === fill) {
+        await page.waitForTimeout(10); // the new fill has not been drawn yet
+        continue;
+      }
+      if (+d.computed > 0) {
         spacings.push(+d.spacing);
         computed.push(+d.computed);
       }
-      if (d.complete === 'true' && +d.computed > 0) break;
+      if (d.complete === 'true' && d.full > 0) break;
       await page.waitForTimeout(20);
     }
-    // bslipPerf is published every 30 frames.
-    await frames(page, 32);
+    // bslipPerf as published when the basin completed (the fill's frames).
     const perf = await page.evaluate(() => {
       window.__tick = false;
       return { ...window.bslipPerf, gaps: window.__gaps };

@@ -154,6 +154,8 @@ pub struct ReturnMap {
     pub present: Present,
     /// Bumped at every change of the basin.
     pub revision: u64,
+    /// Fills started (a test hook: `data-fill`).
+    fills: u32,
     started_ms: f64,
     /// How long the current basin took.
     pub times: BasinTimes,
@@ -227,6 +229,7 @@ impl ReturnMap {
             graph_pending: None,
             present: Present::default(),
             revision: 0,
+            fills: 0,
             started_ms: 0.0,
             times: BasinTimes::default(),
             cursor: None,
@@ -305,6 +308,7 @@ impl ReturnMap {
         self.times = BasinTimes::default();
         self.started_ms = now;
         self.revision += 1;
+        self.fills += 1;
         self.image = None;
         self.problem = None;
         match self.key {
@@ -423,6 +427,7 @@ impl ReturnMap {
         dom::set_attr(id, "data-first", &pair(app.section.front()));
         dom::set_attr(id, "data-last", &pair(app.section.back()));
         dom::set_attr(id, "data-computed", &self.fill.computed().to_string());
+        dom::set_attr(id, "data-fill", &self.fills.to_string());
         dom::set_attr(id, "data-spacing", &self.fill.spacing().to_string());
         dom::set_attr(
             id,

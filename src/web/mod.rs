@@ -28,6 +28,7 @@ pub mod perf;
 pub mod plots;
 pub mod protocol;
 pub mod readouts;
+pub mod returnmap;
 pub mod run;
 pub mod stage;
 pub mod text;
@@ -44,6 +45,7 @@ use map::{MapPanel, MapPoint};
 use perf::Perf;
 use plots::{LivePlots, PatternPlot};
 use protocol::Response;
+use returnmap::ReturnMap;
 use stage::Stage;
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -64,6 +66,8 @@ pub struct Page {
     pub pattern: PatternPlot,
     /// Parameter map.
     pub map: MapPanel,
+    /// The return map: apex section or cobweb, basin of attraction.
+    pub returnmap: ReturnMap,
     map_drawn_at: Option<MapPoint>,
     /// Frame timing.
     pub perf: Perf,
@@ -154,8 +158,15 @@ impl Page {
 
     /// A reply (or the failure) of map worker `i`.
     pub fn on_map_reply(&mut self, i: usize, r: Response) {
+        let steps = self.app.choices.basin_steps;
         match r {
-            Response::Ready => self.map.on_ready(i),
+            Response::Ready => {
+                self.map.on_ready(i);
+                self.returnmap.on_ready(i, &self.map, steps);
+            }
+            Response::Basin { id, result } => {
+                self.returnmap.on_basin(i, id, result, now(), &self.map);
+            }
             Response::ScanLine {
                 id, line, cells, ..
             } => {
@@ -163,11 +174,32 @@ impl Page {
                 self.map.on_line(i, id, line, cells, now())
             }
             Response::WorkerFailed { reason } => {
+                self.returnmap.on_failed(i, &self.map, steps);
                 if let Some(msg) = self.map.on_failed(i, &reason) {
                     self.app.notice(format!("{}{msg}", disk_prefix()));
                 }
             }
             Response::Analysis { .. } => {}
+        }
+    }
+
+    fn update_returnmap(&mut self, t: f64) {
+        let shown = choices::Panels::shows(&self.app.choices, "returnmap");
+        let t0 = now();
+        self.returnmap.update(&self.app, shown, t, &mut self.map);
+        self.perf.part("returnmapUpdate", now() - t0);
+        if shown {
+            let pal = self.palette();
+            if let Some(ms) = self.returnmap.draw(&self.app, &pal, now) {
+                self.perf.returnmap(ms);
+                self.perf.part("returnmapDraw", ms);
+            }
+            let done = self.returnmap.times.full_ms.is_some() && self.perf.basin.full_ms.is_none();
+            self.perf.basin = self.returnmap.times;
+            if done {
+                // The frames of the fill, as they were when it completed.
+                self.perf.publish();
+            }
         }
     }
 
@@ -188,8 +220,13 @@ impl Page {
             .last_frame
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
         self.last_frame = Some(t);
+        let t0 = now();
         self.app.advance(dt * self.app.choices.speed);
+        self.perf.part("advance", now() - t0);
         let pal = self.palette();
+        // Before anything writes to the DOM this frame (a layout read then is free).
+        self.returnmap
+            .fit(choices::Panels::shows(&self.app.choices, "returnmap"));
         let t_stage = now();
         self.stage.draw(&self.app, &pal);
         let t_plots = now();
@@ -203,6 +240,7 @@ impl Page {
         }
         let t_after = now();
         self.perf.parts(t_plots - t_stage, t_after - t_plots);
+        let pattern_drawn = self.pattern_dirty;
         if self.pattern_dirty {
             self.pattern_dirty = false;
             let (pat, title) = self.pattern_view();
@@ -212,13 +250,22 @@ impl Page {
         }
         if self.app.dirty {
             self.app.dirty = false;
+            let t0 = now();
             readouts::update(&mut self.app);
+            self.perf.part("readouts", now() - t0);
         }
         controls::sync_playing(&self.app);
+        let t0 = now();
         self.update_map(t);
+        self.perf.part("map", now() - t0);
+        self.perf.part("beforeMap", t0 - t);
+        self.update_returnmap(t);
         self.host.after_frame(&mut self.app);
         self.show_notices();
         self.perf.record(t, now() - t);
+        if !pattern_drawn {
+            self.perf.plain(now() - t);
+        }
     }
 
     fn pattern_view(&self) -> (Option<&StancePattern>, String) {
@@ -326,6 +373,7 @@ pub fn start() {
             stage: Stage::attach(),
             plots: LivePlots::attach(),
             pattern: PatternPlot::attach(),
+            returnmap: ReturnMap::attach(map.workers()),
             map,
             map_drawn_at: None,
             perf: Perf::default(),

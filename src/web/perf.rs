@@ -3,6 +3,7 @@
 
 use super::dom;
 use super::map::MapTimes;
+use super::returnmap::BasinTimes;
 use std::collections::VecDeque;
 use wasm_bindgen::JsValue;
 
@@ -22,6 +23,16 @@ pub struct Perf {
     plots: VecDeque<f64>,
     /// Time of the map to its coarse picture and to full resolution.
     pub map: MapTimes,
+    /// Time of the return map's basin to its first picture and to full resolution.
+    pub basin: BasinTimes,
+    /// Redraws of the return map's canvas (ms).
+    returnmap: VecDeque<f64>,
+    /// Work of the frames that did not redraw the stance pattern (ms):
+    /// the frames of the animation and of the maps filling, without the
+    /// one plotters redraw that follows each new fixed point.
+    plain: VecDeque<f64>,
+    /// The longest time of named parts of a frame since the last reset (ms).
+    part_max: Vec<(&'static str, f64)>,
 }
 
 fn median(v: &VecDeque<f64>) -> f64 {
@@ -33,9 +44,30 @@ fn median(v: &VecDeque<f64>) -> f64 {
     s[s.len() / 2]
 }
 
+/// The `q` quantile (0–1) of `v` (NaN when empty).
+fn quantile(v: &VecDeque<f64>, q: f64) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    let mut s: Vec<f64> = v.iter().copied().collect();
+    s.sort_by(f64::total_cmp);
+    s[((s.len() - 1) as f64 * q).round() as usize]
+}
+
 impl Perf {
     /// Records a frame that started at `start` (ms) and took `work` ms.
     pub fn record(&mut self, start: f64, work: f64) {
+        // A test hook: `window.bslipPerfReset = true` starts the statistics
+        // afresh at this frame (e.g. when a basin starts filling).
+        let w = dom::window();
+        let key = JsValue::from_str("bslipPerfReset");
+        if js_sys::Reflect::get(&w, &key).is_ok_and(|v| v.is_truthy()) {
+            let _ = js_sys::Reflect::set(&w, &key, &JsValue::FALSE);
+            self.reset();
+            self.returnmap.clear();
+            self.plain.clear();
+            self.part_max.clear();
+        }
         if let Some(prev) = self.last_start {
             self.intervals.push_back(start - prev);
         }
@@ -67,6 +99,30 @@ impl Perf {
         }
     }
 
+    /// Records that part `name` of a frame took `ms`.
+    pub fn part(&mut self, name: &'static str, ms: f64) {
+        match self.part_max.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, m)) => *m = m.max(ms),
+            None => self.part_max.push((name, ms)),
+        }
+    }
+
+    /// Records the work of a frame that did not redraw the stance pattern.
+    pub fn plain(&mut self, ms: f64) {
+        self.plain.push_back(ms);
+        while self.plain.len() > KEEP {
+            self.plain.pop_front();
+        }
+    }
+
+    /// Records a redraw of the return map's canvas that took `ms`.
+    pub fn returnmap(&mut self, ms: f64) {
+        self.returnmap.push_back(ms);
+        while self.returnmap.len() > KEEP {
+            self.returnmap.pop_front();
+        }
+    }
+
     /// Forgets the statistics (e.g. when a test starts measuring).
     pub fn reset(&mut self) {
         self.work.clear();
@@ -74,7 +130,8 @@ impl Perf {
         self.last_start = None;
     }
 
-    fn publish(&self) {
+    /// Publishes `window.bslipPerf` now (also done every 30 frames).
+    pub fn publish(&self) {
         let o = js_sys::Object::new();
         let set = |k: &str, v: f64| {
             let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));
@@ -89,6 +146,29 @@ impl Perf {
         set("workerMs", self.worker_ms.unwrap_or(f64::NAN));
         set("mapCoarseMs", self.map.coarse_ms.unwrap_or(f64::NAN));
         set("mapFullMs", self.map.full_ms.unwrap_or(f64::NAN));
+        set("basinFirstMs", self.basin.first_ms.unwrap_or(f64::NAN));
+        set("basinFullMs", self.basin.full_ms.unwrap_or(f64::NAN));
+        set("returnmapDrawMedianMs", median(&self.returnmap));
+        set(
+            "returnmapDrawMaxMs",
+            self.returnmap.iter().copied().fold(f64::NAN, f64::max),
+        );
+        set(
+            "workMaxMs",
+            self.work.iter().copied().fold(f64::NAN, f64::max),
+        );
+        set("workP95PlainMs", quantile(&self.plain, 0.95));
+        for (name, ms) in &self.part_max {
+            set(&format!("{name}MaxMs"), *ms);
+        }
+        set(
+            "workMaxPlainMs",
+            self.plain.iter().copied().fold(f64::NAN, f64::max),
+        );
+        set(
+            "intervalMaxMs",
+            self.intervals.iter().copied().fold(f64::NAN, f64::max),
+        );
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

@@ -126,6 +126,19 @@ pub enum Request {
         /// Gaits to classify.
         gait: GaitChoice,
     },
+    /// The basin outcomes of some cells (`model::studies::basin::outcome`),
+    /// and for running the graph of the map: the job packed as numbers
+    /// (`super::returnmap::wire`; serde for its own types would cost the
+    /// page tens of kilobytes of wasm).
+    Basin {
+        /// The hand-out's number; the reply carries it back.
+        id: u32,
+        /// The parameters.
+        spec: ParamSpec,
+        /// The grid, N, the radius, the graph's points and the cells
+        /// (`wire::BasinJob::pack`).
+        job: Vec<f64>,
+    },
 }
 
 /// The worker's analysis of one parameter set.
@@ -182,6 +195,14 @@ pub enum Response {
         id: u32,
         /// The result, or the parameter error's message.
         result: Result<Box<AnalyseResult>, String>,
+    },
+    /// The answer to [`Request::Basin`] (`wire::BasinData::pack`), or
+    /// why there is none.
+    Basin {
+        /// The request's number.
+        id: u32,
+        /// The outcomes packed as numbers, or the parameter error's message.
+        result: Result<Vec<f64>, String>,
     },
     /// The answer to [`Request::ScanLine`].
     ScanLine {

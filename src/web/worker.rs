@@ -47,6 +47,10 @@ pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
             id,
             result: analyse(spec, now).map(Box::new),
         },
+        Request::Basin { id, spec, job } => Response::Basin {
+            id,
+            result: super::returnmap::compute::basin_cells(spec, &job, now),
+        },
         Request::ScanLine {
             id,
             grid,

@@ -16,7 +16,9 @@
 //!   nearest coarse cell), the results kept per line.
 
 pub mod pool;
+pub mod refine;
 pub mod slice;
 
 pub use pool::{Assignment, Outcome, Progress, Scheduler, Ticket, WorkerState};
-pub use slice::{Layer, LineJob, LineRequest, Resolution, SliceAxes, SliceScan};
+pub use refine::Refinement;
+pub use slice::{CellsRequest, MapCell, SliceAxes, SliceScan};

@@ -1,36 +1,23 @@
-//! [`SliceScan`]: the α0 × k slice at one Es, scanned line by line by a pool
-//! of workers, coarse to fine. The coarse grid comes first (a picture in a
-//! second), then the fine grid; each grid's lines go out in the order of
-//! [`line_phases`], each with its continuation hints: [`line_hints`] from
-//! the lines already done, and for the fine grid the fixed points of the
-//! nearest coarse cell. A worker answers a [`LineRequest`] with
-//! [`crate::model::studies::scan::scan_line`]'s cells for it.
+//! [`SliceScan`]: the α0 × k slice at one Es, computed by a pool of workers,
+//! coarse to fine where it matters. The coarse cells come first (a picture
+//! in a second); then only the fine cells along the boundaries between
+//! classes, chosen by [`Refinement`]; every other fine cell shows the class
+//! its coarse cell's block is filled with (see [`crate::schedule::refine`]).
+//!
+//! Work goes out in batches of cells ([`CellsRequest`]), one batch per idle
+//! worker, sized to the work waiting (smaller when little is left, so the
+//! boundary tracing, which needs results to ask for more, is not held up).
+//! Each cell carries its continuation hints: the stable fixed points of its
+//! computed neighbours and of its coarse cell. A worker answers with
+//! [`crate::model::studies::scan::scan_cell`] for each.
 
-use super::pool::{Outcome, Progress, Scheduler};
-use crate::model::studies::scan::{
-    line_hints, line_phases, Axis, Cell, Guess, ScanError, ScanGrid,
-};
-
-/// Which of the slice's two grids.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Resolution {
-    /// The coarse grid, scanned first.
-    Coarse,
-    /// The fine grid.
-    Fine,
-}
-
-/// One line (fixed k, α0 varying) of one grid.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LineJob {
-    /// The grid.
-    pub resolution: Resolution,
-    /// The line's index in its grid.
-    pub line: usize,
-}
+use super::pool::{Outcome, Progress, Scheduler, WorkerState};
+use super::refine::Refinement;
+use crate::model::studies::scan::{Axis, Cell, CellClass, Guess, ScanError, ScanGrid};
 
 /// The extent of a slice: α0 and k with the fine grid's steps, and the
-/// coarse grid's steps over the same extent.
+/// coarse grid's steps (multiples of the fine ones: the coarse cells are
+/// fine cells, see [`SliceAxes::strides`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SliceAxes {
     /// α0 (deg), fine step.
@@ -44,123 +31,71 @@ pub struct SliceAxes {
 }
 
 impl SliceAxes {
-    /// The grid of `resolution` at Es = `energy` (J).
-    pub fn grid(&self, resolution: Resolution, energy: f64) -> Result<ScanGrid, ScanError> {
-        let (alpha, k) = match resolution {
-            Resolution::Fine => (self.alpha, self.k),
-            Resolution::Coarse => (
-                Axis {
-                    step: self.coarse_alpha_step,
-                    ..self.alpha
-                },
-                Axis {
-                    step: self.coarse_k_step,
-                    ..self.k
-                },
-            ),
-        };
-        ScanGrid::new(alpha, k, Axis::single(energy))
+    /// The fine grid at Es = `energy` (J).
+    pub fn grid(&self, energy: f64) -> Result<ScanGrid, ScanError> {
+        ScanGrid::new(self.alpha, self.k, Axis::single(energy))
+    }
+
+    /// The coarse grid's steps in fine cells (α0, k): each coarse step
+    /// over the fine one, rounded, at least 1.
+    pub fn strides(&self) -> [usize; 2] {
+        let ratio = |coarse: f64, fine: f64| (coarse / fine).round().max(1.0) as usize;
+        [
+            ratio(self.coarse_alpha_step, self.alpha.step),
+            ratio(self.coarse_k_step, self.k.step),
+        ]
     }
 }
 
-/// The cells of one grid as its lines arrive.
+/// What to post to a worker: the cells `cells` of `grid` (index
+/// `k index · α0 count + α0 index`), each with its `hints`; the reply
+/// carries `id` back.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Layer {
-    grid: ScanGrid,
-    lines: Vec<Option<Vec<Cell>>>,
-    done: usize,
-}
-
-impl Layer {
-    /// Nothing computed yet.
-    pub fn new(grid: ScanGrid) -> Layer {
-        Layer {
-            lines: vec![None; grid.lines()],
-            grid,
-            done: 0,
-        }
-    }
-
-    /// The grid.
-    pub fn grid(&self) -> &ScanGrid {
-        &self.grid
-    }
-
-    /// Every line's cells, if computed (index: the line).
-    pub fn lines(&self) -> &[Option<Vec<Cell>>] {
-        &self.lines
-    }
-
-    /// The cells of line `line`, if computed.
-    pub fn line(&self, line: usize) -> Option<&[Cell]> {
-        self.lines.get(line)?.as_deref()
-    }
-
-    /// Lines computed.
-    pub fn done(&self) -> usize {
-        self.done
-    }
-
-    /// Every line computed.
-    pub fn is_complete(&self) -> bool {
-        self.done == self.lines.len()
-    }
-
-    /// Every computed cell.
-    pub fn cells(&self) -> impl Iterator<Item = &Cell> {
-        self.lines.iter().flatten().flatten()
-    }
-
-    /// The (α0 index, k index) of the cell nearest (α0, k), if inside the
-    /// grid by at most half a cell.
-    pub fn index_at(&self, alpha: f64, k: f64) -> Option<(usize, usize)> {
-        let nearest = |axis: Axis, v: f64| {
-            let i = ((v - axis.from) / axis.step).round();
-            (i >= 0.0 && (i as usize) < axis.len()).then_some(i as usize)
-        };
-        Some((
-            nearest(self.grid.alpha(), alpha)?,
-            nearest(self.grid.k(), k)?,
-        ))
-    }
-
-    /// The computed cell nearest (α0, k).
-    pub fn cell_at(&self, alpha: f64, k: f64) -> Option<&Cell> {
-        let (ia, ik) = self.index_at(alpha, k)?;
-        self.line(ik)?.get(ia)
-    }
-
-    fn store(&mut self, line: usize, cells: Vec<Cell>) {
-        if let Some(slot @ None) = self.lines.get_mut(line) {
-            *slot = Some(cells);
-            self.done += 1;
-        }
-    }
-}
-
-/// What to post to a worker: the cells of `line` of `grid`, with `hints`;
-/// the reply carries `id` back.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LineRequest {
+pub struct CellsRequest {
     /// The worker's index.
     pub worker: usize,
     /// The hand-out's id.
     pub id: u32,
-    /// The grid.
+    /// The fine grid.
     pub grid: ScanGrid,
-    /// The line.
-    pub line: usize,
-    /// Continuation hints, one per cell of the line.
+    /// The cells.
+    pub cells: Vec<usize>,
+    /// Continuation hints, one per cell.
     pub hints: Vec<Guess>,
+}
+
+/// A cell of the map as shown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MapCell<'a> {
+    /// Computed.
+    Computed(&'a Cell),
+    /// Not computed: the class its block is filled with.
+    Filled(CellClass),
+}
+
+/// Most cells in one batch.
+pub const MAX_BATCH: usize = 8;
+
+/// A batch handed to a worker: its index in the scan's list of batches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Batch(usize);
+
+/// The scan at one Es.
+#[derive(Clone, Debug)]
+struct Current {
+    grid: ScanGrid,
+    refinement: Refinement<CellClass>,
+    cells: Vec<Option<Cell>>,
+    image: Vec<Option<CellClass>>,
+    batches: Vec<Vec<usize>>,
 }
 
 /// The scan of a slice by a pool of workers; see the module documentation.
 #[derive(Clone, Debug)]
 pub struct SliceScan {
     axes: SliceAxes,
-    scheduler: Scheduler<LineJob>,
-    /// Coarse and fine layer of the current Es.
-    layers: Option<[Layer; 2]>,
+    scheduler: Scheduler<Batch>,
+    current: Option<Current>,
     energy: Option<f64>,
 }
 
@@ -170,7 +105,7 @@ impl SliceScan {
         SliceScan {
             axes,
             scheduler: Scheduler::new(workers),
-            layers: None,
+            current: None,
             energy: None,
         }
     }
@@ -190,28 +125,23 @@ impl SliceScan {
     /// (the slice is invalid at this Es) leaves nothing to compute.
     pub fn start(&mut self, energy: f64) -> Result<(), ScanError> {
         self.energy = Some(energy);
-        let grids = self.axes.grid(Resolution::Coarse, energy).and_then(|c| {
-            let f = self.axes.grid(Resolution::Fine, energy)?;
-            Ok([c, f])
-        });
-        let (layers, plan) = match grids {
-            Ok([coarse, fine]) => {
-                let mut plan = Vec::new();
-                for (resolution, grid) in [(Resolution::Coarse, coarse), (Resolution::Fine, fine)] {
-                    for phase in line_phases(&grid) {
-                        plan.extend(phase.into_iter().map(|line| LineJob { resolution, line }));
-                    }
-                }
-                (Some([Layer::new(coarse), Layer::new(fine)]), plan)
-            }
+        self.scheduler.restart([]);
+        let grid = match self.axes.grid(energy) {
+            Ok(g) => g,
             Err(e) => {
-                self.layers = None;
-                self.scheduler.restart([]);
+                self.current = None;
                 return Err(e);
             }
         };
-        self.layers = layers;
-        self.scheduler.restart(plan);
+        let (w, h) = (grid.alpha().len(), grid.k().len());
+        let [sx, sy] = self.axes.strides();
+        self.current = Some(Current {
+            grid,
+            refinement: Refinement::new(w, h, sx, sy),
+            cells: vec![None; w * h],
+            image: vec![None; w * h],
+            batches: Vec::new(),
+        });
         Ok(())
     }
 
@@ -220,66 +150,124 @@ impl SliceScan {
         self.scheduler.ready(worker);
     }
 
-    /// Worker `worker` failed: its line goes to another worker. False if
+    /// Worker `worker` failed: its cells go to another worker. False if
     /// it had failed already.
     pub fn fail(&mut self, worker: usize) -> bool {
         self.scheduler.fail(worker)
     }
 
-    /// The lines to post now, one to each idle worker.
-    pub fn requests(&mut self) -> Vec<LineRequest> {
-        let assignments = self.scheduler.assign();
-        let Some(layers) = &self.layers else {
+    /// The cells to post now, a batch to each idle worker.
+    pub fn requests(&mut self) -> Vec<CellsRequest> {
+        let Some(cur) = &mut self.current else {
             return Vec::new();
         };
-        assignments
+        let idle = (0..self.scheduler.workers())
+            .filter(|&w| self.scheduler.state(w) == Some(WorkerState::Idle))
+            .count();
+        let alive = self.scheduler.alive().max(1);
+        for _ in self.scheduler.progress().queued..idle {
+            let size = (cur.refinement.pending() / (2 * alive)).clamp(1, MAX_BATCH);
+            let cells = cur.refinement.take(size);
+            if cells.is_empty() {
+                break;
+            }
+            cur.batches.push(cells);
+            self.scheduler.push(Batch(cur.batches.len() - 1));
+        }
+        let cur = &*cur;
+        self.scheduler
+            .assign()
             .into_iter()
             .map(|a| {
-                let LineJob { resolution, line } = a.ticket.job;
-                LineRequest {
+                let cells = cur.batches[a.ticket.job.0].clone();
+                CellsRequest {
                     worker: a.worker,
                     id: a.ticket.id,
-                    grid: *layers[resolution as usize].grid(),
-                    line,
-                    hints: hints(layers, resolution, line),
+                    grid: cur.grid,
+                    hints: cells.iter().map(|&i| cur.hints(&self.axes, i)).collect(),
+                    cells,
                 }
             })
             .collect()
     }
 
-    /// Worker `worker` answered request `id` with the cells of `line`:
-    /// the line it was computing, if the result counts (stored now).
-    pub fn on_line(
-        &mut self,
-        worker: usize,
-        id: u32,
-        line: usize,
-        cells: Vec<Cell>,
-    ) -> Option<LineJob> {
-        let Outcome::Accepted(job) = self.scheduler.finish(worker, id) else {
-            return None;
+    /// Worker `worker` answered request `id` with `results` for `cells`:
+    /// true if they count (stored now). A reply for other cells than those
+    /// asked for (never from a real worker) is not stored, and its batch
+    /// goes out again.
+    pub fn on_cells(&mut self, worker: usize, id: u32, cells: &[usize], results: &[Cell]) -> bool {
+        let Outcome::Accepted(batch) = self.scheduler.finish(worker, id) else {
+            return false;
         };
-        if job.line != line {
-            // Not the line asked for (never from a real worker): ask again.
-            self.scheduler.push(job);
-            return None;
+        let Some(cur) = &mut self.current else {
+            return false;
+        };
+        if cur.batches[batch.0] != cells || results.len() != cells.len() {
+            self.scheduler.push(batch);
+            return false;
         }
-        self.layers.as_mut()?[job.resolution as usize].store(line, cells);
-        Some(job)
+        for (&i, cell) in cells.iter().zip(results) {
+            cur.refinement.record(i, cell.class);
+            cur.cells[i] = Some(*cell);
+        }
+        cur.image = cur.refinement.image();
+        true
     }
 
-    /// The layer of `resolution` of the current scan.
-    pub fn layer(&self, resolution: Resolution) -> Option<&Layer> {
-        self.layers.as_ref().map(|l| &l[resolution as usize])
+    /// The fine grid of the current scan.
+    pub fn grid(&self) -> Option<&ScanGrid> {
+        self.current.as_ref().map(|c| &c.grid)
     }
 
-    /// The cell at (α0, k): fine if computed, else coarse.
-    pub fn cell_at(&self, alpha: f64, k: f64) -> Option<&Cell> {
-        let [coarse, fine] = self.layers.as_ref()?;
-        fine.cell_at(alpha, k).or_else(|| coarse.cell_at(alpha, k))
+    /// The picture: every fine cell's class, computed or filled (index as
+    /// in [`CellsRequest::cells`]); None where nothing is known yet.
+    pub fn image(&self) -> &[Option<CellClass>] {
+        self.current.as_ref().map_or(&[], |c| &c.image)
     }
 
-    /// The current scan's progress, in lines of both grids.
+    /// Every computed cell.
+    pub fn cells(&self) -> impl Iterator<Item = &Cell> {
+        self.current.iter().flat_map(|c| c.cells.iter().flatten())
+    }
+
+    /// The fine cell nearest (α0, k), if inside the grid by at most half a
+    /// cell: computed, or filled.
+    pub fn cell_at(&self, alpha: f64, k: f64) -> Option<MapCell<'_>> {
+        let cur = self.current.as_ref()?;
+        let nearest = |axis: Axis, v: f64| {
+            let i = ((v - axis.from) / axis.step).round();
+            (i >= 0.0 && (i as usize) < axis.len()).then_some(i as usize)
+        };
+        let i =
+            nearest(cur.grid.k(), k)? * cur.grid.alpha().len() + nearest(cur.grid.alpha(), alpha)?;
+        match &cur.cells[i] {
+            Some(c) => Some(MapCell::Computed(c)),
+            None => cur.image[i].map(MapCell::Filled),
+        }
+    }
+
+    /// Every coarse cell is computed.
+    pub fn coarse_done(&self) -> bool {
+        self.current
+            .as_ref()
+            .is_some_and(|c| c.refinement.coarse_done())
+    }
+
+    /// The picture is final: nothing more to compute.
+    pub fn is_complete(&self) -> bool {
+        self.current
+            .as_ref()
+            .is_some_and(|c| c.refinement.is_complete())
+    }
+
+    /// Fine cells computed, and asked for so far (computed or not).
+    pub fn counts(&self) -> (usize, usize) {
+        self.current
+            .as_ref()
+            .map_or((0, 0), |c| (c.refinement.computed(), c.refinement.asked()))
+    }
+
+    /// The current scan's progress, in batches.
     pub fn progress(&self) -> Progress {
         self.scheduler.progress()
     }
@@ -295,86 +283,129 @@ impl SliceScan {
     }
 }
 
-/// Hints for `line` of the layer of `resolution`: from the lines next to it
-/// in k, and for a fine line also from the nearest coarse cell of each α0.
-fn hints(layers: &[Layer; 2], resolution: Resolution, line: usize) -> Vec<Guess> {
-    let [coarse, fine] = layers;
-    let layer = &layers[resolution as usize];
-    let mut hints = line_hints(layer.grid(), line, layer.lines());
-    if resolution == Resolution::Fine {
-        let k = fine.grid().k().value(line % fine.grid().k().len());
-        for (i, h) in hints.iter_mut().enumerate() {
-            if let Some(cell) = coarse.cell_at(fine.grid().alpha().value(i), k) {
-                h.add(cell);
+impl Current {
+    /// Hints for cell `i`: the stable fixed points of its computed
+    /// neighbours (on the coarse grid, for a coarse cell) and of its
+    /// coarse cell, each once.
+    fn hints(&self, axes: &SliceAxes, i: usize) -> Guess {
+        let (w, h) = self.refinement.size();
+        let (x, y) = (i % w, i / w);
+        let [sx, sy] = if self.refinement.is_coarse(x, y) {
+            axes.strides()
+        } else {
+            [1, 1]
+        };
+        let mut near = vec![
+            (x.wrapping_sub(sx), y),
+            (x + sx, y),
+            (x, y.wrapping_sub(sy)),
+            (x, y + sy),
+        ];
+        near.push(self.refinement.coarse_of(x, y));
+        let mut g = Guess::default();
+        for (a, b) in near {
+            if a >= w || b >= h || (a, b) == (x, y) {
+                continue;
+            }
+            if let Some(c) = &self.cells[b * w + a] {
+                let one = Guess::of(c);
+                for s in one.walking {
+                    if !g.walking.contains(&s) {
+                        g.walking.push(s);
+                    }
+                }
+                for y in one.running {
+                    if !g.running.contains(&y) {
+                        g.running.push(y);
+                    }
+                }
             }
         }
+        g
     }
-    hints
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::studies::scan::{CellClass, CellSource};
+    use crate::model::maps::gait::GaitChoice;
+    use crate::model::studies::scan::{scan_cell, scan_grid, CellSource, ScanMethod, ScanSettings};
 
-    /// α0 60–62° by 0.5 (5 cells a line), k 5000–6000 N/m by 250 (5 lines);
-    /// coarse: 3 × 3.
+    /// α0 60–70° by 0.5 (21 cells a line), k 5000–15000 N/m by 250 (41
+    /// lines); coarse every 2° and 2500 N/m (strides 4 and 10).
     const AXES: SliceAxes = SliceAxes {
         alpha: Axis {
             from: 60.0,
-            to: 62.0,
+            to: 70.0,
             step: 0.5,
         },
         k: Axis {
             from: 5000.0,
-            to: 6000.0,
+            to: 15000.0,
             step: 250.0,
         },
-        coarse_alpha_step: 1.0,
-        coarse_k_step: 500.0,
+        coarse_alpha_step: 2.0,
+        coarse_k_step: 2500.0,
     };
 
-    /// A walking cell at (α0, k) with fixed point (0, y).
-    fn walking(alpha: f64, k: f64, y: f64) -> Cell {
+    /// A synthetic class field over (α0, k): two symmetric peaks inside a
+    /// disc, asymmetric ones right of a slanted line, none elsewhere.
+    fn class_at(alpha: f64, k: f64) -> CellClass {
+        let (u, v) = ((alpha - 64.0) / 2.6, (k - 9000.0) / 3300.0);
+        if u * u + v * v < 1.0 {
+            CellClass::Walking {
+                peaks: 2,
+                symmetric: true,
+            }
+        } else if alpha - 0.0004 * k > 64.5 {
+            CellClass::Walking {
+                peaks: 3,
+                symmetric: false,
+            }
+        } else {
+            CellClass::None
+        }
+    }
+
+    /// A cell of the synthetic field at (α0, k), its fixed point at
+    /// y = 0.9 + α0/1000 where it has one.
+    fn synthetic(alpha: f64, k: f64) -> Cell {
+        let class = class_at(alpha, k);
+        let stable = class != CellClass::None;
         Cell {
             alpha_deg: alpha,
             k,
             energy: 816.0,
-            class: CellClass::Walking {
-                peaks: 2,
-                symmetric: true,
-            },
-            peaks: Some(2),
-            symmetric: Some(true),
-            stable: true,
-            dx: Some(0.0),
-            y: Some(y),
-            max_abs_eigenvalue: Some(0.9),
-            speed: Some(1.0),
+            class,
+            peaks: None,
+            symmetric: None,
+            stable,
+            dx: stable.then_some(0.0),
+            y: stable.then_some(0.9 + alpha / 1000.0),
+            max_abs_eigenvalue: None,
+            speed: None,
             vertical_excursion: None,
             found_by: CellSource::Search,
             running_y: None,
         }
     }
 
-    /// The cells a worker would return for `r`: walking, y* = 0.5 + line/64.
-    fn answer(r: &LineRequest) -> Vec<Cell> {
-        let k = r.grid.k().value(r.line);
-        r.grid
-            .alpha()
-            .values()
-            .into_iter()
-            .map(|a| walking(a, k, y_of(r.line)))
+    /// The cells a worker would return for `r`, by `cell(params index)`.
+    fn answer(r: &CellsRequest, cell: impl Fn(&ScanGrid, usize, &Guess) -> Cell) -> Vec<Cell> {
+        r.cells
+            .iter()
+            .zip(&r.hints)
+            .map(|(&i, h)| cell(&r.grid, i, h))
             .collect()
     }
 
-    fn y_of(line: usize) -> f64 {
-        0.5 + line as f64 / 64.0
+    fn synthetic_at(grid: &ScanGrid, i: usize, _: &Guess) -> Cell {
+        let w = grid.alpha().len();
+        synthetic(grid.alpha().value(i % w), grid.k().value(i / w))
     }
 
-    /// A scan of the slice at 816 J with `workers` workers, all ready.
-    fn started(workers: usize) -> SliceScan {
-        let mut s = SliceScan::new(AXES, workers);
+    fn started(axes: SliceAxes, workers: usize) -> SliceScan {
+        let mut s = SliceScan::new(axes, workers);
         s.start(816.0).unwrap();
         for w in 0..workers {
             s.ready(w);
@@ -382,115 +413,163 @@ mod tests {
         s
     }
 
-    /// The requests' labels.
-    fn labels(rs: &[LineRequest]) -> Vec<String> {
-        rs.iter().map(label).collect()
-    }
-
-    fn label(r: &LineRequest) -> String {
-        let res = if r.grid.alpha().step == 1.0 { "C" } else { "F" };
-        format!("{res}{}", r.line)
+    /// Runs `s` to the end, answering every request by `cell`; returns
+    /// every request in the order posted.
+    fn finish(
+        s: &mut SliceScan,
+        cell: impl Fn(&ScanGrid, usize, &Guess) -> Cell,
+    ) -> Vec<CellsRequest> {
+        let mut posted = Vec::new();
+        while !s.is_complete() {
+            let rs = s.requests();
+            assert!(!rs.is_empty(), "incomplete with nothing to post");
+            for r in &rs {
+                assert!(s.on_cells(r.worker, r.id, &r.cells, &answer(r, &cell)));
+            }
+            posted.extend(rs);
+        }
+        posted
     }
 
     #[test]
-    fn coarse_lines_first_then_fine_in_phase_order() {
-        let mut s = SliceScan::new(AXES, 1);
+    fn the_coarse_picture_first_then_the_boundaries_and_the_picture_is_the_full_grid() {
+        assert_eq!(AXES.strides(), [4, 10]);
+        let mut s = SliceScan::new(AXES, 2);
         s.start(816.0).unwrap();
         assert!(s.requests().is_empty(), "no worker ready yet");
         s.ready(0);
-        let mut order = Vec::new();
-        loop {
-            let rs = s.requests();
-            let [r] = rs.as_slice() else {
-                assert!(rs.is_empty(), "one worker, one request");
-                break;
-            };
-            order.push(label(r));
-            assert_eq!(r.hints.len(), r.grid.alpha().len());
-            assert!(s.on_line(0, r.id, r.line, answer(r)).is_some());
-        }
-        assert_eq!(order, ["C0", "C2", "C1", "F0", "F2", "F4", "F1", "F3"]);
-        let (c, f) = (
-            s.layer(Resolution::Coarse).unwrap(),
-            s.layer(Resolution::Fine).unwrap(),
+        s.ready(1);
+        let posted = finish(&mut s, synthetic_at);
+        let grid = *s.grid().unwrap();
+        let (w, h) = (grid.alpha().len(), grid.k().len());
+        let coarse = |i: usize| (i % w).is_multiple_of(4) && (i / w).is_multiple_of(10);
+        let order: Vec<usize> = posted.iter().flat_map(|r| r.cells.clone()).collect();
+        let n_coarse = 6 * 5;
+        assert!(
+            order[..n_coarse].iter().all(|&i| coarse(i)),
+            "coarse cells first"
         );
-        assert!(c.is_complete() && f.is_complete());
-        assert_eq!((c.done(), f.done()), (3, 5));
+        assert!(order[n_coarse..].iter().all(|&i| !coarse(i)));
+        assert!(posted
+            .iter()
+            .all(|r| !r.cells.is_empty() && r.cells.len() <= MAX_BATCH));
+        // Only part of the fine grid was computed, and the picture is the full one.
+        let (computed, asked) = s.counts();
+        assert_eq!(computed, asked);
+        assert_eq!(computed, order.len());
+        assert!(computed < w * h / 2, "{computed} of {}", w * h);
+        for (i, shown) in s.image().iter().enumerate() {
+            let (a, k) = (grid.alpha().value(i % w), grid.k().value(i / w));
+            assert_eq!(*shown, Some(class_at(a, k)), "α0 {a}, k {k}");
+            match s.cell_at(a, k).unwrap() {
+                MapCell::Computed(c) => assert_eq!((c.alpha_deg, c.k), (a, k)),
+                MapCell::Filled(class) => assert_eq!(class, class_at(a, k)),
+            }
+        }
+        assert!(matches!(
+            s.cell_at(60.0, 5000.0),
+            Some(MapCell::Computed(_))
+        ));
+        assert!(s.cell_at(71.0, 5000.0).is_none() && s.cell_at(60.0, 4000.0).is_none());
         let p = s.progress();
-        assert_eq!((p.done, p.total, p.queued, p.in_flight), (8, 8, 0, 0));
-        // The fine cell wins where both exist; every cell of the slice is found.
-        assert_eq!(s.cell_at(60.5, 5250.0).unwrap().y, Some(y_of(1)));
-        assert_eq!(s.cell_at(61.0, 6000.0).unwrap().y, Some(y_of(4)));
-        assert!(s.cell_at(63.0, 5000.0).is_none());
-        assert!(s.cell_at(60.0, 4000.0).is_none());
+        assert_eq!(
+            (p.done, p.total, p.queued, p.in_flight),
+            (posted.len(), posted.len(), 0, 0)
+        );
     }
 
     #[test]
-    fn fine_lines_continue_from_their_neighbours_and_the_nearest_coarse_cell() {
-        let mut s = started(2);
-        // Run until the request for fine line 1 (k = 5250) goes out.
-        let mut f1 = None;
-        while f1.is_none() {
+    fn a_fine_cell_continues_from_its_computed_neighbours_and_its_coarse_cell() {
+        let mut s = started(AXES, 1);
+        let w = AXES.alpha.len();
+        let mut seen = false;
+        while !s.is_complete() {
             for r in s.requests() {
-                if label(&r) == "F1" {
-                    f1 = Some(r);
-                } else {
-                    s.on_line(r.worker, r.id, r.line, answer(&r));
+                for (&i, h) in r.cells.iter().zip(&r.hints) {
+                    let (x, y) = (i % w, i / w);
+                    let mut expected: Vec<[f64; 2]> = Vec::new();
+                    let coarse = x % 4 == 0 && y % 10 == 0;
+                    let neighbours: &[(isize, isize)] = if coarse {
+                        &[(-4, 0), (4, 0), (0, -10), (0, 10)]
+                    } else {
+                        &[(-1, 0), (1, 0), (0, -1), (0, 1)]
+                    };
+                    let mut at: Vec<(usize, usize)> = neighbours
+                        .iter()
+                        .filter_map(|&(dx, dy)| {
+                            Some((x.checked_add_signed(dx)?, y.checked_add_signed(dy)?))
+                        })
+                        .collect();
+                    at.push(((x + 2) / 4 * 4, ((y + 5) / 10 * 10).min(40)));
+                    for (a, b) in at {
+                        if a >= w || b > 40 || (a, b) == (x, y) {
+                            continue;
+                        }
+                        let Some(MapCell::Computed(c)) =
+                            s.cell_at(AXES.alpha.value(a), AXES.k.value(b))
+                        else {
+                            continue;
+                        };
+                        if let (true, Some(y)) = (c.stable, c.y) {
+                            if !expected.contains(&[0.0, y]) {
+                                expected.push([0.0, y]);
+                            }
+                        }
+                    }
+                    seen |= !coarse && !expected.is_empty();
+                    assert_eq!(h.walking, expected, "cell ({x}, {y})");
                 }
+                s.on_cells(r.worker, r.id, &r.cells, &answer(&r, synthetic_at));
             }
         }
-        let r = f1.unwrap();
-        // Fine lines 0 and 2 were done before (phase order), and the coarse
-        // line nearest k = 5250 is line 1 (5500 N/m; halves round up).
-        let h = &r.hints[1];
-        let mut ys: Vec<f64> = h.walking.iter().map(|w| w[1]).collect();
-        ys.sort_by(f64::total_cmp);
-        assert_eq!(ys, [y_of(0), y_of(1), y_of(2)], "{h:?}");
-        // Coarse lines have no coarser layer: only their own neighbours.
-        let mut s = started(1);
-        let r = s.requests().remove(0);
-        assert!(r.hints.iter().all(Guess::is_empty));
+        assert!(seen, "some fine cell had hints");
     }
 
     #[test]
     fn a_new_energy_drops_the_old_scans_results() {
-        let mut s = started(2);
+        let mut s = started(AXES, 2);
         let old = s.requests();
         assert_eq!(old.len(), 2);
         s.start(800.0).unwrap();
         assert_eq!(s.energy(), Some(800.0));
-        assert!(s.requests().is_empty(), "both still compute the old lines");
+        assert!(s.requests().is_empty(), "both still compute the old cells");
         for r in &old {
-            assert_eq!(s.on_line(r.worker, r.id, r.line, answer(r)), None);
+            assert!(!s.on_cells(r.worker, r.id, &r.cells, &answer(r, synthetic_at)));
         }
-        let c = s.layer(Resolution::Coarse).unwrap();
-        assert_eq!(c.done(), 0, "nothing of 816 J is stored for 800 J");
-        // The workers go on with the new scan from its first line.
+        assert_eq!(s.counts().0, 0, "nothing of 816 J is stored for 800 J");
+        assert!(s.image().iter().all(Option::is_none));
+        // The workers go on with the new scan from its first cells.
         let new = s.requests();
-        assert_eq!(labels(&new), ["C0", "C2"]);
+        assert_eq!(new.len(), 2);
         assert_eq!(new[0].grid.energy().from, 800.0);
+        assert_eq!(new[0].cells, old[0].cells);
     }
 
     #[test]
-    fn a_failed_workers_line_is_computed_by_another() {
-        let mut s = started(2);
+    fn a_failed_workers_cells_are_computed_by_another_and_strays_are_asked_again() {
+        let mut s = started(AXES, 2);
         let rs = s.requests();
-        assert_eq!(labels(&rs), ["C0", "C2"]);
         assert!(s.fail(1));
         assert!(!s.fail(1));
         assert_eq!(s.alive(), 1);
-        assert!(s.on_line(0, rs[0].id, 0, answer(&rs[0])).is_some());
+        assert!(s.on_cells(0, rs[0].id, &rs[0].cells, &answer(&rs[0], synthetic_at)));
         let next = s.requests();
         assert_eq!(next.len(), 1);
-        assert_eq!((next[0].worker, label(&next[0])), (0, "C2".to_string()));
-        // A reply for another line than the one asked for is not stored,
-        // and the line is asked for again.
-        assert_eq!(s.on_line(0, next[0].id, 1, answer(&next[0])), None);
+        assert_eq!((next[0].worker, &next[0].cells), (0, &rs[1].cells));
+        // A reply for other cells than those asked for is not stored, and
+        // the batch goes out again.
+        let mut wrong = next[0].cells.clone();
+        wrong.reverse();
+        let results = answer(&next[0], synthetic_at);
+        assert!(!s.on_cells(0, next[0].id, &wrong, &results));
         let again = s.requests();
-        assert_eq!(label(&again[0]), "C1");
-        s.on_line(0, again[0].id, again[0].line, answer(&again[0]));
-        let last = s.requests();
-        assert_eq!(label(&last[0]), "F0", "C2 is requeued after the queue");
+        assert_eq!(again[0].cells, next[0].cells);
+        assert!(s.on_cells(
+            0,
+            again[0].id,
+            &again[0].cells,
+            &answer(&again[0], synthetic_at)
+        ));
     }
 
     #[test]
@@ -498,7 +577,94 @@ mod tests {
         let mut s = SliceScan::new(AXES, 1);
         s.ready(0);
         assert!(s.start(1e9).is_err());
-        assert!(s.requests().is_empty() && s.layer(Resolution::Fine).is_none());
+        assert!(s.requests().is_empty() && s.grid().is_none() && !s.is_complete());
         assert!(s.cell_at(60.0, 5000.0).is_none());
+    }
+
+    /// The refined picture of a real slice against the model's scan of
+    /// every cell (`model::studies::scan`), with the page's settings (both
+    /// gaits, continuation), at two energies. Allowed: no mismatch at a
+    /// cell computed in the refinement, except where one of the two found
+    /// its answer by continuation (from other neighbours); at filled cells,
+    /// only what the refinement cannot see (a patch of a class that no
+    /// coarse segment crosses), which the test counts and bounds.
+    #[test]
+    fn the_refined_picture_of_a_real_slice_is_the_full_scans() {
+        let axes = SliceAxes {
+            alpha: Axis {
+                from: 62.0,
+                to: 78.0,
+                step: 0.5,
+            },
+            k: Axis {
+                from: 8000.0,
+                to: 24_000.0,
+                step: 500.0,
+            },
+            coarse_alpha_step: 2.0,
+            coarse_k_step: 2500.0,
+        };
+        let settings = ScanSettings::new(GaitChoice::Both);
+        let real = |grid: &ScanGrid, i: usize, hint: &Guess| {
+            let w = grid.alpha().len();
+            scan_cell(&grid.params(i % w, i / w, 0), &settings, hint)
+        };
+        for energy in [816.0, 840.0] {
+            let mut s = SliceScan::new(axes, 2);
+            s.start(energy).unwrap();
+            s.ready(0);
+            s.ready(1);
+            finish(&mut s, real);
+            let grid = *s.grid().unwrap();
+            let full = scan_grid(&grid, &settings);
+            let reference = scan_grid(
+                &grid,
+                &ScanSettings {
+                    method: ScanMethod::FullSearch,
+                    ..settings
+                },
+            );
+            let (mut filled, mut filled_wrong, mut classes) = (0, 0, Vec::new());
+            for (i, (want, search)) in full.iter().zip(&reference).enumerate() {
+                if !classes.contains(&want.class) {
+                    classes.push(want.class);
+                }
+                match s.cell_at(want.alpha_deg, want.k).unwrap() {
+                    MapCell::Computed(got) => {
+                        let by_continuation = [got, want]
+                            .iter()
+                            .any(|c| c.found_by == CellSource::Continuation);
+                        if !by_continuation {
+                            assert_eq!(
+                                got.class, want.class,
+                                "{energy} J, cell {i}: {got:?} vs {want:?}"
+                            );
+                            assert_eq!(got.class, search.class, "{energy} J, cell {i}");
+                        }
+                    }
+                    MapCell::Filled(class) => {
+                        filled += 1;
+                        filled_wrong += usize::from(class != want.class);
+                    }
+                }
+            }
+            assert!(
+                classes.len() >= 2,
+                "{energy} J: the slice has boundaries: {classes:?}"
+            );
+            assert!(
+                filled > full.len() / 2,
+                "{energy} J: {filled} of {} filled",
+                full.len()
+            );
+            assert!(
+                filled_wrong * 100 <= filled,
+                "{energy} J: {filled_wrong} of {filled} filled cells wrong"
+            );
+            eprintln!(
+                "{energy} J: {} computed, {filled} filled, {filled_wrong} filled wrong",
+                full.len() - filled
+            );
+        }
     }
 }

@@ -193,7 +193,7 @@ impl Client {
         match r {
             Response::Ready => *ready = true,
             Response::Analysis { .. } => *in_flight = None,
-            Response::ScanLine { .. } => {}
+            Response::ScanCells { .. } => {}
             Response::WorkerFailed { .. } => {
                 worker.terminate();
                 *self = Client::Local;
@@ -217,6 +217,6 @@ impl Client {
 fn post(worker: &Worker, req: &Request) -> Option<u32> {
     let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
     match req {
-        Request::Analyse { id, .. } | Request::ScanLine { id, .. } => Some(*id),
+        Request::Analyse { id, .. } | Request::ScanCells { id, .. } => Some(*id),
     }
 }

@@ -133,11 +133,11 @@ impl Page {
     pub fn on_map_reply(&mut self, i: usize, r: Response) {
         match r {
             Response::Ready => self.map.on_ready(i),
-            Response::ScanLine {
-                id, line, cells, ..
+            Response::ScanCells {
+                id, cells, results, ..
             } => {
-                let cells = cells.iter().map(Cell::from).collect();
-                self.map.on_line(i, id, line, cells, now())
+                let results: Vec<Cell> = results.iter().map(Cell::from).collect();
+                self.map.on_cells(i, id, &cells, &results, now())
             }
             Response::WorkerFailed { reason } => {
                 if let Some(msg) = self.map.on_failed(i, &reason) {

@@ -89,6 +89,7 @@ impl Perf {
         set("workerMs", self.worker_ms.unwrap_or(f64::NAN));
         set("mapCoarseMs", self.map.coarse_ms.unwrap_or(f64::NAN));
         set("mapFullMs", self.map.full_ms.unwrap_or(f64::NAN));
+        set("mapCells", self.map.cells as f64);
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

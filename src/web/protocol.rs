@@ -113,14 +113,14 @@ pub enum Request {
         /// The parameters.
         spec: ParamSpec,
     },
-    /// The cells of one line (fixed k, α0 varying) of a map slice.
-    ScanLine {
+    /// Some cells of a map slice (`schedule::CellsRequest`).
+    ScanCells {
         /// The hand-out's number (`schedule::Ticket::id`); the reply carries it back.
         id: u32,
-        /// The grid.
+        /// The grid (one Es).
         grid: ScanGrid,
-        /// The line's index in the grid.
-        line: usize,
+        /// The cells: k index · α0 count + α0 index.
+        cells: Vec<usize>,
         /// Fixed points of neighbouring cells to continue from, per cell.
         hints: Vec<Guess>,
         /// Gaits to classify.
@@ -183,14 +183,14 @@ pub enum Response {
         /// The result, or the parameter error's message.
         result: Result<Box<AnalyseResult>, String>,
     },
-    /// The answer to [`Request::ScanLine`].
-    ScanLine {
+    /// The answer to [`Request::ScanCells`].
+    ScanCells {
         /// The request's number.
         id: u32,
-        /// The line.
-        line: usize,
-        /// Its cells, in α0 order.
-        cells: Vec<CellData>,
+        /// The cells computed (those of the request inside the grid).
+        cells: Vec<usize>,
+        /// Their results, in the same order.
+        results: Vec<CellData>,
         /// Time the worker spent (ms).
         elapsed_ms: f64,
     },

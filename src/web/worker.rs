@@ -9,7 +9,7 @@ use crate::model::plant::params::{ParamSpec, Params};
 use crate::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
-use crate::model::studies::scan::{scan_line, ScanSettings};
+use crate::model::studies::scan::{scan_cell, ScanSettings};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
@@ -47,24 +47,29 @@ pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
             id,
             result: analyse(spec, now).map(Box::new),
         },
-        Request::ScanLine {
+        Request::ScanCells {
             id,
             grid,
-            line,
+            cells,
             hints,
             gait,
         } => {
             let t0 = now();
-            let points = if line < grid.lines() {
-                grid.line(line)
-            } else {
-                Vec::new()
-            };
-            let cells = scan_line(&points, &hints, &ScanSettings::new(gait));
-            Response::ScanLine {
+            let settings = ScanSettings::new(gait);
+            let w = grid.alpha().len();
+            let (mut done, mut results) = (Vec::new(), Vec::new());
+            for (n, i) in cells.into_iter().enumerate() {
+                if i < w * grid.k().len() {
+                    let hint = hints.get(n).cloned().unwrap_or_default();
+                    let cell = scan_cell(&grid.params(i % w, i / w, 0), &settings, &hint);
+                    results.push(CellData::from(&cell));
+                    done.push(i);
+                }
+            }
+            Response::ScanCells {
                 id,
-                line,
-                cells: cells.iter().map(CellData::from).collect(),
+                cells: done,
+                results,
                 elapsed_ms: now() - t0,
             }
         }

@@ -1,11 +1,10 @@
-//! Drawing the map: the cells (the two offscreen images scaled up), axes,
+//! Drawing the map: the cells (the offscreen picture scaled up), axes,
 //! progress, the crosshair at the current parameters, the cursor and the
 //! legend of the classes present. Its extent is the fine grid's.
 
 use super::{MapPanel, MapPoint};
 use crate::model::studies::scan::Axis;
 use crate::plot::{class_color, class_label, legend_classes};
-use crate::schedule::Resolution;
 use crate::web::config::STIFFNESS;
 use crate::web::dom;
 use crate::web::theme::Palette;
@@ -127,29 +126,13 @@ impl MapPanel {
         c.set_fill_style_str(pal.panel);
         c.fill_rect(l, t, pw, ph);
         c.set_image_smoothing_enabled(false);
-        let fine = self.scan.layer(Resolution::Fine);
-        if let Some([coarse_image, fine_image]) = &self.images {
-            // Each image's pixels scaled up onto the plot.
-            let blit = |image: &super::Image| {
-                let _ = c.draw_image_with_html_canvas_element_and_dw_and_dh(
-                    &image.canvas,
-                    l,
-                    t,
-                    pw,
-                    ph,
-                );
-            };
-            blit(coarse_image);
-            // Where a fine line is done, it alone counts (its empty cells too).
-            c.set_fill_style_str(pal.panel);
-            if let Some(fine) = fine {
-                let n = fine.lines().len() as f64;
-                for (line, _) in fine.lines().iter().enumerate().filter(|(_, l)| l.is_some()) {
-                    let row = n - 1.0 - line as f64;
-                    c.fill_rect(l, t + row / n * ph, pw, (ph / n).ceil());
-                }
+        if let Some(image) = &self.image {
+            if std::mem::take(&mut self.repaint) {
+                image.paint(self.scan.image());
             }
-            blit(fine_image);
+            // The picture's pixels scaled up onto the plot.
+            let _ =
+                c.draw_image_with_html_canvas_element_and_dw_and_dh(&image.canvas, l, t, pw, ph);
         }
         // Axes.
         c.set_stroke_style_str(pal.ink);
@@ -172,17 +155,16 @@ impl MapPanel {
         let _ = c.fill_text("α0 [deg]", l + pw / 2.0 - 20.0 * dpr, t + ph + 32.0 * dpr);
         let _ = c.fill_text("k [kN/m]", 4.0 * dpr, t - 8.0 * dpr);
         let energy = self.scan.energy().unwrap_or(f64::NAN);
-        let progress = match (fine, self.times.full_ms) {
-            (_, Some(ms)) => format!(
-                "Es = {energy:.0} J · full resolution in {:.1} s",
+        let cells = self.scan.counts().0;
+        let progress = match self.times.full_ms {
+            Some(ms) => format!(
+                "Es = {energy:.0} J · full resolution in {:.1} s ({cells} cells computed)",
                 ms / 1000.0
             ),
-            (Some(fine), None) => format!(
-                "Es = {energy:.0} J · computing {}/{} lines…",
-                fine.done(),
-                fine.lines().len()
-            ),
-            _ => format!("Es = {energy:.0} J"),
+            None if self.scan.grid().is_some() => {
+                format!("Es = {energy:.0} J · computing the boundaries… {cells} cells")
+            }
+            None => format!("Es = {energy:.0} J"),
         };
         let _ = c.fill_text(&progress, l, t - 8.0 * dpr);
         // Crosshair at the current parameters.
@@ -203,9 +185,7 @@ impl MapPanel {
             c.stroke_rect(x - cw, y - ch, 2.0 * cw, 2.0 * ch);
         }
         // Legend: the classes present, in the figures' order.
-        let coarse = self.scan.layer(Resolution::Coarse);
-        let cells = fine.into_iter().chain(coarse).flat_map(|l| l.cells());
-        let classes = legend_classes(cells.map(|cell| &cell.class));
+        let classes = legend_classes(self.scan.cells().map(|cell| &cell.class));
         let x0 = l + pw + 12.0 * dpr;
         let mut y = t + 6.0 * dpr;
         for class in classes.iter().take(LEGEND_ROWS) {

@@ -1,13 +1,15 @@
 //! The parameter map: the α0 × k slice at the current Es, coloured by the
 //! class of each cell (the paper's figure 4b), computed by Web Workers,
-//! coarse to fine. Which line goes to which worker, in what order, and what
-//! counts of their replies is [`crate::schedule::SliceScan`]'s to decide;
-//! this is the view and the wiring: the workers, the canvas (`draw.rs`), and
-//! hover, click and keyboard ([`input`]).
+//! coarse to fine along the boundaries between classes. Which cells go to
+//! which worker, in what order, and what counts of their replies is
+//! [`crate::schedule::SliceScan`]'s to decide; this is the view and the
+//! wiring: the workers, the canvas (`draw.rs`), and hover, click and
+//! keyboard ([`input`]).
 //!
-//! Each cell is drawn as one pixel of an offscreen canvas (one per grid),
-//! scaled up onto the visible one, so a redraw is two image copies and the
-//! axes whatever the number of cells.
+//! Each fine cell is drawn as one pixel of an offscreen canvas (the scan's
+//! picture: computed cells and the filled rest), repainted when a reply
+//! changed it and scaled up onto the visible one, so a redraw is one image
+//! copy and the axes whatever the number of cells.
 
 mod draw;
 pub mod input;
@@ -20,7 +22,7 @@ use super::protocol::{self, Request, Response};
 use crate::model::maps::gait::GaitChoice;
 use crate::model::studies::scan::{Cell, CellClass, ScanGrid};
 use crate::plot::{class_color, class_label};
-use crate::schedule::{Resolution, SliceScan};
+use crate::schedule::{MapCell, SliceScan};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData, Worker};
@@ -51,12 +53,15 @@ pub struct MapTimes {
     pub coarse_ms: Option<f64>,
     /// To full resolution.
     pub full_ms: Option<f64>,
+    /// Fine cells computed so far (the rest is filled).
+    pub cells: usize,
 }
 
 /// An offscreen canvas with one pixel per cell of a grid, k growing upwards.
 struct Image {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
+    columns: usize,
     rows: usize,
 }
 
@@ -73,21 +78,25 @@ impl Image {
         Some(Image {
             canvas,
             ctx,
+            columns: grid.alpha().len(),
             rows: grid.k().len(),
         })
     }
 
-    /// Paints line `line` as its row of pixels (`none` cells transparent).
-    fn paint(&self, line: usize, cells: &[Cell]) {
-        let mut px = Vec::with_capacity(cells.len() * 4);
-        for c in cells {
-            let col = class_color(&c.class);
-            let alpha = if c.class == CellClass::None { 0 } else { 255 };
-            px.extend_from_slice(&[col.0, col.1, col.2, alpha]);
+    /// Paints the picture (cell `k · columns + α0`; `none` cells and those
+    /// not known yet transparent).
+    fn paint(&self, classes: &[Option<CellClass>]) {
+        let mut px = vec![0u8; classes.len() * 4];
+        for (i, class) in classes.iter().enumerate() {
+            if let Some(c) = class.filter(|c| *c != CellClass::None) {
+                let col = class_color(&c);
+                let row = self.rows - 1 - i / self.columns;
+                let at = (row * self.columns + i % self.columns) * 4;
+                px[at..at + 4].copy_from_slice(&[col.0, col.1, col.2, 255]);
+            }
         }
-        if let Ok(img) = ImageData::new_with_u8_clamped_array(Clamped(&px), cells.len() as u32) {
-            let row = self.rows - 1 - line;
-            let _ = self.ctx.put_image_data(&img, 0.0, row as f64);
+        if let Ok(img) = ImageData::new_with_u8_clamped_array(Clamped(&px), self.columns as u32) {
+            let _ = self.ctx.put_image_data(&img, 0.0, 0.0);
         }
     }
 }
@@ -99,8 +108,10 @@ pub struct MapPanel {
     /// The workers that started, by the scan's worker index.
     workers: Vec<Worker>,
     scan: SliceScan,
-    /// The coarse and the fine image of the current scan.
-    images: Option<[Image; 2]>,
+    /// The picture of the current scan.
+    image: Option<Image>,
+    /// The picture changed since it was painted.
+    repaint: bool,
     started_ms: f64,
     /// How long the current scan took.
     pub times: MapTimes,
@@ -132,7 +143,8 @@ impl MapPanel {
             ctx,
             scan: SliceScan::new(MAP_SLICE, workers.len()),
             workers,
-            images: None,
+            image: None,
+            repaint: false,
             started_ms: 0.0,
             times: MapTimes::default(),
             dirty: true,
@@ -148,24 +160,21 @@ impl MapPanel {
         }
         self.started_ms = now;
         self.times = MapTimes::default();
-        self.images = None;
+        self.image = None;
         if self.scan.start(energy).is_ok() {
-            let image = |r| self.scan.layer(r).and_then(|l| Image::new(l.grid()));
-            if let (Some(c), Some(f)) = (image(Resolution::Coarse), image(Resolution::Fine)) {
-                self.images = Some([c, f]);
-            }
+            self.image = self.scan.grid().and_then(Image::new);
         }
         self.dirty = true;
         self.post();
     }
 
-    /// Posts the lines the scan hands out now.
+    /// Posts the cells the scan hands out now.
     fn post(&mut self) {
         for r in self.scan.requests() {
-            let req = Request::ScanLine {
+            let req = Request::ScanCells {
                 id: r.id,
                 grid: r.grid,
-                line: r.line,
+                cells: r.cells,
                 hints: r.hints,
                 gait: GaitChoice::Both,
             };
@@ -180,7 +189,7 @@ impl MapPanel {
         self.post();
     }
 
-    /// Worker `i` failed: it is stopped, its line goes to another worker,
+    /// Worker `i` failed: it is stopped, its cells go to another worker,
     /// and the returned sentence says so (None if it had failed already).
     pub fn on_failed(&mut self, i: usize, reason: &str) -> Option<String> {
         if !self.scan.fail(i) {
@@ -200,20 +209,17 @@ impl MapPanel {
         Some(format!("map worker {} failed ({reason}): {what}", i + 1))
     }
 
-    /// Worker `i` replied to request `id` with the cells of `line`.
-    pub fn on_line(&mut self, i: usize, id: u32, line: usize, cells: Vec<Cell>, now: f64) {
-        if let Some(job) = self.scan.on_line(i, id, line, cells) {
-            let layer = self.scan.layer(job.resolution);
-            if let (Some(images), Some(cells)) = (&self.images, layer.and_then(|l| l.line(line))) {
-                images[job.resolution as usize].paint(line, cells);
-            }
-            let complete = |r| self.scan.layer(r).is_some_and(|l| l.is_complete());
-            if self.times.coarse_ms.is_none() && complete(Resolution::Coarse) {
+    /// Worker `i` replied to request `id` with `results` for `cells`.
+    pub fn on_cells(&mut self, i: usize, id: u32, cells: &[usize], results: &[Cell], now: f64) {
+        if self.scan.on_cells(i, id, cells, results) {
+            self.repaint = true;
+            if self.times.coarse_ms.is_none() && self.scan.coarse_done() {
                 self.times.coarse_ms = Some(now - self.started_ms);
             }
-            if self.times.full_ms.is_none() && complete(Resolution::Fine) {
+            if self.times.full_ms.is_none() && self.scan.is_complete() {
                 self.times.full_ms = Some(now - self.started_ms);
             }
+            self.times.cells = self.scan.counts().0;
             self.dirty = true;
         }
         self.post();
@@ -228,7 +234,13 @@ impl MapPanel {
         );
         match self.scan.cell_at(at.alpha_deg, at.stiffness) {
             None => format!("{head}not computed yet"),
-            Some(c) => {
+            Some(MapCell::Filled(class)) => {
+                format!(
+                    "{head}{} (as the computed cells around it)",
+                    class_label(&class)
+                )
+            }
+            Some(MapCell::Computed(c)) => {
                 let mut s = format!("{head}{}", class_label(&c.class));
                 if let Some(l) = c.max_abs_eigenvalue {
                     s.push_str(&format!(", |λ|max = {l:.3}"));

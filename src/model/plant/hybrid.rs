@@ -225,10 +225,15 @@ impl Hybrid {
 
     /// Integrates until the next event or until `t_limit`, handing every
     /// piece of trajectory to `observe`.
-    pub fn run_until<O: FnMut(&Piece)>(
+    ///
+    /// The observer is a trait object, not a type parameter: with the
+    /// integrator inlined this loop is about 25 kB of wasm, and one copy
+    /// serves every caller (a call per accepted step costs nothing against
+    /// the step's twelve right-hand sides).
+    pub fn run_until(
         &mut self,
         t_limit: f64,
-        observe: &mut O,
+        observe: &mut dyn FnMut(&Piece),
     ) -> Result<Stop, SimError> {
         if self.ended {
             return Err(SimError::Ended);

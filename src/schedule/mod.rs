@@ -1,6 +1,6 @@
 //! Scheduling work for a pool of workers, as pure logic: no DOM, no
 //! clock, no threads. It compiles for native and for wasm32 and is tested
-//! natively (`cargo test`); the page's map (`src/web/map.rs`) only posts
+//! natively (`cargo test`); the page's map (`src/web/map/`) only posts
 //! what it is told to and hands back what its Web Workers answer.
 //!
 //! - [`mod@pool`]: [`Scheduler`], generic over the job: which job goes to which
@@ -9,11 +9,15 @@
 //!   of an older generation dropped, a failed worker's job requeued for the
 //!   others, progress. Jobs can be added while it runs ([`Scheduler::push`]),
 //!   e.g. cells to refine where neighbouring results differ.
-//! - [`mod@slice`]: [`SliceScan`], the page's α0 × k map at one Es: a coarse grid
-//!   first, then the fine grid in the order of
-//!   [`crate::model::studies::scan::line_phases`], each line with its
-//!   continuation hints ([`crate::model::studies::scan::line_hints`] and the
-//!   nearest coarse cell), the results kept per line.
+//! - [`mod@refine`]: [`Refinement`], which cells of a fine grid to compute
+//!   so that its class picture equals the full grid's: coarse cells first,
+//!   then bisection along the coarse grid lines and tracing of the
+//!   boundaries between classes; every other cell filled from its coarse
+//!   block.
+//! - [`mod@slice`]: [`SliceScan`], the page's α0 × k map at one Es: the
+//!   cells a [`Refinement`] asks for, in batches to the workers, each cell
+//!   with its continuation hints (the stable fixed points of its computed
+//!   neighbours and of its coarse cell), the results and the picture.
 
 pub mod pool;
 pub mod refine;

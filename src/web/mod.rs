@@ -9,10 +9,11 @@
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
 //!   map; the map's scheduling is [`crate::schedule`]).
-//! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
-//!   [`config`], [`dom`]: helpers.
+//! - [`text`]: numbers and messages; [`export`], [`perf`], [`bench`],
+//!   [`theme`], [`config`], [`dom`]: helpers.
 
 pub mod app;
+pub mod bench;
 pub mod choices;
 pub mod client;
 pub mod config;
@@ -281,6 +282,7 @@ impl Page {
 /// (once each) and runs the animation loop.
 pub fn start() {
     console_error_panic_hook::set_once();
+    bench::install();
     let (changes, notices) = url::parse(url::pairs());
     let choices = Choices::default().with(changes);
     let mut app = App::new(choices);

@@ -1,0 +1,32 @@
+// Speed bars of issue #9 measured in the page: the α0 × k map at 816 J to
+// full resolution (median of 3 fresh loads, 2 workers), the frame interval
+// while it fills, and one walking step at A in the page's wasm
+// (window.bslipBench) against natively (`cargo bench --bench model --
+// walking_step_A`, same machine). Timings depend on the machine and its
+// load: they are reported in artifacts/e2e/measurements.json, and only
+// sanity-checked here.
+import { assert, open, fpReady, test, report } from './harness.mjs';
+
+test('speed: the map at 816 J to full resolution, frames while it fills, a walking step in wasm', async () => {
+  const runs = [];
+  for (let i = 0; i < 3; i++) {
+    const page = await open('?preset=A');
+    await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0, null, { timeout: 180000 });
+    const p = await page.evaluate(() => window.bslipPerf);
+    runs.push({ coarseMs: p.mapCoarseMs, fullMs: p.mapFullMs, cells: p.mapCells, intervalMedianMs: p.intervalMedianMs, workMedianMs: p.workMedianMs });
+    if (i === 2) {
+      // One walking step at A, and the walking search at A, in the page's
+      // wasm, on the main thread, with the map's workers idle.
+      const bench = await page.evaluate(() => window.bslipBench(31));
+      assert(bench && bench.stepUs > 0 && bench.searchMs > 0, `bslipBench: ${JSON.stringify(bench)}`);
+      report.wasmBench = bench;
+    }
+    await page._close();
+  }
+  const median = (key) => runs.map((r) => r[key]).sort((a, b) => a - b)[1];
+  // Boundary refinement: more than the 11 × 11 coarse cells, far fewer than
+  // the 81 × 101 fine grid.
+  assert(runs.every((r) => r.cells > 121 && r.cells < 81 * 101 / 3), `cells ${JSON.stringify(runs)}`);
+  report.mapSpeed = { runs, fullMsMedian: median('fullMs'), coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs') };
+  report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 5000, mapFrameInterval: median('intervalMedianMs') <= 17 };
+});

@@ -68,6 +68,9 @@ pub struct RunningStep {
 /// event, in the order they happen (for the variational equations of
 /// [`super::variational`]). The unit type watches nothing.
 pub trait StepObserver {
+    /// Whether [`StepObserver::piece`] wants the pieces (if not, the
+    /// integrator does not build them).
+    const PIECES: bool = true;
     /// A piece of trajectory under fixed contacts (one integrator step, or
     /// the part of one before an event).
     fn piece(&mut self, _piece: &Piece) {}
@@ -75,7 +78,9 @@ pub trait StepObserver {
     fn event(&mut self, _event: &EventRecord) {}
 }
 
-impl StepObserver for () {}
+impl StepObserver for () {
+    const PIECES: bool = false;
+}
 
 /// Runs events through `monitor` until the step ends; returns the apex event.
 fn run_step<O: StepObserver>(
@@ -86,7 +91,12 @@ fn run_step<O: StepObserver>(
 ) -> Result<EventRecord, StepFailure> {
     let limit = STEP_TIME_LIMIT * p.time_scale();
     loop {
-        let e = match h.run_until(limit, &mut |piece| observer.piece(piece))? {
+        let pieces: Option<&mut dyn FnMut(&Piece)> = if O::PIECES {
+            Some(&mut |piece| observer.piece(piece))
+        } else {
+            None
+        };
+        let e = match h.run_until(limit, pieces)? {
             Stop::Event(e) => e,
             Stop::Reached => return Err(StepFailure::NoApex { limit }),
         };

@@ -224,7 +224,8 @@ impl Hybrid {
     }
 
     /// Integrates until the next event or until `t_limit`, handing every
-    /// piece of trajectory to `observe`.
+    /// piece of trajectory to `observe`, if given (without an observer no
+    /// piece is built).
     ///
     /// The observer is a trait object, not a type parameter: with the
     /// integrator inlined this loop is about 25 kB of wasm, and one copy
@@ -233,7 +234,7 @@ impl Hybrid {
     pub fn run_until(
         &mut self,
         t_limit: f64,
-        observe: &mut dyn FnMut(&Piece),
+        mut observe: Option<&mut dyn FnMut(&Piece)>,
     ) -> Result<Stop, SimError> {
         if self.ended {
             return Err(SimError::Ended);
@@ -260,13 +261,17 @@ impl Hybrid {
             };
             match self.first_crossing(&span, &rhs) {
                 None => {
-                    observe(&piece(span.t1()));
+                    if let Some(o) = observe.as_mut() {
+                        o(&piece(span.t1()));
+                    }
                     for e in EventKind::ALL {
                         self.guards[e.index()] = guard(e, &params, &contacts, &span.y1);
                     }
                 }
                 Some((te, kind, y)) => {
-                    observe(&piece(te));
+                    if let Some(o) = observe.as_mut() {
+                        o(&piece(te));
+                    }
                     let phase_before = contacts.phase();
                     let tr = transition(phase_before, kind, &contacts)
                         .expect("only armed events are located");

@@ -156,19 +156,22 @@ impl Simulation {
         } else {
             f64::INFINITY
         };
-        self.hybrid.run_until(limit, &mut |piece| {
-            if *next > piece.t_end {
-                return;
-            }
-            let dense = piece.dense();
-            while *next <= piece.t_end {
-                if *next >= piece.t_start {
-                    let s = State::from_array(dense.eval(*next));
-                    samples.push(sample_of(&p, *next, s, piece.contacts));
+        self.hybrid.run_until(
+            limit,
+            Some(&mut |piece| {
+                if *next > piece.t_end {
+                    return;
                 }
-                *next += sample_dt;
-            }
-        })
+                let dense = piece.dense();
+                while *next <= piece.t_end {
+                    if *next >= piece.t_start {
+                        let s = State::from_array(dense.eval(*next));
+                        samples.push(sample_of(&p, *next, s, piece.contacts));
+                    }
+                    *next += sample_dt;
+                }
+            }),
+        )
     }
 }
 

@@ -44,16 +44,19 @@ impl Trajectory {
         let mut tr = Trajectory::default();
         while tr.events.len() < events && !h.ended() {
             let segs = &mut tr.segments;
-            let stop = h.run_until(t_limit, &mut |piece| {
-                if piece.t_end > piece.t_start {
-                    segs.push(Segment {
-                        t0: piece.t_start,
-                        t1: piece.t_end,
-                        contacts: piece.contacts,
-                        dense: piece.dense(),
-                    });
-                }
-            })?;
+            let stop = h.run_until(
+                t_limit,
+                Some(&mut |piece| {
+                    if piece.t_end > piece.t_start {
+                        segs.push(Segment {
+                            t0: piece.t_start,
+                            t1: piece.t_end,
+                            contacts: piece.contacts,
+                            dense: piece.dense(),
+                        });
+                    }
+                }),
+            )?;
             match stop {
                 Stop::Event(e) => tr.events.push(e),
                 Stop::Reached => break,

@@ -9,7 +9,7 @@
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
 //!   map; the map's scheduling is [`crate::schedule`]).
-//! - [`text`]: numbers and messages; [`export`], [`perf`], [`bench`],
+//! - [`text`]: numbers and messages; [`export`], [`perf`], [`mod@bench`],
 //!   [`theme`], [`config`], [`dom`]: helpers.
 
 pub mod app;

@@ -161,8 +161,11 @@ impl MapPanel {
                 "Es = {energy:.0} J · full resolution in {:.1} s ({cells} cells computed)",
                 ms / 1000.0
             ),
+            None if self.scan.coarse_done() => {
+                format!("Es = {energy:.0} J · refining the boundaries… {cells} cells")
+            }
             None if self.scan.grid().is_some() => {
-                format!("Es = {energy:.0} J · computing the boundaries… {cells} cells")
+                format!("Es = {energy:.0} J · coarse grid… {cells} cells")
             }
             None => format!("Es = {energy:.0} J"),
         };

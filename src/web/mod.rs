@@ -158,7 +158,7 @@ impl Page {
     fn update_map(&mut self, t: f64) {
         self.map.scan(self.app.choices.energy, t);
         let current = MapPoint::of(&self.app.choices);
-        if self.map.dirty || Some(current) != self.map_drawn_at {
+        if self.map.due(t) || Some(current) != self.map_drawn_at {
             self.map_drawn_at = Some(current);
             let pal = self.palette();
             self.map.draw(current, &pal);

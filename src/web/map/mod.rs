@@ -27,6 +27,10 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData, Worker};
 
+/// While the map fills, new results are drawn at most this often (ms):
+/// each redraw takes main-thread time from the two cores the workers share.
+const REDRAW_MS: f64 = 100.0;
+
 /// A point of the map.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapPoint {
@@ -117,6 +121,10 @@ pub struct MapPanel {
     pub times: MapTimes,
     /// The map must be redrawn.
     pub dirty: bool,
+    /// Results arrived since the last redraw.
+    fresh: bool,
+    /// When the map was last redrawn (ms).
+    drawn_ms: f64,
     /// The cell under the pointer or the keyboard cursor.
     pub cursor: Option<MapPoint>,
 }
@@ -148,6 +156,8 @@ impl MapPanel {
             started_ms: 0.0,
             times: MapTimes::default(),
             dirty: true,
+            fresh: false,
+            drawn_ms: f64::NEG_INFINITY,
             cursor: None,
         }
     }
@@ -220,9 +230,23 @@ impl MapPanel {
                 self.times.full_ms = Some(now - self.started_ms);
             }
             self.times.cells = self.scan.counts().0;
-            self.dirty = true;
+            self.fresh = true;
         }
         self.post();
+    }
+
+    /// Whether to redraw at `now` (ms): at once for a change of the view,
+    /// for new results at most every [`REDRAW_MS`] (and at once when the
+    /// scan completes).
+    pub fn due(&mut self, now: f64) -> bool {
+        let results = self.fresh && (now - self.drawn_ms >= REDRAW_MS || self.scan.is_complete());
+        if self.dirty || results {
+            self.drawn_ms = now;
+            self.fresh = false;
+            true
+        } else {
+            false
+        }
     }
 
     /// A sentence about the cell at `at`.

@@ -236,7 +236,7 @@ impl MapPanel {
     }
 
     /// Whether to redraw at `now` (ms): at once for a change of the view,
-    /// for new results at most every [`REDRAW_MS`] (and at once when the
+    /// for new results at most every 100 ms (and at once when the
     /// scan completes).
     pub fn due(&mut self, now: f64) -> bool {
         let results = self.fresh && (now - self.drawn_ms >= REDRAW_MS || self.scan.is_complete());

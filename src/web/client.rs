@@ -219,7 +219,7 @@ impl Client {
         match r {
             Response::Ready => *ready = true,
             Response::Analysis { .. } => *in_flight = None,
-            Response::ScanLine { .. } | Response::Basin { .. } => {}
+            Response::ScanCells { .. } | Response::Basin { .. } => {}
             Response::WorkerFailed { .. } => {
                 worker.terminate();
                 *self = Client::Local;
@@ -243,7 +243,7 @@ impl Client {
 fn post(worker: &Worker, req: &Request) -> Option<u32> {
     let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
     match req {
-        Request::Analyse { id, .. } | Request::ScanLine { id, .. } | Request::Basin { id, .. } => {
+        Request::Analyse { id, .. } | Request::ScanCells { id, .. } | Request::Basin { id, .. } => {
             Some(*id)
         }
     }

@@ -11,10 +11,11 @@
 //!   map; the map's scheduling is [`crate::schedule`]).
 //! - [`lesson`]: guided scenes (`lesson=paper`, loads `bslip-lesson.js`).
 //! - [`embed`]: the message API for host pages and the focus rules of an embed.
-//! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
-//!   [`config`], [`dom`]: helpers.
+//! - [`text`]: numbers and messages; [`export`], [`perf`], [`mod@bench`],
+//!   [`theme`], [`config`], [`dom`]: helpers.
 
 pub mod app;
+pub mod bench;
 pub mod choices;
 pub mod client;
 pub mod config;
@@ -167,11 +168,11 @@ impl Page {
             Response::Basin { id, result } => {
                 self.returnmap.on_basin(i, id, result, now(), &self.map);
             }
-            Response::ScanLine {
-                id, line, cells, ..
+            Response::ScanCells {
+                id, cells, results, ..
             } => {
-                let cells = cells.iter().map(Cell::from).collect();
-                self.map.on_line(i, id, line, cells, now())
+                let results: Vec<Cell> = results.iter().map(Cell::from).collect();
+                self.map.on_cells(i, id, &cells, &results, now())
             }
             Response::WorkerFailed { reason } => {
                 self.returnmap.on_failed(i, &self.map, steps);
@@ -206,7 +207,7 @@ impl Page {
     fn update_map(&mut self, t: f64) {
         self.map.scan(self.app.choices.energy, t);
         let current = MapPoint::of(&self.app.choices);
-        if self.map.dirty || Some(current) != self.map_drawn_at {
+        if self.map.due(t) || Some(current) != self.map_drawn_at {
             self.map_drawn_at = Some(current);
             let pal = self.palette();
             self.map.draw(current, &pal);
@@ -346,6 +347,7 @@ impl Page {
 /// (once each) and runs the animation loop.
 pub fn start() {
     console_error_panic_hook::set_once();
+    bench::install();
     let (changes, notices) = url::parse(url::pairs());
     let choices = Choices::default().with(changes);
     let mut app = App::new(choices);

@@ -169,6 +169,7 @@ impl Perf {
             "intervalMaxMs",
             self.intervals.iter().copied().fold(f64::NAN, f64::max),
         );
+        set("mapCells", self.map.cells as f64);
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

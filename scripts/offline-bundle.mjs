@@ -12,6 +12,10 @@
 //   Web Worker can load the same module.
 // - Drops the integrity and preload attributes that break file:// loading.
 // - Writes bslip.html: the page, its CSS, icon, glue and wasm in one file.
+// - Builds the lessons of www/lessons/ (copied to lessons/) into
+//   bslip-lesson.js, so that they need no fetch, and starts that script on
+//   lesson pages once the wasm listens: served from the file, from disk (and
+//   in bslip.html) from a copy inline in the offline bundle.
 import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
 
@@ -28,9 +32,40 @@ const wasmHref = /module_or_path: '([^']+\.wasm)'/.exec(loader[0])?.[1];
 if (!glueHref || !wasmHref) throw new Error('cannot find the glue and wasm names in the loader');
 const glue = basename(glueHref), wasm = basename(wasmHref);
 
+// JSON as a JS literal that is also safe inside an inline <script>.
+const literal = (v) => JSON.stringify(v).replace(/</g, '\\u003c');
+
+// The built-in lessons: every lessons/<name>.json (Trunk's copy of
+// www/lessons/), as JSON text in bslip-lesson.js's BUILT_IN. The script
+// checks them as any lesson; here only their JSON syntax, to fail the build.
+const lessonDir = join(dir, 'lessons');
+const builtIn = {};
+for (const f of readdirSync(lessonDir).sort()) {
+  const m = /^([a-z0-9-]{1,40})\.json$/.exec(f);
+  if (!m) continue;
+  const text = readFileSync(join(lessonDir, f), 'utf8');
+  try {
+    JSON.parse(text);
+  } catch (e) {
+    throw new Error(`www/lessons/${f} is not JSON: ${e.message}`);
+  }
+  builtIn[m[1]] = text;
+}
+if (!builtIn.paper) throw new Error('no lessons/paper.json (www/lessons/ copied by Trunk) to build in');
+const lessonPath = join(dir, 'bslip-lesson.js');
+const marker = '/* bslip:built-in-lessons */ {}';
+let lessonSrc = readFileSync(lessonPath, 'utf8');
+if (lessonSrc.split(marker).length !== 2) throw new Error(`bslip-lesson.js must hold ${marker} exactly once`);
+lessonSrc = lessonSrc.replace(marker, () => `/* bslip:built-in-lessons */ ${literal(builtIn)}`);
+if (/<\/script|<!--|<script/i.test(lessonSrc)) throw new Error('bslip-lesson.js cannot be inlined: it contains <script, </script or <!--');
+writeFileSync(lessonPath, lessonSrc);
+// Pages whose URL names a lesson (as web::url reads it: any lesson= key).
+const isLesson = "new URLSearchParams(location.search).has('lesson')";
+
 const boot = `<script>
 (function () {
   var glue = ${JSON.stringify(glueHref)}, wasm = ${JSON.stringify(wasmHref)};
+  var lesson = ${JSON.stringify(glueHref.replace(/[^/]*$/, 'bslip-lesson.js'))};
   if (location.protocol === 'file:') {
     var s = document.createElement('script');
     s.src = 'bslip-offline.js';
@@ -39,7 +74,13 @@ const boot = `<script>
   }
   var abs = function (u) { return new URL(u, document.baseURI).href; };
   window.bslipModuleUrls = { glue: abs(glue), wasm: abs(wasm) };
-  import(glue).then(function (m) { return m.default({ module_or_path: wasm }); });
+  import(glue).then(function (m) { return m.default({ module_or_path: wasm }); }).then(function () {
+    // The lesson script, once the page listens to its messages.
+    if (!${isLesson}) return;
+    var l = document.createElement('script');
+    l.src = lesson;
+    document.body.appendChild(l);
+  });
 })();
 </script>`;
 html = html.replace(loader[0], boot);
@@ -62,8 +103,6 @@ if (count(glueSrc, 'import.meta.url') > 1) throw new Error('the glue uses import
 const rest = glueSrc.replace(glueExport, '').replace('import.meta.url', '');
 if (/^\s*(import|export)\b/m.test(rest) || rest.includes('import.meta')) throw new Error('the glue has imports or exports beyond the known ones');
 
-// JSON as a JS literal that is also safe inside an inline <script>.
-const literal = (v) => JSON.stringify(v).replace(/</g, '\\u003c');
 const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and the wasm module
 // inline, started from blob: URLs (scripts/offline-bundle.mjs).
 (function () {
@@ -84,7 +123,16 @@ const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and 
     "\\nself.onmessage = function (e) { self.onmessage = null;" +
     " bslipGlue.default({ module_or_path: e.data }).then(function () { clearTimeout(late); }, fail); };\\n";
   window.bslipModuleUrls = { glue: glueUrl, wasm: wasmUrl, worker: worker };
-  var go = function () { import(glueUrl).then(function (m) { return m.default({ module_or_path: bytes }); }); };
+  // bslip-lesson.js with its built-in lessons, run on lesson pages once the
+  // page listens to its messages.
+  var lesson = function () {
+${lessonSrc}
+  };
+  var go = function () {
+    import(glueUrl).then(function (m) { return m.default({ module_or_path: bytes }); }).then(function () {
+      if (${isLesson}) lesson();
+    });
+  };
   if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', go);
   else go();
 })();

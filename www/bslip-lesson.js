@@ -1,9 +1,15 @@
-// Guided scenes (lesson=paper&scene=4): loaded by the page only when its URL
-// names a lesson (web::lesson), so the page's wasm carries none of it.
+// Guided scenes (lesson=paper&scene=4): run only when the page's URL names a
+// lesson, so the page's wasm carries none of it. The page's loader
+// (scripts/offline-bundle.mjs) starts it once the wasm listens: served, it
+// loads this file beside the page; opened from disk (dist/index.html, or
+// dist/bslip.html alone), it runs the copy inline in the offline bundle.
 //
-// The lesson file (lessons/<name>.json beside the page, or a .json URL of
-// the page's own site) is checked field by field; a bad file is refused
-// with a message naming the line (JSON syntax) or the field
+// The built-in lessons (www/lessons/*.json, e.g. paper) are part of this
+// script (the build writes them into BUILT_IN), so they need no fetch and
+// work from disk. Another lesson (lessons/<name>.json beside the page, or a
+// .json URL of the page's own site) is fetched, which a page opened from
+// disk cannot do: it says so. A lesson is checked field by field; a bad one
+// is refused with a message naming the line (JSON syntax) or the field
 // (scenes[3].question: expected a string). A scene drives the page through
 // its own message API (docs/embedding.md): bslip:preset, bslip:set,
 // bslip:panels, bslip:theme, bslip:play/pause, so its parameters get the
@@ -12,6 +18,9 @@
 // scenes and keep scene= in the URL.
 (function () {
   'use strict';
+  // The built-in lessons by name, as the JSON text of www/lessons/<name>.json.
+  // Empty in the source: the build (scripts/offline-bundle.mjs) fills it in.
+  const BUILT_IN = /* bslip:built-in-lessons */ {};
   const FORMAT = 1;
   const MAX_SCENES = 30, MAX_PARAGRAPHS = 6, MAX_TEXT = 800;
   const SET_KEYS = ['alpha', 'k', 'energy', 'gait', 'start', 'y', 'speed', 'preset', 'autoplay', 'theme'];
@@ -111,7 +120,11 @@
   // --- Showing a scene --------------------------------------------------------
 
   let lesson = null, at = 0;
-  const post = (msg) => window.postMessage(Object.assign({ version: 1 }, msg), location.origin);
+  // A message event of the page's own origin, dispatched on its own window:
+  // unlike postMessage it also reaches a page opened from disk (whose opaque
+  // origin no target origin names), and, with no source, it is not answered
+  // (the page would answer its own bslip:error replies forever).
+  const post = (msg) => window.dispatchEvent(new MessageEvent('message', { data: Object.assign({ version: 1 }, msg), origin: location.origin }));
 
   function show() {
     const s = lesson.scenes[at], n = lesson.scenes.length;
@@ -164,11 +177,22 @@
     go(by);
   });
 
-  async function start() {
-    if (location.protocol === 'file:') throw new Error('opened from disk: lessons need the page served over HTTP');
+  // The lesson's JSON text: built in, or fetched from the page's own site.
+  async function source() {
+    if (Object.prototype.hasOwnProperty.call(BUILT_IN, name)) return BUILT_IN[name];
+    const builtIn = Object.keys(BUILT_IN).map((n) => `lesson=${n}`).join(', ');
+    if (location.protocol === 'file:') {
+      throw new Error('opened from disk (file://), this page cannot read lesson files: serve the folder over HTTP'
+        + ' (e.g. run python3 -m http.server in it and open the page at http://localhost:8000/)'
+        + (builtIn ? `; ${builtIn} ${builtIn.includes(',') ? 'are built in and work' : 'is built in and works'} from disk` : ''));
+    }
     const r = await fetch(resolve(name));
     if (!r.ok) throw new Error(`cannot load the file (HTTP ${r.status})`);
-    lesson = parse(await r.text());
+    return r.text();
+  }
+
+  async function start() {
+    lesson = parse(await source());
     const n = lesson.scenes.length;
     const wanted = query.get('scene');
     at = 0;

@@ -9,7 +9,9 @@
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
 //!   map; the map's scheduling is [`crate::schedule`]).
-//! - [`lesson`]: guided scenes (`lesson=paper`, loads `bslip-lesson.js`).
+//! - Guided scenes (`lesson=paper`) are not here: the page's loader starts
+//!   `www/bslip-lesson.js` on lesson pages (`scripts/offline-bundle.mjs`),
+//!   which drives the page through [`embed`]'s message API.
 //! - [`embed`]: the message API for host pages and the focus rules of an embed.
 //! - [`text`]: numbers and messages; [`export`], [`perf`], [`theme`],
 //!   [`config`], [`dom`]: helpers.
@@ -22,7 +24,6 @@ pub mod controls;
 pub mod dom;
 pub mod embed;
 pub mod export;
-pub mod lesson;
 pub mod map;
 pub mod perf;
 pub mod plots;
@@ -350,7 +351,6 @@ pub fn start() {
     controls::wire(&page);
     controls::sync(&choices);
     embed::attach(&page);
-    lesson::start();
     run_loop(page);
 }
 

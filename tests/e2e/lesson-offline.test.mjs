@@ -3,8 +3,9 @@
 // dist/index.html and in dist/bslip.html alone in an empty folder, with no
 // fetch and no request beyond the allowed ones; a lecturer's lesson file
 // from disk, refused with a notice that says it needs the page served.
-import { assert, open, test, errors, DIST, ROOT } from './harness.mjs';
-import { copyFileSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { assert, open, test, errors, openPages, browser, DIST, ROOT } from './harness.mjs';
+import { serve } from './serve.mjs';
+import { copyFileSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -79,6 +80,11 @@ test('offline lesson: bslip.html?lesson=paper&scene=3 alone in an empty folder, 
     assert(outside(page, self).length === 0, `requests beyond the file, blob: and data:: ${outside(page, self)}`);
     assert(page._requests.filter((u) => u.startsWith('file:')).length === 1, `the file itself, once: ${page._requests.filter((u) => u.startsWith('file:'))}`);
     await page._close();
+    // Without lesson= the inline lesson does not run.
+    const plain = await open('?preset=B', { file });
+    await plain.waitForFunction(() => document.getElementById('alpha-num').value === '73.00', null, { timeout: 20000 });
+    assert(await plain.evaluate(() => document.getElementById('lesson').hidden && !document.querySelector('.lesson-highlight')), 'bslip.html?preset=B shows no lesson');
+    await plain._close();
     const mine = errors.slice(errorsBefore);
     assert(mine.length === 0, `console errors: ${mine}`);
   } finally {
@@ -125,4 +131,72 @@ test('offline lesson: served, the built-in lesson=paper is not fetched either', 
   assert(json.length === 0, `requests for lesson files: ${json}`);
   assert(page._requests.some((u) => u.endsWith('/bslip-lesson.js')), `the lesson script is loaded: ${page._requests}`);
   await page._close();
+  // Only lesson pages load it.
+  const plain = await open('?preset=B');
+  await plain.waitForFunction(() => document.getElementById('alpha-num').value === '73.00', null, { timeout: 20000 });
+  await plain.waitForTimeout(500);
+  assert(!plain._requests.some((u) => u.includes('lesson')), `a page without lesson= loads no lesson: ${plain._requests}`);
+  assert(await plain.evaluate(() => document.getElementById('lesson').hidden), 'no lesson shown');
+  await plain._close();
+});
+
+test("lesson: a scene's out-of-range value is noticed once, its messages are not answered back and forth", async () => {
+  // A lecturer's lesson beside the build whose scene sets k = 1 N/m.
+  const dir = mkdtempSync(join(tmpdir(), 'bslip-lesson-clamp-'));
+  const srv = await (async () => {
+    for (const f of readdirSync(DIST)) symlinkSync(join(DIST, f), join(dir, f));
+    const lesson = { lesson: 1, title: 'Clamped', scenes: [{ title: 'Soft', set: 'preset=A&k=1', text: ['Too soft.'], question: 'Why?' }] };
+    writeFileSync(join(dir, 'clamp.json'), JSON.stringify(lesson));
+    return serve(dir);
+  })();
+  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
+  try {
+    await context.addInitScript(() => {
+      window.bslipTestMessages = [];
+      addEventListener('message', (e) => window.bslipTestMessages.push(e.data && e.data.type));
+    });
+    const page = await context.newPage();
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(`${page.url()}: console error: ${m.text()}`); });
+    page.on('pageerror', (e) => errors.push(`${page.url()}: page error: ${e.message}`));
+    page._close = async () => {};
+    openPages.push(page);
+    await page.goto(`${srv.url}?lesson=clamp.json`);
+    await page.waitForFunction(() => document.getElementById('lesson-scene').textContent === 'Soft'
+      && document.getElementById('notice-list').textContent.includes('k = 1 is outside 2000–60000 N/m: using 2000'), null, { timeout: 20000 });
+    await page.waitForTimeout(1000);
+    const seen = await page.evaluate(() => window.bslipTestMessages);
+    // The scene's own messages (preset, set, panels), and no replies.
+    assert(seen.length <= 4 && !seen.includes('bslip:error'), `message events on the page: ${seen.length}: ${seen.slice(0, 8)}`);
+    assert(await page.inputValue('#k-num') === '2.00', `k clamped to 2 kN/m: ${await page.inputValue('#k-num')}`);
+    openPages.splice(openPages.indexOf(page), 1);
+  } finally {
+    await context.close();
+    await srv.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('offline lesson: a slide deck opened from disk embeds bslip.html?lesson=paper&scene=4&embed=1', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'bslip-lesson-deck-'));
+  try {
+    mkdirSync(join(dir, 'bslip'));
+    copyFileSync(join(DIST, 'bslip.html'), join(dir, 'bslip', 'bslip.html'));
+    const deck = join(dir, 'deck.html');
+    writeFileSync(deck, '<!DOCTYPE html><title>deck</title><link rel="icon" href="data:,">'
+      + '<iframe src="bslip/bslip.html?lesson=paper&scene=4&embed=1" width="1300" height="900" title="bslip"></iframe>');
+    const errorsBefore = errors.length;
+    const page = await open('', { file: deck });
+    await page.waitForFunction(() => frames.length === 1, null, { timeout: 10000 });
+    const frame = page.frames().find((f) => f.url().includes('bslip.html'));
+    await sceneShown(frame, 4, 'bslip.html in a deck from disk');
+    await frame.click('#lesson-next');
+    await sceneShown(frame, 5, 'bslip.html in a deck from disk, Next');
+    const root = pathToFileURL(dir).href + '/';
+    assert(outside(page, root).length === 0, `requests beyond the deck's folder, blob: and data:: ${outside(page, root)}`);
+    await page._close();
+    const mine = errors.slice(errorsBefore);
+    assert(mine.length === 0, `console errors: ${mine}`);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 });

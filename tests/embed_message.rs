@@ -160,3 +160,15 @@ fn other_messages_are_not_ours() {
         assert_eq!(parse_text(text), Parsed::NotOurs, "{text}");
     }
 }
+
+#[test]
+fn bslips_own_outbound_messages_are_not_commands() {
+    // A page that hears its own reports (or two embeds that hear each
+    // other) must not answer them: a reply to a reply never ends.
+    for ty in bslip::embed::message::OUTBOUND {
+        let text = json!({"type": format!("bslip:{ty}"), "message": "x"}).to_string();
+        assert_eq!(parse_text(&text), Parsed::NotOurs, "{text}");
+    }
+    // Still an unknown inbound type is refused.
+    assert!(rejected(r#"{"type":"bslip:errors"}"#).contains("errors"));
+}

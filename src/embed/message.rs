@@ -75,11 +75,26 @@ pub struct Rejected {
     pub message: String,
 }
 
+/// The types bslip sends (docs/embedding.md): never commands.
+pub const OUTBOUND: [&str; 8] = [
+    "ready",
+    "state",
+    "fixed-point",
+    "apex",
+    "gait",
+    "resize",
+    "error",
+    "escape",
+];
+
 /// The outcome of reading one message.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Parsed {
-    /// Not a bslip message (no `type` starting with `bslip:`): someone
-    /// else's, ignored without a reply.
+    /// Not a message to bslip: no `type` starting with `bslip:` (someone
+    /// else's), or one of bslip's own outbound types ([`OUTBOUND`]: a reply
+    /// or report, e.g. the page's own `bslip:error` seen by its own
+    /// listener). Ignored without a reply, so no two listeners answer each
+    /// other's errors forever.
     NotOurs,
     /// A command to carry out.
     Command(Inbound),
@@ -125,6 +140,9 @@ pub fn parse(v: &Value) -> Parsed {
     let Some(name) = ty.strip_prefix("bslip:") else {
         return Parsed::NotOurs;
     };
+    if OUTBOUND.contains(&name) {
+        return Parsed::NotOurs;
+    }
     let about = Some(short(ty));
     let reject = |id: Option<Value>, message: String| {
         Parsed::Rejected(Rejected {

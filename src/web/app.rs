@@ -7,13 +7,13 @@ use super::config;
 use super::protocol::{AnalyseResult, Request, Response};
 use super::run::{status_text, Origin, Run};
 use super::text;
-use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::monitor::GaitStatus;
-use crate::model::plant::events::EventKind;
-use crate::model::plant::events::Phase;
-use crate::model::plant::hybrid::{EventRecord, SolverConfig};
-use crate::model::plant::params::Params;
-use crate::model::plant::simulation::{Sample, Simulation};
+use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::monitor::GaitStatus;
+use bslip::model::plant::events::EventKind;
+use bslip::model::plant::events::Phase;
+use bslip::model::plant::hybrid::{EventRecord, SolverConfig};
+use bslip::model::plant::params::Params;
+use bslip::model::plant::simulation::{Sample, Simulation};
 use std::collections::VecDeque;
 
 /// What became of a worker reply.
@@ -318,8 +318,8 @@ impl App {
                 self.trail.push_back((s.state.pos.x, s.state.pos.y));
                 self.history.push_back(s);
                 self.section.push_back(match c.gait {
-                    crate::model::maps::gait::Gait::Walking => [dx, y],
-                    crate::model::maps::gait::Gait::Running => [0.0, y],
+                    bslip::model::maps::gait::Gait::Walking => [dx, y],
+                    bslip::model::maps::gait::Gait::Running => [0.0, y],
                 });
                 self.run = Some(run);
                 if c.ghost {

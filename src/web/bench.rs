@@ -9,13 +9,13 @@
 //! of the walking fixed-point search at A (`fixed_point_search_A`).
 
 use super::dom;
-use crate::model::maps::fixed_points::SearchConfig;
-use crate::model::maps::search::find_walking;
-use crate::model::maps::step::walking_step;
-use crate::model::plant::apex::WalkingApex;
-use crate::model::plant::hybrid::SolverConfig;
-use crate::model::studies::presets::A;
-use crate::model::studies::report::best;
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::search::find_walking;
+use bslip::model::maps::step::walking_step;
+use bslip::model::plant::apex::WalkingApex;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::studies::presets::A;
+use bslip::model::studies::report::best;
 use wasm_bindgen::prelude::*;
 
 /// Walking steps per timed batch (performance.now() is coarse: 0.1 ms).

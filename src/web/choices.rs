@@ -5,9 +5,9 @@
 //! them and does what follows (new parameters, a restart).
 
 use super::config::PANELS;
-use crate::model::maps::gait::Gait;
-use crate::model::plant::params::ParamSpec;
-use crate::model::studies::presets::{self, Preset};
+use bslip::model::maps::gait::Gait;
+use bslip::model::plant::params::ParamSpec;
+use bslip::model::studies::presets::{self, Preset};
 use std::str::FromStr;
 
 /// Where a restart begins.

@@ -3,8 +3,8 @@
 
 use super::choices::{Choice, Choices, Number};
 use super::text;
-use crate::model::studies::scan::Axis;
-use crate::schedule::SliceAxes;
+use bslip::model::studies::scan::Axis;
+use bslip::schedule::SliceAxes;
 
 /// A closed range, in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -7,8 +7,8 @@ use super::app::App;
 use super::choices::{Choice, Choices, StartMode};
 use super::config::{self, Quantity, Units};
 use super::{dom, export, map, text, url, Shared};
-use crate::model::maps::gait::Gait;
-use crate::model::studies::presets;
+use bslip::model::maps::gait::Gait;
+use bslip::model::studies::presets;
 use wasm_bindgen::JsCast;
 use web_sys::{
     Element, Event, HtmlElement, HtmlInputElement, HtmlSelectElement, HtmlTextAreaElement,

@@ -1,4 +1,4 @@
-//! The browser app (wasm32 only). No physics here: it calls [`crate::model`]
+//! The browser app (wasm32 only). No physics here: it calls [`bslip::model`]
 //! and draws.
 //!
 //! - [`choices`]: what the user chose, held once in SI units, and the one
@@ -8,13 +8,14 @@
 //!   choices in the URL and share links.
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
 //! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
-//!   map; the map's scheduling is [`crate::schedule`]).
+//!   map; the map's scheduling is [`bslip::schedule`]).
 //! - Guided scenes (`lesson=paper`) are not here: the page's loader starts
 //!   `www/bslip-lesson.js` on lesson pages (`scripts/offline-bundle.mjs`),
 //!   which drives the page through [`embed`]'s message API.
 //! - [`embed`]: the message API for host pages and the focus rules of an embed.
 //! - [`text`]: numbers and messages; [`export`], [`perf`], [`mod@bench`],
 //!   [`theme`], [`config`], [`dom`]: helpers.
+#![cfg(target_arch = "wasm32")]
 
 pub mod app;
 pub mod bench;
@@ -38,9 +39,9 @@ pub mod theme;
 pub mod url;
 pub mod worker;
 
-use crate::model::studies::analysis::StancePattern;
-use crate::model::studies::scan::Cell;
 use app::{App, Receipt};
+use bslip::model::studies::analysis::StancePattern;
+use bslip::model::studies::scan::Cell;
 use choices::{Choice, Choices};
 use client::Client;
 use map::{MapPanel, MapPoint};

@@ -1,14 +1,14 @@
 //! The live plots (GRF per leg and their sum, Δy, ΔEk,x and ΔEp over a
 //! scrolling window), drawn with plotters on a canvas, and the steady-state
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
-//! by [`crate::plot::draw_stance_pattern`] in the page's style.
+//! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
 use super::app::App;
 use super::config;
 use super::dom;
 use super::theme::{rgb, Palette};
-use crate::model::studies::analysis::StancePattern;
-use crate::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
+use bslip::model::studies::analysis::StancePattern;
+use bslip::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -18,7 +18,7 @@ type Area = DrawingArea<CanvasBackend, Shift>;
 type Fail = Box<dyn std::error::Error>;
 
 fn font(px: f64, color: RGBColor) -> TextStyle<'static> {
-    crate::plot::font((px * dom::dpr()).round()).color(&color)
+    bslip::plot::font((px * dom::dpr()).round()).color(&color)
 }
 
 /// Range of `values` padded by 10 %, at least `min_span` wide around their middle.

@@ -4,12 +4,12 @@
 //! CLI's JSON uses them): those need buffered deserialization, which costs
 //! tens of kilobytes of wasm. Cells travel as [`CellData`].
 
-use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::gait::{Gait, GaitChoice};
-use crate::model::plant::params::ParamSpec;
-use crate::model::studies::analysis::{Analysis, GaitSummary};
-use crate::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
-use crate::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
+use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::plant::params::ParamSpec;
+use bslip::model::studies::analysis::{Analysis, GaitSummary};
+use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
+use bslip::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use serde::{Deserialize, Serialize};
 
 /// A fixed point with its gait's scalars (the CLI's `FixedPointReport`, unflattened).

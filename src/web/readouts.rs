@@ -6,9 +6,9 @@ use super::dom;
 use super::protocol::FixedPointData;
 use super::run::{status_text, Origin};
 use super::text::{fixed, signed};
-use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::monitor::GaitStatus;
-use crate::model::studies::report::nearest_to_stable;
+use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::monitor::GaitStatus;
+use bslip::model::studies::report::nearest_to_stable;
 
 /// The eigenvalues, each one unbreakable (no-break spaces), so that a
 /// narrow readout wraps between them, never inside a number.
@@ -135,7 +135,7 @@ pub fn update(app: &mut App) {
                     // The same eigenvalues in words, as the CLI prints them.
                     dom::set_text(
                         "stability-words",
-                        &crate::model::studies::stability::describe(fp).sentence,
+                        &bslip::model::studies::stability::describe(fp).sentence,
                     );
                     let cls = if fp.stable { "stable" } else { "unstable" };
                     if let Some(e) = dom::document().get_element_by_id("stability") {

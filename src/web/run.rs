@@ -4,15 +4,15 @@
 //! pushes and words it.
 
 use super::text;
-use crate::model::maps::failure::StepFailure;
-use crate::model::maps::gait::Gait;
-use crate::model::maps::monitor::{GaitStatus, GaitTracker, LiveStep, StepKind};
-use crate::model::plant::apex::{apex_state, ApexError, WalkingApex};
-use crate::model::plant::dynamics::Leg;
-use crate::model::plant::events::{EventKind, Phase};
-use crate::model::plant::hybrid::{EventRecord, SolverConfig};
-use crate::model::plant::params::Params;
-use crate::model::plant::simulation::Simulation;
+use bslip::model::maps::failure::StepFailure;
+use bslip::model::maps::gait::Gait;
+use bslip::model::maps::monitor::{GaitStatus, GaitTracker, LiveStep, StepKind};
+use bslip::model::plant::apex::{apex_state, ApexError, WalkingApex};
+use bslip::model::plant::dynamics::Leg;
+use bslip::model::plant::events::{EventKind, Phase};
+use bslip::model::plant::hybrid::{EventRecord, SolverConfig};
+use bslip::model::plant::params::Params;
+use bslip::model::plant::simulation::Simulation;
 
 /// Where the current run started and why.
 #[derive(Clone, Debug, PartialEq)]

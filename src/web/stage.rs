@@ -5,9 +5,9 @@
 use super::app::App;
 use super::dom;
 use super::theme::Palette;
-use crate::model::plant::dynamics::Leg;
-use crate::model::plant::params::Params;
-use crate::model::plant::simulation::Sample;
+use bslip::model::plant::dynamics::Leg;
+use bslip::model::plant::params::Params;
+use bslip::model::plant::simulation::Sample;
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 

@@ -2,8 +2,8 @@
 //! URL never turns into hundreds of digits), without negative zeros, and
 //! plain text (the caller sets it as text, never as HTML).
 
-use crate::model::maps::failure::StepFailure;
-use crate::model::plant::apex::ApexError;
+use bslip::model::maps::failure::StepFailure;
+use bslip::model::plant::apex::ApexError;
 
 /// `v` in at most about a dozen characters: the shortest text that reads
 /// back as `v` when that is short, else 6 significant digits; exponent form

@@ -6,8 +6,8 @@
 use super::choices::{Choice, Choices, Panels, StartMode};
 use super::config::{self, Quantity, Units};
 use super::{dom, text};
-use crate::model::maps::gait::Gait;
-use crate::model::studies::presets;
+use bslip::model::maps::gait::Gait;
+use bslip::model::studies::presets;
 
 /// The query pairs of the page's own URL.
 pub fn pairs() -> Vec<(String, String)> {

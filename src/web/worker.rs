@@ -2,14 +2,14 @@
 //! page's main thread.
 
 use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
-use crate::model::maps::fixed_points::SearchConfig;
-use crate::model::maps::gait::{Gait, GaitChoice};
-use crate::model::plant::hybrid::SolverConfig;
-use crate::model::plant::params::{ParamSpec, Params};
-use crate::model::studies::report::{
+use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
-use crate::model::studies::scan::{scan_cell, ScanSettings};
+use bslip::model::studies::scan::{scan_cell, ScanSettings};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};

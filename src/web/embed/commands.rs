@@ -1,11 +1,11 @@
-//! Carrying out the host's commands ([`crate::embed::Command`]) on the
+//! Carrying out the host's commands ([`bslip::embed::Command`]) on the
 //! page. The parameters, presets, panels and theme go through the URL's
 //! parser ([`super::super::url::parse`]): the same ranges, clamping and
 //! notices as a link, then [`super::super::Page::choose`].
 
 use super::super::choices::Choice;
 use super::super::{controls, text, url, Page};
-use crate::embed::Command;
+use bslip::embed::Command;
 
 /// What a command asks back: nothing, or the state.
 pub enum Answer {

@@ -2,7 +2,7 @@
 //! (window.postMessage) and the focus rules of an embed.
 //!
 //! - Inbound: every `message` event from an accepted origin (`origin=` in
-//!   the URL; default any) is parsed by [`crate::embed`] and carried out by
+//!   the URL; default any) is parsed by [`bslip::embed`] and carried out by
 //!   [`commands`]; replies (`bslip:state`, `bslip:error`) go to the event's
 //!   source with its origin as the target origin.
 //! - Outbound ([`outbound`]): `bslip:ready` once, then `bslip:fixed-point`
@@ -17,7 +17,7 @@ pub mod focus;
 pub mod outbound;
 
 use super::{dom, url, App, Shared};
-use crate::embed::{self as protocol, Parsed};
+use bslip::embed::{self as protocol, Parsed};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{MessageEvent, Window};

@@ -7,10 +7,10 @@
 use super::super::app::App;
 use super::super::config;
 use super::super::run::status_text;
-use crate::embed::message::VERSION;
-use crate::model::maps::monitor::GaitStatus;
-use crate::model::plant::events::Phase;
-use crate::model::plant::hybrid::EventRecord;
+use bslip::embed::message::VERSION;
+use bslip::model::maps::monitor::GaitStatus;
+use bslip::model::plant::events::Phase;
+use bslip::model::plant::hybrid::EventRecord;
 use js_sys::{Array, Object, Reflect};
 use serde_json::Value;
 use wasm_bindgen::JsValue;

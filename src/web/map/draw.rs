@@ -3,11 +3,11 @@
 //! legend of the classes present. Its extent is the fine grid's.
 
 use super::{MapPanel, MapPoint};
-use crate::model::studies::scan::Axis;
-use crate::plot::{class_color, legend_classes, legend_label};
-use crate::web::config::STIFFNESS;
-use crate::web::dom;
-use crate::web::theme::Palette;
+use crate::config::STIFFNESS;
+use crate::dom;
+use crate::theme::Palette;
+use bslip::model::studies::scan::Axis;
+use bslip::plot::{class_color, legend_classes, legend_label};
 
 /// Axis labels every 5° of α0 and every 5 kN/m of k.
 const TICK_ALPHA: f64 = 5.0;

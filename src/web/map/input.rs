@@ -3,9 +3,9 @@
 //! click, or Enter, moves the sliders there.
 
 use super::MapPoint;
-use crate::web::choices::Choice;
-use crate::web::config::STIFFNESS;
-use crate::web::{dom, Shared};
+use crate::choices::Choice;
+use crate::config::STIFFNESS;
+use crate::{dom, Shared};
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
 
 /// The hint shown while no cell is under the pointer or the cursor.

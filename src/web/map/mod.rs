@@ -2,7 +2,7 @@
 //! class of each cell (the paper's figure 4b), computed by Web Workers,
 //! coarse to fine along the boundaries between classes. Which cells go to
 //! which worker, in what order, and what counts of their replies is
-//! [`crate::schedule::SliceScan`]'s to decide; this is the view and the
+//! [`bslip::schedule::SliceScan`]'s to decide; this is the view and the
 //! wiring: the workers, the canvas (`draw.rs`), and hover, click and
 //! keyboard ([`input`]).
 //!
@@ -19,10 +19,10 @@ use super::client;
 use super::config::{MAP_SLICE, MAP_WORKERS, STIFFNESS};
 use super::dom;
 use super::protocol::{self, Request, Response};
-use crate::model::maps::gait::GaitChoice;
-use crate::model::studies::scan::{Cell, CellClass, ScanGrid};
-use crate::plot::{class_color, class_label};
-use crate::schedule::{MapCell, SliceScan};
+use bslip::model::maps::gait::GaitChoice;
+use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
+use bslip::plot::{class_color, class_label};
+use bslip::schedule::{MapCell, SliceScan};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData, Worker};

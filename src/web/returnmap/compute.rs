@@ -5,11 +5,11 @@
 //! once per parameter set and gait and kept for the next batches.
 
 use super::wire::{BasinData, BasinJob};
-use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::gait::Gait;
-use crate::model::plant::params::{ParamSpec, Params};
-use crate::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
-use crate::model::studies::cobweb::running_graph;
+use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::gait::Gait;
+use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
+use bslip::model::studies::cobweb::running_graph;
 use std::cell::RefCell;
 
 thread_local! {

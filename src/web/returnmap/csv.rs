@@ -5,8 +5,8 @@
 //! Cells not reached yet are left out.
 
 use super::ReturnMap;
-use crate::model::maps::gait::Gait;
-use crate::model::studies::basin::Outcome;
+use bslip::model::maps::gait::Gait;
+use bslip::model::studies::basin::Outcome;
 
 /// The CSV header.
 pub const HEADER: &str = "dx,y,outcome,target,steps,failure,computed";

@@ -7,14 +7,14 @@
 //! the basin as a band along the y axis.
 
 use super::ReturnMap;
-use crate::model::maps::fixed_points::FixedPoint;
-use crate::model::maps::gait::Gait;
-use crate::model::plant::params::ParamSpec;
-use crate::model::studies::cobweb::cobweb;
-use crate::plot::basin::{eigen_strokes, StrokeKind};
-use crate::web::app::App;
-use crate::web::dom;
-use crate::web::theme::Palette;
+use crate::app::App;
+use crate::dom;
+use crate::theme::Palette;
+use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::gait::Gait;
+use bslip::model::plant::params::ParamSpec;
+use bslip::model::studies::cobweb::cobweb;
+use bslip::plot::basin::{eigen_strokes, StrokeKind};
 use web_sys::CanvasRenderingContext2d;
 
 /// Red of an unstable direction (as the CLI's figure).
@@ -128,7 +128,7 @@ impl Frame {
 pub fn frame(rm: &ReturnMap, w: f64, h: f64) -> Option<Frame> {
     let g = rm.grid()?;
     let dpr = dom::dpr();
-    let half = |a: &crate::model::studies::scan::Axis| {
+    let half = |a: &bslip::model::studies::scan::Axis| {
         if a.len() > 1 {
             a.step / 2.0
         } else {

@@ -9,15 +9,15 @@
 
 use super::draw::{fixed_points, frame};
 use super::{view, whole_section, Present, ReturnMap};
-use crate::model::maps::failure::FailureKind;
-use crate::model::maps::gait::Gait;
-use crate::model::studies::basin::Outcome;
-use crate::model::studies::stability::describe;
-use crate::plot::basin::{failure_color, outcome_color, WANDERING};
-use crate::web::app::App;
-use crate::web::choices::Choice;
-use crate::web::config::BASIN_STEPS;
-use crate::web::{dom, export, text, Shared};
+use crate::app::App;
+use crate::choices::Choice;
+use crate::config::BASIN_STEPS;
+use crate::{dom, export, text, Shared};
+use bslip::model::maps::failure::FailureKind;
+use bslip::model::maps::gait::Gait;
+use bslip::model::studies::basin::Outcome;
+use bslip::model::studies::stability::describe;
+use bslip::plot::basin::{failure_color, outcome_color, WANDERING};
 use plotters::style::RGBColor;
 use wasm_bindgen::JsCast;
 use web_sys::{Element, Event, HtmlCanvasElement, HtmlSelectElement, KeyboardEvent, MouseEvent};
@@ -31,7 +31,7 @@ fn cell_at(rm: &ReturnMap, gait: Gait, x: f64, y: f64) -> Option<(usize, usize)>
     let g = rm.grid()?;
     let f = frame(rm, rm.canvas.width() as f64, rm.canvas.height() as f64)?;
     let (a, b) = f.at(x, y)?;
-    let near = |axis: &crate::model::studies::scan::Axis, v: f64| {
+    let near = |axis: &bslip::model::studies::scan::Axis, v: f64| {
         let i = ((v - axis.from) / axis.step).round();
         i.clamp(0.0, (axis.len() - 1) as f64) as usize
     };
@@ -177,7 +177,7 @@ pub fn wire(page: &Shared) {
             let (cols, rows) = (g.dx.len() as i64, g.y.len() as i64);
             let start = p.returnmap.cursor.unwrap_or_else(|| {
                 // From the stable fixed point's cell, else the centre.
-                let near = |a: &crate::model::studies::scan::Axis, v: f64| {
+                let near = |a: &bslip::model::studies::scan::Axis, v: f64| {
                     (((v - a.from) / a.step)
                         .round()
                         .clamp(0.0, (a.len() - 1) as f64)) as usize
@@ -235,7 +235,7 @@ pub fn wire(page: &Shared) {
 }
 
 /// Shows the choices of the panel in its inputs.
-pub fn sync(c: &crate::web::choices::Choices) {
+pub fn sync(c: &crate::choices::Choices) {
     let Some(sel) = dom::document()
         .get_element_by_id("rm-steps")
         .and_then(|e| e.dyn_into::<HtmlSelectElement>().ok())

@@ -3,7 +3,7 @@
 //! with the live run's apexes, the fixed points and their
 //! eigen-directions, and the basin of attraction behind them
 //! (`model::studies::basin`), computed by the map's two Web Workers,
-//! coarse to fine, as [`crate::schedule::BasinFill`] hands it out.
+//! coarse to fine, as [`bslip::schedule::BasinFill`] hands it out.
 //!
 //! - [`compute`]: the worker's side (outcomes of a batch of cells).
 //! - [`draw`]: the section and the cobweb on the canvas.
@@ -28,14 +28,14 @@ use super::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POI
 use super::dom;
 use super::map::MapPanel;
 use super::protocol::{self, Request};
-use crate::model::maps::failure::FailureKind;
-use crate::model::maps::gait::Gait;
-use crate::model::plant::params::{ParamSpec, Params};
-use crate::model::studies::basin::{BasinGrid, Outcome};
-use crate::model::studies::scan::Axis;
-use crate::plot::basin::outcome_color;
-use crate::schedule::basin::square;
-use crate::schedule::{BasinFill, Filled};
+use bslip::model::maps::failure::FailureKind;
+use bslip::model::maps::gait::Gait;
+use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::studies::basin::{BasinGrid, Outcome};
+use bslip::model::studies::scan::Axis;
+use bslip::plot::basin::outcome_color;
+use bslip::schedule::basin::square;
+use bslip::schedule::{BasinFill, Filled};
 use wasm_bindgen::{Clamped, JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 use wire::{BasinData, BasinJob};
@@ -345,7 +345,7 @@ impl ReturnMap {
             let job = BasinJob {
                 grid: key.grid,
                 steps,
-                radius: crate::model::studies::basin::BasinSettings::default().radius,
+                radius: bslip::model::studies::basin::BasinSettings::default().radius,
                 graph,
                 cells: r.cells,
             };

@@ -1,13 +1,13 @@
 //! The basin's messages as flat lists of numbers (inside the JSON of
-//! [`crate::web::protocol`]): a job ([`BasinJob`]) and its answer
+//! [`crate::protocol`]): a job ([`BasinJob`]) and its answer
 //! ([`BasinData`]). Packing by hand keeps serde's per-type code out of the
 //! page's wasm; every unpack checks lengths and ranges and fails with
 //! `None` rather than guess.
 
-use crate::model::maps::failure::FailureKind;
-use crate::model::maps::gait::Gait;
-use crate::model::studies::basin::{BasinGrid, Outcome};
-use crate::model::studies::scan::Axis;
+use bslip::model::maps::failure::FailureKind;
+use bslip::model::maps::gait::Gait;
+use bslip::model::studies::basin::{BasinGrid, Outcome};
+use bslip::model::studies::scan::Axis;
 
 /// What a worker computes: the outcomes of `cells` of `grid` with N =
 /// `steps` and `radius`, and `graph` points of the running map.

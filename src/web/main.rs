@@ -4,9 +4,9 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     if web_sys::window().is_some() {
-        bslip::web::start();
+        bslip_web::start();
     } else {
-        bslip::web::worker::start();
+        bslip_web::worker::start();
     }
 }
 

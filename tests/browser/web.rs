@@ -1,5 +1,5 @@
 //! wasm-bindgen tests of the glue between the page and the core, run in
-//! headless Chromium (`scripts/test.sh`: `cargo test --target wasm32-unknown-unknown --test web`).
+//! headless Chromium (`scripts/test.sh`: `cargo test --target wasm32-unknown-unknown -p bslip-web --test web`).
 #![cfg(target_arch = "wasm32")]
 
 use bslip::model::maps::failure::StepFailure;
@@ -7,14 +7,14 @@ use bslip::model::maps::gait::Gait;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::presets;
-use bslip::web::app::{App, Receipt};
-use bslip::web::choices::{Choice, Choices, Panels, StartMode};
-use bslip::web::config::{self, Units};
-use bslip::web::protocol::{self, Request};
-use bslip::web::run::{status_text, Origin};
-use bslip::web::text;
-use bslip::web::url;
-use bslip::web::worker;
+use bslip_web::app::{App, Receipt};
+use bslip_web::choices::{Choice, Choices, Panels, StartMode};
+use bslip_web::config::{self, Units};
+use bslip_web::protocol::{self, Request};
+use bslip_web::run::{status_text, Origin};
+use bslip_web::text;
+use bslip_web::url;
+use bslip_web::worker;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
@@ -375,7 +375,7 @@ fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
 #[wasm_bindgen_test]
 fn map_cells_travel_as_compact_data_and_keep_their_class() {
     use bslip::model::studies::scan::{scan_line, Axis, Cell, Guess, ScanGrid, ScanSettings};
-    use bslip::web::protocol::CellData;
+    use bslip_web::protocol::CellData;
     let axis = |from, to, step| Axis { from, to, step };
     let grid = ScanGrid::new(
         axis(68.0, 70.0, 1.0),
@@ -620,7 +620,7 @@ fn basin_messages_round_trip_and_garbage_is_refused() {
     use bslip::model::maps::failure::FailureKind;
     use bslip::model::studies::basin::{BasinGrid, Outcome};
     use bslip::model::studies::scan::Axis;
-    use bslip::web::returnmap::wire::{BasinData, BasinJob};
+    use bslip_web::returnmap::wire::{BasinData, BasinJob};
     let job = BasinJob {
         grid: BasinGrid::new(
             Gait::Walking,
@@ -674,7 +674,7 @@ fn the_worker_answers_a_basin_job_as_the_model() {
     use bslip::model::plant::params::Params;
     use bslip::model::studies::basin::{self, BasinGrid, BasinSettings, Outcome};
     use bslip::model::studies::scan::Axis;
-    use bslip::web::returnmap::wire::{BasinData, BasinJob};
+    use bslip_web::returnmap::wire::{BasinData, BasinJob};
     let spec = ParamSpec::new(69.0, 14_000.0, 816.0);
     let p = Params::new(spec).unwrap();
     let grid = BasinGrid::new(

@@ -101,6 +101,9 @@ pub struct Choices {
     pub projector: bool,
     /// Compact view for an iframe.
     pub embed: bool,
+    /// The presentation layout (`layout=present`): the stage and the
+    /// ground reaction forces, large, nothing else.
+    pub present: bool,
     /// Panels to show (`None`: the layout's own, all or the embed's).
     pub panels: Option<Panels>,
     /// A faint second walker on the fixed point's own orbit.
@@ -128,6 +131,7 @@ impl Default for Choices {
             push: 0.005,
             projector: false,
             embed: false,
+            present: false,
             panels: None,
             ghost: false,
             basin_steps: 30,
@@ -179,6 +183,9 @@ pub enum Choice {
     /// The compact view for an iframe; it waits for Play (unless a later
     /// `Play` says otherwise).
     Embed(bool),
+    /// The presentation layout on (it shows the stage and the plots only)
+    /// or off.
+    Present(bool),
     /// The panels to show.
     Panels(Panels),
     /// The ghost walker on or off (on: the run starts again with it).
@@ -242,6 +249,12 @@ impl Choices {
                 self.embed = on;
                 if on {
                     self.play = false;
+                }
+            }
+            Choice::Present(on) => {
+                self.present = on;
+                if on {
+                    self.panels = Some(Panels::of(&["stage", "plots"]));
                 }
             }
             Choice::Panels(p) => self.panels = Some(p),

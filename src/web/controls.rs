@@ -25,6 +25,9 @@ pub fn apply_view(c: &Choices) {
     if c.embed {
         let _ = cl.add_1("embed");
     }
+    if c.present {
+        let _ = cl.add_1("present");
+    }
     if let Some(panels) = c.panels {
         for e in dom::all("[data-panel]") {
             let name = e.get_attribute("data-panel").unwrap_or_default();

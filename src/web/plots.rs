@@ -163,7 +163,9 @@ impl LivePlots {
         let x = (now - config::PLOT_WINDOW, now.max(1e-6));
         let bw = p.body_weight();
         let h = &app.history;
-        let rows = root.split_evenly((3, 1));
+        // The presentation layout: the forces alone, over the whole canvas.
+        let present = app.choices.present;
+        let rows = root.split_evenly((if present { 1 } else { 3 }, 1));
 
         // Ground reaction forces in body weights.
         let grf = |i: usize, vertical: bool| {
@@ -189,7 +191,8 @@ impl LivePlots {
             dashed(grf(0, false), pal.left, 1.5),
             dashed(grf(1, false), pal.right, 1.5),
         ];
-        chart(&rows[0], pal, (x, yr), ("", "GRF [bw]"), &forces)?;
+        let x_desc = if present { "time [s]" } else { "" };
+        chart(&rows[0], pal, (x, yr), (x_desc, "GRF [bw]"), &forces)?;
         legend(
             &rows[0],
             pal,
@@ -200,6 +203,9 @@ impl LivePlots {
                 ("Fx dashed", pal.muted),
             ],
         )?;
+        if present {
+            return Ok(root.present()?);
+        }
 
         // Vertical displacement relative to the landing height.
         let y_td = p.touchdown_height();

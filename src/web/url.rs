@@ -126,7 +126,7 @@ fn preset_names() -> String {
 }
 
 /// Parses the query pairs: the choices they make, to be applied in order
-/// (a preset first, then the embed view, then the rest as given, so that
+/// (a preset first, then the embed view and the layout, then the rest as given, so that
 /// explicit values override the preset), and the notices to show.
 pub fn parse<I, K, V>(pairs: I) -> (Vec<Choice>, Vec<String>)
 where
@@ -134,7 +134,7 @@ where
     K: AsRef<str>,
     V: AsRef<str>,
 {
-    let (mut preset, mut embed, mut rest) = (None, None, Vec::new());
+    let (mut preset, mut embed, mut layout, mut rest) = (None, None, None, Vec::new());
     let mut notices = Vec::new();
     for (k, v) in pairs {
         let (key, raw) = (k.as_ref(), v.as_ref());
@@ -160,6 +160,11 @@ where
             }
             "autoplay" => rest.extend(flag(key, raw, n).map(Choice::Play)),
             "embed" => embed = Some(Choice::Embed(flag(key, raw, n).unwrap_or(false))),
+            "layout" => match raw.trim() {
+                "present" => layout = Some(Choice::Present(true)),
+                "default" => layout = Some(Choice::Present(false)),
+                _ => n.push("ignored layout: expected present or default".to_string()),
+            },
             "theme" | "colorProfile" => match raw.trim() {
                 "projector" => rest.push(Choice::Projector(true)),
                 "default" | "light" => rest.push(Choice::Projector(false)),
@@ -199,7 +204,7 @@ where
             _ => {} // Unknown keys belong to someone else (e.g. the host page).
         }
     }
-    let mut changes: Vec<Choice> = preset.into_iter().chain(embed).collect();
+    let mut changes: Vec<Choice> = preset.into_iter().chain(embed).chain(layout).collect();
     changes.extend(rest);
     (changes, notices)
 }

@@ -439,7 +439,7 @@ function recordCanvas() {
   };
 }
 
-async function legibility(query) {
+async function legibility(query, more) {
   const page = await open(query, { viewport: { width: 1280, height: 720 }, init: recordCanvas });
   await page.waitForFunction(() => document.getElementById('fp').dataset.stable === 'true', null, { timeout: 20000 });
   await page.evaluate(() => { drawn.text = []; drawn.strokes = []; drawn.arcs = []; });
@@ -482,6 +482,7 @@ async function legibility(query) {
       eigenText: document.getElementById('eigen').textContent,
     };
   });
+  if (more) Object.assign(m, await more(page));
   await page._close();
   return m;
 }
@@ -497,6 +498,47 @@ test('projector: at 1280 × 720 tick labels ≥ 14 px, titles and legends ≥ 16
   assert(m.readouts >= 20, `readouts ${m.readouts} px`);
   assert(m.comHeight >= 0.35, `COM height / stage height ${m.comHeight} (default: ${d.comHeight})`);
   for (const r of [m, d]) assert(r.eigenSplit.length === 0, `the eigenvalue readout "${r.eigenText}" wraps inside ${JSON.stringify(r.eigenSplit)}`);
+});
+
+// layout=present (issue #10 part 5): the stage and the forces alone, large,
+// legible from the back at 1280 × 720; Space still plays and pauses.
+async function presentView(page) {
+  const m = await page.evaluate(() => {
+    const box = (e) => e.getBoundingClientRect();
+    const shown = (e) => box(e).width > 0 && box(e).height > 0;
+    const visible = [...document.querySelectorAll('header.bar, footer.foot, [data-panel]')].filter(shown).map((e) => e.dataset.panel ?? e.localName);
+    const size = (id) => { const r = box(document.getElementById(id)); return { w: r.width / innerWidth, h: r.height / innerHeight }; };
+    const plotTexts = [...new Set(drawn.text.filter((d) => d.id === 'plots').map((d) => d.t))];
+    return { visible, stage: size('stage'), plot: size('plots'), plotTexts, scrolls: document.documentElement.scrollHeight > innerHeight + 1 };
+  });
+  const pressed = () => page.evaluate(() => document.getElementById('play').getAttribute('aria-pressed'));
+  const before = await pressed();
+  await page.mouse.click(300, 300);
+  await page.keyboard.press('Space');
+  await page.waitForTimeout(100);
+  m.space = [before, await pressed()];
+  return m;
+}
+
+test('present: layout=present at 1280 × 720 shows only the stage and the GRF plot, large, with the projector bars', async () => {
+  for (const q of ['?preset=A&theme=projector&layout=present', '?preset=A&theme=projector&layout=present&embed=1']) {
+    const m = await legibility(q, presentView);
+    (report.present ??= {})[q] = m;
+    assert(JSON.stringify(m.visible) === '["stage","plots"]', `${q}: visible ${JSON.stringify(m.visible)}`);
+    assert(m.stage.w >= 0.4 && m.stage.h >= 0.8, `${q}: stage ${JSON.stringify(m.stage)} of the viewport`);
+    assert(m.plot.w >= 0.4 && m.plot.h >= 0.8, `${q}: plot ${JSON.stringify(m.plot)} of the viewport`);
+    assert(!m.scrolls, `${q}: the page scrolls`);
+    assert(m.plotTexts.includes('GRF [bw]') && m.plotTexts.includes('time [s]') && !m.plotTexts.includes('Δy [m]'), `${q}: one plot, the forces: ${m.plotTexts}`);
+    assert(m.ticks >= 14, `${q}: tick labels ${m.ticks} px`);
+    assert(m.titles >= 16, `${q}: axis titles and legends ${m.titles} px`);
+    assert(m.curves >= 2.5, `${q}: curves ${m.curves} px`);
+    assert(m.comHeight >= 0.35, `${q}: COM height / stage height ${m.comHeight}`);
+    assert(m.space[0] !== m.space[1], `${q}: Space toggles play (${m.space})`);
+  }
+  const bad = await open('?layout=slides', { viewport: { width: 1280, height: 720 } });
+  await bad.waitForFunction(() => document.getElementById('notice-list').textContent.includes('ignored layout: expected present or default'), null, { timeout: 10000 });
+  assert(!(await bad.evaluate(() => document.body.classList.contains('present'))), 'a bad layout keeps the default layout');
+  await bad._close();
 });
 
 test('embed: the lecture example drives A and C through the API', async () => {

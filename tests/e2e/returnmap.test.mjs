@@ -160,7 +160,7 @@ test('return map: a click on the section restarts there, and the apexes match bs
   await page._close();
 });
 
-test('return map: the basin fills coarse to fine in the workers, agrees with bslip basin, at the animation's frame rate', async () => {
+test('return map: the basin fills coarse to fine in the workers, agrees with bslip basin, at the animation frame rate', async () => {
   const page = await open('?preset=A');
   await fpReady(page);
   await complete(page);

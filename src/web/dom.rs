@@ -70,6 +70,17 @@ pub fn dpr() -> f64 {
     window().device_pixel_ratio().max(1.0)
 }
 
+/// Where the pointer event `e` is on `canvas`, in device pixels from its
+/// top left corner.
+pub fn canvas_pixel(canvas: &web_sys::HtmlCanvasElement, e: &web_sys::MouseEvent) -> (f64, f64) {
+    let rect = canvas.get_bounding_client_rect();
+    let dpr = dpr();
+    (
+        (e.client_x() as f64 - rect.left()) * dpr,
+        (e.client_y() as f64 - rect.top()) * dpr,
+    )
+}
+
 /// The 2D context of `canvas`.
 pub fn context_2d(canvas: &web_sys::HtmlCanvasElement) -> web_sys::CanvasRenderingContext2d {
     canvas

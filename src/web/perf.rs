@@ -35,6 +35,11 @@ pub struct Perf {
     part_max: Vec<(&'static str, f64)>,
 }
 
+/// The largest of `v` (NaN when empty).
+fn max(v: &VecDeque<f64>) -> f64 {
+    v.iter().copied().fold(f64::NAN, f64::max)
+}
+
 fn median(v: &VecDeque<f64>) -> f64 {
     if v.is_empty() {
         return f64::NAN;
@@ -149,26 +154,14 @@ impl Perf {
         set("basinFirstMs", self.basin.first_ms.unwrap_or(f64::NAN));
         set("basinFullMs", self.basin.full_ms.unwrap_or(f64::NAN));
         set("returnmapDrawMedianMs", median(&self.returnmap));
-        set(
-            "returnmapDrawMaxMs",
-            self.returnmap.iter().copied().fold(f64::NAN, f64::max),
-        );
-        set(
-            "workMaxMs",
-            self.work.iter().copied().fold(f64::NAN, f64::max),
-        );
+        set("returnmapDrawMaxMs", max(&self.returnmap));
+        set("workMaxMs", max(&self.work));
         set("workP95PlainMs", quantile(&self.plain, 0.95));
         for (name, ms) in &self.part_max {
             set(&format!("{name}MaxMs"), *ms);
         }
-        set(
-            "workMaxPlainMs",
-            self.plain.iter().copied().fold(f64::NAN, f64::max),
-        );
-        set(
-            "intervalMaxMs",
-            self.intervals.iter().copied().fold(f64::NAN, f64::max),
-        );
+        set("workMaxPlainMs", max(&self.plain));
+        set("intervalMaxMs", max(&self.intervals));
         set("mapCells", self.map.cells as f64);
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }

@@ -37,14 +37,7 @@ pub fn wire(page: &Shared) {
     let canvas: HtmlCanvasElement = dom::by_id("map");
     let pixel = {
         let canvas = canvas.clone();
-        move |e: &MouseEvent| {
-            let rect = canvas.get_bounding_client_rect();
-            let dpr = dom::dpr();
-            (
-                (e.client_x() as f64 - rect.left()) * dpr,
-                (e.client_y() as f64 - rect.top()) * dpr,
-            )
-        }
+        move |e: &MouseEvent| dom::canvas_pixel(&canvas, e)
     };
     {
         let page = page.clone();

@@ -8,7 +8,7 @@
 //! arc that a small disturbance turns through in one step of the
 //! linearised map. Generic over any [`DrawingBackend`] (SVG in the CLI).
 
-use super::DrawResult;
+use super::{has_room, DrawResult};
 use crate::model::maps::failure::FailureKind;
 use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::linalg::Complex;
@@ -128,6 +128,9 @@ pub fn draw_basin<DB: DrawingBackend>(
     } else {
         area.titled(view.title, (FONT, 17))?
     };
+    if !has_room(&area, 0, 0) {
+        return Ok(());
+    }
     let (_, height) = area.dim_in_pixel();
     let notes_px = 12 + 18 * view.fixed_points.len() as u32;
     let (upper, notes) = area.split_vertically(height.saturating_sub(notes_px));
@@ -139,6 +142,10 @@ pub fn draw_basin<DB: DrawingBackend>(
 }
 
 fn draw_map<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, view: &BasinView) -> DrawResult<DB> {
+    // The margins, label areas and a plot.
+    if !has_room(area, 62 + 20 + 16, 40 + 20 + 16) {
+        return Ok(());
+    }
     let grid = &view.basin.grid;
     let (x0, x1, hx) = extent(&grid.dx, 0.01);
     let (y0, y1, hy) = extent(&grid.y, 0.001);

@@ -4,7 +4,7 @@
 use super::classes::{
     class_color, classes_present, draw_class_legend, legend_classes, legend_label,
 };
-use super::{DrawResult, FONT};
+use super::{has_room, DrawResult, FONT};
 use crate::model::studies::scan::{Cell, CellClass, SpeedSummary};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -95,6 +95,10 @@ pub fn draw_domain_map<DB: DrawingBackend>(
     map: &DomainMap,
 ) -> DrawResult<DB> {
     let kn = |k: f64| k / 1000.0;
+    // The caption, margins, label areas and a plot.
+    if !has_room(area, 46 + 16 + 16, 36 + 16 + 24 + 16) {
+        return Ok(());
+    }
     let mut builder = ChartBuilder::on(area);
     builder
         .margin(8)
@@ -204,6 +208,10 @@ pub fn draw_speed_panel<DB: DrawingBackend>(
     }
     if !e0.is_finite() {
         (e0, e1) = (0.0, 1.0);
+    }
+    // The caption, margins, label areas and a plot.
+    if !has_room(area, 46 + 16 + 16, 36 + 16 + 24 + 16) {
+        return Ok(());
     }
     let pad = 0.05 * (e1 - e0).max(50.0);
     let mut chart = ChartBuilder::on(area)

@@ -26,10 +26,25 @@ pub use pattern::{
     COLOR_DOUBLE_SUPPORT, COLOR_PENDULUM, COLOR_X, COLOR_Y,
 };
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// What a drawing function returns.
 pub type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Whether `area` spans at least `w` × `h` pixels.
+///
+/// Every figure checks this before it lays out its charts, and draws
+/// nothing more when it fails: in a smaller area the title, margins and
+/// label areas leave a chart of negative size, and plotters' arithmetic on
+/// negative sizes overflows (a panic in a debug build, a hang of the page
+/// in a release build). Measured on the pixel range, which stays signed
+/// where [`DrawingArea::dim_in_pixel`] would wrap.
+pub fn has_room<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, w: u32, h: u32) -> bool {
+    let (x, y) = area.get_pixel_range();
+    let span = |r: std::ops::Range<i32>| i64::from(r.end) - i64::from(r.start);
+    span(x) >= i64::from(w) && span(y) >= i64::from(h)
+}
 
 /// Font family of every label.
 const FONT: &str = "sans-serif";

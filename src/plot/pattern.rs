@@ -5,7 +5,7 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::{font, DrawResult};
+use super::{font, has_room, DrawResult};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -198,6 +198,14 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     let c = &style.colors;
     let area = area.titled(title, style.font(16.0))?;
+    // Three charts, each with its margins, label areas and a plot.
+    let (chart_w, chart_h) = (
+        style.px(48.0 + 12.0 + 14.0 + 16.0),
+        style.px(36.0 + 12.0 + 16.0),
+    );
+    if !has_room(&area, chart_w as u32, 3 * chart_h as u32) {
+        return Ok(());
+    }
     let panels = area.split_evenly((3, 1));
     let (xs, x_max, x_desc, ds): (&[f64], f64, &str, Vec<(f64, f64)>) = match style.x {
         StanceX::Time => (

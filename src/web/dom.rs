@@ -91,8 +91,10 @@ pub fn context_2d(canvas: &web_sys::HtmlCanvasElement) -> web_sys::CanvasRenderi
         .expect("a 2d canvas context")
 }
 
-/// Makes the canvas's pixel size match its CSS size times the device pixel ratio.
-pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) {
+/// Makes the canvas's pixel size match its CSS size times the device pixel
+/// ratio; whether the canvas is displayed at all (a hidden one has no CSS
+/// size, keeps at least 50 × 50 pixels and is not worth drawing).
+pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) -> bool {
     let dpr = dpr();
     let w = (canvas.client_width() as f64 * dpr).round().max(50.0) as u32;
     let h = (canvas.client_height() as f64 * dpr).round().max(50.0) as u32;
@@ -102,4 +104,5 @@ pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) {
     if canvas.height() != h {
         canvas.set_height(h);
     }
+    canvas.client_width() > 0 && canvas.client_height() > 0
 }

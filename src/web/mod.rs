@@ -243,8 +243,10 @@ impl Page {
         }
         let t_after = now();
         self.perf.parts(t_plots - t_stage, t_after - t_plots);
-        let pattern_drawn = self.pattern_dirty;
-        if self.pattern_dirty {
+        // A hidden pattern panel stays dirty: it is drawn when it is shown.
+        let pattern_drawn =
+            self.pattern_dirty && choices::Panels::shows(&self.app.choices, "pattern");
+        if pattern_drawn {
             self.pattern_dirty = false;
             let (pat, title) = self.pattern_view();
             if let Err(e) = self.pattern.draw(pat, &title, &pal) {

@@ -8,7 +8,9 @@ use super::config;
 use super::dom;
 use super::theme::{rgb, Palette};
 use bslip::model::studies::analysis::StancePattern;
-use bslip::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
+use bslip::plot::{
+    draw_stance_pattern, has_room, PatternColors, PatternStyle, StanceAxes, StanceX,
+};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -75,6 +77,11 @@ fn chart(
 ) -> Result<(), Fail> {
     let dpr = dom::dpr() * pal.scale;
     let x_area = if x_desc.is_empty() { 22.0 } else { 36.0 };
+    // Margins, label areas and a plot (see bslip::plot::has_room).
+    let room = |px: f64| (px * dpr) as u32;
+    if !has_room(area, room(52.0 + 12.0 + 16.0), room(x_area + 12.0 + 16.0)) {
+        return Ok(());
+    }
     let mut ch = ChartBuilder::on(area)
         .margin((6.0 * dpr) as i32)
         .x_label_area_size((x_area * dpr) as i32)
@@ -150,7 +157,9 @@ impl LivePlots {
 
     /// Draws the window of history.
     pub fn draw(&self, app: &App, pal: &Palette) -> Result<(), Fail> {
-        dom::fit_canvas(&self.canvas);
+        if !dom::fit_canvas(&self.canvas) {
+            return Ok(());
+        }
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
@@ -286,7 +295,9 @@ impl PatternPlot {
         title: &str,
         pal: &Palette,
     ) -> Result<(), Fail> {
-        dom::fit_canvas(&self.canvas);
+        if !dom::fit_canvas(&self.canvas) {
+            return Ok(());
+        }
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();

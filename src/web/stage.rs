@@ -42,7 +42,9 @@ impl Stage {
 
     /// Draws the current state.
     pub fn draw(&mut self, app: &App, pal: &Palette) {
-        dom::fit_canvas(&self.canvas);
+        if !dom::fit_canvas(&self.canvas) {
+            return;
+        }
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
         let c = &self.ctx;
         // Marks, lines and text in the theme's size.

@@ -2,7 +2,7 @@
 // on their own loopback origin with <bslip-lab> elements and raw iframes,
 // the bslip: message API both ways, origin= restriction, focus and keys,
 // auto height, and the scroll of the host page.
-import { assert, near, cliStable, cliSteps, open, report, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
+import { assert, near, cliStable, cliSteps, open, fpReady, report, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
 import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -539,6 +539,30 @@ test('present: layout=present at 1280 × 720 shows only the stage and the GRF pl
   await bad.waitForFunction(() => document.getElementById('notice-list').textContent.includes('ignored layout: expected present or default'), null, { timeout: 10000 });
   assert(!(await bad.evaluate(() => document.body.classList.contains('present'))), 'a bad layout keeps the default layout');
   await bad._close();
+});
+
+// A hidden canvas (50 × 50 device pixels) drawn at the projector's scale
+// once left plotters an area of negative size; its arithmetic wrapped and
+// the page hung (tests/plot_room.rs has the native side). Every narrow
+// projector layout must keep answering and animating.
+test('projector: narrow screens with few panels keep answering and animating', async () => {
+  const within = (page, ms, fn) => Promise.race([page.evaluate(fn), new Promise((ok) => setTimeout(() => ok('no answer'), ms))]);
+  for (const viewport of [{ width: 400, height: 800 }, { width: 360, height: 640 }]) {
+    for (const q of ['panels=plots', 'panels=stage', 'panels=stage,plots', 'panels=pattern', 'layout=present', '']) {
+      const what = `${viewport.width} × ${viewport.height} ?theme=projector&${q}`;
+      const page = await open(`?preset=A&theme=projector&${q}`, { viewport });
+      await fpReady(page);
+      const t0 = await within(page, 3000, () => document.getElementById('stage').dataset.time);
+      await new Promise((ok) => setTimeout(ok, 1000));
+      const t1 = await within(page, 3000, () => document.getElementById('stage').dataset.time);
+      assert(t0 !== 'no answer' && t1 !== 'no answer', `${what}: the page stopped answering`);
+      assert(Number(t1) > Number(t0), `${what}: the walker did not move (${t0} then ${t1})`);
+      const shown = await within(page, 3000, () => [...document.querySelectorAll('canvas')]
+        .filter((c) => c.clientWidth > 0).map((c) => `${c.id} ${c.clientWidth}x${c.clientHeight}`));
+      assert(Array.isArray(shown) && shown.length > 0 && shown.every((s) => !/ 0x|x0$/.test(s)), `${what}: canvases ${JSON.stringify(shown)}`);
+      await page._close();
+    }
+  }
 });
 
 test('embed: the lecture example drives A and C through the API', async () => {

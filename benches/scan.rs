@@ -9,7 +9,9 @@
 mod native {
     use bslip::model::maps::gait::GaitChoice;
     use bslip::model::studies::presets::{A, B, FIGURE_3};
-    use bslip::model::studies::scan::{scan_grid, scan_line, Axis, ScanGrid, ScanSettings};
+    use bslip::model::studies::scan::{
+        scan_cell, scan_grid, scan_line, Axis, Guess, ScanGrid, ScanSettings,
+    };
     use criterion::{black_box, criterion_group, Criterion};
 
     fn axis(from: f64, to: f64, step: f64) -> Axis {
@@ -46,10 +48,34 @@ mod native {
         });
     }
 
+    /// The cells of the page's `window.bslipBench().cellsMs`
+    /// (src/web/bench.rs): α0 = 69°, k 5–30 kN/m by 2.5 kN/m at 816 J, each
+    /// `scan_cell` for both gaits without hints.
+    fn cells_line(c: &mut Criterion) {
+        let grid = ScanGrid::new(
+            Axis::single(69.0),
+            axis(5000.0, 30_000.0, 2500.0),
+            Axis::single(816.0),
+        )
+        .expect("valid grid");
+        let settings = ScanSettings::new(GaitChoice::Both);
+        c.bench_function("scan_cells_11_alpha69_816J_both", |b| {
+            b.iter(|| {
+                for i in 0..grid.k().len() {
+                    black_box(scan_cell(
+                        &grid.params(0, i, 0),
+                        &settings,
+                        &Guess::default(),
+                    ));
+                }
+            })
+        });
+    }
+
     criterion_group! {
         name = benches;
         config = Criterion::default().sample_size(10);
-        targets = line_through_a_and_b, small_slice
+        targets = line_through_a_and_b, small_slice, cells_line
     }
 }
 

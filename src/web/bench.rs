@@ -10,12 +10,14 @@
 
 use super::dom;
 use bslip::model::maps::fixed_points::SearchConfig;
+use bslip::model::maps::gait::GaitChoice;
 use bslip::model::maps::search::find_walking;
 use bslip::model::maps::step::walking_step;
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::studies::presets::A;
 use bslip::model::studies::report::best;
+use bslip::model::studies::scan::{scan_cell, Axis, Guess, ScanGrid, ScanSettings};
 use wasm_bindgen::prelude::*;
 
 /// Walking steps per timed batch (performance.now() is coarse: 0.1 ms).
@@ -26,6 +28,20 @@ pub fn install() {
     let f = Closure::<dyn Fn(u32) -> JsValue>::new(|samples: u32| run(samples.clamp(1, 101)));
     let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipBench"), f.as_ref());
     f.forget();
+}
+
+/// The cells of `cellsMs` (as `cargo bench --bench scan --
+/// scan_cells_11_alpha69_816J_both`): α0 = 69°, k 5–30 kN/m by 2.5 kN/m,
+/// Es = 816 J, each [`scan_cell`] for both gaits without hints, as the
+/// page's map computes its coarse cells.
+fn cells_line() -> ScanGrid {
+    let axis = |from, to, step| Axis { from, to, step };
+    ScanGrid::new(
+        Axis::single(69.0),
+        axis(5000.0, 30_000.0, 2500.0),
+        Axis::single(816.0),
+    )
+    .expect("a valid grid")
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -67,6 +83,20 @@ fn run(samples: u32) -> JsValue {
     let set = |k: &str, v: f64| {
         let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));
     };
+    let grid = cells_line();
+    let settings = ScanSettings::new(GaitChoice::Both);
+    let mut cells = Vec::new();
+    for _ in 0..samples.min(7) {
+        let t0 = perf.now();
+        for i in 0..grid.k().len() {
+            let c = scan_cell(&grid.params(0, i, 0), &settings, &Guess::default());
+            if c.energy != grid.energy().from {
+                return JsValue::NULL;
+            }
+        }
+        cells.push(perf.now() - t0);
+    }
+    set("cellsMs", median(cells));
     set("stepUs", median(steps));
     set("searchMs", median(searches));
     o.into()

@@ -77,6 +77,8 @@ pub struct Page {
     /// The stance pattern must be redrawn.
     pub pattern_dirty: bool,
     last_frame: Option<f64>,
+    /// Counts frames: the live plots' turn while a map fills.
+    plots_turn: u32,
     shown_notices: Option<u64>,
     /// The page's side of an embedding host page.
     pub host: embed::Host,
@@ -171,10 +173,14 @@ impl Page {
                 self.returnmap.on_basin(i, id, result, now(), &self.map);
             }
             Response::ScanCells {
-                id, cells, results, ..
+                id,
+                cells,
+                results,
+                elapsed_ms,
             } => {
                 let results: Vec<Cell> = results.iter().map(Cell::from).collect();
-                self.map.on_cells(i, id, &cells, &results, now())
+                self.map
+                    .on_cells(i, id, &cells, &results, now(), elapsed_ms)
             }
             Response::WorkerFailed { reason } => {
                 self.returnmap.on_failed(i, &self.map, steps);
@@ -238,8 +244,13 @@ impl Page {
             dom::set_attr("stage", "data-time", &format!("{:.4}", run.sim.time()));
             dom::set_attr("stage", "data-phase", run.sim.phase().name());
         }
-        if let Err(e) = self.plots.draw(&self.app, &pal) {
-            web_sys::console::warn_1(&format!("plots: {e}").into());
+        // While the workers fill a map, the live plots skip frames
+        // (config::PLOTS_EVERY_WHILE_FILLING).
+        self.plots_turn = (self.plots_turn + 1) % config::PLOTS_EVERY_WHILE_FILLING;
+        if self.plots_turn == 0 || !(self.map.filling() || self.returnmap.filling()) {
+            if let Err(e) = self.plots.draw(&self.app, &pal) {
+                web_sys::console::warn_1(&format!("plots: {e}").into());
+            }
         }
         let t_after = now();
         self.perf.parts(t_plots - t_stage, t_after - t_plots);
@@ -385,6 +396,7 @@ pub fn start() {
             perf: Perf::default(),
             pattern_dirty: true,
             last_frame: None,
+            plots_turn: 0,
             shown_notices: None,
             host: embed::Host::new(),
         })

@@ -163,6 +163,7 @@ impl Perf {
         set("workMaxPlainMs", max(&self.plain));
         set("intervalMaxMs", max(&self.intervals));
         set("mapCells", self.map.cells as f64);
+        set("mapBusyMs", self.map.busy_ms);
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

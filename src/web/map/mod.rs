@@ -59,6 +59,10 @@ pub struct MapTimes {
     pub full_ms: Option<f64>,
     /// Fine cells computed so far (the rest is filled).
     pub cells: usize,
+    /// The workers' time computing the cells so far, summed over the
+    /// workers (ms): against `full_ms` × workers, what the posting and the
+    /// replies cost.
+    pub busy_ms: f64,
 }
 
 /// An offscreen canvas with one pixel per cell of a grid, k growing upwards.
@@ -171,6 +175,12 @@ impl MapPanel {
         self.workers.get(i)
     }
 
+    /// Whether the workers are computing the current slice (started, not
+    /// complete, and a worker alive).
+    pub fn filling(&self) -> bool {
+        self.scan.alive() > 0 && self.scan.grid().is_some() && !self.scan.is_complete()
+    }
+
     /// The number of workers that started.
     pub fn workers(&self) -> usize {
         self.workers.len()
@@ -246,8 +256,17 @@ impl MapPanel {
     }
 
     /// Worker `i` replied to request `id` with `results` for `cells`.
-    pub fn on_cells(&mut self, i: usize, id: u32, cells: &[usize], results: &[Cell], now: f64) {
+    pub fn on_cells(
+        &mut self,
+        i: usize,
+        id: u32,
+        cells: &[usize],
+        results: &[Cell],
+        now: f64,
+        busy_ms: f64,
+    ) {
         if self.scan.on_cells(i, id, cells, results) {
+            self.times.busy_ms += busy_ms;
             self.repaint = true;
             if self.times.coarse_ms.is_none() && self.scan.coarse_done() {
                 self.times.coarse_ms = Some(now - self.started_ms);

@@ -253,6 +253,12 @@ impl ReturnMap {
         self.fill.grid()
     }
 
+    /// Whether the map's workers are filling the basin (started, not
+    /// complete, and a worker alive).
+    pub fn filling(&self) -> bool {
+        self.fill.alive() > 0 && self.fill.grid().is_some() && !self.fill.is_complete()
+    }
+
     /// The fill.
     pub fn fill(&self) -> &BasinFill {
         &self.fill

@@ -11,6 +11,8 @@
 // - Tells the page where its module is (window.bslipModuleUrls), so that its
 //   Web Worker can load the same module.
 // - Drops the integrity and preload attributes that break file:// loading.
+// - In release builds: optimises the wasm (wasm-opt) and minifies the
+//   wasm-bindgen glue (terser).
 // - Writes bslip.html: the page, its CSS, icon, glue and wasm in one file.
 // - Builds the lessons of www/lessons/ (copied to lessons/) into
 //   bslip-lesson.js, so that they need no fetch, and starts that script on
@@ -18,6 +20,8 @@
 //   in bslip.html) from a copy inline in the offline bundle.
 import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
+import { createRequire } from 'node:module';
+import { execFileSync } from 'node:child_process';
 
 const dir = process.env.TRUNK_STAGING_DIR || process.argv[2];
 if (!dir) throw new Error('TRUNK_STAGING_DIR is not set (run as a Trunk post_build hook)');
@@ -88,7 +92,39 @@ html = html.replace(/<link rel="(modulepreload|preload)"[^>]*>/g, '');
 html = html.replace(/ integrity="[^"]*"/g, '').replace(/ crossorigin="[^"]*"/g, '');
 writeFileSync(htmlPath, html);
 
-const glueSrc = readFileSync(join(dir, glue), 'utf8');
+// In release builds the wasm is optimised here, not by Trunk (index.html has
+// data-wasm-opt="0"): binaryen's wasm-opt -O3 (tests/e2e/package.json), with
+// --low-memory-unused, the assumption that no load or store reaches the
+// first 1 KiB of memory. That holds for Rust's wasm32 output: the first
+// 1 KiB lies below the stack or the data (wasm-ld's global base is 1024),
+// and Rust never dereferences those addresses. It lets wasm-opt fold
+// constant offsets into loads and stores: 1.1 kB gzip. The producers and
+// target-features sections are tool metadata that browsers ignore.
+if (process.env.TRUNK_PROFILE === 'release') {
+  const root = process.env.TRUNK_SOURCE_DIR || process.cwd();
+  const wasmOpt = join(root, 'tests/e2e/node_modules/.bin/wasm-opt');
+  execFileSync(wasmOpt, [join(dir, wasm), '-O3', '--low-memory-unused', '--strip-producers', '--strip-target-features', '-o', join(dir, wasm)], { stdio: 'inherit' });
+}
+
+// In release builds the glue is minified with terser (a package of
+// tests/e2e, installed with binaryen's wasm-opt): 8.7 to 6.8 kB gzip. The two
+// names the offline worker refers to stay, and the export is written back
+// in wasm-bindgen's own form, which the checks below expect.
+let glueSrc = readFileSync(join(dir, glue), 'utf8');
+if (process.env.TRUNK_PROFILE === 'release') {
+  const require = createRequire(join(process.env.TRUNK_SOURCE_DIR || process.cwd(), 'tests/e2e/package.json'));
+  const { minify } = require('terser');
+  const out = await minify(glueSrc, {
+    module: true,
+    compress: { passes: 2 },
+    mangle: { reserved: ['initSync', '__wbg_init'] },
+    format: { comments: false },
+  });
+  const minExport = /export\s*\{\s*initSync\s*,\s*__wbg_init\s+as\s+default\s*\}\s*;?\s*$/;
+  if (!minExport.test(out.code)) throw new Error('terser changed the glue\'s export');
+  glueSrc = out.code.replace(minExport, '\nexport { initSync, __wbg_init as default };\n');
+  writeFileSync(join(dir, glue), glueSrc);
+}
 const wasmB64 = readFileSync(join(dir, wasm)).toString('base64');
 
 // The worker of a page opened from disk must be a classic script carrying

@@ -571,10 +571,12 @@ test('frame time, first frame and transfer size', async () => {
   assert(!fetched.some((f) => f.includes('offline')), 'the offline bundle is not fetched over HTTP');
   report.gzip = files;
   report.wasmJsGzipKB = +(total / 1024).toFixed(1);
+  report.wasmJsGzipBytes = total;
   report.barsMet = {
     workMedianMs: report.frame.workMedianMs <= 8,
     intervalMedianMs: report.frame.intervalMedianMs <= 17,
     firstFrameMs: report.frame.firstFrameMs <= 1000,
+    // The 250 kB in the unit of its "today 227 kB" (this test's KiB).
     wasmJsGzip: total <= 250 * 1024,
   };
 });

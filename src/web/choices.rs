@@ -68,6 +68,15 @@ impl Panels {
         }
     }
 
+    /// Their names, in the page's order.
+    pub fn names(&self) -> Vec<&'static str> {
+        PANELS
+            .iter()
+            .zip(self.0)
+            .filter_map(|(p, on)| on.then_some(*p))
+            .collect()
+    }
+
     /// None at all.
     pub fn is_empty(&self) -> bool {
         !self.0.contains(&true)

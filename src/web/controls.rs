@@ -27,6 +27,12 @@ pub fn apply_view(c: &Choices) {
     }
     if c.present {
         let _ = cl.add_1("present");
+        // The plots canvas shows the forces alone (plots.rs).
+        dom::set_attr(
+            "plots",
+            "aria-label",
+            "Live ground reaction forces of the left and right leg and their sum",
+        );
     }
     if let Some(panels) = c.panels {
         for e in dom::all("[data-panel]") {

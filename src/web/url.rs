@@ -237,6 +237,15 @@ pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
     if c.ghost {
         parts.push("ghost=1".to_string());
     }
+    if c.present {
+        parts.push("layout=present".to_string());
+    }
+    // The panels chosen, unless the layout's own (layout=present picks
+    // the stage and the plots).
+    let layouts = c.present.then(|| Panels::of(&["stage", "plots"]));
+    if let Some(p) = c.panels.filter(|p| Some(*p) != layouts) {
+        parts.push(format!("panels={}", p.names().join(",")));
+    }
     if c.basin_steps != Choices::default().basin_steps {
         parts.push(format!("basin_n={}", c.basin_steps));
     }

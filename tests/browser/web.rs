@@ -74,6 +74,23 @@ fn share_links_round_trip() {
     let q = url::query(&paused, &[]);
     assert!(!pairs(&q).iter().any(|(k, _)| k == "y"), "{q}");
     assert_eq!(Choices::default().with(url::parse(pairs(&q)).0), paused);
+    // The presentation layout and the panels chosen travel too; the
+    // layout's own panels are not repeated.
+    let present = Choices::default().with([Choice::Present(true)]);
+    let q = url::query(&present, &[]);
+    assert!(
+        q.contains("layout=present") && !q.contains("panels="),
+        "{q}"
+    );
+    assert_eq!(Choices::default().with(url::parse(pairs(&q)).0), present);
+    for names in [&["map", "returnmap"][..], &["stage", "plots", "pattern"]] {
+        for base in [Choices::default(), present] {
+            let c = base.with([Choice::Panels(Panels::of(names))]);
+            let q = url::query(&c, &[]);
+            assert!(q.contains(&format!("panels={}", names.join(","))), "{q}");
+            assert_eq!(Choices::default().with(url::parse(pairs(&q)).0), c, "{q}");
+        }
+    }
 }
 
 #[wasm_bindgen_test]

@@ -509,7 +509,8 @@ async function presentView(page) {
     const visible = [...document.querySelectorAll('header.bar, footer.foot, [data-panel]')].filter(shown).map((e) => e.dataset.panel ?? e.localName);
     const size = (id) => { const r = box(document.getElementById(id)); return { w: r.width / innerWidth, h: r.height / innerHeight }; };
     const plotTexts = [...new Set(drawn.text.filter((d) => d.id === 'plots').map((d) => d.t))];
-    return { visible, stage: size('stage'), plot: size('plots'), plotTexts, scrolls: document.documentElement.scrollHeight > innerHeight + 1 };
+    const plotLabel = document.getElementById('plots').getAttribute('aria-label');
+    return { visible, stage: size('stage'), plot: size('plots'), plotTexts, plotLabel, scrolls: document.documentElement.scrollHeight > innerHeight + 1 };
   });
   const pressed = () => page.evaluate(() => document.getElementById('play').getAttribute('aria-pressed'));
   const before = await pressed();
@@ -529,6 +530,7 @@ test('present: layout=present at 1280 × 720 shows only the stage and the GRF pl
     assert(m.plot.w >= 0.4 && m.plot.h >= 0.8, `${q}: plot ${JSON.stringify(m.plot)} of the viewport`);
     assert(!m.scrolls, `${q}: the page scrolls`);
     assert(m.plotTexts.includes('GRF [bw]') && m.plotTexts.includes('time [s]') && !m.plotTexts.includes('Δy [m]'), `${q}: one plot, the forces: ${m.plotTexts}`);
+    assert(/ground reaction forces/.test(m.plotLabel) && !/displacement|energies/.test(m.plotLabel), `${q}: the plots canvas is labelled ${m.plotLabel}`);
     assert(m.ticks >= 14, `${q}: tick labels ${m.ticks} px`);
     assert(m.titles >= 16, `${q}: axis titles and legends ${m.titles} px`);
     assert(m.curves >= 2.5, `${q}: curves ${m.curves} px`);

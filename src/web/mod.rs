@@ -166,7 +166,7 @@ impl Page {
         let steps = self.app.choices.basin_steps;
         match r {
             Response::Ready => {
-                self.map.on_ready(i);
+                self.map.on_ready(i, now());
                 self.returnmap.on_ready(i, &self.map, steps);
             }
             Response::Basin { id, result } => {

@@ -13,7 +13,7 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
     const page = await open(process.env.MAPQ || '?preset=A');
     await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0, null, { timeout: 180000 });
     const p = await page.evaluate(() => window.bslipPerf);
-    runs.push({ coarseMs: p.mapCoarseMs, fullMs: p.mapFullMs, busyMs: p.mapBusyMs, cells: p.mapCells, intervalMedianMs: p.intervalMedianMs, workMedianMs: p.workMedianMs });
+    runs.push({ coarseMs: p.mapCoarseMs, fullMs: p.mapFullMs, busyMs: p.mapBusyMs, readyMs: p.mapReadyMs, cells: p.mapCells, intervalMedianMs: p.intervalMedianMs, workMedianMs: p.workMedianMs });
     if (i === 2) {
       // One walking step at A, and the walking search at A, in the page's
       // wasm, on the main thread, with the map's workers idle.

@@ -63,6 +63,8 @@ pub struct MapTimes {
     /// workers (ms): against `full_ms` × workers, what the posting and the
     /// replies cost.
     pub busy_ms: f64,
+    /// When the last worker became ready, since the scan started (ms).
+    pub ready_ms: Option<f64>,
 }
 
 /// An offscreen canvas with one pixel per cell of a grid, k growing upwards.
@@ -230,7 +232,8 @@ impl MapPanel {
     }
 
     /// Worker `i` has loaded: give it work.
-    pub fn on_ready(&mut self, i: usize) {
+    pub fn on_ready(&mut self, i: usize, now: f64) {
+        self.times.ready_ms = Some(now - self.started_ms);
         self.scan.ready(i);
         self.post();
     }

@@ -562,6 +562,9 @@ test('projector: narrow screens with few panels keep answering and animating', a
       const shown = await within(page, 3000, () => [...document.querySelectorAll('canvas')]
         .filter((c) => c.clientWidth > 0).map((c) => `${c.id} ${c.clientWidth}x${c.clientHeight}`));
       assert(Array.isArray(shown) && shown.length > 0 && shown.every((s) => !/ 0x|x0$/.test(s)), `${what}: canvases ${JSON.stringify(shown)}`);
+      // Below a short page the projector's black goes on (the root's background).
+      const root = await within(page, 3000, () => getComputedStyle(document.documentElement).backgroundColor);
+      assert(root === 'rgb(0, 0, 0)', `${what}: the page below the content is ${root}`);
       await page._close();
     }
   }

@@ -149,11 +149,24 @@ impl Stage {
         } else {
             s.contacts.phase().name()
         };
-        let _ = c.fill_text(
-            &format!("t = {} s   {caption}", super::text::fixed(s.time, 2)),
-            10.0 * dpr,
-            22.0 * dpr,
-        );
+        let clock = format!("t = {} s", super::text::fixed(s.time, 2));
+        let line = format!("{clock}   {caption}");
+        // On a narrow stage the phase goes below the clock, clear of the
+        // Full screen button in the top right corner (about 9 em of the
+        // page's font: 17 px, the theme's scale).
+        let button = dom::document()
+            .get_element_by_id("fullscreen")
+            .is_some_and(|b| !b.has_attribute("hidden"));
+        let reserve = if button { 9.0 * 17.0 * dpr } else { 0.0 };
+        // Its width estimated at 0.55 em a character (sans-serif).
+        let width = line.chars().count() as f64 * 0.55 * 15.0 * dpr;
+        let fits = 10.0 * dpr + width + reserve <= w;
+        if fits {
+            let _ = c.fill_text(&line, 10.0 * dpr, 22.0 * dpr);
+        } else {
+            let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
+            let _ = c.fill_text(caption, 10.0 * dpr, 42.0 * dpr);
+        }
     }
 }
 

@@ -547,12 +547,27 @@ test('present: layout=present at 1280 × 720 shows only the stage and the GRF pl
 // once left plotters an area of negative size; its arithmetic wrapped and
 // the page hung (tests/plot_room.rs has the native side). Every narrow
 // projector layout must keep answering and animating.
+// The stage's text, where it is drawn (CSS px within the canvas, with its
+// measured width), for the check that it stays clear of the Full screen button.
+function stageTextHook() {
+  window.stageText = [];
+  const P = CanvasRenderingContext2D.prototype, fillText = P.fillText;
+  P.fillText = function (t, x, y, ...r) {
+    if (this.canvas.id === 'stage') {
+      const k = this.canvas.width / (this.canvas.clientWidth || 1);
+      stageText.push({ t: String(t), x: x / k, y: y / k, w: this.measureText(String(t)).width / k });
+      if (stageText.length > 200) stageText.splice(0, 100);
+    }
+    return fillText.call(this, t, x, y, ...r);
+  };
+}
+
 test('projector: narrow screens with few panels keep answering and animating', async () => {
   const within = (page, ms, fn) => Promise.race([page.evaluate(fn), new Promise((ok) => setTimeout(() => ok('no answer'), ms))]);
   for (const viewport of [{ width: 400, height: 800 }, { width: 360, height: 640 }]) {
     for (const q of ['panels=plots', 'panels=stage', 'panels=stage,plots', 'panels=pattern', 'layout=present', '']) {
       const what = `${viewport.width} × ${viewport.height} ?theme=projector&${q}`;
-      const page = await open(`?preset=A&theme=projector&${q}`, { viewport });
+      const page = await open(`?preset=A&theme=projector&${q}`, { viewport, init: stageTextHook });
       await fpReady(page);
       const t0 = await within(page, 3000, () => document.getElementById('stage').dataset.time);
       await new Promise((ok) => setTimeout(ok, 1000));
@@ -562,6 +577,15 @@ test('projector: narrow screens with few panels keep answering and animating', a
       const shown = await within(page, 3000, () => [...document.querySelectorAll('canvas')]
         .filter((c) => c.clientWidth > 0).map((c) => `${c.id} ${c.clientWidth}x${c.clientHeight}`));
       assert(Array.isArray(shown) && shown.length > 0 && shown.every((s) => !/ 0x|x0$/.test(s)), `${what}: canvases ${JSON.stringify(shown)}`);
+      // The clock and the phase stay clear of the Full screen button.
+      const clash = await within(page, 3000, () => {
+        const b = document.getElementById('fullscreen'), s = document.getElementById('stage');
+        if (b.hidden || s.clientWidth === 0) return [];
+        const br = b.getBoundingClientRect(), sr = s.getBoundingClientRect();
+        const left = br.left - sr.left, bottom = br.bottom - sr.top;
+        return stageText.slice(-20).filter((d) => d.y - 20 < bottom && d.x + d.w > left).map((d) => d.t);
+      });
+      assert(Array.isArray(clash) && clash.length === 0, `${what}: stage text under the Full screen button: ${JSON.stringify(clash)}`);
       // Below a short page the projector's black goes on (the root's background).
       const root = await within(page, 3000, () => getComputedStyle(document.documentElement).backgroundColor);
       assert(root === 'rgb(0, 0, 0)', `${what}: the page below the content is ${root}`);

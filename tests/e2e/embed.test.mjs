@@ -594,6 +594,16 @@ test('projector: narrow screens with few panels keep answering and animating', a
   }
 });
 
+test('panels: without the controls and readouts the chosen panels use the whole width', async () => {
+  for (const [q, id] of [['?preset=A&panels=stage', 'stage'], ['?preset=A&theme=projector&panels=stage,plots', 'stage'], ['?preset=A&panels=map', 'map']]) {
+    const page = await open(q, { viewport: { width: 1280, height: 900 } });
+    await fpReady(page);
+    const w = await page.evaluate((id) => document.getElementById(id).getBoundingClientRect().width / innerWidth, id);
+    assert(w >= 0.9, `${q}: #${id} is ${(100 * w).toFixed(0)} % of the width`);
+    await page._close();
+  }
+});
+
 test('embed: the lecture example drives A and C through the API', async () => {
   const page = await open('examples/lecture.html', { viewport: { width: 1400, height: 900 } });
   await page.waitForFunction(() => /^0\.\d{4}$/.test(document.getElementById('a-lambda').textContent) && /^0\.\d{4}$/.test(document.getElementById('c-lambda').textContent), null, { timeout: 30000 });

@@ -87,6 +87,10 @@ fn class_runs(cells: &[Cell], alpha_step: f64) -> Vec<(f64, f64, f64, CellClass)
     runs
 }
 
+/// The least room (px) of a chart of figure 4: its y and x label areas (46,
+/// 36), margins (8 on each side), caption (about 24) and 16 px of plot.
+const CHART_ROOM: (u32, u32) = (46 + 16 + 16, 36 + 16 + 24 + 16);
+
 /// Draws the domain map of `cells` (one Es slice): each cell a rectangle in
 /// its class's colour (see [`class_color`]), `none` cells left white.
 pub fn draw_domain_map<DB: DrawingBackend>(
@@ -95,8 +99,7 @@ pub fn draw_domain_map<DB: DrawingBackend>(
     map: &DomainMap,
 ) -> DrawResult<DB> {
     let kn = |k: f64| k / 1000.0;
-    // The caption, margins, label areas and a plot.
-    if !has_room(area, 46 + 16 + 16, 36 + 16 + 24 + 16) {
+    if !has_room(area, CHART_ROOM.0, CHART_ROOM.1) {
         return Ok(());
     }
     let mut builder = ChartBuilder::on(area);
@@ -209,8 +212,7 @@ pub fn draw_speed_panel<DB: DrawingBackend>(
     if !e0.is_finite() {
         (e0, e1) = (0.0, 1.0);
     }
-    // The caption, margins, label areas and a plot.
-    if !has_room(area, 46 + 16 + 16, 36 + 16 + 24 + 16) {
+    if !has_room(area, CHART_ROOM.0, CHART_ROOM.1) {
         return Ok(());
     }
     let pad = 0.05 * (e1 - e0).max(50.0);

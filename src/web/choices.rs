@@ -68,6 +68,11 @@ impl Panels {
         }
     }
 
+    /// The panels of `layout=present`: the stage and the plots.
+    pub fn present() -> Panels {
+        Panels::of(&["stage", "plots"])
+    }
+
     /// Their names, in the page's order.
     pub fn names(&self) -> Vec<&'static str> {
         PANELS
@@ -263,7 +268,7 @@ impl Choices {
             Choice::Present(on) => {
                 self.present = on;
                 if on {
-                    self.panels = Some(Panels::of(&["stage", "plots"]));
+                    self.panels = Some(Panels::present());
                 }
             }
             Choice::Panels(p) => self.panels = Some(p),

@@ -254,15 +254,18 @@ impl Page {
         }
         let t_after = now();
         self.perf.parts(t_plots - t_stage, t_after - t_plots);
-        // A hidden pattern panel stays dirty: it is drawn when it is shown.
-        let pattern_drawn =
-            self.pattern_dirty && choices::Panels::shows(&self.app.choices, "pattern");
-        if pattern_drawn {
-            self.pattern_dirty = false;
+        // A pattern not shown stays due: it is drawn when its canvas is.
+        let mut pattern_drawn = false;
+        if self.pattern_dirty {
             let (pat, title) = self.pattern_view();
-            if let Err(e) = self.pattern.draw(pat, &title, &pal) {
-                web_sys::console::warn_1(&format!("pattern: {e}").into());
+            match self.pattern.draw(pat, &title, &pal) {
+                Ok(drawn) => pattern_drawn = drawn,
+                Err(e) => {
+                    pattern_drawn = true;
+                    web_sys::console::warn_1(&format!("pattern: {e}").into());
+                }
             }
+            self.pattern_dirty = !pattern_drawn;
         }
         if self.app.dirty {
             self.app.dirty = false;

@@ -288,15 +288,16 @@ impl PatternPlot {
     }
 
     /// Draws `pattern` under `title` (only the title when there is none),
-    /// as `bslip figure 3` draws a column.
+    /// as `bslip figure 3` draws a column; false if the canvas is not
+    /// shown (nothing drawn).
     pub fn draw(
         &self,
         pattern: Option<&StancePattern>,
         title: &str,
         pal: &Palette,
-    ) -> Result<(), Fail> {
+    ) -> Result<bool, Fail> {
         if !dom::fit_canvas(&self.canvas) {
-            return Ok(());
+            return Ok(false);
         }
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
@@ -310,6 +311,6 @@ impl PatternPlot {
             }
         }
         root.present()?;
-        Ok(())
+        Ok(true)
     }
 }

@@ -16,6 +16,8 @@ pub struct Stage {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
     camera_x: Option<f64>,
+    /// The Full screen button over the stage's top right corner.
+    fullscreen: Option<web_sys::Element>,
 }
 
 impl Stage {
@@ -27,6 +29,7 @@ impl Stage {
             canvas,
             ctx,
             camera_x: None,
+            fullscreen: dom::document().get_element_by_id("fullscreen"),
         }
     }
 
@@ -154,8 +157,9 @@ impl Stage {
         // On a narrow stage the phase goes below the clock, clear of the
         // Full screen button in the top right corner (about 9 em of the
         // page's font: 17 px, the theme's scale).
-        let button = dom::document()
-            .get_element_by_id("fullscreen")
+        let button = self
+            .fullscreen
+            .as_ref()
             .is_some_and(|b| !b.has_attribute("hidden"));
         let reserve = if button { 9.0 * 17.0 * dpr } else { 0.0 };
         // Its width estimated at 0.55 em a character (sans-serif).

@@ -240,9 +240,8 @@ pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
     if c.present {
         parts.push("layout=present".to_string());
     }
-    // The panels chosen, unless the layout's own (layout=present picks
-    // the stage and the plots).
-    let layouts = c.present.then(|| Panels::of(&["stage", "plots"]));
+    // The panels chosen, unless the layout's own.
+    let layouts = c.present.then(Panels::present);
     if let Some(p) = c.panels.filter(|p| Some(*p) != layouts) {
         parts.push(format!("panels={}", p.names().join(",")));
     }

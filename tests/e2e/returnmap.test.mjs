@@ -51,6 +51,19 @@ async function pixelOf(page, x, y) {
   };
 }
 
+/** Clicks the data point (x, y) of the panel's plot and waits for the walker's restart there (three apexes). */
+async function clickSection(page, x, y) {
+  await page.locator('#returnmap').scrollIntoViewIfNeeded();
+  const at = await pixelOf(page, x, y);
+  // The attribute as the page wrote it (Rust's digits, not JavaScript's).
+  const old = await page.getAttribute('#returnmap', 'data-first');
+  await page.mouse.click(at.x, at.y);
+  await page.waitForFunction((o) => {
+    const d = document.getElementById('returnmap').dataset;
+    return d.first !== o && +d.apexes >= 3;
+  }, old, { timeout: 20000 });
+}
+
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
 
 test('return map: the section shows the live apexes; a push moves the dot and it walks back at A', async () => {
@@ -112,15 +125,7 @@ test('return map: a click on the section restarts there, and the apexes match bs
   const page = await open('?preset=A&speed=2');
   await fpReady(page);
   await complete(page);
-  await page.locator('#returnmap').scrollIntoViewIfNeeded();
-  const at = await pixelOf(page, 0.03, 0.962);
-  // The attribute as the page wrote it (Rust's digits, not JavaScript's).
-  const old = await page.getAttribute('#returnmap', 'data-first');
-  await page.mouse.click(at.x, at.y);
-  await page.waitForFunction((o) => {
-    const d = document.getElementById('returnmap').dataset;
-    return d.first !== o && +d.apexes >= 3;
-  }, old, { timeout: 20000 });
+  await clickSection(page, 0.03, 0.962);
   let r = await rm(page);
   // The start is the clicked cell's apex state (the grid's), the cursor's too.
   near(r.first[0], 0.03, 0.004, 'clicked dx');
@@ -328,14 +333,7 @@ test('return map: running shows the cobweb of R(y) with the live iterates and th
   assert(r.points.some((p) => p.stable === 'true' && p.words === ref.stability.sentence), JSON.stringify(r.points));
   assert(r.legend.some((l) => l.startsWith('arrives at #1')), `legend ${r.legend}`);
   // Start from a clicked height: the staircase's iterates are `bslip step --gait running`'s.
-  await page.locator('#returnmap').scrollIntoViewIfNeeded();
-  const at = await pixelOf(page, 1.05, 1.05);
-  const old = await page.getAttribute('#returnmap', 'data-first');
-  await page.mouse.click(at.x, at.y);
-  await page.waitForFunction((o) => {
-    const d = document.getElementById('returnmap').dataset;
-    return d.first !== o && +d.apexes >= 3;
-  }, old, { timeout: 20000 });
+  await clickSection(page, 1.05, 1.05);
   const r2 = await rm(page);
   near(r2.first[1], 1.05, 0.01, 'clicked height');
   let y = r2.first[1];

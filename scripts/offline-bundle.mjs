@@ -11,8 +11,9 @@
 // - Tells the page where its module is (window.bslipModuleUrls), so that its
 //   Web Worker can load the same module.
 // - Drops the integrity and preload attributes that break file:// loading.
-// - In release builds: optimises the wasm (wasm-opt) and minifies the
-//   wasm-bindgen glue (terser).
+// - In release builds: optimises the wasm (wasm-opt), minifies the
+//   wasm-bindgen glue (terser) and shortens the import names in both
+//   (scripts/minify-imports.mjs).
 // - Writes bslip.html: the page, its CSS, icon, glue and wasm in one file.
 // - Builds the lessons of www/lessons/ (copied to lessons/) into
 //   bslip-lesson.js, so that they need no fetch, and starts that script on
@@ -22,6 +23,7 @@ import { readFileSync, writeFileSync, readdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
 import { createRequire } from 'node:module';
 import { execFileSync } from 'node:child_process';
+import { minifyImports } from './minify-imports.mjs';
 
 const dir = process.env.TRUNK_STAGING_DIR || process.argv[2];
 if (!dir) throw new Error('TRUNK_STAGING_DIR is not set (run as a Trunk post_build hook)');
@@ -123,6 +125,14 @@ if (process.env.TRUNK_PROFILE === 'release') {
   const minExport = /export\s*\{\s*initSync\s*,\s*__wbg_init\s+as\s+default\s*\}\s*;?\s*$/;
   if (!minExport.test(out.code)) throw new Error('terser changed the glue\'s export');
   glueSrc = out.code.replace(minExport, '\nexport { initSync, __wbg_init as default };\n');
+  writeFileSync(join(dir, glue), glueSrc);
+}
+// In release builds the imports get short names in the wasm and the glue
+// (scripts/minify-imports.mjs): 252 to 247 kB gzip for the two.
+if (process.env.TRUNK_PROFILE === 'release') {
+  const min = minifyImports(readFileSync(join(dir, wasm)), glueSrc);
+  writeFileSync(join(dir, wasm), min.wasm);
+  glueSrc = min.glue;
   writeFileSync(join(dir, glue), glueSrc);
 }
 const wasmB64 = readFileSync(join(dir, wasm)).toString('base64');

@@ -576,8 +576,8 @@ test('frame time, first frame and transfer size', async () => {
     workMedianMs: report.frame.workMedianMs <= 8,
     intervalMedianMs: report.frame.intervalMedianMs <= 17,
     firstFrameMs: report.frame.firstFrameMs <= 1000,
-    // The 250 kB in the unit of its "today 227 kB" (this test's KiB).
-    wasmJsGzip: total <= 250 * 1024,
+    // The 250 kB, in bytes (250 KiB would be 256,000).
+    wasmJsGzip: total <= 250000,
   };
 });
 

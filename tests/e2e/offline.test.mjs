@@ -158,3 +158,31 @@ test('dist/bslip.html alone in an empty folder: preset A as the CLI, the map, UR
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test('release build: the wasm imports have short names, and the renaming refuses a glue it does not know', async () => {
+  const { minifyImports, shortName } = await import('../../scripts/minify-imports.mjs');
+  const wasmFile = readdirSync(DIST).find((f) => f.endsWith('_bg.wasm'));
+  const imports = WebAssembly.Module.imports(new WebAssembly.Module(readFileSync(join(DIST, wasmFile))));
+  assert(imports.length > 100, `${imports.length} imports`);
+  assert(imports.every((im, i) => im.module === 'w' && im.name === shortName(i) && im.kind === 'function'),
+    `imports not renamed: ${JSON.stringify(imports.slice(0, 3))}`);
+  assert(['_a', '_Z', '_aa', '_ab', '_ba', '_ZZ', '_aaa'].join() === [0, 51, 52, 53, 104, 2755, 2756].map(shortName).join(), 'short names');
+  // A module with one imported function `f` of module `m` (type () -> ()).
+  const bytes = (...b) => Buffer.from(b);
+  const tiny = Buffer.concat([
+    bytes(0, 0x61, 0x73, 0x6d, 1, 0, 0, 0),
+    bytes(1, 4, 1, 0x60, 0, 0),
+    bytes(2, 7, 1, 1, 0x6d, 1, 0x66, 0, 0),
+  ]);
+  const ok = minifyImports(tiny, 'const i={f:function(){}};return{"m":i}');
+  assert(ok.glue === 'const i={_a:function(){}};return{"w":i}', ok.glue);
+  assert(WebAssembly.Module.imports(new WebAssembly.Module(ok.wasm))[0].name === '_a', 'renamed in the wasm');
+  const refuses = (glue, what) => {
+    let threw = false;
+    try { minifyImports(tiny, glue); } catch { threw = true; }
+    assert(threw, `accepted ${what}`);
+  };
+  refuses('const i={f:function(){}, g:f};return{"m":i}', 'a name twice');
+  refuses('const i={g:function(){}};return{"m":i}', 'a missing name');
+  refuses('const i={f:function(){}};return{"n":i}', 'another module key');
+});

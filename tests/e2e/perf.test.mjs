@@ -13,7 +13,11 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
     const page = await open(process.env.MAPQ || '?preset=A');
     await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0, null, { timeout: 180000 });
     const p = await page.evaluate(() => window.bslipPerf);
-    runs.push({ coarseMs: p.mapCoarseMs, fullMs: p.mapFullMs, busyMs: p.mapBusyMs, readyMs: p.mapReadyMs, cells: p.mapCells, intervalMedianMs: p.intervalMedianMs, workMedianMs: p.workMedianMs });
+    runs.push({
+      coarseMs: p.mapCoarseMs, fullMs: p.mapFullMs, heldMs: p.mapHeldMs, fillMs: p.mapFullMs - p.mapHeldMs,
+      basinFullMs: p.basinFullMs, busyMs: p.mapBusyMs, readyMs: p.mapReadyMs, cells: p.mapCells,
+      intervalMedianMs: p.intervalMedianMs, workMedianMs: p.workMedianMs,
+    });
     if (i === 2) {
       // One walking step at A, and the walking search at A, in the page's
       // wasm, on the main thread, with the map's workers idle.
@@ -27,6 +31,14 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
   // Boundary refinement: more than the 11 × 11 coarse cells, far fewer than
   // the 81 × 101 fine grid.
   assert(runs.every((r) => r.cells > 121 && r.cells < 81 * 101 / 3), `cells ${JSON.stringify(runs)}`);
-  report.mapSpeed = { runs, fullMsMedian: median('fullMs'), coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs') };
-  report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 5000, mapFrameInterval: median('intervalMedianMs') <= 17 };
+  // At load the return map's basin goes first (its lines hold the map's
+  // back): fullMs counts from the map's start, that wait included; fillMs
+  // is the map's own fill, as when the issue measured "today 11.7 s"
+  // (there was no basin then).
+  assert(runs.every((r) => r.heldMs >= 0 && r.heldMs < r.fullMs), `held ${JSON.stringify(runs)}`);
+  report.mapSpeed = {
+    runs, fullMsMedian: median('fullMs'), fillMsMedian: median('fillMs'), heldMsMedian: median('heldMs'),
+    coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),
+  };
+  report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 5000, mapFill816J: median('fillMs') <= 5000, mapFrameInterval: median('intervalMedianMs') <= 17 };
 });

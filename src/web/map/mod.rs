@@ -65,6 +65,10 @@ pub struct MapTimes {
     pub busy_ms: f64,
     /// When the last worker became ready, since the scan started (ms).
     pub ready_ms: Option<f64>,
+    /// How long the scan's lines were held back since it started while the
+    /// return map's basin filled (ms): `full_ms` minus this is the map's
+    /// own fill time.
+    pub held_ms: f64,
 }
 
 /// An offscreen canvas with one pixel per cell of a grid, k growing upwards.
@@ -135,6 +139,8 @@ pub struct MapPanel {
     pub cursor: Option<MapPoint>,
     /// New lines are held back (the return map's basin goes first).
     held: bool,
+    /// Since when (ms), while held.
+    held_since: Option<f64>,
 }
 
 impl MapPanel {
@@ -168,6 +174,7 @@ impl MapPanel {
             drawn_ms: f64::NEG_INFINITY,
             cursor: None,
             held: false,
+            held_since: None,
         }
     }
 
@@ -190,9 +197,16 @@ impl MapPanel {
 
     /// Holds back new lines while `held` (lines in flight finish); posts
     /// again when released.
-    pub fn hold(&mut self, held: bool) {
+    pub fn hold(&mut self, held: bool, now: f64) {
         self.held = held;
-        if !held {
+        if held {
+            self.held_since.get_or_insert(now);
+        } else {
+            if let Some(since) = self.held_since.take() {
+                if self.times.full_ms.is_none() {
+                    self.times.held_ms += now - since.max(self.started_ms);
+                }
+            }
             self.post();
         }
     }

@@ -302,7 +302,7 @@ impl ReturnMap {
         let hold = shown && self.key.is_some() && !self.fill.is_complete() && self.fill.alive() > 0;
         if hold != self.holding {
             self.holding = hold;
-            map.hold(hold);
+            map.hold(hold, now);
         }
     }
 

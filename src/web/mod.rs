@@ -124,6 +124,11 @@ impl Page {
 
     /// Handles a reply of the fixed-point worker.
     pub fn on_response(&mut self, r: Response) {
+        let t0 = now();
+        self.on_response_(r);
+        self.perf.part("analysisReply", now() - t0);
+    }
+    fn on_response_(&mut self, r: Response) {
         if let Response::WorkerFailed { reason } = &r {
             if !self.client.is_worker() {
                 return; // already replaced by the main thread
@@ -163,6 +168,11 @@ impl Page {
 
     /// A reply (or the failure) of map worker `i`.
     pub fn on_map_reply(&mut self, i: usize, r: Response) {
+        let t0 = now();
+        self.on_map_reply_(i, r);
+        self.perf.part("mapReply", now() - t0);
+    }
+    fn on_map_reply_(&mut self, i: usize, r: Response) {
         let steps = self.app.choices.basin_steps;
         match r {
             Response::Ready => {
@@ -254,9 +264,13 @@ impl Page {
         }
         let t_after = now();
         self.perf.parts(t_plots - t_stage, t_after - t_plots);
+        self.perf.part("stage", t_plots - t_stage);
+        self.perf.part("plots", t_after - t_plots);
+        self.perf.part("beforeStage", t_stage - t);
         // A pattern not shown stays due: it is drawn when its canvas is.
         let mut pattern_drawn = false;
         if self.pattern_dirty {
+            let t0 = now();
             let (pat, title) = self.pattern_view();
             match self.pattern.draw(pat, &title, &pal) {
                 Ok(drawn) => pattern_drawn = drawn,
@@ -266,6 +280,7 @@ impl Page {
                 }
             }
             self.pattern_dirty = !pattern_drawn;
+            self.perf.part("pattern", now() - t0);
         }
         if self.app.dirty {
             self.app.dirty = false;

@@ -226,7 +226,15 @@ test('return map: the basin fills coarse to fine in the workers, agrees with bsl
       workMaxMs: perf.workMaxMs,
       workMaxPlainMs: perf.workMaxPlainMs,
       workP95PlainMs: perf.workP95PlainMs,
-      parts: { update: perf.returnmapUpdateMaxMs, draw: perf.returnmapDrawMaxMs, beforeMap: perf.beforeMapMaxMs, readouts: perf.readoutsMaxMs },
+      // The largest of each part of a frame (ms): beforeStage counts from the
+      // frame's start (the rAF time) and so holds the worker replies and
+      // input handled before the frame's callback ran (mapReply: the
+      // largest reply of a map worker).
+      parts: {
+        update: perf.returnmapUpdateMaxMs, draw: perf.returnmapDrawMaxMs, beforeMap: perf.beforeMapMaxMs,
+        beforeStage: perf.beforeStageMaxMs, stage: perf.stageMaxMs, plots: perf.plotsMaxMs, pattern: perf.patternMaxMs,
+        mapReply: perf.mapReplyMaxMs, readouts: perf.readoutsMaxMs,
+      },
       workMedianMs: perf.workMedianMs,
       intervalMedianMs: gaps[gaps.length >> 1],
       intervalMaxMs: gaps[gaps.length - 1],

@@ -13,8 +13,15 @@
 //! The last level has spacing 1. A running basin (one column) does the
 //! same on intervals of y.
 //!
-//! A small island inside a block whose corners agree is missed: the
-//! price of refining only where neighbours differ.
+//! A small island inside a block whose corners agree is missed by the
+//! refinement: the price of refining only where neighbours differ. So once
+//! the refinement is done ([`BasinFill::is_complete`], the picture at full
+//! resolution), the **check** computes every cell it left out, coarse to
+//! fine again (the cells on a lattice of spacing 8, then 4, 2, 1), each
+//! standing for itself alone; when it is done ([`BasinFill::is_checked`])
+//! every cell is computed and the picture is exact. The caller may hold the
+//! check back ([`BasinFill::set_check_held`]), e.g. while a map uses the
+//! same workers.
 
 use super::pool::{Outcome as Reply, Progress, Scheduler};
 use crate::model::studies::basin::{BasinGrid, Outcome};
@@ -77,9 +84,19 @@ pub struct BasinFill {
     outcomes: Vec<Option<Outcome>>,
     /// Asked for in this fill (computed or in a batch).
     requested: Vec<bool>,
+    /// Computed by the check (each stands for itself alone).
+    checked: Vec<bool>,
     batches: Vec<Cells>,
+    /// Batches from this index on are the check's.
+    check_from: Option<usize>,
+    /// The check may not hand out batches now.
+    check_held: bool,
     scheduler: Scheduler<u32>,
 }
+
+/// The check's lattices, coarse to fine: cells whose indices are both
+/// multiples of one of these, in this order.
+const CHECK_LATTICES: [usize; 4] = [8, 4, 2, 1];
 
 impl BasinFill {
     /// A fill for `workers` workers (all loading), not started.
@@ -90,7 +107,10 @@ impl BasinFill {
             spacing: 1,
             outcomes: Vec::new(),
             requested: Vec::new(),
+            checked: Vec::new(),
             batches: Vec::new(),
+            check_from: None,
+            check_held: false,
             scheduler: Scheduler::new(workers),
         }
     }
@@ -119,7 +139,9 @@ impl BasinFill {
         self.spacing = s;
         self.outcomes = vec![None; cols * rows];
         self.requested = vec![false; cols * rows];
+        self.checked = vec![false; cols * rows];
         self.batches.clear();
+        self.check_from = None;
         let mut first = Vec::new();
         for j in (0..rows).step_by(s) {
             for i in (0..cols).step_by(s) {
@@ -135,8 +157,16 @@ impl BasinFill {
         self.grid = None;
         self.outcomes.clear();
         self.requested.clear();
+        self.checked.clear();
         self.batches.clear();
+        self.check_from = None;
         self.scheduler.restart([]);
+    }
+
+    /// Holds the check back (`true`: it hands out no batch; those out
+    /// finish) or lets it go on. The refinement is never held.
+    pub fn set_check_held(&mut self, held: bool) {
+        self.check_held = held;
     }
 
     /// Queues `cells` as batches: at least one per worker where there are
@@ -187,8 +217,12 @@ impl BasinFill {
         self.scheduler.alive()
     }
 
-    /// The batches to post now, one to each idle worker.
+    /// The batches to post now, one to each idle worker (none of the
+    /// check's while it is held).
     pub fn requests(&mut self) -> Vec<BatchRequest> {
+        if self.check_held && self.check_from.is_some() {
+            return Vec::new();
+        }
         self.scheduler
             .assign()
             .into_iter()
@@ -214,14 +248,38 @@ impl BasinFill {
             return None;
         }
         let cols = self.cols();
+        let check = self.check_from.is_some_and(|from| job as usize >= from);
         for (c, o) in cells.iter().zip(outcomes) {
-            self.outcomes[c.1 as usize * cols + c.0 as usize] = Some(*o);
+            let n = c.1 as usize * cols + c.0 as usize;
+            self.outcomes[n] = Some(*o);
+            self.checked[n] = check;
         }
-        let spacing = self.spacing;
+        let spacing = if check { 1 } else { self.spacing };
         if self.scheduler.is_complete() {
             self.refine();
         }
         Some(Filled { cells, spacing })
+    }
+
+    /// The refinement is done: queues the check, every cell not yet asked
+    /// for, lattice by lattice ([`CHECK_LATTICES`]).
+    fn queue_check(&mut self) {
+        let (cols, rows) = (self.cols(), self.rows());
+        let mut cells = Vec::new();
+        let mut taken = self.requested.clone();
+        for s in CHECK_LATTICES {
+            for j in (0..rows).step_by(s) {
+                for i in (0..cols).step_by(s) {
+                    let n = j * cols + i;
+                    if !taken[n] {
+                        taken[n] = true;
+                        cells.push((i as u16, j as u16));
+                    }
+                }
+            }
+        }
+        self.check_from = Some(self.batches.len());
+        self.queue(cells);
     }
 
     /// Worker `worker` could not compute hand-out `id` (it refused the
@@ -281,6 +339,9 @@ impl BasinFill {
             self.spacing = h;
             self.queue(next);
         }
+        if self.spacing == 1 && self.scheduler.is_complete() && self.check_from.is_none() {
+            self.queue_check();
+        }
     }
 
     /// The spacing of the level being computed (1: the finest).
@@ -288,9 +349,23 @@ impl BasinFill {
         self.spacing
     }
 
-    /// Every level is done.
+    /// Every level of the refinement is done: the picture at full
+    /// resolution (the check may go on).
     pub fn is_complete(&self) -> bool {
-        self.grid.is_some() && self.spacing == 1 && self.scheduler.is_complete()
+        // The check is queued only once the refinement is done.
+        self.grid.is_some()
+            && self.spacing == 1
+            && (self.check_from.is_some() || self.scheduler.is_complete())
+    }
+
+    /// The check is done too: every cell of the grid is computed.
+    pub fn is_checked(&self) -> bool {
+        self.grid.is_some() && self.check_from.is_some() && self.scheduler.is_complete()
+    }
+
+    /// The check has begun: its batches are queued (perhaps held).
+    pub fn is_checking(&self) -> bool {
+        self.check_from.is_some() && !self.is_checked()
     }
 
     /// The first level (the coarse picture) is done.
@@ -318,8 +393,8 @@ impl BasinFill {
 
     /// Every cell's outcome as drawn: its own if computed (`true`), else
     /// that of the nearest computed cell of the coarsest level around it
-    /// (`false`); None where nothing near is known yet. Row-major, rows of
-    /// constant y.
+    /// (`false`; a cell computed by the check stands for itself alone);
+    /// None where nothing near is known yet. Row-major, rows of constant y.
     pub fn painted(&self) -> Vec<Option<(Outcome, bool)>> {
         let (cols, rows) = (self.cols(), self.rows());
         let mut out = vec![None; cols * rows];
@@ -336,8 +411,14 @@ impl BasinFill {
         let mut order: Vec<(usize, usize, usize)> = Vec::new();
         for j in 0..rows {
             for i in 0..cols {
-                if self.outcomes[j * cols + i].is_some() {
-                    order.push((spacing_of(if cols == 1 { 0 } else { i }, j), i, j));
+                let n = j * cols + i;
+                if self.outcomes[n].is_some() {
+                    let t = if self.checked[n] {
+                        1
+                    } else {
+                        spacing_of(if cols == 1 { 0 } else { i }, j)
+                    };
+                    order.push((t, i, j));
                 }
             }
         }
@@ -460,6 +541,129 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The disc of [`truth`] with an island of another outcome, 2 × 2 cells
+    /// inside the failed region, away from the coarse lattice.
+    fn truth_with_island(i: u16, j: u16) -> Outcome {
+        if (33..35).contains(&i) && (3..5).contains(&j) {
+            Outcome::Wandering
+        } else {
+            truth(i, j)
+        }
+    }
+
+    /// Answers every batch of `fill` from `truth_with_island` with one
+    /// worker until `done`; the batches' spacings.
+    fn answer_until(fill: &mut BasinFill, mut done: impl FnMut(&BasinFill) -> bool) -> Vec<usize> {
+        let mut spacings = Vec::new();
+        for _ in 0..10_000 {
+            if done(fill) {
+                return spacings;
+            }
+            let Some(r) = fill.requests().pop() else {
+                panic!("nothing to do before done");
+            };
+            let out: Vec<Outcome> = r
+                .cells
+                .iter()
+                .map(|c| truth_with_island(c.0, c.1))
+                .collect();
+            spacings.push(
+                fill.on_batch(r.worker, r.id, &out)
+                    .expect("accepted")
+                    .spacing,
+            );
+        }
+        panic!("never done");
+    }
+
+    #[test]
+    fn the_check_computes_every_cell_the_refinement_left_and_finds_the_island() {
+        let (cols, rows) = (41, 25);
+        let mut fill = BasinFill::new(1);
+        fill.ready(0);
+        fill.start(grid(cols, rows), 8);
+        answer_until(&mut fill, BasinFill::is_complete);
+        assert!(!fill.is_checked() && fill.is_checking());
+        // The refinement missed the island: its block's corners agree.
+        let wrong = |f: &BasinFill| {
+            let painted = f.painted();
+            (0..rows * cols)
+                .filter(|&n| {
+                    let (i, j) = ((n % cols) as u16, (n / cols) as u16);
+                    !alike(&painted[n].expect("drawn").0, &truth_with_island(i, j))
+                })
+                .count()
+        };
+        assert_eq!(wrong(&fill), 4, "the island before the check");
+        let before = fill.computed();
+        // Part way: a cell the check computed changes only itself (as the
+        // page paints it); every other cell is drawn as before the check.
+        let picture = fill.painted();
+        let mut now = 0;
+        answer_until(&mut fill, |_| {
+            now += 1;
+            now > 3
+        });
+        let part = fill.painted();
+        let mut changed = 0;
+        for n in 0..cols * rows {
+            let (i, j) = (n % cols, n / cols);
+            if fill.outcome(i, j).is_some() && picture[n].is_some_and(|(_, own)| !own) {
+                changed += 1;
+                assert!(
+                    part[n].is_some_and(|(_, own)| own),
+                    "checked cell ({i}, {j}) is its own"
+                );
+            } else {
+                assert_eq!(part[n], picture[n], "cell ({i}, {j}) untouched");
+            }
+        }
+        assert!(changed > 0, "the check computed cells");
+        let spacings = answer_until(&mut fill, BasinFill::is_checked);
+        assert!(fill.is_complete(), "still at full resolution");
+        assert!(
+            spacings.iter().all(|&s| s == 1),
+            "check cells stand for themselves"
+        );
+        assert_eq!(fill.computed(), cols * rows, "every cell");
+        assert!(fill.computed() > before);
+        assert_eq!(wrong(&fill), 0, "exact after the check");
+        assert!(fill.painted().iter().all(|p| p.is_some_and(|(_, own)| own)));
+    }
+
+    #[test]
+    fn the_check_goes_coarse_to_fine_and_waits_while_held() {
+        let (cols, rows) = (41, 25);
+        let mut fill = BasinFill::new(1);
+        fill.ready(0);
+        fill.start(grid(cols, rows), 8);
+        answer_until(&mut fill, BasinFill::is_complete);
+        fill.set_check_held(true);
+        assert!(fill.requests().is_empty(), "held");
+        assert!(fill.is_checking() && !fill.is_checked());
+        fill.set_check_held(false);
+        // The check's cells in the order handed out: each lattice (8, 4,
+        // 2, 1) before the next.
+        let mut order = Vec::new();
+        while let Some(r) = fill.requests().pop() {
+            let out: Vec<Outcome> = r.cells.iter().map(|c| truth(c.0, c.1)).collect();
+            order.extend(r.cells.iter().copied());
+            fill.on_batch(0, r.id, &out).unwrap();
+        }
+        assert!(fill.is_checked());
+        let lattice = |c: &(u16, u16)| {
+            CHECK_LATTICES
+                .iter()
+                .position(|&s| (c.0 as usize).is_multiple_of(s) && (c.1 as usize).is_multiple_of(s))
+                .unwrap()
+        };
+        assert!(order.windows(2).all(|w| lattice(&w[0]) <= lattice(&w[1])));
+        assert!(lattice(&order[0]) < lattice(order.last().unwrap()));
+        // A new fill forgets the check.
+        fill.start(grid(9, 9), 4);
+        assert!(!fill.is_checking() && !fill.is_complete());
     }
 
     #[test]

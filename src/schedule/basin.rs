@@ -363,6 +363,11 @@ impl BasinFill {
         self.grid.is_some() && self.check_from.is_some() && self.scheduler.is_complete()
     }
 
+    /// Whether the check is held back ([`BasinFill::set_check_held`]).
+    pub fn check_held(&self) -> bool {
+        self.check_held
+    }
+
     /// The check has begun: its batches are queued (perhaps held).
     pub fn is_checking(&self) -> bool {
         self.check_from.is_some() && !self.is_checked()

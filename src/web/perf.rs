@@ -153,6 +153,7 @@ impl Perf {
         set("mapFullMs", self.map.full_ms.unwrap_or(f64::NAN));
         set("basinFirstMs", self.basin.first_ms.unwrap_or(f64::NAN));
         set("basinFullMs", self.basin.full_ms.unwrap_or(f64::NAN));
+        set("basinCheckedMs", self.basin.checked_ms.unwrap_or(f64::NAN));
         set("returnmapDrawMedianMs", median(&self.returnmap));
         set("returnmapDrawMaxMs", max(&self.returnmap));
         set("workMaxMs", max(&self.work));

@@ -288,6 +288,25 @@ test('return map: the basin fills coarse to fine in the workers, agrees with bsl
   const inferred = rows.length - 1 - computedAll;
   report.basin.agreement = { computed: computedAll, inferred, inferredSameOutcome: +(inferredSame / Math.max(1, inferred)).toFixed(4) };
   assert(inferredSame >= 0.98 * inferred, `inferred cells with the CLI's outcome: ${inferredSame} of ${inferred}`);
+  // Then the check computes every cell the refinement left: the whole grid
+  // as the CLI's, cell by cell.
+  await page.waitForFunction(() => document.getElementById('returnmap').dataset.checked === 'true', null, { timeout: 60000 });
+  const dl2 = page.waitForEvent('download');
+  await page.click('#rm-csv');
+  const checked = readFileSync(await (await dl2).path(), 'utf8').trim().split('\n');
+  assert(checked.length === ref.length, `cells after the check: ${checked.length - 1}`);
+  let differ = 0;
+  for (let i = 1; i < checked.length; i++) {
+    const p = checked[i].split(',');
+    assert(p[6] === '1', `cell ${i} not computed after the check: ${checked[i]}`);
+    if (p.slice(0, 6).join() !== ref[i].split(',').slice(0, 6).join()) differ++;
+  }
+  assert(differ === 0, `after the check, ${differ} of ${checked.length - 1} cells differ from the CLI's`);
+  await page.waitForFunction(() => window.bslipPerf.basinCheckedMs > 0, null, { timeout: 5000 });
+  report.basin.check = { cells: checked.length - 1, checkedMs: await page.evaluate(() => window.bslipPerf.basinCheckedMs) };
+  await page.waitForTimeout(100);
+  const info = await page.textContent('#rm-info');
+  assert(/every one computed/.test(info), `the panel says the basin is checked: ${info}`);
   // The panel as PNG.
   const png = page.waitForEvent('download');
   await page.click('#rm-png');

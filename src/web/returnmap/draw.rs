@@ -26,6 +26,7 @@ pub struct Shown {
     revision: u64,
     spacing: usize,
     complete: bool,
+    checked: bool,
     apexes: usize,
     last: Option<[f64; 2]>,
     cursor: Option<(usize, usize)>,
@@ -43,6 +44,7 @@ impl Shown {
             revision: rm.revision,
             spacing: rm.fill().spacing(),
             complete: rm.fill().is_complete(),
+            checked: rm.fill().is_checked(),
             apexes: app.section.len(),
             last: app.section.back().copied(),
             cursor: rm.cursor,
@@ -67,9 +69,9 @@ impl Shown {
         } == *other
     }
 
-    /// The basin's level and whether it is complete.
-    pub fn level(&self) -> (usize, bool) {
-        (self.spacing, self.complete)
+    /// The basin's level, whether it is complete and whether checked.
+    pub fn level(&self) -> (usize, bool, bool) {
+        (self.spacing, self.complete, self.checked)
     }
 }
 

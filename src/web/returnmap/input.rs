@@ -309,15 +309,26 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
         (None, Some(g)) => {
             let f = rm.fill();
             let all = g.cells();
-            if f.is_complete() {
+            let secs = |t: Option<f64>| {
+                t.map_or(String::new(), |t| {
+                    format!(" ({} s)", text::fixed(t / 1000.0, 2))
+                })
+            };
+            if f.is_checked() {
                 format!(
-                    "basin within N = {n} steps: {} × {} cells, {} computed, the rest inside blocks whose corners agree{}",
+                    "basin within N = {n} steps: {} × {} cells, every one computed{}",
+                    g.dx.len(),
+                    g.y.len(),
+                    secs(rm.times.checked_ms)
+                )
+            } else if f.is_complete() {
+                format!(
+                    "basin within N = {n} steps: {} × {} cells, {} computed{}; checking the rest, inside blocks whose corners agree{}…",
                     g.dx.len(),
                     g.y.len(),
                     f.computed(),
-                    rm.times
-                        .full_ms
-                        .map_or(String::new(), |t| format!(" ({} s)", text::fixed(t / 1000.0, 2)))
+                    secs(rm.times.full_ms),
+                    if f.check_held() { " once the map is done" } else { "" }
                 )
             } else {
                 format!(

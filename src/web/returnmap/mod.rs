@@ -47,6 +47,9 @@ pub struct BasinTimes {
     pub first_ms: Option<f64>,
     /// To full resolution.
     pub full_ms: Option<f64>,
+    /// To the end of the check: every cell computed (it waits while the
+    /// α0 × k map fills).
+    pub checked_ms: Option<f64>,
 }
 
 /// What a fill is of: parameters, grid, N.
@@ -304,6 +307,12 @@ impl ReturnMap {
             self.holding = hold;
             map.hold(hold, now);
         }
+        // The check (every cell the refinement left) waits for the map,
+        // which shares the workers; it goes on once the map is done.
+        self.fill.set_check_held(map.filling());
+        if shown && self.fill.is_checking() && !map.filling() {
+            self.post(map, c.basin_steps);
+        }
     }
 
     fn restart(&mut self, now: f64) {
@@ -414,6 +423,9 @@ impl ReturnMap {
                     if self.times.full_ms.is_none() && self.fill.is_complete() {
                         self.times.full_ms = Some(now - self.started_ms);
                     }
+                    if self.times.checked_ms.is_none() && self.fill.is_checked() {
+                        self.times.checked_ms = Some(now - self.started_ms);
+                    }
                 }
             }
         }
@@ -435,15 +447,9 @@ impl ReturnMap {
         dom::set_attr(id, "data-computed", &self.fill.computed().to_string());
         dom::set_attr(id, "data-fill", &self.fills.to_string());
         dom::set_attr(id, "data-spacing", &self.fill.spacing().to_string());
-        dom::set_attr(
-            id,
-            "data-complete",
-            if self.fill.is_complete() {
-                "true"
-            } else {
-                "false"
-            },
-        );
+        let flag = |b: bool| if b { "true" } else { "false" };
+        dom::set_attr(id, "data-complete", flag(self.fill.is_complete()));
+        dom::set_attr(id, "data-checked", flag(self.fill.is_checked()));
         if let Some(g) = self.fill.grid() {
             dom::set_attr(id, "data-cells", &format!("{}x{}", g.dx.len(), g.y.len()));
         }
@@ -515,7 +521,8 @@ impl ReturnMap {
             .drawn
             .as_ref()
             .is_some_and(|d| d.same_but_basin(&shown));
-        let filling = !self.fill.is_complete() && self.fill.has_first_picture();
+        let filling =
+            (!self.fill.is_complete() && self.fill.has_first_picture()) || self.fill.is_checking();
         if only_basin && filling && t0 - self.drawn_at < BASIN_REDRAW_MS {
             return None;
         }

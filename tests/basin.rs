@@ -243,3 +243,34 @@ fn bad_grids_and_settings_are_typed_errors() {
         );
     }
 }
+
+#[test]
+fn a_good_step_always_ends_where_the_next_can_start() {
+    // Every walking step that succeeds ends at an apex state (stance leg no
+    // longer than l0), so a cell can fail as "not an apex state" only at
+    // its start, never after good steps: a step that ended with a longer
+    // leg would have missed a takeoff in single support. (129 × 129 cells:
+    // with the turning-guard screen of plant::hybrid disabled, this finds
+    // such cells; 49 × 49 does not.)
+    let settings = BasinSettings::default();
+    let mut later = Vec::new();
+    let mut failures = 0;
+    for pre in [presets::A, presets::B, presets::C] {
+        let p = pre.params();
+        let grid = BasinGrid::default_for(&p, Gait::Walking, 129);
+        let b = basin(&p, &grid, &settings).unwrap();
+        for (n, o) in b.outcomes.iter().enumerate() {
+            if let Outcome::Failed { failure, step } = *o {
+                failures += 1;
+                if failure == FailureKind::InvalidApex && step > 0 {
+                    later.push((pre.name, n, step));
+                }
+            }
+        }
+    }
+    assert!(failures > 1000, "the grids reach failures: {failures}");
+    assert!(
+        later.is_empty(),
+        "not an apex state after good steps: {later:?}"
+    );
+}

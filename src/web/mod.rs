@@ -359,6 +359,12 @@ impl Page {
     /// Applies `changes` to the choices ([`App::choose`]): asks the worker
     /// again if the parameters changed, and shows the choices in the inputs.
     pub fn choose(&mut self, changes: impl IntoIterator<Item = Choice>) {
+        let t0 = now();
+        self.choose_(changes);
+        self.perf.part("choose", now() - t0);
+    }
+
+    fn choose_(&mut self, changes: impl IntoIterator<Item = Choice>) {
         let effect = self.app.choose(changes);
         if effect.params {
             self.request_analysis();

@@ -315,11 +315,13 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                 })
             };
             if f.is_checked() {
+                let at = |t: Option<f64>| t.map_or(String::new(), |t| text::fixed(t / 1000.0, 2));
                 format!(
-                    "basin within N = {n} steps: {} × {} cells, every one computed{}",
+                    "basin within N = {n} steps: {} × {} cells, every one computed (full resolution after {} s, all cells after {} s)",
                     g.dx.len(),
                     g.y.len(),
-                    secs(rm.times.checked_ms)
+                    at(rm.times.full_ms),
+                    at(rm.times.checked_ms)
                 )
             } else if f.is_complete() {
                 format!(

@@ -265,16 +265,13 @@ impl BasinFill {
     /// for, lattice by lattice ([`CHECK_LATTICES`]).
     fn queue_check(&mut self) {
         let (cols, rows) = (self.cols(), self.rows());
+        // A cell on several lattices is listed at the first; `queue` keeps
+        // only the first mention of a cell, and none already asked for.
         let mut cells = Vec::new();
-        let mut taken = self.requested.clone();
         for s in CHECK_LATTICES {
             for j in (0..rows).step_by(s) {
                 for i in (0..cols).step_by(s) {
-                    let n = j * cols + i;
-                    if !taken[n] {
-                        taken[n] = true;
-                        cells.push((i as u16, j as u16));
-                    }
+                    cells.push((i as u16, j as u16));
                 }
             }
         }
@@ -583,13 +580,20 @@ mod tests {
         panic!("never done");
     }
 
-    #[test]
-    fn the_check_computes_every_cell_the_refinement_left_and_finds_the_island() {
-        let (cols, rows) = (41, 25);
+    /// A `cols` × `rows` fill (coarse spacing 8, one worker) answered from
+    /// `truth_with_island` to full resolution: its check queued.
+    fn refined(cols: usize, rows: usize) -> BasinFill {
         let mut fill = BasinFill::new(1);
         fill.ready(0);
         fill.start(grid(cols, rows), 8);
         answer_until(&mut fill, BasinFill::is_complete);
+        fill
+    }
+
+    #[test]
+    fn the_check_computes_every_cell_the_refinement_left_and_finds_the_island() {
+        let (cols, rows) = (41, 25);
+        let mut fill = refined(cols, rows);
         assert!(!fill.is_checked() && fill.is_checking());
         // The refinement missed the island: its block's corners agree.
         let wrong = |f: &BasinFill| {
@@ -641,10 +645,7 @@ mod tests {
     #[test]
     fn the_check_goes_coarse_to_fine_and_waits_while_held() {
         let (cols, rows) = (41, 25);
-        let mut fill = BasinFill::new(1);
-        fill.ready(0);
-        fill.start(grid(cols, rows), 8);
-        answer_until(&mut fill, BasinFill::is_complete);
+        let mut fill = refined(cols, rows);
         fill.set_check_held(true);
         assert!(fill.requests().is_empty(), "held");
         assert!(fill.is_checking() && !fill.is_checked());

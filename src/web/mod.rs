@@ -223,7 +223,12 @@ impl Page {
     }
 
     fn update_map(&mut self, t: f64) {
-        self.map.scan(self.app.choices.energy, t);
+        // A hidden map computes nothing (the embed view shows none).
+        let shown = choices::Panels::shows(&self.app.choices, "map");
+        self.map.show(shown, t);
+        if shown {
+            self.map.scan(self.app.choices.energy, t);
+        }
         let current = MapPoint::of(&self.app.choices);
         if self.map.due(t) || Some(current) != self.map_drawn_at {
             self.map_drawn_at = Some(current);

@@ -581,6 +581,37 @@ test('frame time, first frame and transfer size', async () => {
   };
 });
 
+test('a hidden map computes nothing; shown, it fills; hidden again, it pauses, and goes on when shown', async () => {
+  // The embed view and panels= without the map: the workers compute no map.
+  const page = await open('?preset=A&panels=controls,readouts,stage,plots');
+  await fpReady(page);
+  await page.waitForTimeout(2000);
+  await frames(page, 40);
+  const hidden = await page.evaluate(() => window.bslipPerf);
+  assert(hidden.mapCells === 0 && hidden.mapBusyMs === 0 && !(hidden.mapCoarseMs > 0), `hidden map: ${hidden.mapCells} cells, busy ${hidden.mapBusyMs} ms`);
+  const panels = (list) => page.evaluate((list) => window.postMessage({ type: 'bslip:panels', list }, location.origin), list);
+  // Shown: it fills.
+  await panels('controls,readouts,stage,plots,map');
+  await page.waitForFunction(() => window.bslipPerf.mapCoarseMs > 0, null, { timeout: 20000 });
+  // Hidden mid-fill: the lines in flight finish, then the cells stop.
+  await panels('controls,readouts,stage,plots');
+  await page.waitForTimeout(1500);
+  await frames(page, 40);
+  const paused1 = await page.evaluate(() => window.bslipPerf);
+  await page.waitForTimeout(1500);
+  await frames(page, 40);
+  const paused2 = await page.evaluate(() => window.bslipPerf);
+  assert(!(paused2.mapFullMs > 0) && paused2.mapCells === paused1.mapCells && paused2.mapBusyMs === paused1.mapBusyMs,
+    `paused map: ${paused1.mapCells} then ${paused2.mapCells} cells, full ${paused2.mapFullMs}`);
+  // Shown again: it goes on from there to full resolution.
+  await panels('controls,readouts,stage,plots,map');
+  await page.waitForFunction(() => window.bslipPerf.mapFullMs > 0, null, { timeout: 120000 });
+  const done = await page.evaluate(() => window.bslipPerf);
+  assert(done.mapCells > paused2.mapCells && done.mapHeldMs >= 3000, `resumed map: ${done.mapCells} cells, held ${done.mapHeldMs} ms`);
+  report.hiddenMap = { pausedAtCells: paused2.mapCells, cells: done.mapCells, fullMs: done.mapFullMs, heldMs: done.mapHeldMs };
+  await page._close();
+});
+
 test('the map fills coarse to fine off the main thread; hover, click and keys move the sliders', async () => {
   const page = await open('?preset=A');
   await fpReady(page);

@@ -65,9 +65,9 @@ pub struct MapTimes {
     pub busy_ms: f64,
     /// When the last worker became ready, since the scan started (ms).
     pub ready_ms: Option<f64>,
-    /// How long the scan's lines were held back since it started while the
-    /// return map's basin filled (ms): `full_ms` minus this is the map's
-    /// own fill time.
+    /// How long the scan's lines were held back since it started, while
+    /// the return map's basin filled or the panel was hidden (ms):
+    /// `full_ms` minus this is the map's own fill time.
     pub held_ms: f64,
 }
 
@@ -139,7 +139,10 @@ pub struct MapPanel {
     pub cursor: Option<MapPoint>,
     /// New lines are held back (the return map's basin goes first).
     held: bool,
-    /// Since when (ms), while held.
+    /// The panel is not shown: no scan starts, and new lines of one in
+    /// progress are held back (an embed that shows no map computes none).
+    hidden: bool,
+    /// Since when (ms), while held or hidden.
     held_since: Option<f64>,
 }
 
@@ -174,6 +177,7 @@ impl MapPanel {
             drawn_ms: f64::NEG_INFINITY,
             cursor: None,
             held: false,
+            hidden: false,
             held_since: None,
         }
     }
@@ -187,7 +191,10 @@ impl MapPanel {
     /// Whether the workers are computing the current slice (started, not
     /// complete, and a worker alive).
     pub fn filling(&self) -> bool {
-        self.scan.alive() > 0 && self.scan.grid().is_some() && !self.scan.is_complete()
+        !self.hidden
+            && self.scan.alive() > 0
+            && self.scan.grid().is_some()
+            && !self.scan.is_complete()
     }
 
     /// The number of workers that started.
@@ -199,7 +206,23 @@ impl MapPanel {
     /// again when released.
     pub fn hold(&mut self, held: bool, now: f64) {
         self.held = held;
-        if held {
+        self.held_changed(now);
+    }
+
+    /// Whether the panel is shown: while it is not, no scan starts
+    /// ([`MapPanel::scan`] is not called) and one in progress pauses, lines
+    /// in flight finishing; it goes on when shown again.
+    pub fn show(&mut self, shown: bool, now: f64) {
+        if self.hidden != shown {
+            return;
+        }
+        self.hidden = !shown;
+        self.held_changed(now);
+    }
+
+    /// Counts the time new lines were held back, and posts once they are not.
+    fn held_changed(&mut self, now: f64) {
+        if self.held || self.hidden {
             self.held_since.get_or_insert(now);
         } else {
             if let Some(since) = self.held_since.take() {
@@ -229,7 +252,7 @@ impl MapPanel {
 
     /// Posts the cells the scan hands out now.
     fn post(&mut self) {
-        if self.held {
+        if self.held || self.hidden {
             return;
         }
         for r in self.scan.requests() {

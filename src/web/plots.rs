@@ -95,6 +95,10 @@ fn chart(
         .label_style(font(11.0 * pal.scale, rgb(pal.ink)))
         .axis_desc_style(font(12.0 * pal.scale, rgb(pal.ink)))
         .axis_style(rgb(pal.ink))
+        // One light line between two labelled ones (plotters' default is
+        // up to ten: each line is a stroke of its own to rasterise, and the
+        // mesh was most of a redraw's strokes).
+        .max_light_lines(1)
         .light_line_style(rgb(pal.shade).mix(0.6))
         .bold_line_style(rgb(pal.shade))
         .draw()?;

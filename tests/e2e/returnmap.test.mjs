@@ -315,6 +315,37 @@ test('return map: the basin fills coarse to fine in the workers, agrees with bsl
   await page._close();
 });
 
+test('return map: hidden, the basin posts no work and its check pauses; shown again, the check goes on', async () => {
+  // Counts the basin batches the page posts to its workers.
+  const count = () => {
+    window.bslipTestBasinPosts = 0;
+    const post = Worker.prototype.postMessage;
+    Worker.prototype.postMessage = function (m, ...rest) {
+      if (typeof m === 'string' && m.startsWith('{"Basin"')) window.bslipTestBasinPosts += 1;
+      return post.call(this, m, ...rest);
+    };
+  };
+  // Without the map, the check is not held back: it follows full resolution.
+  const page = await open('?preset=C&panels=stage,returnmap', { init: count });
+  await page.waitForFunction(() => document.getElementById('returnmap').dataset.complete === 'true', null, { timeout: 30000 });
+  const panels = (list) => page.evaluate((list) => window.postMessage({ type: 'bslip:panels', list }, location.origin), list);
+  await panels('stage');
+  await frames(page, 2);
+  const atHide = await page.evaluate(() => ({ posts: window.bslipTestBasinPosts, checked: document.getElementById('returnmap').dataset.checked }));
+  assert(atHide.checked === 'false', 'the check was still to do when the panel was hidden');
+  // The batches in flight come back; nothing new goes out.
+  await page.waitForTimeout(2500);
+  await frames(page, 10);
+  const hidden = await page.evaluate(() => window.bslipTestBasinPosts);
+  assert(hidden === atHide.posts, `batches posted while hidden: ${hidden - atHide.posts}`);
+  await panels('stage,returnmap');
+  await page.waitForFunction(() => document.getElementById('returnmap').dataset.checked === 'true', null, { timeout: 60000 });
+  const shown = await page.evaluate(() => window.bslipTestBasinPosts);
+  assert(shown > hidden, `batches after showing again: ${shown - hidden}`);
+  report.hiddenBasin = { postsBeforeHide: atHide.posts, postsWhileHidden: hidden - atHide.posts, postsAfter: shown - hidden };
+  await page._close();
+});
+
 test('return map: the ghost appears, follows the fixed point orbit and disappears', async () => {
   const page = await open('?preset=A');
   await fpReady(page);

@@ -188,8 +188,8 @@ impl MapPanel {
         self.workers.get(i)
     }
 
-    /// Whether the workers are computing the current slice (started, not
-    /// complete, and a worker alive).
+    /// Whether the workers are computing the current slice (shown, started,
+    /// not complete, and a worker alive).
     pub fn filling(&self) -> bool {
         !self.hidden
             && self.scan.alive() > 0

@@ -174,6 +174,9 @@ pub struct ReturnMap {
     pub problem: Option<String>,
     /// The map's lines are held back while the basin fills.
     holding: bool,
+    /// The panel is shown: while it is not, no batch is posted (a fill in
+    /// progress pauses, the batches in flight finishing).
+    shown: bool,
     /// What the legend shows.
     legend_key: Option<(Present, u32, usize, usize)>,
     /// What the list of fixed points shows.
@@ -241,6 +244,7 @@ impl ReturnMap {
             workers,
             problem: None,
             holding: false,
+            shown: false,
             legend_key: None,
             points_key: None,
         }
@@ -256,10 +260,13 @@ impl ReturnMap {
         self.fill.grid()
     }
 
-    /// Whether the map's workers are filling the basin (started, not
-    /// complete, and a worker alive).
+    /// Whether the map's workers are filling the basin (shown, started,
+    /// not complete, and a worker alive).
     pub fn filling(&self) -> bool {
-        self.fill.alive() > 0 && self.fill.grid().is_some() && !self.fill.is_complete()
+        self.shown
+            && self.fill.alive() > 0
+            && self.fill.grid().is_some()
+            && !self.fill.is_complete()
     }
 
     /// The fill.
@@ -287,7 +294,8 @@ impl ReturnMap {
 
     /// Starts (or restarts) the basin for the choices in `app` if they
     /// changed and the panel is `shown`; posts work; holds the map's lines
-    /// back while the basin fills.
+    /// back while the basin fills. While not `shown` it posts nothing: a
+    /// fill pauses, and goes on when the panel is shown again.
     pub fn update(&mut self, app: &App, shown: bool, now: f64, map: &mut MapPanel) {
         let c = &app.choices;
         let key = app.params.and_then(|p| {
@@ -297,9 +305,13 @@ impl ReturnMap {
                 steps: c.basin_steps,
             })
         });
+        let resumed = shown && !self.shown;
+        self.shown = shown;
         if shown && key != self.key {
             self.key = key;
             self.restart(now);
+            self.post(map, c.basin_steps);
+        } else if resumed {
             self.post(map, c.basin_steps);
         }
         let hold = shown && self.key.is_some() && !self.fill.is_complete() && self.fill.alive() > 0;
@@ -344,7 +356,7 @@ impl ReturnMap {
 
     /// Posts the batches the fill hands out now.
     fn post(&mut self, map: &MapPanel, steps: u32) {
-        let Some(key) = self.key else {
+        let Some(key) = self.key.filter(|_| self.shown) else {
             return;
         };
         for r in self.fill.requests() {

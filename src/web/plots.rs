@@ -7,6 +7,8 @@ use super::app::App;
 use super::config;
 use super::dom;
 use super::theme::{rgb, Palette};
+use bslip::model::plant::params::ParamSpec;
+use bslip::model::plant::simulation::Sample;
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{
     draw_stance_pattern, has_room, PatternColors, PatternStyle, StanceAxes, StanceX,
@@ -142,9 +144,45 @@ fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail
     Ok(())
 }
 
+/// What a drawing of the live plots shows, so that a frame that would draw
+/// the same (the run paused) draws nothing.
+#[derive(Clone, Copy, PartialEq)]
+struct Shown {
+    size: (u32, u32),
+    dpr: f64,
+    pal: Palette,
+    present: bool,
+    spec: Option<ParamSpec>,
+    time: Option<f64>,
+    zero: Option<(f64, f64)>,
+    samples: usize,
+    first: Option<Sample>,
+    last: Option<Sample>,
+}
+
+impl Shown {
+    fn of(canvas: &HtmlCanvasElement, app: &App, pal: &Palette) -> Shown {
+        let run = app.run.as_ref();
+        Shown {
+            size: (canvas.width(), canvas.height()),
+            dpr: dom::dpr(),
+            pal: *pal,
+            present: app.choices.present,
+            spec: app.params.map(|p| p.spec()),
+            time: run.map(|r| r.sim.time()),
+            zero: run.map(|r| (r.energy_zero.kinetic_x, r.energy_zero.potential)),
+            samples: app.history.len(),
+            first: app.history.front().copied(),
+            last: app.history.back().copied(),
+        }
+    }
+}
+
 /// The live plots canvas.
 pub struct LivePlots {
     canvas: HtmlCanvasElement,
+    /// What it shows now (None: to be drawn).
+    shown: Option<Shown>,
 }
 
 impl LivePlots {
@@ -152,6 +190,7 @@ impl LivePlots {
     pub fn attach() -> LivePlots {
         LivePlots {
             canvas: dom::by_id("plots"),
+            shown: None,
         }
     }
     /// The canvas (for the PNG export).
@@ -159,11 +198,17 @@ impl LivePlots {
         &self.canvas
     }
 
-    /// Draws the window of history.
-    pub fn draw(&self, app: &App, pal: &Palette) -> Result<(), Fail> {
+    /// Draws the window of history, unless the canvas shows it already.
+    pub fn draw(&mut self, app: &App, pal: &Palette) -> Result<(), Fail> {
         if !dom::fit_canvas(&self.canvas) {
+            self.shown = None;
             return Ok(());
         }
+        let shown = Shown::of(&self.canvas, app, pal);
+        if self.shown == Some(shown) {
+            return Ok(());
+        }
+        self.shown = Some(shown);
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();

@@ -6,10 +6,30 @@ use super::app::App;
 use super::dom;
 use super::theme::Palette;
 use bslip::model::plant::dynamics::Leg;
-use bslip::model::plant::params::Params;
+use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::plant::simulation::Sample;
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// A point of the COM trail (m).
+type Point = (f64, f64);
+
+/// What a drawing of the stage shows, so that a frame that would draw the
+/// same (the run paused, the camera settled) draws nothing.
+#[derive(Clone, Copy, PartialEq)]
+struct Shown {
+    size: (u32, u32),
+    dpr: f64,
+    pal: Palette,
+    spec: ParamSpec,
+    sample: Sample,
+    camera_x: f64,
+    /// The trail's length, first and last point.
+    trail: (usize, Option<Point>, Option<Point>),
+    ghost: Option<Sample>,
+    pending: bool,
+    button: bool,
+}
 
 /// The stage canvas and its drawing context.
 pub struct Stage {
@@ -18,6 +38,8 @@ pub struct Stage {
     camera_x: Option<f64>,
     /// The Full screen button over the stage's top right corner.
     fullscreen: Option<web_sys::Element>,
+    /// What the canvas shows now (None: to be drawn).
+    shown: Option<Shown>,
 }
 
 impl Stage {
@@ -30,6 +52,7 @@ impl Stage {
             ctx,
             camera_x: None,
             fullscreen: dom::document().get_element_by_id("fullscreen"),
+            shown: None,
         }
     }
 
@@ -43,18 +66,23 @@ impl Stage {
         self.camera_x = None;
     }
 
-    /// Draws the current state.
+    /// Draws the current state, unless the canvas shows it already.
     pub fn draw(&mut self, app: &App, pal: &Palette) {
         if !dom::fit_canvas(&self.canvas) {
+            self.shown = None;
             return;
         }
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
         let c = &self.ctx;
         // Marks, lines and text in the theme's size.
         let dpr = dom::dpr() * pal.scale;
-        c.set_fill_style_str(pal.background);
-        c.fill_rect(0.0, 0.0, w, h);
-        let Some(run) = app.run.as_ref() else {
+        let (Some(run), Some(p)) = (app.run.as_ref(), app.params) else {
+            self.shown = None;
+            c.set_fill_style_str(pal.background);
+            c.fill_rect(0.0, 0.0, w, h);
+            if app.run.is_some() {
+                return;
+            }
             c.set_fill_style_str(pal.ink);
             c.set_font(&format!("{}px sans-serif", (16.0 * dpr).round()));
             let msg = if app.pending_fixed_point() {
@@ -65,9 +93,6 @@ impl Stage {
             let _ = c.fill_text(msg, 12.0 * dpr, 30.0 * dpr);
             return;
         };
-        let Some(p) = app.params else {
-            return;
-        };
         let s = run.sim.sample();
         let l0 = p.leg_length();
         // 1.4 leg lengths of height fill the canvas; the ground sits low.
@@ -75,11 +100,41 @@ impl Stage {
         let ground = h - 0.12 * h;
         // The camera follows the COM smoothly.
         let target = s.state.pos.x;
+        // It settles on the COM once within a hundredth of a pixel (so a
+        // paused stage stops being redrawn).
         let cam = match self.camera_x {
+            Some(x) if (target - x).abs() * scale < 0.01 => target,
             Some(x) if (target - x).abs() < 2.0 * l0 => x + 0.25 * (target - x),
             _ => target,
         };
         self.camera_x = Some(cam);
+        let ghost = app.ghost.as_ref().map(|g| g.sample());
+        let button = self
+            .fullscreen
+            .as_ref()
+            .is_some_and(|b| !b.has_attribute("hidden"));
+        let shown = Shown {
+            size: (self.canvas.width(), self.canvas.height()),
+            dpr: dom::dpr(),
+            pal: *pal,
+            spec: p.spec(),
+            sample: s,
+            camera_x: cam,
+            trail: (
+                app.trail.len(),
+                app.trail.front().copied(),
+                app.trail.back().copied(),
+            ),
+            ghost,
+            pending: app.pending_fixed_point(),
+            button,
+        };
+        if self.shown == Some(shown) {
+            return;
+        }
+        self.shown = Some(shown);
+        c.set_fill_style_str(pal.background);
+        c.fill_rect(0.0, 0.0, w, h);
         let sx = |x: f64| w * 0.5 + (x - cam) * scale;
         let sy = |y: f64| ground - y * scale;
 
@@ -128,7 +183,6 @@ impl Stage {
         c.stroke();
 
         // The ghost on the fixed point's orbit, faint, behind the walker.
-        let ghost = app.ghost.as_ref().map(|g| g.sample());
         if let Some(g) = &ghost {
             c.set_global_alpha(0.3);
             body(c, g, &p, pal, &sx, &sy, scale);
@@ -157,10 +211,6 @@ impl Stage {
         // On a narrow stage the phase goes below the clock, clear of the
         // Full screen button in the top right corner (about 9 em of the
         // page's font: 17 px, the theme's scale).
-        let button = self
-            .fullscreen
-            .as_ref()
-            .is_some_and(|b| !b.has_attribute("hidden"));
         let reserve = if button { 9.0 * 17.0 * dpr } else { 0.0 };
         // Its width estimated at 0.55 em a character (sans-serif).
         let width = line.chars().count() as f64 * 0.55 * 15.0 * dpr;

@@ -442,6 +442,10 @@ function recordCanvas() {
 async function legibility(query, more) {
   const page = await open(query, { viewport: { width: 1280, height: 720 }, init: recordCanvas });
   await page.waitForFunction(() => document.getElementById('fp').dataset.stable === 'true', null, { timeout: 20000 });
+  // Playing, so that the canvases are drawn while recording (a paused
+  // canvas is not drawn again; the embed view does not autoplay).
+  await page.evaluate(() => window.postMessage({ type: 'bslip:play' }, location.origin));
+  await page.waitForFunction(() => document.getElementById('play').getAttribute('aria-pressed') === 'true', null, { timeout: 5000 });
   await page.evaluate(() => { drawn.text = []; drawn.strokes = []; drawn.arcs = []; });
   await page.waitForTimeout(1500);
   const m = await page.evaluate(() => {

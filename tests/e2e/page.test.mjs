@@ -581,6 +581,53 @@ test('frame time, first frame and transfer size', async () => {
   };
 });
 
+test('paused, the stage and the live plots are not redrawn; a step, the theme and playing redraw them', async () => {
+  // Counts the redraws of the stage and the plots (each starts with one
+  // fillRect of the background).
+  const count = () => {
+    window.bslipTestDraws = { stage: 0, plots: 0 };
+    const fill = CanvasRenderingContext2D.prototype.fillRect;
+    CanvasRenderingContext2D.prototype.fillRect = function (...a) {
+      if (this.canvas.id in window.bslipTestDraws) window.bslipTestDraws[this.canvas.id] += 1;
+      return fill.apply(this, a);
+    };
+  };
+  const page = await open('?preset=A&panels=controls,readouts,stage,plots', { init: count });
+  await fpReady(page);
+  const all = () => page.evaluate(() => ({ ...window.bslipTestDraws }));
+  const draws = async () => (await all()).plots;
+  const over = async (n) => { const d0 = await draws(); await frames(page, n); return (await draws()) - d0; };
+  const stageOver = async (n) => { const d0 = (await all()).stage; await frames(page, n); return (await all()).stage - d0; };
+  assert(await over(20) >= 15, 'playing: the plots are redrawn every frame');
+  assert(await stageOver(20) >= 15, 'playing: the stage is redrawn every frame');
+  await paused(page);
+  await frames(page, 3);
+  assert(await over(30) === 0, 'paused: no redraw of the plots');
+  // The camera settles on the walker within a few dozen frames.
+  await frames(page, 60);
+  assert(await stageOver(30) === 0, 'paused: no redraw of the stage once the camera settled');
+
+  const before = await page.screenshot({ clip: await page.locator('#plots').boundingBox() });
+  const stageBefore = (await all()).stage;
+  await page.click('#step-event');
+  await frames(page, 3);
+  assert((await all()).stage > stageBefore, 'a step while paused redraws the stage');
+  assert(await over(20) === 0, 'paused after a step: no more redraws');
+  const after = await page.screenshot({ clip: await page.locator('#plots').boundingBox() });
+  assert(!before.equals(after), 'a step while paused redraws the plots');
+  const d0 = await draws();
+  // (The projector theme also resizes the canvas, which alone redraws it.)
+  await page.click('#theme');
+  await frames(page, 10);
+  const themed = (await draws()) - d0;
+  assert(themed >= 1 && themed <= 2, `the projector theme redraws the paused plots (${themed})`);
+  await page.click('#play');
+  await frames(page, 2);
+  assert(await over(20) >= 15, 'playing again: the plots redrawn every frame');
+  assert(await stageOver(20) >= 15, 'playing again: the stage redrawn every frame');
+  await page._close();
+});
+
 test('a hidden map computes nothing; shown, it fills; hidden again, it pauses, and goes on when shown', async () => {
   // The embed view and panels= without the map: the workers compute no map.
   const page = await open('?preset=A&panels=controls,readouts,stage,plots');

@@ -519,3 +519,10 @@ pub fn section_point(e: &EventRecord) -> Option<[f64; 2]> {
         Phase::Double => None,
     }
 }
+
+/// The numbers of a sample that a drawing shows: two samples with the same
+/// are drawn alike (the stage and the plots compare them to skip a redraw).
+pub fn sample_key(s: &Sample) -> [f64; 9] {
+    let (p, v, g) = (s.state.pos, s.state.vel, s.grf);
+    [s.time, p.x, p.y, v.x, v.y, g[0].x, g[0].y, g[1].x, g[1].y]
+}

@@ -3,12 +3,11 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
-use super::app::App;
+use super::app::{sample_key, App};
 use super::config;
 use super::dom;
 use super::theme::{rgb, Palette};
 use bslip::model::plant::params::ParamSpec;
-use bslip::model::plant::simulation::Sample;
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{
     draw_stance_pattern, has_room, PatternColors, PatternStyle, StanceAxes, StanceX,
@@ -150,14 +149,15 @@ fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail
 struct Shown {
     size: (u32, u32),
     dpr: f64,
-    pal: Palette,
+    /// The theme, by its background and scale.
+    theme: (&'static str, f64),
     present: bool,
     spec: Option<ParamSpec>,
     time: Option<f64>,
     zero: Option<(f64, f64)>,
     samples: usize,
-    first: Option<Sample>,
-    last: Option<Sample>,
+    first: Option<[f64; 9]>,
+    last: Option<[f64; 9]>,
 }
 
 impl Shown {
@@ -166,14 +166,14 @@ impl Shown {
         Shown {
             size: (canvas.width(), canvas.height()),
             dpr: dom::dpr(),
-            pal: *pal,
+            theme: (pal.background, pal.scale),
             present: app.choices.present,
             spec: app.params.map(|p| p.spec()),
             time: run.map(|r| r.sim.time()),
             zero: run.map(|r| (r.energy_zero.kinetic_x, r.energy_zero.potential)),
             samples: app.history.len(),
-            first: app.history.front().copied(),
-            last: app.history.back().copied(),
+            first: app.history.front().map(sample_key),
+            last: app.history.back().map(sample_key),
         }
     }
 }

@@ -2,7 +2,7 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
-use super::app::App;
+use super::app::{sample_key, App};
 use super::dom;
 use super::theme::Palette;
 use bslip::model::plant::dynamics::Leg;
@@ -20,13 +20,14 @@ type Point = (f64, f64);
 struct Shown {
     size: (u32, u32),
     dpr: f64,
-    pal: Palette,
+    /// The theme, by its background and scale.
+    theme: (&'static str, f64),
     spec: ParamSpec,
-    sample: Sample,
+    sample: [f64; 9],
     camera_x: f64,
     /// The trail's length, first and last point.
     trail: (usize, Option<Point>, Option<Point>),
-    ghost: Option<Sample>,
+    ghost: Option<[f64; 9]>,
     pending: bool,
     button: bool,
 }
@@ -116,16 +117,16 @@ impl Stage {
         let shown = Shown {
             size: (self.canvas.width(), self.canvas.height()),
             dpr: dom::dpr(),
-            pal: *pal,
+            theme: (pal.background, pal.scale),
             spec: p.spec(),
-            sample: s,
+            sample: sample_key(&s),
             camera_x: cam,
             trail: (
                 app.trail.len(),
                 app.trail.front().copied(),
                 app.trail.back().copied(),
             ),
-            ghost,
+            ghost: ghost.as_ref().map(sample_key),
             pending: app.pending_fixed_point(),
             button,
         };

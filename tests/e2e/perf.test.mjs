@@ -5,7 +5,7 @@
 // walking_step_A`, same machine). Timings depend on the machine and its
 // load: they are reported in artifacts/e2e/measurements.json, and only
 // sanity-checked here.
-import { assert, open, fpReady, test, report } from './harness.mjs';
+import { assert, open, fpReady, paused, test, report } from './harness.mjs';
 
 test('speed: the map at 816 J to full resolution, frames while it fills, a walking step in wasm', async () => {
   const runs = [];
@@ -42,4 +42,28 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
     coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),
   };
   report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 5000, mapFill816J: median('fillMs') <= 5000, mapFrameInterval: median('intervalMedianMs') <= 17 };
+});
+
+// The page's main thread at rest (the map done), playing and paused: the
+// share of a core its tasks take (CDP Performance metrics, TaskDuration over
+// 3 s), reported; a paused page draws nothing it shows already, so it must
+// take less than half of what a playing one takes.
+test('main thread: the share of a core the page takes, playing and paused', async () => {
+  const page = await open('?preset=A');
+  await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0 && window.bslipPerf.basinCheckedMs > 0, null, { timeout: 180000 });
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const busy = async () => {
+    const metric = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'TaskDuration').value;
+    const [t0, m0] = [Date.now(), await metric()];
+    await page.waitForTimeout(3000);
+    return (await metric() - m0) / ((Date.now() - t0) / 1000);
+  };
+  const playing = await busy();
+  await paused(page);
+  await page.waitForTimeout(1500); // the camera settles
+  const pausedShare = await busy();
+  report.mainThread = { playingCoreShare: playing, pausedCoreShare: pausedShare };
+  assert(playing > 0 && pausedShare < 0.5 * playing, `main thread: playing ${playing}, paused ${pausedShare}`);
+  await page._close();
 });

@@ -267,13 +267,23 @@ test('embed: height="auto" follows the content; wheel scrolls the host; full scr
     content: await frame.evaluate(() => document.body.getBoundingClientRect().height),
   });
   await page.waitForFunction(() => { const d = log.filter((e) => e.el === 'a' && e.type === 'resize').at(-1)?.d; return d && Math.abs(document.querySelector('#a iframe').getBoundingClientRect().height - d.height) < 1; });
-  let s = await sizes();
+  // The content may still grow (the readouts fill when the analysis
+  // arrives): the element follows within a few resize events.
+  const settled = async () => {
+    let s = await sizes();
+    for (let i = 0; i < 50 && Math.abs(s.iframe - Math.ceil(s.content)) > 1; i++) {
+      await page.waitForTimeout(100);
+      s = await sizes();
+    }
+    return s;
+  };
+  let s = await settled();
   near(s.iframe, Math.ceil(s.content), 1, 'iframe height = content height');
   const tall = s.iframe;
   // Fewer panels: the content shrinks and the element follows.
   await page.evaluate(() => document.getElementById('a').panels(['stage']));
   await page.waitForFunction((tall) => document.querySelector('#a iframe').getBoundingClientRect().height < tall - 100, tall);
-  s = await sizes();
+  s = await settled();
   near(s.iframe, Math.ceil(s.content), 1, 'after panels: iframe height = content height');
   // C has a fixed height.
   assert(await page.evaluate(() => document.querySelector('#c iframe').getBoundingClientRect().height) === 500, 'height="500"');

@@ -6,7 +6,7 @@
 use super::app::{sample_key, App};
 use super::config;
 use super::dom;
-use super::theme::{rgb, Palette};
+use super::theme::{rgb, Look, Palette};
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{
@@ -147,10 +147,7 @@ fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail
 /// the same (the run paused) draws nothing.
 #[derive(Clone, Copy, PartialEq)]
 struct Shown {
-    size: (u32, u32),
-    dpr: f64,
-    /// The theme, by its background and scale.
-    theme: (&'static str, f64),
+    look: Look,
     present: bool,
     spec: Option<ParamSpec>,
     time: Option<f64>,
@@ -164,9 +161,7 @@ impl Shown {
     fn of(canvas: &HtmlCanvasElement, app: &App, pal: &Palette) -> Shown {
         let run = app.run.as_ref();
         Shown {
-            size: (canvas.width(), canvas.height()),
-            dpr: dom::dpr(),
-            theme: (pal.background, pal.scale),
+            look: Look::of(canvas, pal),
             present: app.choices.present,
             spec: app.params.map(|p| p.spec()),
             time: run.map(|r| r.sim.time()),

@@ -4,7 +4,7 @@
 
 use super::app::{sample_key, App};
 use super::dom;
-use super::theme::Palette;
+use super::theme::{Look, Palette};
 use bslip::model::plant::dynamics::Leg;
 use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::plant::simulation::Sample;
@@ -18,10 +18,7 @@ type Point = (f64, f64);
 /// same (the run paused, the camera settled) draws nothing.
 #[derive(Clone, Copy, PartialEq)]
 struct Shown {
-    size: (u32, u32),
-    dpr: f64,
-    /// The theme, by its background and scale.
-    theme: (&'static str, f64),
+    look: Look,
     spec: ParamSpec,
     sample: [f64; 9],
     camera_x: f64,
@@ -115,9 +112,7 @@ impl Stage {
             .as_ref()
             .is_some_and(|b| !b.has_attribute("hidden"));
         let shown = Shown {
-            size: (self.canvas.width(), self.canvas.height()),
-            dpr: dom::dpr(),
-            theme: (pal.background, pal.scale),
+            look: Look::of(&self.canvas, pal),
             spec: p.spec(),
             sample: sample_key(&s),
             camera_x: cam,

@@ -1,6 +1,8 @@
 //! Colours of the default and the projector theme, for the canvases.
 
+use super::dom;
 use plotters::style::RGBColor;
+use web_sys::HtmlCanvasElement;
 
 /// The canvas colours of one theme (CSS hex strings).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -81,4 +83,25 @@ pub const PROJECTOR: Palette = Palette {
 pub fn rgb(hex: &str) -> RGBColor {
     let v = u32::from_str_radix(hex.trim_start_matches('#'), 16).unwrap_or(0);
     RGBColor((v >> 16) as u8, (v >> 8) as u8, v as u8)
+}
+
+/// How a canvas is drawn apart from its content: its size in device
+/// pixels, the device pixel ratio and the theme (by its background and
+/// scale). Part of what each canvas compares to skip a redraw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Look {
+    size: (u32, u32),
+    dpr: f64,
+    theme: (&'static str, f64),
+}
+
+impl Look {
+    /// The look of `canvas` (fitted to its box) in the theme `pal`.
+    pub fn of(canvas: &HtmlCanvasElement, pal: &Palette) -> Look {
+        Look {
+            size: (canvas.width(), canvas.height()),
+            dpr: dom::dpr(),
+            theme: (pal.background, pal.scale),
+        }
+    }
 }

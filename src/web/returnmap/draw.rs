@@ -9,7 +9,7 @@
 use super::ReturnMap;
 use crate::app::App;
 use crate::dom;
-use crate::theme::Palette;
+use crate::theme::{Look, Palette};
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::ParamSpec;
@@ -30,8 +30,7 @@ pub struct Shown {
     apexes: usize,
     last: Option<[f64; 2]>,
     cursor: Option<(usize, usize)>,
-    size: (u32, u32),
-    background: &'static str,
+    look: Look,
     analysis: Option<(ParamSpec, usize)>,
     gait: Gait,
     problem: bool,
@@ -48,8 +47,7 @@ impl Shown {
             apexes: app.section.len(),
             last: app.section.back().copied(),
             cursor: rm.cursor,
-            size: (rm.canvas.width(), rm.canvas.height()),
-            background: pal.background,
+            look: Look::of(&rm.canvas, pal),
             analysis: app
                 .analysis
                 .as_ref()

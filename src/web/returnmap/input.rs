@@ -309,13 +309,9 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
         (None, Some(g)) => {
             let f = rm.fill();
             let all = g.cells();
-            let secs = |t: Option<f64>| {
-                t.map_or(String::new(), |t| {
-                    format!(" ({} s)", text::fixed(t / 1000.0, 2))
-                })
-            };
+            let at = |t: Option<f64>| t.map_or(String::new(), |t| text::fixed(t / 1000.0, 2));
+            let secs = |t: Option<f64>| t.map_or(String::new(), |_| format!(" ({} s)", at(t)));
             if f.is_checked() {
-                let at = |t: Option<f64>| t.map_or(String::new(), |t| text::fixed(t / 1000.0, 2));
                 format!(
                     "basin within N = {n} steps: {} × {} cells, every one computed (full resolution after {} s, all cells after {} s)",
                     g.dx.len(),

@@ -314,7 +314,7 @@ impl ReturnMap {
         } else if resumed {
             self.post(map, c.basin_steps);
         }
-        let hold = shown && self.key.is_some() && !self.fill.is_complete() && self.fill.alive() > 0;
+        let hold = self.filling();
         if hold != self.holding {
             self.holding = hold;
             map.hold(hold, now);

@@ -212,6 +212,20 @@ impl BasinFill {
         self.scheduler.fail(worker)
     }
 
+    /// A new worker takes failed worker `worker`'s place (loading until
+    /// [`BasinFill::ready`]). False unless it had failed.
+    pub fn replace(&mut self, worker: usize) -> bool {
+        self.scheduler.replace(worker)
+    }
+
+    /// The cells of the batch that stopped the current fill: every worker
+    /// it was handed to failed ([`super::pool::MAX_ATTEMPTS`] of them), so
+    /// the fill cannot complete. None while it goes on.
+    pub fn abandoned(&self) -> Option<&[(u16, u16)]> {
+        let b = *self.scheduler.abandoned().first()?;
+        self.batches.get(b as usize).map(|c| c.as_slice())
+    }
+
     /// Workers that have not failed.
     pub fn alive(&self) -> usize {
         self.scheduler.alive()
@@ -694,6 +708,39 @@ mod tests {
         assert_eq!(last.cells, [(8, 8)]);
         assert!(fill.on_batch(0, last.id, &[Outcome::Wandering]).is_some());
         assert_eq!(fill.requests()[0].cells, new[0].cells, "asked again");
+    }
+
+    #[test]
+    fn a_replaced_worker_goes_on_and_a_batch_that_kills_two_stops_the_fill() {
+        let mut fill = BasinFill::new(2);
+        fill.start(grid(41, 25), 8);
+        fill.ready(0);
+        fill.ready(1);
+        let rs = fill.requests();
+        assert_eq!(rs.len(), 2);
+        assert!(fill.fail(0));
+        assert!(fill.replace(0));
+        fill.ready(0);
+        let retry = fill.requests();
+        assert_eq!((retry[0].worker, &retry[0].cells), (0, &rs[0].cells));
+        assert!(fill.abandoned().is_none());
+        // The new worker dies on it too: the fill stops at that batch.
+        assert!(fill.fail(0));
+        assert_eq!(fill.abandoned(), Some(rs[0].cells.as_slice()));
+        assert!(fill.replace(0));
+        fill.ready(0);
+        let out: Vec<Outcome> = rs[1].cells.iter().map(|c| truth(c.0, c.1)).collect();
+        assert!(fill.on_batch(1, rs[1].id, &out).is_some());
+        for _ in 0..50 {
+            for r in fill.requests() {
+                assert_ne!(r.cells, rs[0].cells, "abandoned: not handed out again");
+                let out: Vec<Outcome> = r.cells.iter().map(|c| truth(c.0, c.1)).collect();
+                fill.on_batch(r.worker, r.id, &out);
+            }
+        }
+        assert!(!fill.is_complete());
+        fill.start(grid(41, 25), 8);
+        assert!(fill.abandoned().is_none(), "a new fill starts afresh");
     }
 
     #[test]

@@ -18,16 +18,21 @@
 //!   cells a [`Refinement`] asks for, in batches to the workers, each cell
 //!   with its continuation hints (the stable fixed points of its computed
 //!   neighbours and of its coarse cell), the results and the picture.
+//! - [`mod@deadline`]: [`Watch`], deadlines for requests to workers (a
+//!   budget in all and a limit on silence between heartbeats), so that a
+//!   worker that hangs or vanished is noticed and replaced.
 //! - [`mod@basin`]: [`BasinFill`], a basin of attraction at one parameter set,
 //!   in batches of cells, coarse first, then refined where neighbouring
 //!   cells differ.
 
 pub mod basin;
+pub mod deadline;
 pub mod pool;
 pub mod refine;
 pub mod slice;
 
 pub use basin::{BasinFill, BatchRequest, Filled};
+pub use deadline::{Budget, Missed, Overdue, Watch};
 pub use pool::{Assignment, Outcome, Progress, Scheduler, Ticket, WorkerState};
 pub use refine::Refinement;
 pub use slice::{CellsRequest, MapCell, SliceAxes, SliceScan};

@@ -7,6 +7,14 @@
 //! [`Outcome::Stale`] and the worker takes the next job. Every hand-out is
 //! a [`Ticket`] with its own id, which the worker's reply must echo: a reply
 //! is matched to exactly one hand-out.
+//!
+//! A worker that fails (it crashed, or missed a deadline:
+//! [`crate::schedule::deadline`]) gets no more work; its job goes first in
+//! the queue for the others. A job is tried at most [`MAX_ATTEMPTS`] times:
+//! one whose workers failed that often is *abandoned*
+//! ([`Scheduler::abandoned`]), and the caller reports it rather than
+//! losing worker after worker on it. A failed worker can be replaced
+//! ([`Scheduler::replace`]): the new one starts loading in its place.
 
 use std::collections::VecDeque;
 
@@ -19,7 +27,13 @@ pub struct Ticket<J> {
     pub generation: u32,
     /// The job.
     pub job: J,
+    /// Earlier hand-outs of the job whose workers failed (0 the first time).
+    pub attempt: u8,
 }
+
+/// The most hand-outs of one job: after that many failed workers the job
+/// is abandoned.
+pub const MAX_ATTEMPTS: u8 = 2;
 
 /// What a worker is doing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,7 +44,8 @@ pub enum WorkerState<J> {
     Idle,
     /// Computing a job.
     Busy(Ticket<J>),
-    /// Gone (it could not load, or it crashed): never given work again.
+    /// Gone (it could not load, crashed or missed a deadline): never given
+    /// work again, unless replaced ([`Scheduler::replace`]).
     Failed,
 }
 
@@ -73,7 +88,10 @@ pub struct Progress {
 #[derive(Clone, Debug)]
 pub struct Scheduler<J> {
     workers: Vec<WorkerState<J>>,
-    queue: VecDeque<J>,
+    /// Jobs waiting, each with its failed attempts so far.
+    queue: VecDeque<(J, u8)>,
+    /// Jobs of the current generation abandoned after [`MAX_ATTEMPTS`].
+    abandoned: Vec<J>,
     generation: u32,
     next_ticket: u32,
     done: usize,
@@ -87,6 +105,7 @@ impl<J: Copy> Scheduler<J> {
         Scheduler {
             workers: vec![WorkerState::Starting; workers],
             queue: VecDeque::new(),
+            abandoned: Vec::new(),
             generation: 0,
             next_ticket: 1,
             done: 0,
@@ -98,7 +117,8 @@ impl<J: Copy> Scheduler<J> {
     /// the last one is dropped. Returns the new generation.
     pub fn restart(&mut self, jobs: impl IntoIterator<Item = J>) -> u32 {
         self.generation = self.generation.wrapping_add(1);
-        self.queue = jobs.into_iter().collect();
+        self.queue = jobs.into_iter().map(|j| (j, 0)).collect();
+        self.abandoned.clear();
         self.done = 0;
         self.total = self.queue.len();
         self.generation
@@ -107,7 +127,7 @@ impl<J: Copy> Scheduler<J> {
     /// Adds `job` to the end of the current generation's queue (e.g. a
     /// refinement that earlier results asked for).
     pub fn push(&mut self, job: J) {
-        self.queue.push_back(job);
+        self.queue.push_back((job, 0));
         self.total += 1;
     }
 
@@ -132,13 +152,14 @@ impl<J: Copy> Scheduler<J> {
             if !matches!(state, WorkerState::Idle) {
                 continue;
             }
-            let Some(job) = self.queue.pop_front() else {
+            let Some((job, attempt)) = self.queue.pop_front() else {
                 break;
             };
             let ticket = Ticket {
                 id: self.next_ticket,
                 generation: self.generation,
                 job,
+                attempt,
             };
             self.next_ticket = self.next_ticket.wrapping_add(1).max(1);
             *state = WorkerState::Busy(ticket);
@@ -169,8 +190,9 @@ impl<J: Copy> Scheduler<J> {
     }
 
     /// Worker `worker` failed: it gets no more work, and its job, if of the
-    /// current generation, goes first in the queue for another worker.
-    /// Returns false if it had failed already (or is unknown).
+    /// current generation, goes first in the queue for another worker, or,
+    /// tried [`MAX_ATTEMPTS`] times now, is abandoned. Returns false if it
+    /// had failed already (or is unknown).
     pub fn fail(&mut self, worker: usize) -> bool {
         let Some(state) = self.workers.get_mut(worker) else {
             return false;
@@ -180,12 +202,36 @@ impl<J: Copy> Scheduler<J> {
             WorkerState::Failed => false,
             WorkerState::Busy(t) => {
                 if t.generation == self.generation {
-                    self.queue.push_front(t.job);
+                    let attempts = t.attempt.saturating_add(1);
+                    if attempts < MAX_ATTEMPTS {
+                        self.queue.push_front((t.job, attempts));
+                    } else {
+                        self.abandoned.push(t.job);
+                    }
                 }
                 true
             }
             WorkerState::Starting | WorkerState::Idle => true,
         }
+    }
+
+    /// A new worker takes failed worker `worker`'s place: it is loading
+    /// ([`WorkerState::Starting`]) until [`Scheduler::ready`]. False (and
+    /// nothing changes) unless the worker had failed.
+    pub fn replace(&mut self, worker: usize) -> bool {
+        match self.workers.get_mut(worker) {
+            Some(w @ WorkerState::Failed) => {
+                *w = WorkerState::Starting;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// The current generation's jobs abandoned after [`MAX_ATTEMPTS`]
+    /// failed workers, in order (they never complete).
+    pub fn abandoned(&self) -> &[J] {
+        &self.abandoned
     }
 
     /// What worker `worker` is doing (None for an unknown index).
@@ -352,6 +398,51 @@ mod tests {
         assert_eq!(s.progress().queued, 1);
         assert_eq!(s.alive(), 0);
         assert!(s.assign().is_empty(), "nobody left to compute");
+    }
+
+    #[test]
+    fn a_job_whose_workers_fail_twice_is_abandoned_not_retried_forever() {
+        let mut s = ready(3);
+        s.restart([1, 2]);
+        let a = s.assign();
+        assert_eq!(jobs(&a), [(0, 1), (1, 2)]);
+        assert_eq!(a[0].ticket.attempt, 0);
+        // Worker 0 dies on job 1: it goes to worker 2, a second attempt.
+        assert!(s.fail(0));
+        let b = s.assign();
+        assert_eq!(jobs(&b), [(2, 1)]);
+        assert_eq!(b[0].ticket.attempt, 1);
+        assert!(s.abandoned().is_empty());
+        // Worker 2 dies on it too: abandoned, nobody gets it again.
+        assert!(s.fail(2));
+        assert_eq!(s.abandoned(), [1]);
+        assert!(s.assign().is_empty());
+        assert_eq!(s.progress().queued, 0);
+        assert_eq!(s.finish(1, a[1].ticket.id), Outcome::Accepted(2));
+        assert!(!s.is_complete(), "an abandoned job is not done");
+        // A new generation forgets it.
+        s.restart([3]);
+        assert!(s.abandoned().is_empty());
+    }
+
+    #[test]
+    fn a_replaced_worker_loads_then_takes_work() {
+        let mut s = ready(2);
+        s.restart([1, 2, 3]);
+        let a = s.assign();
+        assert!(!s.replace(0), "only a failed worker is replaced");
+        assert!(s.fail(0));
+        assert!(s.replace(0));
+        assert_eq!(s.state(0), Some(WorkerState::Starting));
+        assert_eq!(s.alive(), 2);
+        // The old worker's reply, should one come, is not the new one's.
+        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Unexpected);
+        assert!(s.assign().is_empty(), "loading: no work yet");
+        s.ready(0);
+        let b = s.assign();
+        assert_eq!(jobs(&b), [(0, 1)], "the lost job goes first");
+        assert_eq!(b[0].ticket.attempt, 1);
+        assert!(!s.replace(5));
     }
 
     #[test]

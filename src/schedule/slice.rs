@@ -150,10 +150,27 @@ impl SliceScan {
         self.scheduler.ready(worker);
     }
 
-    /// Worker `worker` failed: its cells go to another worker. False if
-    /// it had failed already.
+    /// Worker `worker` failed: its cells go to another worker (or, after
+    /// [`super::pool::MAX_ATTEMPTS`] failed workers, the scan stops:
+    /// [`SliceScan::abandoned`]). False if it had failed already.
     pub fn fail(&mut self, worker: usize) -> bool {
         self.scheduler.fail(worker)
+    }
+
+    /// A new worker takes failed worker `worker`'s place (loading until
+    /// [`SliceScan::ready`]). False unless it had failed.
+    pub fn replace(&mut self, worker: usize) -> bool {
+        self.scheduler.replace(worker)
+    }
+
+    /// The cells of the batch that stopped the current scan: every worker
+    /// it was handed to failed ([`super::pool::MAX_ATTEMPTS`] of them), so
+    /// it is not handed out again and the scan cannot complete. None while
+    /// the scan goes on.
+    pub fn abandoned(&self) -> Option<&[usize]> {
+        let cur = self.current.as_ref()?;
+        let b = self.scheduler.abandoned().first()?;
+        Some(&cur.batches[b.0])
     }
 
     /// The cells to post now, a batch to each idle worker.
@@ -570,6 +587,45 @@ mod tests {
             &again[0].cells,
             &answer(&again[0], synthetic_at)
         ));
+    }
+
+    #[test]
+    fn a_replaced_worker_finishes_the_scan_and_a_batch_that_kills_two_stops_it() {
+        // Worker 1 dies; its replacement loads and takes the lost cells.
+        let mut s = started(AXES, 2);
+        let rs = s.requests();
+        assert!(s.fail(1));
+        assert!(s.replace(1));
+        assert!(s.on_cells(0, rs[0].id, &rs[0].cells, &answer(&rs[0], synthetic_at)));
+        s.ready(1);
+        let next = s.requests();
+        assert_eq!(next.len(), 2, "both work again");
+        assert_eq!(next[0].cells, rs[1].cells, "the lost cells go first");
+        for r in &next {
+            assert!(s.on_cells(r.worker, r.id, &r.cells, &answer(r, synthetic_at)));
+        }
+        finish(&mut s, synthetic_at);
+        assert!(s.abandoned().is_none());
+        // A batch whose workers fail twice stops the scan: it is named,
+        // not handed out a third time, and the scan never completes.
+        let mut s = started(AXES, 2);
+        let rs = s.requests();
+        assert!(s.fail(0));
+        assert!(s.on_cells(1, rs[1].id, &rs[1].cells, &answer(&rs[1], synthetic_at)));
+        let retry = s.requests();
+        assert_eq!((retry[0].worker, &retry[0].cells), (1, &rs[0].cells));
+        assert!(s.fail(1));
+        assert_eq!(s.abandoned(), Some(rs[0].cells.as_slice()));
+        assert!(s.replace(0) && s.replace(1));
+        s.ready(0);
+        s.ready(1);
+        for r in s.requests() {
+            assert_ne!(r.cells, rs[0].cells, "an abandoned batch goes out again");
+        }
+        assert!(!s.is_complete());
+        // A new scan starts afresh.
+        s.start(800.0).unwrap();
+        assert!(s.abandoned().is_none());
     }
 
     #[test]

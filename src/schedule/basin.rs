@@ -712,30 +712,38 @@ mod tests {
 
     #[test]
     fn a_replaced_worker_goes_on_and_a_batch_that_kills_two_stops_the_fill() {
+        let answer = |r: &BatchRequest| -> Vec<Outcome> {
+            r.cells.iter().map(|c| truth(c.0, c.1)).collect()
+        };
         let mut fill = BasinFill::new(2);
         fill.start(grid(41, 25), 8);
         fill.ready(0);
         fill.ready(1);
         let rs = fill.requests();
         assert_eq!(rs.len(), 2);
+        // Worker 0 dies; its replacement takes its batch again.
         assert!(fill.fail(0));
         assert!(fill.replace(0));
         fill.ready(0);
         let retry = fill.requests();
         assert_eq!((retry[0].worker, &retry[0].cells), (0, &rs[0].cells));
         assert!(fill.abandoned().is_none());
-        // The new worker dies on it too: the fill stops at that batch.
+        assert!(fill.on_batch(1, rs[1].id, &answer(&rs[1])).is_some());
+        // It dies too, and so does worker 1 when the batch comes to it:
+        // two slots failed on it, and the fill stops at that batch.
         assert!(fill.fail(0));
+        let third = fill.requests();
+        assert_eq!((third[0].worker, &third[0].cells), (1, &rs[0].cells));
+        assert!(fill.abandoned().is_none(), "one slot's failures alone");
+        assert!(fill.fail(1));
         assert_eq!(fill.abandoned(), Some(rs[0].cells.as_slice()));
-        assert!(fill.replace(0));
+        assert!(fill.replace(0) && fill.replace(1));
         fill.ready(0);
-        let out: Vec<Outcome> = rs[1].cells.iter().map(|c| truth(c.0, c.1)).collect();
-        assert!(fill.on_batch(1, rs[1].id, &out).is_some());
+        fill.ready(1);
         for _ in 0..50 {
             for r in fill.requests() {
                 assert_ne!(r.cells, rs[0].cells, "abandoned: not handed out again");
-                let out: Vec<Outcome> = r.cells.iter().map(|c| truth(c.0, c.1)).collect();
-                fill.on_batch(r.worker, r.id, &out);
+                fill.on_batch(r.worker, r.id, &answer(&r));
             }
         }
         assert!(!fill.is_complete());

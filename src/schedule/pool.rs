@@ -10,11 +10,13 @@
 //!
 //! A worker that fails (it crashed, or missed a deadline:
 //! [`crate::schedule::deadline`]) gets no more work; its job goes first in
-//! the queue for the others. A job is tried at most [`MAX_ATTEMPTS`] times:
-//! one whose workers failed that often is *abandoned*
-//! ([`Scheduler::abandoned`]), and the caller reports it rather than
-//! losing worker after worker on it. A failed worker can be replaced
-//! ([`Scheduler::replace`]): the new one starts loading in its place.
+//! the queue for the others. A job on which the workers of
+//! [`MAX_ATTEMPTS`] different slots failed is *abandoned*
+//! ([`Scheduler::abandoned`]): the caller reports it rather than losing
+//! worker after worker on it. (Failures in one slot alone say more about
+//! that slot than about the job; its replacements are the caller's to
+//! limit.) A failed worker can be replaced ([`Scheduler::replace`]): the
+//! new one starts loading in its place.
 
 use std::collections::VecDeque;
 
@@ -29,11 +31,32 @@ pub struct Ticket<J> {
     pub job: J,
     /// Earlier hand-outs of the job whose workers failed (0 the first time).
     pub attempt: u8,
+    /// The slots whose workers failed on it before (bit i: slot i; slots
+    /// from 16 on share bit 15).
+    pub failed_on: u16,
 }
 
-/// The most hand-outs of one job: after that many failed workers the job
-/// is abandoned.
-pub const MAX_ATTEMPTS: u8 = 2;
+/// A job on which the workers of this many different slots failed is
+/// abandoned.
+pub const MAX_ATTEMPTS: u32 = 2;
+
+/// A job waiting, with its failures so far.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Waiting<J> {
+    job: J,
+    attempt: u8,
+    failed_on: u16,
+}
+
+impl<J> Waiting<J> {
+    fn new(job: J) -> Waiting<J> {
+        Waiting {
+            job,
+            attempt: 0,
+            failed_on: 0,
+        }
+    }
+}
 
 /// What a worker is doing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -88,8 +111,8 @@ pub struct Progress {
 #[derive(Clone, Debug)]
 pub struct Scheduler<J> {
     workers: Vec<WorkerState<J>>,
-    /// Jobs waiting, each with its failed attempts so far.
-    queue: VecDeque<(J, u8)>,
+    /// Jobs waiting, each with its failures so far.
+    queue: VecDeque<Waiting<J>>,
     /// Jobs of the current generation abandoned after [`MAX_ATTEMPTS`].
     abandoned: Vec<J>,
     generation: u32,
@@ -117,7 +140,7 @@ impl<J: Copy> Scheduler<J> {
     /// the last one is dropped. Returns the new generation.
     pub fn restart(&mut self, jobs: impl IntoIterator<Item = J>) -> u32 {
         self.generation = self.generation.wrapping_add(1);
-        self.queue = jobs.into_iter().map(|j| (j, 0)).collect();
+        self.queue = jobs.into_iter().map(Waiting::new).collect();
         self.abandoned.clear();
         self.done = 0;
         self.total = self.queue.len();
@@ -127,7 +150,7 @@ impl<J: Copy> Scheduler<J> {
     /// Adds `job` to the end of the current generation's queue (e.g. a
     /// refinement that earlier results asked for).
     pub fn push(&mut self, job: J) {
-        self.queue.push_back((job, 0));
+        self.queue.push_back(Waiting::new(job));
         self.total += 1;
     }
 
@@ -152,14 +175,15 @@ impl<J: Copy> Scheduler<J> {
             if !matches!(state, WorkerState::Idle) {
                 continue;
             }
-            let Some((job, attempt)) = self.queue.pop_front() else {
+            let Some(w) = self.queue.pop_front() else {
                 break;
             };
             let ticket = Ticket {
                 id: self.next_ticket,
                 generation: self.generation,
-                job,
-                attempt,
+                job: w.job,
+                attempt: w.attempt,
+                failed_on: w.failed_on,
             };
             self.next_ticket = self.next_ticket.wrapping_add(1).max(1);
             *state = WorkerState::Busy(ticket);
@@ -191,8 +215,8 @@ impl<J: Copy> Scheduler<J> {
 
     /// Worker `worker` failed: it gets no more work, and its job, if of the
     /// current generation, goes first in the queue for another worker, or,
-    /// tried [`MAX_ATTEMPTS`] times now, is abandoned. Returns false if it
-    /// had failed already (or is unknown).
+    /// once workers of [`MAX_ATTEMPTS`] different slots failed on it, is
+    /// abandoned. Returns false if it had failed already (or is unknown).
     pub fn fail(&mut self, worker: usize) -> bool {
         let Some(state) = self.workers.get_mut(worker) else {
             return false;
@@ -202,9 +226,13 @@ impl<J: Copy> Scheduler<J> {
             WorkerState::Failed => false,
             WorkerState::Busy(t) => {
                 if t.generation == self.generation {
-                    let attempts = t.attempt.saturating_add(1);
-                    if attempts < MAX_ATTEMPTS {
-                        self.queue.push_front((t.job, attempts));
+                    let failed_on = t.failed_on | 1 << worker.min(15);
+                    if failed_on.count_ones() < MAX_ATTEMPTS {
+                        self.queue.push_front(Waiting {
+                            job: t.job,
+                            attempt: t.attempt.saturating_add(1),
+                            failed_on,
+                        });
                     } else {
                         self.abandoned.push(t.job);
                     }
@@ -228,8 +256,9 @@ impl<J: Copy> Scheduler<J> {
         }
     }
 
-    /// The current generation's jobs abandoned after [`MAX_ATTEMPTS`]
-    /// failed workers, in order (they never complete).
+    /// The current generation's jobs abandoned, the workers of
+    /// [`MAX_ATTEMPTS`] slots having failed on each, in order (they never
+    /// complete).
     pub fn abandoned(&self) -> &[J] {
         &self.abandoned
     }
@@ -423,6 +452,33 @@ mod tests {
         // A new generation forgets it.
         s.restart([3]);
         assert!(s.abandoned().is_empty());
+    }
+
+    #[test]
+    fn failures_in_one_slot_alone_do_not_abandon_a_job() {
+        let mut s = ready(2);
+        s.restart([1, 2, 3]);
+        let a = s.assign();
+        assert_eq!(jobs(&a), [(0, 1), (1, 2)]);
+        // Worker 0 stays busy; slot 1's worker and its replacements in
+        // turn die on job 2.
+        for round in 0..4 {
+            assert!(s.fail(1));
+            assert!(s.abandoned().is_empty(), "round {round}: one slot's fault");
+            assert!(s.replace(1));
+            s.ready(1);
+            let b = s.assign();
+            assert_eq!(jobs(&b), [(1, 2)]);
+            assert_eq!(b[0].ticket.failed_on, 0b10);
+            assert_eq!(b[0].ticket.attempt, round + 1);
+        }
+        // Another slot's failure on it as well abandons it.
+        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Accepted(1));
+        assert!(s.fail(1));
+        let c = s.assign();
+        assert_eq!(jobs(&c), [(0, 2)]);
+        assert!(s.fail(0));
+        assert_eq!(s.abandoned(), [2]);
     }
 
     #[test]

@@ -241,6 +241,3 @@ pub const MAP_SLICE: SliceAxes = SliceAxes {
     coarse_alpha_step: 2.0,
     coarse_k_step: 2_500.0,
 };
-
-/// Number of the map's workers.
-pub const MAP_WORKERS: usize = 2;

@@ -7,8 +7,10 @@
 //! - [`controls`]: DOM wiring of sliders, buttons and keys; [`url`]: the
 //!   choices in the URL and share links.
 //! - [`stage`], [`plots`], [`readouts`], [`map`]: drawing.
-//! - [`client`], [`worker`], [`protocol`]: the Web Workers (fixed points,
-//!   map; the map's scheduling is [`bslip::schedule`]).
+//! - [`workers`], [`worker`], [`protocol`]: the Web Workers (fixed points;
+//!   the pool of the map and the basin, whose scheduling and deadlines are
+//!   [`bslip::schedule`]), each request with a deadline, a failed worker
+//!   replaced.
 //! - Guided scenes (`lesson=paper`) are not here: the page's loader starts
 //!   `www/bslip-lesson.js` on lesson pages (`scripts/offline-bundle.mjs`),
 //!   which drives the page through [`embed`]'s message API.
@@ -20,7 +22,6 @@
 pub mod app;
 pub mod bench;
 pub mod choices;
-pub mod client;
 pub mod config;
 pub mod controls;
 pub mod dom;
@@ -38,12 +39,12 @@ pub mod text;
 pub mod theme;
 pub mod url;
 pub mod worker;
+pub mod workers;
 
 use app::{App, Receipt};
 use bslip::model::studies::analysis::StancePattern;
 use bslip::model::studies::scan::Cell;
 use choices::{Choice, Choices};
-use client::Client;
 use map::{MapPanel, MapPoint};
 use perf::Perf;
 use plots::{LivePlots, PatternPlot};
@@ -54,13 +55,18 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
+use workers::fixed_points::Fault;
+use workers::pool::Lost;
+use workers::{FixedPointWorker, Pool};
 
 /// Everything the page holds.
 pub struct Page {
     /// State.
     pub app: App,
-    /// The worker.
-    pub client: Client,
+    /// The fixed-point worker.
+    pub fixed: FixedPointWorker,
+    /// The workers of the map and the basin.
+    pub pool: Pool,
     /// The animation.
     pub stage: Stage,
     /// Live plots.
@@ -117,8 +123,54 @@ impl Page {
         let Some(req) = self.app.analysis_request() else {
             return;
         };
-        if let Some(r) = self.client.send(req, now) {
+        if let Some(r) = self.fixed.send(req, now()) {
             self.on_response(r);
+        }
+    }
+
+    /// What became of the fixed-point worker after a fault, in the notice
+    /// bar; on the main thread now, asks again.
+    fn on_fault(&mut self, f: Fault) {
+        match f {
+            Fault::Replaced(why) => self.app.notice(format!(
+                "{}the fixed-point worker failed ({why}): a new worker takes its place and is asked again",
+                disk_prefix()
+            )),
+            Fault::MainThread { reason, again } => {
+                self.app.notice(format!(
+                    "{}the fixed-point worker failed{} ({reason}): fixed points are computed on the main thread (the animation may pause briefly)",
+                    disk_prefix(),
+                    if again { " again" } else { "" }
+                ));
+                self.request_analysis();
+            }
+        }
+    }
+
+    /// A worker of the pool failed or missed a deadline: the map and the
+    /// basin hand its work to the others (or to its replacement), and the
+    /// notice bar says what became of the map.
+    fn on_lost(&mut self, l: Lost) {
+        let (t, steps) = (now(), self.app.choices.basin_steps);
+        self.returnmap
+            .on_failed(l.slot, l.replaced, &mut self.pool, steps, t);
+        if let Some(msg) = self.map.on_failed(l.slot, l.replaced, &mut self.pool, t) {
+            self.app.notice(format!(
+                "{}map worker {} failed ({}): {msg}",
+                disk_prefix(),
+                l.slot + 1,
+                l.reason
+            ));
+        }
+    }
+
+    /// Checks every worker's deadlines (each frame).
+    fn check_workers(&mut self) {
+        if let Some(f) = self.fixed.check(now()) {
+            self.on_fault(f);
+        }
+        for l in self.pool.check(now()) {
+            self.on_lost(l);
         }
     }
 
@@ -130,18 +182,12 @@ impl Page {
     }
     fn on_response_(&mut self, r: Response) {
         if let Response::WorkerFailed { reason } = &r {
-            if !self.client.is_worker() {
-                return; // already replaced by the main thread
+            if let Some(f) = self.fixed.fail(reason, now()) {
+                self.on_fault(f);
             }
-            self.client.on_response(&r);
-            self.app.notice(format!(
-                "{}the fixed-point worker failed ({reason}): fixed points are computed on the main thread (the animation may pause briefly)",
-                disk_prefix()
-            ));
-            self.request_analysis();
             return;
         }
-        self.client.on_response(&r);
+        self.fixed.on_response(&r, now());
         let elapsed = match &r {
             Response::Analysis {
                 result: Ok(res), ..
@@ -154,7 +200,7 @@ impl Page {
         }
         if receipt == Receipt::Accepted {
             // Where the shown analysis was computed (for tests and the curious).
-            let by = if self.client.is_worker() {
+            let by = if self.fixed.is_worker() {
                 "worker"
             } else {
                 "main-thread"
@@ -173,14 +219,17 @@ impl Page {
         self.perf.part("mapReply", now() - t0);
     }
     fn on_map_reply_(&mut self, i: usize, r: Response) {
-        let steps = self.app.choices.basin_steps;
+        let (steps, t) = (self.app.choices.basin_steps, now());
         match r {
             Response::Ready => {
-                self.map.on_ready(i, now());
-                self.returnmap.on_ready(i, &self.map, steps);
+                self.pool.ready(i);
+                self.map.on_ready(i, &mut self.pool, t);
+                self.returnmap.on_ready(i, &mut self.pool, steps, t);
             }
+            Response::Working { .. } => self.pool.heard(i, t),
             Response::Basin { id, result } => {
-                self.returnmap.on_basin(i, id, result, now(), &self.map);
+                self.pool.answered(i, id);
+                self.returnmap.on_basin(i, id, result, t, &mut self.pool);
             }
             Response::ScanCells {
                 id,
@@ -188,14 +237,19 @@ impl Page {
                 results,
                 elapsed_ms,
             } => {
+                self.pool.answered(i, id);
                 let results: Vec<Cell> = results.iter().map(Cell::from).collect();
-                self.map
-                    .on_cells(i, id, &cells, &results, now(), elapsed_ms)
+                let reply = map::CellsReply {
+                    id,
+                    cells: &cells,
+                    results: &results,
+                    busy_ms: elapsed_ms,
+                };
+                self.map.on_cells(i, reply, &mut self.pool, t)
             }
             Response::WorkerFailed { reason } => {
-                self.returnmap.on_failed(i, &self.map, steps);
-                if let Some(msg) = self.map.on_failed(i, &reason) {
-                    self.app.notice(format!("{}{msg}", disk_prefix()));
+                if let Some(l) = self.pool.fail(i, &reason, t) {
+                    self.on_lost(l);
                 }
             }
             Response::Analysis { .. } => {}
@@ -205,7 +259,8 @@ impl Page {
     fn update_returnmap(&mut self, t: f64) {
         let shown = choices::Panels::shows(&self.app.choices, "returnmap");
         let t0 = now();
-        self.returnmap.update(&self.app, shown, t, &mut self.map);
+        self.returnmap
+            .update(&self.app, shown, t, &mut self.map, &mut self.pool);
         self.perf.part("returnmapUpdate", now() - t0);
         if shown {
             let pal = self.palette();
@@ -225,9 +280,9 @@ impl Page {
     fn update_map(&mut self, t: f64) {
         // A hidden map computes nothing (the embed view shows none).
         let shown = choices::Panels::shows(&self.app.choices, "map");
-        self.map.show(shown, t);
+        self.map.show(shown, &mut self.pool, t);
         if shown {
-            self.map.scan(self.app.choices.energy, t);
+            self.map.scan(self.app.choices.energy, &mut self.pool, t);
         }
         let current = MapPoint::of(&self.app.choices);
         if self.map.due(t) || Some(current) != self.map_drawn_at {
@@ -244,6 +299,7 @@ impl Page {
             .last_frame
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
         self.last_frame = Some(t);
+        self.check_workers();
         let t0 = now();
         self.app.advance(dt * self.app.choices.speed);
         self.perf.part("advance", now() - t0);
@@ -402,25 +458,34 @@ pub fn start() {
     // reference (they only call back later, from their message events).
     let page: Shared = Rc::new_cyclic(|weak: &std::rc::Weak<RefCell<Page>>| {
         let w = weak.clone();
-        let client = Client::spawn(move |r| {
-            if let Some(page) = w.upgrade() {
-                page.borrow_mut().on_response(r);
-            }
-        });
+        let fixed = FixedPointWorker::spawn(
+            Rc::new(move |r| {
+                if let Some(page) = w.upgrade() {
+                    page.borrow_mut().on_response(r);
+                }
+            }),
+            now(),
+        );
         let w = weak.clone();
-        let map = MapPanel::attach(move |i, r| {
-            if let Some(page) = w.upgrade() {
-                page.borrow_mut().on_map_reply(i, r);
-            }
+        let replies: workers::pool::Spawner = Rc::new(move |i| {
+            let w = w.clone();
+            Rc::new(move |r| {
+                if let Some(page) = w.upgrade() {
+                    page.borrow_mut().on_map_reply(i, r);
+                }
+            })
         });
+        let pool = Pool::start(workers::pool_size_here(), replies, now());
+        let n = pool.len();
         RefCell::new(Page {
             app,
-            client,
+            fixed,
+            pool,
             stage: Stage::attach(),
             plots: LivePlots::attach(),
             pattern: PatternPlot::attach(),
-            returnmap: ReturnMap::attach(map.workers()),
-            map,
+            returnmap: ReturnMap::attach(n),
+            map: MapPanel::attach(n),
             map_drawn_at: None,
             perf: Perf::default(),
             pattern_dirty: true,
@@ -432,7 +497,7 @@ pub fn start() {
     });
     {
         let mut p = page.borrow_mut();
-        if !p.client.is_worker() {
+        if !p.fixed.is_worker() {
             p.app
                 .notice("Web Workers unavailable: computing on the main thread");
         }

@@ -218,7 +218,15 @@ impl LivePlots {
         let h = &app.history;
         // The presentation layout: the forces alone, over the whole canvas.
         let present = app.choices.present;
-        let rows = root.split_evenly((if present { 1 } else { 3 }, 1));
+        // Three plots stacked, or side by side on a wide, low canvas (the
+        // first screen's row under the stage), each with its time axis.
+        let (cw, chh) = root.dim_in_pixel();
+        let side_by_side = !present && cw as f64 > 2.2 * chh as f64;
+        let rows = root.split_evenly(match (present, side_by_side) {
+            (true, _) => (1, 1),
+            (false, true) => (1, 3),
+            (false, false) => (3, 1),
+        });
 
         // Ground reaction forces in body weights.
         let grf = |i: usize, vertical: bool| {
@@ -244,7 +252,11 @@ impl LivePlots {
             dashed(grf(0, false), pal.left, 1.5),
             dashed(grf(1, false), pal.right, 1.5),
         ];
-        let x_desc = if present { "time [s]" } else { "" };
+        let x_desc = if present || side_by_side {
+            "time [s]"
+        } else {
+            ""
+        };
         chart(&rows[0], pal, (x, yr), (x_desc, "GRF [bw]"), &forces)?;
         legend(
             &rows[0],
@@ -268,7 +280,7 @@ impl LivePlots {
             pal.ink,
             2.0,
         )];
-        chart(&rows[1], pal, (x, yr), ("", "Δy [m]"), &dy)?;
+        chart(&rows[1], pal, (x, yr), (x_desc, "Δy [m]"), &dy)?;
         legend(&rows[1], pal, &[("Δy = y − l0 sin α0", pal.ink)])?;
 
         // Forward kinetic and potential energy, relative to the run's start.

@@ -189,6 +189,12 @@ pub enum Response {
         /// What the browser said.
         reason: String,
     },
+    /// A heartbeat: the worker is computing request `id` (sent at most
+    /// every `worker::HEARTBEAT_MS` while it computes a batch of cells).
+    Working {
+        /// The request's number.
+        id: u32,
+    },
     /// The answer to [`Request::Analyse`], or why there is none.
     Analysis {
         /// The request's number.

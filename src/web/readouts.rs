@@ -84,16 +84,28 @@ pub fn update(app: &mut App) {
     }
     // The fixed point of the shown gait.
     match (&app.analysis, app.params) {
+        // Nothing of the last parameters' analysis stays on screen.
         (None, Some(_)) => {
             dom::set_text("fp", "searching…");
             dom::set_attr("fp", "data-stable", "pending");
             dom::set_text("eigen", "–");
             dom::set_text("stability", "–");
             dom::set_text("stability-words", "–");
+            dom::set_text("fp-note", "");
+            if let Some(e) = dom::document().get_element_by_id("stability") {
+                e.set_class_name("");
+            }
         }
         (None, None) => {
             dom::set_text("fp", "invalid parameters");
             dom::set_attr("fp", "data-stable", "none");
+            dom::set_text("eigen", "–");
+            dom::set_text("stability", "–");
+            dom::set_text("stability-words", "–");
+            dom::set_text("fp-note", "");
+            if let Some(e) = dom::document().get_element_by_id("stability") {
+                e.set_class_name("");
+            }
         }
         (Some(a), _) => {
             let gait = app.choices.gait;

@@ -1,5 +1,10 @@
 //! The Web Worker: answers [`Request`]s with the model's searches, off the
 //! page's main thread.
+//!
+//! While it computes a batch of cells (a map's or a basin's) it sends a
+//! heartbeat, [`Response::Working`], at most every [`HEARTBEAT_MS`]: the
+//! page takes a worker that falls silent for dead
+//! (`bslip::schedule::deadline`).
 
 use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
 use bslip::model::maps::fixed_points::SearchConfig;
@@ -14,6 +19,9 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
 
+/// The most time between two heartbeats while a batch is computed (ms).
+pub const HEARTBEAT_MS: f64 = 250.0;
+
 /// Installs the message handler and announces readiness.
 pub fn start() {
     console_error_panic_hook::set_once();
@@ -24,7 +32,16 @@ pub fn start() {
             return;
         };
         let now = || reply_scope.performance().map(|p| p.now()).unwrap_or(0.0);
-        if let Some(reply) = handle(&text, now) {
+        let mut last = now();
+        let mut beat = |id: u32| {
+            let t = now();
+            if t - last >= HEARTBEAT_MS {
+                last = t;
+                let msg = protocol::encode(&Response::Working { id });
+                let _ = reply_scope.post_message(&JsValue::from_str(&msg));
+            }
+        };
+        if let Some(reply) = handle_with(&text, now, &mut beat) {
             let _ = reply_scope.post_message(&JsValue::from_str(&reply));
         }
     });
@@ -36,12 +53,19 @@ pub fn start() {
 /// What the worker does with a message: the JSON reply to a JSON request,
 /// None for anything that is not a request.
 pub fn handle(text: &str, now: impl Fn() -> f64) -> Option<String> {
-    let req = protocol::decode_request(text)?;
-    Some(protocol::encode(&answer(req, now)))
+    handle_with(text, now, &mut |_| {})
 }
 
-/// The answer to a request.
-pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
+/// [`handle`], calling `beat` with the request's id after each cell of a
+/// batch.
+pub fn handle_with(text: &str, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) -> Option<String> {
+    let req = protocol::decode_request(text)?;
+    Some(protocol::encode(&answer(req, now, beat)))
+}
+
+/// The answer to a request; `beat` is called with its id after each cell
+/// of a batch (the heartbeat).
+pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) -> Response {
     match req {
         Request::Analyse { id, spec } => Response::Analysis {
             id,
@@ -49,7 +73,7 @@ pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
         },
         Request::Basin { id, spec, job } => Response::Basin {
             id,
-            result: super::returnmap::compute::basin_cells(spec, &job, now),
+            result: super::returnmap::compute::basin_cells(spec, &job, now, &mut || beat(id)),
         },
         Request::ScanCells {
             id,
@@ -68,6 +92,7 @@ pub fn answer(req: Request, now: impl Fn() -> f64) -> Response {
                     let cell = scan_cell(&grid.params(i % w, i / w, 0), &settings, &hint);
                     results.push(CellData::from(&cell));
                     done.push(i);
+                    beat(id);
                 }
             }
             Response::ScanCells {

@@ -467,8 +467,11 @@ test('a failing worker is reported as a notice and the page carries on', async (
   // worker, the coarse map completes, and the notice says so.
   const crash = 'let n = 0; self.onmessage = () => { if (++n > 1) throw new Error("injected crash"); }; self.postMessage(JSON.stringify("Ready"));';
   const page2 = await open('', { init: [(c) => { window.bslipTestWorkerScript = { 'map-2': c }; }, crash], allowErrors: /injected crash/ });
-  await page2.waitForFunction(() => /map worker 2 failed/.test(document.getElementById('notice-list').textContent), null, { timeout: 20000 });
+  // Its replacements crash too (the hook's script is every map-2's): after
+  // the last one the map goes on with the other worker.
+  await page2.waitForFunction(() => /the map goes on with 1 worker/.test(document.getElementById('notice-list').textContent), null, { timeout: 20000 });
   r = await readouts(page2);
+  assert(r.notices.some((n) => /^map worker 2 failed \(.*injected crash.*\): a new worker takes its place$/.test(n)), `notice: ${JSON.stringify(r.notices)}`);
   assert(r.notices.some((n) => /^map worker 2 failed \(.*injected crash.*\): the map goes on with 1 worker$/.test(n)), `notice: ${JSON.stringify(r.notices)}`);
   await page2.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapCoarseMs > 0, null, { timeout: 30000 });
   await page2._close();

@@ -202,10 +202,12 @@ impl MapPanel {
         if classes.is_empty() && self.times.full_ms.is_some() {
             let _ = c.fill_text("no stable gait here", x0, y + 12.0 * dpr);
         }
-        let trouble = if self.workers.is_empty() {
-            Some("needs Web Workers (serve the page over HTTP)")
+        let trouble = if self.scan.workers() == 0 {
+            Some("needs Web Workers, and this browser started none")
         } else if self.scan.alive() == 0 {
             Some("the map's workers failed (see the notice)")
+        } else if self.stopped {
+            Some("stopped: some cells failed twice (see the notice)")
         } else {
             None
         };

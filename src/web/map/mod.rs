@@ -15,17 +15,16 @@ mod draw;
 pub mod input;
 
 use super::choices::Choices;
-use super::client;
-use super::config::{MAP_SLICE, MAP_WORKERS, STIFFNESS};
+use super::config::{MAP_SLICE, STIFFNESS};
 use super::dom;
-use super::protocol::{self, Request, Response};
+use super::protocol::Request;
+use super::workers::{budget, Pool};
 use bslip::model::maps::gait::GaitChoice;
 use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
 use bslip::plot::{class_color, class_label};
 use bslip::schedule::{MapCell, SliceScan};
-use wasm_bindgen::prelude::*;
 use wasm_bindgen::{Clamped, JsCast};
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData, Worker};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 /// While the map fills, new results are drawn at most this often (ms):
 /// each redraw takes main-thread time from the two cores the workers share.
@@ -48,6 +47,18 @@ impl MapPoint {
             stiffness: c.stiffness,
         }
     }
+}
+
+/// A worker's answer to a request of cells.
+pub struct CellsReply<'a> {
+    /// The request's id.
+    pub id: u32,
+    /// The cells computed.
+    pub cells: &'a [usize],
+    /// Their results, in the same order.
+    pub results: &'a [Cell],
+    /// The worker's time computing them (ms).
+    pub busy_ms: f64,
 }
 
 /// How long the current scan took (ms), once it got there.
@@ -119,9 +130,10 @@ impl Image {
 pub struct MapPanel {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
-    /// The workers that started, by the scan's worker index.
-    workers: Vec<Worker>,
     scan: SliceScan,
+    /// The scan stopped at a batch that every worker it went to failed on
+    /// (told once).
+    pub stopped: bool,
     /// The picture of the current scan.
     image: Option<Image>,
     /// The picture changed since it was painted.
@@ -147,27 +159,16 @@ pub struct MapPanel {
 }
 
 impl MapPanel {
-    /// The map on `#map`, with its workers (none if they cannot start:
-    /// then the map stays empty and says why). Their replies, and their
-    /// failures as [`Response::WorkerFailed`], go to `on_reply` with the
-    /// worker's index.
-    pub fn attach<F: Fn(usize, Response) + Clone + 'static>(on_reply: F) -> MapPanel {
+    /// The map on `#map`, computed by a pool of `workers` workers (the
+    /// page's [`Pool`], shared with the basin).
+    pub fn attach(workers: usize) -> MapPanel {
         let canvas: HtmlCanvasElement = dom::by_id("map");
         let ctx = dom::context_2d(&canvas);
-        let mut workers = Vec::new();
-        for index in 0..MAP_WORKERS {
-            let f = on_reply.clone();
-            let role = format!("map-{}", index + 1);
-            let Some(w) = client::spawn_worker(&role, move |r| f(index, r)) else {
-                break;
-            };
-            workers.push(w);
-        }
         MapPanel {
             canvas,
             ctx,
-            scan: SliceScan::new(MAP_SLICE, workers.len()),
-            workers,
+            scan: SliceScan::new(MAP_SLICE, workers),
+            stopped: false,
             image: None,
             repaint: false,
             started_ms: 0.0,
@@ -182,46 +183,36 @@ impl MapPanel {
         }
     }
 
-    /// Worker `i`, for other work that shares the map's workers (the
-    /// return map's basin, `super::returnmap`).
-    pub fn worker(&self, i: usize) -> Option<&Worker> {
-        self.workers.get(i)
-    }
-
     /// Whether the workers are computing the current slice (shown, started,
     /// not complete, and a worker alive).
     pub fn filling(&self) -> bool {
         !self.hidden
             && self.scan.alive() > 0
+            && self.scan.abandoned().is_none()
             && self.scan.grid().is_some()
             && !self.scan.is_complete()
     }
 
-    /// The number of workers that started.
-    pub fn workers(&self) -> usize {
-        self.workers.len()
-    }
-
     /// Holds back new lines while `held` (lines in flight finish); posts
     /// again when released.
-    pub fn hold(&mut self, held: bool, now: f64) {
+    pub fn hold(&mut self, held: bool, pool: &mut Pool, now: f64) {
         self.held = held;
-        self.held_changed(now);
+        self.held_changed(pool, now);
     }
 
     /// Whether the panel is shown: while it is not, no scan starts
     /// ([`MapPanel::scan`] is not called) and one in progress pauses, lines
     /// in flight finishing; it goes on when shown again.
-    pub fn show(&mut self, shown: bool, now: f64) {
+    pub fn show(&mut self, shown: bool, pool: &mut Pool, now: f64) {
         if self.hidden != shown {
             return;
         }
         self.hidden = !shown;
-        self.held_changed(now);
+        self.held_changed(pool, now);
     }
 
     /// Counts the time new lines were held back, and posts once they are not.
-    fn held_changed(&mut self, now: f64) {
+    fn held_changed(&mut self, pool: &mut Pool, now: f64) {
         if self.held || self.hidden {
             self.held_since.get_or_insert(now);
         } else {
@@ -230,32 +221,34 @@ impl MapPanel {
                     self.times.held_ms += now - since.max(self.started_ms);
                 }
             }
-            self.post();
+            self.post(pool, now);
         }
     }
 
     /// Starts (or restarts) the scan of the slice at `energy`, unless it is
     /// the current one; results of a scan in progress become stale.
-    pub fn scan(&mut self, energy: f64, now: f64) {
+    pub fn scan(&mut self, energy: f64, pool: &mut Pool, now: f64) {
         if self.scan.energy() == Some(energy) {
             return;
         }
         self.started_ms = now;
         self.times = MapTimes::default();
         self.image = None;
+        self.stopped = false;
         if self.scan.start(energy).is_ok() {
             self.image = self.scan.grid().and_then(Image::new);
         }
         self.dirty = true;
-        self.post();
+        self.post(pool, now);
     }
 
     /// Posts the cells the scan hands out now.
-    fn post(&mut self) {
+    fn post(&mut self, pool: &mut Pool, now: f64) {
         if self.held || self.hidden {
             return;
         }
         for r in self.scan.requests() {
+            let budget = budget::map_cells(r.cells.len());
             let req = Request::ScanCells {
                 id: r.id,
                 grid: r.grid,
@@ -263,48 +256,72 @@ impl MapPanel {
                 hints: r.hints,
                 gait: GaitChoice::Both,
             };
-            let _ =
-                self.workers[r.worker].post_message(&JsValue::from_str(&protocol::encode(&req)));
+            pool.post(r.worker, &req, now, budget);
         }
     }
 
     /// Worker `i` has loaded: give it work.
-    pub fn on_ready(&mut self, i: usize, now: f64) {
+    pub fn on_ready(&mut self, i: usize, pool: &mut Pool, now: f64) {
         self.times.ready_ms = Some(now - self.started_ms);
         self.scan.ready(i);
-        self.post();
+        self.post(pool, now);
     }
 
-    /// Worker `i` failed: it is stopped, its cells go to another worker,
-    /// and the returned sentence says so (None if it had failed already).
-    pub fn on_failed(&mut self, i: usize, reason: &str) -> Option<String> {
+    /// Worker `i` failed, and was `replaced` by a new one or not: its cells
+    /// go to another worker. What became of the map, in words (None if the
+    /// worker had failed already); a batch that every worker it went to
+    /// failed on stops the scan, and the sentence says which cells.
+    pub fn on_failed(
+        &mut self,
+        i: usize,
+        replaced: bool,
+        pool: &mut Pool,
+        now: f64,
+    ) -> Option<String> {
         if !self.scan.fail(i) {
             return None;
         }
-        if let Some(w) = self.workers.get(i) {
-            w.terminate();
+        if replaced {
+            self.scan.replace(i);
         }
         self.dirty = true;
-        self.post();
+        self.post(pool, now);
+        if let (Some(cells), Some(grid)) = (self.scan.abandoned(), self.scan.grid()) {
+            if !self.stopped {
+                self.stopped = true;
+                let w = grid.alpha().len();
+                let at = |c: usize| {
+                    format!(
+                        "{:.2}°, {:.2} kN/m",
+                        grid.alpha().value(c % w),
+                        STIFFNESS.shown(grid.k().value(c / w))
+                    )
+                };
+                let first = cells.first().map_or(String::new(), |&c| at(c));
+                return Some(format!(
+                    "the map stopped: {} cells from α0, k = {first} on failed twice, each time with its worker",
+                    cells.len()
+                ));
+            }
+        }
         let left = self.scan.alive();
-        let what = match left {
-            0 => "the map cannot be computed".to_string(),
-            1 => "the map goes on with 1 worker".to_string(),
-            _ => format!("the map goes on with {left} workers"),
-        };
-        Some(format!("map worker {} failed ({reason}): {what}", i + 1))
+        Some(match (replaced, left) {
+            (true, _) => "a new worker takes its place".to_string(),
+            (false, 0) => "the map cannot be computed".to_string(),
+            (false, 1) => "the map goes on with 1 worker".to_string(),
+            (false, _) => format!("the map goes on with {left} workers"),
+        })
     }
 
-    /// Worker `i` replied to request `id` with `results` for `cells`.
-    pub fn on_cells(
-        &mut self,
-        i: usize,
-        id: u32,
-        cells: &[usize],
-        results: &[Cell],
-        now: f64,
-        busy_ms: f64,
-    ) {
+    /// Worker `i` replied to request `id` with `results` for `cells`,
+    /// having computed for `busy_ms`.
+    pub fn on_cells(&mut self, i: usize, reply: CellsReply, pool: &mut Pool, now: f64) {
+        let CellsReply {
+            id,
+            cells,
+            results,
+            busy_ms,
+        } = reply;
         if self.scan.on_cells(i, id, cells, results) {
             self.times.busy_ms += busy_ms;
             self.repaint = true;
@@ -317,7 +334,7 @@ impl MapPanel {
             self.times.cells = self.scan.counts().0;
             self.fresh = true;
         }
-        self.post();
+        self.post(pool, now);
     }
 
     /// Whether to redraw at `now` (ms): at once for a change of the view,

@@ -22,11 +22,13 @@ pub const MAX_GRAPH: u32 = 2000;
 
 /// The answer to the packed `job` at `spec`: the outcomes of its cells,
 /// and its graph points of the running map, packed; an error names what
-/// is wrong.
+/// is wrong. `beat` is called after each cell (the worker's heartbeat:
+/// `super::super::worker`).
 pub fn basin_cells(
     spec: ParamSpec,
     job: &[f64],
     now: impl Fn() -> f64,
+    beat: &mut dyn FnMut(),
 ) -> Result<Vec<f64>, String> {
     let t0 = now();
     let Some(BasinJob {
@@ -69,7 +71,9 @@ pub fn basin_cells(
         .iter()
         .map(|&(i, j)| {
             let (i, j) = ((i as usize).min(cols - 1), (j as usize).min(rows - 1));
-            outcome(&p, gait, &fps, &settings, grid.state(i, j))
+            let o = outcome(&p, gait, &fps, &settings, grid.state(i, j));
+            beat();
+            o
         })
         .collect();
     let graph = if graph >= 2 && gait == Gait::Running {

@@ -27,7 +27,8 @@ use super::choices::Choices;
 use super::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
 use super::dom;
 use super::map::MapPanel;
-use super::protocol::{self, Request};
+use super::protocol::Request;
+use super::workers::{budget, Pool};
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::{ParamSpec, Params};
@@ -36,7 +37,7 @@ use bslip::model::studies::scan::Axis;
 use bslip::plot::basin::outcome_color;
 use bslip::schedule::basin::square;
 use bslip::schedule::{BasinFill, Filled};
-use wasm_bindgen::{Clamped, JsCast, JsValue};
+use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 use wire::{BasinData, BasinJob};
 
@@ -275,28 +276,46 @@ impl ReturnMap {
     }
 
     /// Worker `i` has loaded.
-    pub fn on_ready(&mut self, i: usize, map: &MapPanel, steps: u32) {
+    pub fn on_ready(&mut self, i: usize, pool: &mut Pool, steps: u32, now: f64) {
         self.fill.ready(i);
-        self.post(map, steps);
+        self.post(pool, steps, now);
     }
 
-    /// Worker `i` failed: its batch goes to the other one.
-    pub fn on_failed(&mut self, i: usize, map: &MapPanel, steps: u32) {
+    /// Worker `i` failed, and was `replaced` by a new one or not: its batch
+    /// goes to another worker, unless every worker it went to failed on
+    /// it (the fill stops and says so).
+    pub fn on_failed(&mut self, i: usize, replaced: bool, pool: &mut Pool, steps: u32, now: f64) {
         if self.fill.fail(i) {
             self.graph_pending = None;
+        }
+        if replaced {
+            self.fill.replace(i);
         }
         if self.fill.alive() == 0 {
             self.problem =
                 Some("the basin needs the map's Web Workers, and none is running".into());
+        } else if let Some(cells) = self.fill.abandoned() {
+            self.problem = Some(format!(
+                "the basin stopped: a batch of {} cells failed twice, each time with its worker",
+                cells.len()
+            ));
         }
-        self.post(map, steps);
+        self.revision += 1;
+        self.post(pool, steps, now);
     }
 
     /// Starts (or restarts) the basin for the choices in `app` if they
     /// changed and the panel is `shown`; posts work; holds the map's lines
     /// back while the basin fills. While not `shown` it posts nothing: a
     /// fill pauses, and goes on when the panel is shown again.
-    pub fn update(&mut self, app: &App, shown: bool, now: f64, map: &mut MapPanel) {
+    pub fn update(
+        &mut self,
+        app: &App,
+        shown: bool,
+        now: f64,
+        map: &mut MapPanel,
+        pool: &mut Pool,
+    ) {
         let c = &app.choices;
         let key = app.params.and_then(|p| {
             Some(Key {
@@ -310,20 +329,20 @@ impl ReturnMap {
         if shown && key != self.key {
             self.key = key;
             self.restart(now);
-            self.post(map, c.basin_steps);
+            self.post(pool, c.basin_steps, now);
         } else if resumed {
-            self.post(map, c.basin_steps);
+            self.post(pool, c.basin_steps, now);
         }
         let hold = self.filling();
         if hold != self.holding {
             self.holding = hold;
-            map.hold(hold, now);
+            map.hold(hold, pool, now);
         }
         // The check (every cell the refinement left) waits for the map,
         // which shares the workers; it goes on once the map is done.
         self.fill.set_check_held(map.filling());
         if shown && self.fill.is_checking() && !map.filling() {
-            self.post(map, c.basin_steps);
+            self.post(pool, c.basin_steps, now);
         }
     }
 
@@ -342,9 +361,13 @@ impl ReturnMap {
             Some(k) => {
                 self.fill.start(k.grid, BASIN_COARSE);
                 self.image = Image::new(k.grid.dx.len(), k.grid.y.len());
-                if self.workers == 0 || self.fill.alive() == 0 {
+                if self.workers == 0 {
+                    self.problem = Some(
+                        "the basin needs Web Workers, and this browser started none".to_string(),
+                    );
+                } else if self.fill.alive() == 0 {
                     self.problem =
-                        Some("the basin needs Web Workers (serve the page over HTTP)".to_string());
+                        Some("the basin needs the map's Web Workers, and none is running".into());
                 }
             }
             None => {
@@ -355,7 +378,7 @@ impl ReturnMap {
     }
 
     /// Posts the batches the fill hands out now.
-    fn post(&mut self, map: &MapPanel, steps: u32) {
+    fn post(&mut self, pool: &mut Pool, steps: u32, now: f64) {
         let Some(key) = self.key.filter(|_| self.shown) else {
             return;
         };
@@ -376,14 +399,13 @@ impl ReturnMap {
                 graph,
                 cells: r.cells,
             };
+            let budget = budget::basin_cells(job.cells.len(), steps);
             let req = Request::Basin {
                 id: r.id,
                 spec: key.spec,
                 job: job.pack(),
             };
-            if let Some(w) = map.worker(r.worker) {
-                let _ = w.post_message(&JsValue::from_str(&protocol::encode(&req)));
-            }
+            pool.post(r.worker, &req, now, budget);
         }
     }
 
@@ -394,7 +416,7 @@ impl ReturnMap {
         id: u32,
         result: Result<Vec<f64>, String>,
         now: f64,
-        map: &MapPanel,
+        pool: &mut Pool,
     ) {
         let steps = self.key.map_or(30, |k| k.steps);
         if self.graph_pending == Some(id) {
@@ -441,7 +463,7 @@ impl ReturnMap {
                 }
             }
         }
-        self.post(map, steps);
+        self.post(pool, steps, now);
     }
 
     /// Publishes the test hooks (data attributes of the canvas).

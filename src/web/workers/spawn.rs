@@ -1,40 +1,21 @@
-//! The page's side of its Web Workers.
-//!
-//! [`spawn_worker`] starts one: a worker that runs this page's own wasm
+//! Starting a Web Worker: [`spawn_worker`] starts one: a worker that runs this page's own wasm
 //! module, handed over as the compiled `WebAssembly.Module` (one download
 //! and one compilation for the page and all its workers), with an error
 //! path: a worker that fails to load, throws, or does not start in time
 //! reports [`Response::WorkerFailed`]. Opened from disk, the page starts
 //! its workers the same way, from the offline bundle's classic script.
 //!
-//! [`Client`] is the fixed-point worker: at most one request in flight, and
-//! of the requests made meanwhile only the latest is sent next ("latest
-//! wins"), so a dragged slider never builds a queue. Without a worker (none
-//! could be created, or it failed) requests are answered on the main thread.
 
-use super::dom;
-use super::protocol::{self, Request, Response};
-use super::worker;
+use crate::dom;
+use crate::protocol::{self, Request, Response};
+use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{MessageEvent, Worker};
 
-/// Where requests go.
-pub enum Client {
-    /// A Web Worker.
-    Worker {
-        /// The worker.
-        worker: Worker,
-        /// It has announced readiness.
-        ready: bool,
-        /// Id of the request being computed.
-        in_flight: Option<u32>,
-        /// The latest request made meanwhile.
-        queued: Option<Request>,
-    },
-    /// No worker: answered synchronously.
-    Local,
-}
+/// Where a worker's replies go (its failure too, as
+/// [`Response::WorkerFailed`]).
+pub type Reply = Rc<dyn Fn(Response)>;
 
 /// How this page's module reaches a worker: the URLs of its wasm-bindgen
 /// glue and wasm module, and, from the offline bundle
@@ -81,15 +62,31 @@ fn module_urls() -> Option<ModuleUrls> {
     })
 }
 
-/// A test hook: `window.bslipTestWorkerScript[role]`, when a string, replaces
-/// the worker's script (the browser tests inject failing workers with it).
+/// A test hook: `window.bslipTestWorkerScript[role]` replaces the
+/// worker's script: a string, every worker of that role; an array, one
+/// script per start of that role, in order (taken from the array; once it
+/// is empty, the real worker), so that a test can make a worker fail and
+/// its replacement work. In a script, `__BSLIP_GLUE__` stands for the glue's
+/// URL as a JSON string (a faulty worker can still load the real module).
 fn test_script(role: &str) -> Option<String> {
     let hooks = js_sys::Reflect::get(&dom::window(), &JsValue::from_str("bslipTestWorkerScript"))
         .ok()
         .filter(|o| o.is_object())?;
-    js_sys::Reflect::get(&hooks, &JsValue::from_str(role))
-        .ok()?
-        .as_string()
+    let v = js_sys::Reflect::get(&hooks, &JsValue::from_str(role)).ok()?;
+    if let Some(list) = v.dyn_ref::<js_sys::Array>() {
+        return list.shift().as_string();
+    }
+    v.as_string()
+}
+
+/// A test hook: `window.bslipTestDeadlineScale`, a positive number, scales
+/// every deadline (tests wait less for a worker that never answers).
+pub fn deadline_scale() -> f64 {
+    js_sys::Reflect::get(&dom::window(), &JsValue::from_str("bslipTestDeadlineScale"))
+        .ok()
+        .and_then(|v| v.as_f64())
+        .filter(|f| f.is_finite() && *f > 0.0)
+        .unwrap_or(1.0)
 }
 
 /// The module worker's script: imports the glue, waits for the module (or
@@ -112,15 +109,19 @@ fn bootstrap(glue: &str) -> Option<String> {
 }
 
 /// Starts a worker running this page's wasm module (in a worker its `main`
-/// runs [`worker::start`] instead of the page): a module worker that imports
+/// runs [`crate::worker::start`] instead of the page): a module worker that imports
 /// the glue, or, where the offline bundle provides one, a classic worker
 /// with the glue inline. Its replies go to `on_reply`, its failure (it
 /// cannot load, it throws, or it does not start in time) to `on_reply` as
 /// [`Response::WorkerFailed`]. `role` names it for the test hook.
-pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Option<Worker> {
+pub fn spawn_worker(role: &str, on_reply: Reply) -> Option<Worker> {
     let urls = module_urls()?;
+    let glue = serde_json::to_string(&urls.glue).ok()?;
     let (source, kind) = match (test_script(role), urls.classic) {
-        (Some(s), _) => (s, web_sys::WorkerType::Module),
+        (Some(s), _) => (
+            s.replace("__BSLIP_GLUE__", &glue),
+            web_sys::WorkerType::Module,
+        ),
         (None, Some(s)) => (s, web_sys::WorkerType::Classic),
         (None, None) => (bootstrap(&urls.glue)?, web_sys::WorkerType::Module),
     };
@@ -133,15 +134,14 @@ pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Op
     wopts.set_type(kind);
     let worker = Worker::new_with_options(&url, &wopts).ok()?;
 
-    let f = std::rc::Rc::new(std::cell::RefCell::new(on_reply));
-    let g = f.clone();
+    let f = on_reply.clone();
     let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
         if let Some(r) = e
             .data()
             .as_string()
             .and_then(|t| protocol::decode_response(&t))
         {
-            (g.borrow_mut())(r);
+            on_reply(r);
         }
     });
     worker.set_onmessage(Some(handler.as_ref().unchecked_ref()));
@@ -154,7 +154,7 @@ pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Op
             .filter(|m| !m.is_empty())
             .unwrap_or_else(|| "it could not load".into());
         let reason: String = reason.chars().take(160).collect();
-        (f.borrow_mut())(Response::WorkerFailed { reason });
+        f(Response::WorkerFailed { reason });
     });
     worker.set_onerror(Some(failed.as_ref().unchecked_ref()));
     failed.forget();
@@ -169,82 +169,16 @@ pub fn spawn_worker<F: FnMut(Response) + 'static>(role: &str, on_reply: F) -> Op
     Some(worker)
 }
 
-impl Client {
-    /// Spawns the fixed-point worker; `on_reply` receives its replies.
-    pub fn spawn<F: FnMut(Response) + 'static>(on_reply: F) -> Client {
-        match spawn_worker("fixed-points", on_reply) {
-            Some(worker) => Client::Worker {
-                worker,
-                ready: false,
-                in_flight: None,
-                queued: None,
-            },
-            None => Client::Local,
-        }
-    }
-
-    /// Sends `req`; when answered on the spot (no worker), returns the answer.
-    pub fn send(&mut self, req: Request, now: impl Fn() -> f64) -> Option<Response> {
-        match self {
-            Client::Local => Some(worker::answer(req, now)),
-            Client::Worker {
-                worker,
-                ready,
-                in_flight,
-                queued,
-            } => {
-                if *ready && in_flight.is_none() {
-                    *in_flight = post(worker, &req);
-                } else {
-                    *queued = Some(req);
-                }
-                None
-            }
-        }
-    }
-
-    /// Notes a reply: frees the slot and sends the queued request, if any.
-    /// After [`Response::WorkerFailed`] the worker is gone and requests are
-    /// answered locally (the caller asks again).
-    pub fn on_response(&mut self, r: &Response) {
-        let Client::Worker {
-            worker,
-            ready,
-            in_flight,
-            queued,
-        } = self
-        else {
-            return;
-        };
-        match r {
-            Response::Ready => *ready = true,
-            Response::Analysis { .. } => *in_flight = None,
-            Response::ScanCells { .. } | Response::Basin { .. } => {}
-            Response::WorkerFailed { .. } => {
-                worker.terminate();
-                *self = Client::Local;
-                return;
-            }
-        }
-        if *ready && in_flight.is_none() {
-            if let Some(req) = queued.take() {
-                *in_flight = post(worker, &req);
-            }
-        }
-    }
-
-    /// True when a worker computes off the main thread.
-    pub fn is_worker(&self) -> bool {
-        matches!(self, Client::Worker { .. })
-    }
+/// Posts `req` to `worker`.
+pub fn post(worker: &Worker, req: &Request) {
+    let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
 }
 
-/// Posts `req`; returns its id.
-fn post(worker: &Worker, req: &Request) -> Option<u32> {
-    let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
+/// The id of a request.
+pub fn request_id(req: &Request) -> u32 {
     match req {
         Request::Analyse { id, .. } | Request::ScanCells { id, .. } | Request::Basin { id, .. } => {
-            Some(*id)
+            *id
         }
     }
 }

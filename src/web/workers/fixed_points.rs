@@ -1,0 +1,225 @@
+//! [`FixedPointWorker`]: the worker of the fixed-point searches.
+//!
+//! At most one request is in flight, and of the requests made meanwhile
+//! only the latest is sent next, so a dragged slider never builds a queue.
+//! Every request has a deadline ([`super::budget::ANALYSIS_MS`], the start
+//! [`super::budget::START_MS`]). A worker that started and then misses a
+//! deadline, or fails, is terminated and replaced, and the latest request
+//! goes to the new one; if that one fails too, before it answered
+//! anything, requests are answered on the main thread from then on. A
+//! worker that never started is not replaced (the next would not start
+//! either): the main thread takes over at once. Each such change is a
+//! [`Fault`] for the page to tell.
+
+use super::budget;
+use super::spawn::{self, post, request_id, spawn_worker, Reply};
+use crate::protocol::{Request, Response};
+use crate::worker;
+use bslip::schedule::{Budget, Watch};
+use web_sys::Worker;
+
+/// The role of this worker (the test hook's key).
+const ROLE: &str = "fixed-points";
+
+/// The id under which a worker's start is waited for (requests have ids ≥ 1).
+const START: u32 = 0;
+
+/// What went wrong with the worker, and what became of it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fault {
+    /// It failed or missed a deadline (the reason): a new worker takes its
+    /// place and is asked again.
+    Replaced(String),
+    /// It failed (the reason), before it started or after its
+    /// replacement (`again`) failed too: the searches run on the main
+    /// thread now. The page asks again.
+    MainThread {
+        /// What went wrong.
+        reason: String,
+        /// It was a replacement that failed.
+        again: bool,
+    },
+}
+
+enum Link {
+    /// A Web Worker.
+    Worker {
+        worker: Worker,
+        /// It has announced readiness.
+        ready: bool,
+        /// The request being computed.
+        in_flight: Option<Box<Request>>,
+        /// The latest request made meanwhile.
+        queued: Option<Box<Request>>,
+    },
+    /// No worker: answered on the main thread.
+    Local,
+}
+
+/// The fixed-point worker; see the module documentation.
+pub struct FixedPointWorker {
+    link: Link,
+    on_reply: Reply,
+    watch: Watch,
+    /// The current worker is a replacement that has answered nothing yet.
+    on_trial: bool,
+    scale: f64,
+}
+
+impl FixedPointWorker {
+    /// Spawns the worker; `on_reply` receives its replies (and failures)
+    /// later, from its message events. Without a worker, requests are
+    /// answered on the main thread.
+    pub fn spawn(on_reply: Reply, now: f64) -> FixedPointWorker {
+        let mut w = FixedPointWorker {
+            link: Link::Local,
+            on_reply,
+            watch: Watch::new(),
+            on_trial: false,
+            scale: spawn::deadline_scale(),
+        };
+        w.start(None, now);
+        w
+    }
+
+    /// Starts a worker (None: requests are answered on the main thread),
+    /// with `queued` to send once it is ready.
+    fn start(&mut self, queued: Option<Box<Request>>, now: f64) -> bool {
+        match spawn_worker(ROLE, self.on_reply.clone()) {
+            Some(worker) => {
+                self.watch.wait(
+                    0,
+                    START,
+                    now,
+                    Budget::total(budget::START_MS).scaled(self.scale),
+                );
+                self.link = Link::Worker {
+                    worker,
+                    ready: false,
+                    in_flight: None,
+                    queued,
+                };
+                true
+            }
+            None => {
+                self.link = Link::Local;
+                false
+            }
+        }
+    }
+
+    /// Sends `req`; when answered on the spot (no worker), returns the answer.
+    pub fn send(&mut self, req: Request, now: f64) -> Option<Response> {
+        match &mut self.link {
+            Link::Local => Some(worker::answer(req, dom_now, &mut |_| {})),
+            Link::Worker {
+                worker,
+                ready,
+                in_flight,
+                queued,
+            } => {
+                if *ready && in_flight.is_none() {
+                    post(worker, &req);
+                    let b = Budget::total(budget::ANALYSIS_MS).scaled(self.scale);
+                    self.watch.wait(0, request_id(&req), now, b);
+                    *in_flight = Some(Box::new(req));
+                } else {
+                    *queued = Some(Box::new(req));
+                }
+                None
+            }
+        }
+    }
+
+    /// Notes a reply (not a failure: [`FixedPointWorker::fail`]): frees the
+    /// slot and sends the queued request, if any.
+    pub fn on_response(&mut self, r: &Response, now: f64) {
+        let Link::Worker {
+            ready,
+            in_flight,
+            queued,
+            ..
+        } = &mut self.link
+        else {
+            return;
+        };
+        match r {
+            Response::Ready => {
+                *ready = true;
+                self.watch.done(0, START);
+            }
+            Response::Analysis { id, .. } => {
+                if in_flight.as_deref().map(request_id) == Some(*id) {
+                    *in_flight = None;
+                    self.watch.done(0, *id);
+                    self.on_trial = false;
+                }
+            }
+            Response::Working { .. } => {
+                self.watch.heard(0, now);
+            }
+            Response::ScanCells { .. } | Response::Basin { .. } | Response::WorkerFailed { .. } => {
+            }
+        }
+        if let Some(req) = queued.take() {
+            self.send(*req, now);
+        }
+    }
+
+    /// The worker failed for `reason` (its error event, or a missed
+    /// deadline): it is terminated, and replaced unless its replacement is
+    /// what failed. What became of it; None when no worker ran.
+    pub fn fail(&mut self, reason: &str, now: f64) -> Option<Fault> {
+        let Link::Worker {
+            worker,
+            ready,
+            in_flight,
+            queued,
+        } = std::mem::replace(&mut self.link, Link::Local)
+        else {
+            return None;
+        };
+        worker.terminate();
+        self.watch.clear(0);
+        // The latest request is asked again.
+        let retry = queued.or(in_flight);
+        if ready && !self.on_trial && self.start(retry, now) {
+            self.on_trial = true;
+            return Some(Fault::Replaced(reason.to_string()));
+        }
+        self.link = Link::Local;
+        Some(Fault::MainThread {
+            reason: reason.to_string(),
+            again: self.on_trial,
+        })
+    }
+
+    /// Checks the deadlines at `now` (each frame): a worker past one fails.
+    pub fn check(&mut self, now: f64) -> Option<Fault> {
+        self.watch.tick(now);
+        let late = self.watch.overdue(now).into_iter().next()?;
+        let why = if late.id == START {
+            format!("it did not start within {} s", secs(late.waited_ms))
+        } else {
+            format!("it did not answer within {} s", secs(late.waited_ms))
+        };
+        self.fail(&why, now)
+    }
+
+    /// True when a worker computes off the main thread.
+    pub fn is_worker(&self) -> bool {
+        matches!(self.link, Link::Worker { .. })
+    }
+}
+
+/// Seconds, as a notice says them.
+pub fn secs(ms: f64) -> String {
+    crate::text::fixed(ms / 1000.0, 0)
+}
+
+fn dom_now() -> f64 {
+    crate::dom::window()
+        .performance()
+        .map(|p| p.now())
+        .unwrap_or(0.0)
+}

@@ -1,0 +1,78 @@
+//! The page's side of its Web Workers.
+//!
+//! - [`spawn`]: starting one (this page's wasm module, one download for
+//!   all), its replies and its failure.
+//! - [`fixed_points`]: [`FixedPointWorker`], the worker of the fixed-point
+//!   searches: at most one request in flight, only the latest waits.
+//! - [`pool`]: [`Pool`], the workers the map and the basin share.
+//!
+//! No request waits forever. Each has a deadline ([`budget`],
+//! `bslip::schedule::deadline`): the fixed-point search a fixed one, a batch
+//! of cells one scaled to its cells and a limit on silence, since a worker
+//! computing a batch sends heartbeats ([`crate::worker::HEARTBEAT_MS`]).
+//! A worker that misses its deadline, closes itself or crashes is
+//! terminated and replaced; its request is retried once by the new worker,
+//! and then the fixed-point search runs on the main thread, and a batch is
+//! given up and reported (`bslip::schedule::pool::MAX_ATTEMPTS`).
+
+pub mod fixed_points;
+pub mod pool;
+pub mod spawn;
+
+pub use fixed_points::FixedPointWorker;
+pub use pool::Pool;
+pub use spawn::{spawn_worker, Reply};
+
+use bslip::schedule::Budget;
+
+/// The deadlines, before a test's scale ([`spawn::deadline_scale`]).
+pub mod budget {
+    use super::Budget;
+
+    /// From a worker's start to its `Ready` (ms): the module is handed over
+    /// compiled, so this is its instantiation, on a slow machine.
+    pub const START_MS: f64 = 20_000.0;
+    /// A fixed-point search of both gaits with the stance analyses (ms):
+    /// they take 3–100 ms in Chromium on a 2-core machine.
+    pub const ANALYSIS_MS: f64 = 6_000.0;
+    /// The most silence while a batch of cells is computed (ms): the worker
+    /// sends a heartbeat at least every 250 ms between cells.
+    pub const SILENCE_MS: f64 = 4_000.0;
+
+    /// A batch of `cells` map cells: a fixed part and 3 s a cell (a cell
+    /// takes 1–100 ms), heartbeats expected.
+    pub fn map_cells(cells: usize) -> Budget {
+        Budget::with_heartbeat(30_000.0 + 3_000.0 * cells as f64, SILENCE_MS)
+    }
+
+    /// A batch of `cells` basin cells of at most `steps` steps each (a step
+    /// takes about 10–50 µs), heartbeats expected.
+    pub fn basin_cells(cells: usize, steps: u32) -> Budget {
+        Budget::with_heartbeat(
+            30_000.0 + 2.0 * cells as f64 * steps.max(1) as f64,
+            SILENCE_MS,
+        )
+    }
+}
+
+/// Workers for the map and the basin on a machine with `cores` logical
+/// cores (`navigator.hardwareConcurrency`): one core is left to the page
+/// and the fixed-point worker, at least 2 and at most 8.
+pub fn pool_size(cores: Option<f64>) -> usize {
+    let n = cores.filter(|c| c.is_finite() && *c >= 1.0).unwrap_or(2.0) as usize;
+    n.saturating_sub(1).clamp(2, 8)
+}
+
+/// The pool's size on this machine: `window.bslipTestPoolSize` (a test
+/// hook, 1–8) if set, else [`pool_size`] of `navigator.hardwareConcurrency`.
+pub fn pool_size_here() -> usize {
+    let w = crate::dom::window();
+    let hook = js_sys::Reflect::get(&w, &wasm_bindgen::JsValue::from_str("bslipTestPoolSize"))
+        .ok()
+        .and_then(|v| v.as_f64())
+        .filter(|n| (1.0..=8.0).contains(n));
+    match hook {
+        Some(n) => n as usize,
+        None => pool_size(Some(w.navigator().hardware_concurrency())),
+    }
+}

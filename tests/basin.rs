@@ -58,6 +58,19 @@ fn by_hand(
     start: [f64; 2],
 ) -> Outcome {
     let cfg = SolverConfig::default();
+    // The map's own verdict on the start: no apex state, no cell of a basin.
+    let first = match gait {
+        Gait::Walking => walking_map(p, &cfg, start),
+        Gait::Running => running_map(p, &cfg, start[1]).map(|y| [0.0, y]),
+    };
+    if let Err(e) = first {
+        if e.kind() == FailureKind::InvalidApex {
+            return Outcome::Failed {
+                failure: e.kind(),
+                step: 0,
+            };
+        }
+    }
     let mut s = start;
     for step in 0..=n {
         let d = match gait {
@@ -130,6 +143,72 @@ fn a_cells_outcome_is_what_iterating_the_map_gives() {
         let s = grid.state(0, j);
         let want = by_hand(Gait::Running, &p, star, settings.radius, settings.steps, s);
         assert_eq!(b.outcomes[j], want, "running y = {}", s[1]);
+    }
+}
+
+#[test]
+fn a_start_that_is_no_apex_state_fails_even_within_the_radius() {
+    // The step map refuses an apex below y_TD (or with a stance leg longer
+    // than l0); a basin cell there fails as not an apex state at step 0,
+    // even where the arrival radius covers it. C: the cells at
+    // Δx = 0 (y_TD = 0.97237 m, the fixed point at 0.97687 m, radius
+    // 0.01 m); A, B and running: a radius wide enough to reach below y_TD.
+    let cfg = SolverConfig::default();
+    let cases: [(presets::Preset, Gait, f64); 4] = [
+        (presets::C, Gait::Walking, 1e-2),
+        (presets::A, Gait::Walking, 0.2),
+        (presets::B, Gait::Walking, 0.2),
+        (presets::RUNNING, Gait::Running, 0.5),
+    ];
+    for (pre, gait, radius) in cases {
+        let p = pre.params();
+        let settings = BasinSettings {
+            radius,
+            ..BasinSettings::default()
+        };
+        let att = attractors(&p, &cfg, gait);
+        assert_eq!(att.len(), 1, "{}", pre.name);
+        let y_td = p.touchdown_height();
+        let mut below = 0;
+        for k in 0..9 {
+            let y = y_td + (k as f64 - 4.0) * 1e-4;
+            let dxs: &[f64] = match gait {
+                Gait::Walking => &[0.0, 1e-3, -1e-3],
+                Gait::Running => &[0.0],
+            };
+            for &dx in dxs {
+                let s = [dx, y];
+                let star = [att[0].dx.unwrap_or(0.0), att[0].y];
+                let within = match gait {
+                    Gait::Walking => (s[0] - star[0]).hypot(s[1] - star[1]),
+                    Gait::Running => (s[1] - star[1]).abs(),
+                } <= radius;
+                assert!(within, "{}: {s:?} within the radius", pre.name);
+                let got = outcome(&p, gait, &att, &settings, s);
+                let refused = match gait {
+                    Gait::Walking => walking_map(&p, &cfg, s).err(),
+                    Gait::Running => running_map(&p, &cfg, s[1]).err(),
+                }
+                .is_some_and(|e| e.kind() == FailureKind::InvalidApex);
+                if y < y_td {
+                    below += 1;
+                    assert!(refused, "{}: the map refuses {s:?}", pre.name);
+                }
+                let want = if refused {
+                    Outcome::Failed {
+                        failure: FailureKind::InvalidApex,
+                        step: 0,
+                    }
+                } else {
+                    Outcome::Converged {
+                        target: 0,
+                        steps: 0,
+                    }
+                };
+                assert_eq!(got, want, "{}: {s:?} (y_TD = {y_td})", pre.name);
+            }
+        }
+        assert!(below > 0, "{}: cells below y_TD", pre.name);
     }
 }
 

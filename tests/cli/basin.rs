@@ -85,6 +85,17 @@ fn by_hand(
         steps,
         failure: failure.into(),
     };
+    let step_args = |dx: Option<f64>, y: f64| {
+        let mut args = [&["step"][..], base, &["--json", "--y", arg(y.to_string())]].concat();
+        if let Some(d) = dx {
+            args.extend(["--dx", arg(d.to_string())]);
+        }
+        args
+    };
+    // A start that `step` refuses is no apex state, wherever it lies.
+    if bslip(&step_args(dx, y)).status.code() == Some(2) {
+        return row("failed", None, Some(0), "invalid_apex");
+    }
     for step in 0..=n {
         let near = stable
             .iter()
@@ -95,10 +106,7 @@ fn by_hand(
         if step == n {
             return row("wandering", None, None, "");
         }
-        let mut args = [&["step"][..], base, &["--json", "--y", arg(y.to_string())]].concat();
-        if let Some(d) = dx {
-            args.extend(["--dx", arg(d.to_string())]);
-        }
+        let args = step_args(dx, y);
         let out = bslip(&args);
         if out.status.code() == Some(2) {
             return row("failed", None, Some(step), "invalid_apex");
@@ -161,6 +169,34 @@ fn each_cell_is_what_iterating_step_by_hand_gives() {
         outcomes.contains(&"converged") && outcomes.contains(&"failed"),
         "{outcomes:?}"
     );
+}
+
+#[test]
+fn a_cell_below_y_td_within_the_radius_is_no_apex_state() {
+    // C: y_TD = l0 sin 76.5° = 0.97237 m and the stable fixed point at
+    // y = 0.97687 m, so the radius 0.01 reaches below y_TD: those cells are
+    // what `step` says of them (refused), the one above arrives at once.
+    let base = at(&[], &C, &[]);
+    let stable = stable_points(&base);
+    let extra = ["--dx", "0", "--y", "0.9720:0.9724:0.0001", "--csv"];
+    let rows = rows_of(&stdout_of(&[&["basin"][..], &base, &extra].concat()));
+    assert_eq!(rows.len(), 5);
+    let y_td = C.params().touchdown_height();
+    for r in &rows {
+        assert_eq!(*r, by_hand(&base, &stable, 0.01, 30, (r.dx, r.y)));
+        let (outcome, failure) = if r.y < y_td {
+            ("failed", "invalid_apex")
+        } else {
+            ("converged", "")
+        };
+        assert_eq!(
+            (r.outcome.as_str(), r.failure.as_str()),
+            (outcome, failure),
+            "{r:?}"
+        );
+        assert_eq!(r.steps, Some(0), "{r:?}");
+    }
+    assert_eq!(rows.iter().filter(|r| r.outcome == "failed").count(), 4);
 }
 
 /// `bslip basin` at C on [`C_GRID`] with `format`.

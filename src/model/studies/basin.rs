@@ -6,7 +6,10 @@
 //! iterated with the map until it comes within [`BasinSettings::radius`] of
 //! a stable fixed point ([`Outcome::Converged`], with the steps it took),
 //! a step fails ([`Outcome::Failed`], with the failure's kind and the step),
-//! or N steps pass ([`Outcome::Wandering`]). Cells are independent: a
+//! or N steps pass ([`Outcome::Wandering`]). A cell that is no apex state
+//! (below y_TD, a stance leg longer than l0, too little energy) fails as
+//! [`FailureKind::InvalidApex`] at step 0, as the step map refuses it, even
+//! where the radius reaches it. Cells are independent: a
 //! caller may compute any subset in any order (coarse first, refined where
 //! neighbours differ) and in parallel.
 
@@ -16,6 +19,7 @@ use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::return_map::{running_map, walking_map};
 use crate::model::maps::search::{find_running, find_walking};
+use crate::model::plant::apex::{running_start, walking_start, WalkingApex};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
 use serde::{Deserialize, Serialize};
@@ -230,6 +234,24 @@ pub fn outcome(
             d <= radius
         })
     };
+    // A start that is no apex state fails as such before the radius is
+    // asked (a cell below y_TD may lie within it): the step map's own rule.
+    let valid = match gait {
+        Gait::Walking => walking_start(
+            p,
+            WalkingApex {
+                dx: start[0],
+                y: start[1],
+            },
+        ),
+        Gait::Running => running_start(p, start[1]),
+    };
+    if valid.is_err() {
+        return Outcome::Failed {
+            failure: FailureKind::InvalidApex,
+            step: 0,
+        };
+    }
     let mut s = start;
     for step in 0..=settings.steps {
         if let Some(target) = at(s) {

@@ -392,3 +392,48 @@ fn every_printed_fixed_point_is_accepted_back_by_step() {
         lib.apex.dx.to_bits()
     );
 }
+
+/// The README's examples of text output (a `$ bslip …` line without a
+/// redirect or comment, then the lines it prints up to the block's end or a
+/// line `...`, which elides the rest).
+fn readme_examples() -> Vec<(Vec<&'static str>, Vec<&'static str>)> {
+    let readme = include_str!("../../README.md");
+    let mut examples = Vec::new();
+    let mut lines = readme.lines();
+    while let Some(line) = lines.next() {
+        let Some(command) = line.strip_prefix("$ bslip ") else {
+            continue;
+        };
+        if command.contains(['>', '#', '|']) {
+            continue;
+        }
+        let printed = lines
+            .by_ref()
+            .take_while(|l| !l.starts_with("```"))
+            .take_while(|l| l.trim() != "...")
+            .collect();
+        examples.push((command.split_whitespace().collect(), printed));
+    }
+    examples
+}
+
+#[test]
+fn the_readmes_examples_are_what_the_commands_print() {
+    // The basin summary's counts were stale once (the takeoffs, leading
+    // legs and invalid cells of A had moved since the grazing-takeoff fix).
+    let examples = readme_examples();
+    let commands: Vec<&str> = examples.iter().map(|(c, _)| c[0]).collect();
+    assert!(
+        commands.contains(&"basin") && commands.contains(&"fixed-points"),
+        "{commands:?}"
+    );
+    for (args, printed) in examples {
+        assert!(!printed.is_empty(), "{args:?} shows no output");
+        let out = stdout_of(&args);
+        let got: Vec<&str> = out.lines().collect();
+        assert!(got.len() >= printed.len(), "{args:?}: {out}");
+        for (n, (want, got)) in printed.iter().zip(&got).enumerate() {
+            assert_eq!(got, want, "{args:?}: README line {n} of the output");
+        }
+    }
+}

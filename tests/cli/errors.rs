@@ -75,15 +75,24 @@ fn gait_flags_list_the_models_gait_names() {
             help.contains(&format!("[possible values: {names}]")),
             "{command} --help: {help}"
         );
-        let args = [command, "--gait", "hopping"];
-        assert_usage_error(
-            &bslip_within(&args, QUICK),
-            &args,
-            &[&format!(
-                "invalid --gait 'hopping': allowed values are {names}"
-            )],
-        );
+        // A word with a hyphen is a value too (clap took `-inf` for `-i`).
+        for word in ["hopping", "-inf", "-walking"] {
+            let args = [command, "--gait", word];
+            assert_usage_error(
+                &bslip_within(&args, QUICK),
+                &args,
+                &[&format!(
+                    "invalid --gait '{word}': not a gait; allowed values are {names}"
+                )],
+            );
+        }
     }
+    let args = at(&["scan"], &A, &["--method", "-x"]);
+    assert_usage_error(
+        &bslip_within(&args, QUICK),
+        &args,
+        &["invalid --method '-x': not a method; allowed values are continuation, full"],
+    );
     // The model's names, as printed back.
     let listed: Vec<&str> = GaitChoice::ALL.iter().map(|g| g.as_str()).collect();
     assert_eq!(listed.join(", "), "walking, running, both");
@@ -97,6 +106,77 @@ fn gait_flags_list_the_models_gait_names() {
         let text = stdout_of(&at(&["fixed-points"], &preset, &["--gait", gait.as_str()]));
         assert!(text.contains(&format!("#1 {gait} ")), "{text}");
     }
+}
+
+#[test]
+fn a_flag_without_its_value_is_named() {
+    // The value parsers take hyphen values (negative numbers), so clap took
+    // the next flag for the missing value and reported the number after it
+    // ("unexpected value '14000'"), or an empty value at the end.
+    let fp = [
+        "fixed-points",
+        "--alpha",
+        "69",
+        "--k",
+        "14000",
+        "--energy",
+        "816",
+    ];
+    let cases: [(Vec<&str>, &str); 8] = [
+        (
+            vec!["fixed-points", "--alpha", "--k", "14000", "--energy", "816"],
+            "--alpha needs a value, but the flag '--k' follows it; allowed range is 0 < alpha < 90 deg",
+        ),
+        (
+            vec!["fixed-points", "--k", "14000", "--alpha", "--energy", "816"],
+            "--alpha needs a value, but the flag '--energy' follows it; allowed range is 0 < alpha < 90 deg",
+        ),
+        (
+            vec!["fixed-points", "--alpha", "69", "--k", "14000", "--energy"],
+            "--energy needs a value; allowed range is energy > 0 J",
+        ),
+        (
+            [&fp[..], &["--mass", "--json"]].concat(),
+            "--mass needs a value, but the flag '--json' follows it; allowed range is 1e-6 <= mass <= 1e6 kg",
+        ),
+        (
+            [&fp[..], &["--gait", "--json"]].concat(),
+            "--gait needs a value, but the flag '--json' follows it; allowed values are walking, running",
+        ),
+        (
+            at(&["step"], &A, &["--y", "--dx", "0"]),
+            "--y needs a value, but the flag '--dx' follows it",
+        ),
+        (
+            at(&["basin"], &A, &["--steps", "--csv"]),
+            "--steps needs a value, but the flag '--csv' follows it; usage: --steps <N> (bslip basin --help)",
+        ),
+        (
+            vec!["scan", "--energy", "816", "--alpha", "--k", "14000"],
+            "--alpha needs a value, but the flag '--k' follows it",
+        ),
+    ];
+    for (args, needle) in cases {
+        assert_usage_error(&bslip_within(&args, QUICK), &args, &[needle]);
+    }
+    // A value that is no flag of the command is the flag's value, refused
+    // by its parser; a negative number is a value.
+    let args = [
+        "fixed-points",
+        "--alpha",
+        "--foo",
+        "--k",
+        "14000",
+        "--energy",
+        "816",
+    ];
+    assert_usage_error(
+        &bslip_within(&args, QUICK),
+        &args,
+        &["invalid --alpha '--foo': not a number"],
+    );
+    let out = bslip(&at(&["step"], &A, &["--dx", "-0.01", "--y", "0.97"]));
+    assert!(out.status.success(), "{out:?}");
 }
 
 #[test]

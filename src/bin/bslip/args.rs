@@ -243,10 +243,13 @@ pub fn usage_line(e: &clap::Error) -> String {
                         Some(s) => s.to_string(),
                         None => {
                             let valid = strings(e, ContextKind::ValidValue);
+                            if valid.is_empty() && raw.is_empty() {
+                                return needs_value(flag, None, &[], "a value");
+                            }
                             if valid.is_empty() {
                                 "not allowed".to_string()
                             } else {
-                                format!("allowed values are {}", valid.join(", "))
+                                return not_one_of(flag, &raw, &valid);
                             }
                         }
                     };
@@ -310,4 +313,99 @@ pub fn usage_line(e: &clap::Error) -> String {
         }
     };
     line.replace(['\n', '\r'], " ")
+}
+
+/// The line for a value not among a flag's `valid` names: `--gait` says
+/// that it is not a gait.
+fn not_one_of(flag: &str, raw: &str, valid: &[String]) -> String {
+    let not = match flag.strip_prefix("--") {
+        Some(noun) => format!("not a {noun}; "),
+        None => String::new(),
+    };
+    format!(
+        "invalid {flag} '{}': {not}allowed values are {}",
+        echo(raw),
+        valid.join(", ")
+    )
+}
+
+/// The line for a flag given without its value: `next` the flag that
+/// follows it instead (none at the end), `valid` its names if it has them,
+/// else `what` (its value's name and the command's help).
+fn needs_value(flag: &str, next: Option<&str>, valid: &[String], what: &str) -> String {
+    let is_param = ParamName::INPUTS
+        .iter()
+        .any(|n| flag.strip_prefix("--") == Some(n.as_str()));
+    let allowed = match allowed_of(flag) {
+        Some(a) if is_param => format!("allowed range is {a}"),
+        Some(a) => format!("allowed: {a}"),
+        None if !valid.is_empty() => format!("allowed values are {}", valid.join(", ")),
+        None => what.to_string(),
+    };
+    match next {
+        Some(next) => format!(
+            "{flag} needs a value, but the flag '{}' follows it; {allowed}",
+            echo(next)
+        ),
+        None => format!("{flag} needs a value; {allowed}"),
+    }
+}
+
+/// A flag's value that clap would not see as one, found in the arguments
+/// themselves when clap has refused them (it reports what comes after: the
+/// `14000` of `--alpha --k 14000`, whose `--k` it took for α0's value, or
+/// the `-i` of `--gait -inf`). The first of: a flag that takes a value
+/// followed by another flag of its command or by nothing (the flag needs a
+/// value), or a flag of named values (`--gait`) followed by a word with a
+/// hyphen (not one of them).
+pub fn value_line(cmd: &clap::Command, args: &[std::ffi::OsString]) -> Option<String> {
+    let words: Vec<&str> = args.iter().map(|a| a.to_str()).collect::<Option<_>>()?;
+    let sub = cmd.find_subcommand(words.get(1)?)?;
+    let long = |word: &str| {
+        let name = word.strip_prefix("--")?;
+        sub.get_arguments().find(|a| a.get_long() == Some(name))
+    };
+    let is_flag = |word: &str| word == "-h" || word == "--help" || long(word).is_some();
+    let mut i = 2;
+    while i < words.len() {
+        let word = words[i];
+        if word == "--" {
+            break;
+        }
+        let Some(a) = long(word).filter(|a| a.get_action().takes_values()) else {
+            i += 1;
+            continue;
+        };
+        let valid: Vec<String> = a
+            .get_possible_values()
+            .iter()
+            .map(|v| v.get_name().to_string())
+            .collect();
+        let names: Vec<String> = a
+            .get_value_names()
+            .unwrap_or_default()
+            .iter()
+            .map(|n| n.to_string())
+            .collect();
+        let what = format!(
+            "usage: {word} <{}> (bslip {} --help)",
+            names.join(" "),
+            sub.get_name()
+        );
+        match words.get(i + 1) {
+            None => return Some(needs_value(word, None, &valid, &what)),
+            Some(next) if is_flag(next) => {
+                return Some(needs_value(word, Some(next), &valid, &what))
+            }
+            Some(next)
+                if next.starts_with('-')
+                    && !a.is_allow_hyphen_values_set()
+                    && !valid.is_empty() =>
+            {
+                return Some(not_one_of(word, next, &valid))
+            }
+            Some(_) => i += 2,
+        }
+    }
+    None
 }

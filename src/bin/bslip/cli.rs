@@ -2,14 +2,14 @@
 //! one line on stderr and the exit code that an error becomes, here at the
 //! boundary. Each command lives in its own file.
 
-use crate::args::usage_line;
+use crate::args::{usage_line, value_line};
 use crate::basin_cmd::BasinArgs;
 use crate::figure::FigureArgs;
 use crate::fixed_points_cmd::FixedPointsArgs;
 use crate::pattern_cmd::PatternArgs;
 use crate::scan_cmd::ScanArgs;
 use crate::step_cmd::StepArgs;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;
 use std::io::Write as _;
 
@@ -39,7 +39,8 @@ enum Command {
 
 /// Runs the CLI on `args` and returns the exit code.
 pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
-    let cli = match Cli::try_parse_from(args) {
+    let args: Vec<OsString> = args.into_iter().collect();
+    let cli = match Cli::try_parse_from(&args) {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
@@ -49,7 +50,8 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
                     0
                 }
                 _ => {
-                    eprintln!("error: {}", usage_line(&e));
+                    let line = value_line(&Cli::command(), &args);
+                    eprintln!("error: {}", line.unwrap_or_else(|| usage_line(&e)));
                     2
                 }
             };

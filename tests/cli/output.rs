@@ -437,3 +437,57 @@ fn the_readmes_examples_are_what_the_commands_print() {
         }
     }
 }
+
+#[test]
+fn figure_4a_reports_progress_into_a_pipe() {
+    // Figure 4a takes minutes; with stderr not a terminal (here a pipe) it
+    // said nothing until it was done. Now a line per scan first, lines while
+    // it runs and one at the end of each scan, with the cells of each.
+    let dir = std::env::temp_dir().join(format!("bslip-4a-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("4a.svg");
+    let path = arg(file.display().to_string());
+    let args = [
+        "figure",
+        "4a",
+        "--out",
+        path,
+        "--alpha",
+        "66:70:1",
+        "--k",
+        "12000:20000:2000",
+        "--walking-energy",
+        "800:816:16",
+        "--running-energy",
+        "1800",
+    ];
+    let out = bslip(&args);
+    assert!(out.status.success(), "{out:?}");
+    std::fs::remove_file(&file).unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    let lines: Vec<&str> = err.lines().collect();
+    assert!(
+        !err.contains('\r'),
+        "no terminal rewrites into a pipe: {err:?}"
+    );
+    let starts: Vec<&&str> = lines
+        .iter()
+        .filter(|l| l.starts_with("figure 4a: "))
+        .collect();
+    assert_eq!(
+        starts,
+        [
+            &"figure 4a: 50 walking cells (5 values of α0 × 5 of k × 2 of Es)",
+            &"figure 4a: 25 running cells (5 values of α0 × 5 of k × 1 of Es)"
+        ],
+        "{err}"
+    );
+    for cells in [50, 25] {
+        let end = format!("scan: {cells} cells, ");
+        assert!(lines.iter().any(|l| l.starts_with(&end)), "{end}: {err}");
+    }
+    assert!(
+        lines.iter().any(|l| l.contains(" lines (")),
+        "a line while it runs: {err}"
+    );
+}

@@ -6,7 +6,7 @@ use crate::basin_cmd::BasinGridArgs;
 use crate::cli::Failure;
 use crate::fixed_points_cmd::symmetry;
 use crate::pattern_cmd::most_stable;
-use crate::scan_cmd::{axis, scan};
+use crate::scan_cmd::{axis, scan, Progress};
 use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::maps::search::find_walking;
@@ -144,12 +144,24 @@ fn grid(
     crate::scan_cmd::grid(alpha, k, energy, energy_flag, args.body.body()).map_err(Failure::Usage)
 }
 
-fn run_scan(grid: &ScanGrid, gait: GaitChoice) -> Vec<Cell> {
-    scan(
-        grid,
-        &ScanSettings::new(gait),
-        std::io::stderr().is_terminal(),
-    )
+/// Scans `grid` with progress on stderr: on a terminal one line in place,
+/// else a line first (`what`), every few seconds and at the end (figure 4a
+/// takes minutes).
+fn run_scan(grid: &ScanGrid, gait: GaitChoice, what: &str) -> Vec<Cell> {
+    let progress = match std::io::stderr().is_terminal() {
+        true => Progress::Terminal,
+        false => {
+            eprintln!(
+                "{what}: {} {gait} cells ({} values of α0 × {} of k × {} of Es)",
+                grid.cells(),
+                grid.alpha().len(),
+                grid.k().len(),
+                grid.energy().len()
+            );
+            Progress::Lines
+        }
+    };
+    scan(grid, &ScanSettings::new(gait), progress)
 }
 
 /// The one value of the axis of `name` given as `given`, or `default`; an
@@ -194,7 +206,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
         energy,
         "--energy",
     )?;
-    let cells = run_scan(&g, GaitChoice::Walking);
+    let cells = run_scan(&g, GaitChoice::Walking, "figure 4b");
     let speed = speed_summary(&cells)
         .first()
         .map(|s| format!(", average speed {:.2} m/s", s.mean))
@@ -242,7 +254,7 @@ fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     ];
     let mut all: Vec<Cell> = Vec::new();
     for (g, gait) in &grids {
-        all.extend(run_scan(g, *gait));
+        all.extend(run_scan(g, *gait, "figure 4a"));
     }
     let speeds = speed_summary(&all);
     let mut energies: Vec<f64> = all.iter().map(|c| c.energy).collect();

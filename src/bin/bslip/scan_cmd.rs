@@ -1,5 +1,6 @@
 //! `bslip scan`: the parameter-domain scan over α0 × k (× Es), lines in
-//! parallel (rayon), with a progress line on stderr when it is a terminal.
+//! parallel (rayon), with a progress line on stderr when it is a terminal
+//! ([`Progress`]; the figures also write lines into a file or pipe).
 
 use crate::args::{echo, named, param_line_with, BodyArgs};
 use crate::cli::Failure;
@@ -15,6 +16,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
 
 /// Arguments of `bslip scan`.
 #[derive(Args, Debug, Clone)]
@@ -170,7 +173,11 @@ pub fn run(args: &ScanArgs, out: &mut dyn Write) -> Result<(), Failure> {
         MethodArg::Continuation => ScanMethod::Continuation,
         MethodArg::Full => ScanMethod::FullSearch,
     };
-    let cells = scan(&grid, &settings, std::io::stderr().is_terminal());
+    let progress = match std::io::stderr().is_terminal() {
+        true => Progress::Terminal,
+        false => Progress::Quiet,
+    };
+    let cells = scan(&grid, &settings, progress);
     if args.json {
         let doc = ScanJson {
             grid: GridJson {
@@ -190,11 +197,53 @@ pub fn run(args: &ScanArgs, out: &mut dyn Write) -> Result<(), Failure> {
     Ok(())
 }
 
+/// How a scan reports its progress on stderr.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Progress {
+    /// Nothing (`bslip scan` into a file or pipe).
+    Quiet,
+    /// One line rewritten in place (a terminal).
+    Terminal,
+    /// A line at most every [`LINE_EVERY`] and one at the end (the figures
+    /// into a file or pipe: a log shows that a long scan is alive).
+    Lines,
+}
+
+/// Most time between two progress lines of [`Progress::Lines`].
+pub const LINE_EVERY: Duration = Duration::from_secs(5);
+
+/// When a progress line is due: the first at once, then one per
+/// [`LINE_EVERY`].
+#[derive(Debug)]
+pub struct Ticker {
+    last: Option<Instant>,
+    every: Duration,
+}
+
+impl Ticker {
+    /// A ticker of lines `every` apart.
+    pub fn new(every: Duration) -> Ticker {
+        Ticker { last: None, every }
+    }
+
+    /// Whether a line is due at `now` (and if so, it counts as printed).
+    pub fn due(&mut self, now: Instant) -> bool {
+        let due = self
+            .last
+            .is_none_or(|t| now.duration_since(t) >= self.every);
+        if due {
+            self.last = Some(now);
+        }
+        due
+    }
+}
+
 /// Scans `grid`: the lines of each phase in parallel, then continuation
 /// across lines (as [`bslip::model::studies::scan::scan_grid`] does sequentially).
-pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: bool) -> Vec<Cell> {
+pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: Progress) -> Vec<Cell> {
     let total = grid.lines();
     let done = AtomicUsize::new(0);
+    let ticker = Mutex::new(Ticker::new(LINE_EVERY));
     let mut lines: Vec<Option<Vec<Cell>>> = vec![None; total];
     for phase in line_phases(grid) {
         let scanned: Vec<(usize, Vec<Cell>)> = phase
@@ -203,11 +252,16 @@ pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: bool) -> Vec<Cel
                 let hints = line_hints(grid, line, &lines);
                 let cells = scan_line(&grid.line(line), &hints, settings);
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                if progress {
-                    eprint!(
-                        "\rscan: {n}/{total} lines ({:.0} %)",
-                        100.0 * n as f64 / total as f64
-                    );
+                let pct = 100.0 * n as f64 / total as f64;
+                match progress {
+                    Progress::Quiet => {}
+                    Progress::Terminal => eprint!("\rscan: {n}/{total} lines ({pct:.0} %)"),
+                    Progress::Lines => {
+                        let due = ticker.lock().is_ok_and(|mut t| t.due(Instant::now()));
+                        if due {
+                            eprintln!("scan: {n}/{total} lines ({pct:.0} %)");
+                        }
+                    }
                 }
                 (line, cells)
             })
@@ -217,16 +271,21 @@ pub fn scan(grid: &ScanGrid, settings: &ScanSettings, progress: bool) -> Vec<Cel
         }
     }
     let mut cells: Vec<Cell> = lines.into_iter().flatten().flatten().collect();
-    if progress {
-        eprint!("\rscan: continuing across lines…          ");
+    match progress {
+        Progress::Quiet => {}
+        Progress::Terminal => eprint!("\rscan: continuing across lines…          "),
+        Progress::Lines => eprintln!("scan: {total}/{total} lines; continuing across lines"),
     }
     refine_grid(grid, &mut cells, settings);
-    if progress {
-        let stable = cells.iter().filter(|c| c.stable).count();
-        eprintln!(
-            "\rscan: {} cells, {stable} with a stable fixed point",
-            cells.len()
-        );
+    let stable = cells.iter().filter(|c| c.stable).count();
+    let line = format!(
+        "scan: {} cells, {stable} with a stable fixed point",
+        cells.len()
+    );
+    match progress {
+        Progress::Quiet => {}
+        Progress::Terminal => eprintln!("\r{line}"),
+        Progress::Lines => eprintln!("{line}"),
     }
     cells
 }
@@ -258,4 +317,21 @@ pub fn write_csv(out: &mut dyn Write, cells: &[Cell]) -> std::io::Result<()> {
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_progress_line_is_due_at_once_then_every_interval() {
+        let t0 = Instant::now();
+        let mut t = Ticker::new(LINE_EVERY);
+        let at = |s: f64| t0 + Duration::from_secs_f64(s);
+        let due: Vec<bool> = [0.0, 0.1, 4.9, 5.0, 5.1, 9.9, 10.0, 30.0]
+            .iter()
+            .map(|&s| t.due(at(s)))
+            .collect();
+        assert_eq!(due, [true, false, false, true, false, false, true, true]);
+    }
 }

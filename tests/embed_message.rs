@@ -1,7 +1,7 @@
 //! The embedding protocol's inbound messages (`bslip::embed::message`):
 //! what is understood, what is refused, and what is clamped with a notice.
 
-use bslip::embed::message::{parse_text, Command, Parsed, MAX_BYTES};
+use bslip::embed::message::{depth, not_json, parse_text, Command, Parsed, MAX_BYTES, MAX_DEPTH};
 use serde_json::json;
 
 fn command(text: &str) -> (Command, Vec<String>) {
@@ -171,4 +171,93 @@ fn bslips_own_outbound_messages_are_not_commands() {
     }
     // Still an unknown inbound type is refused.
     assert!(rejected(r#"{"type":"bslip:errors"}"#).contains("errors"));
+}
+
+/// `inner` wrapped in `levels` objects `{"a": …}`.
+fn nested(levels: usize, inner: &str) -> String {
+    format!("{}{inner}{}", "{\"a\":".repeat(levels), "}".repeat(levels))
+}
+
+#[test]
+fn a_message_nested_too_deep_is_answered_naming_the_limit() {
+    // serde_json stops reading at 128 levels: such a message was taken for
+    // someone else's and got no reply. The type and id are read alone.
+    for (levels, id) in [(200, r#""deep""#), (126, "7"), (1300, "[1]")] {
+        let text = format!(
+            r#"{{"type":"bslip:set","id":{id},"params":{}}}"#,
+            nested(levels, "1")
+        );
+        assert!(text.len() <= MAX_BYTES, "{levels}");
+        assert_eq!(depth(&text), levels + 1);
+        let Parsed::Rejected(r) = parse_text(&text) else {
+            panic!("{levels}: {:?}", parse_text(&text));
+        };
+        assert_eq!(r.about.as_deref(), Some("bslip:set"));
+        assert_eq!(
+            r.message,
+            format!(
+                "message nested {} levels deep: at most {MAX_DEPTH} levels of objects and arrays",
+                levels + 1
+            )
+        );
+        let want: Option<serde_json::Value> = serde_json::from_str(id)
+            .ok()
+            .filter(|v: &serde_json::Value| !v.is_array());
+        assert_eq!(r.id, want, "{levels}");
+    }
+    // Deep arrays too; and the type after the deep part.
+    let text = format!(
+        r#"{{"list":{}{}, "type":"bslip:panels"}}"#,
+        "[".repeat(300),
+        "]".repeat(300)
+    );
+    assert!(rejected(&text).starts_with("message nested 301 levels deep"));
+    // At the limit a message is read as always (its odd value ignored with a notice).
+    let text = format!(
+        r#"{{"type":"bslip:set","params":{{"energy":800,"alpha":{}}}}}"#,
+        nested(MAX_DEPTH - 2, "1")
+    );
+    assert_eq!(depth(&text), MAX_DEPTH);
+    let (c, n) = command(&text);
+    assert_eq!(c, Command::Set(vec![("energy".into(), "800".into())]));
+    assert_eq!(n.len(), 1, "{n:?}");
+    // Someone else's deep message, or bslip's own outbound, stays unanswered.
+    for ty in ["reveal:x", "bslip:error", "bslip:state"] {
+        let text = format!(r#"{{"type":"{ty}","a":{}}}"#, nested(300, "1"));
+        assert_eq!(parse_text(&text), Parsed::NotOurs, "{ty}");
+    }
+    let text = format!(r#"{{"type":{}}}"#, nested(300, "1"));
+    assert_eq!(parse_text(&text), Parsed::NotOurs);
+}
+
+#[test]
+fn depth_counts_brackets_outside_strings() {
+    for (text, want) in [
+        ("1", 0),
+        ("\"{[\"", 0),
+        ("{}", 1),
+        ("[[],[[]]]", 3),
+        (r#"{"a":"\"{{{","b":[{}]}"#, 3),
+        (r#"{"a":"\\","b":{}}"#, 2),
+    ] {
+        assert_eq!(depth(text), want, "{text}");
+    }
+}
+
+#[test]
+fn a_message_that_is_no_json_is_answered_if_ours() {
+    // The page's listener could not write the data as JSON (a cycle): only
+    // its type was read.
+    let Parsed::Rejected(r) = not_json(Some("bslip:set")) else {
+        panic!("ours");
+    };
+    assert_eq!(r.about.as_deref(), Some("bslip:set"));
+    assert!(
+        r.message.contains("cannot be written as JSON"),
+        "{}",
+        r.message
+    );
+    for ty in [None, Some("reveal:x"), Some("bslip:error")] {
+        assert_eq!(not_json(ty), Parsed::NotOurs, "{ty:?}");
+    }
 }

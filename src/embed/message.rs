@@ -7,6 +7,8 @@
 //! evaluated, and a message that is not understood is an [`Rejected`] with
 //! a sentence naming the field and what is allowed.
 
+use serde::de::{self, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use serde::Deserialize;
 use serde_json::{Map, Value};
 
 /// The protocol's version, sent in `bslip:ready` and accepted in `version`.
@@ -23,6 +25,10 @@ pub const MAX_TEXT: usize = 64;
 
 /// The longest message accepted (bytes of its JSON).
 pub const MAX_BYTES: usize = 8192;
+
+/// The deepest nesting of objects and arrays accepted (a command's own is
+/// at most 2: the message, its `params` or `list`).
+pub const MAX_DEPTH: usize = 16;
 
 /// What the host asks.
 #[derive(Clone, Debug, PartialEq)]
@@ -123,9 +129,136 @@ pub fn parse_text(text: &str) -> Parsed {
         }
         return Parsed::NotOurs;
     }
+    let depth = depth(text);
+    if depth > MAX_DEPTH {
+        // Too deep to read as a whole (serde_json stops at 128 levels); its
+        // type and id are read alone, skipping the rest.
+        return match serde_json::from_str::<Head>(text) {
+            Ok(Head {
+                ty: Some(ty),
+                id,
+            }) if ours(&ty).is_some() => Parsed::Rejected(Rejected {
+                id: match id {
+                    Some(Id::Valid(v)) => Some(v),
+                    _ => None,
+                },
+                about: Some(short(&ty)),
+                message: format!(
+                    "message nested {depth} levels deep: at most {MAX_DEPTH} levels of objects and arrays"
+                ),
+            }),
+            _ => Parsed::NotOurs,
+        };
+    }
     match serde_json::from_str::<Value>(text) {
         Ok(v) => parse(&v),
         Err(_) => Parsed::NotOurs,
+    }
+}
+
+/// A message that cannot be written as JSON (a cycle; too deep for the
+/// browser's `JSON.stringify`), of which only the `type` could be read:
+/// ours is answered, someone else's ignored.
+pub fn not_json(ty: Option<&str>) -> Parsed {
+    match ty {
+        Some(ty) if ours(ty).is_some() => Parsed::Rejected(Rejected {
+            id: None,
+            about: Some(short(ty)),
+            message: "message is not plain data: it cannot be written as JSON (a cycle, or nested too deep)".into(),
+        }),
+        _ => Parsed::NotOurs,
+    }
+}
+
+/// The nesting depth of the objects and arrays of JSON `text` (brackets
+/// outside strings; 0 for a number).
+pub fn depth(text: &str) -> usize {
+    let (mut depth, mut deepest) = (0usize, 0usize);
+    let (mut in_string, mut escaped) = (false, false);
+    for b in text.bytes() {
+        if in_string {
+            match b {
+                _ if escaped => escaped = false,
+                b'\\' => escaped = true,
+                b'"' => in_string = false,
+                _ => {}
+            }
+            continue;
+        }
+        match b {
+            b'"' => in_string = true,
+            b'{' | b'[' => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            b'}' | b']' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    deepest
+}
+
+/// The command name of a `type` that is bslip's and not one of its own
+/// outbound types.
+fn ours(ty: &str) -> Option<&str> {
+    ty.strip_prefix("bslip:")
+        .filter(|name| !OUTBOUND.contains(name))
+}
+
+/// A message's `type` and `id` alone; every other field is skipped
+/// without reading it into memory (at any depth).
+#[derive(Deserialize)]
+struct Head {
+    #[serde(rename = "type")]
+    ty: Option<String>,
+    id: Option<Id>,
+}
+
+/// An `id` as [`parse`] accepts it, or anything else (skipped).
+enum Id {
+    Valid(Value),
+    Invalid,
+}
+
+impl<'de> Deserialize<'de> for Id {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Id, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Id;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("an id")
+            }
+            fn visit_str<E: de::Error>(self, s: &str) -> Result<Id, E> {
+                Ok(match s.chars().count() <= MAX_TEXT {
+                    true => Id::Valid(Value::String(s.into())),
+                    false => Id::Invalid,
+                })
+            }
+            fn visit_u64<E: de::Error>(self, n: u64) -> Result<Id, E> {
+                Ok(Id::Valid(n.into()))
+            }
+            fn visit_i64<E: de::Error>(self, n: i64) -> Result<Id, E> {
+                Ok(Id::Valid(n.into()))
+            }
+            fn visit_f64<E: de::Error>(self, n: f64) -> Result<Id, E> {
+                Ok(serde_json::Number::from_f64(n).map_or(Id::Invalid, |n| Id::Valid(n.into())))
+            }
+            fn visit_bool<E: de::Error>(self, _: bool) -> Result<Id, E> {
+                Ok(Id::Invalid)
+            }
+            fn visit_unit<E: de::Error>(self) -> Result<Id, E> {
+                Ok(Id::Invalid)
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Id, A::Error> {
+                while m.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+                Ok(Id::Invalid)
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Id, A::Error> {
+                while s.next_element::<IgnoredAny>()?.is_some() {}
+                Ok(Id::Invalid)
+            }
+        }
+        d.deserialize_any(V)
     }
 }
 
@@ -137,12 +270,9 @@ pub fn parse(v: &Value) -> Parsed {
     let Some(ty) = obj.get("type").and_then(Value::as_str) else {
         return Parsed::NotOurs;
     };
-    let Some(name) = ty.strip_prefix("bslip:") else {
+    let Some(name) = ours(ty) else {
         return Parsed::NotOurs;
     };
-    if OUTBOUND.contains(&name) {
-        return Parsed::NotOurs;
-    }
     let about = Some(short(ty));
     let reject = |id: Option<Value>, message: String| {
         Parsed::Rejected(Rejected {

@@ -134,15 +134,22 @@ fn on_message(page: &Shared, e: &MessageEvent) {
     if !page.borrow().host.accepts(&origin) {
         return; // not from the accepted origin: neither read nor answered
     }
-    // The data as JSON: a value that cannot be written so (a cycle, a
-    // function) is not a message of this protocol.
-    let Some(text) = js_sys::JSON::stringify(&e.data())
+    // The data as JSON; a value that cannot be written so (a cycle, nested
+    // too deep for the browser) is answered if its `type` is bslip's.
+    let data = e.data();
+    let parsed = match js_sys::JSON::stringify(&data)
         .ok()
         .and_then(|s| s.as_string())
-    else {
-        return;
+    {
+        Some(text) => protocol::parse_text(&text),
+        None => {
+            let ty = js_sys::Reflect::get(&data, &JsValue::from_str("type"))
+                .ok()
+                .and_then(|t| t.as_string());
+            protocol::message::not_json(ty.as_deref())
+        }
     };
-    let reply = match protocol::parse_text(&text) {
+    let reply = match parsed {
         Parsed::NotOurs => return,
         Parsed::Rejected(r) => {
             outbound::error_message(&r.message, &[], r.about.as_deref(), r.id.as_ref())

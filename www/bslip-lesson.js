@@ -27,7 +27,10 @@
   const PANELS = 'controls,readouts,stage,plots,pattern,map';
   const $ = (id) => document.getElementById(id);
   const query = new URLSearchParams(location.search);
-  const name = (query.get('lesson') || '').trim();
+  // A key given more than once counts with its last value, as the page reads
+  // its URL (bslip::embed::url::last_wins).
+  const last = (k) => { const all = query.getAll(k); return all.length ? all[all.length - 1] : null; };
+  const name = (last('lesson') || '').trim();
   const shortName = name.slice(0, 60);
 
   function fail(message) {
@@ -128,7 +131,8 @@
 
   function show() {
     const s = lesson.scenes[at], n = lesson.scenes.length;
-    const get = (k) => { const p = s.set.find(([key]) => key === k); return p ? p[1] : null; };
+    // The last value of a key, as in a URL.
+    const get = (k) => { let v = null; for (const [key, x] of s.set) if (key === k) v = x; return v; };
     // The preset first, then the values (they override it), then the view.
     if (get('preset') !== null) post({ type: 'bslip:preset', name: get('preset') });
     const params = {};
@@ -194,7 +198,7 @@
   async function start() {
     lesson = parse(await source());
     const n = lesson.scenes.length;
-    const wanted = query.get('scene');
+    const wanted = last('scene');
     at = 0;
     if (wanted !== null) {
       const i = Number(wanted.trim());

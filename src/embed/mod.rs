@@ -2,8 +2,9 @@
 //! sends to bslip in an iframe, parsed into typed commands. Pure (no DOM,
 //! no physics), for native and wasm32, so that `cargo test` checks the
 //! parser; the page's side (listening, replying, the outbound messages) is
-//! `web::embed`.
+//! `web::embed`. [`url`]: repeated URL keys and the `origin=` comparison.
 
 pub mod message;
+pub mod url;
 
 pub use message::{parse, parse_text, Command, Inbound, Parsed, Rejected, VERSION};

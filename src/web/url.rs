@@ -9,7 +9,8 @@ use super::{dom, text};
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::presets;
 
-/// The query pairs of the page's own URL.
+/// The query pairs of the page's own URL, each key once with its last
+/// value (`bslip::embed::url::last_wins`, as `www/bslip-lesson.js` reads them).
 pub fn pairs() -> Vec<(String, String)> {
     let search = dom::window().location().search().unwrap_or_default();
     let mut pairs = Vec::new();
@@ -23,7 +24,7 @@ pub fn pairs() -> Vec<(String, String)> {
             }
         }
     }
-    pairs
+    bslip::embed::url::last_wins(pairs)
 }
 
 /// A number from the URL: NaN and garbage are ignored with a notice; a

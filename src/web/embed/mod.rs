@@ -29,7 +29,8 @@ const MAX_APEXES: usize = 16;
 /// The page's side of the embedding.
 #[derive(Default)]
 pub struct Host {
-    /// The accepted origin (`origin=`), None for any.
+    /// The accepted origin (`origin=`, as `bslip::embed::url::origin`
+    /// writes it), None for any.
     accepted: Option<String>,
     /// The page's own origin (its own scripts, e.g. the lesson, are
     /// always accepted; not for `null`, the origin of every file:// page).
@@ -65,8 +66,7 @@ impl Host {
         let accepted = url::pairs()
             .into_iter()
             .find(|(k, _)| k == "origin")
-            .map(|(_, v)| v.trim().trim_end_matches('/').to_string())
-            .filter(|v| !v.is_empty() && v != "*");
+            .and_then(|(_, v)| protocol::url::origin(&v));
         Host {
             accepted,
             own: dom::window().location().origin().unwrap_or_default(),
@@ -95,7 +95,9 @@ impl Host {
 
     /// A message from `origin` is accepted.
     fn accepts(&self, origin: &str) -> bool {
-        self.accepted.as_deref().is_none_or(|a| a == origin)
+        self.accepted
+            .as_deref()
+            .is_none_or(|a| protocol::url::same_origin(a, origin))
             || (origin == self.own && origin != "null")
     }
 

@@ -378,6 +378,48 @@ test('lesson: every scene of lesson=paper opens with its parameters, panels and 
   await out._close();
 });
 
+test('lesson: a repeated key counts with its last value, as in the page (lesson=, scene=; alpha=)', async () => {
+  // First-wins read lesson=nonexistent and scene=5 here.
+  const page = await open('?lesson=nonexistent&lesson=paper&scene=5&scene=3');
+  expectScene(await scene(page, 3), 2, 'lesson=nonexistent&lesson=paper&scene=5&scene=3');
+  await page._close();
+  const plain = await open('?alpha=60&alpha=71&autoplay=0');
+  await plain.waitForFunction(() => document.getElementById('alpha-num').value === '71.00', null, { timeout: 10000 }).catch(() => {});
+  assert(await plain.inputValue('#alpha-num') === '71.00', `alpha=60&alpha=71: ${await plain.inputValue('#alpha-num')}`);
+  await plain._close();
+});
+
+test('embed: origin= in upper case accepts its host; a message nested 200 deep or with a cycle gets bslip:error', async () => {
+  const page = await host({
+    'upper.html': `<!DOCTYPE html><html><body><iframe id="f" style="width:900px;height:600px"></iframe>
+<script>window.replies = []; addEventListener('message', (e) => replies.push(e.data));
+document.getElementById('f').src = 'BSLIP/?embed=1&autoplay=0&origin=' + location.origin.replace('http:', 'HTTP:');</script></body></html>`,
+  });
+  await page.waitForFunction(() => replies.some((d) => d.type === 'bslip:ready'), null, { timeout: 20000 });
+  await page.evaluate(() => document.getElementById('f').contentWindow.postMessage({ type: 'bslip:set', params: { alpha: 72 } }, '*'));
+  const frame = await (await page.$('#f')).contentFrame();
+  await frame.waitForFunction(() => document.getElementById('alpha-num').value === '72.00', null, { timeout: 5000 });
+  await page.evaluate(() => {
+    let deep = 1;
+    for (let i = 0; i < 200; i++) deep = { a: deep };
+    const w = document.getElementById('f').contentWindow;
+    w.postMessage({ type: 'bslip:set', id: 'deep', params: { alpha: deep } }, '*');
+    const cycle = { type: 'bslip:set', id: 'cycle', params: {} };
+    cycle.params.self = cycle;
+    w.postMessage(cycle, '*');
+  });
+  await page.waitForFunction(() => {
+    const errs = replies.filter((d) => d.type === 'bslip:error');
+    return errs.some((d) => d.id === 'deep') && errs.some((d) => /JSON/.test(d.message));
+  }, null, { timeout: 5000 }).catch(() => {});
+  const errs = await page.evaluate(() => replies.filter((d) => d.type === 'bslip:error'));
+  const deep = errs.find((d) => d.id === 'deep');
+  assert(deep && deep.about === 'bslip:set' && /^message nested 202 levels deep: at most 16/.test(deep.message), JSON.stringify(errs));
+  assert(errs.some((d) => d.about === 'bslip:set' && /cannot be written as JSON/.test(d.message)), JSON.stringify(errs));
+  assert(await frame.inputValue('#alpha-num') === '72.00', 'unchanged by the refused messages');
+  await page._close();
+});
+
 test('lesson: a broken lesson file names the field; files from elsewhere are refused', async () => {
   // bslip's build with two lesson files of a lecturer beside it.
   const dir = mkdtempSync(join(tmpdir(), 'bslip-lessons-'));

@@ -409,7 +409,7 @@ fn bad_basin_arguments_are_one_line_naming_the_flag_and_range() {
         ),
         (
             basin(&["--gait", "hopping"]),
-            vec!["invalid --gait 'hopping': allowed values are walking, running"],
+            vec!["invalid --gait 'hopping': not a gait; allowed values are walking, running"],
         ),
         (
             basin(&["--gait", "running", "--dx", "0"]),

@@ -68,7 +68,8 @@ pub struct GaitSummary {
     pub duty_factor: f64,
     /// Number of peaks of one leg's vertical GRF.
     pub peaks: usize,
-    /// Whether the fixed point is symmetric (Δx* = 0 within 1e-6 l0).
+    /// Whether the stance pattern is symmetric with respect to midstance
+    /// ([`symmetric`]).
     pub symmetric: bool,
     /// Cavagna's percentage recovery (Wf + Wv − Wext)/(Wf + Wv) × 100 over a step.
     pub recovery_percent: f64,
@@ -114,6 +115,10 @@ impl fmt::Display for AnalysisError {
 
 impl std::error::Error for AnalysisError {}
 
+/// Intervals of the series over a step from which the vertical excursion and
+/// the recovery are computed (the step's states at `STEP_SAMPLES + 1` instants).
+pub const STEP_SAMPLES: usize = 2000;
+
 /// Relative prominence (in body weights) a local maximum of Fy needs to count as a peak.
 pub const PEAK_PROMINENCE: f64 = 1e-3;
 
@@ -154,7 +159,7 @@ pub fn analyse(
     let stance = (td_r.time, to_r.time);
     let ds = vec![(td_r.time, to_l.time), (td_l.time, to_r.time)];
     let mut a = stance_analysis(p, &tr, foot, stance, ds, apex2.time, foot, samples);
-    a.summary.symmetric = apex.dx.abs() < SYMMETRY_TOL * p.leg_length();
+    a.summary.symmetric = symmetric(&a.pattern);
     Ok(a)
 }
 
@@ -191,17 +196,28 @@ pub fn analyse_running(
         length,
         samples,
     );
-    // A running apex has no Δx: symmetry is read off the force pattern.
-    let fy = &a.pattern.fy;
-    a.summary.symmetric = fy
-        .iter()
-        .zip(fy.iter().rev())
-        .all(|(u, v)| (u - v).abs() < SYMMETRY_TOL);
+    a.summary.symmetric = symmetric(&a.pattern);
     Ok(a)
 }
 
-/// |Δx*| (units of l0) or pattern mismatch (body weights) below which a gait is symmetric.
+/// Pattern mismatch (body weights) below which a gait is symmetric.
 pub const SYMMETRY_TOL: f64 = 1e-6;
+
+/// Whether the stance pattern is symmetric with respect to midstance (the
+/// paper's sense, §3 on figure 3): Fy(t) = Fy(T − t) and Fx(t) = −Fx(T − t)
+/// at the mirrored samples, within [`SYMMETRY_TOL`]. For a walking gait with
+/// one apex in single support that is Δx* = 0 (A and C; B is not); a
+/// multi-peak gait with an even number of apexes in single support is
+/// symmetric with Δx* ≠ 0 (the section's apex is not at midstance).
+pub fn symmetric(pattern: &StancePattern) -> bool {
+    let (fx, fy) = (&pattern.fx, &pattern.fy);
+    let mirrored = |f: &[f64], sign: f64| {
+        f.iter()
+            .zip(f.iter().rev())
+            .all(|(u, v)| (u - sign * v).abs() < SYMMETRY_TOL)
+    };
+    mirrored(fy, 1.0) && mirrored(fx, -1.0)
+}
 
 fn record(
     p: &Params,
@@ -295,7 +311,7 @@ fn stance_analysis(
         pat.pendulum_dy.push(reach.max(0.0).sqrt() - y_land);
     }
     // Scalars over one step, sampled finely.
-    let n = 2000;
+    let n = STEP_SAMPLES;
     let series: Vec<State> = (0..=n)
         .filter_map(|i| state_at(step_time * i as f64 / n as f64))
         .collect();
@@ -362,17 +378,30 @@ pub fn count_peaks(f: &[f64], prominence: f64) -> (usize, f64) {
 }
 
 /// Cavagna's percentage recovery over a periodic series of COM states:
-/// `(Wf + Wv − Wext) / (Wf + Wv) × 100`, where Wf, Wv and Wext sum the
-/// positive increments of the forward kinetic energy, of the vertical energy
-/// (potential + vertical kinetic) and of their sum.
+/// [`cavagna_recovery`] of the forward kinetic energy ½ m vx² and the
+/// vertical energy m g y + ½ m vy² (potential and vertical kinetic).
 pub fn recovery_percent(p: &Params, series: &[State]) -> f64 {
     let m = p.mass();
-    let ef = |s: &State| 0.5 * m * s.vel.x * s.vel.x;
-    let ev = |s: &State| 0.5 * m * s.vel.y * s.vel.y + p.body_weight() * s.pos.y;
+    let ef: Vec<f64> = series.iter().map(|s| 0.5 * m * s.vel.x * s.vel.x).collect();
+    let ev: Vec<f64> = series
+        .iter()
+        .map(|s| 0.5 * m * s.vel.y * s.vel.y + p.body_weight() * s.pos.y)
+        .collect();
+    cavagna_recovery(&ef, &ev)
+}
+
+/// Cavagna's percentage recovery `(Wf + Wv − Wext) / (Wf + Wv) × 100` of a
+/// forward energy series `ef` and a vertical one `ev` (J, sampled at the same
+/// instants over one period): Wf, Wv and Wext sum the positive increments of
+/// `ef`, of `ev` and of their sum `ef + ev`. 100 % when the two exchange
+/// exactly (their sum constant), 0 % when they rise and fall together or
+/// one of them is constant; 0 for series without increments. Extra samples of
+/// the longer series are not used.
+pub fn cavagna_recovery(ef: &[f64], ev: &[f64]) -> f64 {
     let (mut wf, mut wv, mut wext) = (0.0, 0.0, 0.0);
-    for w in series.windows(2) {
-        let df = ef(&w[1]) - ef(&w[0]);
-        let dv = ev(&w[1]) - ev(&w[0]);
+    for (f, v) in ef.windows(2).zip(ev.windows(2)) {
+        let df = f[1] - f[0];
+        let dv = v[1] - v[0];
         wf += df.max(0.0);
         wv += dv.max(0.0);
         wext += (df + dv).max(0.0);

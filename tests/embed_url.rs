@@ -4,9 +4,12 @@
 
 use bslip::embed::url::{last_wins, origin, same_origin};
 
+/// Query pairs.
+type Pairs = &'static [(&'static str, &'static str)];
+
 #[test]
 fn a_repeated_key_counts_once_with_its_last_value() {
-    let cases: [(&[(&str, &str)], &[(&str, &str)]); 5] = [
+    let cases: [(Pairs, Pairs); 5] = [
         (&[], &[]),
         (&[("alpha", "60")], &[("alpha", "60")]),
         (

@@ -29,7 +29,8 @@ const MAX_APEXES: usize = 16;
 /// The page's side of the embedding.
 #[derive(Default)]
 pub struct Host {
-    /// The accepted origin (`origin=`), None for any.
+    /// The accepted origin (`origin=`, as `bslip::embed::url::origin`
+    /// writes it), None for any.
     accepted: Option<String>,
     /// The page's own origin (its own scripts, e.g. the lesson, are
     /// always accepted; not for `null`, the origin of every file:// page).
@@ -65,8 +66,7 @@ impl Host {
         let accepted = url::pairs()
             .into_iter()
             .find(|(k, _)| k == "origin")
-            .map(|(_, v)| v.trim().trim_end_matches('/').to_string())
-            .filter(|v| !v.is_empty() && v != "*");
+            .and_then(|(_, v)| protocol::url::origin(&v));
         Host {
             accepted,
             own: dom::window().location().origin().unwrap_or_default(),
@@ -95,7 +95,9 @@ impl Host {
 
     /// A message from `origin` is accepted.
     fn accepts(&self, origin: &str) -> bool {
-        self.accepted.as_deref().is_none_or(|a| a == origin)
+        self.accepted
+            .as_deref()
+            .is_none_or(|a| protocol::url::same_origin(a, origin))
             || (origin == self.own && origin != "null")
     }
 
@@ -134,15 +136,22 @@ fn on_message(page: &Shared, e: &MessageEvent) {
     if !page.borrow().host.accepts(&origin) {
         return; // not from the accepted origin: neither read nor answered
     }
-    // The data as JSON: a value that cannot be written so (a cycle, a
-    // function) is not a message of this protocol.
-    let Some(text) = js_sys::JSON::stringify(&e.data())
+    // The data as JSON; a value that cannot be written so (a cycle, nested
+    // too deep for the browser) is answered if its `type` is bslip's.
+    let data = e.data();
+    let parsed = match js_sys::JSON::stringify(&data)
         .ok()
         .and_then(|s| s.as_string())
-    else {
-        return;
+    {
+        Some(text) => protocol::parse_text(&text),
+        None => {
+            let ty = js_sys::Reflect::get(&data, &JsValue::from_str("type"))
+                .ok()
+                .and_then(|t| t.as_string());
+            protocol::message::not_json(ty.as_deref())
+        }
     };
-    let reply = match protocol::parse_text(&text) {
+    let reply = match parsed {
         Parsed::NotOurs => return,
         Parsed::Rejected(r) => {
             outbound::error_message(&r.message, &[], r.about.as_deref(), r.id.as_ref())

@@ -4,9 +4,9 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     if web_sys::window().is_some() {
-        bslip_web::start();
+        bslip_web::page::start();
     } else {
-        bslip_web::worker::start();
+        bslip_web::workers::worker::start();
     }
 }
 

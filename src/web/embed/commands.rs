@@ -1,10 +1,12 @@
 //! Carrying out the host's commands ([`bslip::embed::Command`]) on the
 //! page. The parameters, presets, panels and theme go through the URL's
-//! parser ([`super::super::url::parse`]): the same ranges, clamping and
-//! notices as a link, then [`super::super::Page::choose`].
+//! parser ([`crate::state::url::parse`]): the same ranges, clamping and
+//! notices as a link, then [`crate::page::Page::choose`].
 
-use super::super::choices::Choice;
-use super::super::{controls, text, url, Page};
+use crate::page::Page;
+use crate::shell::controls;
+use crate::state::choices::Choice;
+use crate::state::{text, url};
 use bslip::embed::Command;
 
 /// What a command asks back: nothing, or the state.

@@ -9,8 +9,9 @@
 //! (Fullscreen API) shows the whole page full screen, in an embed too
 //! (the iframe needs `allowfullscreen`).
 
-use super::super::{dom, Shared};
 use super::outbound;
+use crate::page::Shared;
+use crate::shell::dom;
 use wasm_bindgen::JsCast;
 use web_sys::{Event, HtmlElement, KeyboardEvent};
 

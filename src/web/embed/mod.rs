@@ -16,7 +16,9 @@ pub mod commands;
 pub mod focus;
 pub mod outbound;
 
-use super::{dom, url, App, Shared};
+use crate::page::Shared;
+use crate::shell::dom;
+use crate::state::app::App;
 use bslip::embed::{self as protocol, Parsed};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -63,7 +65,7 @@ fn post(target: &Window, origin: &str, v: &JsValue) {
 impl Host {
     /// The host of this page, from its URL (`origin=`).
     pub fn new() -> Host {
-        let accepted = url::pairs()
+        let accepted = dom::query_pairs()
             .into_iter()
             .find(|(k, _)| k == "origin")
             .and_then(|(_, v)| protocol::url::origin(&v));

@@ -4,9 +4,8 @@
 //! `escape`). The numbers are the model's, unrounded. (Objects are set
 //! field by field rather than through serde: far less code in the wasm.)
 
-use super::super::app::App;
-use super::super::config;
-use super::super::run::status_text;
+use crate::state::app::App;
+use crate::state::run::status_text;
 use bslip::embed::message::VERSION;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::plant::events::Phase;
@@ -179,7 +178,12 @@ pub fn apex_message(e: &EventRecord) -> JsValue {
 pub fn state_message(app: &App, id: Option<&Value>) -> JsValue {
     let c = &app.choices;
     let panels = c.panels.map_or(JsValue::NULL, |p| {
-        strings(config::PANELS.iter().copied().filter(|n| p.contains(n)))
+        strings(
+            crate::state::choices::PANELS
+                .iter()
+                .copied()
+                .filter(|n| p.contains(n)),
+        )
     });
     Obj::message("state")
         .id(id)

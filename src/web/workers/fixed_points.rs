@@ -13,8 +13,8 @@
 
 use super::budget;
 use super::spawn::{self, post, request_id, spawn_worker, Reply};
-use crate::protocol::{Request, Response};
-use crate::worker;
+use crate::state::compute;
+use crate::state::protocol::{Request, Response};
 use bslip::schedule::{Budget, Watch};
 use web_sys::Worker;
 
@@ -111,7 +111,7 @@ impl FixedPointWorker {
     /// Sends `req`; when answered on the spot (no worker), returns the answer.
     pub fn send(&mut self, req: Request, now: f64) -> Option<Response> {
         match &mut self.link {
-            Link::Local => Some(worker::answer(req, dom_now, &mut |_| {})),
+            Link::Local => Some(compute::answer(req, dom_now, &mut |_| {})),
             Link::Worker {
                 worker,
                 ready,
@@ -214,11 +214,11 @@ impl FixedPointWorker {
 
 /// Seconds, as a notice says them.
 pub fn secs(ms: f64) -> String {
-    crate::text::fixed(ms / 1000.0, 0)
+    crate::state::text::fixed(ms / 1000.0, 0)
 }
 
 fn dom_now() -> f64 {
-    crate::dom::window()
+    crate::shell::dom::window()
         .performance()
         .map(|p| p.now())
         .unwrap_or(0.0)

@@ -5,11 +5,12 @@
 //! - [`fixed_points`]: [`FixedPointWorker`], the worker of the fixed-point
 //!   searches: at most one request in flight, only the latest waits.
 //! - [`pool`]: [`Pool`], the workers the map and the basin share.
+//! - [`worker`]: the worker's side, its message loop.
 //!
 //! No request waits forever. Each has a deadline ([`budget`],
 //! `bslip::schedule::deadline`): the fixed-point search a fixed one, a batch
 //! of cells one scaled to its cells and a limit on silence, since a worker
-//! computing a batch sends heartbeats ([`crate::worker::HEARTBEAT_MS`]).
+//! computing a batch sends heartbeats ([`worker::HEARTBEAT_MS`]).
 //! A worker that misses its deadline, closes itself or crashes is
 //! terminated and replaced; its request is retried once by the new worker,
 //! and then the fixed-point search runs on the main thread, and a batch is
@@ -18,6 +19,7 @@
 pub mod fixed_points;
 pub mod pool;
 pub mod spawn;
+pub mod worker;
 
 pub use fixed_points::FixedPointWorker;
 pub use pool::Pool;
@@ -66,7 +68,7 @@ pub fn pool_size(cores: Option<f64>) -> usize {
 /// The pool's size on this machine: `window.bslipTestPoolSize` (a test
 /// hook, 1–8) if set, else [`pool_size`] of `navigator.hardwareConcurrency`.
 pub fn pool_size_here() -> usize {
-    let w = crate::dom::window();
+    let w = crate::shell::dom::window();
     let hook = js_sys::Reflect::get(&w, &wasm_bindgen::JsValue::from_str("bslipTestPoolSize"))
         .ok()
         .and_then(|v| v.as_f64())

@@ -11,7 +11,7 @@
 
 use super::budget;
 use super::spawn::{self, post, request_id, spawn_worker, Reply};
-use crate::protocol::Request;
+use crate::state::protocol::Request;
 use bslip::schedule::{Budget, Missed, Watch};
 use web_sys::Worker;
 

@@ -6,8 +6,8 @@
 //! its workers the same way, from the offline bundle's classic script.
 //!
 
-use crate::dom;
-use crate::protocol::{self, Request, Response};
+use crate::shell::dom;
+use crate::state::protocol::{self, Request, Response};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -109,7 +109,7 @@ fn bootstrap(glue: &str) -> Option<String> {
 }
 
 /// Starts a worker running this page's wasm module (in a worker its `main`
-/// runs [`crate::worker::start`] instead of the page): a module worker that imports
+/// runs [`crate::workers::worker::start`] instead of the page): a module worker that imports
 /// the glue, or, where the offline bundle provides one, a classic worker
 /// with the glue inline. Its replies go to `on_reply`, its failure (it
 /// cannot load, it throws, or it does not start in time) to `on_reply` as

@@ -1,12 +1,16 @@
 //! DOM wiring: sliders and number boxes, presets, selects, playback,
 //! sharing, embedding, export, theme, help and keyboard. Every change of a
-//! choice goes through [`super::Page::choose`]; [`sync`] then shows the
+//! choice goes through [`crate::page::Page::choose`]; [`sync`] then shows the
 //! choices in the inputs.
 
-use super::app::App;
-use super::choices::{Choice, Choices, StartMode};
-use super::config::{self, Quantity, Units};
-use super::{dom, export, map, text, url, Shared};
+use super::{dom, export};
+use crate::page::Shared;
+use crate::panels::domains as map;
+use crate::state::app::App;
+use crate::state::choices::{Choice, Choices, StartMode};
+use crate::state::config;
+use crate::state::quantity::{self, Quantity, Units};
+use crate::state::{text, url};
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::presets;
 use wasm_bindgen::JsCast;
@@ -64,7 +68,7 @@ fn set_value(id: &str, value: &str) {
 
 /// Shows `c` in the inputs, the selects and the theme.
 pub fn sync(c: &Choices) {
-    for q in &config::QUANTITIES {
+    for q in &quantity::QUANTITIES {
         let text = q.text(q.get(c));
         set_value(q.input, &text);
         set_value(&format!("{}-num", q.input), &text);
@@ -88,7 +92,7 @@ pub fn sync(c: &Choices) {
             .toggle_with_force("projector", c.projector);
     }
     dom::set_attr("theme", "aria-pressed", bool_text(c.projector));
-    super::returnmap::input::sync(c);
+    crate::panels::return_map::input::sync(c);
 }
 
 fn bool_text(on: bool) -> &'static str {
@@ -229,7 +233,7 @@ fn show_share(label: &str, text: &str) {
 
 /// Wires every control to the page.
 pub fn wire(page: &Shared) {
-    for q in &config::QUANTITIES {
+    for q in &quantity::QUANTITIES {
         wire_quantity(page, q);
     }
     for b in dom::all("[data-preset]") {
@@ -240,7 +244,7 @@ pub fn wire(page: &Shared) {
         let title = format!(
             "α0 {}°, k {} kN/m, Es {} J: {}",
             text::num(pr.alpha_deg),
-            text::num(config::STIFFNESS.shown(pr.stiffness)),
+            text::num(quantity::STIFFNESS.shown(pr.stiffness)),
             text::num(pr.energy),
             pr.description
         );
@@ -305,7 +309,7 @@ pub fn wire(page: &Shared) {
     });
     button(page, "help-toggle", |_| toggle_help());
     map::input::wire(page);
-    super::returnmap::input::wire(page);
+    crate::panels::return_map::input::wire(page);
     wire_keys(page);
 }
 

@@ -2,8 +2,8 @@
 //! for anyone curious (medians over the last frames).
 
 use super::dom;
-use super::map::MapTimes;
-use super::returnmap::BasinTimes;
+use crate::panels::domains::MapTimes;
+use crate::panels::return_map::BasinTimes;
 use std::collections::VecDeque;
 use wasm_bindgen::JsValue;
 

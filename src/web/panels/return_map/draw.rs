@@ -7,9 +7,9 @@
 //! the basin as a band along the y axis.
 
 use super::ReturnMap;
-use crate::app::App;
-use crate::dom;
-use crate::theme::{Look, Palette};
+use crate::shell::dom;
+use crate::shell::theme::{Look, Palette};
+use crate::state::app::App;
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::ParamSpec;

@@ -1,10 +1,9 @@
-//! The page's constants: the numbers the user chooses (their ranges, units
-//! and inputs), playback speeds, panels, the map's slice.
+//! The numbers the user chooses with a slider: each one's URL key, range,
+//! SI unit and unit shown (k in kN/m on the slider), step, and the
+//! [`Number`] of the choices it sets; the only place units convert.
 
 use super::choices::{Choice, Choices, Number};
 use super::text;
-use bslip::model::studies::scan::Axis;
-use bslip::schedule::SliceAxes;
 
 /// A closed range, in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -178,66 +177,3 @@ pub const APEX_Y: Quantity =
 
 /// Every number with a slider and a number box.
 pub const QUANTITIES: [Quantity; 4] = [ALPHA, STIFFNESS, ENERGY, APEX_Y];
-
-/// While the workers fill a map, the live plots are redrawn every this many
-/// frames (their drawing and its rasterising are the largest part of a
-/// frame's main-thread time, and the workers share the cores with it).
-pub const PLOTS_EVERY_WHILE_FILLING: u32 = 3;
-
-/// Playback speeds offered.
-pub const SPEEDS: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
-
-/// The page's panels, as named in `panels=` and `data-panel`.
-pub const PANELS: [&str; 7] = [
-    "controls",
-    "readouts",
-    "stage",
-    "plots",
-    "pattern",
-    "map",
-    "returnmap",
-];
-
-/// The return map's N on offer (the basin's most steps per cell).
-pub const BASIN_STEPS: [u32; 6] = [5, 10, 20, 30, 50, 100];
-
-/// The largest N a link may ask of the return map's basin (the CLI
-/// allows more; the page keeps a basin within seconds).
-pub const MAX_BASIN_STEPS: u32 = 500;
-
-/// The return map's basin grid: `BASIN_BLOCKS` blocks of
-/// `BASIN_COARSE` cells along Δx and y (walking; running: y only,
-/// `BASIN_RUNNING_BLOCKS`), computed first at the blocks' corners.
-pub const BASIN_COARSE: usize = 16;
-/// Blocks along (Δx, y) of a walking basin: 193 × 129 cells.
-pub const BASIN_BLOCKS: (usize, usize) = (12, 8);
-/// Blocks along y of a running basin: 257 cells.
-pub const BASIN_RUNNING_BLOCKS: usize = 16;
-/// Points of the running map's graph in the cobweb.
-pub const COBWEB_POINTS: u32 = 240;
-/// Apexes the return map's trail keeps.
-pub const SECTION_TRAIL: usize = 400;
-
-/// Seconds of simulated time the live plots show.
-pub const PLOT_WINDOW: f64 = 3.0;
-/// Interval (s of simulated time) between plotted samples.
-pub const SAMPLE_DT: f64 = 1.0 / 200.0;
-/// COM positions the trail keeps.
-pub const TRAIL_POINTS: usize = 2400;
-
-/// The map's slice: α0 60–80° by 0.25°, k 5–30 kN/m by 0.25 kN/m (81 × 101
-/// cells); first coarse, by 2° and 2.5 kN/m (11 × 11).
-pub const MAP_SLICE: SliceAxes = SliceAxes {
-    alpha: Axis {
-        from: 60.0,
-        to: 80.0,
-        step: 0.25,
-    },
-    k: Axis {
-        from: 5_000.0,
-        to: 30_000.0,
-        step: 250.0,
-    },
-    coarse_alpha_step: 2.0,
-    coarse_k_step: 2_500.0,
-};

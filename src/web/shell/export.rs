@@ -1,7 +1,7 @@
 //! Downloads: the plotted data as CSV, the stage and plots as one PNG.
 
-use super::app::App;
 use super::dom;
+use crate::state::app::App;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlAnchorElement, HtmlCanvasElement};
 

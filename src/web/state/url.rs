@@ -3,29 +3,13 @@
 //! links from [`Choices`]. Plain text only: nothing read from the URL is
 //! ever inserted as HTML.
 
+use super::choices::PANELS;
 use super::choices::{Choice, Choices, Panels, StartMode};
-use super::config::{self, Quantity, Units};
-use super::{dom, text};
+use super::config;
+use super::quantity::{self, Quantity, Units};
+use super::text;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::presets;
-
-/// The query pairs of the page's own URL, each key once with its last
-/// value (`bslip::embed::url::last_wins`, as `www/bslip-lesson.js` reads them).
-pub fn pairs() -> Vec<(String, String)> {
-    let search = dom::window().location().search().unwrap_or_default();
-    let mut pairs = Vec::new();
-    if let Ok(params) = web_sys::UrlSearchParams::new_with_str(&search) {
-        if let Ok(Some(iter)) = js_sys::try_iter(&params) {
-            for entry in iter.flatten() {
-                let arr = js_sys::Array::from(&entry);
-                let k = arr.get(0).as_string().unwrap_or_default();
-                let v = arr.get(1).as_string().unwrap_or_default();
-                pairs.push((k, v));
-            }
-        }
-    }
-    bslip::embed::url::last_wins(pairs)
-}
 
 /// A number from the URL: NaN and garbage are ignored with a notice; a
 /// literal too large for a float (`1e309`) counts as ±∞, outside every range.
@@ -147,7 +131,7 @@ where
             continue;
         }
         let n = &mut notices;
-        if let Some(q) = config::QUANTITIES.iter().find(|q| q.key == key) {
+        if let Some(q) = quantity::QUANTITIES.iter().find(|q| q.key == key) {
             rest.extend(quantity(q, raw, n));
             continue;
         }
@@ -182,7 +166,7 @@ where
             "panels" => {
                 let mut names = Vec::new();
                 for name in raw.split(',').map(str::trim).filter(|x| !x.is_empty()) {
-                    if config::PANELS.contains(&name) {
+                    if PANELS.contains(&name) {
                         names.push(name);
                     } else {
                         n.push("ignored an unknown panel name".to_string());
@@ -219,14 +203,14 @@ fn short(v: f64) -> String {
 
 /// The query string (without `?`) of a share link to `c`, plus `extra` pairs.
 pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
-    let mut parts: Vec<String> = [config::ALPHA, config::STIFFNESS, config::ENERGY]
+    let mut parts: Vec<String> = [quantity::ALPHA, quantity::STIFFNESS, quantity::ENERGY]
         .iter()
         .map(|q| format!("{}={}", q.key, short(q.get(c))))
         .collect();
     parts.push(format!("gait={}", c.gait.as_str()));
     parts.push(format!("start={}", c.start.as_str()));
     if c.start == StartMode::Apex {
-        parts.push(format!("{}={}", config::APEX_Y.key, short(c.apex_y)));
+        parts.push(format!("{}={}", quantity::APEX_Y.key, short(c.apex_y)));
     }
     if (c.speed - 1.0).abs() > 1e-9 {
         parts.push(format!("speed={}", short(c.speed)));

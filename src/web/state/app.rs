@@ -76,7 +76,7 @@ pub struct App {
     /// Bumped whenever `notices` changes (the page redraws the bar then).
     pub notices_rev: u64,
     /// The apexes passed since the embedding host last took them
-    /// ([`super::embed::Host::after_frame`]; at most [`MAX_APEX_LOG`]).
+    /// (`embed::Host::after_frame`; at most [`MAX_APEX_LOG`]).
     pub apex_log: Vec<EventRecord>,
     /// The live run's apex states on the return map's section, in order:
     /// the start, every completed step's apex ([Δx, y]; running [0, y]),

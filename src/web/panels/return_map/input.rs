@@ -9,10 +9,12 @@
 
 use super::draw::{fixed_points, frame};
 use super::{view, whole_section, Present, ReturnMap};
-use crate::app::App;
-use crate::choices::Choice;
-use crate::config::BASIN_STEPS;
-use crate::{dom, export, text, Shared};
+use crate::page::Shared;
+use crate::shell::{dom, export};
+use crate::state::app::App;
+use crate::state::choices::Choice;
+use crate::state::config::BASIN_STEPS;
+use crate::state::text;
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::basin::Outcome;
@@ -228,7 +230,7 @@ pub fn wire(page: &Shared) {
 }
 
 /// Shows the choices of the panel in its inputs.
-pub fn sync(c: &crate::choices::Choices) {
+pub fn sync(c: &crate::state::choices::Choices) {
     let Some(sel) = dom::document()
         .get_element_by_id("rm-steps")
         .and_then(|e| e.dyn_into::<HtmlSelectElement>().ok())

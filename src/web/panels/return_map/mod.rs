@@ -5,30 +5,29 @@
 //! (`model::studies::basin`), computed by the map's two Web Workers,
 //! coarse to fine, as [`bslip::schedule::BasinFill`] hands it out.
 //!
-//! - [`compute`]: the worker's side (outcomes of a batch of cells).
 //! - [`draw`]: the section and the cobweb on the canvas.
 //! - [`input`]: click, tap and keyboard (restart from an apex state),
 //!   zoom, N, ghost, export.
-//! - [`csv`]: the basin grid as CSV; [`wire`]: the basin's messages as numbers.
+//! - [`csv`]: the basin grid as CSV. (The basin's messages as numbers are
+//!   [`crate::state::wire`], the worker's side [`crate::state::compute`].)
 //!
 //! The basin is painted cell by cell into an offscreen image (one pixel
 //! per cell, each computed cell covering the cells of its level's spacing
 //! until finer ones arrive) that is put to its canvas only when it changed;
 //! the visible canvas is redrawn only when something it shows changed.
 
-pub mod compute;
 pub mod csv;
 pub mod draw;
 pub mod input;
-pub mod wire;
 
-use super::app::App;
-use super::choices::Choices;
-use super::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
-use super::dom;
-use super::map::MapPanel;
-use super::protocol::Request;
-use super::workers::{budget, Pool};
+use crate::panels::domains::MapPanel;
+use crate::shell::dom;
+use crate::state::app::App;
+use crate::state::choices::Choices;
+use crate::state::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
+use crate::state::protocol::Request;
+use crate::state::wire;
+use crate::workers::{budget, Pool};
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::{ParamSpec, Params};
@@ -541,7 +540,7 @@ impl ReturnMap {
     pub fn draw(
         &mut self,
         app: &App,
-        pal: &super::theme::Palette,
+        pal: &crate::shell::theme::Palette,
         now: impl Fn() -> f64,
     ) -> Option<f64> {
         let t0 = now();

@@ -3,10 +3,10 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
-use super::app::{sample_key, App};
-use super::config;
-use super::dom;
-use super::theme::{rgb, Look, Palette};
+use crate::shell::dom;
+use crate::shell::theme::{rgb, Look, Palette};
+use crate::state::app::{sample_key, App};
+use crate::state::config;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{

@@ -3,9 +3,9 @@
 //! legend of the classes present. Its extent is the fine grid's.
 
 use super::{MapPanel, MapPoint};
-use crate::config::STIFFNESS;
-use crate::dom;
-use crate::theme::Palette;
+use crate::shell::dom;
+use crate::shell::theme::Palette;
+use crate::state::quantity::STIFFNESS;
 use bslip::model::studies::scan::Axis;
 use bslip::plot::{class_color, legend_classes, legend_label};
 

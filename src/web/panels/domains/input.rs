@@ -3,9 +3,10 @@
 //! click, or Enter, moves the sliders there.
 
 use super::MapPoint;
-use crate::choices::Choice;
-use crate::config::STIFFNESS;
-use crate::{dom, Shared};
+use crate::page::Shared;
+use crate::shell::dom;
+use crate::state::choices::Choice;
+use crate::state::quantity::STIFFNESS;
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
 
 /// The hint shown while no cell is under the pointer or the cursor.

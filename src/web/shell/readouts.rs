@@ -1,11 +1,11 @@
 //! The text readouts: gait, phase, speed, step length, the fixed point, its
 //! eigenvalues and stability; k̂ and Ês; the live region.
 
-use super::app::App;
 use super::dom;
-use super::protocol::FixedPointData;
-use super::run::{status_text, Origin};
-use super::text::{fixed, signed};
+use crate::state::app::App;
+use crate::state::protocol::FixedPointData;
+use crate::state::run::{status_text, Origin};
+use crate::state::text::{fixed, signed};
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::studies::report::nearest_to_stable;

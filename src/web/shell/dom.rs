@@ -106,3 +106,21 @@ pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) -> bool {
     }
     canvas.client_width() > 0 && canvas.client_height() > 0
 }
+
+/// The query pairs of the page's own URL, each key once with its last
+/// value (`bslip::embed::url::last_wins`, as `www/bslip-lesson.js` reads them).
+pub fn query_pairs() -> Vec<(String, String)> {
+    let search = window().location().search().unwrap_or_default();
+    let mut pairs = Vec::new();
+    if let Ok(params) = web_sys::UrlSearchParams::new_with_str(&search) {
+        if let Ok(Some(iter)) = js_sys::try_iter(&params) {
+            for entry in iter.flatten() {
+                let arr = js_sys::Array::from(&entry);
+                let k = arr.get(0).as_string().unwrap_or_default();
+                let v = arr.get(1).as_string().unwrap_or_default();
+                pairs.push((k, v));
+            }
+        }
+    }
+    bslip::embed::url::last_wins(pairs)
+}

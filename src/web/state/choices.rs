@@ -4,7 +4,6 @@
 //! and share links all make `Choice`s; [`super::app::App::choose`] applies
 //! them and does what follows (new parameters, a restart).
 
-use super::config::PANELS;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::presets::{self, Preset};
@@ -42,6 +41,17 @@ impl FromStr for StartMode {
             .ok_or("expected fp or apex")
     }
 }
+
+/// The page's panels, as named in `panels=` and `data-panel`.
+pub const PANELS: [&str; 7] = [
+    "controls",
+    "readouts",
+    "stage",
+    "plots",
+    "pattern",
+    "map",
+    "returnmap",
+];
 
 /// A set of the page's panels ([`PANELS`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

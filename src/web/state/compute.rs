@@ -1,53 +1,106 @@
-//! The Web Worker: answers [`Request`]s with the model's searches, off the
-//! page's main thread.
-//!
-//! While it computes a batch of cells (a map's or a basin's) it sends a
-//! heartbeat, [`Response::Working`], at most every [`HEARTBEAT_MS`]: the
-//! page takes a worker that falls silent for dead
-//! (`bslip::schedule::deadline`).
+//! What a worker computes (`crate::workers::worker` posts it): the answer
+//! to each [`Request`] with the model's searches — the fixed points of
+//! both gaits with their stance analyses, cells of the domain map, and the
+//! basin's outcomes of a batch of cells (`model::studies::basin::outcome`)
+//! with, for running, the graph of the map
+//! (`model::studies::cobweb::running_graph`). The attractors (the stable
+//! fixed points, `model::studies::basin::attractors`) are searched once
+//! per parameter set and gait and kept for the next batches. Pure: the
+//! page answers here too when it has no worker.
 
 use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
-use bslip::model::maps::fixed_points::SearchConfig;
+use super::wire::{BasinData, BasinJob};
+use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
+use bslip::model::studies::cobweb::running_graph;
 use bslip::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
 use bslip::model::studies::scan::{scan_cell, ScanSettings};
-use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
+use std::cell::RefCell;
 
-/// The most time between two heartbeats while a batch is computed (ms).
-pub const HEARTBEAT_MS: f64 = 250.0;
+thread_local! {
+    /// The attractors of the last parameter set and gait asked about.
+    static ATTRACTORS: RefCell<Option<(ParamSpec, Gait, Vec<FixedPoint>)>> = const { RefCell::new(None) };
+}
 
-/// Installs the message handler and announces readiness.
-pub fn start() {
-    console_error_panic_hook::set_once();
-    let scope: DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
-    let reply_scope = scope.clone();
-    let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
-        let Some(text) = e.data().as_string() else {
-            return;
-        };
-        let now = || reply_scope.performance().map(|p| p.now()).unwrap_or(0.0);
-        let mut last = now();
-        let mut beat = |id: u32| {
-            let t = now();
-            if t - last >= HEARTBEAT_MS {
-                last = t;
-                let msg = protocol::encode(&Response::Working { id });
-                let _ = reply_scope.post_message(&JsValue::from_str(&msg));
+/// Most points of the running graph a request may ask for.
+pub const MAX_GRAPH: u32 = 2000;
+
+/// The answer to the packed `job` at `spec`: the outcomes of its cells,
+/// and its graph points of the running map, packed; an error names what
+/// is wrong. `beat` is called after each cell (the worker's heartbeat:
+/// `super::super::worker`).
+pub fn basin_cells(
+    spec: ParamSpec,
+    job: &[f64],
+    now: impl Fn() -> f64,
+    beat: &mut dyn FnMut(),
+) -> Result<Vec<f64>, String> {
+    let t0 = now();
+    let Some(BasinJob {
+        grid,
+        steps,
+        radius,
+        cells,
+        graph,
+    }) = BasinJob::unpack(job)
+    else {
+        return Err("invalid basin job: not a list of cells of a grid".to_string());
+    };
+    let p = Params::new(spec).map_err(|e| e.to_string())?;
+    let settings = BasinSettings {
+        steps,
+        radius,
+        ..BasinSettings::default()
+    };
+    check_settings(&settings).map_err(|e| e.to_string())?;
+    if graph > MAX_GRAPH {
+        return Err(format!(
+            "invalid graph {graph}: allowed are 0 to {MAX_GRAPH} points"
+        ));
+    }
+    let grid = BasinGrid::new(grid.gait, grid.dx, grid.y).map_err(|e| e.to_string())?;
+    let gait = grid.gait;
+    let fps = ATTRACTORS.with(|a| {
+        let mut a = a.borrow_mut();
+        match &*a {
+            Some((s, g, f)) if *s == spec && *g == gait => f.clone(),
+            _ => {
+                let f = attractors(&p, &settings.solver, gait);
+                *a = Some((spec, gait, f.clone()));
+                f
             }
-        };
-        if let Some(reply) = handle_with(&text, now, &mut beat) {
-            let _ = reply_scope.post_message(&JsValue::from_str(&reply));
         }
     });
-    scope.set_onmessage(Some(handler.as_ref().unchecked_ref()));
-    handler.forget();
-    let _ = scope.post_message(&JsValue::from_str(&protocol::encode(&Response::Ready)));
+    let (cols, rows) = (grid.dx.len(), grid.y.len());
+    let outcomes = cells
+        .iter()
+        .map(|&(i, j)| {
+            let (i, j) = ((i as usize).min(cols - 1), (j as usize).min(rows - 1));
+            let o = outcome(&p, gait, &fps, &settings, grid.state(i, j));
+            beat();
+            o
+        })
+        .collect();
+    let graph = if graph >= 2 && gait == Gait::Running {
+        running_graph(&p, &settings.solver, graph as usize)
+            .into_iter()
+            .map(|g| (g.y, g.next))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    Ok(BasinData {
+        outcomes,
+        attractors: fps.iter().map(|f| [f.dx.unwrap_or(0.0), f.y]).collect(),
+        graph,
+        elapsed_ms: now() - t0,
+    }
+    .pack())
 }
 
 /// What the worker does with a message: the JSON reply to a JSON request,
@@ -73,7 +126,7 @@ pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) ->
         },
         Request::Basin { id, spec, job } => Response::Basin {
             id,
-            result: super::returnmap::compute::basin_cells(spec, &job, now, &mut || beat(id)),
+            result: basin_cells(spec, &job, now, &mut || beat(id)),
         },
         Request::ScanCells {
             id,

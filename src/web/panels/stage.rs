@@ -2,9 +2,9 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
-use super::app::{sample_key, App};
-use super::dom;
-use super::theme::{Look, Palette};
+use crate::shell::dom;
+use crate::shell::theme::{Look, Palette};
+use crate::state::app::{sample_key, App};
 use bslip::model::plant::dynamics::Leg;
 use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::plant::simulation::Sample;
@@ -202,7 +202,7 @@ impl Stage {
         } else {
             s.contacts.phase().name()
         };
-        let clock = format!("t = {} s", super::text::fixed(s.time, 2));
+        let clock = format!("t = {} s", crate::state::text::fixed(s.time, 2));
         let line = format!("{clock}   {caption}");
         // On a narrow stage the phase goes below the clock, clear of the
         // Full screen button in the top right corner (about 9 em of the

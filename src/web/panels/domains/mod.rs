@@ -14,11 +14,12 @@
 mod draw;
 pub mod input;
 
-use super::choices::Choices;
-use super::config::{MAP_SLICE, STIFFNESS};
-use super::dom;
-use super::protocol::Request;
-use super::workers::{budget, Pool};
+use crate::shell::dom;
+use crate::state::choices::Choices;
+use crate::state::config::MAP_SLICE;
+use crate::state::protocol::Request;
+use crate::state::quantity::STIFFNESS;
+use crate::workers::{budget, Pool};
 use bslip::model::maps::gait::GaitChoice;
 use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
 use bslip::plot::{class_color, class_label};

@@ -21,18 +21,23 @@
 //! - [`mod@deadline`]: [`Watch`], deadlines for requests to workers (a
 //!   budget in all and a limit on silence between heartbeats), so that a
 //!   worker that hangs or vanished is noticed and replaced.
+//! - [`mod@latest`]: [`Latest`], requests of which only the latest counts
+//!   (the page's analyses, the fixed-point worker's queue, the schedulers'
+//!   generations).
 //! - [`mod@basin`]: [`BasinFill`], a basin of attraction at one parameter set,
 //!   in batches of cells, coarse first, then refined where neighbouring
 //!   cells differ.
 
 pub mod basin;
 pub mod deadline;
+pub mod latest;
 pub mod pool;
 pub mod refine;
 pub mod slice;
 
 pub use basin::{BasinFill, BatchRequest, Filled};
 pub use deadline::{Budget, Missed, Overdue, Watch};
+pub use latest::Latest;
 pub use pool::{Assignment, Outcome, Progress, Scheduler, Ticket, WorkerState};
 pub use refine::Refinement;
 pub use slice::{CellsRequest, MapCell, SliceAxes, SliceScan};

@@ -18,6 +18,7 @@
 //! limit.) A failed worker can be replaced ([`Scheduler::replace`]): the
 //! new one starts loading in its place.
 
+use super::latest::Latest;
 use std::collections::VecDeque;
 
 /// One hand-out of a job.
@@ -115,6 +116,8 @@ pub struct Scheduler<J> {
     queue: VecDeque<Waiting<J>>,
     /// Jobs of the current generation abandoned after [`MAX_ATTEMPTS`].
     abandoned: Vec<J>,
+    /// The generations: only the latest one's results count.
+    generations: Latest<()>,
     generation: u32,
     next_ticket: u32,
     done: usize,
@@ -129,6 +132,7 @@ impl<J: Copy> Scheduler<J> {
             workers: vec![WorkerState::Starting; workers],
             queue: VecDeque::new(),
             abandoned: Vec::new(),
+            generations: Latest::new(),
             generation: 0,
             next_ticket: 1,
             done: 0,
@@ -139,7 +143,7 @@ impl<J: Copy> Scheduler<J> {
     /// Starts the next generation with `jobs`, in this order; the queue of
     /// the last one is dropped. Returns the new generation.
     pub fn restart(&mut self, jobs: impl IntoIterator<Item = J>) -> u32 {
-        self.generation = self.generation.wrapping_add(1);
+        self.generation = self.generations.issue();
         self.queue = jobs.into_iter().map(Waiting::new).collect();
         self.abandoned.clear();
         self.done = 0;

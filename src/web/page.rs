@@ -7,8 +7,9 @@ use crate::panels::return_map::ReturnMap;
 use crate::panels::stage::Stage;
 use crate::shell::perf::Perf;
 use crate::shell::{bench, controls, dom, readouts, theme};
+use crate::state::action::Action;
 use crate::state::app::{App, Receipt};
-use crate::state::choices::{self, Choice, Choices};
+use crate::state::choices::{self, Choices};
 use crate::state::protocol::Response;
 use crate::state::{config, url};
 use crate::workers::fixed_points::Fault;
@@ -379,24 +380,29 @@ impl Page {
         }
     }
 
-    /// Applies `changes` to the choices ([`App::choose`]): asks the worker
-    /// again if the parameters changed, and shows the choices in the inputs.
-    pub fn choose(&mut self, changes: impl IntoIterator<Item = Choice>) {
+    /// Carries out `actions` ([`App::dispatch`], the one way anything
+    /// changes), then what follows: asks the worker again if the
+    /// parameters changed, recentres the camera after a restart, starts
+    /// the frame clock afresh, applies a new view, shows the choices in the
+    /// inputs.
+    pub fn act(&mut self, actions: impl IntoIterator<Item = Action>) {
         let t0 = now();
-        self.choose_(changes);
-        self.perf.part("choose", now() - t0);
-    }
-
-    fn choose_(&mut self, changes: impl IntoIterator<Item = Choice>) {
-        let effect = self.app.choose(changes);
-        if effect.params {
+        let fx = self.app.dispatch(actions);
+        if fx.params {
             self.request_analysis();
         }
-        if effect.restarted {
+        if fx.restarted {
             self.stage.recenter();
+        }
+        if fx.clock {
+            self.resume_clock();
+        }
+        if fx.view {
+            controls::apply_view(&self.app.choices);
         }
         self.pattern_dirty = true;
         controls::sync(&self.app.choices);
+        self.perf.part("choose", now() - t0);
     }
 
     /// Resets the frame clock (after a pause, so the first frame does not jump).
@@ -410,12 +416,9 @@ impl Page {
 pub fn start() {
     console_error_panic_hook::set_once();
     bench::install();
-    let (changes, notices) = url::parse(dom::query_pairs());
-    let choices = Choices::default().with(changes);
-    let mut app = App::new(choices);
-    for n in notices {
-        app.notice(n);
-    }
+    let mut app = App::new(Choices::default());
+    app.dispatch(url::actions(dom::query_pairs()));
+    let choices = app.choices;
     // The workers answer into the page, which they reach through a weak
     // reference (they only call back later, from their message events).
     let page: Shared = Rc::new_cyclic(|weak: &std::rc::Weak<RefCell<Page>>| {

@@ -363,7 +363,7 @@ fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
     assert_eq!(app.receive(reply), Receipt::Stale);
     let b = app.analysis_request().unwrap();
     app.choose([Choice::Alpha(73.0)]);
-    assert_eq!(app.awaiting, None);
+    assert_eq!(app.requests.latest(), None);
     assert_eq!(
         app.receive(protocol::decode_response(&worker_reply(&b)).unwrap()),
         Receipt::Stale

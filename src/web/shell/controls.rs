@@ -1,15 +1,16 @@
 //! DOM wiring: sliders and number boxes, presets, selects, playback,
-//! sharing, embedding, export, theme, help and keyboard. Every change of a
-//! choice goes through [`crate::page::Page::choose`]; [`sync`] then shows the
-//! choices in the inputs.
+//! sharing, embedding, export, theme, help and keyboard. Every input
+//! becomes an [`Action`] for [`crate::page::Page::act`]; [`sync`] then
+//! shows the choices in the inputs.
 
 use super::{dom, export};
 use crate::page::Shared;
 use crate::panels::domains as map;
+use crate::state::action::Action;
 use crate::state::app::App;
 use crate::state::choices::{Choice, Choices, StartMode};
 use crate::state::config;
-use crate::state::quantity::{self, Quantity, Units};
+use crate::state::quantity::{self, Quantity};
 use crate::state::{text, url};
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::presets;
@@ -127,32 +128,19 @@ fn wire_quantity(page: &Shared, q: &'static Quantity) {
         let s = slider.clone();
         dom::on(&slider, "input", move |_: Event| {
             if let Ok(v) = s.value().parse::<f64>() {
-                page.borrow_mut().choose([q.choice(q.si(v))]);
+                page.borrow_mut().act([Action::Choose(q.choice(q.si(v)))]);
             }
         });
     }
     let page = page.clone();
     let n = number.clone();
     dom::on(&number, "change", move |_: Event| {
-        let mut p = page.borrow_mut();
-        match n.value().trim().parse::<f64>() {
-            Ok(v) if v.is_finite() => {
-                let (c, notice) = q.limit(q.label, v, Units::Shown);
-                if let Some(msg) = notice {
-                    p.app.notice(msg);
-                }
-                p.choose([q.choice(q.si(c))]);
-            }
-            _ => {
-                let current = slider.value();
-                p.app.notice(format!(
-                    "{}: not a number (allowed {}); kept {current}",
-                    q.label,
-                    q.allowed(Units::Shown)
-                ));
-                n.set_value(&current);
-            }
-        }
+        let text = n.value();
+        // A refused text is replaced by the value kept (`sync`).
+        page.borrow_mut().act([Action::Enter {
+            number: q.number,
+            text,
+        }]);
     });
 }
 
@@ -168,7 +156,7 @@ fn on_select(page: &Shared, id: &str, f: impl Fn(&Shared, &str) + 'static) {
 fn select_choice(page: &Shared, id: &str, choice: fn(&str) -> Option<Choice>) {
     on_select(page, id, move |page, v| {
         if let Some(c) = choice(v) {
-            page.borrow_mut().choose([c]);
+            page.borrow_mut().act([Action::Choose(c)]);
         }
     });
 }
@@ -179,32 +167,9 @@ fn button(page: &Shared, id: &str, f: impl Fn(&Shared) + 'static) {
     dom::on(&b, "click", move |_: Event| f(&page));
 }
 
-fn toggle_play(page: &Shared) {
-    let mut p = page.borrow_mut();
-    p.app.toggle_play();
-    p.resume_clock();
-}
-
-fn step(page: &Shared, until_apex: bool) {
-    page.borrow_mut().app.step_to_event(until_apex);
-}
-
-fn reset(page: &Shared) {
-    let mut p = page.borrow_mut();
-    p.app.restart();
-    p.stage.recenter();
-    p.resume_clock();
-}
-
-fn push(page: &Shared) {
-    let mut p = page.borrow_mut();
-    let dy = p.app.choices.push;
-    p.app.push_pending = Some(dy);
-    p.app.announce = Some(format!(
-        "push of {} mm at the next apex",
-        text::signed(dy * 1000.0, 0)
-    ));
-    p.app.dirty = true;
+/// A button or key's action.
+fn act(page: &Shared, a: Action) {
+    page.borrow_mut().act([a]);
 }
 
 fn base_url() -> String {
@@ -251,9 +216,7 @@ pub fn wire(page: &Shared) {
         let _ = b.set_attribute("title", &title);
         let page = page.clone();
         dom::on(&b, "click", move |_: Event| {
-            let mut p = page.borrow_mut();
-            p.choose([Choice::Preset(pr)]);
-            p.resume_clock();
+            page.borrow_mut().act([Action::Choose(Choice::Preset(pr))]);
         });
     }
     for e in dom::all("input[name=start]") {
@@ -261,18 +224,22 @@ pub fn wire(page: &Shared) {
         let r: HtmlInputElement = e.clone().unchecked_into();
         dom::on(&e, "change", move |_: Event| {
             if let Ok(m) = r.value().parse::<StartMode>() {
-                page.borrow_mut().choose([Choice::Start(m)]);
+                page.borrow_mut().act([Action::Choose(Choice::Start(m))]);
             }
         });
     }
     select_choice(page, "gait", |v| v.parse::<Gait>().ok().map(Choice::Gait));
     select_choice(page, "speed", |v| v.parse().ok().map(Choice::Speed));
     select_choice(page, "push-size", |v| v.parse().ok().map(Choice::Push));
-    button(page, "play", toggle_play);
-    button(page, "step-event", |p| step(p, false));
-    button(page, "step-apex", |p| step(p, true));
-    button(page, "reset", reset);
-    button(page, "push", push);
+    button(page, "play", |p| act(p, Action::TogglePlay));
+    button(page, "step-event", |p| {
+        act(p, Action::Step { until_apex: false })
+    });
+    button(page, "step-apex", |p| {
+        act(p, Action::Step { until_apex: true })
+    });
+    button(page, "reset", |p| act(p, Action::Reset));
+    button(page, "push", |p| act(p, Action::Push(None)));
     button(page, "share", |page| {
         show_share("Link to this state", &share_link(page, &[]));
     });
@@ -285,9 +252,7 @@ pub fn wire(page: &Shared) {
         );
         show_share("Embed code", &snippet);
     });
-    button(page, "notice-close", |page| {
-        page.borrow_mut().app.dismiss_notices()
-    });
+    button(page, "notice-close", |p| act(p, Action::DismissNotices));
     button(page, "share-close", |_| {
         let _ = dom::by_id::<Element>("share-box").set_attribute("hidden", "");
     });
@@ -303,9 +268,8 @@ pub fn wire(page: &Shared) {
         }
     });
     button(page, "theme", |page| {
-        let mut p = page.borrow_mut();
-        let on = !p.app.choices.projector;
-        p.choose([Choice::Projector(on)]);
+        let on = !page.borrow().app.choices.projector;
+        act(page, Action::Choose(Choice::Projector(on)));
     });
     button(page, "help-toggle", |_| toggle_help());
     map::input::wire(page);
@@ -337,12 +301,12 @@ fn wire_keys(page: &Shared) {
         match e.key().as_str() {
             " " if tag != "button" => {
                 e.prevent_default();
-                toggle_play(&page);
+                act(&page, Action::TogglePlay);
             }
-            "n" | "N" => step(&page, false),
-            "a" | "A" => step(&page, true),
-            "r" | "R" => reset(&page),
-            "p" | "P" => push(&page),
+            "n" | "N" => act(&page, Action::Step { until_apex: false }),
+            "a" | "A" => act(&page, Action::Step { until_apex: true }),
+            "r" | "R" => act(&page, Action::Reset),
+            "p" | "P" => act(&page, Action::Push(None)),
             "?" => toggle_help(),
             _ => {}
         }

@@ -14,6 +14,7 @@ use bslip::model::plant::events::Phase;
 use bslip::model::plant::hybrid::{EventRecord, SolverConfig};
 use bslip::model::plant::params::Params;
 use bslip::model::plant::simulation::{Sample, Simulation};
+use bslip::schedule::Latest;
 use std::collections::VecDeque;
 
 /// What became of a worker reply.
@@ -58,10 +59,8 @@ pub struct App {
     pub trail: VecDeque<(f64, f64)>,
     /// The worker's latest analysis of exactly `choices.spec()`.
     pub analysis: Option<AnalyseResult>,
-    /// Id of the latest analysis request: the only reply accepted.
-    pub awaiting: Option<u32>,
-    /// The next request id.
-    next_id: u32,
+    /// The analysis requests: only the reply to the latest is accepted.
+    pub requests: Latest<()>,
     /// A push waiting for the next apex.
     pub push_pending: Option<f64>,
     /// Something changed that the readouts must show.
@@ -102,8 +101,7 @@ impl App {
             history: VecDeque::new(),
             trail: VecDeque::new(),
             analysis: None,
-            awaiting: None,
-            next_id: 1,
+            requests: Latest::new(),
             push_pending: None,
             dirty: true,
             announce: None,
@@ -158,12 +156,10 @@ impl App {
     /// while the parameters are invalid.
     pub fn analysis_request(&mut self) -> Option<Request> {
         let Some(p) = self.params else {
-            self.awaiting = None;
+            self.requests.forget();
             return None;
         };
-        let id = self.next_id;
-        self.next_id = self.next_id.wrapping_add(1).max(1);
-        self.awaiting = Some(id);
+        let id = self.requests.issue();
         Some(Request::Analyse { id, spec: p.spec() })
     }
 
@@ -173,10 +169,9 @@ impl App {
         let Response::Analysis { id, result } = r else {
             return Receipt::Ignored;
         };
-        if self.awaiting != Some(id) {
+        if !self.requests.settle(id) {
             return Receipt::Stale;
         }
-        self.awaiting = None;
         match result {
             Ok(res) => {
                 self.accept(*res);
@@ -216,7 +211,7 @@ impl App {
             self.params = Params::new(now.spec()).ok();
             self.analysis = None;
             // Replies to earlier requests are for other parameters.
-            self.awaiting = None;
+            self.requests.forget();
         }
         if restarted {
             self.restart();

@@ -7,13 +7,17 @@
 //!   way it changes; [`quantity`]: the numbers with a slider, their ranges
 //!   and units; [`config`]: the page's constants.
 //! - [`app`]: the page's state and its transitions; [`run`]: the live run.
+//! - [`action`]: everything asked of the page, and the one dispatch;
+//!   [`commands`]: a host's commands as actions.
 //! - [`url`]: the choices in the URL and in share links.
 //! - [`protocol`]: the messages between the page and its workers;
 //!   [`wire`]: the basin's as numbers; [`compute`]: what a worker computes.
 //! - [`text`]: numbers and messages in the page's words.
 
+pub mod action;
 pub mod app;
 pub mod choices;
+pub mod commands;
 pub mod compute;
 pub mod config;
 pub mod protocol;

@@ -71,6 +71,17 @@ pub fn signed(v: f64, digits: usize) -> String {
     }
 }
 
+/// [`num`] with an explicit sign ("+5", "−2.5"); zero is "0".
+pub fn signed_num(v: f64) -> String {
+    if v > 0.0 {
+        format!("+{}", num(v))
+    } else if v < 0.0 {
+        format!("−{}", num(-v))
+    } else {
+        num(v)
+    }
+}
+
 fn is_zero_text(s: &str) -> bool {
     s.chars().all(|c| matches!(c, '0' | '.' | '-'))
 }

@@ -3,6 +3,7 @@
 //! links from [`Choices`]. Plain text only: nothing read from the URL is
 //! ever inserted as HTML.
 
+use super::action::Action;
 use super::choices::PANELS;
 use super::choices::{Choice, Choices, Panels, StartMode};
 use super::config;
@@ -192,6 +193,22 @@ where
     let mut changes: Vec<Choice> = preset.into_iter().chain(embed).chain(layout).collect();
     changes.extend(rest);
     (changes, notices)
+}
+
+/// The actions of the query `pairs`: its choices in order ([`parse`]),
+/// then a notice for each problem.
+pub fn actions<I, K, V>(pairs: I) -> Vec<Action>
+where
+    I: IntoIterator<Item = (K, V)>,
+    K: AsRef<str>,
+    V: AsRef<str>,
+{
+    let (changes, notices) = parse(pairs);
+    changes
+        .into_iter()
+        .map(Action::Choose)
+        .chain(notices.into_iter().map(Action::Notice))
+        .collect()
 }
 
 fn short(v: f64) -> String {

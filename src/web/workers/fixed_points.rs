@@ -15,7 +15,7 @@ use super::budget;
 use super::spawn::{self, post, request_id, spawn_worker, Reply};
 use crate::state::compute;
 use crate::state::protocol::{Request, Response};
-use bslip::schedule::{Budget, Watch};
+use bslip::schedule::{Budget, Latest, Watch};
 use web_sys::Worker;
 
 /// The role of this worker (the test hook's key).
@@ -50,7 +50,7 @@ enum Link {
         /// The request being computed.
         in_flight: Option<Box<Request>>,
         /// The latest request made meanwhile.
-        queued: Option<Box<Request>>,
+        queued: Latest<Box<Request>>,
     },
     /// No worker: answered on the main thread.
     Local,
@@ -84,7 +84,7 @@ impl FixedPointWorker {
 
     /// Starts a worker (None: requests are answered on the main thread),
     /// with `queued` to send once it is ready.
-    fn start(&mut self, queued: Option<Box<Request>>, now: f64) -> bool {
+    fn start(&mut self, retry: Option<Box<Request>>, now: f64) -> bool {
         match spawn_worker(ROLE, self.on_reply.clone()) {
             Some(worker) => {
                 self.watch.wait(
@@ -93,6 +93,10 @@ impl FixedPointWorker {
                     now,
                     Budget::total(budget::START_MS).scaled(self.scale),
                 );
+                let mut queued = Latest::new();
+                if let Some(r) = retry {
+                    queued.hold(r);
+                }
                 self.link = Link::Worker {
                     worker,
                     ready: false,
@@ -124,7 +128,7 @@ impl FixedPointWorker {
                     self.watch.wait(0, request_id(&req), now, b);
                     *in_flight = Some(Box::new(req));
                 } else {
-                    *queued = Some(Box::new(req));
+                    queued.hold(Box::new(req));
                 }
                 None
             }
@@ -161,7 +165,7 @@ impl FixedPointWorker {
             Response::ScanCells { .. } | Response::Basin { .. } | Response::WorkerFailed { .. } => {
             }
         }
-        if let Some(req) = queued.take() {
+        if let Some(req) = queued.take_waiting() {
             self.send(*req, now);
         }
     }
@@ -174,7 +178,7 @@ impl FixedPointWorker {
             worker,
             ready,
             in_flight,
-            queued,
+            mut queued,
         } = std::mem::replace(&mut self.link, Link::Local)
         else {
             return None;
@@ -182,7 +186,7 @@ impl FixedPointWorker {
         worker.terminate();
         self.watch.clear(0);
         // The latest request is asked again.
-        let retry = queued.or(in_flight);
+        let retry = queued.take_waiting().or(in_flight);
         if ready && !self.on_trial && self.start(retry, now) {
             self.on_trial = true;
             return Some(Fault::Replaced(reason.to_string()));

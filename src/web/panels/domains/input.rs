@@ -5,6 +5,7 @@
 use super::MapPoint;
 use crate::page::Shared;
 use crate::shell::dom;
+use crate::state::action::Action;
 use crate::state::choices::Choice;
 use crate::state::quantity::STIFFNESS;
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
@@ -25,7 +26,10 @@ fn show(page: &Shared) {
 /// Moves the sliders to `at`.
 fn jump(page: &Shared, at: MapPoint) {
     let mut p = page.borrow_mut();
-    p.choose([Choice::Alpha(at.alpha_deg), Choice::Stiffness(at.stiffness)]);
+    p.act([
+        Action::Choose(Choice::Alpha(at.alpha_deg)),
+        Action::Choose(Choice::Stiffness(at.stiffness)),
+    ]);
     p.app.announce = Some(format!(
         "moved to α0 {:.2}°, k {:.2} kN/m",
         at.alpha_deg,

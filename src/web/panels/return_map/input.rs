@@ -11,6 +11,7 @@ use super::draw::{fixed_points, frame};
 use super::{view, whole_section, Present, ReturnMap};
 use crate::page::Shared;
 use crate::shell::{dom, export};
+use crate::state::action::Action;
 use crate::state::app::App;
 use crate::state::choices::Choice;
 use crate::state::config::BASIN_STEPS;
@@ -49,14 +50,7 @@ fn start_at(page: &Shared, i: usize, j: usize) {
     let Some(s) = p.returnmap.grid().map(|g| g.state(i, j)) else {
         return;
     };
-    p.app.start_from_apex(s[0], s[1]);
-    p.stage.recenter();
-    p.resume_clock();
-    p.app.announce = Some(format!(
-        "started from the apex Δx = {} m, y = {} m",
-        text::fixed(s[0], 4),
-        text::fixed(s[1], 4)
-    ));
+    p.act([Action::StartAt(s)]);
 }
 
 /// Zooms the view by `factor` (< 1: in) about the cursor, else the stable
@@ -69,7 +63,7 @@ fn zoom(page: &Shared, factor: Option<f64>) {
     let c = p.app.choices;
     let Some(factor) = factor else {
         p.returnmap.cursor = None;
-        p.choose([Choice::Section(None)]);
+        p.act([Action::Choose(Choice::Section(None))]);
         return;
     };
     let v = view(&c, &params);
@@ -102,7 +96,7 @@ fn zoom(page: &Shared, factor: Option<f64>) {
         next[1] = v[1];
     }
     p.returnmap.cursor = None;
-    p.choose([Choice::Section(Some(next))]);
+    p.act([Action::Choose(Choice::Section(Some(next)))]);
 }
 
 /// Wires the canvas and the panel's buttons.
@@ -203,9 +197,7 @@ pub fn wire(page: &Shared) {
     button("ghost", |page| {
         let mut p = page.borrow_mut();
         let on = !p.app.choices.ghost;
-        p.choose([Choice::Ghost(on)]);
-        p.stage.recenter();
-        p.resume_clock();
+        p.act([Action::Choose(Choice::Ghost(on))]);
     });
     button("rm-csv", |page| {
         let p = page.borrow();
@@ -224,7 +216,8 @@ pub fn wire(page: &Shared) {
     let page = page.clone();
     dom::on(&sel, "change", move |_: Event| {
         if let Ok(n) = s.value().parse::<u32>() {
-            page.borrow_mut().choose([Choice::BasinSteps(n)]);
+            page.borrow_mut()
+                .act([Action::Choose(Choice::BasinSteps(n))]);
         }
     });
 }

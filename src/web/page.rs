@@ -1,21 +1,22 @@
 //! The page: everything it holds ([`Page`]), the frame loop and its start.
 
 use crate::embed;
-use crate::panels::domains::{self as map, MapPanel, MapPoint};
-use crate::panels::plots::{LivePlots, PatternPlot};
+use crate::panels::domains::{CellsReply, MapPanel};
+use crate::panels::pattern::PatternPlot;
+use crate::panels::plots::LivePlots;
 use crate::panels::return_map::ReturnMap;
 use crate::panels::stage::Stage;
+use crate::panels::{self, Busy, Drawn, Panel, Tick};
 use crate::shell::perf::Perf;
 use crate::shell::{bench, controls, dom, readouts, theme};
 use crate::state::action::Action;
 use crate::state::app::{App, Receipt};
-use crate::state::choices::{self, Choices};
+use crate::state::choices::{Choices, Panels};
 use crate::state::protocol::Response;
-use crate::state::{config, url};
+use crate::state::url;
 use crate::workers::fixed_points::Fault;
 use crate::workers::pool::Lost;
 use crate::workers::{self, FixedPointWorker, Pool};
-use bslip::model::studies::analysis::StancePattern;
 use bslip::model::studies::scan::Cell;
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -40,14 +41,11 @@ pub struct Page {
     pub map: MapPanel,
     /// The return map: apex section or cobweb, basin of attraction.
     pub returnmap: ReturnMap,
-    map_drawn_at: Option<MapPoint>,
+    /// Each panel's last drawing, in the order of [`Page::frame`]'s loop.
+    drawn: [Drawn; 5],
     /// Frame timing.
     pub perf: Perf,
-    /// The stance pattern must be redrawn.
-    pub pattern_dirty: bool,
     last_frame: Option<f64>,
-    /// Counts frames: the live plots' turn while a map fills.
-    plots_turn: u32,
     shown_notices: Option<u64>,
     /// The page's side of an embedding host page.
     pub host: embed::Host,
@@ -66,9 +64,7 @@ fn disk_prefix() -> &'static str {
     }
 }
 
-fn now() -> f64 {
-    dom::window().performance().map(|p| p.now()).unwrap_or(0.0)
-}
+use dom::now;
 
 impl Page {
     /// The palette of the current theme.
@@ -171,7 +167,6 @@ impl Page {
             dom::set_attr("fp", "data-computed-by", by);
             self.perf.worker_ms = elapsed;
             self.stage.recenter();
-            self.pattern_dirty = true;
         }
     }
 
@@ -202,7 +197,7 @@ impl Page {
             } => {
                 self.pool.answered(i, id);
                 let results: Vec<Cell> = results.iter().map(Cell::from).collect();
-                let reply = map::CellsReply {
+                let reply = CellsReply {
                     id,
                     cells: &cells,
                     results: &results,
@@ -219,44 +214,10 @@ impl Page {
         }
     }
 
-    fn update_returnmap(&mut self, t: f64) {
-        let shown = choices::Panels::shows(&self.app.choices, "returnmap");
-        let t0 = now();
-        self.returnmap
-            .update(&self.app, shown, t, &mut self.map, &mut self.pool);
-        self.perf.part("returnmapUpdate", now() - t0);
-        if shown {
-            let pal = self.palette();
-            if let Some(ms) = self.returnmap.draw(&self.app, &pal, now) {
-                self.perf.returnmap(ms);
-                self.perf.part("returnmapDraw", ms);
-            }
-            let done = self.returnmap.times.full_ms.is_some() && self.perf.basin.full_ms.is_none();
-            self.perf.basin = self.returnmap.times;
-            if done {
-                // The frames of the fill, as they were when it completed.
-                self.perf.publish();
-            }
-        }
-    }
-
-    fn update_map(&mut self, t: f64) {
-        // A hidden map computes nothing (the embed view shows none).
-        let shown = choices::Panels::shows(&self.app.choices, "map");
-        self.map.show(shown, &mut self.pool, t);
-        if shown {
-            self.map.scan(self.app.choices.energy, &mut self.pool, t);
-        }
-        let current = MapPoint::of(&self.app.choices);
-        if self.map.due(t) || Some(current) != self.map_drawn_at {
-            self.map_drawn_at = Some(current);
-            let pal = self.palette();
-            self.map.draw(current, &pal);
-            self.perf.map = self.map.times;
-        }
-    }
-
-    /// One animation frame at time `t` (ms).
+    /// One animation frame at time `t` (ms): the workers' deadlines, the
+    /// run, then every panel through [`panels::step`] (the one loop: each
+    /// updated, each shown one drawn when its redraw key asks), the
+    /// readouts, the host's messages, the notices.
     pub fn frame(&mut self, t: f64) {
         let dt = self
             .last_frame
@@ -267,44 +228,52 @@ impl Page {
         self.app.advance(dt * self.app.choices.speed);
         self.perf.part("advance", now() - t0);
         let pal = self.palette();
-        // Before anything writes to the DOM this frame (a layout read then is free).
-        self.returnmap
-            .fit(choices::Panels::shows(&self.app.choices, "returnmap"));
-        let t_stage = now();
-        self.stage.draw(&self.app, &pal);
-        let t_plots = now();
-        if let Some(run) = &self.app.run {
-            // For tests and assistive tools: the clock and phase as attributes.
-            dom::set_attr("stage", "data-time", &format!("{:.4}", run.sim.time()));
-            dom::set_attr("stage", "data-phase", run.sim.phase().name());
-        }
-        // While the workers fill a map, the live plots skip frames
-        // (config::PLOTS_EVERY_WHILE_FILLING).
-        self.plots_turn = (self.plots_turn + 1) % config::PLOTS_EVERY_WHILE_FILLING;
-        if self.plots_turn == 0 || !(self.map.filling() || self.returnmap.filling()) {
-            if let Err(e) = self.plots.draw(&self.app, &pal) {
-                web_sys::console::warn_1(&format!("plots: {e}").into());
-            }
-        }
-        let t_after = now();
-        self.perf.parts(t_plots - t_stage, t_after - t_plots);
-        self.perf.part("stage", t_plots - t_stage);
-        self.perf.part("plots", t_after - t_plots);
-        self.perf.part("beforeStage", t_stage - t);
-        // A pattern not shown stays due: it is drawn when its canvas is.
+        let busy = Busy {
+            map: self.map.filling(),
+            basin: self.returnmap.filling(),
+        };
+        let Page {
+            app,
+            pool,
+            stage,
+            plots,
+            pattern,
+            map,
+            returnmap,
+            drawn,
+            perf,
+            ..
+        } = self;
+        let panels: [&mut dyn Panel; 5] = [stage, plots, pattern, map, returnmap];
+        // Every shown canvas is fitted to its box before anything writes
+        // to the DOM this frame (a layout read then is free).
+        let shown = panels
+            .each_ref()
+            .map(|p| Panels::shows(&app.choices, p.name()));
+        let fitted: Vec<bool> = panels
+            .iter()
+            .zip(shown)
+            .map(|(p, s)| s && dom::fit_canvas(p.canvas()))
+            .collect();
         let mut pattern_drawn = false;
-        if self.pattern_dirty {
-            let t0 = now();
-            let (pat, title) = self.pattern_view();
-            match self.pattern.draw(pat, &title, &pal) {
-                Ok(drawn) => pattern_drawn = drawn,
-                Err(e) => {
-                    pattern_drawn = true;
-                    web_sys::console::warn_1(&format!("pattern: {e}").into());
-                }
-            }
-            self.pattern_dirty = !pattern_drawn;
-            self.perf.part("pattern", now() - t0);
+        for (i, panel) in panels.into_iter().enumerate() {
+            let mut tick = Tick {
+                app,
+                pool,
+                pal: &pal,
+                now: t,
+                shown: shown[i],
+                busy,
+            };
+            let drew = panels::step(panel, &mut drawn[i], &mut tick, fitted[i], perf);
+            pattern_drawn |= drew && i == 2;
+        }
+        self.perf.map = self.map.times;
+        let done = self.returnmap.times.full_ms.is_some() && self.perf.basin.full_ms.is_none();
+        self.perf.basin = self.returnmap.times;
+        if done {
+            // The frames of the fill, as they were when it completed.
+            self.perf.publish();
         }
         if self.app.dirty {
             self.app.dirty = false;
@@ -313,36 +282,11 @@ impl Page {
             self.perf.part("readouts", now() - t0);
         }
         controls::sync_playing(&self.app);
-        let t0 = now();
-        self.update_map(t);
-        self.perf.part("map", now() - t0);
-        self.perf.part("beforeMap", t0 - t);
-        self.update_returnmap(t);
         self.host.after_frame(&mut self.app);
         self.show_notices();
         self.perf.record(t, now() - t);
         if !pattern_drawn {
             self.perf.plain(now() - t);
-        }
-    }
-
-    fn pattern_view(&self) -> (Option<&StancePattern>, String) {
-        let gait = self.app.choices.gait;
-        let Some(a) = self.app.analysis.as_ref() else {
-            return (None, "Steady-state stance pattern: searching…".into());
-        };
-        match a.analysis(gait) {
-            Some(an) => (
-                Some(&an.pattern),
-                format!(
-                    "Stance at the stable fixed point ({:.3} s)",
-                    an.pattern.stance_time
-                ),
-            ),
-            None => (
-                None,
-                format!("No stable {gait} fixed point: no steady state"),
-            ),
         }
     }
 
@@ -400,7 +344,6 @@ impl Page {
         if fx.view {
             controls::apply_view(&self.app.choices);
         }
-        self.pattern_dirty = true;
         controls::sync(&self.app.choices);
         self.perf.part("choose", now() - t0);
     }
@@ -451,11 +394,9 @@ pub fn start() {
             pattern: PatternPlot::attach(),
             returnmap: ReturnMap::attach(n),
             map: MapPanel::attach(n),
-            map_drawn_at: None,
+            drawn: Default::default(),
             perf: Perf::default(),
-            pattern_dirty: true,
             last_frame: None,
-            plots_turn: 0,
             shown_notices: None,
             host: embed::Host::new(),
         })

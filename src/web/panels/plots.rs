@@ -3,15 +3,12 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
+use super::{Key, Panel, Print, View};
 use crate::shell::dom;
-use crate::shell::theme::{rgb, Look, Palette};
+use crate::shell::theme::{rgb, Palette};
 use crate::state::app::{sample_key, App};
 use crate::state::config;
-use bslip::model::plant::params::ParamSpec;
-use bslip::model::studies::analysis::StancePattern;
-use bslip::plot::{
-    draw_stance_pattern, has_room, PatternColors, PatternStyle, StanceAxes, StanceX,
-};
+use bslip::plot::has_room;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -143,41 +140,9 @@ fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail
     Ok(())
 }
 
-/// What a drawing of the live plots shows, so that a frame that would draw
-/// the same (the run paused) draws nothing.
-#[derive(Clone, Copy, PartialEq)]
-struct Shown {
-    look: Look,
-    present: bool,
-    spec: Option<ParamSpec>,
-    time: Option<f64>,
-    zero: Option<(f64, f64)>,
-    samples: usize,
-    first: Option<[f64; 9]>,
-    last: Option<[f64; 9]>,
-}
-
-impl Shown {
-    fn of(canvas: &HtmlCanvasElement, app: &App, pal: &Palette) -> Shown {
-        let run = app.run.as_ref();
-        Shown {
-            look: Look::of(canvas, pal),
-            present: app.choices.present,
-            spec: app.params.map(|p| p.spec()),
-            time: run.map(|r| r.sim.time()),
-            zero: run.map(|r| (r.energy_zero.kinetic_x, r.energy_zero.potential)),
-            samples: app.history.len(),
-            first: app.history.front().map(sample_key),
-            last: app.history.back().map(sample_key),
-        }
-    }
-}
-
 /// The live plots canvas.
 pub struct LivePlots {
     canvas: HtmlCanvasElement,
-    /// What it shows now (None: to be drawn).
-    shown: Option<Shown>,
 }
 
 impl LivePlots {
@@ -185,25 +150,56 @@ impl LivePlots {
     pub fn attach() -> LivePlots {
         LivePlots {
             canvas: dom::by_id("plots"),
-            shown: None,
         }
     }
-    /// The canvas (for the PNG export).
-    pub fn canvas(&self) -> &HtmlCanvasElement {
+}
+
+/// While the workers fill a map, new samples are drawn at most this often
+/// (ms): the plots' drawing and rasterising are the largest part of a
+/// frame's main-thread time, and the workers share the cores with it.
+const WAIT_WHILE_FILLING_MS: f64 = 50.0;
+
+impl Panel for LivePlots {
+    fn name(&self) -> &'static str {
+        "plots"
+    }
+
+    fn canvas(&self) -> &HtmlCanvasElement {
         &self.canvas
     }
 
-    /// Draws the window of history, unless the canvas shows it already.
-    pub fn draw(&mut self, app: &App, pal: &Palette) -> Result<(), Fail> {
-        if !dom::fit_canvas(&self.canvas) {
-            self.shown = None;
-            return Ok(());
+    fn key(&self, view: &View<'_>) -> Key {
+        let app = view.app;
+        let run = app.run.as_ref();
+        let mut now = Print::default().b(app.choices.present);
+        if let Some(p) = app.params {
+            now = now.fs(&[p.alpha0_deg(), p.stiffness(), p.energy()]);
         }
-        let shown = Shown::of(&self.canvas, app, pal);
-        if self.shown == Some(shown) {
-            return Ok(());
+        if let Some(r) = run {
+            now = now.fs(&[r.energy_zero.kinetic_x, r.energy_zero.potential]);
         }
-        self.shown = Some(shown);
+        let mut soon = Print::default()
+            .opt(run.map(|r| r.sim.time()))
+            .u(app.history.len() as u64);
+        for s in [app.history.front(), app.history.back()]
+            .into_iter()
+            .flatten()
+        {
+            soon = soon.fs(&sample_key(s));
+        }
+        let busy = view.busy.map || view.busy.basin;
+        Key::with_soon(now, soon, if busy { WAIT_WHILE_FILLING_MS } else { 0.0 })
+    }
+
+    fn draw(&mut self, view: &View<'_>) -> Result<(), String> {
+        self.draw_plots(view.app, view.pal)
+            .map_err(|e| e.to_string())
+    }
+}
+
+impl LivePlots {
+    /// Draws the window of history.
+    fn draw_plots(&self, app: &App, pal: &Palette) -> Result<(), Fail> {
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
@@ -301,72 +297,5 @@ impl LivePlots {
         )?;
         root.present()?;
         Ok(())
-    }
-}
-
-/// The stance-pattern canvas.
-pub struct PatternPlot {
-    canvas: HtmlCanvasElement,
-}
-
-/// Figure 3's style in the theme `pal`, at the device's pixel ratio, over
-/// % of stance.
-fn pattern_style(pal: &Palette) -> PatternStyle {
-    PatternStyle {
-        colors: PatternColors {
-            background: rgb(pal.background),
-            ink: rgb(pal.ink),
-            fx: rgb(pal.left),
-            fy: rgb(pal.right),
-            dy: rgb(pal.ink),
-            pendulum: rgb(pal.muted),
-            kinetic: rgb(pal.series3),
-            potential: rgb(pal.series4),
-            double_support: rgb(pal.shade),
-            grid: Some(rgb(pal.shade)),
-        },
-        scale: dom::dpr() * pal.scale,
-        x: StanceX::Percent,
-    }
-}
-
-impl PatternPlot {
-    /// On `#pattern`.
-    pub fn attach() -> PatternPlot {
-        PatternPlot {
-            canvas: dom::by_id("pattern"),
-        }
-    }
-
-    /// The canvas (for the PNG export).
-    pub fn canvas(&self) -> &HtmlCanvasElement {
-        &self.canvas
-    }
-
-    /// Draws `pattern` under `title` (only the title when there is none),
-    /// as `bslip figure 3` draws a column; false if the canvas is not
-    /// shown (nothing drawn).
-    pub fn draw(
-        &self,
-        pattern: Option<&StancePattern>,
-        title: &str,
-        pal: &Palette,
-    ) -> Result<bool, Fail> {
-        if !dom::fit_canvas(&self.canvas) {
-            return Ok(false);
-        }
-        let backend =
-            CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
-        let root = backend.into_drawing_area();
-        root.fill(&rgb(pal.background))?;
-        let style = pattern_style(pal);
-        match pattern {
-            Some(p) => draw_stance_pattern(&root, p, title, &StanceAxes::fit(&[p]), &style)?,
-            None => {
-                root.titled(title, style.font(16.0))?;
-            }
-        }
-        root.present()?;
-        Ok(true)
     }
 }

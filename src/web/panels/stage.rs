@@ -2,32 +2,18 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
+use super::{Key, Panel, Print, Tick, View};
 use crate::shell::dom;
-use crate::shell::theme::{Look, Palette};
-use crate::state::app::{sample_key, App};
+use crate::shell::theme::Palette;
+use crate::state::app::sample_key;
 use bslip::model::plant::dynamics::Leg;
-use bslip::model::plant::params::{ParamSpec, Params};
+use bslip::model::plant::params::Params;
 use bslip::model::plant::simulation::Sample;
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 /// A point of the COM trail (m).
 type Point = (f64, f64);
-
-/// What a drawing of the stage shows, so that a frame that would draw the
-/// same (the run paused, the camera settled) draws nothing.
-#[derive(Clone, Copy, PartialEq)]
-struct Shown {
-    look: Look,
-    spec: ParamSpec,
-    sample: [f64; 9],
-    camera_x: f64,
-    /// The trail's length, first and last point.
-    trail: (usize, Option<Point>, Option<Point>),
-    ghost: Option<[f64; 9]>,
-    pending: bool,
-    button: bool,
-}
 
 /// The stage canvas and its drawing context.
 pub struct Stage {
@@ -36,8 +22,12 @@ pub struct Stage {
     camera_x: Option<f64>,
     /// The Full screen button over the stage's top right corner.
     fullscreen: Option<web_sys::Element>,
-    /// What the canvas shows now (None: to be drawn).
-    shown: Option<Shown>,
+}
+
+/// Metres to pixels on a `w` × `h` canvas in the theme `pal`: 1.45 leg
+/// lengths of height fill it, or the theme's span of leg lengths its width.
+fn scale_of(w: f64, h: f64, l0: f64, pal: &Palette) -> f64 {
+    (h / (1.45 * l0)).min(w / (pal.stage_span * l0))
 }
 
 impl Stage {
@@ -50,13 +40,7 @@ impl Stage {
             ctx,
             camera_x: None,
             fullscreen: dom::document().get_element_by_id("fullscreen"),
-            shown: None,
         }
-    }
-
-    /// The canvas (for the PNG export).
-    pub fn canvas(&self) -> &HtmlCanvasElement {
-        &self.canvas
     }
 
     /// Forgets the camera position (after a restart).
@@ -64,22 +48,78 @@ impl Stage {
         self.camera_x = None;
     }
 
-    /// Draws the current state, unless the canvas shows it already.
-    pub fn draw(&mut self, app: &App, pal: &Palette) {
-        if !dom::fit_canvas(&self.canvas) {
-            self.shown = None;
+    fn button_shown(&self) -> bool {
+        self.fullscreen
+            .as_ref()
+            .is_some_and(|b| !b.has_attribute("hidden"))
+    }
+}
+
+impl Panel for Stage {
+    fn name(&self) -> &'static str {
+        "stage"
+    }
+
+    fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    /// The clock and phase as attributes (for tests and assistive tools),
+    /// and the camera, which follows the COM smoothly.
+    fn update(&mut self, tick: &mut Tick<'_>) {
+        let (Some(run), Some(p)) = (tick.app.run.as_ref(), tick.app.params) else {
             return;
+        };
+        dom::set_attr("stage", "data-time", &format!("{:.4}", run.sim.time()));
+        dom::set_attr("stage", "data-phase", run.sim.phase().name());
+        let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
+        let l0 = p.leg_length();
+        let scale = scale_of(w, h, l0, tick.pal);
+        let target = run.sim.sample().state.pos.x;
+        // It settles on the COM once within a hundredth of a pixel (so a
+        // paused stage stops being redrawn).
+        self.camera_x = Some(match self.camera_x {
+            Some(x) if (target - x).abs() * scale < 0.01 => target,
+            Some(x) if (target - x).abs() < 2.0 * l0 => x + 0.25 * (target - x),
+            _ => target,
+        });
+    }
+
+    fn key(&self, view: &View<'_>) -> Key {
+        let app = view.app;
+        let mut k = Print::default()
+            .b(app.pending_fixed_point())
+            .b(self.button_shown());
+        if let (Some(run), Some(p)) = (app.run.as_ref(), app.params) {
+            let trail = |p: Option<&Point>| p.map_or([f64::NAN; 2], |p| [p.0, p.1]);
+            k = k
+                .fs(&[p.alpha0_deg(), p.stiffness(), p.energy()])
+                .fs(&sample_key(&run.sim.sample()))
+                .opt(self.camera_x)
+                .u(app.trail.len() as u64)
+                .fs(&trail(app.trail.front()))
+                .fs(&trail(app.trail.back()));
+            if let Some(g) = &app.ghost {
+                k = k.fs(&sample_key(&g.sample()));
+            }
+        } else {
+            k = k.b(app.run.is_some()).b(app.params.is_some());
         }
+        Key::at_once(k)
+    }
+
+    /// The ground, the trail, the ghost, the walker, the clock and phase.
+    fn draw(&mut self, view: &View<'_>) -> Result<(), String> {
+        let (app, pal) = (view.app, view.pal);
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
         let c = &self.ctx;
         // Marks, lines and text in the theme's size.
         let dpr = dom::dpr() * pal.scale;
         let (Some(run), Some(p)) = (app.run.as_ref(), app.params) else {
-            self.shown = None;
             c.set_fill_style_str(pal.background);
             c.fill_rect(0.0, 0.0, w, h);
             if app.run.is_some() {
-                return;
+                return Ok(());
             }
             c.set_fill_style_str(pal.ink);
             c.set_font(&format!("{}px sans-serif", (16.0 * dpr).round()));
@@ -89,46 +129,14 @@ impl Stage {
                 "No valid start: choose another apex height or energy."
             };
             let _ = c.fill_text(msg, 12.0 * dpr, 30.0 * dpr);
-            return;
+            return Ok(());
         };
         let s = run.sim.sample();
-        let l0 = p.leg_length();
-        // 1.4 leg lengths of height fill the canvas; the ground sits low.
-        let scale = (h / (1.45 * l0)).min(w / (pal.stage_span * l0));
+        let scale = scale_of(w, h, p.leg_length(), pal);
         let ground = h - 0.12 * h;
-        // The camera follows the COM smoothly.
-        let target = s.state.pos.x;
-        // It settles on the COM once within a hundredth of a pixel (so a
-        // paused stage stops being redrawn).
-        let cam = match self.camera_x {
-            Some(x) if (target - x).abs() * scale < 0.01 => target,
-            Some(x) if (target - x).abs() < 2.0 * l0 => x + 0.25 * (target - x),
-            _ => target,
-        };
-        self.camera_x = Some(cam);
+        let cam = self.camera_x.unwrap_or(s.state.pos.x);
         let ghost = app.ghost.as_ref().map(|g| g.sample());
-        let button = self
-            .fullscreen
-            .as_ref()
-            .is_some_and(|b| !b.has_attribute("hidden"));
-        let shown = Shown {
-            look: Look::of(&self.canvas, pal),
-            spec: p.spec(),
-            sample: sample_key(&s),
-            camera_x: cam,
-            trail: (
-                app.trail.len(),
-                app.trail.front().copied(),
-                app.trail.back().copied(),
-            ),
-            ghost: ghost.as_ref().map(sample_key),
-            pending: app.pending_fixed_point(),
-            button,
-        };
-        if self.shown == Some(shown) {
-            return;
-        }
-        self.shown = Some(shown);
+        let button = self.button_shown();
         c.set_fill_style_str(pal.background);
         c.fill_rect(0.0, 0.0, w, h);
         let sx = |x: f64| w * 0.5 + (x - cam) * scale;
@@ -217,6 +225,7 @@ impl Stage {
             let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
             let _ = c.fill_text(caption, 10.0 * dpr, 42.0 * dpr);
         }
+        Ok(())
     }
 }
 

@@ -6,6 +6,7 @@
 use super::{dom, export};
 use crate::page::Shared;
 use crate::panels::domains as map;
+use crate::panels::Panel;
 use crate::state::action::Action;
 use crate::state::app::App;
 use crate::state::choices::{Choice, Choices, StartMode};

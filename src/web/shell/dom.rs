@@ -124,3 +124,8 @@ pub fn query_pairs() -> Vec<(String, String)> {
     }
     bslip::embed::url::last_wins(pairs)
 }
+
+/// The page's clock (ms since the navigation started; 0 without one).
+pub fn now() -> f64 {
+    window().performance().map(|p| p.now()).unwrap_or(0.0)
+}

@@ -94,14 +94,38 @@ impl Perf {
         }
     }
 
-    /// Records the stage's and the live plots' share of a frame (ms).
-    pub fn parts(&mut self, stage: f64, plots: f64) {
-        self.stage.push_back(stage);
-        self.plots.push_back(plots);
-        while self.stage.len() > KEEP {
-            self.stage.pop_front();
-            self.plots.pop_front();
+    /// Records that panel `name`'s update took `ms` (`{name}UpdateMaxMs`).
+    pub fn update_part(&mut self, name: &'static str, ms: f64) {
+        let part = match name {
+            "stage" => "stageUpdate",
+            "plots" => "plotsUpdate",
+            "pattern" => "patternUpdate",
+            "map" => "mapUpdate",
+            "returnmap" => "returnmapUpdate",
+            _ => "panelUpdate",
+        };
+        self.part(part, ms);
+    }
+
+    /// Records that panel `name` was drawn in `ms`: its largest time
+    /// (`stageMaxMs`, …, `returnmapDrawMaxMs`) and, for the stage, the
+    /// live plots and the return map, the medians.
+    pub fn draw_part(&mut self, name: &'static str, ms: f64) {
+        let (part, series) = match name {
+            "stage" => ("stage", Some(&mut self.stage)),
+            "plots" => ("plots", Some(&mut self.plots)),
+            "returnmap" => ("returnmapDraw", Some(&mut self.returnmap)),
+            "pattern" => ("pattern", None),
+            "map" => ("map", None),
+            _ => ("panel", None),
+        };
+        if let Some(v) = series {
+            v.push_back(ms);
+            while v.len() > KEEP {
+                v.pop_front();
+            }
         }
+        self.part(part, ms);
     }
 
     /// Records that part `name` of a frame took `ms`.
@@ -117,14 +141,6 @@ impl Perf {
         self.plain.push_back(ms);
         while self.plain.len() > KEEP {
             self.plain.pop_front();
-        }
-    }
-
-    /// Records a redraw of the return map's canvas that took `ms`.
-    pub fn returnmap(&mut self, ms: f64) {
-        self.returnmap.push_back(ms);
-        while self.returnmap.len() > KEEP {
-            self.returnmap.pop_front();
         }
     }
 

@@ -90,9 +90,12 @@ pub fn rgb(hex: &str) -> RGBColor {
 /// scale). Part of what each canvas compares to skip a redraw.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Look {
-    size: (u32, u32),
-    dpr: f64,
-    theme: (&'static str, f64),
+    /// The canvas's size in device pixels.
+    pub size: (u32, u32),
+    /// The device pixel ratio.
+    pub dpr: f64,
+    /// The theme: its background and scale.
+    pub theme: (&'static str, f64),
 }
 
 impl Look {

@@ -4,11 +4,6 @@
 use bslip::model::studies::scan::Axis;
 use bslip::schedule::SliceAxes;
 
-/// While the workers fill a map, the live plots are redrawn every this many
-/// frames (their drawing and its rasterising are the largest part of a
-/// frame's main-thread time, and the workers share the cores with it).
-pub const PLOTS_EVERY_WHILE_FILLING: u32 = 3;
-
 /// Playback speeds offered.
 pub const SPEEDS: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
 

@@ -13,6 +13,7 @@
 //! - [`protocol`]: the messages between the page and its workers;
 //!   [`wire`]: the basin's as numbers; [`compute`]: what a worker computes.
 //! - [`text`]: numbers and messages in the page's words.
+//! - [`redraw`]: when a panel is drawn (its redraw key).
 
 pub mod action;
 pub mod app;
@@ -22,6 +23,7 @@ pub mod compute;
 pub mod config;
 pub mod protocol;
 pub mod quantity;
+pub mod redraw;
 pub mod run;
 pub mod text;
 pub mod url;

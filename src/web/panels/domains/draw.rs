@@ -109,13 +109,10 @@ impl MapPanel {
             alpha_deg: nearest(&f.alpha, from.alpha_deg + dx * f.alpha.step),
             stiffness: nearest(&f.k, from.stiffness + dy * f.k.step),
         });
-        self.dirty = true;
     }
 
     /// Draws the map, with the crosshair at `current`.
-    pub fn draw(&mut self, current: MapPoint, pal: &Palette) {
-        self.dirty = false;
-        dom::fit_canvas(&self.canvas);
+    pub fn draw_map(&mut self, current: MapPoint, pal: &Palette) {
         let c = &self.ctx;
         let dpr = dom::dpr();
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);

@@ -52,10 +52,7 @@ pub fn wire(page: &Shared) {
             {
                 let mut p = page.borrow_mut();
                 let at = p.map.at_pixel(x, y);
-                if at != p.map.cursor {
-                    p.map.cursor = at;
-                    p.map.dirty = true;
-                }
+                p.map.cursor = at;
             }
             show(&page);
         });
@@ -65,7 +62,6 @@ pub fn wire(page: &Shared) {
         dom::on(&canvas, "mouseleave", move |_: MouseEvent| {
             let mut p = page.borrow_mut();
             p.map.cursor = None;
-            p.map.dirty = true;
         });
     }
     {

@@ -14,6 +14,7 @@
 mod draw;
 pub mod input;
 
+use super::{Key, Panel, Print, Tick, View};
 use crate::shell::dom;
 use crate::state::choices::Choices;
 use crate::state::config::MAP_SLICE;
@@ -28,7 +29,7 @@ use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 /// While the map fills, new results are drawn at most this often (ms):
-/// each redraw takes main-thread time from the two cores the workers share.
+/// each redraw takes main-thread time from the cores the workers use.
 const REDRAW_MS: f64 = 100.0;
 
 /// A point of the map.
@@ -142,12 +143,10 @@ pub struct MapPanel {
     started_ms: f64,
     /// How long the current scan took.
     pub times: MapTimes,
-    /// The map must be redrawn.
-    pub dirty: bool,
-    /// Results arrived since the last redraw.
-    fresh: bool,
-    /// When the map was last redrawn (ms).
-    drawn_ms: f64,
+    /// Bumped when the scan starts or loses a worker (drawn at once).
+    revision: u64,
+    /// Bumped when results arrive (drawn at most every [`REDRAW_MS`]).
+    results: u64,
     /// The cell under the pointer or the keyboard cursor.
     pub cursor: Option<MapPoint>,
     /// New lines are held back (the return map's basin goes first).
@@ -174,9 +173,8 @@ impl MapPanel {
             repaint: false,
             started_ms: 0.0,
             times: MapTimes::default(),
-            dirty: true,
-            fresh: false,
-            drawn_ms: f64::NEG_INFINITY,
+            revision: 0,
+            results: 0,
             cursor: None,
             held: false,
             hidden: false,
@@ -239,7 +237,7 @@ impl MapPanel {
         if self.scan.start(energy).is_ok() {
             self.image = self.scan.grid().and_then(Image::new);
         }
-        self.dirty = true;
+        self.revision += 1;
         self.post(pool, now);
     }
 
@@ -285,7 +283,7 @@ impl MapPanel {
         if replaced {
             self.scan.replace(i);
         }
-        self.dirty = true;
+        self.revision += 1;
         self.post(pool, now);
         if let (Some(cells), Some(grid)) = (self.scan.abandoned(), self.scan.grid()) {
             if !self.stopped {
@@ -333,23 +331,9 @@ impl MapPanel {
                 self.times.full_ms = Some(now - self.started_ms);
             }
             self.times.cells = self.scan.counts().0;
-            self.fresh = true;
+            self.results += 1;
         }
         self.post(pool, now);
-    }
-
-    /// Whether to redraw at `now` (ms): at once for a change of the view,
-    /// for new results at most every 100 ms (and at once when the
-    /// scan completes).
-    pub fn due(&mut self, now: f64) -> bool {
-        let results = self.fresh && (now - self.drawn_ms >= REDRAW_MS || self.scan.is_complete());
-        if self.dirty || results {
-            self.drawn_ms = now;
-            self.fresh = false;
-            true
-        } else {
-            false
-        }
     }
 
     /// A sentence about the cell at `at`.
@@ -378,5 +362,50 @@ impl MapPanel {
                 s
             }
         }
+    }
+}
+
+impl Panel for MapPanel {
+    fn name(&self) -> &'static str {
+        "map"
+    }
+
+    fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    /// Computed only while shown (the embed view shows none): hidden, a
+    /// scan pauses; shown, the scan of the current Es goes on or starts.
+    /// New lines wait while the basin fills (it goes first).
+    fn update(&mut self, tick: &mut Tick<'_>) {
+        self.show(tick.shown, tick.pool, tick.now);
+        if tick.shown {
+            self.scan(tick.app.choices.energy, tick.pool, tick.now);
+        }
+        if self.held != tick.busy.basin {
+            self.hold(tick.busy.basin, tick.pool, tick.now);
+        }
+    }
+
+    /// The crosshair, the cursor, the scan and its completion at once;
+    /// new cells at most every [`REDRAW_MS`].
+    fn key(&self, view: &View<'_>) -> Key {
+        let c = &view.app.choices;
+        let cursor = self
+            .cursor
+            .map_or([f64::NAN; 2], |m| [m.alpha_deg, m.stiffness]);
+        let now = Print::default()
+            .fs(&[c.alpha_deg, c.stiffness])
+            .fs(&cursor)
+            .u(self.revision)
+            .opt(self.scan.energy())
+            .b(self.scan.is_complete())
+            .b(self.stopped);
+        Key::with_soon(now, Print::default().u(self.results), REDRAW_MS)
+    }
+
+    fn draw(&mut self, view: &View<'_>) -> Result<(), String> {
+        self.draw_map(MapPoint::of(&view.app.choices), view.pal);
+        Ok(())
     }
 }

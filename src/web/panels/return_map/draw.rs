@@ -7,12 +7,12 @@
 //! the basin as a band along the y axis.
 
 use super::ReturnMap;
+use crate::panels::{Key, Print};
 use crate::shell::dom;
-use crate::shell::theme::{Look, Palette};
+use crate::shell::theme::Palette;
 use crate::state::app::App;
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::Gait;
-use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::cobweb::cobweb;
 use bslip::plot::basin::{eigen_strokes, StrokeKind};
 use web_sys::CanvasRenderingContext2d;
@@ -20,56 +20,41 @@ use web_sys::CanvasRenderingContext2d;
 /// Red of an unstable direction (as the CLI's figure).
 const UNSTABLE: &str = "#c80000";
 
-/// What the canvas shows: it is redrawn only when this changes.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Shown {
-    revision: u64,
-    spacing: usize,
-    complete: bool,
-    checked: bool,
-    apexes: usize,
-    last: Option<[f64; 2]>,
-    cursor: Option<(usize, usize)>,
-    look: Look,
-    analysis: Option<(ParamSpec, usize)>,
-    gait: Gait,
-    problem: bool,
-}
+/// While the basin fills, its new cells are drawn at most this often (ms).
+const BASIN_REDRAW_MS: f64 = 50.0;
 
-impl Shown {
-    /// What `rm` would show now (fits the canvas to its box first).
-    pub fn of(rm: &ReturnMap, app: &App, pal: &Palette) -> Shown {
-        Shown {
-            revision: rm.revision,
-            spacing: rm.fill().spacing(),
-            complete: rm.fill().is_complete(),
-            checked: rm.fill().is_checked(),
-            apexes: app.section.len(),
-            last: app.section.back().copied(),
-            cursor: rm.cursor,
-            look: Look::of(&rm.canvas, pal),
-            analysis: app
-                .analysis
-                .as_ref()
-                .map(|a| (app.choices.spec(), a.fixed_points.len())),
-            gait: app.choices.gait,
-            problem: rm.problem.is_some(),
-        }
+/// What the canvas would show: the basin's level, the run's apexes, the
+/// cursor, the fixed points, the gait and any problem at once; new cells
+/// of the same level at most every [`BASIN_REDRAW_MS`].
+pub fn key(rm: &ReturnMap, app: &App) -> Key {
+    let fill = rm.fill();
+    let last = app.section.back().map_or([f64::NAN; 2], |p| *p);
+    let cursor = rm
+        .cursor
+        .map_or([u64::MAX; 2], |(i, j)| [i as u64, j as u64]);
+    let mut now = Print::default()
+        .u(fill.spacing() as u64)
+        .b(fill.is_complete())
+        .b(fill.is_checked())
+        .u(app.section.len() as u64)
+        .fs(&last)
+        .u(cursor[0])
+        .u(cursor[1])
+        .b(app.choices.gait == Gait::Running)
+        .b(rm.problem.is_some())
+        .u(rm.fills());
+    if let Some(a) = &app.analysis {
+        let s = app.choices.spec();
+        now = now
+            .fs(&[s.alpha0_deg, s.stiffness, s.energy])
+            .u(a.fixed_points.len() as u64);
     }
-}
-
-impl Shown {
-    /// The same but for new cells of the basin at the same level.
-    pub fn same_but_basin(&self, other: &Shown) -> bool {
-        Shown {
-            revision: other.revision,
-            ..self.clone()
-        } == *other
-    }
-
-    /// The basin's level, whether it is complete and whether checked.
-    pub fn level(&self) -> (usize, bool, bool) {
-        (self.spacing, self.complete, self.checked)
+    let filling = (!fill.is_complete() && fill.has_first_picture()) || fill.is_checking();
+    let soon = Print::default().u(rm.revision);
+    if filling {
+        Key::with_soon(now, soon, BASIN_REDRAW_MS)
+    } else {
+        Key::at_once(now.u(rm.revision))
     }
 }
 

@@ -20,7 +20,7 @@ pub mod csv;
 pub mod draw;
 pub mod input;
 
-use crate::panels::domains::MapPanel;
+use crate::panels::{Panel, Tick, View};
 use crate::shell::dom;
 use crate::state::app::App;
 use crate::state::choices::Choices;
@@ -54,7 +54,7 @@ pub struct BasinTimes {
 
 /// What a fill is of: parameters, grid, N.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Key {
+struct FillOf {
     spec: ParamSpec,
     grid: BasinGrid,
     steps: u32,
@@ -145,7 +145,7 @@ pub struct ReturnMap {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
     fill: BasinFill,
-    key: Option<Key>,
+    fill_of: Option<FillOf>,
     image: Option<Image>,
     /// The basin's attractors [Δx, y], numbered as the outcomes' targets.
     pub attractors: Vec<[f64; 2]>,
@@ -164,16 +164,13 @@ pub struct ReturnMap {
     pub times: BasinTimes,
     /// The cell under the pointer or the keyboard cursor (Δx index, y index).
     pub cursor: Option<(usize, usize)>,
-    /// What the canvas shows now (it is redrawn when this changes).
-    drawn: Option<draw::Shown>,
-    /// When it was last drawn (ms).
-    drawn_at: f64,
+    /// The basin's level (spacing, complete, checked) the info lines
+    /// below the plot were last written for.
+    info_level: Option<(usize, bool, bool)>,
     /// The map's workers can take basin work.
     workers: usize,
     /// Why there is no basin (no workers, invalid parameters), if so.
     pub problem: Option<String>,
-    /// The map's lines are held back while the basin fills.
-    holding: bool,
     /// The panel is shown: while it is not, no batch is posted (a fill in
     /// progress pauses, the batches in flight finishing).
     shown: bool,
@@ -182,9 +179,6 @@ pub struct ReturnMap {
     /// What the list of fixed points shows.
     points_key: Option<(ParamSpec, Gait, usize, bool)>,
 }
-
-/// While the basin fills, its new cells are drawn at most this often (ms).
-const BASIN_REDRAW_MS: f64 = 50.0;
 
 /// The whole region where apex states of `gait` exist at `p`:
 /// [Δx from, Δx to, y from, y to] (`BasinGrid::default_for`).
@@ -228,7 +222,7 @@ impl ReturnMap {
             canvas,
             ctx,
             fill: BasinFill::new(workers),
-            key: None,
+            fill_of: None,
             image: None,
             attractors: Vec::new(),
             graph: Vec::new(),
@@ -239,11 +233,9 @@ impl ReturnMap {
             started_ms: 0.0,
             times: BasinTimes::default(),
             cursor: None,
-            drawn: None,
-            drawn_at: f64::NEG_INFINITY,
+            info_level: None,
             workers,
             problem: None,
-            holding: false,
             shown: false,
             legend_key: None,
             points_key: None,
@@ -267,6 +259,11 @@ impl ReturnMap {
             && self.fill.alive() > 0
             && self.fill.grid().is_some()
             && !self.fill.is_complete()
+    }
+
+    /// Fills started so far.
+    pub fn fills(&self) -> u64 {
+        self.fills as u64
     }
 
     /// The fill.
@@ -304,20 +301,16 @@ impl ReturnMap {
     }
 
     /// Starts (or restarts) the basin for the choices in `app` if they
-    /// changed and the panel is `shown`; posts work; holds the map's lines
-    /// back while the basin fills. While not `shown` it posts nothing: a
-    /// fill pauses, and goes on when the panel is shown again.
-    pub fn update(
-        &mut self,
-        app: &App,
-        shown: bool,
-        now: f64,
-        map: &mut MapPanel,
-        pool: &mut Pool,
-    ) {
+    /// changed and the panel is `shown`; posts work. While not `shown` it
+    /// posts nothing: a fill pauses, and goes on when the panel is shown
+    /// again. The check (every cell the refinement left) waits while the
+    /// domain map fills (`map_filling`), which shares the workers; it goes
+    /// on once the map is done. (The map, in turn, holds its lines while
+    /// the basin fills: [`ReturnMap::filling`].)
+    pub fn update(&mut self, app: &App, shown: bool, now: f64, pool: &mut Pool, map_filling: bool) {
         let c = &app.choices;
         let key = app.params.and_then(|p| {
-            Some(Key {
+            Some(FillOf {
                 spec: p.spec(),
                 grid: grid_of(c.gait, view(c, &p))?,
                 steps: c.basin_steps,
@@ -325,22 +318,15 @@ impl ReturnMap {
         });
         let resumed = shown && !self.shown;
         self.shown = shown;
-        if shown && key != self.key {
-            self.key = key;
+        if shown && key != self.fill_of {
+            self.fill_of = key;
             self.restart(now);
             self.post(pool, c.basin_steps, now);
         } else if resumed {
             self.post(pool, c.basin_steps, now);
         }
-        let hold = self.filling();
-        if hold != self.holding {
-            self.holding = hold;
-            map.hold(hold, pool, now);
-        }
-        // The check (every cell the refinement left) waits for the map,
-        // which shares the workers; it goes on once the map is done.
-        self.fill.set_check_held(map.filling());
-        if shown && self.fill.is_checking() && !map.filling() {
+        self.fill.set_check_held(map_filling);
+        if shown && self.fill.is_checking() && !map_filling {
             self.post(pool, c.basin_steps, now);
         }
     }
@@ -356,7 +342,7 @@ impl ReturnMap {
         self.fills += 1;
         self.image = None;
         self.problem = None;
-        match self.key {
+        match self.fill_of {
             Some(k) => {
                 self.fill.start(k.grid, BASIN_COARSE);
                 self.image = Image::new(k.grid.dx.len(), k.grid.y.len());
@@ -378,7 +364,7 @@ impl ReturnMap {
 
     /// Posts the batches the fill hands out now.
     fn post(&mut self, pool: &mut Pool, steps: u32, now: f64) {
-        let Some(key) = self.key.filter(|_| self.shown) else {
+        let Some(key) = self.fill_of.filter(|_| self.shown) else {
             return;
         };
         for r in self.fill.requests() {
@@ -417,7 +403,7 @@ impl ReturnMap {
         now: f64,
         pool: &mut Pool,
     ) {
-        let steps = self.key.map_or(30, |k| k.steps);
+        let steps = self.fill_of.map_or(30, |k| k.steps);
         if self.graph_pending == Some(id) {
             self.graph_pending = None;
         }
@@ -526,56 +512,47 @@ impl ReturnMap {
         );
         dom::set_attr(id, "data-outcome", &cursor.map_or(String::new(), |c| c.1));
     }
+}
 
-    /// Fits the canvas to its box (call before anything writes to the
-    /// DOM in a frame: reading the layout then costs nothing extra).
-    pub fn fit(&self, shown: bool) {
-        if shown {
-            dom::fit_canvas(&self.canvas);
-        }
+impl Panel for ReturnMap {
+    fn name(&self) -> &'static str {
+        "returnmap"
     }
 
-    /// Redraws the canvas if what it shows changed; the time it took (ms)
-    /// when it did.
-    pub fn draw(
-        &mut self,
-        app: &App,
-        pal: &crate::shell::theme::Palette,
-        now: impl Fn() -> f64,
-    ) -> Option<f64> {
-        let t0 = now();
-        let shown = draw::Shown::of(self, app, pal);
-        if self.drawn.as_ref() == Some(&shown) {
-            return None;
-        }
-        // While the basin fills, its new cells alone are shown at most
-        // every BASIN_REDRAW_MS (the first picture and the last at once).
-        let only_basin = self
-            .drawn
-            .as_ref()
-            .is_some_and(|d| d.same_but_basin(&shown));
-        let filling =
-            (!self.fill.is_complete() && self.fill.has_first_picture()) || self.fill.is_checking();
-        if only_basin && filling && t0 - self.drawn_at < BASIN_REDRAW_MS {
-            return None;
-        }
+    fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    fn update(&mut self, tick: &mut Tick<'_>) {
+        self.update(tick.app, tick.shown, tick.now, tick.pool, tick.busy.map);
+    }
+
+    /// The run's apexes, the cursor, the fixed points, the basin's level at
+    /// once; new cells of a filling basin a little later (`draw::key`).
+    fn key(&self, view: &View<'_>) -> crate::panels::Key {
+        draw::key(self, view.app)
+    }
+
+    fn draw(&mut self, view: &View<'_>) -> Result<(), String> {
+        let app = view.app;
         if let Some(img) = self.image.as_mut() {
             img.flush();
         }
-        let steps_changed = self.drawn.as_ref().map(|d| d.level()) != Some(shown.level());
-        self.drawn = Some(shown);
-        self.drawn_at = t0;
         self.hooks(app);
-        draw::draw(self, app, pal);
-        // The texts below change with the level, the cursor, the run, not each batch.
-        if !(only_basin && !steps_changed && filling) {
+        draw::draw(self, app, view.pal);
+        // The texts below change with the level, the cursor, the run, not
+        // with each batch of a filling basin.
+        let level = (
+            self.fill.spacing(),
+            self.fill.is_complete(),
+            self.fill.is_checked(),
+        );
+        let filling =
+            (!self.fill.is_complete() && self.fill.has_first_picture()) || self.fill.is_checking();
+        if !filling || self.info_level != Some(level) {
+            self.info_level = Some(level);
             input::show_info(self, app);
         }
-        Some(now() - t0)
-    }
-
-    /// Forces a redraw at the next frame.
-    pub fn touch(&mut self) {
-        self.drawn = None;
+        Ok(())
     }
 }

@@ -1,0 +1,121 @@
+//! The stance pattern of the current fixed point, as in the paper's
+//! figure 3 (`bslip::plot::draw_stance_pattern`, as `bslip figure 3`
+//! draws a column).
+
+use super::{Key, Panel, Print, View};
+use crate::shell::dom;
+use crate::shell::theme::{rgb, Palette};
+use crate::state::app::App;
+use bslip::model::studies::analysis::StancePattern;
+use bslip::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+type Fail = Box<dyn std::error::Error>;
+
+/// The stance-pattern canvas.
+pub struct PatternPlot {
+    canvas: HtmlCanvasElement,
+}
+
+/// Figure 3's style in the theme `pal`, at the device's pixel ratio, over
+/// % of stance.
+fn pattern_style(pal: &Palette) -> PatternStyle {
+    PatternStyle {
+        colors: PatternColors {
+            background: rgb(pal.background),
+            ink: rgb(pal.ink),
+            fx: rgb(pal.left),
+            fy: rgb(pal.right),
+            dy: rgb(pal.ink),
+            pendulum: rgb(pal.muted),
+            kinetic: rgb(pal.series3),
+            potential: rgb(pal.series4),
+            double_support: rgb(pal.shade),
+            grid: Some(rgb(pal.shade)),
+        },
+        scale: dom::dpr() * pal.scale,
+        x: StanceX::Percent,
+    }
+}
+
+impl PatternPlot {
+    /// On `#pattern`.
+    pub fn attach() -> PatternPlot {
+        PatternPlot {
+            canvas: dom::by_id("pattern"),
+        }
+    }
+
+    /// Draws `pattern` under `title` (only the title when there is none).
+    fn draw_pattern(
+        &self,
+        pattern: Option<&StancePattern>,
+        title: &str,
+        pal: &Palette,
+    ) -> Result<(), Fail> {
+        let backend =
+            CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
+        let root = backend.into_drawing_area();
+        root.fill(&rgb(pal.background))?;
+        let style = pattern_style(pal);
+        match pattern {
+            Some(p) => draw_stance_pattern(&root, p, title, &StanceAxes::fit(&[p]), &style)?,
+            None => {
+                root.titled(title, style.font(16.0))?;
+            }
+        }
+        root.present()?;
+        Ok(())
+    }
+}
+
+/// The pattern shown and its title: the stable fixed point's of the gait
+/// shown, else why there is none.
+fn pattern_view(app: &App) -> (Option<&StancePattern>, String) {
+    let gait = app.choices.gait;
+    let Some(a) = app.analysis.as_ref() else {
+        return (None, "Steady-state stance pattern: searching…".into());
+    };
+    match a.analysis(gait) {
+        Some(an) => (
+            Some(&an.pattern),
+            format!(
+                "Stance at the stable fixed point ({:.3} s)",
+                an.pattern.stance_time
+            ),
+        ),
+        None => (
+            None,
+            format!("No stable {gait} fixed point: no steady state"),
+        ),
+    }
+}
+
+impl Panel for PatternPlot {
+    fn name(&self) -> &'static str {
+        "pattern"
+    }
+
+    fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    /// The title and the pattern's stance time and samples identify it
+    /// (a new analysis of the same parameters draws the same).
+    fn key(&self, view: &View<'_>) -> Key {
+        let (pattern, title) = pattern_view(view.app);
+        let mut k = Print::default().s(&title);
+        if let Some(p) = pattern {
+            k = k.f(p.stance_time).u(p.fy.len() as u64).fs(&p.fy).fs(&p.dy);
+        }
+        Key::at_once(k)
+    }
+
+    fn draw(&mut self, view: &View<'_>) -> Result<(), String> {
+        let (pattern, title) = pattern_view(view.app);
+        self.draw_pattern(pattern, &title, view.pal)
+            .map_err(|e| e.to_string())
+    }
+}

@@ -23,7 +23,7 @@
 //! check back ([`BasinFill::set_check_held`]), e.g. while a map uses the
 //! same workers.
 
-use super::pool::{Outcome as Reply, Progress, Scheduler};
+use super::pool::{Progress, Reply, Scheduler};
 use crate::model::studies::basin::{BasinGrid, Outcome};
 
 /// A batch of cells (Δx index, y index), all of one level.

@@ -66,7 +66,7 @@ pub struct Overdue {
     /// The worker.
     pub slot: usize,
     /// The request's id.
-    pub id: u32,
+    pub id: u64,
     /// The limit it missed.
     pub missed: Missed,
     /// How long it waited (ms), not counting the caller's own gaps.
@@ -76,13 +76,15 @@ pub struct Overdue {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Wait {
     slot: usize,
-    id: u32,
+    id: u64,
     posted: f64,
     heard: f64,
     budget: Budget,
 }
 
-/// The deadlines of the requests in flight; see the module documentation.
+/// The deadlines of the requests in flight, each by its worker's slot and
+/// an id unique among that worker's requests; see the module
+/// documentation.
 #[derive(Clone, Debug, Default)]
 pub struct Watch {
     waits: Vec<Wait>,
@@ -101,7 +103,7 @@ impl Watch {
 
     /// Request `id` was posted to worker `slot` at `now` under `budget`
     /// (a request with the same slot and id waits again from now).
-    pub fn wait(&mut self, slot: usize, id: u32, now: f64, budget: Budget) {
+    pub fn wait(&mut self, slot: usize, id: u64, now: f64, budget: Budget) {
         self.done(slot, id);
         self.waits.push(Wait {
             slot,
@@ -125,7 +127,7 @@ impl Watch {
 
     /// Worker `slot` answered request `id`: it is no longer waited for.
     /// False if it was not.
-    pub fn done(&mut self, slot: usize, id: u32) -> bool {
+    pub fn done(&mut self, slot: usize, id: u64) -> bool {
         let before = self.waits.len();
         self.waits.retain(|w| !(w.slot == slot && w.id == id));
         self.waits.len() != before

@@ -14,7 +14,7 @@
 //!   then bisection along the coarse grid lines and tracing of the
 //!   boundaries between classes; every other cell filled from its coarse
 //!   block.
-//! - [`mod@slice`]: [`SliceScan`], the page's α0 × k map at one Es: the
+//! - [`mod@domains`]: [`DomainFill`], the page's α0 × k map at one Es: the
 //!   cells a [`Refinement`] asks for, in batches to the workers, each cell
 //!   with its continuation hints (the stable fixed points of its computed
 //!   neighbours and of its coarse cell), the results and the picture.
@@ -30,14 +30,14 @@
 
 pub mod basin;
 pub mod deadline;
+pub mod domains;
 pub mod latest;
 pub mod pool;
 pub mod refine;
-pub mod slice;
 
 pub use basin::{BasinFill, BatchRequest, Filled};
 pub use deadline::{Budget, Missed, Overdue, Watch};
+pub use domains::{CellsRequest, DomainAxes, DomainCell, DomainFill};
 pub use latest::Latest;
-pub use pool::{Assignment, Outcome, Progress, Scheduler, Ticket, WorkerState};
+pub use pool::{Assignment, Progress, Reply, Scheduler, Ticket, WorkerState};
 pub use refine::Refinement;
-pub use slice::{CellsRequest, MapCell, SliceAxes, SliceScan};

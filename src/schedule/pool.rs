@@ -4,7 +4,7 @@
 //! A *generation* is one batch of work (one scan): [`Scheduler::restart`]
 //! starts the next and forgets the queue of the last. Workers still busy
 //! with an older generation's job finish it; its result is then
-//! [`Outcome::Stale`] and the worker takes the next job. Every hand-out is
+//! [`Reply::Stale`] and the worker takes the next job. Every hand-out is
 //! a [`Ticket`] with its own id, which the worker's reply must echo: a reply
 //! is matched to exactly one hand-out.
 //!
@@ -85,7 +85,7 @@ pub struct Assignment<J> {
 
 /// What became of a worker's reply.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Outcome<J> {
+pub enum Reply<J> {
     /// The result of a job of the current generation: counts.
     Accepted(J),
     /// The result of an older generation's job: dropped.
@@ -198,22 +198,22 @@ impl<J: Copy> Scheduler<J> {
 
     /// Worker `worker` replied to the hand-out `ticket_id`: it is idle
     /// again, and the result counts if its job is of the current generation.
-    pub fn finish(&mut self, worker: usize, ticket_id: u32) -> Outcome<J> {
+    pub fn finish(&mut self, worker: usize, ticket_id: u32) -> Reply<J> {
         let Some(state) = self.workers.get_mut(worker) else {
-            return Outcome::Unexpected;
+            return Reply::Unexpected;
         };
         let WorkerState::Busy(t) = *state else {
-            return Outcome::Unexpected;
+            return Reply::Unexpected;
         };
         if t.id != ticket_id {
-            return Outcome::Unexpected;
+            return Reply::Unexpected;
         }
         *state = WorkerState::Idle;
         if t.generation == self.generation {
             self.done += 1;
-            Outcome::Accepted(t.job)
+            Reply::Accepted(t.job)
         } else {
-            Outcome::Stale(t.job)
+            Reply::Stale(t.job)
         }
     }
 
@@ -361,7 +361,7 @@ mod tests {
             // Worker round % 2 answers (if it holds a job).
             let w = round % 2;
             if let Some(id) = held[w].take() {
-                assert!(matches!(s.finish(w, id), Outcome::Accepted(_)));
+                assert!(matches!(s.finish(w, id), Reply::Accepted(_)));
             }
         }
         assert_eq!(order, (0..100).collect::<Vec<_>>());
@@ -379,19 +379,19 @@ mod tests {
         assert_eq!(g, 2);
         assert!(s.assign().is_empty(), "busy workers finish first");
         assert_eq!(s.progress().in_flight, 0, "old jobs are not in flight");
-        assert_eq!(s.finish(0, first[0].ticket.id), Outcome::Stale(1));
+        assert_eq!(s.finish(0, first[0].ticket.id), Reply::Stale(1));
         // The worker is free again and takes the new generation's work.
         assert_eq!(jobs(&s.assign()), [(0, 7)]);
-        assert_eq!(s.finish(1, first[1].ticket.id), Outcome::Stale(2));
+        assert_eq!(s.finish(1, first[1].ticket.id), Reply::Stale(2));
         let next = s.assign();
         assert_eq!(jobs(&next), [(1, 8)]);
         assert_eq!(s.progress().done, 0);
         // The same reply twice, or a reply with another id, is ignored.
         let id = next[0].ticket.id;
-        assert_eq!(s.finish(1, id + 100), Outcome::Unexpected);
-        assert_eq!(s.finish(1, id), Outcome::Accepted(8));
-        assert_eq!(s.finish(1, id), Outcome::Unexpected);
-        assert_eq!(s.finish(5, id), Outcome::Unexpected);
+        assert_eq!(s.finish(1, id + 100), Reply::Unexpected);
+        assert_eq!(s.finish(1, id), Reply::Accepted(8));
+        assert_eq!(s.finish(1, id), Reply::Unexpected);
+        assert_eq!(s.finish(5, id), Reply::Unexpected);
         assert_eq!(s.progress().done, 1);
     }
 
@@ -406,8 +406,8 @@ mod tests {
         assert_eq!(s.alive(), 1);
         assert_eq!(s.state(1), Some(WorkerState::Failed));
         // Its reply, should one still come, is ignored.
-        assert_eq!(s.finish(1, a[1].ticket.id), Outcome::Unexpected);
-        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Accepted(1));
+        assert_eq!(s.finish(1, a[1].ticket.id), Reply::Unexpected);
+        assert_eq!(s.finish(0, a[0].ticket.id), Reply::Accepted(1));
         // Job 2 comes before 3 and 4, and only worker 0 gets work.
         let mut order = Vec::new();
         loop {
@@ -418,7 +418,7 @@ mod tests {
             assert_eq!(a.len(), 1);
             assert_eq!(a[0].worker, 0);
             order.push(a[0].ticket.job);
-            assert!(matches!(s.finish(0, a[0].ticket.id), Outcome::Accepted(_)));
+            assert!(matches!(s.finish(0, a[0].ticket.id), Reply::Accepted(_)));
         }
         assert_eq!(order, [2, 3, 4]);
         assert!(s.is_complete());
@@ -451,7 +451,7 @@ mod tests {
         assert_eq!(s.abandoned(), [1]);
         assert!(s.assign().is_empty());
         assert_eq!(s.progress().queued, 0);
-        assert_eq!(s.finish(1, a[1].ticket.id), Outcome::Accepted(2));
+        assert_eq!(s.finish(1, a[1].ticket.id), Reply::Accepted(2));
         assert!(!s.is_complete(), "an abandoned job is not done");
         // A new generation forgets it.
         s.restart([3]);
@@ -477,7 +477,7 @@ mod tests {
             assert_eq!(b[0].ticket.attempt, round + 1);
         }
         // Another slot's failure on it as well abandons it.
-        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Accepted(1));
+        assert_eq!(s.finish(0, a[0].ticket.id), Reply::Accepted(1));
         assert!(s.fail(1));
         let c = s.assign();
         assert_eq!(jobs(&c), [(0, 2)]);
@@ -496,7 +496,7 @@ mod tests {
         assert_eq!(s.state(0), Some(WorkerState::Starting));
         assert_eq!(s.alive(), 2);
         // The old worker's reply, should one come, is not the new one's.
-        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Unexpected);
+        assert_eq!(s.finish(0, a[0].ticket.id), Reply::Unexpected);
         assert!(s.assign().is_empty(), "loading: no work yet");
         s.ready(0);
         let b = s.assign();
@@ -514,12 +514,12 @@ mod tests {
         let a = s.assign();
         // A result asks for a refinement: it comes after the queue.
         s.push(9);
-        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Accepted(1));
+        assert_eq!(s.finish(0, a[0].ticket.id), Reply::Accepted(1));
         assert!(!s.is_complete());
         let a = s.assign();
         assert_eq!(jobs(&a), [(0, 9)]);
         assert!(!s.is_complete(), "a job in flight is not done yet");
-        assert_eq!(s.finish(0, a[0].ticket.id), Outcome::Accepted(9));
+        assert_eq!(s.finish(0, a[0].ticket.id), Reply::Accepted(9));
         assert!(s.is_complete());
         assert_eq!(
             s.progress(),

@@ -1,7 +1,7 @@
 //! The page: everything it holds ([`Page`]), the frame loop and its start.
 
 use crate::embed;
-use crate::panels::domains::{CellsReply, MapPanel};
+use crate::panels::domains::{CellsReply, DomainsPanel};
 use crate::panels::pattern::PatternPlot;
 use crate::panels::plots::LivePlots;
 use crate::panels::return_map::ReturnMap;
@@ -38,7 +38,7 @@ pub struct Page {
     /// Stance pattern.
     pub pattern: PatternPlot,
     /// Parameter map.
-    pub map: MapPanel,
+    pub map: DomainsPanel,
     /// The return map: apex section or cobweb, basin of attraction.
     pub returnmap: ReturnMap,
     /// Each panel's last drawing, in the order of [`Page::frame`]'s loop.
@@ -178,6 +178,7 @@ impl Page {
     }
     fn on_map_reply_(&mut self, i: usize, r: Response) {
         let (steps, t) = (self.app.choices.basin_steps, now());
+        self.pool.answered(i, &r);
         match r {
             Response::Ready => {
                 self.pool.ready(i);
@@ -186,7 +187,6 @@ impl Page {
             }
             Response::Working { .. } => self.pool.heard(i, t),
             Response::Basin { id, result } => {
-                self.pool.answered(i, id);
                 self.returnmap.on_basin(i, id, result, t, &mut self.pool);
             }
             Response::ScanCells {
@@ -195,7 +195,6 @@ impl Page {
                 results,
                 elapsed_ms,
             } => {
-                self.pool.answered(i, id);
                 let results: Vec<Cell> = results.iter().map(Cell::from).collect();
                 let reply = CellsReply {
                     id,
@@ -393,7 +392,7 @@ pub fn start() {
             plots: LivePlots::attach(),
             pattern: PatternPlot::attach(),
             returnmap: ReturnMap::attach(n),
-            map: MapPanel::attach(n),
+            map: DomainsPanel::attach(n),
             drawn: Default::default(),
             perf: Perf::default(),
             last_frame: None,

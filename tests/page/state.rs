@@ -634,7 +634,7 @@ fn basin_messages_round_trip_and_garbage_is_refused() {
     use bslip::model::maps::failure::FailureKind;
     use bslip::model::studies::basin::{BasinGrid, Outcome};
     use bslip::model::studies::scan::Axis;
-    use bslip_web::state::wire::{BasinData, BasinJob};
+    use bslip_web::state::protocol::basin::{BasinData, BasinJob};
     let job = BasinJob {
         grid: BasinGrid::new(
             Gait::Walking,
@@ -688,7 +688,7 @@ fn the_worker_answers_a_basin_job_as_the_model() {
     use bslip::model::plant::params::Params;
     use bslip::model::studies::basin::{self, BasinGrid, BasinSettings, Outcome};
     use bslip::model::studies::scan::Axis;
-    use bslip_web::state::wire::{BasinData, BasinJob};
+    use bslip_web::state::protocol::basin::{BasinData, BasinJob};
     let spec = ParamSpec::new(69.0, 14_000.0, 816.0);
     let p = Params::new(spec).unwrap();
     let grid = BasinGrid::new(
@@ -816,4 +816,52 @@ fn the_section_trail_and_the_ghost_follow_the_model() {
     assert!(g.sample().state.pos.y <= 1.0 && g.sample().state.pos.y > fp.y - 0.1);
     app.choose([Choice::Ghost(false)]);
     assert!(app.ghost.is_none());
+}
+
+#[test]
+fn a_reply_names_the_request_it_answers_and_map_and_basin_ids_never_clash() {
+    use bslip::model::maps::gait::GaitChoice;
+    use bslip::model::studies::scan::{Axis, ScanGrid};
+    use bslip_web::state::protocol::Asked;
+    let grid = ScanGrid::new(
+        Axis::single(69.0),
+        Axis::single(14_000.0),
+        Axis::single(816.0),
+    )
+    .unwrap();
+    let id = 7;
+    let cells = Request::ScanCells {
+        id,
+        grid,
+        cells: vec![0],
+        hints: vec![Default::default()],
+        gait: GaitChoice::Walking,
+    };
+    let basin = Request::Basin {
+        id,
+        spec: ParamSpec::new(76.5, 20_000.0, 816.0),
+        job: vec![],
+    };
+    let analyse = Request::Analyse {
+        id,
+        spec: ParamSpec::new(69.0, 14_000.0, 816.0),
+    };
+    let mut tokens = Vec::new();
+    for req in [&cells, &basin, &analyse] {
+        let reply = through_worker(req);
+        assert_eq!(Asked::answered_by(&reply), Some(Asked::of(req)), "{req:?}");
+        tokens.push(Asked::of(req).token());
+    }
+    tokens.sort();
+    tokens.dedup();
+    assert_eq!(
+        tokens.len(),
+        3,
+        "the same id of three kinds: three requests"
+    );
+    assert_eq!(Asked::answered_by(&protocol::Response::Ready), None);
+    assert_eq!(
+        Asked::answered_by(&protocol::Response::Working { id }),
+        None
+    );
 }

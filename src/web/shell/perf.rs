@@ -2,7 +2,7 @@
 //! for anyone curious (medians over the last frames).
 
 use super::dom;
-use crate::panels::domains::MapTimes;
+use crate::panels::domains::DomainTimes;
 use crate::panels::return_map::BasinTimes;
 use std::collections::VecDeque;
 use wasm_bindgen::JsValue;
@@ -22,7 +22,7 @@ pub struct Perf {
     stage: VecDeque<f64>,
     plots: VecDeque<f64>,
     /// Time of the map to its coarse picture and to full resolution.
-    pub map: MapTimes,
+    pub map: DomainTimes,
     /// Time of the return map's basin to its first picture and to full resolution.
     pub basin: BasinTimes,
     /// Redraws of the return map's canvas (ms).

@@ -8,8 +8,8 @@
 //! per parameter set and gait and kept for the next batches. Pure: the
 //! page answers here too when it has no worker.
 
+use super::protocol::basin::{BasinData, BasinJob};
 use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
-use super::wire::{BasinData, BasinJob};
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::plant::hybrid::SolverConfig;

@@ -2,7 +2,7 @@
 //! grid, the domain map's slice.
 
 use bslip::model::studies::scan::Axis;
-use bslip::schedule::SliceAxes;
+use bslip::schedule::DomainAxes;
 
 /// Playback speeds offered.
 pub const SPEEDS: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
@@ -36,7 +36,7 @@ pub const TRAIL_POINTS: usize = 2400;
 
 /// The map's slice: α0 60–80° by 0.25°, k 5–30 kN/m by 0.25 kN/m (81 × 101
 /// cells); first coarse, by 2° and 2.5 kN/m (11 × 11).
-pub const MAP_SLICE: SliceAxes = SliceAxes {
+pub const MAP_SLICE: DomainAxes = DomainAxes {
     alpha: Axis {
         from: 60.0,
         to: 80.0,

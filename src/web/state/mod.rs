@@ -10,8 +10,8 @@
 //! - [`action`]: everything asked of the page, and the one dispatch;
 //!   [`commands`]: a host's commands as actions.
 //! - [`url`]: the choices in the URL and in share links.
-//! - [`protocol`]: the messages between the page and its workers;
-//!   [`wire`]: the basin's as numbers; [`compute`]: what a worker computes.
+//! - [`protocol`]: the messages between the page and its workers (the
+//!   basin's as numbers); [`compute`]: what a worker computes.
 //! - [`text`]: numbers and messages in the page's words.
 //! - [`redraw`]: when a panel is drawn (its redraw key).
 
@@ -27,4 +27,3 @@ pub mod redraw;
 pub mod run;
 pub mod text;
 pub mod url;
-pub mod wire;

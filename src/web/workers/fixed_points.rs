@@ -12,9 +12,9 @@
 //! [`Fault`] for the page to tell.
 
 use super::budget;
-use super::spawn::{self, post, request_id, spawn_worker, Reply};
+use super::spawn::{self, post, spawn_worker, Reply};
 use crate::state::compute;
-use crate::state::protocol::{Request, Response};
+use crate::state::protocol::{Asked, Request, Response};
 use bslip::schedule::{Budget, Latest, Watch};
 use web_sys::Worker;
 
@@ -22,7 +22,7 @@ use web_sys::Worker;
 const ROLE: &str = "fixed-points";
 
 /// The id under which a worker's start is waited for (requests have ids ≥ 1).
-const START: u32 = 0;
+const START: u64 = u64::MAX;
 
 /// What went wrong with the worker, and what became of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -125,7 +125,7 @@ impl FixedPointWorker {
                 if *ready && in_flight.is_none() {
                     post(worker, &req);
                     let b = Budget::total(budget::ANALYSIS_MS).scaled(self.scale);
-                    self.watch.wait(0, request_id(&req), now, b);
+                    self.watch.wait(0, Asked::of(&req).token(), now, b);
                     *in_flight = Some(Box::new(req));
                 } else {
                     queued.hold(Box::new(req));
@@ -152,10 +152,11 @@ impl FixedPointWorker {
                 *ready = true;
                 self.watch.done(0, START);
             }
-            Response::Analysis { id, .. } => {
-                if in_flight.as_deref().map(request_id) == Some(*id) {
+            Response::Analysis { .. } => {
+                let asked = Asked::answered_by(r);
+                if in_flight.as_deref().map(Asked::of) == asked {
                     *in_flight = None;
-                    self.watch.done(0, *id);
+                    self.watch.done(0, asked.map_or(0, Asked::token));
                     self.on_trial = false;
                 }
             }

@@ -10,8 +10,8 @@
 //! tells both schedulers of each [`Lost`] worker.
 
 use super::budget;
-use super::spawn::{self, post, request_id, spawn_worker, Reply};
-use crate::state::protocol::Request;
+use super::spawn::{self, post, spawn_worker, Reply};
+use crate::state::protocol::{Asked, Request, Response};
 use bslip::schedule::{Budget, Missed, Watch};
 use web_sys::Worker;
 
@@ -19,7 +19,7 @@ use web_sys::Worker;
 pub const MAX_REPLACEMENTS: u32 = 2;
 
 /// The id under which a worker's start is waited for (hand-outs have ids ≥ 1).
-const START: u32 = 0;
+const START: u64 = u64::MAX;
 
 /// A worker that failed or missed a deadline.
 #[derive(Clone, Debug, PartialEq)]
@@ -101,7 +101,7 @@ impl Pool {
         if let Some(Some(w)) = self.slots.get(i) {
             post(w, req);
             self.watch
-                .wait(i, request_id(req), now, budget.scaled(self.scale));
+                .wait(i, Asked::of(req).token(), now, budget.scaled(self.scale));
         }
     }
 
@@ -118,9 +118,12 @@ impl Pool {
         self.watch.heard(i, now);
     }
 
-    /// Slot `i`'s worker answered request `id`.
-    pub fn answered(&mut self, i: usize, id: u32) {
-        self.watch.done(i, id);
+    /// Slot `i`'s worker answered with `r`: the request it answers is no
+    /// longer waited for.
+    pub fn answered(&mut self, i: usize, r: &Response) {
+        if let Some(a) = Asked::answered_by(r) {
+            self.watch.done(i, a.token());
+        }
     }
 
     /// Slot `i`'s worker failed for `reason`: it is terminated and, if it

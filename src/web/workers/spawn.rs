@@ -173,12 +173,3 @@ pub fn spawn_worker(role: &str, on_reply: Reply) -> Option<Worker> {
 pub fn post(worker: &Worker, req: &Request) {
     let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
 }
-
-/// The id of a request.
-pub fn request_id(req: &Request) -> u32 {
-    match req {
-        Request::Analyse { id, .. } | Request::ScanCells { id, .. } | Request::Basin { id, .. } => {
-            *id
-        }
-    }
-}

@@ -2,7 +2,7 @@
 //! progress, the crosshair at the current parameters, the cursor and the
 //! legend of the classes present. Its extent is the fine grid's.
 
-use super::{MapPanel, MapPoint};
+use super::{DomainPoint, DomainsPanel};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::quantity::STIFFNESS;
@@ -57,7 +57,7 @@ impl Frame {
     }
 
     /// The cell at canvas pixel (x, y), if inside the plot.
-    fn at(&self, x: f64, y: f64) -> Option<MapPoint> {
+    fn at(&self, x: f64, y: f64) -> Option<DomainPoint> {
         let inside = (self.left..=self.left + self.width).contains(&x)
             && (self.top..=self.top + self.height).contains(&y);
         if !inside {
@@ -65,21 +65,21 @@ impl Frame {
         }
         let (a0, a1) = extent(&self.alpha);
         let (k0, k1) = extent(&self.k);
-        Some(MapPoint {
+        Some(DomainPoint {
             alpha_deg: nearest(&self.alpha, a0 + (x - self.left) / self.width * (a1 - a0)),
             stiffness: nearest(&self.k, k1 - (y - self.top) / self.height * (k1 - k0)),
         })
     }
 
     /// Whether `p` lies in the slice.
-    fn contains(&self, p: MapPoint) -> bool {
+    fn contains(&self, p: DomainPoint) -> bool {
         let last = |a: &Axis| a.value(a.len() - 1);
         (self.alpha.value(0)..=last(&self.alpha)).contains(&p.alpha_deg)
             && (self.k.value(0)..=last(&self.k)).contains(&p.stiffness)
     }
 }
 
-impl MapPanel {
+impl DomainsPanel {
     fn frame(&self) -> Frame {
         let dpr = dom::dpr();
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
@@ -96,23 +96,23 @@ impl MapPanel {
     }
 
     /// The cell at canvas pixel (x, y), if inside the plot.
-    pub fn at_pixel(&self, x: f64, y: f64) -> Option<MapPoint> {
+    pub fn at_pixel(&self, x: f64, y: f64) -> Option<DomainPoint> {
         self.frame().at(x, y)
     }
 
     /// The cursor moved one cell by the arrows (`dx`, `dy` in cells) from
     /// the cursor, or from `current` if there is none; kept in the slice.
-    pub fn step_cursor(&mut self, current: MapPoint, dx: f64, dy: f64) {
+    pub fn step_cursor(&mut self, current: DomainPoint, dx: f64, dy: f64) {
         let from = self.cursor.unwrap_or(current);
         let f = self.frame();
-        self.cursor = Some(MapPoint {
+        self.cursor = Some(DomainPoint {
             alpha_deg: nearest(&f.alpha, from.alpha_deg + dx * f.alpha.step),
             stiffness: nearest(&f.k, from.stiffness + dy * f.k.step),
         });
     }
 
     /// Draws the map, with the crosshair at `current`.
-    pub fn draw_map(&mut self, current: MapPoint, pal: &Palette) {
+    pub fn draw_map(&mut self, current: DomainPoint, pal: &Palette) {
         let c = &self.ctx;
         let dpr = dom::dpr();
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);

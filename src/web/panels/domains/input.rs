@@ -2,7 +2,7 @@
 //! the keyboard cursor, moved by the arrows) is described below the map; a
 //! click, or Enter, moves the sliders there.
 
-use super::MapPoint;
+use super::DomainPoint;
 use crate::page::Shared;
 use crate::shell::dom;
 use crate::state::action::Action;
@@ -24,7 +24,7 @@ fn show(page: &Shared) {
 }
 
 /// Moves the sliders to `at`.
-fn jump(page: &Shared, at: MapPoint) {
+fn jump(page: &Shared, at: DomainPoint) {
     let mut p = page.borrow_mut();
     p.act([
         Action::Choose(Choice::Alpha(at.alpha_deg)),
@@ -96,7 +96,7 @@ pub fn wire(page: &Shared) {
         e.stop_propagation();
         {
             let mut p = page.borrow_mut();
-            let current = MapPoint::of(&p.app.choices);
+            let current = DomainPoint::of(&p.app.choices);
             p.map.step_cursor(current, dx, dy);
         }
         show(&page);

@@ -2,7 +2,7 @@
 //! class of each cell (the paper's figure 4b), computed by Web Workers,
 //! coarse to fine along the boundaries between classes. Which cells go to
 //! which worker, in what order, and what counts of their replies is
-//! [`bslip::schedule::SliceScan`]'s to decide; this is the view and the
+//! [`bslip::schedule::DomainFill`]'s to decide; this is the view and the
 //! wiring: the workers, the canvas (`draw.rs`), and hover, click and
 //! keyboard ([`input`]).
 //!
@@ -24,7 +24,7 @@ use crate::workers::{budget, Pool};
 use bslip::model::maps::gait::GaitChoice;
 use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
 use bslip::plot::{class_color, class_label};
-use bslip::schedule::{MapCell, SliceScan};
+use bslip::schedule::{DomainCell, DomainFill};
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
@@ -34,17 +34,17 @@ const REDRAW_MS: f64 = 100.0;
 
 /// A point of the map.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MapPoint {
+pub struct DomainPoint {
     /// α0 (deg).
     pub alpha_deg: f64,
     /// k (N/m).
     pub stiffness: f64,
 }
 
-impl MapPoint {
+impl DomainPoint {
     /// The parameters chosen.
-    pub fn of(c: &Choices) -> MapPoint {
-        MapPoint {
+    pub fn of(c: &Choices) -> DomainPoint {
+        DomainPoint {
             alpha_deg: c.alpha_deg,
             stiffness: c.stiffness,
         }
@@ -65,7 +65,7 @@ pub struct CellsReply<'a> {
 
 /// How long the current scan took (ms), once it got there.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct MapTimes {
+pub struct DomainTimes {
     /// To the complete coarse picture.
     pub coarse_ms: Option<f64>,
     /// To full resolution.
@@ -129,10 +129,10 @@ impl Image {
 }
 
 /// The map panel.
-pub struct MapPanel {
+pub struct DomainsPanel {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
-    scan: SliceScan,
+    scan: DomainFill,
     /// The scan stopped at a batch that every worker it went to failed on
     /// (told once).
     pub stopped: bool,
@@ -142,13 +142,13 @@ pub struct MapPanel {
     repaint: bool,
     started_ms: f64,
     /// How long the current scan took.
-    pub times: MapTimes,
+    pub times: DomainTimes,
     /// Bumped when the scan starts or loses a worker (drawn at once).
     revision: u64,
     /// Bumped when results arrive (drawn at most every [`REDRAW_MS`]).
     results: u64,
     /// The cell under the pointer or the keyboard cursor.
-    pub cursor: Option<MapPoint>,
+    pub cursor: Option<DomainPoint>,
     /// New lines are held back (the return map's basin goes first).
     held: bool,
     /// The panel is not shown: no scan starts, and new lines of one in
@@ -158,21 +158,21 @@ pub struct MapPanel {
     held_since: Option<f64>,
 }
 
-impl MapPanel {
+impl DomainsPanel {
     /// The map on `#map`, computed by a pool of `workers` workers (the
     /// page's [`Pool`], shared with the basin).
-    pub fn attach(workers: usize) -> MapPanel {
+    pub fn attach(workers: usize) -> DomainsPanel {
         let canvas: HtmlCanvasElement = dom::by_id("map");
         let ctx = dom::context_2d(&canvas);
-        MapPanel {
+        DomainsPanel {
             canvas,
             ctx,
-            scan: SliceScan::new(MAP_SLICE, workers),
+            scan: DomainFill::new(MAP_SLICE, workers),
             stopped: false,
             image: None,
             repaint: false,
             started_ms: 0.0,
-            times: MapTimes::default(),
+            times: DomainTimes::default(),
             revision: 0,
             results: 0,
             cursor: None,
@@ -200,7 +200,7 @@ impl MapPanel {
     }
 
     /// Whether the panel is shown: while it is not, no scan starts
-    /// ([`MapPanel::scan`] is not called) and one in progress pauses, lines
+    /// ([`DomainsPanel::scan`] is not called) and one in progress pauses, lines
     /// in flight finishing; it goes on when shown again.
     pub fn show(&mut self, shown: bool, pool: &mut Pool, now: f64) {
         if self.hidden != shown {
@@ -231,7 +231,7 @@ impl MapPanel {
             return;
         }
         self.started_ms = now;
-        self.times = MapTimes::default();
+        self.times = DomainTimes::default();
         self.image = None;
         self.stopped = false;
         if self.scan.start(energy).is_ok() {
@@ -337,7 +337,7 @@ impl MapPanel {
     }
 
     /// A sentence about the cell at `at`.
-    pub fn describe(&self, at: MapPoint) -> String {
+    pub fn describe(&self, at: DomainPoint) -> String {
         let head = format!(
             "α0 = {:.2}°, k = {:.2} kN/m: ",
             at.alpha_deg,
@@ -345,13 +345,13 @@ impl MapPanel {
         );
         match self.scan.cell_at(at.alpha_deg, at.stiffness) {
             None => format!("{head}not computed yet"),
-            Some(MapCell::Filled(class)) => {
+            Some(DomainCell::Filled(class)) => {
                 format!(
                     "{head}{} (as the computed cells around it)",
                     class_label(&class)
                 )
             }
-            Some(MapCell::Computed(c)) => {
+            Some(DomainCell::Computed(c)) => {
                 let mut s = format!("{head}{}", class_label(&c.class));
                 if let Some(l) = c.max_abs_eigenvalue {
                     s.push_str(&format!(", |λ|max = {l:.3}"));
@@ -365,7 +365,7 @@ impl MapPanel {
     }
 }
 
-impl Panel for MapPanel {
+impl Panel for DomainsPanel {
     fn name(&self) -> &'static str {
         "map"
     }
@@ -388,7 +388,7 @@ impl Panel for MapPanel {
     }
 
     /// The crosshair, the cursor, the scan and its completion at once;
-    /// new cells at most every [`REDRAW_MS`].
+    /// new cells at most every `REDRAW_MS`.
     fn key(&self, view: &View<'_>) -> Key {
         let c = &view.app.choices;
         let cursor = self
@@ -405,7 +405,7 @@ impl Panel for MapPanel {
     }
 
     fn draw(&mut self, view: &View<'_>) -> Result<(), String> {
-        self.draw_map(MapPoint::of(&view.app.choices), view.pal);
+        self.draw_map(DomainPoint::of(&view.app.choices), view.pal);
         Ok(())
     }
 }

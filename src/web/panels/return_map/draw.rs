@@ -25,7 +25,7 @@ const BASIN_REDRAW_MS: f64 = 50.0;
 
 /// What the canvas would show: the basin's level, the run's apexes, the
 /// cursor, the fixed points, the gait and any problem at once; new cells
-/// of the same level at most every [`BASIN_REDRAW_MS`].
+/// of the same level at most every `BASIN_REDRAW_MS`.
 pub fn key(rm: &ReturnMap, app: &App) -> Key {
     let fill = rm.fill();
     let last = app.section.back().map_or([f64::NAN; 2], |p| *p);

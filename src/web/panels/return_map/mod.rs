@@ -9,7 +9,7 @@
 //! - [`input`]: click, tap and keyboard (restart from an apex state),
 //!   zoom, N, ghost, export.
 //! - [`csv`]: the basin grid as CSV. (The basin's messages as numbers are
-//!   [`crate::state::wire`], the worker's side [`crate::state::compute`].)
+//!   [`crate::state::protocol::basin`], the worker's side [`crate::state::compute`].)
 //!
 //! The basin is painted cell by cell into an offscreen image (one pixel
 //! per cell, each computed cell covering the cells of its level's spacing
@@ -25,8 +25,8 @@ use crate::shell::dom;
 use crate::state::app::App;
 use crate::state::choices::Choices;
 use crate::state::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
+use crate::state::protocol::basin as wire;
 use crate::state::protocol::Request;
-use crate::state::wire;
 use crate::workers::{budget, Pool};
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;

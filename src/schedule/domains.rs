@@ -1,4 +1,4 @@
-//! [`SliceScan`]: the α0 × k slice at one Es, computed by a pool of workers,
+//! [`DomainFill`]: the domain map — the α0 × k slice at one Es — filled by a pool of workers,
 //! coarse to fine where it matters. The coarse cells come first (a picture
 //! in a second); then only the fine cells along the boundaries between
 //! classes, chosen by [`Refinement`]; every other fine cell shows the class
@@ -11,15 +11,15 @@
 //! computed neighbours and of its coarse cell. A worker answers with
 //! [`crate::model::studies::scan::scan_cell`] for each.
 
-use super::pool::{Outcome, Progress, Scheduler, WorkerState};
+use super::pool::{Progress, Reply, Scheduler, WorkerState};
 use super::refine::Refinement;
 use crate::model::studies::scan::{Axis, Cell, CellClass, Guess, ScanError, ScanGrid};
 
 /// The extent of a slice: α0 and k with the fine grid's steps, and the
 /// coarse grid's steps (multiples of the fine ones: the coarse cells are
-/// fine cells, see [`SliceAxes::strides`]).
+/// fine cells, see [`DomainAxes::strides`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SliceAxes {
+pub struct DomainAxes {
     /// α0 (deg), fine step.
     pub alpha: Axis,
     /// k (N/m), fine step.
@@ -30,7 +30,7 @@ pub struct SliceAxes {
     pub coarse_k_step: f64,
 }
 
-impl SliceAxes {
+impl DomainAxes {
     /// The fine grid at Es = `energy` (J).
     pub fn grid(&self, energy: f64) -> Result<ScanGrid, ScanError> {
         ScanGrid::new(self.alpha, self.k, Axis::single(energy))
@@ -66,7 +66,7 @@ pub struct CellsRequest {
 
 /// A cell of the map as shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum MapCell<'a> {
+pub enum DomainCell<'a> {
     /// Computed.
     Computed(&'a Cell),
     /// Not computed: the class its block is filled with.
@@ -92,17 +92,17 @@ struct Current {
 
 /// The scan of a slice by a pool of workers; see the module documentation.
 #[derive(Clone, Debug)]
-pub struct SliceScan {
-    axes: SliceAxes,
+pub struct DomainFill {
+    axes: DomainAxes,
     scheduler: Scheduler<Batch>,
     current: Option<Current>,
     energy: Option<f64>,
 }
 
-impl SliceScan {
+impl DomainFill {
     /// A scan of slices of `axes` by `workers` workers (all loading), not started.
-    pub fn new(axes: SliceAxes, workers: usize) -> SliceScan {
-        SliceScan {
+    pub fn new(axes: DomainAxes, workers: usize) -> DomainFill {
+        DomainFill {
             axes,
             scheduler: Scheduler::new(workers),
             current: None,
@@ -111,7 +111,7 @@ impl SliceScan {
     }
 
     /// The slice's extent.
-    pub fn axes(&self) -> &SliceAxes {
+    pub fn axes(&self) -> &DomainAxes {
         &self.axes
     }
 
@@ -152,13 +152,13 @@ impl SliceScan {
 
     /// Worker `worker` failed: its cells go to another worker (or, after
     /// [`super::pool::MAX_ATTEMPTS`] failed workers, the scan stops:
-    /// [`SliceScan::abandoned`]). False if it had failed already.
+    /// [`DomainFill::abandoned`]). False if it had failed already.
     pub fn fail(&mut self, worker: usize) -> bool {
         self.scheduler.fail(worker)
     }
 
     /// A new worker takes failed worker `worker`'s place (loading until
-    /// [`SliceScan::ready`]). False unless it had failed.
+    /// [`DomainFill::ready`]). False unless it had failed.
     pub fn replace(&mut self, worker: usize) -> bool {
         self.scheduler.replace(worker)
     }
@@ -213,7 +213,7 @@ impl SliceScan {
     /// asked for (never from a real worker) is not stored, and its batch
     /// goes out again.
     pub fn on_cells(&mut self, worker: usize, id: u32, cells: &[usize], results: &[Cell]) -> bool {
-        let Outcome::Accepted(batch) = self.scheduler.finish(worker, id) else {
+        let Reply::Accepted(batch) = self.scheduler.finish(worker, id) else {
             return false;
         };
         let Some(cur) = &mut self.current else {
@@ -249,7 +249,7 @@ impl SliceScan {
 
     /// The fine cell nearest (α0, k), if inside the grid by at most half a
     /// cell: computed, or filled.
-    pub fn cell_at(&self, alpha: f64, k: f64) -> Option<MapCell<'_>> {
+    pub fn cell_at(&self, alpha: f64, k: f64) -> Option<DomainCell<'_>> {
         let cur = self.current.as_ref()?;
         let nearest = |axis: Axis, v: f64| {
             let i = ((v - axis.from) / axis.step).round();
@@ -258,8 +258,8 @@ impl SliceScan {
         let i =
             nearest(cur.grid.k(), k)? * cur.grid.alpha().len() + nearest(cur.grid.alpha(), alpha)?;
         match &cur.cells[i] {
-            Some(c) => Some(MapCell::Computed(c)),
-            None => cur.image[i].map(MapCell::Filled),
+            Some(c) => Some(DomainCell::Computed(c)),
+            None => cur.image[i].map(DomainCell::Filled),
         }
     }
 
@@ -304,7 +304,7 @@ impl Current {
     /// Hints for cell `i`: the stable fixed points of its computed
     /// neighbours (on the coarse grid, for a coarse cell) and of its
     /// coarse cell, each once.
-    fn hints(&self, axes: &SliceAxes, i: usize) -> Guess {
+    fn hints(&self, axes: &DomainAxes, i: usize) -> Guess {
         let (w, h) = self.refinement.size();
         let (x, y) = (i % w, i / w);
         let [sx, sy] = if self.refinement.is_coarse(x, y) {
@@ -350,7 +350,7 @@ mod tests {
 
     /// α0 60–70° by 0.5 (21 cells a line), k 5000–15000 N/m by 250 (41
     /// lines); coarse every 2° and 2500 N/m (strides 4 and 10).
-    const AXES: SliceAxes = SliceAxes {
+    const AXES: DomainAxes = DomainAxes {
         alpha: Axis {
             from: 60.0,
             to: 70.0,
@@ -421,8 +421,8 @@ mod tests {
         synthetic(grid.alpha().value(i % w), grid.k().value(i / w))
     }
 
-    fn started(axes: SliceAxes, workers: usize) -> SliceScan {
-        let mut s = SliceScan::new(axes, workers);
+    fn started(axes: DomainAxes, workers: usize) -> DomainFill {
+        let mut s = DomainFill::new(axes, workers);
         s.start(816.0).unwrap();
         for w in 0..workers {
             s.ready(w);
@@ -433,7 +433,7 @@ mod tests {
     /// Runs `s` to the end, answering every request by `cell`; returns
     /// every request in the order posted.
     fn finish(
-        s: &mut SliceScan,
+        s: &mut DomainFill,
         cell: impl Fn(&ScanGrid, usize, &Guess) -> Cell,
     ) -> Vec<CellsRequest> {
         let mut posted = Vec::new();
@@ -451,7 +451,7 @@ mod tests {
     #[test]
     fn the_coarse_picture_first_then_the_boundaries_and_the_picture_is_the_full_grid() {
         assert_eq!(AXES.strides(), [4, 10]);
-        let mut s = SliceScan::new(AXES, 2);
+        let mut s = DomainFill::new(AXES, 2);
         s.start(816.0).unwrap();
         assert!(s.requests().is_empty(), "no worker ready yet");
         s.ready(0);
@@ -479,13 +479,13 @@ mod tests {
             let (a, k) = (grid.alpha().value(i % w), grid.k().value(i / w));
             assert_eq!(*shown, Some(class_at(a, k)), "α0 {a}, k {k}");
             match s.cell_at(a, k).unwrap() {
-                MapCell::Computed(c) => assert_eq!((c.alpha_deg, c.k), (a, k)),
-                MapCell::Filled(class) => assert_eq!(class, class_at(a, k)),
+                DomainCell::Computed(c) => assert_eq!((c.alpha_deg, c.k), (a, k)),
+                DomainCell::Filled(class) => assert_eq!(class, class_at(a, k)),
             }
         }
         assert!(matches!(
             s.cell_at(60.0, 5000.0),
-            Some(MapCell::Computed(_))
+            Some(DomainCell::Computed(_))
         ));
         assert!(s.cell_at(71.0, 5000.0).is_none() && s.cell_at(60.0, 4000.0).is_none());
         let p = s.progress();
@@ -522,7 +522,7 @@ mod tests {
                         if a >= w || b > 40 || (a, b) == (x, y) {
                             continue;
                         }
-                        let Some(MapCell::Computed(c)) =
+                        let Some(DomainCell::Computed(c)) =
                             s.cell_at(AXES.alpha.value(a), AXES.k.value(b))
                         else {
                             continue;
@@ -630,7 +630,7 @@ mod tests {
 
     #[test]
     fn an_invalid_slice_has_nothing_to_compute() {
-        let mut s = SliceScan::new(AXES, 1);
+        let mut s = DomainFill::new(AXES, 1);
         s.ready(0);
         assert!(s.start(1e9).is_err());
         assert!(s.requests().is_empty() && s.grid().is_none() && !s.is_complete());
@@ -646,7 +646,7 @@ mod tests {
     /// coarse segment crosses), which the test counts and bounds.
     #[test]
     fn the_refined_picture_of_a_real_slice_is_the_full_scans() {
-        let axes = SliceAxes {
+        let axes = DomainAxes {
             alpha: Axis {
                 from: 62.0,
                 to: 78.0,
@@ -666,7 +666,7 @@ mod tests {
             scan_cell(&grid.params(i % w, i / w, 0), &settings, hint)
         };
         for energy in [816.0, 840.0] {
-            let mut s = SliceScan::new(axes, 2);
+            let mut s = DomainFill::new(axes, 2);
             s.start(energy).unwrap();
             s.ready(0);
             s.ready(1);
@@ -686,7 +686,7 @@ mod tests {
                     classes.push(want.class);
                 }
                 match s.cell_at(want.alpha_deg, want.k).unwrap() {
-                    MapCell::Computed(got) => {
+                    DomainCell::Computed(got) => {
                         let by_continuation = [got, want]
                             .iter()
                             .any(|c| c.found_by == CellSource::Continuation);
@@ -698,7 +698,7 @@ mod tests {
                             assert_eq!(got.class, search.class, "{energy} J, cell {i}");
                         }
                     }
-                    MapCell::Filled(class) => {
+                    DomainCell::Filled(class) => {
                         filled += 1;
                         filled_wrong += usize::from(class != want.class);
                     }

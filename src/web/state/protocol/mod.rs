@@ -1,8 +1,12 @@
-//! Messages between the page and its Web Worker, as JSON strings.
+//! The page ↔ worker protocol: the messages between the page and its Web
+//! Workers, as JSON strings ([`Request`], [`Response`]).
 //!
 //! The messages avoid serde's internally tagged enums and `flatten` (the
 //! CLI's JSON uses them): those need buffered deserialization, which costs
-//! tens of kilobytes of wasm. Cells travel as [`CellData`].
+//! tens of kilobytes of wasm. Cells travel as [`CellData`], the basin's
+//! jobs and answers as flat lists of numbers ([`basin`]).
+
+pub mod basin;
 
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::{Gait, GaitChoice};
@@ -136,7 +140,7 @@ pub enum Request {
         /// The parameters.
         spec: ParamSpec,
         /// The grid, N, the radius, the graph's points and the cells
-        /// (`wire::BasinJob::pack`).
+        /// ([`basin::BasinJob::pack`]).
         job: Vec<f64>,
     },
 }
@@ -202,7 +206,7 @@ pub enum Response {
         /// The result, or the parameter error's message.
         result: Result<Box<AnalyseResult>, String>,
     },
-    /// The answer to [`Request::Basin`] (`wire::BasinData::pack`), or
+    /// The answer to [`Request::Basin`] ([`basin::BasinData::pack`]), or
     /// why there is none.
     Basin {
         /// The request's number.
@@ -221,6 +225,43 @@ pub enum Response {
         /// Time the worker spent (ms).
         elapsed_ms: f64,
     },
+}
+
+/// Which request a reply answers, unique among the requests one worker
+/// holds: the map's and the basin's schedulers number their hand-outs
+/// independently, so the same id may be both a map's and a basin's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Asked {
+    /// The kind: 0 analysis, 1 map cells, 2 basin cells.
+    pub kind: u8,
+    /// The request's id.
+    pub id: u32,
+}
+
+impl Asked {
+    /// What the worker answers to `req`.
+    pub fn of(req: &Request) -> Asked {
+        match req {
+            Request::Analyse { id, .. } => Asked { kind: 0, id: *id },
+            Request::ScanCells { id, .. } => Asked { kind: 1, id: *id },
+            Request::Basin { id, .. } => Asked { kind: 2, id: *id },
+        }
+    }
+
+    /// The request `r` answers (None for `Ready`, a heartbeat, a failure).
+    pub fn answered_by(r: &Response) -> Option<Asked> {
+        match r {
+            Response::Analysis { id, .. } => Some(Asked { kind: 0, id: *id }),
+            Response::ScanCells { id, .. } => Some(Asked { kind: 1, id: *id }),
+            Response::Basin { id, .. } => Some(Asked { kind: 2, id: *id }),
+            Response::Ready | Response::Working { .. } | Response::WorkerFailed { .. } => None,
+        }
+    }
+
+    /// As one number (for the deadlines, `bslip::schedule::Watch`).
+    pub fn token(self) -> u64 {
+        (self.kind as u64) << 32 | self.id as u64
+    }
 }
 
 /// A message as it travels: JSON text.

@@ -1,5 +1,5 @@
 //! The basin's messages as flat lists of numbers (inside the JSON of
-//! [`super::protocol`]): a job ([`BasinJob`]) and its answer
+//! [`super`]): a job ([`BasinJob`]) and its answer
 //! ([`BasinData`]). Packing by hand keeps serde's per-type code out of the
 //! page's wasm; every unpack checks lengths and ranges and fails with
 //! `None` rather than guess.

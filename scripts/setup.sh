@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what building and testing bslip need, skipping what is present.
-#   scripts/setup.sh          everything (also Chromium and the node packages)
+#   scripts/setup.sh          everything (also the browsers, their drivers and the node packages)
 #   scripts/setup.sh serve    only what `trunk serve` needs
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,18 +33,36 @@ fi
 
 [ "$want" = serve ] && exit 0
 
-# Chromium and ChromeDriver for the browser tests.
-if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
-  say "installing chromium and chromium-driver"
+# The three browser engines of the tests, from Debian: Chromium and
+# ChromeDriver, Firefox ESR, WebKitGTK's WebDriver (it launches MiniBrowser),
+# Xvfb (MiniBrowser has no headless mode) and the Liberation fonts (the
+# canvases' font stack, src/plot/mod.rs `FONT`, on Linux).
+need=()
+command -v chromium >/dev/null || need+=(chromium)
+command -v chromedriver >/dev/null || need+=(chromium-driver)
+command -v firefox-esr >/dev/null || need+=(firefox-esr)
+[ -x /usr/bin/WebKitWebDriver ] || need+=(webkit2gtk-driver)
+command -v xvfb-run >/dev/null || need+=(xvfb)
+[ -d /usr/share/fonts/truetype/liberation ] || need+=(fonts-liberation)
+if [ ${#need[@]} -gt 0 ]; then
+  say "installing ${need[*]}"
   SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
   export DEBIAN_FRONTEND=noninteractive
-  $SUDO apt-get install -y chromium chromium-driver >/dev/null 2>&1 || {
+  $SUDO apt-get install -y "${need[@]}" >/dev/null 2>&1 || {
     $SUDO apt-get update >/dev/null
-    $SUDO apt-get install -y chromium chromium-driver >/dev/null
+    $SUDO apt-get install -y "${need[@]}" >/dev/null
   }
 fi
 
-# Node packages of the end-to-end tests (playwright-core, binaryen's wasm-opt).
+# geckodriver (Firefox's WebDriver) is not a Debian package: from crates.io,
+# at the pinned version.
+if ! geckodriver --version 2>/dev/null | grep -q "^geckodriver ${GECKODRIVER_VERSION}\b"; then
+  say "installing geckodriver ${GECKODRIVER_VERSION}"
+  cargo install --locked geckodriver --version "${GECKODRIVER_VERSION}"
+fi
+
+# Node packages of the end-to-end tests (playwright-core for Chromium,
+# puppeteer-core for Firefox, selenium-webdriver for WebKit; binaryen's wasm-opt).
 if [ -f tests/e2e/package.json ]; then
   if [ ! -d tests/e2e/node_modules ] || [ tests/e2e/package-lock.json -nt tests/e2e/node_modules ]; then
     say "installing node packages for tests/e2e"

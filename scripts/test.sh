@@ -31,7 +31,7 @@ CHROMEDRIVER=/usr/bin/chromedriver "${wasm_tests[@]}"
 step "wasm-bindgen tests in headless Firefox"
 GECKODRIVER="$(command -v geckodriver)" WASM_BINDGEN_TEST_WEBDRIVER_JSON=tests/browser/firefox.json "${wasm_tests[@]}"
 step "wasm-bindgen tests in WebKit (MiniBrowser under Xvfb)"
-SAFARIDRIVER=/usr/bin/WebKitWebDriver xvfb-run -a "${wasm_tests[@]}"
+SAFARIDRIVER=/usr/bin/WebKitWebDriver xvfb-run -a -s "-screen 0 1920x1280x24" "${wasm_tests[@]}"
 
 step "release build of the page (trunk build --release --public-url ./)"
 trunk build --release --public-url ./
@@ -42,4 +42,4 @@ node tests/e2e/run.mjs
 step "end-to-end tests in headless Firefox (the cross-engine share)"
 node tests/e2e/run.mjs --engine firefox
 step "end-to-end tests in WebKit (the cross-engine share; MiniBrowser under Xvfb)"
-xvfb-run -a node tests/e2e/run.mjs --engine webkit
+xvfb-run -a -s "-screen 0 1920x1280x24" node tests/e2e/run.mjs --engine webkit

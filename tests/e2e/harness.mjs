@@ -1,24 +1,43 @@
 // The harness of the end-to-end tests (tests/e2e/run.mjs): the browser, the
 // loopback server, opening the page, reading its readouts, and the real
 // `bslip` CLI to compare with. Test files (`*.test.mjs`) import from here.
+//
+// One engine per run (`--engine chromium|firefox|webkit`, engines.mjs):
+// Chromium runs every test; a test registered with `{ engines: ALL }` (the
+// cross-engine share) runs in Firefox and WebKit too. Its page is one of
+// engines.mjs's adapters there, with the same methods as Playwright's Page.
 import { chromium } from 'playwright-core';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { gzipSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { serve } from './serve.mjs';
+import { injectHtml, serve } from './serve.mjs';
+import { ENGINES, consoleHook, downloadHook, launchFirefox, launchWebKit, scriptOf } from './engines.mjs';
 
 export const here = dirname(fileURLToPath(import.meta.url));
 export const ROOT = resolve(here, '../..');
 export const DIST = process.env.BSLIP_DIST || join(ROOT, 'dist');
 export const CLI = process.env.BSLIP_CLI || join(ROOT, 'target/release/bslip');
-export const ART = process.env.BSLIP_ARTIFACTS || join(ROOT, 'artifacts/e2e');
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+/** The engine of this run: `--engine NAME` or BSLIP_ENGINE, else chromium. */
+export const ENGINE = (() => {
+  const i = process.argv.indexOf('--engine');
+  const name = i >= 0 ? process.argv[i + 1] : process.env.BSLIP_ENGINE || 'chromium';
+  if (!ENGINES.includes(name)) throw new Error(`unknown engine ${name}: expected one of ${ENGINES.join(', ')}`);
+  return name;
+})();
+/** Every engine: the option of a test in the cross-engine share. */
+export const ALL = ENGINES;
+// Chromium's artifacts where they were; the other engines' beside them.
+export const ART = process.env.BSLIP_ARTIFACTS || join(ROOT, 'artifacts/e2e', ENGINE === 'chromium' ? '' : ENGINE);
 mkdirSync(ART, { recursive: true });
 
 export const tests = [];
-export const test = (name, fn) => tests.push({ name, fn });
+/** Registers a test; `engines` (default Chromium only) lists where it runs. */
+export const test = (name, fn, { engines = ['chromium'] } = {}) => tests.push({ name, fn, engines });
 export const report = {};
 
 export function assert(cond, msg) {
@@ -60,6 +79,39 @@ export let browser, server;
 export const errors = [];
 export const openPages = [];
 
+// WebKit: the console hook and each page's init scripts go into the HTML
+// (engines.mjs). Served pages get them from the server (`/__init/<id>/`
+// URLs carry a page's init scripts); pages from disk, from a copy.
+const inits = new Map();
+const hookScript = scriptOf(downloadHook) + scriptOf(consoleHook);
+const initScript = (list) => list.map(([fn, arg]) => scriptOf(fn, arg).replace(/</g, '\\u003c')).join('\n');
+export const inject = ENGINE === 'webkit' ? { hook: hookScript, init: (id) => initScript(inits.get(+id) ?? []) } : undefined;
+
+/** `init` of open() as a list of [function, argument]. */
+const initList = (init) => (!init ? [] : typeof init === 'function' ? [[init]] : [[init[0], init[1]]]);
+
+/** Serves `dir` on a new loopback origin as the harness's own server does (WebKit: with the hook). */
+export const serveDir = (dir, base = '/') => serve(dir, base, { inject });
+
+/**
+ * The HTML file `path` with the hook and `scripts` as its first script:
+ * a file of dist/ in a copy of dist/ (its other files linked), any other
+ * file (a test's own copy) in place.
+ */
+function injectedFile(path, scripts) {
+  const html = (p) => injectHtml(readFileSync(p, 'utf8'), hookScript + scripts);
+  if (dirname(path) !== DIST) {
+    writeFileSync(path, html(path));
+    return path;
+  }
+  const dir = mkdtempSync(join(tmpdir(), 'bslip-webkit-dist-'));
+  for (const f of readdirSync(DIST)) {
+    if (f.endsWith('.html')) writeFileSync(join(dir, f), html(join(DIST, f)));
+    else symlinkSync(join(DIST, f), join(dir, f));
+  }
+  return join(dir, path.slice(DIST.length + 1));
+}
+
 /** Waits until the page has drawn two more frames. */
 export async function frames(page, n = 2) {
   for (let i = 0; i < n; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
@@ -73,6 +125,7 @@ export async function frames(page, n = 2) {
  * console errors this page is expected to log, e.g. an injected worker fault).
  */
 export async function open(query = '', { base, file, viewport, init, allowErrors } = {}) {
+  if (ENGINE !== 'chromium') return openOther(query, { base, file, viewport, init, allowErrors });
   const path = file === true ? join(DIST, 'index.html') : file;
   const srv = file ? { url: pathToFileURL(path).href, close: async () => {} } : base ? await serve(DIST, base) : server;
   const context = await browser.newContext({ viewport: viewport ?? { width: 1400, height: 1000 }, acceptDownloads: true });
@@ -107,6 +160,85 @@ export async function open(query = '', { base, file, viewport, init, allowErrors
   };
   openPages.push(page);
   return page;
+}
+
+let nextInit = 1;
+
+/**
+ * open() in Firefox and WebKit (engines.mjs's pages); also for a page of
+ * another server (`url`: its address, `close`: what closes it with the page).
+ */
+export async function openOther(query, { base, file, viewport, init, allowErrors, url, close } = {}) {
+  const list = initList(init);
+  const expected = (text) => allowErrors && allowErrors.test(text);
+  let target;
+  let srv = null;
+  if (url) {
+    target = url;
+  } else if (file) {
+    let path = file === true ? join(DIST, 'index.html') : file;
+    if (ENGINE === 'webkit') path = injectedFile(path, initScript(list));
+    target = pathToFileURL(path).href + query;
+  } else {
+    srv = base ? await serve(DIST, base, { inject }) : server;
+    target = srv.url + query;
+  }
+  if (ENGINE === 'webkit' && list.length && !file) {
+    // The page's init scripts, by a prefix of its URL (serve.mjs).
+    const id = nextInit++;
+    inits.set(id, list);
+    const u = new URL(target);
+    u.pathname = `/__init/${id}${u.pathname}`;
+    target = u.href;
+  }
+  const origin = file ? 'file://' : new URL(target).origin;
+  const requests = ENGINE === 'firefox' ? [] : null;
+  const page = await browser.newPage({
+    viewport: viewport ?? { width: 1400, height: 1000 },
+    init: list,
+    onConsoleError: (text) => { if (!expected(text)) errors.push(`${page.url()}: ${text}`); },
+    onRequest: (u) => {
+      requests.push(u);
+      if (!url && !(u.startsWith(origin) || u.startsWith('blob:') || u.startsWith('data:'))) errors.push(`network request outside loopback: ${u}`);
+    },
+  });
+  // Every URL the page requested, where the engine tells (not WebKit's driver).
+  page._requests = requests;
+  await page.goto(target);
+  page._close = async () => {
+    const i = openPages.indexOf(page);
+    if (i >= 0) openPages.splice(i, 1);
+    for (const e of await page.pageErrors()) if (!expected(e)) errors.push(`${page.url()}: ${e}`);
+    await page.close();
+    if (base && srv) await srv.close();
+    if (close) await close();
+  };
+  openPages.push(page);
+  return page;
+}
+
+/** The page inside the iframe `sel` of `page` (Playwright's Frame in Chromium). */
+export async function frameOf(page, sel) {
+  if (ENGINE === 'chromium') return (await page.$(sel)).contentFrame();
+  return page.frame(sel);
+}
+
+/**
+ * Clicks `sel`, which downloads a file; resolves to {name, text}. Chromium
+ * saves the download; the other engines keep its blob (engines.mjs's hook).
+ */
+export async function download(page, sel) {
+  if (ENGINE === 'chromium') {
+    const [d] = await Promise.all([page.waitForEvent('download'), page.click(sel)]);
+    return { name: d.suggestedFilename(), text: readFileSync(await d.path(), 'utf8') };
+  }
+  const n = await page.evaluate(() => window.__bslipDownloads.length);
+  await page.click(sel);
+  await page.waitForFunction((n) => window.__bslipDownloads.length > n, n, { timeout: 10000 });
+  return page.evaluate(async (n) => {
+    const d = window.__bslipDownloads[n];
+    return { name: d.name, text: d.blob ? await d.blob.text() : await (await fetch(d.href)).text() };
+  }, n);
 }
 
 export async function fpReady(page) {
@@ -158,6 +290,29 @@ export async function shot(page, name) {
   await page.screenshot({ path: join(ART, `${name}.png`), fullPage: true });
 }
 
+/** The box of `sel` in viewport CSS px (Playwright's boundingBox, in every engine). */
+export function box(page, sel) {
+  return page.evaluate((s) => {
+    const r = document.querySelector(s).getBoundingClientRect();
+    return { x: r.x, y: r.y, width: r.width, height: r.height };
+  }, sel);
+}
+
+/** Scrolls `sel` into the middle of the viewport. */
+export function scrollTo(page, sel) {
+  return page.evaluate((s) => document.querySelector(s).scrollIntoView({ block: 'center' }), sel);
+}
+
+/** Whether the element `sel` is not shown (Playwright's isHidden in every engine). */
+export async function isHidden(page, sel) {
+  return page.evaluate((s) => {
+    const e = document.querySelector(s);
+    if (!e) return true;
+    const r = e.getBoundingClientRect();
+    return r.width === 0 || r.height === 0 || getComputedStyle(e).visibility === 'hidden';
+  }, sel);
+}
+
 export async function paused(page) {
   if ((await page.getAttribute('#play', 'aria-pressed')) === 'true') await page.click('#play');
 }
@@ -167,15 +322,23 @@ export async function paused(page) {
 
 /** Runs the registered tests whose name contains `filter`; returns the exit code. */
 export async function runAll(filter) {
-browser = await chromium.launch({
-  executablePath: CHROMIUM,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage'],
-});
-server = await serve(DIST);
+if (ENGINE === 'chromium') {
+  browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage'],
+  });
+} else {
+  browser = ENGINE === 'firefox' ? await launchFirefox() : await launchWebKit();
+}
+server = await serve(DIST, '/', { inject });
+console.log(`engine: ${ENGINE}`);
 let failed = 0;
+let ran = 0;
 for (const t of tests) {
+  if (!t.engines.includes(ENGINE)) continue;
   if (filter && !t.name.includes(filter)) continue;
+  ran++;
   const start = Date.now();
   try {
     await t.fn();
@@ -196,8 +359,10 @@ if (errors.length) {
   console.log('ok   no console errors or outside requests on any path');
 }
 await server.close();
+report.engine = { name: ENGINE, version: typeof browser.version === 'function' ? await browser.version() : browser.version };
 await browser.close();
 console.log('measured:', JSON.stringify(report, null, 1));
 writeFileSync(join(ART, 'measurements.json'), JSON.stringify(report, null, 1));
-return failed ? 1 : 0;
+console.log(`${ran - Math.min(failed, ran)} passed, ${failed} failed (${ENGINE})`);
+return failed || ran === 0 ? 1 : 0;
 }

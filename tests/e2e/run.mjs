@@ -4,7 +4,11 @@
 // artifacts/e2e/. Prints the measured frame time, first-frame time and sizes.
 // Every `*.test.mjs` beside this file registers its tests with the harness.
 //
-//   node tests/e2e/run.mjs [filter]
+//   node tests/e2e/run.mjs [--engine chromium|firefox|webkit] [filter]
+//
+// Chromium runs every test; Firefox and WebKit the cross-engine share
+// (tests registered with `{ engines: ALL }`). WebKit needs a display:
+// `xvfb-run -a node tests/e2e/run.mjs --engine webkit`.
 import { readdirSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -14,4 +18,7 @@ const here = dirname(fileURLToPath(import.meta.url));
 for (const f of readdirSync(here).filter((f) => f.endsWith('.test.mjs')).sort()) {
   await import(`./${f}`);
 }
-process.exit(await runAll(process.argv[2]));
+const args = process.argv.slice(2);
+const at = args.indexOf('--engine');
+if (at >= 0) args.splice(at, 2);
+process.exit(await runAll(args[0]));

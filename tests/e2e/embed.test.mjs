@@ -2,7 +2,10 @@
 // on their own loopback origin with <bslip-lab> elements and raw iframes,
 // the bslip: message API both ways, origin= restriction, focus and keys,
 // auto height, and the scroll of the host page.
-import { assert, near, cliStable, cliSteps, open, fpReady, report, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
+import {
+  assert, near, cliStable, cliSteps, open, openOther, fpReady, report, test, errors, openPages, server, browser, DIST, ROOT,
+  ALL, ENGINE, serveDir, frameOf as frameOfPage, isHidden,
+} from './harness.mjs';
 import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -18,7 +21,13 @@ async function host(files, { viewport } = {}) {
   const dir = mkdtempSync(join(tmpdir(), 'bslip-host-'));
   writeFileSync(join(dir, 'favicon.ico'), '');
   for (const [name, html] of Object.entries(files)) writeFileSync(join(dir, name), html.replaceAll('BSLIP/', server.url));
-  const srv = await serve(dir);
+  const srv = await serveDir(dir);
+  if (ENGINE !== 'chromium') {
+    // The host's page as every page of Firefox and WebKit (engines.mjs).
+    const page = await openOther('', { url: srv.url + Object.keys(files)[0], viewport: viewport ?? { width: 1300, height: 900 }, close: () => srv.close() });
+    page.origin = new URL(srv.url).origin;
+    return page;
+  }
   const context = await browser.newContext({ viewport: viewport ?? { width: 1300, height: 900 } });
   const page = await context.newPage();
   const origins = [new URL(srv.url).origin, new URL(server.url).origin];
@@ -67,7 +76,7 @@ async function waitEvent(page, el, type, pred = 'true', timeout = 20000) {
   }
 }
 const state = (page, el) => page.evaluate((el) => document.getElementById(el).state(), el);
-const frameOf = async (page, sel) => (await page.$(`${sel} iframe`)).contentFrame();
+const frameOf = (page, sel) => frameOfPage(page, `${sel} iframe`);
 
 test('embed: two <bslip-lab> elements take attributes and set(), answer state(), and keep their events apart', async () => {
   report.embedScriptGzipBytes = gzipSync(readFileSync(join(DIST, 'bslip-embed.js')), { level: 9 }).length;
@@ -119,7 +128,7 @@ test('embed: two <bslip-lab> elements take attributes and set(), answer state(),
   assert(await frameC.inputValue('#k-num') === '19.00', `C's k box ${await frameC.inputValue('#k-num')}`);
   assert(await (await frameOf(page, '#a')).inputValue('#alpha-num') === '70.00', "A's α0 box");
   await page._close();
-});
+}, { engines: ALL });
 
 test('embed: a push that fails is reported by bslip:gait; play, pause and step work', async () => {
   const page = await host({ 'host.html': TWO_LABS });
@@ -189,7 +198,7 @@ test('embed: unknown types and hostile values get bslip:error; values are clampe
   await page.waitForTimeout(300);
   assert((await events(page, 'a', 'error')).length === nErr, 'no reply to messages that are not bslip:');
   await page._close();
-});
+}, { engines: ALL });
 
 test('embed: origin= accepts only the given origin', async () => {
   // The lab accepts only the host origin given; a page elsewhere embeds it with that origin= and is ignored.
@@ -376,7 +385,7 @@ test('lesson: every scene of lesson=paper opens with its parameters, panels and 
   await clamped.waitForFunction(() => document.getElementById('notice-list').textContent.includes('k = 1 is outside 2000–60000 N/m: using 2000'));
   await clamped._close();
   await out._close();
-});
+}, { engines: ALL });
 
 test('lesson: a broken lesson file names the field; files from elsewhere are refused', async () => {
   // bslip's build with two lesson files of a lecturer beside it.
@@ -512,7 +521,7 @@ test('projector: at 1280 × 720 tick labels ≥ 14 px, titles and legends ≥ 16
   assert(m.readouts >= 20, `readouts ${m.readouts} px`);
   assert(m.comHeight >= 0.35, `COM height / stage height ${m.comHeight} (default: ${d.comHeight})`);
   for (const r of [m, d]) assert(r.eigenSplit.length === 0, `the eigenvalue readout "${r.eigenText}" wraps inside ${JSON.stringify(r.eigenSplit)}`);
-});
+}, { engines: ALL });
 
 // layout=present (issue #10 part 5): the stage and the forces alone, large,
 // legible from the back at 1280 × 720; Space still plays and pauses.
@@ -555,7 +564,7 @@ test('present: layout=present at 1280 × 720 shows only the stage and the GRF pl
   await bad.waitForFunction(() => document.getElementById('notice-list').textContent.includes('ignored layout: expected present or default'), null, { timeout: 10000 });
   assert(!(await bad.evaluate(() => document.body.classList.contains('present'))), 'a bad layout keeps the default layout');
   await bad._close();
-});
+}, { engines: ALL });
 
 // A hidden canvas (50 × 50 device pixels) drawn at the projector's scale
 // once left plotters an area of negative size; its arithmetic wrapped and

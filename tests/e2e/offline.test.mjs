@@ -2,7 +2,7 @@
 // disk runs its workers as when served, and dist/bslip.html, the page in one
 // file, works alone in an empty folder without any request (issue #11).
 import {
-  assert, near, cliStable, open, fpReady, readouts, parseFp, shot, test, report, errors, DIST,
+  assert, near, cliStable, open, fpReady, readouts, parseFp, shot, test, report, errors, DIST, ALL, isHidden,
 } from './harness.mjs';
 import { copyFileSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -146,18 +146,22 @@ test('dist/bslip.html alone in an empty folder: preset A as the CLI, the map, UR
     near(parseFp(rr.fp).y, ref.y, 6e-5, `bslip.html${q}: running y*`);
     assert(rr.alpha === '68' && rr.energy === '1785' && !rr.playing, `bslip.html${q}: ${rr.alpha} ${rr.energy} playing=${rr.playing}`);
     assert(await run.evaluate(() => getComputedStyle(document.body).backgroundColor) === 'rgb(0, 0, 0)', 'theme=projector');
-    assert(await run.locator('header.bar').isHidden(), 'embed=1 hides the header');
-    requests.push(...run._requests);
+    assert(await isHidden(run, 'header.bar'), 'embed=1 hides the header');
+    const runRequests = run._requests;
     await run._close();
-    const outside = requests.filter((u) => !(u.startsWith(self) || u.startsWith('blob:') || u.startsWith('data:')));
-    assert(outside.length === 0, `requests beyond the file, blob: and data:: ${outside}`);
-    assert(requests.filter((u) => u.startsWith('file:')).length === 2, `the file itself, once per open: ${requests.filter((u) => u.startsWith('file:'))}`);
+    // The requests, where the engine tells them (WebKit's driver does not).
+    if (requests && runRequests) {
+      requests.push(...runRequests);
+      const outside = requests.filter((u) => !(u.startsWith(self) || u.startsWith('blob:') || u.startsWith('data:')));
+      assert(outside.length === 0, `requests beyond the file, blob: and data:: ${outside}`);
+      assert(requests.filter((u) => u.startsWith('file:')).length === 2, `the file itself, once per open: ${requests.filter((u) => u.startsWith('file:'))}`);
+    }
     const mine = errors.slice(errorsBefore);
     assert(mine.length === 0, `console errors: ${mine}`);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
-});
+}, { engines: ALL });
 
 test('release build: the wasm imports have short names, and the renaming refuses a glue it does not know', async () => {
   const { minifyImports, shortName } = await import('../../scripts/minify-imports.mjs');

@@ -2,7 +2,7 @@
 // workers, sub-path, disk, themes, frame time and sizes, the map.
 import {
   assert, near, cli, cliStable, cliStep, cliSteps, frames, open, fpReady, readouts, parseFp, shot, paused,
-  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser,
+  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser, ALL, box, scrollTo,
 } from './harness.mjs';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -25,7 +25,7 @@ test('preset A walks stably at the speed bslip fixed-points prints', async () =>
   near(live, ref.speed, 2e-3, 'live speed of the animation');
   await shot(page, 'preset-A');
   await page._close();
-});
+}, { engines: ALL });
 
 test('each preset shows the gait the core computes for it', async () => {
   const page = await open('');
@@ -49,7 +49,7 @@ test('each preset shows the gait the core computes for it', async () => {
     await shot(page, `preset-${name}`);
   }
   await page._close();
-});
+}, { engines: ALL });
 
 test('every slider and number input changes the state', async () => {
   const page = await open('?autoplay=0');
@@ -515,7 +515,7 @@ test('the built folder works opened from disk', async () => {
   await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
   await shot(page, 'from-disk');
   await page._close();
-});
+}, { engines: ALL });
 
 test('projector theme and narrow phone screens', async () => {
   const page = await open('?theme=projector');
@@ -579,7 +579,7 @@ test('frame time, first frame and transfer size', async () => {
     // The issue's 250 kB, in bytes (250 KiB would be 256,000).
     wasmJsGzip: total <= 250000,
   };
-});
+}, { engines: ALL });
 
 test('paused, the stage and the live plots are not redrawn; a step, the theme and playing redraw them', async () => {
   // Counts the redraws of the stage and the plots (each starts with one
@@ -669,11 +669,11 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
   report.map = { coarseMs: done.mapCoarseMs, fullMs: done.mapFullMs, intervalMedianMsWhileScanning: done.intervalMedianMs, workMedianMsWhileScanning: done.workMedianMs, atCoarse: during.intervalMedianMs };
   // The frame loop kept running while the workers computed.
   assert(done.frames > 120, `frames while scanning: ${done.frames}`);
-  await page.locator('#map').scrollIntoViewIfNeeded();
-  const box = await page.locator('#map').boundingBox();
+  await scrollTo(page, '#map');
+  const mapBox = await box(page, '#map');
   // Hover a few points: each describes a computed cell.
   const info = async (fx, fy) => {
-    await page.mouse.move(box.x + fx * box.width, box.y + fy * box.height);
+    await page.mouse.move(mapBox.x + fx * mapBox.width, mapBox.y + fy * mapBox.height);
     await frames(page);
     return await page.textContent('#map-info');
   };
@@ -691,7 +691,7 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
     assert(/none|no stable/.test(text), `map ${text} vs CLI: no stable point`);
   }
   // A click moves the sliders to the cell.
-  await page.mouse.click(box.x + 0.2 * box.width, box.y + 0.8 * box.height);
+  await page.mouse.click(mapBox.x + 0.2 * mapBox.width, mapBox.y + 0.8 * mapBox.height);
   await frames(page);
   const clicked = await page.textContent('#map-info');
   const [, ca, ck] = /α0 = ([0-9.]+)°, k = ([0-9.]+) kN/.exec(clicked);
@@ -711,4 +711,4 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
   await page.waitForFunction(() => !(window.bslipPerf.mapFullMs > 0), null, { timeout: 5000 });
   await page.waitForFunction(() => window.bslipPerf.mapCoarseMs > 0, null, { timeout: 20000 });
   await page._close();
-});
+}, { engines: ALL });

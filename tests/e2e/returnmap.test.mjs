@@ -3,7 +3,7 @@
 // basin filled coarse to fine by the map's workers compared with `bslip
 // basin`, frame times while it fills, the ghost walker, the running
 // cobweb, URL state and export.
-import { assert, near, cli, cliStable, cliStep, frames, open, fpReady, readouts, test, report, CLI, ART } from './harness.mjs';
+import { assert, near, cli, cliStable, cliStep, frames, open, fpReady, readouts, test, report, download, CLI, ART, ALL } from './harness.mjs';
 import { join } from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -165,6 +165,74 @@ test('return map: a click on the section restarts there, and the apexes match bs
   await page._close();
 });
 
+/**
+ * The basin's CSV export against `bslip basin` at (α0, k, Es) on the same
+ * grid: the cells the workers computed as the CLI's, nearly all inferred
+ * cells with the CLI's outcome; then, once the check has computed every
+ * cell, the whole grid as the CLI's, cell by cell. Resolves to what it
+ * measured (report.basin's agreement and check).
+ */
+async function basinAsCli(page, [alpha, k, energy]) {
+  const r = await rm(page);
+  const [dx, y] = r.grid.split(',');
+  const csv = await download(page, '#rm-csv');
+  const rows = csv.text.trim().split('\n');
+  assert(rows[0] === 'dx,y,outcome,target,steps,failure,computed', rows[0]);
+  const ref = execFileSync(CLI, ['basin', '--alpha', `${alpha}`, '--k', `${k}`, '--energy', `${energy}`, '--dx', dx, '--y', y, '--csv'], { encoding: 'utf8', maxBuffer: 1 << 26 }).trim().split('\n');
+  assert(ref.length === rows.length, `cells: page ${rows.length - 1}, CLI ${ref.length - 1}`);
+  let computedSame = 0, computedAll = 0, inferredSame = 0;
+  for (let i = 1; i < rows.length; i++) {
+    const p = rows[i].split(',');
+    const c = ref[i].split(',');
+    assert(p[0] === c[0] && p[1] === c[1], `cell ${i}: page (${p[0]}, ${p[1]}) vs CLI (${c[0]}, ${c[1]})`);
+    const same = p.slice(2, 6).join() === c.slice(2, 6).join();
+    const sameClass = p[2] === c[2] && p[3] === c[3] && p[5] === c[5];
+    if (p[6] === '1') {
+      computedAll++;
+      if (same) computedSame++;
+    } else if (sameClass) inferredSame++;
+  }
+  assert(computedSame === computedAll, `computed cells as the CLI's: ${computedSame} of ${computedAll}`);
+  const inferred = rows.length - 1 - computedAll;
+  const agreement = { computed: computedAll, inferred, inferredSameOutcome: +(inferredSame / Math.max(1, inferred)).toFixed(4) };
+  assert(inferredSame >= 0.98 * inferred, `inferred cells with the CLI's outcome: ${inferredSame} of ${inferred}`);
+  // Then the check computes every cell the refinement left: the whole grid
+  // as the CLI's, cell by cell.
+  await page.waitForFunction(() => document.getElementById('returnmap').dataset.checked === 'true', null, { timeout: 90000 });
+  const checked = (await download(page, '#rm-csv')).text.trim().split('\n');
+  assert(checked.length === ref.length, `cells after the check: ${checked.length - 1}`);
+  let differ = 0;
+  for (let i = 1; i < checked.length; i++) {
+    const p = checked[i].split(',');
+    assert(p[6] === '1', `cell ${i} not computed after the check: ${checked[i]}`);
+    if (p.slice(0, 6).join() !== ref[i].split(',').slice(0, 6).join()) differ++;
+  }
+  assert(differ === 0, `after the check, ${differ} of ${checked.length - 1} cells differ from the CLI's`);
+  await page.waitForFunction(() => window.bslipPerf.basinCheckedMs > 0, null, { timeout: 5000 });
+  return { agreement, check: { cells: checked.length - 1, checkedMs: await page.evaluate(() => window.bslipPerf.basinCheckedMs) } };
+}
+
+// The share of every engine: the basin at C, coarse to fine, then checked,
+// as `bslip basin` (the panel with the stage only: no α0 × k map to wait for).
+test('return map: the basin at C fills coarse to fine in the workers and, checked, is bslip basin\'s cell by cell', async () => {
+  const page = await open('?preset=C&panels=stage,returnmap');
+  await fpReady(page);
+  const spacings = [];
+  const t0 = Date.now();
+  for (;;) {
+    const d = await page.evaluate(() => ({ ...document.getElementById('returnmap').dataset }));
+    if (+d.computed > 0 && spacings.at(-1) !== +d.spacing) spacings.push(+d.spacing);
+    if (d.complete === 'true') break;
+    assert(Date.now() - t0 < 60000, `the basin did not complete within 60 s: ${JSON.stringify(d)}`);
+    await page.waitForTimeout(20);
+  }
+  assert(spacings.every((v, i) => i === 0 || v <= spacings[i - 1]) && spacings.at(-1) === 1, `coarse to fine: ${spacings}`);
+  const measured = await basinAsCli(page, [76.5, 20000, 816]);
+  const full = await page.evaluate(() => window.bslipPerf.basinFullMs);
+  report.basinShare = { ...measured, spacings, fullMs: full };
+  await page._close();
+}, { engines: ALL });
+
 test('return map: the basin fills coarse to fine in the workers, agrees with bslip basin, at the animation frame rate', async () => {
   const page = await open('?preset=A');
   await fpReady(page);
@@ -263,47 +331,7 @@ test('return map: the basin fills coarse to fine in the workers, agrees with bsl
     barsMet: { first: median('firstMs') <= 500, full: median('fullMs') <= 4000, interval: median('intervalMedianMs') <= 17 },
   };
   // The exported grid against `bslip basin` on the same grid (the last preset, C).
-  const r = await rm(page);
-  const [dx, y] = r.grid.split(',');
-  const dl = page.waitForEvent('download');
-  await page.click('#rm-csv');
-  const file = await (await dl).path();
-  const rows = readFileSync(file, 'utf8').trim().split('\n');
-  assert(rows[0] === 'dx,y,outcome,target,steps,failure,computed', rows[0]);
-  const ref = execFileSync(CLI, ['basin', '--alpha', '76.5', '--k', '20000', '--energy', '816', '--dx', dx, '--y', y, '--csv'], { encoding: 'utf8', maxBuffer: 1 << 26 }).trim().split('\n');
-  assert(ref.length === rows.length, `cells: page ${rows.length - 1}, CLI ${ref.length - 1}`);
-  let computedSame = 0, computedAll = 0, inferredSame = 0;
-  for (let i = 1; i < rows.length; i++) {
-    const p = rows[i].split(',');
-    const c = ref[i].split(',');
-    assert(p[0] === c[0] && p[1] === c[1], `cell ${i}: page (${p[0]}, ${p[1]}) vs CLI (${c[0]}, ${c[1]})`);
-    const same = p.slice(2, 6).join() === c.slice(2, 6).join();
-    const sameClass = p[2] === c[2] && p[3] === c[3] && p[5] === c[5];
-    if (p[6] === '1') {
-      computedAll++;
-      if (same) computedSame++;
-    } else if (sameClass) inferredSame++;
-  }
-  assert(computedSame === computedAll, `computed cells as the CLI's: ${computedSame} of ${computedAll}`);
-  const inferred = rows.length - 1 - computedAll;
-  report.basin.agreement = { computed: computedAll, inferred, inferredSameOutcome: +(inferredSame / Math.max(1, inferred)).toFixed(4) };
-  assert(inferredSame >= 0.98 * inferred, `inferred cells with the CLI's outcome: ${inferredSame} of ${inferred}`);
-  // Then the check computes every cell the refinement left: the whole grid
-  // as the CLI's, cell by cell.
-  await page.waitForFunction(() => document.getElementById('returnmap').dataset.checked === 'true', null, { timeout: 60000 });
-  const dl2 = page.waitForEvent('download');
-  await page.click('#rm-csv');
-  const checked = readFileSync(await (await dl2).path(), 'utf8').trim().split('\n');
-  assert(checked.length === ref.length, `cells after the check: ${checked.length - 1}`);
-  let differ = 0;
-  for (let i = 1; i < checked.length; i++) {
-    const p = checked[i].split(',');
-    assert(p[6] === '1', `cell ${i} not computed after the check: ${checked[i]}`);
-    if (p.slice(0, 6).join() !== ref[i].split(',').slice(0, 6).join()) differ++;
-  }
-  assert(differ === 0, `after the check, ${differ} of ${checked.length - 1} cells differ from the CLI's`);
-  await page.waitForFunction(() => window.bslipPerf.basinCheckedMs > 0, null, { timeout: 5000 });
-  report.basin.check = { cells: checked.length - 1, checkedMs: await page.evaluate(() => window.bslipPerf.basinCheckedMs) };
+  Object.assign(report.basin, await basinAsCli(page, [76.5, 20000, 816]));
   await page.waitForTimeout(100);
   const info = await page.textContent('#rm-info');
   assert(/every one computed/.test(info), `the panel says the basin is checked: ${info}`);

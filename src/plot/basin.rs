@@ -8,7 +8,7 @@
 //! arc that a small disturbance turns through in one step of the
 //! linearised map. Generic over any [`DrawingBackend`] (SVG in the CLI).
 
-use super::{has_room, DrawResult};
+use super::{has_room, DrawResult, FONT};
 use crate::model::maps::failure::FailureKind;
 use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::linalg::Complex;
@@ -17,9 +17,6 @@ use crate::model::studies::scan::Axis;
 use crate::model::studies::stability::describe;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-
-/// Font family of every label.
-const FONT: &str = "sans-serif";
 
 /// Cells that wandered for N steps.
 pub const WANDERING: RGBColor = RGBColor(150, 150, 150);

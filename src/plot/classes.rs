@@ -68,6 +68,22 @@ pub fn legend_label(class: &CellClass) -> String {
     }
 }
 
+/// The short legend text of a legend entry, for a legend with little room:
+/// "2 peaks, sym.", "8+ peaks, asym.", "running", "walk & run".
+pub fn legend_short(class: &CellClass) -> String {
+    match *class {
+        CellClass::Walking { peaks, symmetric } => format!(
+            "{}{} peak{}, {}",
+            peaks.min(SHARED_PEAKS),
+            if peaks >= SHARED_PEAKS { "+" } else { "" },
+            if peaks == 1 { "" } else { "s" },
+            if symmetric { "sym." } else { "asym." }
+        ),
+        CellClass::WalkingAndRunning { .. } => "walk & run".into(),
+        _ => class_label(class),
+    }
+}
+
 /// Where a class stands in a legend: walking by number of peaks (symmetric
 /// before asymmetric), then running, then walking and running.
 pub fn legend_rank(class: &CellClass) -> (u8, usize, bool) {
@@ -169,5 +185,7 @@ mod tests {
         }
         assert_eq!(legend_label(&legend[2]), "walking, 8+ peaks, asymmetric");
         assert_eq!(legend_label(&legend[0]), class_label(&legend[0]));
+        assert_eq!(legend_short(&legend[2]), "8+ peaks, asym.");
+        assert_eq!(legend_short(&walk(1, true)), "1 peak, sym.");
     }
 }

@@ -18,7 +18,7 @@ pub mod pattern;
 
 pub use classes::{
     class_color, class_label, classes_present, draw_class_legend, legend_classes, legend_label,
-    legend_rank,
+    legend_rank, legend_short,
 };
 pub use domains::{draw_domain_map, draw_energy_domains, draw_speed_panel, DomainMap};
 pub use pattern::{
@@ -46,12 +46,32 @@ pub fn has_room<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, w: u32, h: u3
     span(x) >= i64::from(w) && span(y) >= i64::from(h)
 }
 
-/// Font family of every label.
-const FONT: &str = "sans-serif";
+/// The labels' font stack, the same on the canvases and in the CLI's SVG:
+/// families with Arial's metrics on each engine's usual systems — Arial
+/// (Windows, macOS, iOS and iPadOS), Liberation Sans (Linux; Debian's
+/// `fonts-liberation`), Arimo (ChromeOS), Helvetica (older macOS) — then
+/// the generic sans-serif (Android's Roboto). Every label is still
+/// measured where it is placed (the backend's text estimate, `measureText`
+/// in the page), so a wider fallback moves or shortens labels rather than
+/// overlapping them.
+pub const FONT: &str = "Arial, Liberation Sans, Arimo, Helvetica, sans-serif";
 
-/// The labels' font (sans-serif) at `px` pixels. Named by its
-/// [`FontFamily`] variant, not parsed from its name: parsing lowercases the
-/// name, which would put Unicode case tables into the page's wasm.
+/// The labels' font ([`FONT`]) at `px` pixels. Named by its
+/// [`FontFamily::Name`] variant, not parsed from its name: parsing
+/// lowercases the name, which would put Unicode case tables into the
+/// page's wasm.
 pub fn font(px: f64) -> FontDesc<'static> {
-    FontDesc::new(FontFamily::SansSerif, px, FontStyle::Normal)
+    FontDesc::new(FontFamily::Name(FONT), px, FontStyle::Normal)
+}
+
+/// The size (width, height in pixels) of `text` in `font` as `area`'s
+/// backend estimates it: the browser's layout of the font on a canvas, a
+/// crude per-character estimate in SVG (`plotters`' default).
+pub fn text_size<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle,
+) -> (i32, i32) {
+    area.estimate_text_size(text, font)
+        .map_or((0, 0), |(w, h)| (w as i32, h as i32))
 }

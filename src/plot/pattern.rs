@@ -5,7 +5,7 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::{font, has_room, DrawResult};
+use super::{font, has_room, text_size, DrawResult};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -143,42 +143,53 @@ impl PatternStyle {
     }
 }
 
-/// One series of a panel: legend label, values, colour, dashed.
-type Series<'a> = (&'a str, &'a [f64], RGBColor, bool);
+/// One series of a panel: legend label, short label, values, colour, dashed.
+type Series<'a> = (&'a str, &'a str, &'a [f64], RGBColor, bool);
 
 /// The legend of a panel in its upper right corner, laid out as plotters'
 /// series labels: a box (background, border) holding each series' label
-/// after a stretch of its line (`keys`: label, line, length of the stretch).
-/// Drawn here rather than by plotters, whose series labels parse a default
-/// font name and so carry Unicode case tables into the page's wasm.
+/// after a stretch of its line (`keys`: label, short label, line, length of
+/// the stretch). Its labels are measured by the backend's text estimate;
+/// where they do not fit the plot's width, the short labels; where those do
+/// not either, no legend. Drawn here rather than by plotters, whose series
+/// labels parse a default font name and so carry Unicode case tables into
+/// the page's wasm.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    keys: &[(&str, ShapeStyle, i32)],
+    keys: &[(&str, &str, ShapeStyle, i32)],
     style: &PatternStyle,
 ) -> DrawResult<DB> {
     let font = style.font(11.0);
-    let layout = |_| DrawingAreaErrorKind::LayoutError;
     // Lines 1.25 font sizes apart, as plotters' multi-line text.
     let line_y = |i: usize| (i as f64 * font.font.get_size() * 1.25).round() as i32;
-    let mut sizes = Vec::with_capacity(keys.len());
-    let (mut w, mut h) = (0, 0);
-    for (i, (label, _, _)) in keys.iter().enumerate() {
-        let (dx, dy) = font.font.box_size(label).map_err(layout)?;
-        (w, h) = (w.max(dx as i32), h.max(line_y(i) + dy as i32));
-        sizes.push(dy as i32);
-    }
     let (margin, key_area, inset) = (style.px(10.0), style.px(30.0), style.px(5.0));
-    let (w, h) = (w + key_area + 2 * margin, h + 2 * margin);
-    let (x, y) = (area.dim_in_pixel().0 as i32 - w - inset, inset);
+    let (room_w, room_h) = area.dim_in_pixel();
+    let measure = |short: bool| {
+        let (mut w, mut h, mut sizes) = (0, 0, Vec::with_capacity(keys.len()));
+        for (i, (long, brief, _, _)) in keys.iter().enumerate() {
+            let (dx, dy) = text_size(area, if short { brief } else { long }, &font);
+            (w, h) = (w.max(dx), h.max(line_y(i) + dy));
+            sizes.push(dy);
+        }
+        (w + key_area + 2 * margin, h + 2 * margin, sizes, short)
+    };
+    let fits = |m: &(i32, i32, Vec<i32>, bool)| {
+        m.0 + 2 * inset <= room_w as i32 && m.1 + 2 * inset <= room_h as i32
+    };
+    let Some((w, h, sizes, short)) = [measure(false), measure(true)].into_iter().find(fits) else {
+        return Ok(());
+    };
+    let (x, y) = (room_w as i32 - w - inset, inset);
     let corners = [(x, y), (x + w, y + h)];
     let c = &style.colors;
     area.draw(&Rectangle::new(corners, c.background.mix(0.8).filled()))?;
     area.draw(&Rectangle::new(corners, c.ink.mix(0.3)))?;
     let (tx, ty) = (x + key_area + margin, y + margin);
-    for (i, (label, _, _)) in keys.iter().enumerate() {
-        area.draw(&Text::new(*label, (tx, ty + line_y(i)), &font))?;
+    for (i, (long, brief, _, _)) in keys.iter().enumerate() {
+        let label = if short { *brief } else { *long };
+        area.draw(&Text::new(label, (tx, ty + line_y(i)), &font))?;
     }
-    for (i, ((_, line, length), dy)) in keys.iter().zip(sizes).enumerate() {
+    for (i, ((_, _, line, length), dy)) in keys.iter().zip(sizes).enumerate() {
         let (kx, ky) = (x + margin, ty + line_y(i) + dy / 2);
         area.draw(&PathElement::new(vec![(kx, ky), (kx + length, ky)], *line))?;
     }
@@ -239,24 +250,30 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             "GRF (bw)",
             axes.force,
             [
-                ("Fx", &pattern.fx, c.fx, false),
-                ("Fy", &pattern.fy, c.fy, false),
+                ("Fx", "Fx", &pattern.fx, c.fx, false),
+                ("Fy", "Fy", &pattern.fy, c.fy, false),
             ],
         ),
         (
             "Δy (m)",
             axes.dy,
             [
-                ("Δy", &pattern.dy, c.dy, false),
-                ("inverted pendulum", &pattern.pendulum_dy, c.pendulum, true),
+                ("Δy", "Δy", &pattern.dy, c.dy, false),
+                (
+                    "inverted pendulum",
+                    "pendulum",
+                    &pattern.pendulum_dy,
+                    c.pendulum,
+                    true,
+                ),
             ],
         ),
         (
             "ΔE (J)",
             axes.energy,
             [
-                ("ΔEk,x", &pattern.d_ek_x, c.kinetic, false),
-                ("ΔEp", &pattern.d_ep, c.potential, false),
+                ("ΔEk,x", "ΔEk,x", &pattern.d_ek_x, c.kinetic, false),
+                ("ΔEp", "ΔEp", &pattern.d_ep, c.potential, false),
             ],
         ),
     ];
@@ -297,7 +314,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             c.ink.mix(0.3),
         )))?;
         let mut keys = Vec::new();
-        for (label, values, color, dashed) in series {
+        for (label, short, values, color, dashed) in series {
             let points = xs.iter().copied().zip(values.iter().copied());
             let line = color.stroke_width(width);
             if dashed {
@@ -306,7 +323,12 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             } else {
                 chart.draw_series(LineSeries::new(points, line))?;
             }
-            keys.push((label, line, style.px(if dashed { 8.0 } else { 16.0 })));
+            keys.push((
+                label,
+                short,
+                line,
+                style.px(if dashed { 8.0 } else { 16.0 }),
+            ));
         }
         draw_legend(&chart.plotting_area().strip_coord_spec(), &keys, style)?;
     }

@@ -13,8 +13,9 @@
 //!   `www/bslip-lesson.js` on lesson pages (`scripts/offline-bundle.mjs`),
 //!   which drives the page through [`embed`]'s message API.
 //! - [`embed`]: the message API for host pages and the focus rules of an embed.
-//! - [`text`]: numbers and messages; [`export`], [`perf`], [`mod@bench`],
-//!   [`theme`], [`config`], [`dom`]: helpers.
+//! - [`text`]: numbers and messages; [`label`]: canvas labels measured before
+//!   they are placed; [`export`], [`perf`], [`mod@bench`], [`theme`],
+//!   [`config`], [`dom`]: helpers.
 #![cfg(target_arch = "wasm32")]
 
 pub mod app;
@@ -26,6 +27,7 @@ pub mod controls;
 pub mod dom;
 pub mod embed;
 pub mod export;
+pub mod label;
 pub mod map;
 pub mod perf;
 pub mod plots;

@@ -10,7 +10,7 @@ use super::theme::{rgb, Look, Palette};
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{
-    draw_stance_pattern, has_room, PatternColors, PatternStyle, StanceAxes, StanceX,
+    draw_stance_pattern, has_room, text_size, PatternColors, PatternStyle, StanceAxes, StanceX,
 };
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -117,28 +117,33 @@ fn chart(
     Ok(())
 }
 
+/// A chart's legend along its top, right of the y labels: each item a
+/// stretch of its line and its label, as wide as the label measures in the
+/// canvas's font; an item that does not fit on the line goes to the next.
 fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail> {
     let dpr = dom::dpr() * pal.scale;
-    let (w, _) = area.dim_in_pixel();
-    let mut x = (60.0 * dpr) as i32;
+    let right = area.dim_in_pixel().0 as i32;
+    let style = font(11.0 * pal.scale, rgb(pal.ink));
+    let px = |v: f64| (v * dpr) as i32;
+    let (mut x, mut y) = (px(60.0), 0);
     for (label, color) in items {
-        let c = rgb(color);
+        let item = px(20.0) + text_size(area, label, &style).0;
+        if x > px(60.0) && x + item > right {
+            (x, y) = (px(60.0), y + px(14.0));
+        }
+        if x + item > right {
+            break;
+        }
         area.draw(&PathElement::new(
-            vec![
-                (x, (10.0 * dpr) as i32),
-                (x + (16.0 * dpr) as i32, (10.0 * dpr) as i32),
-            ],
-            c.stroke_width((2.5 * dpr) as u32),
+            vec![(x, y + px(10.0)), (x + px(16.0), y + px(10.0))],
+            rgb(color).stroke_width(px(2.5) as u32),
         ))?;
         area.draw(&Text::new(
             label.to_string(),
-            (x + (20.0 * dpr) as i32, (4.0 * dpr) as i32),
-            font(11.0 * pal.scale, rgb(pal.ink)),
+            (x + px(20.0), y + px(4.0)),
+            style.clone(),
         ))?;
-        x += ((label.len() as f64 * 7.0 + 34.0) * dpr) as i32;
-        if x > w as i32 {
-            break;
-        }
+        x += item + px(14.0);
     }
     Ok(())
 }

@@ -4,6 +4,7 @@
 
 use super::app::{sample_key, App};
 use super::dom;
+use super::label;
 use super::theme::{Look, Palette};
 use bslip::model::plant::dynamics::Leg;
 use bslip::model::plant::params::{ParamSpec, Params};
@@ -82,13 +83,15 @@ impl Stage {
                 return;
             }
             c.set_fill_style_str(pal.ink);
-            c.set_font(&format!("{}px sans-serif", (16.0 * dpr).round()));
+            label::set_font(c, 16.0 * dpr);
             let msg = if app.pending_fixed_point() {
                 "Searching for the fixed point…"
             } else {
                 "No valid start: choose another apex height or energy."
             };
-            let _ = c.fill_text(msg, 12.0 * dpr, 30.0 * dpr);
+            for (i, line) in label::lines(c, msg, w - 24.0 * dpr).iter().enumerate() {
+                let _ = c.fill_text(line, 12.0 * dpr, (30.0 + 20.0 * i as f64) * dpr);
+            }
             return;
         };
         let s = run.sim.sample();
@@ -142,7 +145,7 @@ impl Stage {
         c.line_to(w, ground);
         c.stroke();
         c.set_fill_style_str(pal.muted);
-        c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+        label::set_font(c, 12.0 * dpr);
         let left = cam - w * 0.5 / scale;
         let first = (left / 0.5).floor() as i64;
         for i in first..first + (w / scale / 0.5) as i64 + 2 {
@@ -151,12 +154,11 @@ impl Stage {
             c.move_to(sx(x), ground);
             c.line_to(sx(x), ground + 8.0 * dpr);
             c.stroke();
-            if i % 2 == 0 {
-                let _ = c.fill_text(
-                    &format!("{} m", i / 2),
-                    sx(x) + 3.0 * dpr,
-                    ground + 20.0 * dpr,
-                );
+            // Every metre, labelled where the label lies on the canvas.
+            let text = format!("{} m", i / 2);
+            let at = sx(x) + 3.0 * dpr;
+            if i % 2 == 0 && at >= 0.0 && at + label::width(c, &text) <= w {
+                let _ = c.fill_text(&text, at, ground + 20.0 * dpr);
             }
         }
 
@@ -196,7 +198,7 @@ impl Stage {
 
         // Clock and phase in a corner.
         c.set_fill_style_str(pal.ink);
-        c.set_font(&format!("{}px sans-serif", (15.0 * dpr).round()));
+        label::set_font(c, 15.0 * dpr);
         let caption = if app.pending_fixed_point() {
             "searching for the fixed point…"
         } else {
@@ -208,14 +210,16 @@ impl Stage {
         // Full screen button in the top right corner (about 9 em of the
         // page's font: 17 px, the theme's scale).
         let reserve = if button { 9.0 * 17.0 * dpr } else { 0.0 };
-        // Its width estimated at 0.55 em a character (sans-serif).
-        let width = line.chars().count() as f64 * 0.55 * 15.0 * dpr;
-        let fits = 10.0 * dpr + width + reserve <= w;
+        // Measured in the font the canvas has.
+        let fits = 10.0 * dpr + label::width(c, &line) + reserve <= w;
         if fits {
             let _ = c.fill_text(&line, 10.0 * dpr, 22.0 * dpr);
         } else {
             let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
-            let _ = c.fill_text(caption, 10.0 * dpr, 42.0 * dpr);
+            let lines = label::lines(c, caption, w - 20.0 * dpr);
+            for (i, line) in lines.iter().enumerate() {
+                let _ = c.fill_text(line, 10.0 * dpr, (42.0 + 20.0 * i as f64) * dpr);
+            }
         }
     }
 }

@@ -1,5 +1,5 @@
 //! wasm-bindgen tests of the glue between the page and the core, run in
-//! headless Chromium (`scripts/test.sh`: `cargo test --target wasm32-unknown-unknown -p bslip-web --test web`).
+//! Chromium, Firefox and WebKit (`scripts/test.sh`: `cargo test --target wasm32-unknown-unknown -p bslip-web --test web`).
 #![cfg(target_arch = "wasm32")]
 
 use bslip::model::maps::failure::StepFailure;

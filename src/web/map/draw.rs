@@ -5,15 +5,30 @@
 use super::{MapPanel, MapPoint};
 use crate::config::STIFFNESS;
 use crate::dom;
+use crate::label;
 use crate::theme::Palette;
-use bslip::model::studies::scan::Axis;
-use bslip::plot::{class_color, legend_classes, legend_label};
+use bslip::model::studies::scan::{Axis, CellClass};
+use bslip::plot::{class_color, legend_classes, legend_label, legend_short};
 
 /// Axis labels every 5° of α0 and every 5 kN/m of k.
 const TICK_ALPHA: f64 = 5.0;
 const TICK_K: f64 = 5_000.0;
 /// Classes the legend lists at most.
 const LEGEND_ROWS: usize = 14;
+/// The labels' font size (CSS px).
+const FONT_PX: f64 = 12.0;
+/// The widest legend entries there are: the legend's room is theirs, so the
+/// plot keeps its place while classes appear.
+const WIDEST: [CellClass; 2] = [
+    CellClass::Walking {
+        peaks: 8,
+        symmetric: false,
+    },
+    CellClass::WalkingAndRunning {
+        peaks: 0,
+        symmetric: false,
+    },
+];
 
 /// Where the cells go on the canvas: the plot's rectangle (device pixels)
 /// and the axes it spans (each cell centred on its value).
@@ -80,10 +95,34 @@ impl Frame {
 }
 
 impl MapPanel {
+    /// The legend's labels (full or short) and its width (device px), as
+    /// measured: the full labels where they take at most 45 % of the
+    /// canvas, else the short ones.
+    fn legend_room(&self) -> (fn(&CellClass) -> String, f64) {
+        let dpr = dom::dpr();
+        let c = &self.ctx;
+        label::set_font(c, FONT_PX * dpr);
+        let w = self.canvas.width() as f64;
+        let room = |f: fn(&CellClass) -> String| {
+            let text = WIDEST
+                .iter()
+                .map(|class| label::width(c, &f(class)))
+                .fold(label::width(c, "no stable gait here"), f64::max);
+            text + 36.0 * dpr
+        };
+        let full = room(legend_label);
+        if full <= 0.45 * w {
+            (legend_label, full)
+        } else {
+            (legend_short, room(legend_short).min(0.45 * w))
+        }
+    }
+
     fn frame(&self) -> Frame {
         let dpr = dom::dpr();
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
-        let (left, right, top, bottom) = (56.0 * dpr, 190.0 * dpr, 26.0 * dpr, 40.0 * dpr);
+        let (left, top, bottom) = (56.0 * dpr, 26.0 * dpr, 40.0 * dpr);
+        let right = self.legend_room().1;
         let axes = self.scan.axes();
         Frame {
             left,
@@ -139,37 +178,75 @@ impl MapPanel {
         c.set_fill_style_str(pal.ink);
         c.set_line_width(1.0 * dpr);
         c.stroke_rect(l, t, pw, ph);
-        c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+        let px = FONT_PX * dpr;
+        label::set_font(c, px);
+        let gap = 6.0 * dpr;
         let last = |a: &Axis| a.value(a.len() - 1);
-        for a in ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA) {
-            let _ = c.fill_text(
-                &format!("{a:.0}°"),
-                f.x_of(a) - 9.0 * dpr,
-                t + ph + 16.0 * dpr,
-            );
+        // Tick labels centred under their ticks (k's right-aligned beside
+        // theirs), every second or fourth where they would touch.
+        let alphas: Vec<(f64, String)> = ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA)
+            .map(|a| (f.x_of(a), format!("{a:.0}°")))
+            .collect();
+        let widest = alphas
+            .iter()
+            .map(|(_, t)| label::width(c, t))
+            .fold(0.0, f64::max);
+        let pitch = alphas.get(1).map_or(w, |b| b.0 - alphas[0].0);
+        let stride = [1, 2, 4, 8]
+            .into_iter()
+            .find(|s| *s as f64 * pitch >= widest + gap)
+            .unwrap_or(alphas.len().max(1));
+        for (x, text) in alphas.iter().step_by(stride) {
+            let half = label::width(c, text) / 2.0;
+            if x - half >= 0.0 && x + half <= w {
+                let _ = c.fill_text(text, x - half, t + ph + 16.0 * dpr);
+            }
         }
-        for k in ticks(f.k.value(0), last(&f.k), TICK_K) {
-            let label = format!("{:.0}", STIFFNESS.shown(k));
-            let _ = c.fill_text(&label, l - 24.0 * dpr, f.y_of(k) + 4.0 * dpr);
+        let ks: Vec<f64> = ticks(f.k.value(0), last(&f.k), TICK_K).collect();
+        let k_pitch = ks.get(1).map_or(h, |b| f.y_of(ks[0]) - f.y_of(*b));
+        let k_stride = (1..=ks.len().max(1))
+            .find(|s| *s as f64 * k_pitch >= 1.3 * px)
+            .unwrap_or(1);
+        for k in ks.iter().step_by(k_stride) {
+            let text = format!("{:.0}", STIFFNESS.shown(*k));
+            let x = l - 4.0 * dpr - label::width(c, &text);
+            let _ = c.fill_text(&text, x.max(0.0), f.y_of(*k) + 4.0 * dpr);
         }
-        let _ = c.fill_text("α0 [deg]", l + pw / 2.0 - 20.0 * dpr, t + ph + 32.0 * dpr);
-        let _ = c.fill_text("k [kN/m]", 4.0 * dpr, t - 8.0 * dpr);
+        let title = "α0 [deg]";
+        let half = label::width(c, title) / 2.0;
+        let _ = c.fill_text(title, (l + pw / 2.0 - half).max(0.0), t + ph + 32.0 * dpr);
+        // The k axis's unit, then the progress after it, in the words that fit.
+        let unit = "k [kN/m]";
+        let _ = c.fill_text(unit, 4.0 * dpr, t - 8.0 * dpr);
+        let from = l.max(4.0 * dpr + label::width(c, unit) + 2.0 * gap);
         let energy = self.scan.energy().unwrap_or(f64::NAN);
         let cells = self.scan.counts().0;
-        let progress = match self.times.full_ms {
-            Some(ms) => format!(
-                "Es = {energy:.0} J · full resolution in {:.1} s ({cells} cells computed)",
-                ms / 1000.0
-            ),
-            None if self.scan.coarse_done() => {
-                format!("Es = {energy:.0} J · refining the boundaries… {cells} cells")
+        let es = format!("Es = {energy:.0} J");
+        let progress: [String; 3] = match self.times.full_ms {
+            Some(ms) => {
+                let s = format!("{:.1} s", ms / 1000.0);
+                [
+                    format!("{es} · full resolution in {s} ({cells} cells computed)"),
+                    format!("{es} · full resolution in {s}"),
+                    format!("{energy:.0} J · {s}"),
+                ]
             }
-            None if self.scan.grid().is_some() => {
-                format!("Es = {energy:.0} J · coarse grid… {cells} cells")
-            }
-            None => format!("Es = {energy:.0} J"),
+            None if self.scan.coarse_done() => [
+                format!("{es} · refining the boundaries… {cells} cells"),
+                format!("{es} · refining… {cells} cells"),
+                format!("{energy:.0} J · refining…"),
+            ],
+            None if self.scan.grid().is_some() => [
+                format!("{es} · coarse grid… {cells} cells"),
+                format!("{es} · coarse grid…"),
+                format!("{energy:.0} J · coarse…"),
+            ],
+            None => [es.clone(), es, format!("{energy:.0} J")],
         };
-        let _ = c.fill_text(&progress, l, t - 8.0 * dpr);
+        let wordings: Vec<&str> = progress.iter().map(String::as_str).collect();
+        if let Some(text) = label::fitting(c, &wordings, w - from - 4.0 * dpr) {
+            let _ = c.fill_text(text, from, t - 8.0 * dpr);
+        }
         // Crosshair at the current parameters.
         if f.contains(current) {
             let (x, y) = (f.x_of(current.alpha_deg), f.y_of(current.stiffness));
@@ -187,17 +264,30 @@ impl MapPanel {
             let (x, y) = (f.x_of(at.alpha_deg), f.y_of(at.stiffness));
             c.stroke_rect(x - cw, y - ch, 2.0 * cw, 2.0 * ch);
         }
-        // Legend: the classes present, in the figures' order.
+        // Legend: the classes present, in the figures' order, as many as
+        // fit below each other (the last row says how many more).
         let classes = legend_classes(self.scan.cells().map(|cell| &cell.class));
+        let (name, _) = self.legend_room();
         let x0 = l + pw + 12.0 * dpr;
+        let text_room = w - x0 - 20.0 * dpr - 2.0 * dpr;
+        let row = 20.0 * dpr;
+        let rows = (((h - t - 6.0 * dpr) / row).floor().max(1.0) as usize).min(LEGEND_ROWS);
         let mut y = t + 6.0 * dpr;
-        for class in classes.iter().take(LEGEND_ROWS) {
-            let col = class_color(class);
-            c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
-            c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
+        for (i, class) in classes.iter().enumerate().take(rows) {
+            let more = classes.len() - i;
+            let text = if i + 1 == rows && more > 1 {
+                format!("+{more} more")
+            } else {
+                let col = class_color(class);
+                c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
+                c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
+                name(class)
+            };
             c.set_fill_style_str(pal.ink);
-            let _ = c.fill_text(&legend_label(class), x0 + 20.0 * dpr, y + 12.0 * dpr);
-            y += 20.0 * dpr;
+            if label::width(c, &text) <= text_room {
+                let _ = c.fill_text(&text, x0 + 20.0 * dpr, y + 12.0 * dpr);
+            }
+            y += row;
         }
         if classes.is_empty() && self.times.full_ms.is_some() {
             let _ = c.fill_text("no stable gait here", x0, y + 12.0 * dpr);
@@ -210,7 +300,9 @@ impl MapPanel {
             None
         };
         if let Some(text) = trouble {
-            let _ = c.fill_text(text, l + 10.0 * dpr, t + 20.0 * dpr);
+            for (i, line) in label::lines(c, text, pw - 20.0 * dpr).iter().enumerate() {
+                let _ = c.fill_text(line, l + 10.0 * dpr, t + (20.0 + 16.0 * i as f64) * dpr);
+            }
         }
     }
 }

@@ -9,6 +9,7 @@
 use super::ReturnMap;
 use crate::app::App;
 use crate::dom;
+use crate::label::{self, Box4};
 use crate::theme::{Look, Palette};
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::Gait;
@@ -189,51 +190,85 @@ fn label(v: f64, step: f64) -> String {
     }
 }
 
-fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: &str, ys: &str) {
+/// Which tick labels to draw, ticks being `pitch` pixels apart: every
+/// first, second, fourth, … so that neighbours are `room` apart.
+fn stride(pitch: f64, room: f64) -> usize {
+    [1, 2, 4, 8]
+        .into_iter()
+        .find(|s| *s as f64 * pitch.abs() >= room)
+        .unwrap_or(16)
+}
+
+/// The axes, their tick labels (measured: centred under their ticks,
+/// right-aligned beside them, thinned where they would touch) and titles
+/// (`xs`, `ys`: the full wording, then a short one for little room).
+fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], ys: [&str; 2]) {
     let dpr = dom::dpr();
+    let w = c.canvas().map_or(f64::INFINITY, |e| e.width() as f64);
     c.set_stroke_style_str(pal.ink);
     c.set_line_width(1.0 * dpr);
     c.stroke_rect(f.left, f.top, f.width, f.height);
     c.set_fill_style_str(pal.ink);
-    c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+    let px = 12.0 * dpr;
+    label::set_font(c, px);
     let xt = ticks(f.x.0, f.x.1, 6.0);
     let xstep = xt.get(1).zip(xt.first()).map_or(1.0, |(b, a)| b - a);
-    for x in &xt {
+    let xl: Vec<String> = xt.iter().map(|x| label(*x, xstep)).collect();
+    let widest = xl.iter().map(|t| label::width(c, t)).fold(0.0, f64::max);
+    let every = stride(f.px(xstep) - f.px(0.0), widest + 6.0 * dpr);
+    for (i, x) in xt.iter().enumerate() {
         let px = f.px(*x);
         c.begin_path();
         c.move_to(px, f.top + f.height);
         c.line_to(px, f.top + f.height + 5.0 * dpr);
         c.stroke();
-        let _ = c.fill_text(
-            &label(*x, xstep),
-            px - 14.0 * dpr,
-            f.top + f.height + 18.0 * dpr,
-        );
+        let half = label::width(c, &xl[i]) / 2.0;
+        if i % every == 0 && px - half >= 0.0 && px + half <= w {
+            let _ = c.fill_text(&xl[i], px - half, f.top + f.height + 18.0 * dpr);
+        }
     }
     let yt = ticks(f.y.0, f.y.1, 5.0);
     let ystep = yt.get(1).zip(yt.first()).map_or(1.0, |(b, a)| b - a);
-    for y in &yt {
+    let every = stride(f.py(ystep) - f.py(0.0), 1.3 * px);
+    for (i, y) in yt.iter().enumerate() {
         let py = f.py(*y);
         c.begin_path();
         c.move_to(f.left - 5.0 * dpr, py);
         c.line_to(f.left, py);
         c.stroke();
-        let _ = c.fill_text(&label(*y, ystep), f.left - 50.0 * dpr, py + 4.0 * dpr);
+        let text = label(*y, ystep);
+        // Right of the rotated y title (its ink ends about 17 px in).
+        let x = (f.left - 8.0 * dpr - label::width(c, &text)).max(20.0 * dpr);
+        if i % every == 0 {
+            let _ = c.fill_text(&text, x, py + 4.0 * dpr);
+        }
     }
-    let _ = c.fill_text(
-        xs,
-        f.left + f.width / 2.0 - 80.0 * dpr,
-        f.top + f.height + 34.0 * dpr,
-    );
-    c.save();
-    let _ = c.translate(14.0 * dpr, f.top + f.height / 2.0 + 50.0 * dpr);
-    let _ = c.rotate(-std::f64::consts::FRAC_PI_2);
-    let _ = c.fill_text(ys, 0.0, 0.0);
-    c.restore();
+    if let Some(xs) = label::fitting(c, &xs, w - 8.0 * dpr) {
+        let tw = label::width(c, xs);
+        let x =
+            (f.left + (f.width - tw) / 2.0).clamp(4.0 * dpr, (w - 4.0 * dpr - tw).max(4.0 * dpr));
+        let _ = c.fill_text(xs, x, f.top + f.height + 34.0 * dpr);
+    }
+    if let Some(ys) = label::fitting(c, &ys, f.height) {
+        c.save();
+        let _ = c.translate(14.0 * dpr, f.top + (f.height + label::width(c, ys)) / 2.0);
+        let _ = c.rotate(-std::f64::consts::FRAC_PI_2);
+        let _ = c.fill_text(ys, 0.0, 0.0);
+        c.restore();
+    }
 }
 
-/// A fixed point's marker at (x, y) pixels with its label `#n |λ|max`.
-fn marker(c: &CanvasRenderingContext2d, at: (f64, f64), fp: &FixedPoint, n: usize, pal: &Palette) {
+/// A fixed point's marker at (x, y) pixels with its label `#n |λ|max`:
+/// above right of it, or in another corner where that leaves the plot
+/// (`plot`) or covers a label `placed` before; none where no corner is free.
+fn marker(
+    c: &CanvasRenderingContext2d,
+    at: (f64, f64),
+    (fp, n): (&FixedPoint, usize),
+    pal: &Palette,
+    plot: &Box4,
+    placed: &mut Vec<Box4>,
+) {
     let dpr = dom::dpr();
     c.begin_path();
     let _ = c.arc(at.0, at.1, 6.0 * dpr, 0.0, std::f64::consts::TAU);
@@ -243,14 +278,30 @@ fn marker(c: &CanvasRenderingContext2d, at: (f64, f64), fp: &FixedPoint, n: usiz
     c.set_line_width(2.0 * dpr);
     c.stroke();
     let text = format!("#{n} |λ|max {:.3}", fp.max_abs_eigenvalue);
-    c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
-    let w = text.chars().count() as f64 * 6.6 * dpr + 6.0 * dpr;
+    label::set_font(c, 12.0 * dpr);
+    let (w, h) = (label::width(c, &text) + 6.0 * dpr, 16.0 * dpr);
+    // The background box's corner, right or left of the marker, above or below.
+    let spot = [(8.0, -22.0), (-8.0, -22.0), (8.0, 6.0), (-8.0, 6.0)]
+        .into_iter()
+        .map(|(dx, dy)| {
+            let x = if dx > 0.0 {
+                at.0 + dx * dpr
+            } else {
+                at.0 + dx * dpr - w
+            };
+            [x, at.1 + dy * dpr, x + w, at.1 + dy * dpr + h]
+        })
+        .find(|b| label::inside(b, plot) && !placed.iter().any(|p| label::overlap(b, p)));
+    let Some(b) = spot else {
+        return;
+    };
+    placed.push(b);
     c.set_fill_style_str(pal.background);
     c.set_global_alpha(0.8);
-    c.fill_rect(at.0 + 8.0 * dpr, at.1 - 22.0 * dpr, w, 16.0 * dpr);
+    c.fill_rect(b[0], b[1], w, h);
     c.set_global_alpha(1.0);
     c.set_fill_style_str(pal.ink);
-    let _ = c.fill_text(&text, at.0 + 11.0 * dpr, at.1 - 10.0 * dpr);
+    let _ = c.fill_text(&text, b[0] + 3.0 * dpr, b[1] + 12.0 * dpr);
 }
 
 /// The eigen-directions of `fp` at pixel `at`.
@@ -298,12 +349,11 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
     c.fill_rect(0.0, 0.0, w, h);
     let Some(f) = frame(rm, w, h) else {
         c.set_fill_style_str(pal.ink);
-        c.set_font(&format!("{}px sans-serif", (14.0 * dpr).round()));
-        let _ = c.fill_text(
-            rm.problem.as_deref().unwrap_or("no basin"),
-            12.0 * dpr,
-            24.0 * dpr,
-        );
+        label::set_font(c, 14.0 * dpr);
+        let text = rm.problem.as_deref().unwrap_or("no basin");
+        for (i, line) in label::lines(c, text, w - 24.0 * dpr).iter().enumerate() {
+            let _ = c.fill_text(line, 12.0 * dpr, (24.0 + 18.0 * i as f64) * dpr);
+        }
         return;
     };
     c.set_fill_style_str(pal.panel);
@@ -344,12 +394,14 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
     c.rect(f.left, f.top, f.width, f.height);
     c.clip();
     let fps = fixed_points(app);
+    let plot = [f.left, f.top, f.left + f.width, f.top + f.height];
+    let mut placed = Vec::new();
     match gait {
         Gait::Walking => {
             for (n, fp) in fps.iter().enumerate() {
                 let at = (f.px(fp.dx.unwrap_or(0.0)), f.py(fp.y));
                 eigen(c, at, fp, &f, pal);
-                marker(c, at, fp, n + 1, pal);
+                marker(c, at, (fp, n + 1), pal, &plot, &mut placed);
             }
             // The live apexes, joined step to step.
             let pts: Vec<(f64, f64)> = app
@@ -401,7 +453,8 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
                 c.fill();
             }
             for (n, fp) in fps.iter().enumerate() {
-                marker(c, (f.px(fp.y), f.py(fp.y)), fp, n + 1, pal);
+                let at = (f.px(fp.y), f.py(fp.y));
+                marker(c, at, (fp, n + 1), pal, &plot, &mut placed);
             }
         }
     }
@@ -422,9 +475,15 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
             c,
             &f,
             pal,
-            "Δx = x_COM − x_foot at apex (m)",
-            "apex height y (m)",
+            ["Δx = x_COM − x_foot at apex (m)", "Δx (m)"],
+            ["apex height y (m)", "y (m)"],
         ),
-        Gait::Running => axes(c, &f, pal, "apex height y_i (m)", "next apex y_i+1 (m)"),
+        Gait::Running => axes(
+            c,
+            &f,
+            pal,
+            ["apex height y_i (m)", "y_i (m)"],
+            ["next apex y_i+1 (m)", "y_i+1 (m)"],
+        ),
     }
 }

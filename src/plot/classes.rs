@@ -69,14 +69,14 @@ pub fn legend_label(class: &CellClass) -> String {
 }
 
 /// The short legend text of a legend entry, for a legend with little room:
-/// "2 peaks, sym.", "8+ peaks, asym.", "running", "walk & run".
+/// "2 peaks, sym.", "8+ peaks, asym.", "running", "walk & run" (one peak
+/// is "1 peaks": the rare class does not pay for its own wording).
 pub fn legend_short(class: &CellClass) -> String {
     match *class {
         CellClass::Walking { peaks, symmetric } => format!(
-            "{}{} peak{}, {}",
+            "{}{} peaks, {}",
             peaks.min(SHARED_PEAKS),
             if peaks >= SHARED_PEAKS { "+" } else { "" },
-            if peaks == 1 { "" } else { "s" },
             if symmetric { "sym." } else { "asym." }
         ),
         CellClass::WalkingAndRunning { .. } => "walk & run".into(),
@@ -186,6 +186,6 @@ mod tests {
         assert_eq!(legend_label(&legend[2]), "walking, 8+ peaks, asymmetric");
         assert_eq!(legend_label(&legend[0]), class_label(&legend[0]));
         assert_eq!(legend_short(&legend[2]), "8+ peaks, asym.");
-        assert_eq!(legend_short(&walk(1, true)), "1 peak, sym.");
+        assert_eq!(legend_short(&walk(2, true)), "2 peaks, sym.");
     }
 }

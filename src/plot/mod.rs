@@ -75,3 +75,26 @@ pub fn text_size<DB: DrawingBackend>(
     area.estimate_text_size(text, font)
         .map_or((0, 0), |(w, h)| (w as i32, h as i32))
 }
+
+/// `text` as it fits `room` pixels in `font` on `area`: whole, or its
+/// first words and "…"; `None` where not even the first word does.
+pub fn fit_words<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle,
+    room: i32,
+) -> Option<String> {
+    let (mut words, mut t) = (text, text.to_string());
+    while text_size(area, &t, font).0 > room {
+        words = words.rsplit_once(' ')?.0;
+        t = format!("{words}…");
+    }
+    Some(t)
+}
+
+/// How many tick labels `width` (pixels) of axis holds, at most `most`, for
+/// labels `label` pixels long: at least 1.6 label lengths from one to the
+/// next.
+pub fn label_count(width: i32, label: i32, most: usize) -> usize {
+    ((width as f64 / (1.6 * label.max(1) as f64)) as usize).clamp(1, most)
+}

@@ -5,7 +5,7 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::{font, has_room, text_size, DrawResult};
+use super::{fit_words, font, has_room, label_count, text_size, DrawResult};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -160,26 +160,24 @@ fn draw_legend<DB: DrawingBackend>(
     style: &PatternStyle,
 ) -> DrawResult<DB> {
     let font = style.font(11.0);
+    let size = font.font.get_size();
     // Lines 1.25 font sizes apart, as plotters' multi-line text.
-    let line_y = |i: usize| (i as f64 * font.font.get_size() * 1.25).round() as i32;
+    let line_y = |i: usize| (i as f64 * size * 1.25).round() as i32;
     let (margin, key_area, inset) = (style.px(10.0), style.px(30.0), style.px(5.0));
-    let (room_w, room_h) = area.dim_in_pixel();
-    let measure = |short: bool| {
-        let (mut w, mut h, mut sizes) = (0, 0, Vec::with_capacity(keys.len()));
-        for (i, (long, brief, _, _)) in keys.iter().enumerate() {
-            let (dx, dy) = text_size(area, if short { brief } else { long }, &font);
-            (w, h) = (w.max(dx), h.max(line_y(i) + dy));
-            sizes.push(dy);
-        }
-        (w + key_area + 2 * margin, h + 2 * margin, sizes, short)
-    };
-    let fits = |m: &(i32, i32, Vec<i32>, bool)| {
-        m.0 + 2 * inset <= room_w as i32 && m.1 + 2 * inset <= room_h as i32
-    };
-    let Some((w, h, sizes, short)) = [measure(false), measure(true)].into_iter().find(fits) else {
+    let (room_w, room_h) = (area.dim_in_pixel().0 as i32, area.dim_in_pixel().1 as i32);
+    let (mut long, mut brief) = (0, 0);
+    for (l, b, _, _) in keys {
+        long = long.max(text_size(area, l, &font).0);
+        brief = brief.max(text_size(area, b, &font).0);
+    }
+    let extra = key_area + 2 * margin + 2 * inset;
+    let short = long + extra > room_w;
+    let w = if short { brief } else { long } + key_area + 2 * margin;
+    let h = line_y(keys.len().saturating_sub(1)) + size.round() as i32 + 2 * margin;
+    if w + 2 * inset > room_w || h + 2 * inset > room_h {
         return Ok(());
-    };
-    let (x, y) = (room_w as i32 - w - inset, inset);
+    }
+    let (x, y) = (room_w - w - inset, inset);
     let corners = [(x, y), (x + w, y + h)];
     let c = &style.colors;
     area.draw(&Rectangle::new(corners, c.background.mix(0.8).filled()))?;
@@ -189,8 +187,8 @@ fn draw_legend<DB: DrawingBackend>(
         let label = if short { *brief } else { *long };
         area.draw(&Text::new(label, (tx, ty + line_y(i)), &font))?;
     }
-    for (i, ((_, _, line, length), dy)) in keys.iter().zip(sizes).enumerate() {
-        let (kx, ky) = (x + margin, ty + line_y(i) + dy / 2);
+    for (i, (_, _, line, length)) in keys.iter().enumerate() {
+        let (kx, ky) = (x + margin, ty + line_y(i) + (size / 2.0) as i32);
         area.draw(&PathElement::new(vec![(kx, ky), (kx + length, ky)], *line))?;
     }
     Ok(())
@@ -208,7 +206,10 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     style: &PatternStyle,
 ) -> DrawResult<DB> {
     let c = &style.colors;
-    let area = area.titled(title, style.font(16.0))?;
+    let title_font = style.font(16.0);
+    let room = area.dim_in_pixel().0 as i32 - style.px(8.0);
+    let title = fit_words(area, title, &title_font, room).unwrap_or_default();
+    let area = area.titled(&title, title_font)?;
     // Three charts, each with its margins, label areas and a plot.
     let (chart_w, chart_h) = (
         style.px(48.0 + 12.0 + 14.0 + 16.0),
@@ -278,16 +279,22 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         ),
     ];
     let width = style.line(2.0);
+    // As many x labels as fit (measured: the widest, "100" or the longest
+    // time), and room right of the axis for half the last one.
+    let widest = match style.x {
+        StanceX::Time => format!("{x_max:.2}"),
+        StanceX::Percent => "100".to_string(),
+    };
+    let label_w = text_size(&area, &widest, &style.font(11.0)).0;
+    let plot_w = area.dim_in_pixel().0 as i32 - style.px(48.0 + 12.0);
+    let x_labels = label_count(plot_w, label_w, 5);
     for (panel, (desc, range, series)) in panels.iter().zip(specs) {
         let mut builder = ChartBuilder::on(panel);
         builder
             .margin(style.px(6.0))
+            .margin_right(style.px(6.0).max(label_w / 2 + style.px(2.0)))
             .x_label_area_size(style.px(36.0))
             .y_label_area_size(style.px(48.0));
-        if style.x == StanceX::Percent {
-            // Room for the last label, "100".
-            builder.margin_right(style.px(14.0));
-        }
         let mut chart = builder.build_cartesian_2d(0.0..x_max, range.0..range.1)?;
         let mut mesh = chart.configure_mesh();
         match c.grid {
@@ -300,7 +307,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         }
         mesh.x_desc(x_desc)
             .y_desc(desc)
-            .x_labels(5)
+            .x_labels(x_labels)
             .y_labels(5)
             .label_style(style.font(11.0))
             .axis_desc_style(style.font(12.0))

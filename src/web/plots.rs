@@ -10,7 +10,8 @@ use super::theme::{rgb, Look, Palette};
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{
-    draw_stance_pattern, has_room, text_size, PatternColors, PatternStyle, StanceAxes, StanceX,
+    draw_stance_pattern, has_room, label_count, text_size, PatternColors, PatternStyle, StanceAxes,
+    StanceX,
 };
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -83,17 +84,23 @@ fn chart(
     if !has_room(area, room(52.0 + 12.0 + 16.0), room(x_area + 12.0 + 16.0)) {
         return Ok(());
     }
+    // As many time labels as fit (measured: the latest time is the
+    // widest), and room right of the axis for half the last one.
+    let labels = font(11.0 * pal.scale, rgb(pal.ink));
+    let label_w = text_size(area, &format!("{:.1}", x.1), &labels).0;
+    let plot_w = area.dim_in_pixel().0 as i32 - room(52.0 + 12.0) as i32;
     let mut ch = ChartBuilder::on(area)
         .margin((6.0 * dpr) as i32)
+        .margin_right(((6.0 * dpr) as i32).max(label_w / 2 + 2))
         .x_label_area_size((x_area * dpr) as i32)
         .y_label_area_size((52.0 * dpr) as i32)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
     ch.configure_mesh()
-        .x_labels(6)
+        .x_labels(label_count(plot_w, label_w, 6))
         .y_labels(5)
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .label_style(font(11.0 * pal.scale, rgb(pal.ink)))
+        .label_style(labels)
         .axis_desc_style(font(12.0 * pal.scale, rgb(pal.ink)))
         .axis_style(rgb(pal.ink))
         // One light line between two labelled ones (plotters' default is

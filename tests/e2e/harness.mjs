@@ -363,6 +363,7 @@ report.engine = { name: ENGINE, version: typeof browser.version === 'function' ?
 await browser.close();
 console.log('measured:', JSON.stringify(report, null, 1));
 writeFileSync(join(ART, 'measurements.json'), JSON.stringify(report, null, 1));
-console.log(`${ran - Math.min(failed, ran)} passed, ${failed} failed (${ENGINE})`);
+// The plain closing line (the console check counts as one more test).
+console.log(`${ran + 1 - failed} passed, ${failed} failed (${ENGINE})`);
 return failed || ran === 0 ? 1 : 0;
 }

@@ -5,7 +5,7 @@
 // walking_step_A`, same machine). Timings depend on the machine and its
 // load: they are reported in artifacts/e2e/measurements.json, and only
 // sanity-checked here.
-import { assert, open, fpReady, paused, test, report } from './harness.mjs';
+import { assert, open, fpReady, paused, test, report, ALL } from './harness.mjs';
 
 test('speed: the map at 816 J to full resolution, frames while it fills, a walking step in wasm', async () => {
   const runs = [];
@@ -42,7 +42,7 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
     coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),
   };
   report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 5000, mapFill816J: median('fillMs') <= 5000, mapFrameInterval: median('intervalMedianMs') <= 17 };
-});
+}, { engines: ALL });
 
 // The page's main thread at rest (the map done), playing and paused: the
 // share of a core its tasks take (CDP Performance metrics, TaskDuration over

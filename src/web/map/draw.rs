@@ -7,7 +7,7 @@ use crate::config::STIFFNESS;
 use crate::dom;
 use crate::label;
 use crate::theme::Palette;
-use bslip::model::studies::scan::{Axis, CellClass};
+use bslip::model::studies::scan::Axis;
 use bslip::plot::{class_color, legend_classes, legend_label, legend_short};
 
 /// Axis labels every 5° of α0 and every 5 kN/m of k.
@@ -17,18 +17,10 @@ const TICK_K: f64 = 5_000.0;
 const LEGEND_ROWS: usize = 14;
 /// The labels' font size (CSS px).
 const FONT_PX: f64 = 12.0;
-/// The widest legend entries there are: the legend's room is theirs, so the
-/// plot keeps its place while classes appear.
-const WIDEST: [CellClass; 2] = [
-    CellClass::Walking {
-        peaks: 8,
-        symmetric: false,
-    },
-    CellClass::WalkingAndRunning {
-        peaks: 0,
-        symmetric: false,
-    },
-];
+/// The widest legend entries there are, full and short (`plot::legend_label`,
+/// `plot::legend_short`): the legend's room is theirs, so that the plot
+/// keeps its place while classes appear.
+const WIDEST: [&str; 2] = ["walking, 8+ peaks, asymmetric", "8+ peaks, asym."];
 
 /// Where the cells go on the canvas: the plot's rectangle (device pixels)
 /// and the axes it spans (each cell centred on its value).
@@ -95,26 +87,22 @@ impl Frame {
 }
 
 impl MapPanel {
-    /// The legend's labels (full or short) and its width (device px), as
-    /// measured: the full labels where they take at most 45 % of the
+    /// Whether the legend's labels are short, and its width (device px),
+    /// as measured: the full labels where they take at most 45 % of the
     /// canvas, else the short ones.
-    fn legend_room(&self) -> (fn(&CellClass) -> String, f64) {
+    fn legend_room(&self) -> (bool, f64) {
         let dpr = dom::dpr();
         let c = &self.ctx;
         label::set_font(c, FONT_PX * dpr);
         let w = self.canvas.width() as f64;
-        let room = |f: fn(&CellClass) -> String| {
-            let text = WIDEST
-                .iter()
-                .map(|class| label::width(c, &f(class)))
-                .fold(label::width(c, "no stable gait here"), f64::max);
-            text + 36.0 * dpr
-        };
-        let full = room(legend_label);
+        let full = label::width(c, WIDEST[0]) + 36.0 * dpr;
         if full <= 0.45 * w {
-            (legend_label, full)
+            (false, full)
         } else {
-            (legend_short, room(legend_short).min(0.45 * w))
+            (
+                true,
+                (label::width(c, WIDEST[1]) + 36.0 * dpr).min(0.45 * w),
+            )
         }
     }
 
@@ -184,33 +172,29 @@ impl MapPanel {
         let last = |a: &Axis| a.value(a.len() - 1);
         // Tick labels centred under their ticks (k's right-aligned beside
         // theirs), every second or fourth where they would touch.
-        let alphas: Vec<(f64, String)> = ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA)
-            .map(|a| (f.x_of(a), format!("{a:.0}°")))
-            .collect();
-        let widest = alphas
-            .iter()
-            .map(|(_, t)| label::width(c, t))
-            .fold(0.0, f64::max);
-        let pitch = alphas.get(1).map_or(w, |b| b.0 - alphas[0].0);
-        let stride = [1, 2, 4, 8]
-            .into_iter()
-            .find(|s| *s as f64 * pitch >= widest + gap)
-            .unwrap_or(alphas.len().max(1));
-        for (x, text) in alphas.iter().step_by(stride) {
-            let half = label::width(c, text) / 2.0;
-            if x - half >= 0.0 && x + half <= w {
-                let _ = c.fill_text(text, x - half, t + ph + 16.0 * dpr);
+        // (Every α0 label has two digits: one width for all.)
+        let pitch = f.x_of(TICK_ALPHA) - f.x_of(0.0);
+        let half = label::width(c, "80°") / 2.0;
+        let every = if pitch >= 2.0 * half + gap {
+            1
+        } else if 2.0 * pitch >= 2.0 * half + gap {
+            2
+        } else {
+            4
+        };
+        for (i, a) in ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA).enumerate() {
+            if i % every == 0 {
+                let _ = c.fill_text(&format!("{a:.0}°"), f.x_of(a) - half, t + ph + 16.0 * dpr);
             }
         }
-        let ks: Vec<f64> = ticks(f.k.value(0), last(&f.k), TICK_K).collect();
-        let k_pitch = ks.get(1).map_or(h, |b| f.y_of(ks[0]) - f.y_of(*b));
-        let k_stride = (1..=ks.len().max(1))
-            .find(|s| *s as f64 * k_pitch >= 1.3 * px)
-            .unwrap_or(1);
-        for k in ks.iter().step_by(k_stride) {
-            let text = format!("{:.0}", STIFFNESS.shown(*k));
+        let pitch = f.y_of(0.0) - f.y_of(TICK_K);
+        let every = if pitch >= 1.3 * px { 1 } else { 2 };
+        for (i, k) in ticks(f.k.value(0), last(&f.k), TICK_K).enumerate() {
+            let text = format!("{:.0}", STIFFNESS.shown(k));
             let x = l - 4.0 * dpr - label::width(c, &text);
-            let _ = c.fill_text(&text, x.max(0.0), f.y_of(*k) + 4.0 * dpr);
+            if i % every == 0 {
+                let _ = c.fill_text(&text, x.max(0.0), f.y_of(k) + 4.0 * dpr);
+            }
         }
         let title = "α0 [deg]";
         let half = label::width(c, title) / 2.0;
@@ -221,30 +205,18 @@ impl MapPanel {
         let from = l.max(4.0 * dpr + label::width(c, unit) + 2.0 * gap);
         let energy = self.scan.energy().unwrap_or(f64::NAN);
         let cells = self.scan.counts().0;
-        let es = format!("Es = {energy:.0} J");
-        let progress: [String; 3] = match self.times.full_ms {
-            Some(ms) => {
-                let s = format!("{:.1} s", ms / 1000.0);
-                [
-                    format!("{es} · full resolution in {s} ({cells} cells computed)"),
-                    format!("{es} · full resolution in {s}"),
-                    format!("{energy:.0} J · {s}"),
-                ]
-            }
-            None if self.scan.coarse_done() => [
-                format!("{es} · refining the boundaries… {cells} cells"),
-                format!("{es} · refining… {cells} cells"),
-                format!("{energy:.0} J · refining…"),
-            ],
-            None if self.scan.grid().is_some() => [
-                format!("{es} · coarse grid… {cells} cells"),
-                format!("{es} · coarse grid…"),
-                format!("{energy:.0} J · coarse…"),
-            ],
-            None => [es.clone(), es, format!("{energy:.0} J")],
+        let progress = match self.times.full_ms {
+            Some(ms) => format!(
+                " · full resolution in {:.1} s ({cells} cells computed)",
+                ms / 1000.0
+            ),
+            None if self.scan.coarse_done() => format!(" · refining the boundaries… {cells} cells"),
+            None if self.scan.grid().is_some() => format!(" · coarse grid… {cells} cells"),
+            None => String::new(),
         };
-        let wordings: Vec<&str> = progress.iter().map(String::as_str).collect();
-        if let Some(text) = label::fitting(c, &wordings, w - from - 4.0 * dpr) {
+        let es = format!("Es = {energy:.0} J");
+        let full = format!("{es}{progress}");
+        if let Some(text) = label::fitting(c, &[&full, &es], w - from - 4.0 * dpr) {
             let _ = c.fill_text(text, from, t - 8.0 * dpr);
         }
         // Crosshair at the current parameters.
@@ -265,32 +237,33 @@ impl MapPanel {
             c.stroke_rect(x - cw, y - ch, 2.0 * cw, 2.0 * ch);
         }
         // Legend: the classes present, in the figures' order, as many as
-        // fit below each other (the last row says how many more).
+        // fit below each other.
         let classes = legend_classes(self.scan.cells().map(|cell| &cell.class));
-        let (name, _) = self.legend_room();
+        let short = self.legend_room().0;
         let x0 = l + pw + 12.0 * dpr;
         let text_room = w - x0 - 20.0 * dpr - 2.0 * dpr;
         let row = 20.0 * dpr;
         let rows = (((h - t - 6.0 * dpr) / row).floor().max(1.0) as usize).min(LEGEND_ROWS);
         let mut y = t + 6.0 * dpr;
-        for (i, class) in classes.iter().enumerate().take(rows) {
-            let more = classes.len() - i;
-            let text = if i + 1 == rows && more > 1 {
-                format!("+{more} more")
-            } else {
-                let col = class_color(class);
-                c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
-                c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
-                name(class)
-            };
+        for class in classes.iter().take(rows) {
+            let col = class_color(class);
+            c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
+            c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
             c.set_fill_style_str(pal.ink);
+            let text = if short {
+                legend_short(class)
+            } else {
+                legend_label(class)
+            };
             if label::width(c, &text) <= text_room {
                 let _ = c.fill_text(&text, x0 + 20.0 * dpr, y + 12.0 * dpr);
             }
             y += row;
         }
         if classes.is_empty() && self.times.full_ms.is_some() {
-            let _ = c.fill_text("no stable gait here", x0, y + 12.0 * dpr);
+            if let Some(text) = label::fitting(c, &["no stable gait here", "none"], w - x0) {
+                let _ = c.fill_text(text, x0, y + 12.0 * dpr);
+            }
         }
         let trouble = if self.workers.is_empty() {
             Some("needs Web Workers (serve the page over HTTP)")

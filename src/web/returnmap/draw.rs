@@ -213,8 +213,12 @@ fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], y
     label::set_font(c, px);
     let xt = ticks(f.x.0, f.x.1, 6.0);
     let xstep = xt.get(1).zip(xt.first()).map_or(1.0, |(b, a)| b - a);
-    let xl: Vec<String> = xt.iter().map(|x| label(*x, xstep)).collect();
-    let widest = xl.iter().map(|t| label::width(c, t)).fold(0.0, f64::max);
+    // The widest label is an end's (the most digits, a sign).
+    let widest = [xt.first(), xt.last()]
+        .into_iter()
+        .flatten()
+        .map(|x| label::width(c, &label(*x, xstep)))
+        .fold(0.0, f64::max);
     let every = stride(f.px(xstep) - f.px(0.0), widest + 6.0 * dpr);
     for (i, x) in xt.iter().enumerate() {
         let px = f.px(*x);
@@ -222,9 +226,10 @@ fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], y
         c.move_to(px, f.top + f.height);
         c.line_to(px, f.top + f.height + 5.0 * dpr);
         c.stroke();
-        let half = label::width(c, &xl[i]) / 2.0;
+        let text = label(*x, xstep);
+        let half = label::width(c, &text) / 2.0;
         if i % every == 0 && px - half >= 0.0 && px + half <= w {
-            let _ = c.fill_text(&xl[i], px - half, f.top + f.height + 18.0 * dpr);
+            let _ = c.fill_text(&text, px - half, f.top + f.height + 18.0 * dpr);
         }
     }
     let yt = ticks(f.y.0, f.y.1, 5.0);

@@ -290,9 +290,10 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     let x_labels = label_count(plot_w, label_w, 5);
     for (panel, (desc, range, series)) in panels.iter().zip(specs) {
         let mut builder = ChartBuilder::on(panel);
+        let right = style.px(6.0).max(label_w / 2 + style.px(2.0));
         builder
             .margin(style.px(6.0))
-            .margin_right(style.px(6.0).max(label_w / 2 + style.px(2.0)))
+            .margin_right(right)
             .x_label_area_size(style.px(36.0))
             .y_label_area_size(style.px(48.0));
         let mut chart = builder.build_cartesian_2d(0.0..x_max, range.0..range.1)?;
@@ -305,12 +306,19 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         if style.x == StanceX::Percent {
             mesh.x_label_formatter(&whole);
         }
-        mesh.x_desc(x_desc)
-            .y_desc(desc)
+        // The axis titles in the words that fit, centred on the plot: x
+        // within the panel's width less the y labels (less the room right
+        // of the plot), y within the plot's height.
+        let (w, h) = panel.dim_in_pixel();
+        let desc_font = style.font(12.0);
+        let x_room = w as i32 - style.px(54.0) + right;
+        let y_room = h as i32 - style.px(48.0);
+        mesh.x_desc(fit_words(panel, x_desc, &desc_font, x_room).unwrap_or_default())
+            .y_desc(fit_words(panel, desc, &desc_font, y_room).unwrap_or_default())
             .x_labels(x_labels)
             .y_labels(5)
             .label_style(style.font(11.0))
-            .axis_desc_style(style.font(12.0))
+            .axis_desc_style(desc_font)
             .axis_style(c.ink)
             .draw()?;
         chart.draw_series(ds.iter().map(|&(a, b)| {

@@ -25,11 +25,15 @@ export const MINIBROWSER = process.env.MINIBROWSER || '/usr/lib/x86_64-linux-gnu
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
 /**
- * Runs in a page before its own scripts (engines without console events):
- * collects console.error, uncaught errors, unhandled rejections, failed
+ * Runs in a page before its own scripts: collects console.error (unless
+ * `options.console` is false), uncaught errors, unhandled rejections, failed
  * loads and dialogs in window.__bslipErrors (with downloadHook beside it).
+ * WebKit's driver reports none of them; in Firefox the page's own errors are
+ * taken from here (BiDi's log also reports errors of its remote agent, e.g.
+ * "Permission denied to access property" while it tracks two cross-origin
+ * iframes, which no script of the page sees).
  */
-export function consoleHook() {
+export function consoleHook(options) {
   if (window.__bslipErrors) return;
   const errors = (window.__bslipErrors = []);
   const text = (v) => {
@@ -40,10 +44,12 @@ export function consoleHook() {
     }
   };
   const error = console.error;
-  console.error = function (...a) {
-    errors.push(`console error: ${a.map(text).join(' ')}`);
-    return error.apply(this, a);
-  };
+  if (!options || options.console !== false) {
+    console.error = function (...a) {
+      errors.push(`console error: ${a.map(text).join(' ')}`);
+      return error.apply(this, a);
+    };
+  }
   addEventListener('error', (e) => {
     const t = e.target;
     errors.push(t && t !== window && (t.src || t.href) ? `failed to load ${t.src || t.href}` : `page error: ${e.message}`);
@@ -213,9 +219,9 @@ export async function launchFirefox() {
       const page = await context.newPage();
       await setViewport(page, viewport);
       await page.evaluateOnNewDocument(downloadHook);
+      await page.evaluateOnNewDocument(consoleHook, { console: false });
       for (const [fn, arg] of init) await page.evaluateOnNewDocument(fn, arg);
       page.on('console', (m) => { if (m.type() === 'error') onConsoleError(`console error: ${m.text()}`); });
-      page.on('pageerror', (e) => onConsoleError(`page error: ${e.message ?? e}`));
       page.on('dialog', async (d) => {
         onConsoleError(`unexpected dialog: ${d.message()}`);
         await d.dismiss();
@@ -241,7 +247,7 @@ class FirefoxPage extends Page {
     super('firefox');
     this.p = page;
     this.context = context;
-    this.keyboard = { press: (key) => page.keyboard.press(key) };
+    this.keyboard = { press: (key) => page.keyboard.press(key === 'Space' ? ' ' : key) };
     this.mouse = {
       move: (x, y) => page.mouse.move(x, y),
       click: (x, y) => page.mouse.click(x, y),
@@ -254,12 +260,29 @@ class FirefoxPage extends Page {
     await this.p.goto(url, { waitUntil: 'load', timeout: 60000 });
   }
 
+  /**
+   * The argument travels as JSON and is parsed in the page: BiDi's own
+   * deserialisation refuses some plain objects (a key `valueOf` shadows a
+   * property of Firefox's Xray wrapper).
+   */
   evaluate(fn, arg) {
-    return this.p.evaluate(fn, arg);
+    if (arg === undefined) return this.p.evaluate(fn);
+    return this.p.evaluate((src, json) => new Function(`return (${src})`)()(JSON.parse(json)), fn.toString(), JSON.stringify(arg));
   }
 
   async click(sel) {
     await this.p.click(sel);
+  }
+
+  /** Typed as a user would: the old text selected, the new typed over it. */
+  async fill(sel, value) {
+    await this.evaluate((s) => {
+      const e = document.querySelector(s);
+      e.focus();
+      e.select();
+    }, sel);
+    if (value === '') await this.p.keyboard.press('Backspace');
+    else await this.p.keyboard.type(value);
   }
 
   async screenshot({ path, fullPage } = {}) {
@@ -272,22 +295,37 @@ class FirefoxPage extends Page {
     return setViewport(this.p, v);
   }
 
-  /** The page inside the iframe `sel`. */
+  /**
+   * The page inside the iframe `sel`, found among the page's frames by its
+   * URL (an element handle's contentFrame reads the cross-origin window,
+   * which Firefox reports as a page error).
+   */
   frame(sel) {
     const p = this.p;
     const framePage = new Page('firefox');
-    framePage.evaluate = async (fn, arg) => {
-      const f = await (await p.$(sel)).contentFrame();
-      return f.evaluate(fn, arg);
+    const find = async () => {
+      const src = await this.evaluate((s) => document.querySelector(s).src, sel);
+      const f = p.frames().find((x) => x.url() === src);
+      if (!f) throw new Error(`no frame at ${src}`);
+      return f;
     };
-    framePage.click = async (s) => (await (await p.$(sel)).contentFrame()).click(s);
+    framePage.evaluate = async (fn, arg) => {
+      const f = await find();
+      if (arg === undefined) return f.evaluate(fn);
+      return f.evaluate((src, json) => new Function(`return (${src})`)()(JSON.parse(json)), fn.toString(), JSON.stringify(arg));
+    };
+    framePage.click = async (s) => (await find()).click(s);
     framePage.keyboard = this.keyboard;
     return framePage;
   }
 
-  /** Console errors the page recorded itself (none: Firefox reports them as events). */
+  /** The uncaught errors consoleHook recorded, in the page and each of its frames. */
   async pageErrors() {
-    return [];
+    const errors = [];
+    for (const f of this.p.frames()) {
+      errors.push(...(await f.evaluate(() => window.__bslipErrors || []).catch(() => [])));
+    }
+    return errors;
   }
 
   async close() {
@@ -382,6 +420,16 @@ class WebKitPage extends Page {
   async click(sel) {
     await this.scrollIntoView(sel);
     await this.d.findElement(By.css(sel)).click();
+  }
+
+  /** Typed as a user would: the old text selected, the new typed over it. */
+  async fill(sel, value) {
+    await this.evaluate((s) => {
+      const e = document.querySelector(s);
+      e.focus();
+      e.select();
+    }, sel);
+    await this.d.actions({ async: true }).sendKeys(value === '' ? Key.BACK_SPACE : value).perform();
   }
 
   async screenshot({ path } = {}) {

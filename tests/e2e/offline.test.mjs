@@ -2,7 +2,7 @@
 // disk runs its workers as when served, and dist/bslip.html, the page in one
 // file, works alone in an empty folder without any request (issue #11).
 import {
-  assert, near, cliStable, open, fpReady, readouts, parseFp, shot, test, report, errors, DIST, ALL, isHidden,
+  assert, near, cliStable, open, fpReady, readouts, parseFp, shot, test, report, errors, DIST, ALL, ENGINE, isHidden,
 } from './harness.mjs';
 import { copyFileSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -144,7 +144,7 @@ test('dist/bslip.html alone in an empty folder: preset A as the CLI, the map, UR
     const rr = await fpReady(run);
     const ref = cliStable(68, 20000, 1785, 'running');
     near(parseFp(rr.fp).y, ref.y, 6e-5, `bslip.html${q}: running y*`);
-    assert(rr.alpha === '68' && rr.energy === '1785' && !rr.playing, `bslip.html${q}: ${rr.alpha} ${rr.energy} playing=${rr.playing}`);
+    assert(+rr.alpha === 68 && +rr.energy === 1785 && !rr.playing, `bslip.html${q}: ${rr.alpha} ${rr.energy} playing=${rr.playing}`);
     assert(await run.evaluate(() => getComputedStyle(document.body).backgroundColor) === 'rgb(0, 0, 0)', 'theme=projector');
     assert(await isHidden(run, 'header.bar'), 'embed=1 hides the header');
     const runRequests = run._requests;
@@ -154,7 +154,9 @@ test('dist/bslip.html alone in an empty folder: preset A as the CLI, the map, UR
       requests.push(...runRequests);
       const outside = requests.filter((u) => !(u.startsWith(self) || u.startsWith('blob:') || u.startsWith('data:')));
       assert(outside.length === 0, `requests beyond the file, blob: and data:: ${outside}`);
-      assert(requests.filter((u) => u.startsWith('file:')).length === 2, `the file itself, once per open: ${requests.filter((u) => u.startsWith('file:'))}`);
+      // (Firefox's BiDi does not report the navigation to a file: URL.)
+      const own = requests.filter((u) => u.startsWith('file:'));
+      assert(own.length === (ENGINE === 'chromium' ? 2 : 0), `the file itself, once per open: ${own}`);
     }
     const mine = errors.slice(errorsBefore);
     assert(mine.length === 0, `console errors: ${mine}`);

@@ -2,7 +2,7 @@
 // workers, sub-path, disk, themes, frame time and sizes, the map.
 import {
   assert, near, cli, cliStable, cliStep, cliSteps, frames, open, fpReady, readouts, parseFp, shot, paused,
-  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser, ALL, box, scrollTo,
+  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser, ALL, ENGINE, box, scrollTo,
 } from './harness.mjs';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -35,7 +35,7 @@ test('each preset shows the gait the core computes for it', async () => {
   assert(titles.length === 4 && titles[0].startsWith('α0 69°, k 14 kN/m, Es 816 J: ') && titles[3].startsWith('α0 68°, k 20 kN/m, Es 1785 J: '), `preset titles: ${titles}`);
   for (const [name, a, k, e, gait] of [['B', 73, 14000, 816, 'walking'], ['C', 76.5, 20000, 816, 'walking'], ['running', 68, 20000, 1785, 'running'], ['A', 69, 14000, 816, 'walking']]) {
     await page.click(`[data-preset="${name}"]`);
-    await page.waitForFunction((want) => document.getElementById('alpha').value == want, `${a}`);
+    await page.waitForFunction((want) => +document.getElementById('alpha').value === want, a);
     const r = await fpReady(page);
     const ref = cliStable(a, k, e, gait);
     assert(ref, `the CLI finds a stable ${gait} point for ${name}`);
@@ -540,8 +540,9 @@ test('frame time, first frame and transfer size', async () => {
   const perf = await page.evaluate(() => window.bslipPerf);
   report.frame = perf;
   // The bars (work ≤ 8 ms, interval ≤ 17 ms, first frame ≤ 1 s) are reported,
-  // not asserted: timings depend on the machine. This only checks the loop runs.
-  assert(perf.frames > 240 && perf.workMedianMs > 0, `frame loop: ${JSON.stringify(perf)}`);
+  // not asserted: timings depend on the machine (and headless Firefox and
+  // WebKit under Xvfb draw in software). This only checks the loop runs.
+  assert(perf.frames > (ENGINE === 'chromium' ? 240 : 60) && perf.workMedianMs > 0, `frame loop: ${JSON.stringify(perf)}`);
   // Worker timing for repeated analyses (slider drag): median of 15.
   const times = [];
   for (let i = 0; i < 15; i++) {

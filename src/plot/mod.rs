@@ -64,15 +64,18 @@ pub fn font(px: f64) -> FontDesc<'static> {
     FontDesc::new(FontFamily::Name(FONT), px, FontStyle::Normal)
 }
 
-/// The size (width, height in pixels) of `text` in `font` as `area`'s
-/// backend estimates it: the browser's layout of the font on a canvas, a
-/// crude per-character estimate in SVG (`plotters`' default).
+/// The size (width, height in pixels) of `text` in `font` as the backend
+/// of `area` estimates it: plotters' layout of the font, which is what
+/// `DrawingBackend::estimate_text_size` gives for both backends used here —
+/// on a canvas the browser's layout of the font (a measured span), in SVG
+/// a per-character estimate.
 pub fn text_size<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    _area: &DrawingArea<DB, Shift>,
     text: &str,
     font: &TextStyle,
 ) -> (i32, i32) {
-    area.estimate_text_size(text, font)
+    font.font
+        .box_size(text)
         .map_or((0, 0), |(w, h)| (w as i32, h as i32))
 }
 
@@ -84,10 +87,11 @@ pub fn fit_words<DB: DrawingBackend>(
     font: &TextStyle,
     room: i32,
 ) -> Option<String> {
-    let (mut words, mut t) = (text, text.to_string());
+    let mut t = text.to_string();
     while text_size(area, &t, font).0 > room {
-        words = words.rsplit_once(' ')?.0;
-        t = format!("{words}…");
+        let cut = t.trim_end_matches('…').rfind(' ')?;
+        t.truncate(cut);
+        t.push('…');
     }
     Some(t)
 }

@@ -44,9 +44,8 @@ fn cells_line() -> ScanGrid {
     .expect("a valid grid")
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+fn median(v: Vec<f64>) -> f64 {
+    super::perf::sorted(&v)[v.len() / 2]
 }
 
 fn run(samples: u32) -> JsValue {

@@ -1,15 +1,9 @@
 //! Canvas labels measured before they are placed (the canvases drawn by
 //! hand: stage, map, return map): the labels' font ([`bslip::plot::FONT`])
 //! at a size, a text's width in it (`measureText`), the first of several
-//! wordings that fits a room, text broken into lines of a width, and
-//! boxes that must not overlap.
+//! wordings that fits a room, and boxes that must not overlap.
 
 use web_sys::CanvasRenderingContext2d as Ctx;
-
-/// A label's ink above its baseline, in font sizes (capitals, Δ, brackets).
-pub const ASCENT: f64 = 0.8;
-/// A label's ink below its baseline, in font sizes (descenders, brackets).
-pub const DESCENT: f64 = 0.25;
 
 /// Sets `c`'s font to the labels' at `px` device pixels (rounded).
 pub fn set_font(c: &Ctx, px: f64) {
@@ -26,29 +20,8 @@ pub fn fitting<'a>(c: &Ctx, texts: &[&'a str], room: f64) -> Option<&'a str> {
     texts.iter().copied().find(|t| width(c, t) <= room)
 }
 
-/// `text` broken at spaces into lines no wider than `room` (a word wider
-/// than `room` alone on its line).
-pub fn lines(c: &Ctx, text: &str, room: f64) -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
-    for word in text.split(' ') {
-        match out.last_mut() {
-            Some(line) if width(c, &format!("{line} {word}")) <= room => {
-                line.push(' ');
-                line.push_str(word);
-            }
-            _ => out.push(word.to_string()),
-        }
-    }
-    out
-}
-
 /// A label's box (device px): left, top, right, bottom.
 pub type Box4 = [f64; 4];
-
-/// The box of `text` drawn at (`x`, baseline `y`) in a font of `px`.
-pub fn ink(c: &Ctx, text: &str, x: f64, y: f64, px: f64) -> Box4 {
-    [x, y - ASCENT * px, x + width(c, text), y + DESCENT * px]
-}
 
 /// Whether two boxes overlap.
 pub fn overlap(a: &Box4, b: &Box4) -> bool {

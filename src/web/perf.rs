@@ -40,12 +40,18 @@ fn max(v: &VecDeque<f64>) -> f64 {
     v.iter().copied().fold(f64::NAN, f64::max)
 }
 
+/// `v` in ascending order (NaN last), by the browser's numeric sort of a
+/// `Float64Array`: Rust's sort of f64 is about 5 kB of the page's wasm
+/// (the transfer bar, ARCHITECTURE.md, Size), for statistics only.
+pub fn sorted(v: &[f64]) -> Vec<f64> {
+    js_sys::Float64Array::new_from_slice(v).to_sorted().to_vec()
+}
+
 fn median(v: &VecDeque<f64>) -> f64 {
     if v.is_empty() {
         return f64::NAN;
     }
-    let mut s: Vec<f64> = v.iter().copied().collect();
-    s.sort_by(f64::total_cmp);
+    let s = sorted(&v.iter().copied().collect::<Vec<f64>>());
     s[s.len() / 2]
 }
 
@@ -54,8 +60,7 @@ fn quantile(v: &VecDeque<f64>, q: f64) -> f64 {
     if v.is_empty() {
         return f64::NAN;
     }
-    let mut s: Vec<f64> = v.iter().copied().collect();
-    s.sort_by(f64::total_cmp);
+    let s = sorted(&v.iter().copied().collect::<Vec<f64>>());
     s[((s.len() - 1) as f64 * q).round() as usize]
 }
 

@@ -84,13 +84,17 @@ impl Stage {
             }
             c.set_fill_style_str(pal.ink);
             label::set_font(c, 16.0 * dpr);
-            let msg = if app.pending_fixed_point() {
-                "Searching for the fixed point…"
+            // The sentence, or where it is too wide its first words.
+            let msg: [&str; 2] = if app.pending_fixed_point() {
+                ["Searching for the fixed point…", "Searching…"]
             } else {
-                "No valid start: choose another apex height or energy."
+                [
+                    "No valid start: choose another apex height or energy.",
+                    "No valid start.",
+                ]
             };
-            for (i, line) in label::lines(c, msg, w - 24.0 * dpr).iter().enumerate() {
-                let _ = c.fill_text(line, 12.0 * dpr, (30.0 + 20.0 * i as f64) * dpr);
+            if let Some(text) = label::fitting(c, &msg, w - 24.0 * dpr) {
+                let _ = c.fill_text(text, 12.0 * dpr, 30.0 * dpr);
             }
             return;
         };
@@ -216,9 +220,8 @@ impl Stage {
             let _ = c.fill_text(&line, 10.0 * dpr, 22.0 * dpr);
         } else {
             let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
-            let lines = label::lines(c, caption, w - 20.0 * dpr);
-            for (i, line) in lines.iter().enumerate() {
-                let _ = c.fill_text(line, 10.0 * dpr, (42.0 + 20.0 * i as f64) * dpr);
+            if let Some(text) = label::fitting(c, &[caption, "searching…"], w - 20.0 * dpr) {
+                let _ = c.fill_text(text, 10.0 * dpr, 42.0 * dpr);
             }
         }
     }

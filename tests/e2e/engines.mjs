@@ -347,7 +347,8 @@ async function freePort() {
   });
 }
 
-export async function launchWebKit() {
+/** A WebKitWebDriver process on a free port; resolves to {url, kill}. */
+async function startWebKitDriver() {
   const port = await freePort();
   const driver = spawn(WEBKIT_DRIVER, [`--port=${port}`], { stdio: ['ignore', 'ignore', 'pipe'] });
   let stderr = '';
@@ -363,6 +364,14 @@ export async function launchWebKit() {
     if (i > 100) throw new Error(`WebKitWebDriver did not start: ${stderr}`);
     await sleep(100);
   }
+  return { url, kill: () => driver.kill() };
+}
+
+/**
+ * WebKit: each page is a session of its own WebKitWebDriver (one allows a
+ * single session at a time, and a test may hold two pages).
+ */
+export async function launchWebKit() {
   const caps = {
     browserName: 'MiniBrowser',
     'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },
@@ -374,16 +383,15 @@ export async function launchWebKit() {
       return version;
     },
     async newPage({ viewport }) {
-      const d = await new Builder().usingServer(url).withCapabilities(caps).build();
+      const driver = await startWebKitDriver();
+      const d = await new Builder().usingServer(driver.url).withCapabilities(caps).build();
       version ||= (await d.getCapabilities()).get('browserVersion') || '';
       await d.manage().setTimeouts({ script: 240000, pageLoad: 60000 });
-      const page = new WebKitPage(d);
+      const page = new WebKitPage(d, driver);
       await page.setViewportSize(viewport);
       return page;
     },
-    async close() {
-      driver.kill();
-    },
+    async close() {},
   };
 }
 
@@ -395,9 +403,10 @@ const KEYS = {
 };
 
 class WebKitPage extends Page {
-  constructor(driver) {
+  constructor(driver, process) {
     super('webkit');
     this.d = driver;
+    this.process = process;
     this.keyboard = { press: (key) => driver.actions({ async: true }).sendKeys(KEYS[key] ?? key).perform() };
     const at = (x, y) => ({ x: Math.round(x), y: Math.round(y), origin: Origin.VIEWPORT });
     this.mouse = {
@@ -487,6 +496,7 @@ class WebKitPage extends Page {
   }
 
   async close() {
-    await this.d.quit();
+    await this.d.quit().catch(() => {});
+    this.process.kill();
   }
 }

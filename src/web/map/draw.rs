@@ -266,16 +266,17 @@ impl MapPanel {
             }
         }
         let trouble = if self.workers.is_empty() {
-            Some("needs Web Workers (serve the page over HTTP)")
+            Some([
+                "needs Web Workers (serve the page over HTTP)",
+                "needs Web Workers",
+            ])
         } else if self.scan.alive() == 0 {
-            Some("the map's workers failed (see the notice)")
+            Some(["the map's workers failed (see the notice)", "no workers"])
         } else {
             None
         };
-        if let Some(text) = trouble {
-            for (i, line) in label::lines(c, text, pw - 20.0 * dpr).iter().enumerate() {
-                let _ = c.fill_text(line, l + 10.0 * dpr, t + (20.0 + 16.0 * i as f64) * dpr);
-            }
+        if let Some(text) = trouble.and_then(|texts| label::fitting(c, &texts, pw - 20.0 * dpr)) {
+            let _ = c.fill_text(text, l + 10.0 * dpr, t + 20.0 * dpr);
         }
     }
 }

@@ -190,17 +190,8 @@ fn label(v: f64, step: f64) -> String {
     }
 }
 
-/// Which tick labels to draw, ticks being `pitch` pixels apart: every
-/// first, second, fourth, … so that neighbours are `room` apart.
-fn stride(pitch: f64, room: f64) -> usize {
-    [1, 2, 4, 8]
-        .into_iter()
-        .find(|s| *s as f64 * pitch.abs() >= room)
-        .unwrap_or(16)
-}
-
 /// The axes, their tick labels (measured: centred under their ticks,
-/// right-aligned beside them, thinned where they would touch) and titles
+/// right-aligned beside them) and titles
 /// (`xs`, `ys`: the full wording, then a short one for little room).
 fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], ys: [&str; 2]) {
     let dpr = dom::dpr();
@@ -213,14 +204,8 @@ fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], y
     label::set_font(c, px);
     let xt = ticks(f.x.0, f.x.1, 6.0);
     let xstep = xt.get(1).zip(xt.first()).map_or(1.0, |(b, a)| b - a);
-    // The widest label is an end's (the most digits, a sign).
-    let widest = [xt.first(), xt.last()]
-        .into_iter()
-        .flatten()
-        .map(|x| label::width(c, &label(*x, xstep)))
-        .fold(0.0, f64::max);
-    let every = stride(f.px(xstep) - f.px(0.0), widest + 6.0 * dpr);
-    for (i, x) in xt.iter().enumerate() {
+    // (About six round values along the axis: room for each label.)
+    for x in &xt {
         let px = f.px(*x);
         c.begin_path();
         c.move_to(px, f.top + f.height);
@@ -228,14 +213,13 @@ fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], y
         c.stroke();
         let text = label(*x, xstep);
         let half = label::width(c, &text) / 2.0;
-        if i % every == 0 && px - half >= 0.0 && px + half <= w {
+        if px - half >= 0.0 && px + half <= w {
             let _ = c.fill_text(&text, px - half, f.top + f.height + 18.0 * dpr);
         }
     }
     let yt = ticks(f.y.0, f.y.1, 5.0);
     let ystep = yt.get(1).zip(yt.first()).map_or(1.0, |(b, a)| b - a);
-    let every = stride(f.py(ystep) - f.py(0.0), 1.3 * px);
-    for (i, y) in yt.iter().enumerate() {
+    for y in &yt {
         let py = f.py(*y);
         c.begin_path();
         c.move_to(f.left - 5.0 * dpr, py);
@@ -244,9 +228,7 @@ fn axes(c: &CanvasRenderingContext2d, f: &Frame, pal: &Palette, xs: [&str; 2], y
         let text = label(*y, ystep);
         // Right of the rotated y title (its ink ends about 17 px in).
         let x = (f.left - 8.0 * dpr - label::width(c, &text)).max(20.0 * dpr);
-        if i % every == 0 {
-            let _ = c.fill_text(&text, x, py + 4.0 * dpr);
-        }
+        let _ = c.fill_text(&text, x, py + 4.0 * dpr);
     }
     if let Some(xs) = label::fitting(c, &xs, w - 8.0 * dpr) {
         let tw = label::width(c, xs);
@@ -356,8 +338,8 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
         c.set_fill_style_str(pal.ink);
         label::set_font(c, 14.0 * dpr);
         let text = rm.problem.as_deref().unwrap_or("no basin");
-        for (i, line) in label::lines(c, text, w - 24.0 * dpr).iter().enumerate() {
-            let _ = c.fill_text(line, 12.0 * dpr, (24.0 + 18.0 * i as f64) * dpr);
+        if let Some(text) = label::fitting(c, &[text, "no basin"], w - 24.0 * dpr) {
+            let _ = c.fill_text(text, 12.0 * dpr, 24.0 * dpr);
         }
         return;
     };

@@ -56,7 +56,10 @@ fi
 
 # geckodriver (Firefox's WebDriver) is not a Debian package: from crates.io,
 # at the pinned version.
-if ! geckodriver --version 2>/dev/null | grep -q "^geckodriver ${GECKODRIVER_VERSION}\b"; then
+# (Its version read whole first: it prints several lines, and `grep -q`
+# closing the pipe early makes it panic, which pipefail would count.)
+gecko="$(geckodriver --version 2>/dev/null || true)"
+if ! grep -q "^geckodriver ${GECKODRIVER_VERSION}\b" <<<"$gecko"; then
   say "installing geckodriver ${GECKODRIVER_VERSION}"
   cargo install --locked geckodriver --version "${GECKODRIVER_VERSION}"
 fi

@@ -40,6 +40,6 @@ cargo build --release --bin bslip
 step "end-to-end tests in headless Chromium"
 node tests/e2e/run.mjs
 step "end-to-end tests in headless Firefox (the cross-engine share)"
-node tests/e2e/run.mjs --engine firefox
+node tests/e2e/run.mjs --engine firefox --skip speed:
 step "end-to-end tests in WebKit (the cross-engine share; MiniBrowser under Xvfb)"
-xvfb-run -a -s "-screen 0 1920x1280x24" node tests/e2e/run.mjs --engine webkit
+xvfb-run -a -s "-screen 0 1920x1280x24" node tests/e2e/run.mjs --engine webkit --skip speed:

@@ -84,7 +84,8 @@ export const openPages = [];
 // URLs carry a page's init scripts); pages from disk, from a copy.
 const inits = new Map();
 const hookScript = scriptOf(downloadHook) + scriptOf(consoleHook);
-const initScript = (list) => list.map(([fn, arg]) => scriptOf(fn, arg).replace(/</g, '\\u003c')).join('\n');
+// (A `</script` in a script's text would end its element: written `<\/script`.)
+const initScript = (list) => list.map(([fn, arg]) => scriptOf(fn, arg).replace(/<\/script/gi, '<\\/script')).join('\n');
 export const inject = ENGINE === 'webkit' ? { hook: hookScript, init: (id) => initScript(inits.get(+id) ?? []) } : undefined;
 
 /** `init` of open() as a list of [function, argument]. */
@@ -321,7 +322,7 @@ export async function paused(page) {
 
 
 /** Runs the registered tests whose name contains `filter`; returns the exit code. */
-export async function runAll(filter) {
+export async function runAll(filter, skip = []) {
 if (ENGINE === 'chromium') {
   browser = await chromium.launch({
     executablePath: CHROMIUM,
@@ -338,6 +339,7 @@ let ran = 0;
 for (const t of tests) {
   if (!t.engines.includes(ENGINE)) continue;
   if (filter && !t.name.includes(filter)) continue;
+  if (skip.some((s) => t.name.includes(s))) continue;
   ran++;
   const start = Date.now();
   try {

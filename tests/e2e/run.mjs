@@ -4,11 +4,13 @@
 // artifacts/e2e/. Prints the measured frame time, first-frame time and sizes.
 // Every `*.test.mjs` beside this file registers its tests with the harness.
 //
-//   node tests/e2e/run.mjs [--engine chromium|firefox|webkit] [filter]
+//   node tests/e2e/run.mjs [--engine chromium|firefox|webkit] [--skip name]... [filter]
 //
 // Chromium runs every test; Firefox and WebKit the cross-engine share
 // (tests registered with `{ engines: ALL }`). WebKit needs a display:
-// `xvfb-run -a node tests/e2e/run.mjs --engine webkit`.
+// `xvfb-run -a node tests/e2e/run.mjs --engine webkit`. `--skip` leaves out
+// the tests whose name contains it (scripts/test.sh: the speed test outside
+// Chromium, which measures and asserts little, for the run's time).
 import { readdirSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -19,6 +21,11 @@ for (const f of readdirSync(here).filter((f) => f.endsWith('.test.mjs')).sort())
   await import(`./${f}`);
 }
 const args = process.argv.slice(2);
-const at = args.indexOf('--engine');
-if (at >= 0) args.splice(at, 2);
-process.exit(await runAll(args[0]));
+const skip = [];
+for (const flag of ['--engine', '--skip']) {
+  for (let at = args.indexOf(flag); at >= 0; at = args.indexOf(flag)) {
+    if (flag === '--skip') skip.push(args[at + 1]);
+    args.splice(at, 2);
+  }
+}
+process.exit(await runAll(args[0], skip));

@@ -75,7 +75,10 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
     for (const viewport of VIEWPORTS) {
       const what = `${layout} ${viewport.width} × ${viewport.height}`;
       const page = await open(`?preset=A${q}`, { viewport, init: textBoxes });
-      await fpReady(page);
+      await fpReady(page).catch(async (e) => {
+        await shot(page, `text-${layout}-${viewport.width}x${viewport.height}-no-fixed-point`);
+        throw new Error(`${what}: ${e.message}`);
+      });
       // Every canvas of the layout with its text: the map's legend once its
       // coarse grid is in, the return map once its basin is.
       await page.waitForFunction(() => {

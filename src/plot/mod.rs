@@ -18,7 +18,7 @@ pub mod pattern;
 
 pub use classes::{
     class_color, class_label, classes_present, draw_class_legend, legend_classes, legend_label,
-    legend_rank,
+    legend_rank, legend_short,
 };
 pub use domains::{draw_domain_map, draw_energy_domains, draw_speed_panel, DomainMap};
 pub use pattern::{
@@ -46,12 +46,59 @@ pub fn has_room<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, w: u32, h: u3
     span(x) >= i64::from(w) && span(y) >= i64::from(h)
 }
 
-/// Font family of every label.
-const FONT: &str = "sans-serif";
+/// The labels' font stack, the same on the canvases and in the CLI's SVG:
+/// families with Arial's metrics on each engine's usual systems — Arial
+/// (Windows, macOS, iOS and iPadOS), Liberation Sans (Linux; Debian's
+/// `fonts-liberation`), Arimo (ChromeOS), Helvetica (older macOS) — then
+/// the generic sans-serif (Android's Roboto). Every label is still
+/// measured where it is placed (the backend's text estimate, `measureText`
+/// in the page), so a wider fallback moves or shortens labels rather than
+/// overlapping them.
+pub const FONT: &str = "Arial, Liberation Sans, Arimo, Helvetica, sans-serif";
 
-/// The labels' font (sans-serif) at `px` pixels. Named by its
-/// [`FontFamily`] variant, not parsed from its name: parsing lowercases the
-/// name, which would put Unicode case tables into the page's wasm.
+/// The labels' font ([`FONT`]) at `px` pixels. Named by its
+/// [`FontFamily::Name`] variant, not parsed from its name: parsing
+/// lowercases the name, which would put Unicode case tables into the
+/// page's wasm.
 pub fn font(px: f64) -> FontDesc<'static> {
-    FontDesc::new(FontFamily::SansSerif, px, FontStyle::Normal)
+    FontDesc::new(FontFamily::Name(FONT), px, FontStyle::Normal)
+}
+
+/// The size (width, height in pixels) of `text` in `font` as the backend
+/// of `area` estimates it: plotters' layout of the font, which is what
+/// `DrawingBackend::estimate_text_size` gives for both backends used here —
+/// on a canvas the browser's layout of the font (a measured span), in SVG
+/// a per-character estimate.
+pub fn text_size<DB: DrawingBackend>(
+    _area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle,
+) -> (i32, i32) {
+    font.font
+        .box_size(text)
+        .map_or((0, 0), |(w, h)| (w as i32, h as i32))
+}
+
+/// `text` as it fits `room` pixels in `font` on `area`: whole, or its
+/// first words and "…"; `None` where not even the first word does.
+pub fn fit_words<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle,
+    room: i32,
+) -> Option<String> {
+    let mut t = text.to_string();
+    while text_size(area, &t, font).0 > room {
+        let cut = t.trim_end_matches('…').rfind(' ')?;
+        t.truncate(cut);
+        t.push('…');
+    }
+    Some(t)
+}
+
+/// How many tick labels `width` (pixels) of axis holds, at most `most`, for
+/// labels `label` pixels long: at least 1.6 label lengths from one to the
+/// next.
+pub fn label_count(width: i32, label: i32, most: usize) -> usize {
+    ((width as f64 / (1.6 * label.max(1) as f64)) as usize).clamp(1, most)
 }

@@ -5,7 +5,7 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::{font, has_room, DrawResult};
+use super::{fit_words, font, has_room, label_count, text_size, DrawResult};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -143,43 +143,52 @@ impl PatternStyle {
     }
 }
 
-/// One series of a panel: legend label, values, colour, dashed.
-type Series<'a> = (&'a str, &'a [f64], RGBColor, bool);
+/// One series of a panel: legend label, short label, values, colour, dashed.
+type Series<'a> = (&'a str, &'a str, &'a [f64], RGBColor, bool);
 
 /// The legend of a panel in its upper right corner, laid out as plotters'
 /// series labels: a box (background, border) holding each series' label
-/// after a stretch of its line (`keys`: label, line, length of the stretch).
-/// Drawn here rather than by plotters, whose series labels parse a default
-/// font name and so carry Unicode case tables into the page's wasm.
+/// after a stretch of its line (`keys`: label, short label, line, length of
+/// the stretch). Its labels are measured by the backend's text estimate;
+/// where they do not fit the plot's width, the short labels; where those do
+/// not either, no legend. Drawn here rather than by plotters, whose series
+/// labels parse a default font name and so carry Unicode case tables into
+/// the page's wasm.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    keys: &[(&str, ShapeStyle, i32)],
+    keys: &[(&str, &str, ShapeStyle, i32)],
     style: &PatternStyle,
 ) -> DrawResult<DB> {
     let font = style.font(11.0);
-    let layout = |_| DrawingAreaErrorKind::LayoutError;
+    let size = font.font.get_size();
     // Lines 1.25 font sizes apart, as plotters' multi-line text.
-    let line_y = |i: usize| (i as f64 * font.font.get_size() * 1.25).round() as i32;
-    let mut sizes = Vec::with_capacity(keys.len());
-    let (mut w, mut h) = (0, 0);
-    for (i, (label, _, _)) in keys.iter().enumerate() {
-        let (dx, dy) = font.font.box_size(label).map_err(layout)?;
-        (w, h) = (w.max(dx as i32), h.max(line_y(i) + dy as i32));
-        sizes.push(dy as i32);
-    }
+    let line_y = |i: usize| (i as f64 * size * 1.25).round() as i32;
     let (margin, key_area, inset) = (style.px(10.0), style.px(30.0), style.px(5.0));
-    let (w, h) = (w + key_area + 2 * margin, h + 2 * margin);
-    let (x, y) = (area.dim_in_pixel().0 as i32 - w - inset, inset);
+    let (room_w, room_h) = (area.dim_in_pixel().0 as i32, area.dim_in_pixel().1 as i32);
+    let (mut long, mut brief) = (0, 0);
+    for (l, b, _, _) in keys {
+        long = long.max(text_size(area, l, &font).0);
+        brief = brief.max(text_size(area, b, &font).0);
+    }
+    let extra = key_area + 2 * margin + 2 * inset;
+    let short = long + extra > room_w;
+    let w = if short { brief } else { long } + key_area + 2 * margin;
+    let h = line_y(keys.len().saturating_sub(1)) + size.round() as i32 + 2 * margin;
+    if w + 2 * inset > room_w || h + 2 * inset > room_h {
+        return Ok(());
+    }
+    let (x, y) = (room_w - w - inset, inset);
     let corners = [(x, y), (x + w, y + h)];
     let c = &style.colors;
     area.draw(&Rectangle::new(corners, c.background.mix(0.8).filled()))?;
     area.draw(&Rectangle::new(corners, c.ink.mix(0.3)))?;
     let (tx, ty) = (x + key_area + margin, y + margin);
-    for (i, (label, _, _)) in keys.iter().enumerate() {
-        area.draw(&Text::new(*label, (tx, ty + line_y(i)), &font))?;
+    for (i, (long, brief, _, _)) in keys.iter().enumerate() {
+        let label = if short { *brief } else { *long };
+        area.draw(&Text::new(label, (tx, ty + line_y(i)), &font))?;
     }
-    for (i, ((_, line, length), dy)) in keys.iter().zip(sizes).enumerate() {
-        let (kx, ky) = (x + margin, ty + line_y(i) + dy / 2);
+    for (i, (_, _, line, length)) in keys.iter().enumerate() {
+        let (kx, ky) = (x + margin, ty + line_y(i) + (size / 2.0) as i32);
         area.draw(&PathElement::new(vec![(kx, ky), (kx + length, ky)], *line))?;
     }
     Ok(())
@@ -197,7 +206,10 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     style: &PatternStyle,
 ) -> DrawResult<DB> {
     let c = &style.colors;
-    let area = area.titled(title, style.font(16.0))?;
+    let title_font = style.font(16.0);
+    let room = area.dim_in_pixel().0 as i32 - style.px(8.0);
+    let title = fit_words(area, title, &title_font, room).unwrap_or_default();
+    let area = area.titled(&title, title_font)?;
     // Three charts, each with its margins, label areas and a plot.
     let (chart_w, chart_h) = (
         style.px(48.0 + 12.0 + 14.0 + 16.0),
@@ -239,38 +251,51 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             "GRF (bw)",
             axes.force,
             [
-                ("Fx", &pattern.fx, c.fx, false),
-                ("Fy", &pattern.fy, c.fy, false),
+                ("Fx", "Fx", &pattern.fx, c.fx, false),
+                ("Fy", "Fy", &pattern.fy, c.fy, false),
             ],
         ),
         (
             "Δy (m)",
             axes.dy,
             [
-                ("Δy", &pattern.dy, c.dy, false),
-                ("inverted pendulum", &pattern.pendulum_dy, c.pendulum, true),
+                ("Δy", "Δy", &pattern.dy, c.dy, false),
+                (
+                    "inverted pendulum",
+                    "pendulum",
+                    &pattern.pendulum_dy,
+                    c.pendulum,
+                    true,
+                ),
             ],
         ),
         (
             "ΔE (J)",
             axes.energy,
             [
-                ("ΔEk,x", &pattern.d_ek_x, c.kinetic, false),
-                ("ΔEp", &pattern.d_ep, c.potential, false),
+                ("ΔEk,x", "ΔEk,x", &pattern.d_ek_x, c.kinetic, false),
+                ("ΔEp", "ΔEp", &pattern.d_ep, c.potential, false),
             ],
         ),
     ];
     let width = style.line(2.0);
+    // As many x labels as fit (measured: the widest, "100" or the longest
+    // time), and room right of the axis for half the last one.
+    let widest = match style.x {
+        StanceX::Time => format!("{x_max:.2}"),
+        StanceX::Percent => "100".to_string(),
+    };
+    let label_w = text_size(&area, &widest, &style.font(11.0)).0;
+    let plot_w = area.dim_in_pixel().0 as i32 - style.px(48.0 + 12.0);
+    let x_labels = label_count(plot_w, label_w, 5);
     for (panel, (desc, range, series)) in panels.iter().zip(specs) {
         let mut builder = ChartBuilder::on(panel);
+        let right = style.px(6.0).max(label_w / 2 + style.px(2.0));
         builder
             .margin(style.px(6.0))
+            .margin_right(right)
             .x_label_area_size(style.px(36.0))
             .y_label_area_size(style.px(48.0));
-        if style.x == StanceX::Percent {
-            // Room for the last label, "100".
-            builder.margin_right(style.px(14.0));
-        }
         let mut chart = builder.build_cartesian_2d(0.0..x_max, range.0..range.1)?;
         let mut mesh = chart.configure_mesh();
         match c.grid {
@@ -281,12 +306,19 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         if style.x == StanceX::Percent {
             mesh.x_label_formatter(&whole);
         }
-        mesh.x_desc(x_desc)
-            .y_desc(desc)
-            .x_labels(5)
+        // The axis titles in the words that fit, centred on the plot: x
+        // within the panel's width less the y labels (less the room right
+        // of the plot), y within the plot's height.
+        let (w, h) = panel.dim_in_pixel();
+        let desc_font = style.font(12.0);
+        let x_room = w as i32 - style.px(54.0) + right;
+        let y_room = h as i32 - style.px(48.0);
+        mesh.x_desc(fit_words(panel, x_desc, &desc_font, x_room).unwrap_or_default())
+            .y_desc(fit_words(panel, desc, &desc_font, y_room).unwrap_or_default())
+            .x_labels(x_labels)
             .y_labels(5)
             .label_style(style.font(11.0))
-            .axis_desc_style(style.font(12.0))
+            .axis_desc_style(desc_font)
             .axis_style(c.ink)
             .draw()?;
         chart.draw_series(ds.iter().map(|&(a, b)| {
@@ -297,7 +329,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             c.ink.mix(0.3),
         )))?;
         let mut keys = Vec::new();
-        for (label, values, color, dashed) in series {
+        for (label, short, values, color, dashed) in series {
             let points = xs.iter().copied().zip(values.iter().copied());
             let line = color.stroke_width(width);
             if dashed {
@@ -306,7 +338,12 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             } else {
                 chart.draw_series(LineSeries::new(points, line))?;
             }
-            keys.push((label, line, style.px(if dashed { 8.0 } else { 16.0 })));
+            keys.push((
+                label,
+                short,
+                line,
+                style.px(if dashed { 8.0 } else { 16.0 }),
+            ));
         }
         draw_legend(&chart.plotting_area().strip_coord_spec(), &keys, style)?;
     }

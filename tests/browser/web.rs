@@ -1,6 +1,6 @@
 //! wasm-bindgen tests of what needs a browser: the page's reading of its
 //! own URL and of the machine (`navigator`), and the test hooks the e2e
-//! tests rely on. Run in headless browsers by scripts/test.sh
+//! tests rely on. Run in Chromium, Firefox and WebKit by scripts/test.sh
 //! (`cargo test --target wasm32-unknown-unknown -p bslip-web --test web`);
 //! the page's pure logic is tested natively (tests/page/state.rs).
 #![cfg(target_arch = "wasm32")]

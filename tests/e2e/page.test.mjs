@@ -2,7 +2,7 @@
 // workers, sub-path, disk, themes, frame time and sizes, the map.
 import {
   assert, near, cli, cliStable, cliStep, cliSteps, frames, open, fpReady, readouts, parseFp, shot, paused,
-  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser,
+  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser, ALL, ENGINE, box, scrollTo,
 } from './harness.mjs';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -25,7 +25,7 @@ test('preset A walks stably at the speed bslip fixed-points prints', async () =>
   near(live, ref.speed, 2e-3, 'live speed of the animation');
   await shot(page, 'preset-A');
   await page._close();
-});
+}, { engines: ALL });
 
 test('each preset shows the gait the core computes for it', async () => {
   const page = await open('');
@@ -35,7 +35,7 @@ test('each preset shows the gait the core computes for it', async () => {
   assert(titles.length === 4 && titles[0].startsWith('α0 69°, k 14 kN/m, Es 816 J: ') && titles[3].startsWith('α0 68°, k 20 kN/m, Es 1785 J: '), `preset titles: ${titles}`);
   for (const [name, a, k, e, gait] of [['B', 73, 14000, 816, 'walking'], ['C', 76.5, 20000, 816, 'walking'], ['running', 68, 20000, 1785, 'running'], ['A', 69, 14000, 816, 'walking']]) {
     await page.click(`[data-preset="${name}"]`);
-    await page.waitForFunction((want) => document.getElementById('alpha').value == want, `${a}`);
+    await page.waitForFunction((want) => +document.getElementById('alpha').value === want, a);
     const r = await fpReady(page);
     const ref = cliStable(a, k, e, gait);
     assert(ref, `the CLI finds a stable ${gait} point for ${name}`);
@@ -49,7 +49,7 @@ test('each preset shows the gait the core computes for it', async () => {
     await shot(page, `preset-${name}`);
   }
   await page._close();
-});
+}, { engines: ALL });
 
 test('every slider and number input changes the state', async () => {
   const page = await open('?autoplay=0');
@@ -518,7 +518,7 @@ test('the built folder works opened from disk', async () => {
   await page.waitForFunction(() => document.getElementById('gait-status').dataset.status === 'walking', null, { timeout: 10000 });
   await shot(page, 'from-disk');
   await page._close();
-});
+}, { engines: ALL });
 
 test('projector theme and narrow phone screens', async () => {
   const page = await open('?theme=projector');
@@ -543,8 +543,9 @@ test('frame time, first frame and transfer size', async () => {
   const perf = await page.evaluate(() => window.bslipPerf);
   report.frame = perf;
   // The bars (work ≤ 8 ms, interval ≤ 17 ms, first frame ≤ 1 s) are reported,
-  // not asserted: timings depend on the machine. This only checks the loop runs.
-  assert(perf.frames > 240 && perf.workMedianMs > 0, `frame loop: ${JSON.stringify(perf)}`);
+  // not asserted: timings depend on the machine (and headless Firefox and
+  // WebKit under Xvfb draw in software). This only checks the loop runs.
+  assert(perf.frames > (ENGINE === 'chromium' ? 240 : 60) && perf.workMedianMs > 0, `frame loop: ${JSON.stringify(perf)}`);
   // Worker timing for repeated analyses (slider drag): median of 15.
   const times = [];
   for (let i = 0; i < 15; i++) {
@@ -582,7 +583,7 @@ test('frame time, first frame and transfer size', async () => {
     // The issue's 250 kB, in bytes (250 KiB would be 256,000).
     wasmJsGzip: total <= 250000,
   };
-});
+}, { engines: ALL });
 
 test('paused, the stage and the live plots are not redrawn; a step, the theme and playing redraw them', async () => {
   // Counts the redraws of the stage and the plots (each starts with one
@@ -672,11 +673,11 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
   report.map = { coarseMs: done.mapCoarseMs, fullMs: done.mapFullMs, intervalMedianMsWhileScanning: done.intervalMedianMs, workMedianMsWhileScanning: done.workMedianMs, atCoarse: during.intervalMedianMs };
   // The frame loop kept running while the workers computed.
   assert(done.frames > 120, `frames while scanning: ${done.frames}`);
-  await page.locator('#map').scrollIntoViewIfNeeded();
-  const box = await page.locator('#map').boundingBox();
+  await scrollTo(page, '#map');
+  const mapBox = await box(page, '#map');
   // Hover a few points: each describes a computed cell.
   const info = async (fx, fy) => {
-    await page.mouse.move(box.x + fx * box.width, box.y + fy * box.height);
+    await page.mouse.move(mapBox.x + fx * mapBox.width, mapBox.y + fy * mapBox.height);
     await frames(page);
     return await page.textContent('#map-info');
   };
@@ -694,7 +695,7 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
     assert(/none|no stable/.test(text), `map ${text} vs CLI: no stable point`);
   }
   // A click moves the sliders to the cell.
-  await page.mouse.click(box.x + 0.2 * box.width, box.y + 0.8 * box.height);
+  await page.mouse.click(mapBox.x + 0.2 * mapBox.width, mapBox.y + 0.8 * mapBox.height);
   await frames(page);
   const clicked = await page.textContent('#map-info');
   const [, ca, ck] = /α0 = ([0-9.]+)°, k = ([0-9.]+) kN/.exec(clicked);
@@ -714,4 +715,4 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
   await page.waitForFunction(() => !(window.bslipPerf.mapFullMs > 0), null, { timeout: 5000 });
   await page.waitForFunction(() => window.bslipPerf.mapCoarseMs > 0, null, { timeout: 20000 });
   await page._close();
-});
+}, { engines: ALL });

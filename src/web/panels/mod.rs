@@ -11,6 +11,7 @@
 //! theme), and at most every `wait_ms` when only its `soon` part does (new
 //! cells of a map that is filling). That is the one rule for redrawing.
 //!
+//! - [`label`]: canvas labels measured before they are placed.
 //! - [`stage`]: the animation; [`plots`]: the live plots; [`pattern`]: the
 //!   stance pattern; [`domains`]: the α0 × k domain map; [`return_map`]:
 //!   the return-map panel (the apex section or the cobweb, and the basin).
@@ -18,6 +19,7 @@
 //! The key and the rule are [`crate::state::redraw`]'s.
 
 pub mod domains;
+pub mod label;
 pub mod pattern;
 pub mod plots;
 pub mod return_map;

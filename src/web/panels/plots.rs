@@ -8,7 +8,7 @@ use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
 use crate::state::app::{sample_key, App};
 use crate::state::config;
-use bslip::plot::has_room;
+use bslip::plot::{has_room, label_count, text_size};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
@@ -80,17 +80,23 @@ fn chart(
     if !has_room(area, room(52.0 + 12.0 + 16.0), room(x_area + 12.0 + 16.0)) {
         return Ok(());
     }
+    // As many time labels as fit (measured: the latest time is the
+    // widest), and room right of the axis for half the last one.
+    let labels = font(11.0 * pal.scale, rgb(pal.ink));
+    let label_w = text_size(area, &format!("{:.1}", x.1), &labels).0;
+    let plot_w = area.dim_in_pixel().0 as i32 - room(52.0 + 12.0) as i32;
     let mut ch = ChartBuilder::on(area)
         .margin((6.0 * dpr) as i32)
+        .margin_right(((6.0 * dpr) as i32).max(label_w / 2 + 2))
         .x_label_area_size((x_area * dpr) as i32)
         .y_label_area_size((52.0 * dpr) as i32)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
     ch.configure_mesh()
-        .x_labels(6)
+        .x_labels(label_count(plot_w, label_w, 6))
         .y_labels(5)
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .label_style(font(11.0 * pal.scale, rgb(pal.ink)))
+        .label_style(labels)
         .axis_desc_style(font(12.0 * pal.scale, rgb(pal.ink)))
         .axis_style(rgb(pal.ink))
         // One light line between two labelled ones (plotters' default is
@@ -114,28 +120,33 @@ fn chart(
     Ok(())
 }
 
+/// A chart's legend along its top, right of the y labels: each item a
+/// stretch of its line and its label, as wide as the label measures in the
+/// canvas's font; an item that does not fit on the line goes to the next.
 fn legend(area: &Area, pal: &Palette, items: &[(&str, &str)]) -> Result<(), Fail> {
     let dpr = dom::dpr() * pal.scale;
-    let (w, _) = area.dim_in_pixel();
-    let mut x = (60.0 * dpr) as i32;
+    let right = area.dim_in_pixel().0 as i32;
+    let style = font(11.0 * pal.scale, rgb(pal.ink));
+    let px = |v: f64| (v * dpr) as i32;
+    let (mut x, mut y) = (px(60.0), 0);
     for (label, color) in items {
-        let c = rgb(color);
+        let item = px(20.0) + text_size(area, label, &style).0;
+        if x > px(60.0) && x + item > right {
+            (x, y) = (px(60.0), y + px(14.0));
+        }
+        if x + item > right {
+            break;
+        }
         area.draw(&PathElement::new(
-            vec![
-                (x, (10.0 * dpr) as i32),
-                (x + (16.0 * dpr) as i32, (10.0 * dpr) as i32),
-            ],
-            c.stroke_width((2.5 * dpr) as u32),
+            vec![(x, y + px(10.0)), (x + px(16.0), y + px(10.0))],
+            rgb(color).stroke_width(px(2.5) as u32),
         ))?;
         area.draw(&Text::new(
             label.to_string(),
-            (x + (20.0 * dpr) as i32, (4.0 * dpr) as i32),
-            font(11.0 * pal.scale, rgb(pal.ink)),
+            (x + px(20.0), y + px(4.0)),
+            style.clone(),
         ))?;
-        x += ((label.len() as f64 * 7.0 + 34.0) * dpr) as i32;
-        if x > w as i32 {
-            break;
-        }
+        x += item + px(14.0);
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
-use super::{Key, Panel, Print, Tick, View};
+use super::{label, Key, Panel, Print, Tick, View};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::app::sample_key;
@@ -122,13 +122,19 @@ impl Panel for Stage {
                 return Ok(());
             }
             c.set_fill_style_str(pal.ink);
-            c.set_font(&format!("{}px sans-serif", (16.0 * dpr).round()));
-            let msg = if app.pending_fixed_point() {
-                "Searching for the fixed point…"
+            label::set_font(c, 16.0 * dpr);
+            // The sentence, or where it is too wide its first words.
+            let msg: [&str; 2] = if app.pending_fixed_point() {
+                ["Searching for the fixed point…", "Searching…"]
             } else {
-                "No valid start: choose another apex height or energy."
+                [
+                    "No valid start: choose another apex height or energy.",
+                    "No valid start.",
+                ]
             };
-            let _ = c.fill_text(msg, 12.0 * dpr, 30.0 * dpr);
+            if let Some(text) = label::fitting(c, &msg, w - 24.0 * dpr) {
+                let _ = c.fill_text(text, 12.0 * dpr, 30.0 * dpr);
+            }
             return Ok(());
         };
         let s = run.sim.sample();
@@ -150,7 +156,7 @@ impl Panel for Stage {
         c.line_to(w, ground);
         c.stroke();
         c.set_fill_style_str(pal.muted);
-        c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+        label::set_font(c, 12.0 * dpr);
         let left = cam - w * 0.5 / scale;
         let first = (left / 0.5).floor() as i64;
         for i in first..first + (w / scale / 0.5) as i64 + 2 {
@@ -159,12 +165,11 @@ impl Panel for Stage {
             c.move_to(sx(x), ground);
             c.line_to(sx(x), ground + 8.0 * dpr);
             c.stroke();
-            if i % 2 == 0 {
-                let _ = c.fill_text(
-                    &format!("{} m", i / 2),
-                    sx(x) + 3.0 * dpr,
-                    ground + 20.0 * dpr,
-                );
+            // Every metre, labelled where the label lies on the canvas.
+            let text = format!("{} m", i / 2);
+            let at = sx(x) + 3.0 * dpr;
+            if i % 2 == 0 && at >= 0.0 && at + label::width(c, &text) <= w {
+                let _ = c.fill_text(&text, at, ground + 20.0 * dpr);
             }
         }
 
@@ -204,7 +209,7 @@ impl Panel for Stage {
 
         // Clock and phase in a corner.
         c.set_fill_style_str(pal.ink);
-        c.set_font(&format!("{}px sans-serif", (15.0 * dpr).round()));
+        label::set_font(c, 15.0 * dpr);
         let caption = if app.pending_fixed_point() {
             "searching for the fixed point…"
         } else {
@@ -216,14 +221,15 @@ impl Panel for Stage {
         // Full screen button in the top right corner (about 9 em of the
         // page's font: 17 px, the theme's scale).
         let reserve = if button { 9.0 * 17.0 * dpr } else { 0.0 };
-        // Its width estimated at 0.55 em a character (sans-serif).
-        let width = line.chars().count() as f64 * 0.55 * 15.0 * dpr;
-        let fits = 10.0 * dpr + width + reserve <= w;
+        // Measured in the font the canvas has.
+        let fits = 10.0 * dpr + label::width(c, &line) + reserve <= w;
         if fits {
             let _ = c.fill_text(&line, 10.0 * dpr, 22.0 * dpr);
         } else {
             let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
-            let _ = c.fill_text(caption, 10.0 * dpr, 42.0 * dpr);
+            if let Some(text) = label::fitting(c, &[caption, "searching…"], w - 20.0 * dpr) {
+                let _ = c.fill_text(text, 10.0 * dpr, 42.0 * dpr);
+            }
         }
         Ok(())
     }

@@ -3,17 +3,24 @@
 //! legend of the classes present. Its extent is the fine grid's.
 
 use super::{DomainPoint, DomainsPanel};
+use crate::panels::label;
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::quantity::STIFFNESS;
 use bslip::model::studies::scan::Axis;
-use bslip::plot::{class_color, legend_classes, legend_label};
+use bslip::plot::{class_color, legend_classes, legend_label, legend_short};
 
 /// Axis labels every 5° of α0 and every 5 kN/m of k.
 const TICK_ALPHA: f64 = 5.0;
 const TICK_K: f64 = 5_000.0;
 /// Classes the legend lists at most.
 const LEGEND_ROWS: usize = 14;
+/// The labels' font size (CSS px).
+const FONT_PX: f64 = 12.0;
+/// The widest legend entries there are, full and short (`plot::legend_label`,
+/// `plot::legend_short`): the legend's room is theirs, so that the plot
+/// keeps its place while classes appear.
+const WIDEST: [&str; 2] = ["walking, 8+ peaks, asymmetric", "8+ peaks, asym."];
 
 /// Where the cells go on the canvas: the plot's rectangle (device pixels)
 /// and the axes it spans (each cell centred on its value).
@@ -80,10 +87,30 @@ impl Frame {
 }
 
 impl DomainsPanel {
+    /// Whether the legend's labels are short, and its width (device px),
+    /// as measured: the full labels where they take at most 45 % of the
+    /// canvas, else the short ones.
+    fn legend_room(&self) -> (bool, f64) {
+        let dpr = dom::dpr();
+        let c = &self.ctx;
+        label::set_font(c, FONT_PX * dpr);
+        let w = self.canvas.width() as f64;
+        let full = label::width(c, WIDEST[0]) + 36.0 * dpr;
+        if full <= 0.45 * w {
+            (false, full)
+        } else {
+            (
+                true,
+                (label::width(c, WIDEST[1]) + 36.0 * dpr).min(0.45 * w),
+            )
+        }
+    }
+
     fn frame(&self) -> Frame {
         let dpr = dom::dpr();
         let (w, h) = (self.canvas.width() as f64, self.canvas.height() as f64);
-        let (left, right, top, bottom) = (56.0 * dpr, 190.0 * dpr, 26.0 * dpr, 40.0 * dpr);
+        let (left, top, bottom) = (56.0 * dpr, 26.0 * dpr, 40.0 * dpr);
+        let right = self.legend_room().1;
         let axes = self.scan.axes();
         Frame {
             left,
@@ -136,37 +163,59 @@ impl DomainsPanel {
         c.set_fill_style_str(pal.ink);
         c.set_line_width(1.0 * dpr);
         c.stroke_rect(l, t, pw, ph);
-        c.set_font(&format!("{}px sans-serif", (12.0 * dpr).round()));
+        let px = FONT_PX * dpr;
+        label::set_font(c, px);
+        let gap = 6.0 * dpr;
         let last = |a: &Axis| a.value(a.len() - 1);
-        for a in ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA) {
-            let _ = c.fill_text(
-                &format!("{a:.0}°"),
-                f.x_of(a) - 9.0 * dpr,
-                t + ph + 16.0 * dpr,
-            );
+        // Tick labels centred under their ticks (k's right-aligned beside
+        // theirs), every second or fourth where they would touch.
+        // (Every α0 label has two digits: one width for all.)
+        let pitch = f.x_of(TICK_ALPHA) - f.x_of(0.0);
+        let half = label::width(c, "80°") / 2.0;
+        let every = if pitch >= 2.0 * half + gap {
+            1
+        } else if 2.0 * pitch >= 2.0 * half + gap {
+            2
+        } else {
+            4
+        };
+        for (i, a) in ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA).enumerate() {
+            if i % every == 0 {
+                let _ = c.fill_text(&format!("{a:.0}°"), f.x_of(a) - half, t + ph + 16.0 * dpr);
+            }
         }
-        for k in ticks(f.k.value(0), last(&f.k), TICK_K) {
-            let label = format!("{:.0}", STIFFNESS.shown(k));
-            let _ = c.fill_text(&label, l - 24.0 * dpr, f.y_of(k) + 4.0 * dpr);
+        let pitch = f.y_of(0.0) - f.y_of(TICK_K);
+        let every = if pitch >= 1.3 * px { 1 } else { 2 };
+        for (i, k) in ticks(f.k.value(0), last(&f.k), TICK_K).enumerate() {
+            let text = format!("{:.0}", STIFFNESS.shown(k));
+            let x = l - 4.0 * dpr - label::width(c, &text);
+            if i % every == 0 {
+                let _ = c.fill_text(&text, x.max(0.0), f.y_of(k) + 4.0 * dpr);
+            }
         }
-        let _ = c.fill_text("α0 [deg]", l + pw / 2.0 - 20.0 * dpr, t + ph + 32.0 * dpr);
-        let _ = c.fill_text("k [kN/m]", 4.0 * dpr, t - 8.0 * dpr);
+        let title = "α0 [deg]";
+        let half = label::width(c, title) / 2.0;
+        let _ = c.fill_text(title, (l + pw / 2.0 - half).max(0.0), t + ph + 32.0 * dpr);
+        // The k axis's unit, then the progress after it, in the words that fit.
+        let unit = "k [kN/m]";
+        let _ = c.fill_text(unit, 4.0 * dpr, t - 8.0 * dpr);
+        let from = l.max(4.0 * dpr + label::width(c, unit) + 2.0 * gap);
         let energy = self.scan.energy().unwrap_or(f64::NAN);
         let cells = self.scan.counts().0;
         let progress = match self.times.full_ms {
             Some(ms) => format!(
-                "Es = {energy:.0} J · full resolution in {:.1} s ({cells} cells computed)",
+                " · full resolution in {:.1} s ({cells} cells computed)",
                 ms / 1000.0
             ),
-            None if self.scan.coarse_done() => {
-                format!("Es = {energy:.0} J · refining the boundaries… {cells} cells")
-            }
-            None if self.scan.grid().is_some() => {
-                format!("Es = {energy:.0} J · coarse grid… {cells} cells")
-            }
-            None => format!("Es = {energy:.0} J"),
+            None if self.scan.coarse_done() => format!(" · refining the boundaries… {cells} cells"),
+            None if self.scan.grid().is_some() => format!(" · coarse grid… {cells} cells"),
+            None => String::new(),
         };
-        let _ = c.fill_text(&progress, l, t - 8.0 * dpr);
+        let es = format!("Es = {energy:.0} J");
+        let full = format!("{es}{progress}");
+        if let Some(text) = label::fitting(c, &[&full, &es], w - from - 4.0 * dpr) {
+            let _ = c.fill_text(text, from, t - 8.0 * dpr);
+        }
         // Crosshair at the current parameters.
         if f.contains(current) {
             let (x, y) = (f.x_of(current.alpha_deg), f.y_of(current.stiffness));
@@ -184,31 +233,51 @@ impl DomainsPanel {
             let (x, y) = (f.x_of(at.alpha_deg), f.y_of(at.stiffness));
             c.stroke_rect(x - cw, y - ch, 2.0 * cw, 2.0 * ch);
         }
-        // Legend: the classes present, in the figures' order.
+        // Legend: the classes present, in the figures' order, as many as
+        // fit below each other.
         let classes = legend_classes(self.scan.cells().map(|cell| &cell.class));
+        let short = self.legend_room().0;
         let x0 = l + pw + 12.0 * dpr;
+        let text_room = w - x0 - 20.0 * dpr - 2.0 * dpr;
+        let row = 20.0 * dpr;
+        let rows = (((h - t - 6.0 * dpr) / row).floor().max(1.0) as usize).min(LEGEND_ROWS);
         let mut y = t + 6.0 * dpr;
-        for class in classes.iter().take(LEGEND_ROWS) {
+        for class in classes.iter().take(rows) {
             let col = class_color(class);
             c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
             c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
             c.set_fill_style_str(pal.ink);
-            let _ = c.fill_text(&legend_label(class), x0 + 20.0 * dpr, y + 12.0 * dpr);
-            y += 20.0 * dpr;
+            let text = if short {
+                legend_short(class)
+            } else {
+                legend_label(class)
+            };
+            if label::width(c, &text) <= text_room {
+                let _ = c.fill_text(&text, x0 + 20.0 * dpr, y + 12.0 * dpr);
+            }
+            y += row;
         }
         if classes.is_empty() && self.times.full_ms.is_some() {
-            let _ = c.fill_text("no stable gait here", x0, y + 12.0 * dpr);
+            if let Some(text) = label::fitting(c, &["no stable gait here", "none"], w - x0) {
+                let _ = c.fill_text(text, x0, y + 12.0 * dpr);
+            }
         }
         let trouble = if self.scan.workers() == 0 {
-            Some("needs Web Workers, and this browser started none")
+            Some([
+                "needs Web Workers, and this browser started none",
+                "needs Web Workers",
+            ])
         } else if self.scan.alive() == 0 {
-            Some("the map's workers failed (see the notice)")
+            Some(["the map's workers failed (see the notice)", "no workers"])
         } else if self.stopped {
-            Some("stopped: some cells failed twice (see the notice)")
+            Some([
+                "stopped: some cells failed twice (see the notice)",
+                "stopped",
+            ])
         } else {
             None
         };
-        if let Some(text) = trouble {
+        if let Some(text) = trouble.and_then(|texts| label::fitting(c, &texts, pw - 20.0 * dpr)) {
             let _ = c.fill_text(text, l + 10.0 * dpr, t + 20.0 * dpr);
         }
     }

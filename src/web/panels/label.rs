@@ -1,0 +1,34 @@
+//! Canvas labels measured before they are placed (the canvases drawn by
+//! hand: stage, map, return map): the labels' font ([`bslip::plot::FONT`])
+//! at a size, a text's width in it (`measureText`), the first of several
+//! wordings that fits a room, and boxes that must not overlap.
+
+use web_sys::CanvasRenderingContext2d as Ctx;
+
+/// Sets `c`'s font to the labels' at `px` device pixels (rounded).
+pub fn set_font(c: &Ctx, px: f64) {
+    c.set_font(&format!("{}px {}", px.round(), bslip::plot::FONT));
+}
+
+/// The width of `text` in `c`'s font (device px).
+pub fn width(c: &Ctx, text: &str) -> f64 {
+    c.measure_text(text).map_or(0.0, |m| m.width())
+}
+
+/// The first of `texts` no wider than `room`.
+pub fn fitting<'a>(c: &Ctx, texts: &[&'a str], room: f64) -> Option<&'a str> {
+    texts.iter().copied().find(|t| width(c, t) <= room)
+}
+
+/// A label's box (device px): left, top, right, bottom.
+pub type Box4 = [f64; 4];
+
+/// Whether two boxes overlap.
+pub fn overlap(a: &Box4, b: &Box4) -> bool {
+    a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
+}
+
+/// Whether `b` lies inside `outer`.
+pub fn inside(b: &Box4, outer: &Box4) -> bool {
+    b[0] >= outer[0] && b[1] >= outer[1] && b[2] <= outer[2] && b[3] <= outer[3]
+}

@@ -6,6 +6,8 @@
 
 mod common;
 
+use common::ridders::ridders_best;
+
 use bslip::model::maps::fixed_points::{polish_walking, FixedPoint, SearchConfig};
 use bslip::model::maps::linalg::{eigenvalues2, Complex, Mat2};
 use bslip::model::maps::return_map::{
@@ -16,70 +18,6 @@ use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::analysis::analyse;
-
-/// Ridders' extrapolation of the central difference `(f(h) − f(−h)) / 2h`
-/// of every component of `f` (Richardson tableau with step ratio 1.4 from
-/// `h0`). Returns the estimate with the smallest error estimate per
-/// component, and that error. A step at which `f` fails is skipped (the
-/// tableau restarts below it).
-fn ridders<const N: usize>(f: &dyn Fn(f64) -> Option<[f64; N]>, h0: f64) -> ([f64; N], [f64; N]) {
-    const CON: f64 = 1.4;
-    const LEVELS: usize = 14;
-    let mut best = ([f64::NAN; N], [f64::INFINITY; N]);
-    for c in 0..N {
-        let mut table = [[0.0f64; LEVELS]; LEVELS];
-        let mut h = h0;
-        let mut start = 0;
-        for i in 0..LEVELS {
-            let diff = match (f(h), f(-h)) {
-                (Some(a), Some(b)) => (a[c] - b[c]) / (2.0 * h),
-                _ => {
-                    start = i + 1;
-                    h /= CON;
-                    continue;
-                }
-            };
-            table[0][i] = diff;
-            let mut fac = CON * CON;
-            for j in 1..=(i - start) {
-                table[j][i] = (table[j - 1][i] * fac - table[j - 1][i - 1]) / (fac - 1.0);
-                fac *= CON * CON;
-                let err = (table[j][i] - table[j - 1][i])
-                    .abs()
-                    .max((table[j][i] - table[j - 1][i - 1]).abs());
-                if err <= best.1[c] {
-                    best.0[c] = table[j][i];
-                    best.1[c] = err;
-                }
-            }
-            // Higher order made it worse by a factor of two: stop.
-            if i > start
-                && (table[i - start][i] - table[i - start - 1][i - 1]).abs() >= 2.0 * best.1[c]
-            {
-                break;
-            }
-            h /= CON;
-        }
-    }
-    best
-}
-
-/// [`ridders`] from first steps 1e-4, 1e-5 and 1e-6 (the map can jump
-/// close to a fixed point, e.g. where a new apex appears), keeping per
-/// component the estimate with the smallest error.
-fn ridders_best<const N: usize>(f: &dyn Fn(f64) -> Option<[f64; N]>) -> ([f64; N], [f64; N]) {
-    let mut best = ([f64::NAN; N], [f64::INFINITY; N]);
-    for h0 in [1e-4, 1e-5, 1e-6] {
-        let (d, err) = ridders(f, h0);
-        for c in 0..N {
-            if err[c] < best.1[c] {
-                best.0[c] = d[c];
-                best.1[c] = err[c];
-            }
-        }
-    }
-    best
-}
 
 /// The walking map's Jacobian by Ridders' method, columns Δx and y, with
 /// the largest error estimate.

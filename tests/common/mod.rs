@@ -4,6 +4,8 @@
 //! (`model::studies::report::best`, as the CLI and the page choose them).
 #![allow(dead_code)]
 
+pub mod ridders;
+
 use bslip::model::maps::fixed_points::{FixedPoint, Search, SearchConfig};
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::search::{find_running, find_walking};

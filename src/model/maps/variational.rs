@@ -24,6 +24,12 @@
 //! - **Section.** At the final apex (h = vy = 0), W_sec = W − f W_vy/f_vy.
 //!   Outputs: Δx' = x − x_f(new stance leg), y'.
 //!
+//! **Parameters** (α0, k, Es; `docs/parameter-jacobian.md`) are carried
+//! as further columns W_p = ∂z/∂p with their own sources: the start's
+//! ∂vx/∂k and ∂vx/∂Es, the forcing ∂f/∂k of the flow, and at touchdown
+//! the guard's ∂g/∂α0 = −l0 cos α0 and the reset's ∂x_f/∂α0 = −l0 sin α0
+//! ([`super::sensitivity`]).
+//!
 //! The flow's variational equations are integrated with the same
 //! Runge–Kutta tableau and the same steps as the trajectory
 //! ([`crate::model::plant::integrator::fixed_step`]), so the result is the derivative of
@@ -31,6 +37,7 @@
 
 use super::failure::StepFailure;
 use super::linalg::Mat2;
+use super::param::Param;
 use super::step::{
     running_step_observed, walking_step_observed, RunningStep, StepObserver, WalkingStep,
 };
@@ -42,32 +49,49 @@ use crate::model::plant::integrator::fixed_step::rk_step;
 use crate::model::plant::integrator::{Method, Vec4};
 use crate::model::plant::params::Params;
 
-/// The derivative of the extended state with respect to one input.
+/// The derivative of the extended state with respect to one input: an
+/// apex coordinate, or a parameter (`param`), whose column has sources of
+/// its own in the flow and at touchdown.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Column {
+pub(super) struct Column {
     /// ∂(x, y, vx, vy)/∂u.
-    z: Vec4,
+    pub(super) z: Vec4,
     /// ∂(x_fL, x_fR)/∂u.
-    feet: [f64; 2],
+    pub(super) feet: [f64; 2],
+    /// The parameter this column differentiates by (`None`: a start coordinate).
+    pub(super) param: Option<Param>,
 }
 
-/// Number of inputs carried (walking: Δx and y; running uses the first).
-const INPUTS: usize = 2;
+impl Column {
+    /// The column of a start coordinate: ∂z0/∂u = `z`, the foot fixed.
+    pub(super) fn start(z: Vec4) -> Column {
+        Column {
+            z,
+            feet: [0.0; 2],
+            param: None,
+        }
+    }
+}
 
-/// The augmented state of one piece: `[x, y, vx, vy, W_0 (4), W_1 (4)]`.
-type Augmented = [f64; 4 + 4 * INPUTS];
-
-/// The variational equations, followed piece by piece and event by event.
-struct Tangent {
+/// The variational equations of `C` columns, followed piece by piece and
+/// event by event; `M` = 4 + 4 C is the augmented state's length,
+/// `[x, y, vx, vy, W_0 (4), …, W_{C−1} (4)]`.
+pub(super) struct Tangent<const C: usize, const M: usize> {
     params: Params,
     method: Method,
-    cols: [Column; INPUTS],
+    pub(super) cols: [Column; C],
     /// The contacts of the last piece (before the next event).
     contacts: Contacts,
 }
 
-impl Tangent {
-    fn new(params: Params, method: Method, contacts: Contacts, cols: [Column; INPUTS]) -> Tangent {
+impl<const C: usize, const M: usize> Tangent<C, M> {
+    pub(super) fn new(
+        params: Params,
+        method: Method,
+        contacts: Contacts,
+        cols: [Column; C],
+    ) -> Tangent<C, M> {
+        const { assert!(M == 4 + 4 * C) };
         Tangent {
             params,
             method,
@@ -79,11 +103,11 @@ impl Tangent {
     /// The right-hand side of state and variational equations under `feet`
     /// (appendix a for the state; each leg's length is computed once for
     /// both).
-    fn rhs(&self, feet: &Feet, y: &Augmented) -> Augmented {
+    fn rhs(&self, feet: &Feet, y: &[f64; M]) -> [f64; M] {
         let p = &self.params;
         let k_per_m = p.stiffness() / p.mass();
         let l0 = p.leg_length();
-        let mut out = [0.0; 4 + 4 * INPUTS];
+        let mut out = [0.0; M];
         out[0] = y[2];
         out[1] = y[3];
         out[3] = -p.gravity();
@@ -112,6 +136,17 @@ impl Tangent {
                     ay += c * uy - ddu * dy;
                 }
             }
+            if col.param == Some(Param::Stiffness) {
+                // The forcing ∂a/∂k = Σ (1/m)(l0/l − 1) d: each leg's force
+                // per unit stiffness.
+                for (leg, foot) in legs.iter().zip(feet) {
+                    if foot.is_some() {
+                        let (dx, dy, c, _) = *leg;
+                        ax += c * dx / p.stiffness();
+                        ay += c * dy / p.stiffness();
+                    }
+                }
+            }
             out[4 + 4 * j] = w[2];
             out[5 + 4 * j] = w[3];
             out[6 + 4 * j] = ax;
@@ -127,7 +162,7 @@ impl Tangent {
     }
 
     /// W on the apex section through `e` (vy = 0): W − f W_vy / f_vy.
-    fn on_section(&self, e: &EventRecord) -> [Column; INPUTS] {
+    pub(super) fn on_section(&self, e: &EventRecord) -> [Column; C] {
         let s = e.state.to_array();
         let f = self.field(&e.contacts.feet, &s);
         let mut cols = self.cols;
@@ -141,7 +176,7 @@ impl Tangent {
     }
 }
 
-impl StepObserver for Tangent {
+impl<const C: usize, const M: usize> StepObserver for Tangent<C, M> {
     fn piece(&mut self, piece: &Piece) {
         // The piece is one integrator step, or its part before an event.
         let span = &piece.span;
@@ -154,13 +189,13 @@ impl StepObserver for Tangent {
         if h <= 0.0 {
             return;
         }
-        let mut y0 = [0.0; 4 + 4 * INPUTS];
+        let mut y0 = [0.0; M];
         y0[..4].copy_from_slice(&span.y0);
         for (j, col) in self.cols.iter().enumerate() {
             y0[4 + 4 * j..8 + 4 * j].copy_from_slice(&col.z);
         }
         let feet = piece.contacts.feet;
-        let y1 = rk_step(self.method, &|y: &Augmented| self.rhs(&feet, y), &y0, h);
+        let y1 = rk_step(self.method, &|y: &[f64; M]| self.rhs(&feet, y), &y0, h);
         for (j, col) in self.cols.iter_mut().enumerate() {
             col.z.copy_from_slice(&y1[4 + 4 * j..8 + 4 * j]);
         }
@@ -178,11 +213,18 @@ impl StepObserver for Tangent {
             }
         };
         match e.kind {
-            // g = y − y_TD, ∇g·f⁻ = vy; the reset plants x_f = x + l0 cos α0.
+            // g = y − l0 sin α0, ∇g·f⁻ = vy; the reset plants
+            // x_f = x + l0 cos α0. For α0 the guard moves (∂g/∂α0 =
+            // −l0 cos α0) and so does the reset (∂x_f/∂α0 = −l0 sin α0).
             EventKind::Touchdown(leg) => {
+                let (a, l0) = (self.params.alpha0(), self.params.leg_length());
                 for col in &mut self.cols {
-                    let r = col.z[1] / f_minus[1];
-                    col.feet[leg.index()] = col.z[0] - f_minus[0] * r;
+                    let (g_p, reset_p) = match col.param {
+                        Some(Param::Alpha0) => (-l0 * a.cos(), -l0 * a.sin()),
+                        _ => (0.0, 0.0),
+                    };
+                    let r = (col.z[1] + g_p) / f_minus[1];
+                    col.feet[leg.index()] = col.z[0] + reset_p - f_minus[0] * r;
                     jump(col, r);
                 }
             }
@@ -205,22 +247,51 @@ impl StepObserver for Tangent {
 }
 
 /// The start columns of a walking apex (Δx, y): ∂z0/∂Δx and ∂z0/∂y.
-fn walking_columns(p: &Params, apex: WalkingApex, vx: f64) -> [Column; INPUTS] {
+pub(super) fn walking_columns(p: &Params, apex: WalkingApex, vx: f64) -> [Column; 2] {
     let l = apex.dx.hypot(apex.y);
     let k_per_m = p.stiffness() / p.mass();
     let spring = k_per_m * (p.leg_length() - l);
     let dvx_ddx = spring * apex.dx / l / vx;
     let dvx_dy = (spring * apex.y / l - p.gravity()) / vx;
     [
-        Column {
-            z: [1.0, 0.0, dvx_ddx, 0.0],
-            feet: [0.0; 2],
-        },
-        Column {
-            z: [0.0, 1.0, dvx_dy, 0.0],
-            feet: [0.0; 2],
-        },
+        Column::start([1.0, 0.0, dvx_ddx, 0.0]),
+        Column::start([0.0, 1.0, dvx_dy, 0.0]),
     ]
+}
+
+/// The walking step from `apex` with the tangent `cols` carried along:
+/// the step and the columns on the final apex section.
+pub(super) fn walking_tangent<const C: usize, const M: usize>(
+    p: &Params,
+    cfg: &SolverConfig,
+    apex: WalkingApex,
+    cols: [Column; C],
+) -> Result<(WalkingStep, [Column; C]), StepFailure> {
+    let mut tangent: Tangent<C, M> =
+        Tangent::new(*p, cfg.method, Contacts::single(Leg::Left, 0.0), cols);
+    let step = walking_step_observed(p, cfg, apex, &mut tangent)?;
+    let sec = tangent.on_section(&step.apex_event);
+    Ok((step, sec))
+}
+
+/// The running step from a flight apex at `y` with the tangent `cols`.
+pub(super) fn running_tangent<const C: usize, const M: usize>(
+    p: &Params,
+    cfg: &SolverConfig,
+    y: f64,
+    cols: [Column; C],
+) -> Result<(RunningStep, [Column; C]), StepFailure> {
+    let mut tangent: Tangent<C, M> =
+        Tangent::new(*p, cfg.method, Contacts::flight(Leg::Right), cols);
+    let step = running_step_observed(p, cfg, y, &mut tangent)?;
+    let sec = tangent.on_section(&step.apex_event);
+    Ok((step, sec))
+}
+
+/// The walking outputs (Δx', y') of a column on the final apex section
+/// (the new stance leg is the right one).
+pub(super) fn walking_output(col: &Column) -> [f64; 2] {
+    [col.z[0] - col.feet[Leg::Right.index()], col.z[1]]
 }
 
 /// One walking step from `apex` with the exact Jacobian of the walking
@@ -232,14 +303,12 @@ pub fn walking_step_jacobian(
 ) -> Result<(WalkingStep, Mat2), StepFailure> {
     let start = walking_start(p, apex).map_err(StepFailure::InvalidApex)?;
     let cols = walking_columns(p, apex, start.vel.x);
-    let mut tangent = Tangent::new(*p, cfg.method, Contacts::single(Leg::Left, 0.0), cols);
-    let step = walking_step_observed(p, cfg, apex, &mut tangent)?;
-    let sec = tangent.on_section(&step.apex_event);
-    let right = Leg::Right.index();
+    let (step, sec) = walking_tangent::<2, 12>(p, cfg, apex, cols)?;
     let mut jac = [[0.0; 2]; 2];
     for (c, col) in sec.iter().enumerate() {
-        jac[0][c] = col.z[0] - col.feet[right];
-        jac[1][c] = col.z[1];
+        let [dx, y] = walking_output(col);
+        jac[0][c] = dx;
+        jac[1][c] = y;
     }
     Ok((step, jac))
 }
@@ -251,17 +320,13 @@ pub fn running_step_derivative(
     cfg: &SolverConfig,
     y: f64,
 ) -> Result<(RunningStep, f64), StepFailure> {
-    let start = running_start(p, y).map_err(StepFailure::InvalidApex)?;
-    let dvx_dy = -p.gravity() / start.vel.x;
-    let cols = [
-        Column {
-            z: [0.0, 1.0, dvx_dy, 0.0],
-            feet: [0.0; 2],
-        },
-        Column::default(),
-    ];
-    let mut tangent = Tangent::new(*p, cfg.method, Contacts::flight(Leg::Right), cols);
-    let step = running_step_observed(p, cfg, y, &mut tangent)?;
-    let sec = tangent.on_section(&step.apex_event);
+    let cols = [running_column(p, y)?, Column::default()];
+    let (step, sec) = running_tangent::<2, 12>(p, cfg, y, cols)?;
     Ok((step, sec[0].z[1]))
+}
+
+/// The start column ∂z0/∂y of a running apex at `y` (vx = sqrt(2 Es/m − 2 g y)).
+pub(super) fn running_column(p: &Params, y: f64) -> Result<Column, StepFailure> {
+    let start = running_start(p, y).map_err(StepFailure::InvalidApex)?;
+    Ok(Column::start([0.0, 1.0, -p.gravity() / start.vel.x, 0.0]))
 }

@@ -4,6 +4,7 @@
 pub mod analysis;
 pub mod basin;
 pub mod cobweb;
+pub mod continuation;
 pub mod presets;
 pub mod report;
 pub mod scan;

@@ -1,0 +1,576 @@
+//! One-parameter continuation of a fixed point (walking or running, period
+//! one or two) in α0, k or Es: a [`Continuation`] steps along the branch
+//! from a start to a target value of the parameter, records each point
+//! with its eigenvalues, and locates every change between two points as a
+//! typed [`Change`] (BifurcationKit's and AUTO's event list). The result is
+//! a [`Branch`]; a branch that cannot be started is a
+//! [`ContinuationError`], never the input state.
+
+use super::change::{Change, ChangeKind, EndCause};
+use super::config::ContinuationConfig;
+use super::linear::{dot, Vector};
+use super::locate::{locate_end, locate_zero};
+use super::problem::{scale, Eval, EvalError, Orbit, Period, Problem};
+use super::system::FixedPoints;
+use super::test_functions::{changes_sign, TestKind, TestValues};
+use super::tracer::{correct, distance, tangent_at, CorrectorFailure, Point, System, Tracer};
+use crate::model::maps::failure::StepFailure;
+use crate::model::maps::fixed_points::{FixedPoint, FoundBy};
+use crate::model::maps::gait::Gait;
+use crate::model::maps::linalg::{eigenvector2, Complex};
+use crate::model::maps::param::Param;
+use crate::model::plant::params::{ParamError, ParamSpec, Params};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// A point of a branch: a fixed point at one parameter value.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BranchPoint {
+    /// The varied parameter's value (deg, N/m or J).
+    pub value: f64,
+    /// Δx* (walking).
+    pub dx: Option<f64>,
+    /// y* (m).
+    pub y: f64,
+    /// Period two: the apex (Δx, y) after the first step, where the second
+    /// step starts (walking: Δx from the new stance foot; running: Δx 0).
+    pub second: Option<[f64; 2]>,
+    /// The eigenvalues (of R, or of R∘R for period two), larger modulus first.
+    pub eigenvalues: Vec<Complex>,
+    /// max |λ|.
+    pub max_abs_eigenvalue: f64,
+    /// Every |λ| < 1.
+    pub stable: bool,
+    /// |R^period(s) − s| (m).
+    pub residual: f64,
+}
+
+impl BranchPoint {
+    fn of(problem: &Problem, param: Param, e: &Eval) -> BranchPoint {
+        let eigenvalues = e.eigenvalues(problem.orbit);
+        let max_abs = eigenvalues.iter().map(|l| l.abs()).fold(0.0, f64::max);
+        let r = problem.residual(e);
+        let walking = problem.orbit.gait() == Gait::Walking;
+        BranchPoint {
+            value: param.value(&e.params),
+            dx: walking.then_some(e.state[0]),
+            y: e.state[1],
+            second: (problem.period == Period::Two).then(|| e.images[0]),
+            max_abs_eigenvalue: max_abs,
+            stable: max_abs < 1.0,
+            eigenvalues,
+            residual: r[0].hypot(r[1]).max(problem.symmetry_residual(e).abs()),
+        }
+    }
+
+    /// The fixed point this is, for the analyses of `maps` and `studies`
+    /// (period one: of R; period two: the eigenvalues are those of R∘R).
+    pub fn fixed_point(&self, gait: Gait) -> FixedPoint {
+        FixedPoint {
+            gait,
+            dx: self.dx,
+            y: self.y,
+            eigenvalues: self.eigenvalues.clone(),
+            eigenvectors: Vec::new(),
+            max_abs_eigenvalue: self.max_abs_eigenvalue,
+            stable: self.stable,
+            residual: self.residual,
+            found_by: FoundBy::NewtonFromGuess,
+            seeds: Vec::new(),
+        }
+    }
+}
+
+/// Why a branch stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "stop")]
+pub enum BranchStop {
+    /// It reached the target value; its last point is there.
+    Reached,
+    /// It turned back (at folds) and left the window at the start's side;
+    /// its last point is there.
+    LeftWindow,
+    /// It ended: the last change is its [`ChangeKind::BranchEnd`].
+    Ended,
+    /// It came back to its start (a closed branch).
+    Closed,
+    /// It has the most points allowed.
+    PointLimit,
+    /// A symmetric branch lost its symmetry: R_y(0, y) − y is no longer
+    /// zero (its last point is the last symmetric one).
+    SymmetryLost {
+        /// |R_y(0, y) − y| (m) at the first point that was not symmetric.
+        residual: f64,
+    },
+}
+
+/// A branch of fixed points.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Branch {
+    /// The orbit followed.
+    pub orbit: Orbit,
+    /// One step or two per period.
+    pub period: Period,
+    /// The parameter varied.
+    pub param: Param,
+    /// The parameters at the start.
+    pub start: ParamSpec,
+    /// The points, in the order followed.
+    pub points: Vec<BranchPoint>,
+    /// The changes located between them, in the order met.
+    pub changes: Vec<Change>,
+    /// Why it stopped (`None` while it is followed).
+    pub stop: Option<BranchStop>,
+}
+
+impl Branch {
+    /// The gait.
+    pub fn gait(&self) -> Gait {
+        self.orbit.gait()
+    }
+}
+
+/// Why a branch could not be started.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "why")]
+pub enum ContinuationError {
+    /// The parameters at the start or the target are invalid.
+    Params {
+        /// The rejected parameter.
+        error: ParamError,
+    },
+    /// The step from the start state fails.
+    Step {
+        /// The failure.
+        failure: StepFailure,
+    },
+    /// Newton from the start state does not converge to a fixed point.
+    NoFixedPoint,
+    /// The target equals the start value.
+    EmptyRange,
+}
+
+impl fmt::Display for ContinuationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ContinuationError::Params { error } => write!(f, "{error}"),
+            ContinuationError::Step { failure } => {
+                write!(f, "no fixed point to start from: the step {failure}")
+            }
+            ContinuationError::NoFixedPoint => {
+                write!(f, "no fixed point to start from: Newton from the start state does not converge")
+            }
+            ContinuationError::EmptyRange => write!(f, "the target equals the start value"),
+        }
+    }
+}
+
+impl std::error::Error for ContinuationError {}
+
+/// Where to start and where to go.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Start {
+    /// The parameters at the start.
+    pub params: Params,
+    /// The gait.
+    pub gait: Gait,
+    /// One step or two per period.
+    pub period: Period,
+    /// An apex state (Δx, y) near a fixed point (running: Δx unused).
+    pub state: [f64; 2],
+    /// The parameter to vary.
+    pub param: Param,
+    /// Its target value (deg, N/m or J).
+    pub to: f64,
+}
+
+/// The test values and tangent at a point, as the event detection sees them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Marks {
+    tests: TestValues,
+    /// dq/dσ: the parameter's component of the tangent.
+    tq: f64,
+    stable: bool,
+}
+
+/// A one-parameter continuation in progress.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Continuation {
+    sys: FixedPoints,
+    cfg: ContinuationConfig,
+    tracer: Tracer,
+    marks: Marks,
+    /// The window of the scaled parameter [lo, hi] and the target's side.
+    window: (f64, f64),
+    target_high: bool,
+    start_x: Vector,
+    branch: Branch,
+}
+
+/// |Δx| (units of l0) below which a start is on a symmetric branch.
+pub const SYMMETRIC_START: f64 = 1e-9;
+
+impl Continuation {
+    /// Starts at the fixed point near `start.state` (Newton at the start's
+    /// parameters), towards `start.to`. A walking start with
+    /// |Δx*| < [`SYMMETRIC_START`] l0 follows the symmetric branch.
+    pub fn new(start: &Start, cfg: &ContinuationConfig) -> Result<Continuation, ContinuationError> {
+        let param = start.param;
+        let from = param.value(&start.params);
+        param
+            .with(&start.params, start.to)
+            .map_err(|error| ContinuationError::Params { error })?;
+        if start.to == from {
+            return Err(ContinuationError::EmptyRange);
+        }
+        let orbit = match start.gait {
+            Gait::Running => Orbit::Running,
+            Gait::Walking => Orbit::Walking,
+        };
+        let mut problem = Problem {
+            base: start.params,
+            orbit,
+            period: start.period,
+            free: vec![param],
+            solver: cfg.solver,
+        };
+        // Newton at the start's parameters: the hyperplane q = q0.
+        let fix = |problem: &Problem, state: [f64; 2]| {
+            let mut fixed_q = [0.0; 4];
+            fixed_q[problem.unknowns() - 1] = 1.0;
+            let sys = FixedPoints::new(problem.clone(), cfg);
+            let x0 = problem.point(state, &start.params);
+            correct(&sys, cfg, &x0, &fixed_q).map_err(|e| match e {
+                CorrectorFailure::Eval {
+                    error: EvalError::Step(failure),
+                    ..
+                } => ContinuationError::Step { failure },
+                CorrectorFailure::Eval {
+                    error: EvalError::Params(error),
+                    ..
+                } => ContinuationError::Params { error },
+                _ => ContinuationError::NoFixedPoint,
+            })
+        };
+        let (mut pt, _) = fix(&problem, start.state)?;
+        if orbit == Orbit::Walking
+            && start.period == Period::One
+            && pt.eval.state[0].abs() < SYMMETRIC_START * start.params.leg_length()
+        {
+            problem.orbit = Orbit::SymmetricWalking;
+            pt = fix(&problem, pt.eval.state)?.0;
+        }
+        let sys = FixedPoints::new(problem, cfg);
+        let n = sys.unknowns();
+        let (q0, qt) = (from / scale(param), start.to / scale(param));
+        let mut dir = [0.0; 4];
+        dir[n - 1] = (qt - q0).signum();
+        let t = tangent_at(&sys, &pt, &dir).ok_or(ContinuationError::NoFixedPoint)?;
+        let marks = marks_of(&sys, &pt, &t);
+        let branch = Branch {
+            orbit: sys.problem.orbit,
+            period: start.period,
+            param,
+            start: start.params.spec(),
+            points: vec![BranchPoint::of(&sys.problem, param, &pt.eval)],
+            changes: Vec::new(),
+            stop: None,
+        };
+        Ok(Continuation {
+            cfg: *cfg,
+            marks,
+            window: (q0.min(qt), q0.max(qt)),
+            target_high: qt > q0,
+            start_x: pt.x,
+            tracer: Tracer {
+                point: pt,
+                tangent: t,
+                h: cfg.initial_step,
+            },
+            sys,
+            branch,
+        })
+    }
+
+    /// The branch so far.
+    pub fn branch(&self) -> &Branch {
+        &self.branch
+    }
+
+    /// Follows the branch to its end and returns it.
+    pub fn run(mut self) -> Branch {
+        while self.step().is_none() {}
+        self.branch
+    }
+
+    /// One step along the branch: `None` while it goes on, or why it stopped.
+    pub fn step(&mut self) -> Option<BranchStop> {
+        if let Some(s) = self.branch.stop {
+            return Some(s);
+        }
+        if self.branch.points.len() >= self.cfg.max_points {
+            return self.stop(BranchStop::PointLimit);
+        }
+        let n = self.sys.unknowns();
+        let acc = match self.tracer.step(&self.sys, &self.cfg) {
+            Ok(acc) => acc,
+            Err(stuck) => {
+                let from = self.tracer.point.clone();
+                let t = self.tracer.tangent;
+                let (end, cause) = locate_end(&self.sys, &self.cfg, &from, &t, stuck.sigma);
+                let before = self.marks;
+                let change = self.change_at(
+                    ChangeKind::BranchEnd { cause },
+                    &end,
+                    before.stable,
+                    false,
+                    before.tq,
+                );
+                if end.x != from.x {
+                    self.push(&end);
+                }
+                self.branch.changes.push(change);
+                return self.stop(BranchStop::Ended);
+            }
+        };
+        let mut new = self.tracer.point.clone();
+        let mut sigma = acc.sigma;
+        let q = new.x[n - 1];
+        let mut stop = None;
+        // Past the window: the point at its edge instead, and stop there.
+        if q < self.window.0 || q > self.window.1 {
+            let high = q > self.window.1;
+            let edge = if high { self.window.1 } else { self.window.0 };
+            if let Some(pt) = self.point_at_value(&acc.from, &new, edge) {
+                sigma = dot(&acc.from_tangent, &sub(&pt.x, &acc.from.x), n);
+                new = pt;
+            }
+            stop = Some(if high == self.target_high {
+                BranchStop::Reached
+            } else {
+                BranchStop::LeftWindow
+            });
+        }
+        // A symmetric branch must stay symmetric.
+        let asym = self.sys.problem.symmetry_residual(&new.eval).abs();
+        if asym > self.cfg.symmetry_tol * self.sys.problem.base.leg_length() {
+            return self.stop(BranchStop::SymmetryLost { residual: asym });
+        }
+        let t_new = self.tracer.tangent;
+        let marks = marks_of(&self.sys, &new, &t_new);
+        self.detect(&acc.from, &acc.from_tangent, self.marks, &new, sigma, marks);
+        self.marks = marks;
+        self.push(&new);
+        if stop.is_none()
+            && self.branch.points.len() > 8
+            && distance(&new.x, &self.start_x, n) < self.tracer.h.max(self.cfg.initial_step)
+        {
+            stop = Some(BranchStop::Closed);
+        }
+        match stop {
+            Some(s) => self.stop(s),
+            None => None,
+        }
+    }
+
+    fn stop(&mut self, s: BranchStop) -> Option<BranchStop> {
+        self.branch.stop = Some(s);
+        Some(s)
+    }
+
+    fn push(&mut self, pt: &Point) {
+        let p = BranchPoint::of(&self.sys.problem, self.branch.param, &pt.eval);
+        self.branch.points.push(p);
+    }
+
+    /// The branch point at the scaled parameter value `q` between `a` and
+    /// `b` (Newton in the hyperplane q = const from the interpolation).
+    fn point_at_value(&self, a: &Point, b: &Point, q: f64) -> Option<Point> {
+        let n = self.sys.unknowns();
+        let (qa, qb) = (a.x[n - 1], b.x[n - 1]);
+        let w = if qb != qa { (q - qa) / (qb - qa) } else { 1.0 };
+        let mut x = [0.0; 4];
+        for i in 0..n {
+            x[i] = a.x[i] + w * (b.x[i] - a.x[i]);
+        }
+        x[n - 1] = q;
+        let mut e = [0.0; 4];
+        e[n - 1] = 1.0;
+        correct(&self.sys, &self.cfg, &x, &e).ok().map(|(p, _)| p)
+    }
+
+    /// Locates every change whose test function changes sign between `a`
+    /// and `b` (at arclength `sigma` along `t` from `a`), in the order met.
+    fn detect(&mut self, a: &Point, t: &Vector, ma: Marks, b: &Point, sigma: f64, mb: Marks) {
+        let orbit = self.sys.problem.orbit;
+        let mut found: Vec<(f64, Change)> = Vec::new();
+        let mut candidates: Vec<(TestKind, f64, f64)> = Vec::new();
+        if changes_sign(ma.tests.plus_one, mb.tests.plus_one) {
+            candidates.push((TestKind::PlusOne, ma.tests.plus_one, mb.tests.plus_one));
+        }
+        if changes_sign(ma.tests.minus_one, mb.tests.minus_one) {
+            candidates.push((TestKind::MinusOne, ma.tests.minus_one, mb.tests.minus_one));
+        }
+        if let (Some(fa), Some(fb)) = (ma.tests.complex_pair, mb.tests.complex_pair) {
+            if changes_sign(fa, fb) {
+                candidates.push((TestKind::ComplexPair, fa, fb));
+            }
+        }
+        for (test, fa, fb) in candidates {
+            let psi = |e: &Eval| match test {
+                TestKind::ComplexPair => {
+                    let j = &e.jacobian;
+                    j[0][0] * j[1][1] - j[0][1] * j[1][0] - 1.0
+                }
+                _ => test.value(orbit, &e.jacobian).unwrap_or(f64::NAN),
+            };
+            let fold = changes_sign(ma.tq, mb.tq);
+            // An asymmetric branch crossing the symmetric one: located on
+            // the symmetric branch, where the crossing is a regular zero
+            // (the asymmetric branch's equations are singular there).
+            let crossing = (test == TestKind::PlusOne && !fold && orbit == Orbit::Walking)
+                .then(|| self.locate_crossing(a, b, &psi))
+                .flatten();
+            let at = crossing
+                .unwrap_or_else(|| locate_zero(&self.sys, &self.cfg, a, t, fa, b, sigma, fb, &psi));
+            let n = self.sys.unknowns();
+            let kind = match test {
+                TestKind::PlusOne if fold => ChangeKind::Fold,
+                TestKind::PlusOne => ChangeKind::Pitchfork,
+                TestKind::MinusOne => ChangeKind::PeriodDoubling,
+                TestKind::ComplexPair => {
+                    let l = e_upper(&at.eval, orbit);
+                    ChangeKind::NeimarkSacker {
+                        angle_deg: l.im.atan2(l.re).abs().to_degrees(),
+                    }
+                }
+            };
+            let s = if at.x[..n] == a.x[..n] || self.sys.problem.orbit.dim() != 2 {
+                dot(t, &sub(&at.x, &a.x), n)
+            } else {
+                // The symmetric point's coordinates differ: order by q.
+                (at.eval.params.spec().alpha0_deg - a.eval.params.spec().alpha0_deg).abs()
+            };
+            let direction = match kind {
+                ChangeKind::Fold => 0.0,
+                _ => (ma.tq + mb.tq).signum(),
+            };
+            found.push((s, self.change_at(kind, &at, ma.stable, mb.stable, direction)));
+        }
+        found.sort_by(|x, y| x.0.total_cmp(&y.0));
+        self.branch.changes.extend(found.into_iter().map(|(_, c)| c));
+    }
+
+    /// The point where the asymmetric branch between `a` and `b` crosses
+    /// the symmetric branch: on the symmetric problem, the zero of `psi`
+    /// (det(J − I)) between its points at the parameter values of `a` and `b`.
+    fn locate_crossing(&self, a: &Point, b: &Point, psi: &dyn Fn(&Eval) -> f64) -> Option<Point> {
+        let mut problem = self.sys.problem.clone();
+        problem.orbit = Orbit::SymmetricWalking;
+        let sym = FixedPoints::new(problem, &self.cfg);
+        let n = self.sys.unknowns();
+        let on_symmetric = |p: &Point| {
+            let x = [p.x[1], p.x[n - 1], 0.0, 0.0];
+            correct(&sym, &self.cfg, &x, &[0.0, 1.0, 0.0, 0.0])
+                .ok()
+                .map(|(pt, _)| pt)
+        };
+        let (sa, sb) = (on_symmetric(a)?, on_symmetric(b)?);
+        let (fa, fb) = (psi(&sa.eval), psi(&sb.eval));
+        if !changes_sign(fa, fb) {
+            return None;
+        }
+        let d = sub(&sb.x, &sa.x);
+        let t = tangent_at(&sym, &sa, &d)?;
+        let sigma = dot(&t, &d, 2);
+        Some(locate_zero(&sym, &self.cfg, &sa, &t, fa, &sb, sigma, fb, psi))
+    }
+
+    fn change_at(
+        &self,
+        kind: ChangeKind,
+        at: &Point,
+        stable_before: bool,
+        stable_after: bool,
+        direction: f64,
+    ) -> Change {
+        let problem = &self.sys.problem;
+        let point = BranchPoint::of(problem, self.branch.param, &at.eval);
+        let eigenvector = critical_eigenvector(&kind, &at.eval, problem.orbit);
+        Change {
+            kind,
+            gait: problem.orbit.gait(),
+            period: problem.period,
+            param: self.branch.param,
+            value: point.value,
+            params: at.eval.params.spec(),
+            dx: point.dx,
+            y: point.y,
+            eigenvalues: point.eigenvalues,
+            eigenvector,
+            max_abs_eigenvalue: point.max_abs_eigenvalue,
+            symmetric: problem.orbit == Orbit::SymmetricWalking,
+            stable_before,
+            stable_after,
+            direction: direction.signum() * (direction != 0.0) as u8 as f64,
+        }
+    }
+}
+
+/// `a − b`.
+fn sub(a: &Vector, b: &Vector) -> Vector {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
+}
+
+fn marks_of<S: System>(sys: &S, pt: &Point, t: &Vector) -> Marks {
+    let orbit = sys.problem().orbit;
+    let n = sys.unknowns();
+    let eig = pt.eval.eigenvalues(orbit);
+    let max_abs = eig.iter().map(|l| l.abs()).fold(0.0, f64::max);
+    Marks {
+        tests: TestValues::of(orbit, &pt.eval.jacobian),
+        tq: t[n - 1],
+        stable: max_abs < 1.0,
+    }
+}
+
+/// The eigenvalue with non-negative imaginary part of the larger modulus.
+fn e_upper(e: &Eval, orbit: Orbit) -> Complex {
+    let eig = e.eigenvalues(orbit);
+    let l = eig[0];
+    Complex {
+        re: l.re,
+        im: l.im.abs(),
+    }
+}
+
+/// The walking eigenvector of the eigenvalue a change puts on the unit
+/// circle: the one nearest +1 (fold, pitchfork), −1 (period doubling), or
+/// the complex pair's upper member (Neimark–Sacker).
+fn critical_eigenvector(kind: &ChangeKind, e: &Eval, orbit: Orbit) -> Option<[Complex; 2]> {
+    if orbit == Orbit::Running {
+        return None;
+    }
+    let eig = e.eigenvalues(orbit);
+    let near = |target: f64| {
+        eig.iter()
+            .copied()
+            .min_by(|a, b| {
+                let d = |l: &Complex| (l.re - target).hypot(l.im);
+                d(a).total_cmp(&d(b))
+            })
+            .expect("two eigenvalues")
+    };
+    let l = match kind {
+        ChangeKind::Fold | ChangeKind::Pitchfork => near(1.0),
+        ChangeKind::PeriodDoubling => near(-1.0),
+        ChangeKind::NeimarkSacker { .. } => e_upper(e, orbit),
+        ChangeKind::BranchEnd { .. } => return None,
+    };
+    Some(eigenvector2(&e.jacobian, l, 0))
+}
+
+/// Whether `cause` is a step failure of `kind` (for tests and words).
+pub fn ends_with(change: &Change, kind: crate::model::maps::failure::FailureKind) -> bool {
+    matches!(change.kind, ChangeKind::BranchEnd { cause: EndCause::Step { failure } } if failure.kind() == kind)
+}

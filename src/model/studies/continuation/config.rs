@@ -1,0 +1,66 @@
+//! The settings of a continuation.
+
+use crate::model::plant::hybrid::SolverConfig;
+use serde::{Deserialize, Serialize};
+
+/// Settings of one- and two-parameter continuation. Lengths of arclength
+/// are in the continuation's units: l0 for the apex coordinates, and for
+/// the parameters 1°, 1 kN/m or 10 J ([`super::problem::scale`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ContinuationConfig {
+    /// The integrator of every map evaluation.
+    pub solver: SolverConfig,
+    /// The first step's arclength.
+    pub initial_step: f64,
+    /// The shortest step before the branch counts as ended.
+    pub min_step: f64,
+    /// The longest step.
+    pub max_step: f64,
+    /// Below this step a map failure at the predicted point is taken for
+    /// the end of the branch (and located), not for a step too long.
+    pub end_step: f64,
+    /// Most points of one branch or curve.
+    pub max_points: usize,
+    /// Most Newton iterations of one correction.
+    pub max_iterations: usize,
+    /// |R(s) − s| at which a correction has converged (units of l0).
+    pub residual_tol: f64,
+    /// A correction has converged when, besides, its last Newton step was
+    /// shorter than this (quadratic convergence: the point is then good to
+    /// about its square).
+    pub step_tol: f64,
+    /// Test functions of two-parameter continuation converge to this.
+    pub test_tol: f64,
+    /// Width (in the scaled parameter: 1e-9° of α0, 1e-9 kN/m of k,
+    /// 1e-8 J of Es) to which a change is located.
+    pub locate_tol: f64,
+    /// Largest turn of the tangent in one step (cosine of the angle).
+    pub min_cos: f64,
+    /// Relative difference step of the test functions' gradients
+    /// (two-parameter continuation).
+    pub gradient_step: f64,
+    /// |R_y(0, y) − y| (units of l0) beyond which a symmetric branch is
+    /// not symmetric any more.
+    pub symmetry_tol: f64,
+}
+
+impl Default for ContinuationConfig {
+    fn default() -> Self {
+        ContinuationConfig {
+            solver: SolverConfig::default(),
+            initial_step: 0.05,
+            min_step: 1e-7,
+            max_step: 0.25,
+            end_step: 2e-3,
+            max_points: 4000,
+            max_iterations: 7,
+            residual_tol: 1e-11,
+            step_tol: 1e-6,
+            test_tol: 1e-10,
+            locate_tol: 1e-9,
+            min_cos: 0.9,
+            gradient_step: 1e-6,
+            symmetry_tol: 1e-8,
+        }
+    }
+}

@@ -1,0 +1,30 @@
+//! Numerical continuation of gaits: how a fixed point of an apex return map
+//! moves as a parameter moves, where it changes — a fold, a period
+//! doubling, a Neimark–Sacker point, a branch point where the symmetric
+//! and asymmetric gaits exchange stability, or the end of the branch
+//! where a step stops existing — and the curves in (α0, k) along which
+//! each change persists: the exact boundaries of the paper's figure 4.
+//! `docs/continuation.md` explains the method.
+//!
+//! Pure: no I/O, no clock, no threads. The boundaries are independent
+//! jobs (coarse cells, one trace per seed, merging) that callers run in
+//! parallel (the CLI with rayon, the page with its Web Workers).
+
+mod branch;
+mod change;
+mod config;
+mod linear;
+mod locate;
+mod problem;
+mod system;
+mod test_functions;
+mod tracer;
+
+pub use branch::{
+    ends_with, Branch, BranchPoint, BranchStop, Continuation, ContinuationError, Start,
+    SYMMETRIC_START,
+};
+pub use change::{Change, ChangeKind, EndCause};
+pub use config::ContinuationConfig;
+pub use problem::{scale, Eval, EvalError, Orbit, Period, Problem};
+pub use test_functions::{TestKind, TestValues};

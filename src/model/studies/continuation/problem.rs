@@ -1,0 +1,308 @@
+//! The continuation problem: fixed points of an apex return map R (or of
+//! its second iterate R∘R) as zeros of F(u, q) = R(s(u); p(q)) − s(u), in
+//! the map's free coordinates u and one or two scaled parameters q.
+//!
+//! The apex state is always s = (Δx, y). A walking orbit has u = (Δx, y).
+//! A **symmetric** walking orbit (Δx* = 0, paper figure 3 A and C) has
+//! u = y with Δx = 0 held, and the one equation R_Δx(0, y) = 0: a step
+//! from mid-stance (the COM above the foot) ends at mid-stance. Its other
+//! component, R_y(0, y) − y, vanishes on the symmetric branch by the gait's
+//! symmetry, which is checked at every point (`symmetry_residual`), not
+//! assumed. (The y-equation would not do: at the branch point where the
+//! asymmetric gaits cross, ∂R_y/∂y = 1 and ∂R_y/∂q = 0 there, so its
+//! solutions cross too; ∂R_Δx/∂y stays away from zero there. At a fold of
+//! the symmetric branch ∂R_Δx/∂y = 0 and the parameter turns, a regular
+//! fold.) A running orbit has u = y (the state's Δx is unused).
+//!
+//! Parameters are scaled so that one unit of q is comparable to the
+//! others in the arclength: 1° of α0, 1 kN/m of k, 10 J of Es
+//! ([`scale`]).
+
+use crate::model::maps::failure::StepFailure;
+use crate::model::maps::gait::Gait;
+use crate::model::maps::linalg::{eigenvalues2, Complex, Mat2};
+use crate::model::maps::param::Param;
+use crate::model::maps::sensitivity::{running_sensitivity, walking_sensitivity};
+use crate::model::plant::hybrid::SolverConfig;
+use crate::model::plant::params::{ParamError, Params};
+use serde::{Deserialize, Serialize};
+
+use super::linear::Vector;
+
+/// Which fixed points are followed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Orbit {
+    /// Walking, u = (Δx, y).
+    Walking,
+    /// Symmetric walking, u = y with Δx = 0.
+    SymmetricWalking,
+    /// Running, u = y.
+    Running,
+}
+
+impl Orbit {
+    /// The number of free coordinates u.
+    pub fn dim(self) -> usize {
+        match self {
+            Orbit::Walking => 2,
+            Orbit::SymmetricWalking | Orbit::Running => 1,
+        }
+    }
+
+    /// The gait.
+    pub fn gait(self) -> Gait {
+        match self {
+            Orbit::Walking | Orbit::SymmetricWalking => Gait::Walking,
+            Orbit::Running => Gait::Running,
+        }
+    }
+
+    /// The apex state (Δx, y) of the coordinates `u`.
+    pub fn state(self, u: &[f64]) -> [f64; 2] {
+        match self {
+            Orbit::Walking => [u[0], u[1]],
+            Orbit::SymmetricWalking | Orbit::Running => [0.0, u[0]],
+        }
+    }
+
+    /// The coordinates u of the apex state `s` (its first `dim` entries used).
+    pub fn coordinates(self, s: [f64; 2]) -> [f64; 2] {
+        match self {
+            Orbit::Walking => s,
+            Orbit::SymmetricWalking | Orbit::Running => [s[1], 0.0],
+        }
+    }
+}
+
+/// One step of the map (period one) or two (period two, R∘R).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Period {
+    /// Fixed points of R.
+    One,
+    /// Fixed points of R∘R: period-two gaits (two different steps in turn).
+    Two,
+}
+
+impl Period {
+    /// Steps per period.
+    pub fn steps(self) -> usize {
+        match self {
+            Period::One => 1,
+            Period::Two => 2,
+        }
+    }
+}
+
+/// The continuation's unit of `param`: 1° of α0, 1000 N/m of k, 10 J of Es.
+pub fn scale(param: Param) -> f64 {
+    match param {
+        Param::Alpha0 => 1.0,
+        Param::Stiffness => 1000.0,
+        Param::Energy => 10.0,
+    }
+}
+
+/// Why the map could not be evaluated at a point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum EvalError {
+    /// A step failed (which event, and when).
+    Step(StepFailure),
+    /// The parameters left their allowed range.
+    Params(ParamError),
+}
+
+/// The fixed parameters, the orbit followed and the free parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// The parameters; the free ones are overwritten at each point.
+    pub base: Params,
+    /// The orbit.
+    pub orbit: Orbit,
+    /// Its period.
+    pub period: Period,
+    /// The free parameters (one or two), in the order of q.
+    pub free: Vec<Param>,
+    /// The integrator.
+    pub solver: SolverConfig,
+}
+
+/// The map (R or R∘R) at one point with its derivatives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Eval {
+    /// The parameters there.
+    pub params: Params,
+    /// The apex state s = (Δx, y).
+    pub state: [f64; 2],
+    /// The states after each step (period one: R(s); two: R(s), R(R(s))).
+    pub images: Vec<[f64; 2]>,
+    /// ∂(R^period)/∂s (running: only the entry [1][1] = dR/dy).
+    pub jacobian: Mat2,
+    /// ∂(R^period)/∂q for each free parameter (per scaled unit), if asked for.
+    pub dq: Vec<[f64; 2]>,
+}
+
+impl Eval {
+    /// R^period(s).
+    pub fn image(&self) -> [f64; 2] {
+        *self.images.last().expect("one step at least")
+    }
+
+    /// The eigenvalues of the Jacobian: two for walking, one for running;
+    /// larger modulus first.
+    pub fn eigenvalues(&self, orbit: Orbit) -> Vec<Complex> {
+        match orbit {
+            Orbit::Running => vec![Complex {
+                re: self.jacobian[1][1],
+                im: 0.0,
+            }],
+            _ => eigenvalues2(&self.jacobian).to_vec(),
+        }
+    }
+}
+
+fn mul(a: &Mat2, b: &Mat2) -> Mat2 {
+    let mut c = [[0.0; 2]; 2];
+    for (i, row) in c.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            *v = a[i][0] * b[0][j] + a[i][1] * b[1][j];
+        }
+    }
+    c
+}
+
+impl Problem {
+    /// The number of free coordinates and parameters (the unknowns).
+    pub fn unknowns(&self) -> usize {
+        self.orbit.dim() + self.free.len()
+    }
+
+    /// The parameters at the scaled values `q`.
+    pub fn params_at(&self, q: &[f64]) -> Result<Params, ParamError> {
+        let mut spec = self.base.spec();
+        for (param, v) in self.free.iter().zip(q) {
+            spec = param.set(spec, v * scale(*param));
+        }
+        Params::new(spec)
+    }
+
+    /// The point x = (u, q) of the apex state `s` and the parameters `p`.
+    pub fn point(&self, s: [f64; 2], p: &Params) -> Vector {
+        let d = self.orbit.dim();
+        let mut x = [0.0; 4];
+        x[..d].copy_from_slice(&self.orbit.coordinates(s)[..d]);
+        for (i, param) in self.free.iter().enumerate() {
+            x[d + i] = param.value(p) / scale(*param);
+        }
+        x
+    }
+
+    /// One step of the map at `s` with `p`: R(s), ∂R/∂s and, if asked,
+    /// ∂R/∂p for the free parameters (per unit of each).
+    fn one_step(
+        &self,
+        p: &Params,
+        s: [f64; 2],
+        with_dp: bool,
+    ) -> Result<([f64; 2], Mat2, Vec<[f64; 2]>), EvalError> {
+        let params: &[Param] = if with_dp { &self.free } else { &[] };
+        match self.orbit.gait() {
+            Gait::Walking => {
+                let w = walking_sensitivity(p, &self.solver, s, params).map_err(EvalError::Step)?;
+                Ok((w.value, w.jacobian, w.dp))
+            }
+            Gait::Running => {
+                let r =
+                    running_sensitivity(p, &self.solver, s[1], params).map_err(EvalError::Step)?;
+                let jac = [[0.0, 0.0], [0.0, r.derivative]];
+                Ok(([0.0, r.value], jac, r.dp.iter().map(|d| [0.0, *d]).collect()))
+            }
+        }
+    }
+
+    /// The map at the point `x` = (u, q), with ∂/∂q if `with_dp`.
+    pub fn eval(&self, x: &Vector, with_dp: bool) -> Result<Eval, EvalError> {
+        let d = self.orbit.dim();
+        let p = self
+            .params_at(&x[d..d + self.free.len()])
+            .map_err(EvalError::Params)?;
+        let s = self.orbit.state(&x[..d]);
+        let (r1, j1, dp1) = self.one_step(&p, s, with_dp)?;
+        let (images, jacobian, dp) = match self.period {
+            Period::One => (vec![r1], j1, dp1),
+            Period::Two => {
+                let (r2, j2, dp2) = self.one_step(&p, r1, with_dp)?;
+                // D(R∘R) = J(R(s)) J(s); ∂(R∘R)/∂p = J(R(s)) ∂R/∂p(s) + ∂R/∂p(R(s)).
+                let dp = dp1
+                    .iter()
+                    .zip(&dp2)
+                    .map(|(a, b)| {
+                        [
+                            j2[0][0] * a[0] + j2[0][1] * a[1] + b[0],
+                            j2[1][0] * a[0] + j2[1][1] * a[1] + b[1],
+                        ]
+                    })
+                    .collect();
+                (vec![r1, r2], mul(&j2, &j1), dp)
+            }
+        };
+        let dq = dp
+            .iter()
+            .zip(&self.free)
+            .map(|(v, param)| [v[0] * scale(*param), v[1] * scale(*param)])
+            .collect();
+        Ok(Eval {
+            params: p,
+            state: s,
+            images,
+            jacobian,
+            dq,
+        })
+    }
+
+    /// The residual F(u, q) = R(s) − s in the free coordinates (first
+    /// `dim` entries).
+    pub fn residual(&self, e: &Eval) -> [f64; 2] {
+        let r = e.image();
+        match self.orbit {
+            Orbit::Walking => [r[0] - e.state[0], r[1] - e.state[1]],
+            Orbit::SymmetricWalking => [r[0], 0.0],
+            Orbit::Running => [r[1] - e.state[1], 0.0],
+        }
+    }
+
+    /// The rows of ∂F/∂(u, q) (first `dim` rows, `unknowns` columns).
+    pub fn residual_rows(&self, e: &Eval) -> [[f64; 4]; 2] {
+        let d = self.orbit.dim();
+        let j = &e.jacobian;
+        let mut rows = [[0.0; 4]; 2];
+        match self.orbit {
+            Orbit::Walking => {
+                rows[0][..2].copy_from_slice(&[j[0][0] - 1.0, j[0][1]]);
+                rows[1][..2].copy_from_slice(&[j[1][0], j[1][1] - 1.0]);
+            }
+            Orbit::SymmetricWalking => rows[0][0] = j[0][1],
+            Orbit::Running => rows[0][0] = j[1][1] - 1.0,
+        }
+        for (i, dq) in e.dq.iter().enumerate() {
+            match self.orbit {
+                Orbit::Walking => {
+                    rows[0][d + i] = dq[0];
+                    rows[1][d + i] = dq[1];
+                }
+                Orbit::SymmetricWalking => rows[0][d + i] = dq[0],
+                Orbit::Running => rows[0][d + i] = dq[1],
+            }
+        }
+        rows
+    }
+
+    /// For a symmetric orbit, R_y(0, y) − y: zero on the symmetric branch.
+    pub fn symmetry_residual(&self, e: &Eval) -> f64 {
+        match self.orbit {
+            Orbit::SymmetricWalking => e.image()[1] - e.state[1],
+            _ => 0.0,
+        }
+    }
+}

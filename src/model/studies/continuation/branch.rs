@@ -96,6 +96,9 @@ pub enum BranchStop {
     Closed,
     /// It has the most points allowed.
     PointLimit,
+    /// A period-two branch met a period-one gait (at that gait's period
+    /// doubling, the last change): the two steps became one.
+    PeriodOne,
     /// A symmetric branch lost its symmetry: R_y(0, y) − y is no longer
     /// zero (its last point is the last symmetric one).
     SymmetryLost {
@@ -158,7 +161,10 @@ impl fmt::Display for ContinuationError {
                 write!(f, "no fixed point to start from: the step {failure}")
             }
             ContinuationError::NoFixedPoint => {
-                write!(f, "no fixed point to start from: Newton from the start state does not converge")
+                write!(
+                    f,
+                    "no fixed point to start from: Newton from the start state does not converge"
+                )
             }
             ContinuationError::EmptyRange => write!(f, "the target equals the start value"),
         }
@@ -204,11 +210,17 @@ pub struct Continuation {
     window: (f64, f64),
     target_high: bool,
     start_x: Vector,
+    /// The largest distance from the start so far.
+    farthest: f64,
     branch: Branch,
 }
 
 /// |Δx| (units of l0) below which a start is on a symmetric branch.
 pub const SYMMETRIC_START: f64 = 1e-9;
+
+/// |R(s) − s| (units of l0) below which a point of a period-two branch is
+/// a period-one gait.
+pub const PERIOD_ONE: f64 = 1e-6;
 
 impl Continuation {
     /// Starts at the fixed point near `start.state` (Newton at the start's
@@ -265,13 +277,28 @@ impl Continuation {
         let (q0, qt) = (from / scale(param), start.to / scale(param));
         let mut dir = [0.0; 4];
         dir[n - 1] = (qt - q0).signum();
-        let t = tangent_at(&sys, &pt, &dir).ok_or(ContinuationError::NoFixedPoint)?;
+        Continuation::from_point(sys, cfg, pt, &dir, (q0.min(qt), q0.max(qt)), qt > q0)
+    }
+
+    /// Starts at the branch point `pt` of `sys`, heading along `dir` (the
+    /// tangent is oriented by it), within the window of the scaled
+    /// parameter `window`, whose upper end is the target if `target_high`.
+    pub(super) fn from_point(
+        sys: FixedPoints,
+        cfg: &ContinuationConfig,
+        pt: Point,
+        dir: &Vector,
+        window: (f64, f64),
+        target_high: bool,
+    ) -> Result<Continuation, ContinuationError> {
+        let param = sys.problem.free[0];
+        let t = tangent_at(&sys, &pt, dir).ok_or(ContinuationError::NoFixedPoint)?;
         let marks = marks_of(&sys, &pt, &t);
         let branch = Branch {
             orbit: sys.problem.orbit,
-            period: start.period,
+            period: sys.problem.period,
             param,
-            start: start.params.spec(),
+            start: pt.eval.params.spec(),
             points: vec![BranchPoint::of(&sys.problem, param, &pt.eval)],
             changes: Vec::new(),
             stop: None,
@@ -279,9 +306,10 @@ impl Continuation {
         Ok(Continuation {
             cfg: *cfg,
             marks,
-            window: (q0.min(qt), q0.max(qt)),
-            target_high: qt > q0,
+            window,
+            target_high,
             start_x: pt.x,
+            farthest: 0.0,
             tracer: Tracer {
                 point: pt,
                 tangent: t,
@@ -358,13 +386,18 @@ impl Continuation {
         }
         let t_new = self.tracer.tangent;
         let marks = marks_of(&self.sys, &new, &t_new);
-        self.detect(&acc.from, &acc.from_tangent, self.marks, &new, sigma, marks);
+        let collapse = self.detect(&acc.from, &acc.from_tangent, self.marks, &new, sigma, marks);
         self.marks = marks;
+        if let Some(at) = collapse {
+            // A period-two branch that has met a period-one gait ends there.
+            self.push(&at);
+            return self.stop(BranchStop::PeriodOne);
+        }
         self.push(&new);
-        if stop.is_none()
-            && self.branch.points.len() > 8
-            && distance(&new.x, &self.start_x, n) < self.tracer.h.max(self.cfg.initial_step)
-        {
+        // Back at the start after going round (an isola).
+        let from_start = distance(&new.x, &self.start_x, n);
+        self.farthest = self.farthest.max(from_start);
+        if stop.is_none() && self.farthest > 4.0 * sigma && from_start < sigma {
             stop = Some(BranchStop::Closed);
         }
         match stop {
@@ -401,7 +434,19 @@ impl Continuation {
 
     /// Locates every change whose test function changes sign between `a`
     /// and `b` (at arclength `sigma` along `t` from `a`), in the order met.
-    fn detect(&mut self, a: &Point, t: &Vector, ma: Marks, b: &Point, sigma: f64, mb: Marks) {
+    /// On a period-two branch, an eigenvalue of D(R∘R) at +1 where R fixes
+    /// the state is the period doubling of a period-one gait that the
+    /// branch has met: that point is returned (the branch ends there).
+    fn detect(
+        &mut self,
+        a: &Point,
+        t: &Vector,
+        ma: Marks,
+        b: &Point,
+        sigma: f64,
+        mb: Marks,
+    ) -> Option<Point> {
+        let mut collapse = None;
         let orbit = self.sys.problem.orbit;
         let mut found: Vec<(f64, Change)> = Vec::new();
         let mut candidates: Vec<(TestKind, f64, f64)> = Vec::new();
@@ -434,7 +479,15 @@ impl Continuation {
             let at = crossing
                 .unwrap_or_else(|| locate_zero(&self.sys, &self.cfg, a, t, fa, b, sigma, fb, &psi));
             let n = self.sys.unknowns();
+            let period_one = self.sys.problem.period == Period::Two && {
+                let (r, st) = (at.eval.images[0], at.eval.state);
+                (r[0] - st[0]).hypot(r[1] - st[1]) < PERIOD_ONE * self.sys.problem.base.leg_length()
+            };
+            if period_one {
+                collapse = Some(at.clone());
+            }
             let kind = match test {
+                TestKind::PlusOne if period_one => ChangeKind::PeriodDoubling,
                 TestKind::PlusOne if fold => ChangeKind::Fold,
                 TestKind::PlusOne => ChangeKind::Pitchfork,
                 TestKind::MinusOne => ChangeKind::PeriodDoubling,
@@ -451,14 +504,13 @@ impl Continuation {
                 // The symmetric point's coordinates differ: order by q.
                 (at.eval.params.spec().alpha0_deg - a.eval.params.spec().alpha0_deg).abs()
             };
-            let direction = match kind {
-                ChangeKind::Fold => 0.0,
-                _ => (ma.tq + mb.tq).signum(),
-            };
-            found.push((s, self.change_at(kind, &at, ma.stable, mb.stable, direction)));
+            found.push((s, self.change_at(kind, &at, ma.stable, mb.stable, ma.tq)));
         }
         found.sort_by(|x, y| x.0.total_cmp(&y.0));
-        self.branch.changes.extend(found.into_iter().map(|(_, c)| c));
+        self.branch
+            .changes
+            .extend(found.into_iter().map(|(_, c)| c));
+        collapse
     }
 
     /// The point where the asymmetric branch between `a` and `b` crosses
@@ -483,7 +535,9 @@ impl Continuation {
         let d = sub(&sb.x, &sa.x);
         let t = tangent_at(&sym, &sa, &d)?;
         let sigma = dot(&t, &d, 2);
-        Some(locate_zero(&sym, &self.cfg, &sa, &t, fa, &sb, sigma, fb, psi))
+        Some(locate_zero(
+            &sym, &self.cfg, &sa, &t, fa, &sb, sigma, fb, psi,
+        ))
     }
 
     fn change_at(
@@ -509,10 +563,18 @@ impl Continuation {
             eigenvalues: point.eigenvalues,
             eigenvector,
             max_abs_eigenvalue: point.max_abs_eigenvalue,
-            symmetric: problem.orbit == Orbit::SymmetricWalking,
+            symmetric: point
+                .dx
+                .is_some_and(|d| d.abs() < SYMMETRIC_START * problem.base.leg_length()),
             stable_before,
             stable_after,
-            direction: direction.signum() * (direction != 0.0) as u8 as f64,
+            direction: if direction > 0.0 {
+                1.0
+            } else if direction < 0.0 {
+                -1.0
+            } else {
+                0.0
+            },
         }
     }
 }

@@ -129,7 +129,7 @@ pub struct Change {
     pub stable_before: bool,
     /// Stable just after it (a branch end: nothing after it).
     pub stable_after: bool,
-    /// The parameter grew (+1) or fell (−1) along the branch at the change
-    /// (0 at a fold, where it turns).
+    /// The parameter grew (+1) or fell (−1) along the branch as it came to
+    /// the change (at a fold: the gaits exist on the side it came from).
     pub direction: f64,
 }

@@ -29,7 +29,8 @@ pub struct ContinuationConfig {
     /// shorter than this (quadratic convergence: the point is then good to
     /// about its square).
     pub step_tol: f64,
-    /// Test functions of two-parameter continuation converge to this.
+    /// Test functions of two-parameter continuation converge to this (the
+    /// exact Jacobian's own noise is about 1e-9 at strongly unstable points).
     pub test_tol: f64,
     /// Width (in the scaled parameter: 1e-9° of α0, 1e-9 kN/m of k,
     /// 1e-8 J of Es) to which a change is located.
@@ -56,7 +57,7 @@ impl Default for ContinuationConfig {
             max_iterations: 7,
             residual_tol: 1e-11,
             step_tol: 1e-6,
-            test_tol: 1e-10,
+            test_tol: 1e-8,
             locate_tol: 1e-9,
             min_cos: 0.9,
             gradient_step: 1e-6,

@@ -20,7 +20,12 @@ pub fn dot(a: &Vector, b: &Vector, n: usize) -> f64 {
 
 /// `a + t b` (all four components).
 pub fn axpy(a: &Vector, t: f64, b: &Vector) -> Vector {
-    [a[0] + t * b[0], a[1] + t * b[1], a[2] + t * b[2], a[3] + t * b[3]]
+    [
+        a[0] + t * b[0],
+        a[1] + t * b[1],
+        a[2] + t * b[2],
+        a[3] + t * b[3],
+    ]
 }
 
 /// The largest absolute value of the first `n` components.
@@ -71,32 +76,6 @@ pub fn solve(a: &Matrix, b: &Vector, n: usize) -> Option<Vector> {
     x[..n].iter().all(|v| v.is_finite()).then_some(x)
 }
 
-/// The determinant of the leading `n × n` block.
-pub fn det(a: &Matrix, n: usize) -> f64 {
-    let mut m = *a;
-    let mut d = 1.0;
-    for col in 0..n {
-        let pivot = (col..n)
-            .max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))
-            .expect("a row");
-        if m[pivot][col] == 0.0 {
-            return 0.0;
-        }
-        if pivot != col {
-            m.swap(col, pivot);
-            d = -d;
-        }
-        d *= m[col][col];
-        for row in col + 1..n {
-            let f = m[row][col] / m[col][col];
-            for c in col..n {
-                m[row][c] -= f * m[col][c];
-            }
-        }
-    }
-    d
-}
-
 /// The unit tangent of the curve whose `n − 1` equations have the rows
 /// `rows` (each of `n` entries) as derivative: the null vector, oriented
 /// so that it points along `prev` (`prev · t > 0`). Found by solving the
@@ -136,9 +115,18 @@ mod tests {
                 assert!((ax - bi).abs() < 1e-13, "n = {n}");
             }
         }
-        // det by cofactors for n = 3: 2(12 − 1) − 1(4 − 0) + 0 = 18.
-        assert!((det(&a, 3) - 18.0).abs() < 1e-12);
-        assert!(solve(&[[1.0, 2.0, 0.0, 0.0], [2.0, 4.0, 0.0, 0.0], [0.0; 4], [0.0; 4]], &b, 2).is_none());
+
+        assert!(solve(
+            &[
+                [1.0, 2.0, 0.0, 0.0],
+                [2.0, 4.0, 0.0, 0.0],
+                [0.0; 4],
+                [0.0; 4]
+            ],
+            &b,
+            2
+        )
+        .is_none());
         // The null vector of one equation x + 2y − z = 0 along (1, 0, 1).
         let rows: Matrix = [[1.0, 2.0, -1.0, 0.0], [0.0; 4], [0.0; 4], [0.0; 4]];
         let prev = [1.0, 0.0, 1.0, 0.0];

@@ -10,21 +10,34 @@
 //! jobs (coarse cells, one trace per seed, merging) that callers run in
 //! parallel (the CLI with rayon, the page with its Web Workers).
 
+mod boundaries;
 mod branch;
 mod change;
 mod config;
+mod curve;
 mod linear;
 mod locate;
+mod period_two;
 mod problem;
 mod system;
 mod test_functions;
 mod tracer;
+mod words;
 
+pub use boundaries::{
+    boundaries, coarse_cell, coarse_jobs, distance_to, first_of_each, is_seed, merge, segment_jobs,
+    trace_seed, trace_segment, uncovered, Boundaries, BoundariesConfig, CellJob, CoarseCell,
+    SegmentJob, MAX_ROUNDS, ON_CURVE,
+};
 pub use branch::{
     ends_with, Branch, BranchPoint, BranchStop, Continuation, ContinuationError, Start,
     SYMMETRIC_START,
 };
 pub use change::{Change, ChangeKind, EndCause};
 pub use config::ContinuationConfig;
+pub use curve::{trace_curve, Curve, CurveEnd, CurveError, CurvePoint, Window};
+pub use period_two::period_two_branch;
 pub use problem::{scale, Eval, EvalError, Orbit, Period, Problem};
+pub use system::CurveTest;
 pub use test_functions::{TestKind, TestValues};
+pub use words::{end_words, sentence, value_text};

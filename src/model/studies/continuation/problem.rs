@@ -216,7 +216,11 @@ impl Problem {
                 let r =
                     running_sensitivity(p, &self.solver, s[1], params).map_err(EvalError::Step)?;
                 let jac = [[0.0, 0.0], [0.0, r.derivative]];
-                Ok(([0.0, r.value], jac, r.dp.iter().map(|d| [0.0, *d]).collect()))
+                Ok((
+                    [0.0, r.value],
+                    jac,
+                    r.dp.iter().map(|d| [0.0, *d]).collect(),
+                ))
             }
         }
     }

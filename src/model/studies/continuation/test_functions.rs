@@ -92,7 +92,10 @@ mod tests {
             ([[c, -s], [s, c]], TestKind::ComplexPair),
         ];
         for (j, kind) in cases {
-            assert!(kind.value(Orbit::Walking, &j).unwrap().abs() < 1e-15, "{kind:?}");
+            assert!(
+                kind.value(Orbit::Walking, &j).unwrap().abs() < 1e-15,
+                "{kind:?}"
+            );
             // Scaled by 1.01 the sign is that of |λ| > 1 … and by 0.99 the other.
             let sc = |f: f64| [[j[0][0] * f, j[0][1] * f], [j[1][0] * f, j[1][1] * f]];
             let (a, b) = (
@@ -101,7 +104,10 @@ mod tests {
             );
             assert!(changes_sign(a, b), "{kind:?}: {a} {b}");
         }
-        assert_eq!(TestKind::ComplexPair.value(Orbit::Walking, &[[2.0, 0.0], [0.0, 0.5]]), None);
+        assert_eq!(
+            TestKind::ComplexPair.value(Orbit::Walking, &[[2.0, 0.0], [0.0, 0.5]]),
+            None
+        );
         let run = [[0.0, 0.0], [0.0, -1.0]];
         assert_eq!(TestKind::MinusOne.value(Orbit::Running, &run), Some(0.0));
     }

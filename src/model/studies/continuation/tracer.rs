@@ -24,6 +24,9 @@ pub trait System {
     /// tolerance), its derivative rows (likewise scaled) and the map's
     /// evaluation at `x`.
     fn evaluate(&self, x: &Vector) -> Result<(Vector, Matrix, Eval), EvalError>;
+    /// A new correction begins (a system may keep derivatives it computed
+    /// by differences for the rest of a correction).
+    fn begin(&self) {}
 }
 
 /// A point on the curve with the map there.
@@ -63,6 +66,7 @@ pub fn correct<S: System>(
     t: &Vector,
 ) -> Result<(Point, usize), CorrectorFailure> {
     let n = sys.unknowns();
+    sys.begin();
     let mut x = *x_pred;
     let mut last_step = f64::INFINITY;
     for it in 0..cfg.max_iterations {
@@ -77,7 +81,16 @@ pub fn correct<S: System>(
         let mut a = rows;
         a[n - 1] = *t;
         let mut g = r;
-        g[n - 1] = dot(t, &[x[0] - x_pred[0], x[1] - x_pred[1], x[2] - x_pred[2], x[3] - x_pred[3]], n);
+        g[n - 1] = dot(
+            t,
+            &[
+                x[0] - x_pred[0],
+                x[1] - x_pred[1],
+                x[2] - x_pred[2],
+                x[3] - x_pred[3],
+            ],
+            n,
+        );
         let minus_g = [-g[0], -g[1], -g[2], -g[3]];
         let d = solve(&a, &minus_g, n).ok_or(CorrectorFailure::Singular)?;
         last_step = max_abs(&d, n);
@@ -129,7 +142,11 @@ impl Tracer {
     /// angle; a map failure at a predicted point closer than
     /// [`ContinuationConfig::end_step`], or a step shorter than
     /// [`ContinuationConfig::min_step`], ends the tracing ([`Stuck`]).
-    pub fn step<S: System>(&mut self, sys: &S, cfg: &ContinuationConfig) -> Result<Accepted, Stuck> {
+    pub fn step<S: System>(
+        &mut self,
+        sys: &S,
+        cfg: &ContinuationConfig,
+    ) -> Result<Accepted, Stuck> {
         let n = sys.unknowns();
         loop {
             let pred = axpy(&self.point.x, self.h, &self.tangent);
@@ -145,9 +162,10 @@ impl Tracer {
                     let from = std::mem::replace(&mut self.point, pt);
                     let from_tangent = std::mem::replace(&mut self.tangent, t);
                     let sigma = self.h;
-                    self.h = if it <= 2 {
+                    // `it` Newton steps (the last one checked converged).
+                    self.h = if it <= 3 {
                         (self.h * 1.6).min(cfg.max_step)
-                    } else if it >= 4 {
+                    } else if it >= 5 {
                         self.h * 0.6
                     } else {
                         self.h

@@ -280,7 +280,7 @@ fn same_family(c: &Change, curve: &Curve) -> bool {
     c.kind.code() == curve.kind.code()
         && c.gait == curve.gait
         && c.period == curve.period
-        && (c.symmetric && c.period == Period::One) == curve.symmetric
+        && (c.gait == Gait::Running || c.on_symmetric_branch() == curve.symmetric)
 }
 
 /// The seeds that lie on none of `curves`, nor near a seed of the same
@@ -295,7 +295,7 @@ pub fn uncovered(seeds: &[Change], curves: &[Curve], tried: &[Change]) -> Vec<Ch
             .any(|c| same_family(s, c) && distance_to(c, a, k) < ON_CURVE);
         let near_seed = out.iter().any(|o| {
             o.kind.code() == s.kind.code()
-                && o.symmetric == s.symmetric
+                && o.on_symmetric_branch() == s.on_symmetric_branch()
                 && (o.params.alpha0_deg - a)
                     .hypot((o.params.stiffness - k) / scale(Param::Stiffness))
                     < ON_CURVE
@@ -314,7 +314,9 @@ pub fn first_of_each(seeds: Vec<Change>) -> Vec<Change> {
     let mut out: Vec<Change> = Vec::new();
     for s in seeds {
         if !out.iter().any(|o| {
-            o.kind.code() == s.kind.code() && o.symmetric == s.symmetric && o.period == s.period
+            o.kind.code() == s.kind.code()
+                && o.on_symmetric_branch() == s.on_symmetric_branch()
+                && o.period == s.period
         }) {
             out.push(s);
         }

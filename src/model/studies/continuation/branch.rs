@@ -563,9 +563,7 @@ impl Continuation {
             eigenvalues: point.eigenvalues,
             eigenvector,
             max_abs_eigenvalue: point.max_abs_eigenvalue,
-            symmetric: point
-                .dx
-                .is_some_and(|d| d.abs() < SYMMETRIC_START * problem.base.leg_length()),
+            symmetric: problem.orbit == Orbit::SymmetricWalking,
             stable_before,
             stable_after,
             direction: if direction > 0.0 {

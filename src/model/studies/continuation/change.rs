@@ -82,6 +82,14 @@ pub enum ChangeKind {
     },
 }
 
+impl Change {
+    /// Whether its two-parameter curve lies on the symmetric branch (a
+    /// branch point always does).
+    pub fn on_symmetric_branch(&self) -> bool {
+        self.period == Period::One && (self.symmetric || self.kind == ChangeKind::Pitchfork)
+    }
+}
+
 impl ChangeKind {
     /// The machine-readable name: `fold`, `period_doubling`,
     /// `neimark_sacker`, `pitchfork`, `branch_end`.
@@ -123,7 +131,9 @@ pub struct Change {
     pub eigenvector: Option<[Complex; 2]>,
     /// max |λ| there.
     pub max_abs_eigenvalue: f64,
-    /// The branch is symmetric (Δx* = 0 held).
+    /// The branch followed is the symmetric one (Δx* = 0 held). (A
+    /// branch point met on an asymmetric branch is located where it
+    /// crosses the symmetric one: its Δx* is 0 there too.)
     pub symmetric: bool,
     /// Stable just before the change, in the direction the branch was followed.
     pub stable_before: bool,

@@ -154,10 +154,7 @@ const PLANE: [Param; 2] = [Param::Alpha0, Param::Stiffness];
 /// The problem of a change in the plane.
 fn plane_problem(change: &Change, cfg: &ContinuationConfig) -> Result<Problem, CurveError> {
     let base = Params::new(change.params).map_err(|error| CurveError::Params { error })?;
-    let orbit = match (
-        change.gait,
-        change.symmetric && change.period == Period::One,
-    ) {
+    let orbit = match (change.gait, change.on_symmetric_branch()) {
         (Gait::Running, _) => Orbit::Running,
         (Gait::Walking, true) => Orbit::SymmetricWalking,
         (Gait::Walking, false) => Orbit::Walking,

@@ -1,0 +1,380 @@
+//! One-parameter continuation (`model::studies::continuation`) checked by
+//! independent means: every located change against the fixed point's own
+//! eigenvalues from the fixed-point search's Newton and exact Jacobian
+//! (`maps::fixed_points`), and against the stability found on either side;
+//! the branch against `find_walking` at the same parameters; the
+//! period-two gait by iterating the map itself.
+
+mod common;
+
+use bslip::model::maps::fixed_points::{
+    polish_running, polish_walking, walking_fixed_point, FixedPoint, FoundBy, SearchConfig,
+};
+use bslip::model::maps::gait::Gait;
+use bslip::model::maps::linalg::Complex;
+use bslip::model::maps::param::Param;
+use bslip::model::maps::return_map::{running_map, walking_map};
+use bslip::model::maps::search::find_walking;
+use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::plant::params::Params;
+use bslip::model::studies::continuation::{
+    period_two_branch, sentence, Branch, BranchStop, Change, ChangeKind, Continuation,
+    ContinuationConfig, ContinuationError, Orbit, Period, Start,
+};
+
+fn branch(p: &Params, gait: Gait, state: [f64; 2], param: Param, to: f64) -> Branch {
+    let start = Start {
+        params: *p,
+        gait,
+        period: Period::One,
+        state,
+        param,
+        to,
+    };
+    Continuation::new(&start, &ContinuationConfig::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .run()
+}
+
+/// The branches whose changes are checked: A in k and α (both ways), B's
+/// asymmetric gait in α, C in k, spring–mass running in α and k, and the
+/// stable 4-peak gait at 72°, 15 kN/m, 780 J in k.
+fn branches() -> Vec<(String, Branch)> {
+    let cfg = SolverConfig::default();
+    let mut out = Vec::new();
+    let walking = |name: &str, p: Params, cases: &[(Param, f64)], out: &mut Vec<(String, Branch)>| {
+        let fp = common::stable_walking(&p, &cfg);
+        for (param, to) in cases {
+            let b = branch(&p, Gait::Walking, [fp.dx.unwrap(), fp.y], *param, *to);
+            out.push((format!("{name} {param} to {to}"), b));
+        }
+    };
+    walking(
+        "A",
+        common::a(),
+        &[
+            (Param::Stiffness, 30_000.0),
+            (Param::Stiffness, 5000.0),
+            (Param::Alpha0, 75.0),
+            (Param::Alpha0, 60.0),
+        ],
+        &mut out,
+    );
+    walking("B", common::b(), &[(Param::Alpha0, 76.0), (Param::Alpha0, 68.0)], &mut out);
+    walking("C", common::c(), &[(Param::Stiffness, 30_000.0), (Param::Stiffness, 15_000.0)], &mut out);
+    walking(
+        "72/15000/780",
+        Params::paper(72.0, 15_000.0, 780.0).unwrap(),
+        &[(Param::Stiffness, 20_000.0), (Param::Stiffness, 10_000.0)],
+        &mut out,
+    );
+    let r = common::running();
+    let fp = common::stable_running(&r, &cfg);
+    for (param, to) in [(Param::Alpha0, 75.0), (Param::Alpha0, 60.0), (Param::Stiffness, 10_000.0)] {
+        let b = branch(&r, Gait::Running, [0.0, fp.y], param, to);
+        out.push((format!("running {param} to {to}"), b));
+    }
+    out
+}
+
+/// The parameters of a change, moved by `delta` (scaled units: 1e-4 is
+/// 1e-4° of α0, 0.1 N/m of k, 1e-3 J of Es).
+fn moved(c: &Change, delta: f64) -> Params {
+    let p = Params::new(c.params).unwrap();
+    let unit = bslip::model::studies::continuation::scale(c.param);
+    c.param.with(&p, c.value + delta * unit).unwrap()
+}
+
+/// The fixed point near `s` at `p` by the search's Newton (`polish_*`).
+fn polish(p: &Params, gait: Gait, s: [f64; 2]) -> Option<FixedPoint> {
+    let (cfg, opts) = (SolverConfig::default(), SearchConfig::default());
+    match gait {
+        Gait::Walking => polish_walking(p, &cfg, &opts, s),
+        Gait::Running => polish_running(p, &cfg, &opts, s[1]),
+    }
+}
+
+fn nearest(eig: &[Complex], target: Complex) -> Complex {
+    *eig.iter()
+        .min_by(|a, b| {
+            let d = |l: &Complex| (l.re - target.re).hypot(l.im - target.im);
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap()
+}
+
+#[test]
+fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues() {
+    let cfg = SolverConfig::default();
+    let mut checked = std::collections::BTreeMap::new();
+    for (name, b) in branches() {
+        for c in &b.changes {
+            let what = format!("{name}: {} at {}", c.kind.code(), c.value);
+            if c.stable_before == c.stable_after || matches!(c.kind, ChangeKind::BranchEnd { .. }) {
+                // Not a stability change (both sides unstable), or an end.
+                continue;
+            }
+            let p = Params::new(c.params).unwrap();
+            let s = [c.dx.unwrap_or(0.0), c.y];
+            // The fixed point there, by the search's own means: Newton where
+            // J − I is regular; where it is singular (an eigenvalue at +1)
+            // Newton converges slowly, so the exact Jacobian at the located
+            // state, which must be a fixed point to 1e-9.
+            let fp = match c.kind {
+                ChangeKind::NeimarkSacker { .. } | ChangeKind::PeriodDoubling => {
+                    let fp = polish(&p, c.gait, s).unwrap_or_else(|| panic!("{what}: no fixed point"));
+                    let d = (fp.dx.unwrap_or(0.0) - s[0]).hypot(fp.y - s[1]);
+                    assert!(d < 1e-8, "{what}: Newton lands {d:e} away");
+                    fp
+                }
+                ChangeKind::Fold | ChangeKind::Pitchfork if c.gait == Gait::Walking => {
+                    let r = walking_map(&p, &cfg, s).unwrap();
+                    let res = (r[0] - s[0]).hypot(r[1] - s[1]);
+                    assert!(res < 1e-9, "{what}: residual {res:e}");
+                    walking_fixed_point(&p, &cfg, s, res, FoundBy::NewtonFromGuess).unwrap()
+                }
+                ChangeKind::Fold | ChangeKind::Pitchfork => {
+                    let r = running_map(&p, &cfg, s[1]).unwrap();
+                    assert!((r - s[1]).abs() < 1e-9, "{what}");
+                    polish(&p, c.gait, s).unwrap_or_else(|| panic!("{what}"))
+                }
+                ChangeKind::BranchEnd { .. } => continue,
+            };
+            let (target, bar) = match c.kind {
+                ChangeKind::PeriodDoubling => (Complex { re: -1.0, im: 0.0 }, 1e-7),
+                _ => (Complex { re: 1.0, im: 0.0 }, 1e-7),
+            };
+            match c.kind {
+                ChangeKind::NeimarkSacker { angle_deg } => {
+                    for l in &fp.eigenvalues {
+                        assert!(l.im != 0.0, "{what}: a real pair {:?}", fp.eigenvalues);
+                        assert!((l.abs() - 1.0).abs() < bar, "{what}: |λ| = {}", l.abs());
+                    }
+                    let turn = fp.eigenvalues[0].im.atan2(fp.eigenvalues[0].re).abs().to_degrees();
+                    assert!((turn - angle_deg).abs() < 1e-5, "{what}: angle {turn} vs {angle_deg}");
+                }
+                _ => {
+                    let l = nearest(&fp.eigenvalues, target);
+                    assert!(
+                        l.im == 0.0 && (l.re - target.re).abs() < bar,
+                        "{what}: λ = {l:?} ({:?})",
+                        fp.eigenvalues
+                    );
+                }
+            }
+            // Either side: stable on one and not on the other, as the change says.
+            let delta = 1e-4;
+            let side = |sign: f64| {
+                let q = moved(c, sign * c.direction * delta);
+                let starts = [s, [s[0] + 1e-5, s[1]], [s[0] - 1e-5, s[1]]];
+                let fps: Vec<FixedPoint> = starts.iter().filter_map(|st| polish(&q, c.gait, *st)).collect();
+                // The branch's own fixed point: the symmetric one on a
+                // symmetric branch, else the nearest one.
+                fps.into_iter()
+                    .filter(|f| !c.symmetric || f.dx.unwrap_or(0.0).abs() < 1e-6)
+                    .min_by(|a, b| {
+                        let d = |f: &FixedPoint| (f.dx.unwrap_or(0.0) - s[0]).hypot(f.y - s[1]);
+                        d(a).total_cmp(&d(b))
+                    })
+            };
+            match c.kind {
+                ChangeKind::Fold => {
+                    let before = side(-1.0);
+                    assert!(before.is_some(), "{what}: no fixed point before the fold");
+                    assert!(side(1.0).is_none_or(|f| {
+                        (f.dx.unwrap_or(0.0) - s[0]).hypot(f.y - s[1]) > 1e-4
+                    }), "{what}: a fixed point past the fold");
+                }
+                ChangeKind::Pitchfork if !c.symmetric => {
+                    // Relocated on the symmetric branch: the crossing's
+                    // other branch is checked from the symmetric side.
+                }
+                _ => {
+                    let (before, after) = (side(-1.0).unwrap_or_else(|| panic!("{what}: none before")), side(1.0).unwrap_or_else(|| panic!("{what}: none after")));
+                    assert_eq!(before.stable, c.stable_before, "{what}: before {before:?}");
+                    assert_eq!(after.stable, c.stable_after, "{what}: after {after:?}");
+                }
+            }
+            *checked.entry(c.kind.code()).or_insert(0) += 1;
+        }
+    }
+    eprintln!("stability changes checked: {checked:?}");
+    for kind in ["neimark_sacker", "pitchfork", "period_doubling", "fold"] {
+        assert!(checked.get(kind).copied().unwrap_or(0) >= 1, "no {kind}: {checked:?}");
+    }
+}
+
+#[test]
+fn the_branch_of_a_in_k_passes_the_fixed_points_that_the_search_finds() {
+    let cfg = SolverConfig::default();
+    let a = common::a();
+    let fp = common::stable_walking(&a, &cfg);
+    let mut compared = 0;
+    for to in [30_000.0, 5000.0] {
+        let b = branch(&a, Gait::Walking, [0.0, fp.y], Param::Stiffness, to);
+        assert_eq!(b.orbit, Orbit::SymmetricWalking);
+        for pt in b.points.iter().step_by(3) {
+            let p = Param::Stiffness.with(&a, pt.value).unwrap();
+            let found = find_walking(&p, &cfg, &SearchConfig::default()).fixed_points;
+            let near = found.iter().min_by(|x, y| {
+                let d = |f: &FixedPoint| (f.dx.unwrap() - pt.dx.unwrap()).hypot(f.y - pt.y);
+                d(x).total_cmp(&d(y))
+            });
+            // The search finds every branch point that attracts or is
+            // not far from it (|λ|max < 1.5); it must be the same point.
+            if pt.max_abs_eigenvalue < 1.5 {
+                let f = near.unwrap_or_else(|| panic!("k = {}: the search finds none", pt.value));
+                let d = (f.dx.unwrap() - pt.dx.unwrap()).hypot(f.y - pt.y);
+                assert!(d < 1e-9, "k = {}: {d:e} from the search's {f:?}", pt.value);
+                assert!((f.max_abs_eigenvalue - pt.max_abs_eigenvalue).abs() < 1e-7);
+                assert_eq!(f.stable, pt.stable);
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 10, "{compared}");
+}
+
+#[test]
+fn the_asymmetric_gait_of_a_becomes_b_through_the_symmetric_one_and_has_no_mirror() {
+    // A's unstable asymmetric gait (Δx* < 0) followed in α0 reaches B's
+    // stable one (Δx* > 0): it crosses Δx = 0 at the branch point where it
+    // and the symmetric gait exchange stability (a transcritical crossing,
+    // not a mirror pair: the map has no x → −x symmetry).
+    let cfg = SolverConfig::default();
+    let a = common::a();
+    let asym = find_walking(&a, &cfg, &SearchConfig::default())
+        .fixed_points
+        .into_iter()
+        .find(|f| f.dx.unwrap() < -1e-3)
+        .unwrap();
+    let b = branch(&a, Gait::Walking, [asym.dx.unwrap(), asym.y], Param::Alpha0, 73.0);
+    assert_eq!((b.orbit, b.stop), (Orbit::Walking, Some(BranchStop::Reached)));
+    let crossing: Vec<&Change> = b.changes.iter().filter(|c| c.kind == ChangeKind::Pitchfork).collect();
+    assert_eq!(crossing.len(), 1, "{:?}", b.changes);
+    let c = crossing[0];
+    assert!(!c.stable_before && c.stable_after && c.dx == Some(0.0));
+    let last = b.points.last().unwrap();
+    assert!((last.value - 73.0).abs() < 1e-12);
+    let bfp = common::stable_walking(&common::b(), &cfg);
+    let d = (last.dx.unwrap() - bfp.dx.unwrap()).hypot(last.y - bfp.y);
+    assert!(d < 1e-9, "{d:e}");
+    // Δx* changes sign once, at the crossing.
+    let signs: Vec<bool> = b.points.iter().map(|p| p.dx.unwrap() > 0.0).collect();
+    assert_eq!(signs.windows(2).filter(|w| w[0] != w[1]).count(), 1);
+    // The symmetric branch meets it at the same α0.
+    let sym = branch(&a, Gait::Walking, [0.0, 0.9708], Param::Alpha0, 73.0);
+    let cs = sym.changes.iter().find(|c| c.kind == ChangeKind::Pitchfork).unwrap();
+    assert!(cs.symmetric && cs.stable_before && !cs.stable_after);
+    assert!((cs.value - c.value).abs() < 1e-9, "{} vs {}", cs.value, c.value);
+    // No mirror: (−Δx*, y*) of B is not a fixed point, and Newton from it
+    // finds none there.
+    let mirror = [-bfp.dx.unwrap(), bfp.y];
+    let r = walking_map(&common::b(), &cfg, mirror).unwrap();
+    assert!((r[0] - mirror[0]).hypot(r[1] - mirror[1]) > 1e-3);
+    let found = polish(&common::b(), Gait::Walking, mirror);
+    assert!(found.is_none_or(|f| (f.dx.unwrap() - mirror[0]).hypot(f.y - mirror[1]) > 1e-3));
+    // The λ = +1 eigenvector at the crossing: mostly along Δx (the
+    // antisymmetric direction), though not exactly.
+    let v = cs.eigenvector.unwrap();
+    let (vx, vy) = (v[0].re.abs(), v[1].re.abs());
+    assert!(vx > 0.95 && vy > 1e-3, "{v:?}");
+}
+
+#[test]
+fn the_sentences_are_built_from_the_typed_values() {
+    let cfg = SolverConfig::default();
+    let a = common::a();
+    let fp = common::stable_walking(&a, &cfg);
+    let b = branch(&a, Gait::Walking, [0.0, fp.y], Param::Stiffness, 30_000.0);
+    let ns = b.changes.iter().find(|c| matches!(c.kind, ChangeKind::NeimarkSacker { .. })).unwrap();
+    let ChangeKind::NeimarkSacker { angle_deg } = ns.kind else { unreachable!() };
+    let text = sentence(ns);
+    assert!(ns.stable_before && !ns.stable_after && ns.direction > 0.0);
+    assert!(
+        text.starts_with(&format!("at k = {:.2} kN/m the complex pair of eigenvalues leaves the unit circle", ns.value / 1000.0)),
+        "{text}"
+    );
+    assert!(text.contains(&format!("spiral of {angle_deg:.0}° per step")), "{text}");
+    for c in &b.changes {
+        assert!(!sentence(c).is_empty());
+    }
+}
+
+#[test]
+fn a_period_two_gait_returns_to_itself_after_two_steps_and_not_after_one() {
+    let cfg = ContinuationConfig::default();
+    let r = common::running();
+    let fp = common::stable_running(&r, &cfg.solver);
+    let b = branch(&r, Gait::Running, [0.0, fp.y], Param::Alpha0, 75.0);
+    let pd = b.changes.iter().find(|c| c.kind == ChangeKind::PeriodDoubling).unwrap();
+    let two = period_two_branch(pd, (60.0, 75.0), &cfg).unwrap().run();
+    assert_eq!((two.period, two.orbit), (Period::Two, Orbit::Running));
+    assert!(two.points.len() >= 3, "{:?}", two.stop);
+    for pt in &two.points {
+        let p = Param::Alpha0.with(&r, pt.value).unwrap();
+        let once = running_map(&p, &cfg.solver, pt.y).unwrap();
+        let twice = running_map(&p, &cfg.solver, once).unwrap();
+        assert!((twice - pt.y).abs() < 1e-9, "{}: {:e}", pt.value, twice - pt.y);
+        assert!((once - pt.y).abs() > 1e-4, "{}: a period-one point", pt.value);
+        // The second step starts where the first ends.
+        assert!((pt.second.unwrap()[1] - once).abs() < 1e-12);
+        // Its eigenvalue is that of R∘R: the product of R's at both steps.
+        let d = |y: f64| {
+            bslip::model::maps::return_map::running_map_derivative(&p, &cfg.solver, y).unwrap().1
+        };
+        let l = d(pt.y) * d(once);
+        assert!((pt.eigenvalues[0].re - l).abs() < 1e-9 * l.abs().max(1.0));
+    }
+    // Walking: the period doubling of A's branch in k gives a walking
+    // period-two gait alternating two different steps.
+    let a = common::a();
+    let wb = branch(&a, Gait::Walking, [0.0, 0.9708], Param::Stiffness, 30_000.0);
+    let wpd = wb.changes.iter().find(|c| c.kind == ChangeKind::PeriodDoubling).unwrap();
+    let w2 = period_two_branch(wpd, (14_000.0, 30_000.0), &cfg).unwrap().run();
+    for pt in w2.points.iter().take(5) {
+        let p = Param::Stiffness.with(&a, pt.value).unwrap();
+        let s = [pt.dx.unwrap(), pt.y];
+        let once = walking_map(&p, &cfg.solver, s).unwrap();
+        let twice = walking_map(&p, &cfg.solver, once).unwrap();
+        assert!((twice[0] - s[0]).hypot(twice[1] - s[1]) < 1e-9);
+        assert!((once[0] - s[0]).hypot(once[1] - s[1]) > 1e-4);
+        assert_eq!(pt.second, Some(once));
+    }
+}
+
+#[test]
+fn a_branch_that_cannot_start_is_a_typed_error_never_the_input_state() {
+    let a = common::a();
+    let start = |state: [f64; 2], to: f64| Start {
+        params: a,
+        gait: Gait::Walking,
+        period: Period::One,
+        state,
+        param: Param::Stiffness,
+        to,
+    };
+    let cfg = ContinuationConfig::default();
+    // An apex the step fails from (takes off), one that is no apex, a
+    // target out of range, an empty range.
+    assert!(matches!(
+        Continuation::new(&start([0.0, 0.999], 20_000.0), &cfg),
+        Err(ContinuationError::Step { .. }) | Err(ContinuationError::NoFixedPoint)
+    ));
+    assert!(matches!(
+        Continuation::new(&start([0.5, 0.95], 20_000.0), &cfg),
+        Err(ContinuationError::Step { .. })
+    ));
+    assert!(matches!(
+        Continuation::new(&start([0.0, 0.9708], -1.0), &cfg),
+        Err(ContinuationError::Params { .. })
+    ));
+    assert_eq!(
+        Continuation::new(&start([0.0, 0.9708], 14_000.0), &cfg).err(),
+        Some(ContinuationError::EmptyRange)
+    );
+    // A branch's first point is the fixed point, not the start state.
+    let c = Continuation::new(&start([0.001, 0.97], 15_000.0), &cfg).unwrap();
+    let first = &c.branch().points[0];
+    assert!(first.residual < 1e-10 && (first.y - 0.97).abs() > 1e-4);
+}

@@ -23,7 +23,7 @@ use std::str::FromStr;
 pub const MAX_ECHO: usize = 24;
 
 /// The commands, for the line that asks for one.
-const COMMANDS: &str = "fixed-points, step, pattern, scan, basin, figure";
+const COMMANDS: &str = "fixed-points, step, pattern, scan, basin, figure, continue, boundaries";
 
 /// m, l0 and g (the paper's values by default).
 #[derive(Args, Debug, Clone, Copy)]
@@ -200,7 +200,9 @@ fn allowed_of(flag: &str) -> Option<&'static str> {
             "y" => Some(crate::step_cmd::Y_ALLOWED),
             "dx" => Some(crate::step_cmd::DX_ALLOWED),
             "out" => Some("a file to write"),
-            "<WHICH>" => Some("3, 4a, 4b or basin"),
+            "<WHICH>" => Some("3, 4a, 4b, basin or bifurcation"),
+            "vary" => Some("alpha, k or energy"),
+            "to" => Some(crate::continue_cmd::TO_ALLOWED),
             _ => None,
         })
 }

@@ -4,6 +4,8 @@
 
 use crate::args::usage_line;
 use crate::basin_cmd::BasinArgs;
+use crate::boundaries_cmd::BoundariesArgs;
+use crate::continue_cmd::ContinueArgs;
 use crate::figure::FigureArgs;
 use crate::fixed_points_cmd::FixedPointsArgs;
 use crate::pattern_cmd::PatternArgs;
@@ -35,6 +37,10 @@ enum Command {
     Basin(BasinArgs),
     /// Draw one of the paper's figures (3, 4a, 4b) or a basin as SVG.
     Figure(FigureArgs),
+    /// Follow a fixed point as α0, k or Es moves: the branch and its changes.
+    Continue(ContinueArgs),
+    /// Every stability and existence boundary in an α0 × k window, as typed curves.
+    Boundaries(BoundariesArgs),
 }
 
 /// Runs the CLI on `args` and returns the exit code.
@@ -93,6 +99,8 @@ fn execute(cmd: Command, out: &mut dyn std::io::Write) -> Result<(), Failure> {
         Command::Scan(args) => return crate::scan_cmd::run(&args, out),
         Command::Basin(args) => return crate::basin_cmd::run(&args, out),
         Command::Figure(args) => crate::figure::run(&args)?,
+        Command::Continue(args) => crate::continue_cmd::run(&args)?,
+        Command::Boundaries(args) => return crate::boundaries_cmd::run(&args, out),
     };
     out.write_all(text.as_bytes())?;
     Ok(())

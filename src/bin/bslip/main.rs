@@ -5,7 +5,8 @@
 //! could not be written, 2 bad arguments.
 //!
 //! `cli` parses and dispatches; each command has its file (`fixed_points_cmd`,
-//! `step_cmd`, `pattern_cmd`, `scan_cmd`, `basin_cmd`, `figure`); `args` holds what they
+//! `step_cmd`, `pattern_cmd`, `scan_cmd`, `basin_cmd`, `continue_cmd`,
+//! `boundaries_cmd`, `figure`); `args` holds what they
 //! share (value parsers, the body and model flags, the usage line) and
 //! `numbers` how they write numbers.
 
@@ -14,7 +15,11 @@ mod args;
 #[cfg(not(target_arch = "wasm32"))]
 mod basin_cmd;
 #[cfg(not(target_arch = "wasm32"))]
+mod boundaries_cmd;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod continue_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod figure;
 #[cfg(not(target_arch = "wasm32"))]

@@ -11,7 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// A chart of figure 4 (both axes in f64).
-type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// Layout of a domain map (α0 horizontal in degrees, k vertical in kN/m).
 #[derive(Clone, Debug, PartialEq)]
@@ -98,6 +98,21 @@ pub fn draw_domain_map<DB: DrawingBackend>(
     cells: &[Cell],
     map: &DomainMap,
 ) -> DrawResult<DB> {
+    draw_domain_map_with(area, cells, map, &mut |_| Ok(()))
+}
+
+/// Something drawn over a domain map's cells, before its marks and legend
+/// (its labelled series join the legend).
+pub type Overlay<'o, DB> = dyn for<'a, 'b> FnMut(&'b mut Chart<'a, DB>) -> DrawResult<DB> + 'o;
+
+/// [`draw_domain_map`] with `overlay` drawn over the cells (e.g. boundary
+/// curves, `super::boundaries`).
+pub fn draw_domain_map_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    cells: &[Cell],
+    map: &DomainMap,
+    overlay: &mut Overlay<'_, DB>,
+) -> DrawResult<DB> {
     let kn = |k: f64| k / 1000.0;
     if !has_room(area, CHART_ROOM.0, CHART_ROOM.1) {
         return Ok(());
@@ -128,6 +143,7 @@ pub fn draw_domain_map<DB: DrawingBackend>(
             )
         },
     ))?;
+    overlay(&mut chart)?;
     if map.legend {
         for class in classes_present(cells) {
             let color = class_color(&class);

@@ -7,11 +7,15 @@
 //! - [`pattern`]: figure 3, the stance pattern, with a [`PatternStyle`] for
 //!   what the page draws differently (theme, device pixels, % stance axis).
 //! - [`domains`]: figure 4, the parameter domains.
+//! - [`boundaries`]: the boundary curves of continuation over figure 4b.
+//! - [`bifurcation`]: a branch of gaits against a parameter, with its changes.
 //!
 //! Pure drawing: no I/O, no native-only crate; only the plotters features
 //! both targets enable (`line_series`, `area_series`).
 
 pub mod basin;
+pub mod bifurcation;
+pub mod boundaries;
 pub mod classes;
 pub mod domains;
 pub mod pattern;

@@ -1,7 +1,7 @@
 //! `bslip figure 3|4a|4b|basin --out FILE.svg`: the paper's figures and a
 //! basin of attraction, drawn by `bslip::plot` into plotters' SVG backend.
 
-use crate::args::BodyArgs;
+use crate::args::{named, number, BodyArgs};
 use crate::basin_cmd::BasinGridArgs;
 use crate::cli::Failure;
 use crate::fixed_points_cmd::symmetry;
@@ -9,12 +9,15 @@ use crate::pattern_cmd::most_stable;
 use crate::scan_cmd::{axis, scan};
 use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::maps::param::Param;
 use bslip::model::maps::search::find_walking;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{Compact, ParamName};
 use bslip::model::studies::presets::{A, FIGURE_3};
 use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
 use bslip::plot::basin::{draw_basin, BasinView};
+use bslip::plot::bifurcation::{draw_bifurcation, BifurcationPlot, BranchLine, ChangeMark};
+use bslip::plot::boundaries::draw_domain_map_with_curves;
 use bslip::plot::{draw_domain_map, draw_energy_domains, draw_stance_patterns, DomainMap};
 use clap::{Args, ValueEnum};
 use plotters::prelude::*;
@@ -39,6 +42,21 @@ pub enum Which {
     /// The basin of attraction of walking at one parameter set (preset A by default).
     #[value(name = "basin")]
     Basin,
+    /// A branch of gaits against --vary (y* or speed), its changes marked
+    /// (preset A in k by default).
+    #[value(name = "bifurcation")]
+    Bifurcation,
+}
+
+/// What a bifurcation diagram plots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Show {
+    /// The apex height y*.
+    Y,
+    /// The average speed.
+    Speed,
+    /// |λ|max.
+    Lambda,
 }
 
 /// Arguments of `bslip figure`.
@@ -72,6 +90,21 @@ pub struct FigureArgs {
     pub body: BodyArgs,
     #[command(flatten)]
     pub basin: BasinGridArgs,
+    /// 4b: draw the boundary curves of `bslip boundaries` over the cells.
+    #[arg(long)]
+    pub boundaries: bool,
+    /// bifurcation: the parameter varied [default: k].
+    #[arg(long, value_parser = named(Param::ALL, Param::as_str))]
+    pub vary: Option<Param>,
+    /// bifurcation: the value to continue to [default: 5000 and 30000 for k, 60 and 80 for alpha, 780 and 880 for energy: both ways].
+    #[arg(long, value_name = "VALUE", allow_hyphen_values = true, value_parser = number(crate::continue_cmd::TO_ALLOWED))]
+    pub to: Option<f64>,
+    /// bifurcation: the gait.
+    #[arg(long, default_value_t = Gait::Walking, value_parser = named(Gait::BOTH, Gait::as_str))]
+    pub gait: Gait,
+    /// bifurcation: what to plot.
+    #[arg(long, value_enum, default_value_t = Show::Y)]
+    pub show: Show,
 }
 
 fn size(s: &str) -> Result<(u32, u32), String> {
@@ -95,6 +128,7 @@ pub fn run(args: &FigureArgs) -> Result<String, Failure> {
         Which::Fig4a => ((1500, 1000), figure4a),
         Which::Fig4b => ((900, 700), figure4b),
         Which::Basin => ((1100, 760), figure_basin),
+        Which::Bifurcation => ((1000, 640), figure_bifurcation),
     };
     let dims = args.size.unwrap_or(default_size);
     let text = svg(args, dims)?;
@@ -194,7 +228,24 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
         energy,
         "--energy",
     )?;
+    // Both checked before either is computed.
+    let boundaries = if args.boundaries {
+        let a = g.alpha();
+        let k = g.k();
+        Some(crate::boundaries_cmd::config(
+            energy.from,
+            (a.from, a.value(a.len() - 1)),
+            (k.from, k.value(k.len() - 1)),
+            &args.body,
+        )?)
+    } else {
+        None
+    };
     let cells = run_scan(&g, GaitChoice::Walking);
+    let curves = match boundaries {
+        Some(cfg) => crate::boundaries_cmd::compute(&cfg, std::io::stderr().is_terminal())?.curves,
+        None => Vec::new(),
+    };
     let speed = speed_summary(&cells)
         .first()
         .map(|s| format!(", average speed {:.2} m/s", s.mean))
@@ -212,7 +263,11 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     {
         let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
         root.fill(&WHITE).map_err(draw_err)?;
-        draw_domain_map(&root, &cells, &map).map_err(draw_err)?;
+        if args.boundaries {
+            draw_domain_map_with_curves(&root, &cells, &map, &curves).map_err(draw_err)?;
+        } else {
+            draw_domain_map(&root, &cells, &map).map_err(draw_err)?;
+        }
         root.present().map_err(draw_err)?;
     }
     Ok(out)
@@ -296,6 +351,123 @@ fn figure_basin(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> 
     {
         let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
         draw_basin(&root, &view).map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(out)
+}
+
+/// A change's short label in a bifurcation diagram.
+fn change_label(c: &bslip::model::studies::continuation::Change) -> String {
+    use bslip::model::studies::continuation::ChangeKind as K;
+    match c.kind {
+        K::Fold => "fold".into(),
+        K::PeriodDoubling => "PD".into(),
+        K::NeimarkSacker { angle_deg } => format!("NS {angle_deg:.0}°"),
+        K::Pitchfork => "BP".into(),
+        K::BranchEnd { cause } => format!("end: {}", cause.code()),
+    }
+}
+
+/// The bifurcation diagram of the gait at `--alpha --k --energy` (one
+/// value each, preset A's by default) followed in `--vary` to `--to` (by
+/// default both ways over figure 4b's range), y*, speed or |λ|max.
+fn figure_bifurcation(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
+    let one = "a branch starts at one parameter set";
+    let alpha = one_value(args.alpha, ParamName::Alpha0, one, A.alpha_deg)?;
+    let k = one_value(args.k, ParamName::Stiffness, one, A.stiffness)?;
+    let energy = one_value(args.energy, ParamName::Energy, one, A.energy)?;
+    let p = args.body.params(alpha, k, energy)?;
+    let vary = args.vary.unwrap_or(Param::Stiffness);
+    let targets = match (args.to, vary) {
+        (Some(t), _) => vec![t],
+        (None, Param::Alpha0) => vec![60.0, 80.0],
+        (None, Param::Stiffness) => vec![5000.0, 30_000.0],
+        (None, Param::Energy) => vec![780.0, 880.0],
+    };
+    let start = match (args.basin.dx, args.basin.y) {
+        (dx, Some(y)) => Some([dx.map_or(0.0, |a| a.from), y.from]),
+        (Some(_), None) => {
+            return Err(Failure::Usage(
+                "missing required argument --y (with --dx for the start state)".into(),
+            ))
+        }
+        (None, None) => None,
+    };
+    let unit = match vary {
+        Param::Stiffness => 1000.0,
+        _ => 1.0,
+    };
+    let x_label = match vary {
+        Param::Alpha0 => "angle of attack α0 (deg)",
+        Param::Stiffness => "leg stiffness k (kN/m)",
+        Param::Energy => "system energy Es (J)",
+    };
+    let y_label = match args.show {
+        Show::Y => "apex height y* (m)",
+        Show::Speed => "average speed (m/s)",
+        Show::Lambda => "largest |λ|",
+    };
+    let mut lines = Vec::new();
+    let mut marks = Vec::new();
+    for to in targets {
+        if to == vary.value(&p) {
+            continue;
+        }
+        let b = crate::continue_cmd::follow(&p, args.gait, vary, to, start)?;
+        let pts = crate::continue_cmd::points(&b);
+        let q = |pt: &crate::continue_cmd::PointJson| match args.show {
+            Show::Y => Some(pt.y),
+            Show::Speed => pt.speed,
+            Show::Lambda => Some(pt.max_abs_eigenvalue),
+        };
+        lines.push(BranchLine {
+            points: pts
+                .iter()
+                .filter_map(|pt| q(pt).map(|v| (pt.value / unit, v, pt.stable)))
+                .collect(),
+            label: format!("{} to {} {}", vary.as_str(), Compact(to), vary.unit()),
+        });
+        for c in &b.changes {
+            // The quantity at the change: y*, or the nearest point's.
+            let v = match args.show {
+                Show::Y => Some(c.y),
+                Show::Lambda => Some(c.max_abs_eigenvalue),
+                Show::Speed => pts
+                    .iter()
+                    .min_by(|a, b| {
+                        (a.value - c.value)
+                            .abs()
+                            .total_cmp(&(b.value - c.value).abs())
+                    })
+                    .and_then(|pt| pt.speed),
+            };
+            if let Some(v) = v {
+                marks.push(ChangeMark {
+                    x: c.value / unit,
+                    y: v,
+                    label: change_label(c),
+                });
+            }
+        }
+    }
+    let plot = BifurcationPlot {
+        title: format!(
+            "{} gait from α0 = {}°, k = {} kN/m, Es = {} J, followed in {}",
+            args.gait.as_str(),
+            Compact(alpha),
+            Compact(k / 1000.0),
+            Compact(energy),
+            vary.symbol()
+        ),
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        lines,
+        marks,
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, dims).into_drawing_area();
+        draw_bifurcation(&root, &plot).map_err(draw_err)?;
         root.present().map_err(draw_err)?;
     }
     Ok(out)

@@ -42,13 +42,14 @@ fn branch(p: &Params, gait: Gait, state: [f64; 2], param: Param, to: f64) -> Bra
 fn branches() -> Vec<(String, Branch)> {
     let cfg = SolverConfig::default();
     let mut out = Vec::new();
-    let walking = |name: &str, p: Params, cases: &[(Param, f64)], out: &mut Vec<(String, Branch)>| {
-        let fp = common::stable_walking(&p, &cfg);
-        for (param, to) in cases {
-            let b = branch(&p, Gait::Walking, [fp.dx.unwrap(), fp.y], *param, *to);
-            out.push((format!("{name} {param} to {to}"), b));
-        }
-    };
+    let walking =
+        |name: &str, p: Params, cases: &[(Param, f64)], out: &mut Vec<(String, Branch)>| {
+            let fp = common::stable_walking(&p, &cfg);
+            for (param, to) in cases {
+                let b = branch(&p, Gait::Walking, [fp.dx.unwrap(), fp.y], *param, *to);
+                out.push((format!("{name} {param} to {to}"), b));
+            }
+        };
     walking(
         "A",
         common::a(),
@@ -60,8 +61,18 @@ fn branches() -> Vec<(String, Branch)> {
         ],
         &mut out,
     );
-    walking("B", common::b(), &[(Param::Alpha0, 76.0), (Param::Alpha0, 68.0)], &mut out);
-    walking("C", common::c(), &[(Param::Stiffness, 30_000.0), (Param::Stiffness, 15_000.0)], &mut out);
+    walking(
+        "B",
+        common::b(),
+        &[(Param::Alpha0, 76.0), (Param::Alpha0, 68.0)],
+        &mut out,
+    );
+    walking(
+        "C",
+        common::c(),
+        &[(Param::Stiffness, 30_000.0), (Param::Stiffness, 15_000.0)],
+        &mut out,
+    );
     walking(
         "72/15000/780",
         Params::paper(72.0, 15_000.0, 780.0).unwrap(),
@@ -70,7 +81,11 @@ fn branches() -> Vec<(String, Branch)> {
     );
     let r = common::running();
     let fp = common::stable_running(&r, &cfg);
-    for (param, to) in [(Param::Alpha0, 75.0), (Param::Alpha0, 60.0), (Param::Stiffness, 10_000.0)] {
+    for (param, to) in [
+        (Param::Alpha0, 75.0),
+        (Param::Alpha0, 60.0),
+        (Param::Stiffness, 10_000.0),
+    ] {
         let b = branch(&r, Gait::Running, [0.0, fp.y], param, to);
         out.push((format!("running {param} to {to}"), b));
     }
@@ -122,7 +137,8 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
             // state, which must be a fixed point to 1e-9.
             let fp = match c.kind {
                 ChangeKind::NeimarkSacker { .. } | ChangeKind::PeriodDoubling => {
-                    let fp = polish(&p, c.gait, s).unwrap_or_else(|| panic!("{what}: no fixed point"));
+                    let fp =
+                        polish(&p, c.gait, s).unwrap_or_else(|| panic!("{what}: no fixed point"));
                     let d = (fp.dx.unwrap_or(0.0) - s[0]).hypot(fp.y - s[1]);
                     assert!(d < 1e-8, "{what}: Newton lands {d:e} away");
                     fp
@@ -150,8 +166,15 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
                         assert!(l.im != 0.0, "{what}: a real pair {:?}", fp.eigenvalues);
                         assert!((l.abs() - 1.0).abs() < bar, "{what}: |λ| = {}", l.abs());
                     }
-                    let turn = fp.eigenvalues[0].im.atan2(fp.eigenvalues[0].re).abs().to_degrees();
-                    assert!((turn - angle_deg).abs() < 1e-5, "{what}: angle {turn} vs {angle_deg}");
+                    let turn = fp.eigenvalues[0]
+                        .im
+                        .atan2(fp.eigenvalues[0].re)
+                        .abs()
+                        .to_degrees();
+                    assert!(
+                        (turn - angle_deg).abs() < 1e-5,
+                        "{what}: angle {turn} vs {angle_deg}"
+                    );
                 }
                 _ => {
                     let l = nearest(&fp.eigenvalues, target);
@@ -167,7 +190,10 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
             let side = |sign: f64| {
                 let q = moved(c, sign * c.direction * delta);
                 let starts = [s, [s[0] + 1e-5, s[1]], [s[0] - 1e-5, s[1]]];
-                let fps: Vec<FixedPoint> = starts.iter().filter_map(|st| polish(&q, c.gait, *st)).collect();
+                let fps: Vec<FixedPoint> = starts
+                    .iter()
+                    .filter_map(|st| polish(&q, c.gait, *st))
+                    .collect();
                 // The branch's own fixed point: the symmetric one on a
                 // symmetric branch, else the nearest one.
                 fps.into_iter()
@@ -181,16 +207,22 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
                 ChangeKind::Fold => {
                     let before = side(-1.0);
                     assert!(before.is_some(), "{what}: no fixed point before the fold");
-                    assert!(side(1.0).is_none_or(|f| {
-                        (f.dx.unwrap_or(0.0) - s[0]).hypot(f.y - s[1]) > 1e-4
-                    }), "{what}: a fixed point past the fold");
+                    assert!(
+                        side(1.0).is_none_or(|f| {
+                            (f.dx.unwrap_or(0.0) - s[0]).hypot(f.y - s[1]) > 1e-4
+                        }),
+                        "{what}: a fixed point past the fold"
+                    );
                 }
                 ChangeKind::Pitchfork if !c.symmetric => {
                     // Relocated on the symmetric branch: the crossing's
                     // other branch is checked from the symmetric side.
                 }
                 _ => {
-                    let (before, after) = (side(-1.0).unwrap_or_else(|| panic!("{what}: none before")), side(1.0).unwrap_or_else(|| panic!("{what}: none after")));
+                    let (before, after) = (
+                        side(-1.0).unwrap_or_else(|| panic!("{what}: none before")),
+                        side(1.0).unwrap_or_else(|| panic!("{what}: none after")),
+                    );
                     assert_eq!(before.stable, c.stable_before, "{what}: before {before:?}");
                     assert_eq!(after.stable, c.stable_after, "{what}: after {after:?}");
                 }
@@ -200,7 +232,10 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
     }
     eprintln!("stability changes checked: {checked:?}");
     for kind in ["neimark_sacker", "pitchfork", "period_doubling", "fold"] {
-        assert!(checked.get(kind).copied().unwrap_or(0) >= 1, "no {kind}: {checked:?}");
+        assert!(
+            checked.get(kind).copied().unwrap_or(0) >= 1,
+            "no {kind}: {checked:?}"
+        );
     }
 }
 
@@ -248,9 +283,22 @@ fn the_asymmetric_gait_of_a_becomes_b_through_the_symmetric_one_and_has_no_mirro
         .into_iter()
         .find(|f| f.dx.unwrap() < -1e-3)
         .unwrap();
-    let b = branch(&a, Gait::Walking, [asym.dx.unwrap(), asym.y], Param::Alpha0, 73.0);
-    assert_eq!((b.orbit, b.stop), (Orbit::Walking, Some(BranchStop::Reached)));
-    let crossing: Vec<&Change> = b.changes.iter().filter(|c| c.kind == ChangeKind::Pitchfork).collect();
+    let b = branch(
+        &a,
+        Gait::Walking,
+        [asym.dx.unwrap(), asym.y],
+        Param::Alpha0,
+        73.0,
+    );
+    assert_eq!(
+        (b.orbit, b.stop),
+        (Orbit::Walking, Some(BranchStop::Reached))
+    );
+    let crossing: Vec<&Change> = b
+        .changes
+        .iter()
+        .filter(|c| c.kind == ChangeKind::Pitchfork)
+        .collect();
     assert_eq!(crossing.len(), 1, "{:?}", b.changes);
     let c = crossing[0];
     assert!(!c.stable_before && c.stable_after && c.dx == Some(0.0));
@@ -264,9 +312,18 @@ fn the_asymmetric_gait_of_a_becomes_b_through_the_symmetric_one_and_has_no_mirro
     assert_eq!(signs.windows(2).filter(|w| w[0] != w[1]).count(), 1);
     // The symmetric branch meets it at the same α0.
     let sym = branch(&a, Gait::Walking, [0.0, 0.9708], Param::Alpha0, 73.0);
-    let cs = sym.changes.iter().find(|c| c.kind == ChangeKind::Pitchfork).unwrap();
+    let cs = sym
+        .changes
+        .iter()
+        .find(|c| c.kind == ChangeKind::Pitchfork)
+        .unwrap();
     assert!(cs.symmetric && cs.stable_before && !cs.stable_after);
-    assert!((cs.value - c.value).abs() < 1e-9, "{} vs {}", cs.value, c.value);
+    assert!(
+        (cs.value - c.value).abs() < 1e-9,
+        "{} vs {}",
+        cs.value,
+        c.value
+    );
     // No mirror: (−Δx*, y*) of B is not a fixed point, and Newton from it
     // finds none there.
     let mirror = [-bfp.dx.unwrap(), bfp.y];
@@ -287,15 +344,27 @@ fn the_sentences_are_built_from_the_typed_values() {
     let a = common::a();
     let fp = common::stable_walking(&a, &cfg);
     let b = branch(&a, Gait::Walking, [0.0, fp.y], Param::Stiffness, 30_000.0);
-    let ns = b.changes.iter().find(|c| matches!(c.kind, ChangeKind::NeimarkSacker { .. })).unwrap();
-    let ChangeKind::NeimarkSacker { angle_deg } = ns.kind else { unreachable!() };
+    let ns = b
+        .changes
+        .iter()
+        .find(|c| matches!(c.kind, ChangeKind::NeimarkSacker { .. }))
+        .unwrap();
+    let ChangeKind::NeimarkSacker { angle_deg } = ns.kind else {
+        unreachable!()
+    };
     let text = sentence(ns);
     assert!(ns.stable_before && !ns.stable_after && ns.direction > 0.0);
     assert!(
-        text.starts_with(&format!("at k = {:.2} kN/m the complex pair of eigenvalues leaves the unit circle", ns.value / 1000.0)),
+        text.starts_with(&format!(
+            "at k = {:.2} kN/m the complex pair of eigenvalues leaves the unit circle",
+            ns.value / 1000.0
+        )),
         "{text}"
     );
-    assert!(text.contains(&format!("spiral of {angle_deg:.0}° per step")), "{text}");
+    assert!(
+        text.contains(&format!("spiral of {angle_deg:.0}° per step")),
+        "{text}"
+    );
     for c in &b.changes {
         assert!(!sentence(c).is_empty());
     }
@@ -307,7 +376,11 @@ fn a_period_two_gait_returns_to_itself_after_two_steps_and_not_after_one() {
     let r = common::running();
     let fp = common::stable_running(&r, &cfg.solver);
     let b = branch(&r, Gait::Running, [0.0, fp.y], Param::Alpha0, 75.0);
-    let pd = b.changes.iter().find(|c| c.kind == ChangeKind::PeriodDoubling).unwrap();
+    let pd = b
+        .changes
+        .iter()
+        .find(|c| c.kind == ChangeKind::PeriodDoubling)
+        .unwrap();
     let two = period_two_branch(pd, (60.0, 75.0), &cfg).unwrap().run();
     assert_eq!((two.period, two.orbit), (Period::Two, Orbit::Running));
     assert!(two.points.len() >= 3, "{:?}", two.stop);
@@ -315,13 +388,24 @@ fn a_period_two_gait_returns_to_itself_after_two_steps_and_not_after_one() {
         let p = Param::Alpha0.with(&r, pt.value).unwrap();
         let once = running_map(&p, &cfg.solver, pt.y).unwrap();
         let twice = running_map(&p, &cfg.solver, once).unwrap();
-        assert!((twice - pt.y).abs() < 1e-9, "{}: {:e}", pt.value, twice - pt.y);
-        assert!((once - pt.y).abs() > 1e-4, "{}: a period-one point", pt.value);
+        assert!(
+            (twice - pt.y).abs() < 1e-9,
+            "{}: {:e}",
+            pt.value,
+            twice - pt.y
+        );
+        assert!(
+            (once - pt.y).abs() > 1e-4,
+            "{}: a period-one point",
+            pt.value
+        );
         // The second step starts where the first ends.
         assert!((pt.second.unwrap()[1] - once).abs() < 1e-12);
         // Its eigenvalue is that of R∘R: the product of R's at both steps.
         let d = |y: f64| {
-            bslip::model::maps::return_map::running_map_derivative(&p, &cfg.solver, y).unwrap().1
+            bslip::model::maps::return_map::running_map_derivative(&p, &cfg.solver, y)
+                .unwrap()
+                .1
         };
         let l = d(pt.y) * d(once);
         assert!((pt.eigenvalues[0].re - l).abs() < 1e-9 * l.abs().max(1.0));
@@ -330,8 +414,14 @@ fn a_period_two_gait_returns_to_itself_after_two_steps_and_not_after_one() {
     // period-two gait alternating two different steps.
     let a = common::a();
     let wb = branch(&a, Gait::Walking, [0.0, 0.9708], Param::Stiffness, 30_000.0);
-    let wpd = wb.changes.iter().find(|c| c.kind == ChangeKind::PeriodDoubling).unwrap();
-    let w2 = period_two_branch(wpd, (14_000.0, 30_000.0), &cfg).unwrap().run();
+    let wpd = wb
+        .changes
+        .iter()
+        .find(|c| c.kind == ChangeKind::PeriodDoubling)
+        .unwrap();
+    let w2 = period_two_branch(wpd, (14_000.0, 30_000.0), &cfg)
+        .unwrap()
+        .run();
     for pt in w2.points.iter().take(5) {
         let p = Param::Stiffness.with(&a, pt.value).unwrap();
         let s = [pt.dx.unwrap(), pt.y];

@@ -7,6 +7,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod basin;
+mod continuation;
 mod errors;
 mod output;
 

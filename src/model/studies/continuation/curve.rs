@@ -473,7 +473,11 @@ fn trace_edge(
     let mut halves = Vec::new();
     for sign in [1.0, -1.0] {
         let mut pts: Vec<CurvePoint> = Vec::new();
+        // The last edge point's state, and the state of the last start
+        // inside (the better guess: the edge point's own state may lie just
+        // outside the next point's domain).
         let (mut q, mut u) = (q0, [x0[0], x0[1]]);
+        let mut u_in: Option<[f64; 2]> = None;
         let mut n = n0;
         let mut tau = [-sign * n0[1], sign * n0[0]];
         let mut h = cfg.initial_step * 4.0;
@@ -485,7 +489,8 @@ fn trace_edge(
                 break CurveEnd::Lost;
             }
             let p = [q[0] + h * tau[0], q[1] + h * tau[1]];
-            match cross(&problem, &fine, tol, p, n, u, h) {
+            let guesses: Vec<[f64; 2]> = u_in.into_iter().chain([u]).collect();
+            match cross(&problem, &fine, tol, p, n, &guesses, h) {
                 Crossed::End { at, theta } => {
                     // Until two points give the curve's direction, any
                     // crossing will do; then a large offset means the
@@ -512,6 +517,7 @@ fn trace_edge(
                     pts.push(mark(&at.eval, at.stable));
                     q = qn;
                     u = [at.eval_u[0], at.eval_u[1]];
+                    u_in = Some(at.start_u);
                     tau = t_new;
                     n = n_new;
                     if theta.abs() < 0.1 * h {
@@ -542,18 +548,21 @@ struct EdgePoint {
     x_full: Vector,
     eval: Eval,
     eval_u: [f64; 2],
+    /// The state of the crossing's start inside.
+    start_u: [f64; 2],
     stable: bool,
 }
 
 /// Continues the branch along the line p + θ n from inside (θ = −h/2,
-/// Newton from the apex coordinates `u`) until it ends, and locates the end.
+/// −h or −2h, Newton from each of the apex coordinates `guesses`) until it
+/// ends, and locates the end.
 fn cross(
     problem: &Problem,
     cfg: &ContinuationConfig,
     tol: f64,
     p: [f64; 2],
     n: [f64; 2],
-    u: [f64; 2],
+    guesses: &[[f64; 2]],
     h: f64,
 ) -> Crossed {
     let d = problem.orbit.dim();
@@ -566,12 +575,14 @@ fn cross(
     let mut hold = [0.0; 4];
     hold[d] = 1.0;
     let mut start = None;
-    for theta0 in [-0.5 * h, -h, -2.0 * h] {
-        let mut x = [u[0], u[1], 0.0, 0.0];
-        x[d] = theta0;
-        if let Ok((pt, _)) = correct(&sys, cfg, &x, &hold) {
-            start = Some(pt);
-            break;
+    'search: for u in guesses {
+        for theta0 in [-0.5 * h, -h, -2.0 * h] {
+            let mut x = [u[0], u[1], 0.0, 0.0];
+            x[d] = theta0;
+            if let Ok((pt, _)) = correct(&sys, cfg, &x, &hold) {
+                start = Some(pt);
+                break 'search;
+            }
         }
     }
     let Some(start) = start else {
@@ -580,6 +591,7 @@ fn cross(
     let Some(t) = tangent_at(&sys, &start, &hold) else {
         return Crossed::NoStart;
     };
+    let start_u = [start.x[0], start.x[1]];
     let mut tracer = Tracer {
         point: start,
         tangent: t,
@@ -604,6 +616,7 @@ fn cross(
                     at: EdgePoint {
                         x_full: sys.full(&last.x),
                         eval_u: [last.x[0], last.x[1]],
+                        start_u,
                         stable: eig.iter().all(|l| l.abs() < 1.0),
                         eval: last.eval,
                     },

@@ -146,6 +146,10 @@ enum Why {
     /// The stable cell's gait, continued to the other cell, is still
     /// stable there: a fixed point that the grid's search did not reach.
     Missed,
+    /// The stable cell's gait, continued to the other cell, meets a change
+    /// beside which a traced curve ends (within 0.05 of it): the curve
+    /// stops there (it meets another curve, or could not be followed on).
+    CurveEnds,
 }
 
 /// The walking fixed point of a scanned cell.
@@ -209,16 +213,28 @@ fn explain(curves: &[Curve], a: &Cell, b: &Cell) -> Option<Why> {
                 return Some(Why::Missed);
             }
             let change = branch.changes.iter().find(|c| is_seed(c))?;
-            // A change is there, and no curve passes through it.
-            (distance_to_curves(
-                curves,
-                &Cell {
-                    alpha_deg: change.params.alpha0_deg,
-                    k: change.params.stiffness,
-                    ..*s
-                },
-            ) > 0.05)
-                .then_some(Why::Unseeded)
+            // A change is there: no curve passes near it, or one ends beside it.
+            let at = Cell {
+                alpha_deg: change.params.alpha0_deg,
+                k: change.params.stiffness,
+                ..*s
+            };
+            if distance_to_curves(curves, &at) > 0.05 {
+                return Some(Why::Unseeded);
+            }
+            let (ca, ck) = plane(at.alpha_deg, at.k);
+            curves
+                .iter()
+                .any(|c| {
+                    [c.points.first(), c.points.last()]
+                        .into_iter()
+                        .flatten()
+                        .any(|e| {
+                            let (ea, ek) = plane(e.alpha_deg, e.k);
+                            (ea - ca).hypot(ek - ck) < 0.05
+                        })
+                })
+                .then_some(Why::CurveEnds)
         }
         (false, false) => None,
     }
@@ -510,12 +526,18 @@ fn the_stable_cells_the_papers_search_misses_lie_beside_a_curve() {
     let index = |c: &Cell| cells.iter().position(|x| x == c).unwrap();
     let mut beside = 0;
     for c in &missed {
-        // Its own fixed point, by the search, is stable (the independent
-        // model of the issue confirms these gaits).
+        // Its own fixed point, by Newton and the exact Jacobian, is stable
+        // (the independent model of the issue confirms these gaits).
         let p = Params::paper(c.alpha_deg, c.k, c.energy).unwrap();
-        let fps: Vec<FixedPoint> =
-            find_walking(&p, &SolverConfig::default(), &SearchConfig::default()).fixed_points;
-        assert!(fps.iter().any(|f| f.stable), "{c:?}");
+        let fp: FixedPoint = polish_walking(
+            &p,
+            &SolverConfig::default(),
+            &SearchConfig::default(),
+            state(c),
+        )
+        .unwrap();
+        let d = (fp.dx.unwrap() - state(c)[0]).hypot(fp.y - state(c)[1]);
+        assert!(fp.stable && d < 1e-9, "{c:?}");
         // Towards each neighbour without a stable gait, its gait meets a
         // change that lies on a traced curve: the cell is on the stable
         // side of that curve, next to it, where a disturbance shrinks by

@@ -449,11 +449,9 @@ fn the_curves_separate_the_816_j_scan() {
 #[test]
 fn the_curves_separate_the_780_j_scan() {
     // The multi-peak domains of 780 J are narrower than the coarse grid of
-    // figure 4b's default (2° × 2 kN/m): here a coarse cell every 4 × 4
-    // fine cells, and every fixed point up to |λ| 1.5 followed.
-    let mut cfg = BoundariesConfig::figure_4b(780.0);
-    cfg.stride = (4, 4);
-    check_separation(780.0, &cfg, 12);
+    // figure 4b's default (2° × 2 kN/m): the thorough setting, a coarse
+    // cell every 4 × 4 fine cells, every fixed point up to |λ| 1.5 followed.
+    check_separation(780.0, &BoundariesConfig::thorough(780.0, 4), 12);
 }
 
 /// The paper's search (appendix c): each of the 50 seeds (Δx = 0) iterated

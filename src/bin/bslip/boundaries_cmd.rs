@@ -34,6 +34,12 @@ pub struct BoundariesArgs {
     /// The window's k range (N/m).
     #[arg(long, value_name = "FROM:TO", default_value = "5000:30000", allow_hyphen_values = true, value_parser = range(ParamName::Stiffness))]
     pub k: (f64, f64),
+    /// A coarse cell every N fine cells (0.25°, 250 N/m) in α0 and k. 8:
+    /// fast (figure 4b at 816 J); below 8, the careful setting (50 seeds,
+    /// tolerance 1e-12, more branches followed) for narrow domains such as
+    /// 780 J's multi-peak walking (4).
+    #[arg(long, value_name = "N", default_value_t = 8, allow_hyphen_values = true, value_parser = crate::args::integer("stride", 1, 40))]
+    pub stride: u32,
     #[command(flatten)]
     pub body: BodyArgs,
     /// CSV output: one row per curve point.
@@ -73,6 +79,7 @@ pub fn config(
     energy: f64,
     alpha: (f64, f64),
     k: (f64, f64),
+    stride: u32,
     body: &BodyArgs,
 ) -> Result<BoundariesConfig, Failure> {
     for kk in [k.0, k.1] {
@@ -80,7 +87,13 @@ pub fn config(
             body.params(a, kk, energy)?;
         }
     }
-    let mut cfg = BoundariesConfig::figure_4b(energy);
+    let mut cfg = if stride >= 8 {
+        let mut c = BoundariesConfig::figure_4b(energy);
+        c.stride = (stride as usize, stride as usize);
+        c
+    } else {
+        BoundariesConfig::thorough(energy, stride as usize)
+    };
     cfg.window = Window { alpha, k };
     cfg.body = body.body();
     Ok(cfg)
@@ -195,7 +208,7 @@ pub fn end_words(e: &CurveEnd) -> String {
 
 /// Runs `boundaries`.
 pub fn run(args: &BoundariesArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let cfg = config(args.energy, args.alpha, args.k, &args.body)?;
+    let cfg = config(args.energy, args.alpha, args.k, args.stride, &args.body)?;
     let b = compute(&cfg, std::io::stderr().is_terminal())?;
     if args.json {
         let doc = BoundariesJson {

@@ -236,6 +236,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
             energy.from,
             (a.from, a.value(a.len() - 1)),
             (k.from, k.value(k.len() - 1)),
+            8,
             &args.body,
         )?)
     } else {

@@ -28,6 +28,7 @@ use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::param::Param;
 use crate::model::maps::search::find_walking;
+use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::{Body, Params};
 use crate::model::studies::report::{analyse_fixed_point, best, SUMMARY_SAMPLES};
 use crate::model::studies::scan::{Axis, CellClass, ScanError, ScanGrid};
@@ -56,7 +57,11 @@ pub struct BoundariesConfig {
 
 impl BoundariesConfig {
     /// Figure 4b's window (60–80° × 5–30 kN/m) at `energy`, a coarse cell
-    /// every 8 × 8 fine cells.
+    /// every 8 × 8 fine cells, tuned for speed (the 816 J bar of issue 19):
+    /// the coarse cells' search from 25 seeds (they only have to meet each
+    /// branch), fixed points up to |λ| 1.1 followed, and the integrator at
+    /// tolerance 1e-10 (the curves move by less than 1e-7 against 1e-12).
+    /// [`BoundariesConfig::thorough`] is the careful setting.
     pub fn figure_4b(energy: f64) -> BoundariesConfig {
         BoundariesConfig {
             energy,
@@ -66,10 +71,30 @@ impl BoundariesConfig {
             },
             steps: (0.25, 250.0),
             stride: (8, 8),
-            follow_below: 1.5,
+            follow_below: 1.1,
             body: Body::PAPER,
+            continuation: ContinuationConfig {
+                solver: SolverConfig::default().with_tol(1e-10),
+                ..ContinuationConfig::default()
+            },
+            search: SearchConfig {
+                seeds: 25,
+                ..SearchConfig::default()
+            },
+        }
+    }
+
+    /// [`BoundariesConfig::figure_4b`] with the paper's 50 seeds, the
+    /// integrator at 1e-12, fixed points up to |λ| 1.5 followed and a
+    /// coarse cell every `stride` fine cells: for narrow domains (the
+    /// multi-peak walking of 780 J needs 4).
+    pub fn thorough(energy: f64, stride: usize) -> BoundariesConfig {
+        BoundariesConfig {
+            stride: (stride, stride),
+            follow_below: 1.5,
             continuation: ContinuationConfig::default(),
             search: SearchConfig::default(),
+            ..BoundariesConfig::figure_4b(energy)
         }
     }
 

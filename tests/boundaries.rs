@@ -7,7 +7,9 @@
 //! (continuation between the two cells, or the cells' own fixed points).
 //! And the cells at 816 J where the default scan finds stable walking that
 //! the paper's 50-seed iteration misses lie on the stable side of a curve,
-//! next to it.
+//! next to it. (Native only: the scans run on rayon's pool.)
+
+#![cfg(not(target_arch = "wasm32"))]
 
 mod common;
 
@@ -268,7 +270,7 @@ fn explain_alike(curves: &[Curve], a: &Cell, b: &Cell, crossed: &[usize]) -> Opt
     }
     // In and out again: one curve twice, or two curves around a region
     // thinner than a cell.
-    if crossed.len() % 2 == 0 {
+    if crossed.len().is_multiple_of(2) {
         return Some(AlikeWhy::Twice);
     }
     let near = 0.2 * 0.25;

@@ -126,12 +126,7 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
             if stable {
                 chart.draw_series(LineSeries::new(run, color.stroke_width(2)))?;
             } else {
-                chart.draw_series(DashedLineSeries::new(
-                    run,
-                    6,
-                    4,
-                    color.stroke_width(1).into(),
-                ))?;
+                chart.draw_series(DashedLineSeries::new(run, 6, 4, color.stroke_width(1)))?;
             }
         }
         chart

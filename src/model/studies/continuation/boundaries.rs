@@ -172,7 +172,7 @@ pub fn coarse_cell(job: &CellJob, cfg: &BoundariesConfig) -> CoarseCell {
             let s = analyse_fixed_point(&p, &solver, fp, SUMMARY_SAMPLES).map(|a| a.summary);
             CellClass::Walking {
                 peaks: s.map_or(0, |s| s.peaks),
-                symmetric: s.map_or(false, |s| s.symmetric),
+                symmetric: s.is_some_and(|s| s.symmetric),
             }
         }
     };
@@ -364,7 +364,7 @@ pub fn trace_seed(seed: &Change, cfg: &BoundariesConfig) -> Option<Curve> {
 /// two, the one with more points is kept).
 pub fn merge(curves: Vec<Curve>) -> Vec<Curve> {
     let mut sorted = curves;
-    sorted.sort_by(|a, b| b.points.len().cmp(&a.points.len()));
+    sorted.sort_by_key(|c| std::cmp::Reverse(c.points.len()));
     let mut out: Vec<Curve> = Vec::new();
     for c in sorted {
         let dup = out.iter().any(|o| {

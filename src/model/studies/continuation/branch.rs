@@ -8,7 +8,7 @@
 
 use super::change::{Change, ChangeKind, EndCause};
 use super::config::ContinuationConfig;
-use super::linear::{dot, Vector};
+use super::linear::{axpy, dot, Vector};
 use super::locate::{locate_end, locate_zero};
 use super::problem::{scale, Eval, EvalError, Orbit, Period, Problem};
 use super::system::FixedPoints;
@@ -422,10 +422,7 @@ impl Continuation {
         let n = self.sys.unknowns();
         let (qa, qb) = (a.x[n - 1], b.x[n - 1]);
         let w = if qb != qa { (q - qa) / (qb - qa) } else { 1.0 };
-        let mut x = [0.0; 4];
-        for i in 0..n {
-            x[i] = a.x[i] + w * (b.x[i] - a.x[i]);
-        }
+        let mut x = axpy(&a.x, w, &sub(&b.x, &a.x));
         x[n - 1] = q;
         let mut e = [0.0; 4];
         e[n - 1] = 1.0;

@@ -536,7 +536,7 @@ fn trace_edge(
 /// What continuing a branch across an edge found.
 enum Crossed {
     /// The branch ends at `at`, `theta` from the predicted point along the normal.
-    End { at: EdgePoint, theta: f64 },
+    End { at: Box<EdgePoint>, theta: f64 },
     /// The branch turns back before it ends.
     Turns,
     /// No fixed point inside to start from.
@@ -613,13 +613,13 @@ fn cross(
                 let theta = last.x[d];
                 let eig = last.eval.eigenvalues(problem.orbit);
                 return Crossed::End {
-                    at: EdgePoint {
+                    at: Box::new(EdgePoint {
                         x_full: sys.full(&last.x),
                         eval_u: [last.x[0], last.x[1]],
                         start_u,
                         stable: eig.iter().all(|l| l.abs() < 1.0),
                         eval: last.eval,
-                    },
+                    }),
                     theta,
                 };
             }

@@ -60,12 +60,13 @@ pub fn solve(a: &Matrix, b: &Vector, n: usize) -> Option<Vector> {
         }
         m.swap(col, pivot);
         r.swap(col, pivot);
-        for row in col + 1..n {
-            let f = m[row][col] / m[col][col];
-            for c in col..n {
-                m[row][c] -= f * m[col][c];
+        let (pivot_row, pivot_r) = (m[col], r[col]);
+        for (row, ri) in m.iter_mut().zip(r.iter_mut()).take(n).skip(col + 1) {
+            let f = row[col] / pivot_row[col];
+            for (v, pv) in row[col..n].iter_mut().zip(&pivot_row[col..n]) {
+                *v -= f * pv;
             }
-            r[row] -= f * r[col];
+            *ri -= f * pivot_r;
         }
     }
     let mut x = [0.0; 4];

@@ -40,6 +40,6 @@ pub use curve::{trace_curve, Curve, CurveEnd, CurveError, CurvePoint, Window};
 pub use period_two::period_two_branch;
 pub use problem::{scale, Eval, EvalError, Orbit, Period, Problem};
 pub use report::{params_at, point_summary};
-pub use system::CurveTest;
+pub use system::{CurveTest, EDGE_INSIDE};
 pub use test_functions::{TestKind, TestValues};
 pub use words::{end_words, sentence, value_text};

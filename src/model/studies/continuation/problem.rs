@@ -137,7 +137,7 @@ pub struct Eval {
     pub state: [f64; 2],
     /// The states after each step (period one: R(s); two: R(s), R(R(s))).
     pub images: Vec<[f64; 2]>,
-    /// ∂(R^period)/∂s (running: only the entry [1][1] = dR/dy).
+    /// ∂(R^period)/∂s (running: only the entry `[1][1]` = dR/dy).
     pub jacobian: Mat2,
     /// ∂(R^period)/∂q for each free parameter (per scaled unit), if asked for.
     pub dq: Vec<[f64; 2]>,
@@ -161,6 +161,9 @@ impl Eval {
         }
     }
 }
+
+/// One step's value R(s), Jacobian and parameter derivatives.
+type OneStep = ([f64; 2], Mat2, Vec<[f64; 2]>);
 
 fn mul(a: &Mat2, b: &Mat2) -> Mat2 {
     let mut c = [[0.0; 2]; 2];
@@ -200,12 +203,7 @@ impl Problem {
 
     /// One step of the map at `s` with `p`: R(s), ∂R/∂s and, if asked,
     /// ∂R/∂p for the free parameters (per unit of each).
-    fn one_step(
-        &self,
-        p: &Params,
-        s: [f64; 2],
-        with_dp: bool,
-    ) -> Result<([f64; 2], Mat2, Vec<[f64; 2]>), EvalError> {
+    fn one_step(&self, p: &Params, s: [f64; 2], with_dp: bool) -> Result<OneStep, EvalError> {
         let params: &[Param] = if with_dp { &self.free } else { &[] };
         match self.orbit.gait() {
             Gait::Walking => {

@@ -14,11 +14,15 @@
 //!   and basin).
 //! - [`embed`]: the embedding protocol's inbound messages, parsed without a
 //!   DOM.
+//! - [`i18n`]: the page's words in six languages: Fluent message files,
+//!   typed arguments, plural and number formatting through traits, the
+//!   language negotiated (no DOM).
 //!
 //! The CLI is `src/bin/bslip/`; the page is the package `bslip-web` in
 //! `src/web/` (ARCHITECTURE.md).
 
 pub mod embed;
+pub mod i18n;
 pub mod model;
 pub mod plot;
 pub mod schedule;

@@ -1,7 +1,7 @@
 //! The architecture's invariants (ARCHITECTURE.md), checked on the source:
 //! the model's three layers import only downwards, no two of its files
 //! import each other, and it does no I/O, reads no clock and has no web
-//! dependency.
+//! dependency; src/i18n (the page's words) is pure too.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -162,6 +162,35 @@ fn the_model_does_no_io_reads_no_clock_and_knows_no_web() {
         "wasm_bindgen",
         "rayon",
         "clap",
+    ];
+    let mut found = Vec::new();
+    for f in files {
+        let text = fs::read_to_string(&f).unwrap();
+        let code = text.split("#[cfg(test)]").next().unwrap();
+        for line in code.lines() {
+            let code = line.split("//").next().unwrap_or("");
+            for b in banned {
+                if code.contains(b) {
+                    found.push(format!("{}: {b}", f.display()));
+                }
+            }
+        }
+    }
+    assert!(found.is_empty(), "{found:?}");
+}
+
+#[test]
+fn the_words_of_the_page_do_no_io_and_know_no_web() {
+    // src/i18n is pure like src/embed: the page implements its traits with
+    // Intl; the catalogues come in as text (English by include_str!).
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/i18n");
+    let mut files = Vec::new();
+    rust_files(&root, &mut files);
+    assert!(files.len() >= 6, "{files:?}");
+    let banned = [
+        "std::fs", "std::io", "std::net", "std::time", "std::thread", "std::env", "println!",
+        "eprintln!", "web_sys", "js_sys", "wasm_bindgen", "crate::plot", "crate::schedule",
+        "crate::embed",
     ];
     let mut found = Vec::new();
     for f in files {

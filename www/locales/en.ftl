@@ -16,8 +16,7 @@ page-abbr = bslip
     .title = bipedal spring-loaded inverted pendulum
 page-subtitle = bipedal spring–mass walking & running
 page-noscript = This lab needs JavaScript and WebAssembly.
-page-footer-model-rich = Model: H. Geyer, A. Seyfarth, R. Blickhan (2006) <i>Compliant leg behaviour explains basic dynamics of walking and running</i>, Proc. R. Soc. B 273:2861–2867.
-page-footer-body-rich = m = { $mass } kg, l<sub>0</sub> = { $leg } m, g = { $gravity } m/s².
+page-footer-rich = Model: H. Geyer, A. Seyfarth, R. Blickhan (2006) <i>Compliant leg behaviour explains basic dynamics of walking and running</i>, Proc. R. Soc. B 273:2861–2867. m = { $mass } kg, l<sub>0</sub> = { $leg } m, g = { $gravity } m/s².
 lang-menu = Language
     .aria-label = Language of the page
 
@@ -69,6 +68,7 @@ lesson-scenes =
     .aria-label = Scenes
 lesson-back = Back
 lesson-next = Next
+lesson-keys-rich = <kbd>PageUp</kbd> / <kbd>PageDown</kbd>
 lesson-count = scene { $scene } of { $scenes }
 lesson-failed-title = Lesson { $name }
 lesson-not-loaded = not loaded

@@ -14,15 +14,17 @@
 //!   and basin).
 //! - [`embed`]: the embedding protocol's inbound messages, parsed without a
 //!   DOM.
-//! - [`i18n`]: the page's words in six languages: Fluent message files,
-//!   typed arguments, plural and number formatting through traits, the
-//!   language negotiated (no DOM).
+//! - [`i18n`]: the page's words in six languages (the package
+//!   `bslip-i18n`, `src/i18n/`): Fluent message files, typed arguments,
+//!   plural and number formatting through traits, the language negotiated
+//!   (no DOM); [`words`]: the model's typed values as its messages.
 //!
 //! The CLI is `src/bin/bslip/`; the page is the package `bslip-web` in
 //! `src/web/` (ARCHITECTURE.md).
 
 pub mod embed;
-pub mod i18n;
+pub use bslip_i18n as i18n;
 pub mod model;
 pub mod plot;
 pub mod schedule;
+pub mod words;

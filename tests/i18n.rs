@@ -9,7 +9,6 @@
 //! catalogue.
 
 use bslip::i18n::markup;
-use bslip::i18n::words::{self, Motion, StabilityKind};
 use bslip::i18n::{
     negotiate, Args, Catalogue, Cldr, FormatProblem, Lang, Localizer, Msg, Number, NumberFormat,
     Plural, PluralRules, Problem, Source,
@@ -28,6 +27,7 @@ use bslip::model::plant::integrator::IntegratorError;
 use bslip::model::studies::presets;
 use bslip::model::studies::scan::CellClass;
 use bslip::model::studies::stability::{describe, describe_eigenvalue, StabilityWords};
+use bslip::words::{self, Motion, StabilityKind};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
@@ -71,7 +71,10 @@ fn every_catalogue_parses_and_the_folder_has_exactly_the_six() {
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    let want: BTreeSet<String> = Lang::ALL.iter().map(|l| format!("{}.ftl", l.tag())).collect();
+    let want: BTreeSet<String> = Lang::ALL
+        .iter()
+        .map(|l| format!("{}.ftl", l.tag()))
+        .collect();
     assert_eq!(files, want);
     let cats = all();
     assert!(cats[&Lang::En].messages.len() > 200);
@@ -107,13 +110,19 @@ fn every_id_exists_in_every_language_with_the_same_placeables_and_attributes() {
             }
             let has_value = |c: &Catalogue| c.messages[*id].value.is_some();
             if has_value(cat) != has_value(en) {
-                problems.push(format!("{}: {id}: a value where English has none, or none where it has one", lang.tag()));
+                problems.push(format!(
+                    "{}: {id}: a value where English has none, or none where it has one",
+                    lang.tag()
+                ));
             }
         }
         let terms: BTreeSet<&String> = cat.terms.keys().collect();
         let en_terms: BTreeSet<&String> = en.terms.keys().collect();
         if terms != en_terms {
-            problems.push(format!("{}: terms {terms:?}, English {en_terms:?}", lang.tag()));
+            problems.push(format!(
+                "{}: terms {terms:?}, English {en_terms:?}",
+                lang.tag()
+            ));
         }
     }
     assert!(problems.is_empty(), "{problems:#?}");
@@ -173,7 +182,9 @@ fn rich_messages_carry_the_same_elements_and_only_they_carry_markup() {
         if !id.ends_with("-rich") {
             if let Ok(t) = english {
                 assert!(
-                    !markup::ELEMENTS.iter().any(|e| t.contains(&format!("<{e}>"))),
+                    !markup::ELEMENTS
+                        .iter()
+                        .any(|e| t.contains(&format!("<{e}>"))),
                     "{id} has markup but its id does not end in -rich"
                 );
             }
@@ -216,7 +227,12 @@ fn markup_is_parsed_into_elements_and_refused_beyond_them() {
 
 /// The fixed points of the paper's preset `p` (walking).
 fn walking_fixed_points(p: &presets::Preset) -> Vec<FixedPoint> {
-    find_walking(&p.params(), &SolverConfig::default(), &SearchConfig::default()).fixed_points
+    find_walking(
+        &p.params(),
+        &SolverConfig::default(),
+        &SearchConfig::default(),
+    )
+    .fixed_points
 }
 
 /// What a stability sentence must show of `w` in `lang`: its kind's
@@ -244,7 +260,10 @@ fn stability_sentences_at_a_b_c_and_an_unstable_point_are_built_from_the_typed_v
         let stable = fps.iter().find(|f| f.stable).expect("a stable fixed point");
         points.push((format!("{} stable", p.name), stable.clone()));
         if p.name == "A" {
-            let saddle = fps.iter().find(|f| !f.stable).expect("A's unstable fixed point");
+            let saddle = fps
+                .iter()
+                .find(|f| !f.stable)
+                .expect("A's unstable fixed point");
             points.push(("A unstable".into(), saddle.clone()));
         }
     }
@@ -270,10 +289,17 @@ fn stability_sentences_at_a_b_c_and_an_unstable_point_are_built_from_the_typed_v
             }
             seen.insert(s);
         }
-        assert_eq!(seen.len(), Lang::ALL.len(), "{name}: two languages alike: {seen:?}");
+        assert_eq!(
+            seen.len(),
+            Lang::ALL.len(),
+            "{name}: two languages alike: {seen:?}"
+        );
     }
     // A, B, C shrink; the saddle grows.
-    assert!(kinds.contains("Shrinks") && kinds.contains("Grows"), "{kinds:?}");
+    assert!(
+        kinds.contains("Shrinks") && kinds.contains("Grows"),
+        "{kinds:?}"
+    );
 }
 
 #[test]
@@ -302,16 +328,30 @@ fn every_stability_kind_and_motion_has_its_own_sentence_in_every_language() {
                 assert!(s.contains(&n), "{}: {s:?} lacks {n}", lang.tag());
             }
             // Each motion reads differently from the others.
-            for m in ["turns", "flips", "none"].iter().filter(|m| **m != Motion::of(&w).key()) {
+            for m in ["turns", "flips", "none"]
+                .iter()
+                .filter(|m| **m != Motion::of(&w).key())
+            {
                 let other = Msg::new(msg.id, msg.args.clone().str("motion", *m));
-                assert_ne!(text(cat, &other), s, "{}: {m} reads as {:?}", lang.tag(), Motion::of(&w));
+                assert_ne!(
+                    text(cat, &other),
+                    s,
+                    "{}: {m} reads as {:?}",
+                    lang.tag(),
+                    Motion::of(&w)
+                );
             }
             if *lang == Lang::En {
                 assert_eq!(s, w.sentence);
             }
             sentences.insert(s);
         }
-        assert_eq!(sentences.len(), cases.len(), "{}: {sentences:#?}", lang.tag());
+        assert_eq!(
+            sentences.len(),
+            cases.len(),
+            "{}: {sentences:#?}",
+            lang.tag()
+        );
     }
 }
 
@@ -332,9 +372,18 @@ fn the_models_vocabulary_has_its_own_words_in_every_language() {
     let apex = [
         ApexError::NotFinite,
         ApexError::BelowGround { y: -0.1 },
-        ApexError::LegTooLong { length: 1.2, l0: 1.0 },
-        ApexError::BelowTouchdown { y: 0.9, y_td: 0.933581 },
-        ApexError::EnergyTooLow { energy: 500.0, needed: 780.25 },
+        ApexError::LegTooLong {
+            length: 1.2,
+            l0: 1.0,
+        },
+        ApexError::BelowTouchdown {
+            y: 0.9,
+            y_td: 0.933581,
+        },
+        ApexError::EnergyTooLow {
+            energy: 500.0,
+            needed: 780.25,
+        },
     ];
     let sim = [
         SimError::Integrator(IntegratorError::NonFinite { t }),
@@ -345,44 +394,102 @@ fn the_models_vocabulary_has_its_own_words_in_every_language() {
     let phases = [Phase::Flight, Phase::Single(Leg::Left), Phase::Double];
     let classes = [
         CellClass::None,
-        CellClass::Walking { peaks: 1, symmetric: true },
-        CellClass::Walking { peaks: 2, symmetric: true },
-        CellClass::Walking { peaks: 2, symmetric: false },
+        CellClass::Walking {
+            peaks: 1,
+            symmetric: true,
+        },
+        CellClass::Walking {
+            peaks: 2,
+            symmetric: true,
+        },
+        CellClass::Walking {
+            peaks: 2,
+            symmetric: false,
+        },
         CellClass::Running,
-        CellClass::WalkingAndRunning { peaks: 2, symmetric: true },
+        CellClass::WalkingAndRunning {
+            peaks: 2,
+            symmetric: true,
+        },
     ];
     for (lang, cat) in &cats {
         let distinct = |what: &str, msgs: Vec<Msg>| {
             let texts: BTreeSet<String> = msgs.iter().map(|m| text(cat, m)).collect();
             assert_eq!(texts.len(), msgs.len(), "{} {what}: {texts:#?}", lang.tag());
         };
-        distinct("failure kinds", FailureKind::ALL.iter().map(|k| words::failure_kind(*k)).collect());
-        distinct("step failures", failures.iter().map(words::step_failure).collect());
+        distinct(
+            "failure kinds",
+            FailureKind::ALL
+                .iter()
+                .map(|k| words::failure_kind(*k))
+                .collect(),
+        );
+        distinct(
+            "step failures",
+            failures.iter().map(words::step_failure).collect(),
+        );
         distinct("apex errors", apex.iter().map(words::apex_error).collect());
         distinct("sim errors", sim.iter().map(words::sim_error).collect());
         distinct("phases", phases.iter().map(|p| words::phase(*p)).collect());
-        distinct("gaits", Gait::BOTH.iter().map(|g| words::gait(*g)).collect());
-        distinct("classes", classes.iter().map(|c| words::cell_class(c, false, 8)).collect());
+        distinct(
+            "gaits",
+            Gait::BOTH.iter().map(|g| words::gait(*g)).collect(),
+        );
+        distinct(
+            "classes",
+            classes
+                .iter()
+                .map(|c| words::cell_class(c, false, 8))
+                .collect(),
+        );
         distinct(
             "presets",
-            presets::PRESETS.iter().map(|p| words::preset_description(p.name).unwrap()).collect(),
+            presets::PRESETS
+                .iter()
+                .map(|p| words::preset_description(p.name).unwrap())
+                .collect(),
         );
         // The gait as it happens: the failure's kind decides the word, its
         // reason is the step failure's own message.
         let format = |m: &Msg| text(cat, m);
-        let statuses: Vec<Msg> = [GaitStatus::Starting, GaitStatus::Walking { steps: 3 }, GaitStatus::Running { steps: 3 }]
-            .iter()
-            .chain(failures.iter().map(|f| GaitStatus::Failed { failure: *f, steps: 3 }).collect::<Vec<_>>().iter())
-            .map(|s| words::gait_status(s, format))
-            .collect();
+        let statuses: Vec<Msg> = [
+            GaitStatus::Starting,
+            GaitStatus::Walking { steps: 3 },
+            GaitStatus::Running { steps: 3 },
+        ]
+        .iter()
+        .chain(
+            failures
+                .iter()
+                .map(|f| GaitStatus::Failed {
+                    failure: *f,
+                    steps: 3,
+                })
+                .collect::<Vec<_>>()
+                .iter(),
+        )
+        .map(|s| words::gait_status(s, format))
+        .collect();
         distinct("gait status", statuses);
-        let fell = words::gait_status(&GaitStatus::Failed { failure: failures[3], steps: 4 }, format);
+        let fell = words::gait_status(
+            &GaitStatus::Failed {
+                failure: failures[3],
+                steps: 4,
+            },
+            format,
+        );
         let s = text(cat, &fell);
-        assert!(s.contains(&text(cat, &words::step_failure(&failures[3]))), "{s}");
+        assert!(
+            s.contains(&text(cat, &words::step_failure(&failures[3]))),
+            "{s}"
+        );
         assert!(s.contains(&Cldr.format(*lang, &Number::fixed(t, 4))), "{s}");
         // The numbers in the language's own format.
         let below = text(cat, &words::apex_error(&apex[3]));
-        assert!(below.contains(&Cldr.format(*lang, &Number::fixed(0.933581, 4))), "{below}");
+        assert!(
+            below.contains(&Cldr.format(*lang, &Number::fixed(0.933581, 4))),
+            "{below}"
+        );
     }
     // The page's English is the model's (failure labels) and today's words.
     let en = &cats[&Lang::En];
@@ -393,12 +500,24 @@ fn the_models_vocabulary_has_its_own_words_in_every_language() {
         assert_eq!(text(en, &words::phase(p)), p.name());
     }
     for c in &classes[..5] {
-        assert_eq!(text(en, &words::cell_class(c, false, 8)), bslip::plot::class_label(c));
+        assert_eq!(
+            text(en, &words::cell_class(c, false, 8)),
+            bslip::plot::class_label(c)
+        );
     }
-    let many = CellClass::Walking { peaks: 9, symmetric: false };
-    assert_eq!(text(en, &words::cell_class(&many, true, 8)), bslip::plot::legend_label(&many));
+    let many = CellClass::Walking {
+        peaks: 9,
+        symmetric: false,
+    };
+    assert_eq!(
+        text(en, &words::cell_class(&many, true, 8)),
+        bslip::plot::legend_label(&many)
+    );
     for p in presets::PRESETS {
-        assert_eq!(text(en, &words::preset_description(p.name).unwrap()), p.description);
+        assert_eq!(
+            text(en, &words::preset_description(p.name).unwrap()),
+            p.description
+        );
     }
 }
 
@@ -425,7 +544,12 @@ fn table() -> Vec<(Lang, String, f64, String)> {
                 },
                 n => n.as_f64().unwrap(),
             };
-            (lang, c[1].as_str().unwrap().to_string(), value, c[3].as_str().unwrap().to_string())
+            (
+                lang,
+                c[1].as_str().unwrap().to_string(),
+                value,
+                c[3].as_str().unwrap().to_string(),
+            )
         })
         .collect()
 }
@@ -455,10 +579,18 @@ fn numbers_and_plural_categories_follow_cldr_as_intl_does() {
             bslip::i18n::number::apply_sign(&n, Cldr.format(*lang, &n))
         };
         if &got != want {
-            wrong.push(format!("{} {style} {v}: {got:?}, Intl {want:?}", lang.tag()));
+            wrong.push(format!(
+                "{} {style} {v}: {got:?}, Intl {want:?}",
+                lang.tag()
+            ));
         }
     }
-    assert!(wrong.is_empty(), "{} of {}: {wrong:#?}", wrong.len(), cases.len());
+    assert!(
+        wrong.is_empty(),
+        "{} of {}: {wrong:#?}",
+        wrong.len(),
+        cases.len()
+    );
     // The decimal comma where the issue says, the point elsewhere.
     for lang in Lang::ALL {
         let s = Cldr.format(lang, &Number::fixed(0.97083, 4));
@@ -515,7 +647,10 @@ esc = { \"{\" }\\u{ \"\\u00A0\" }{ 5 } \"quoted\"
     let l = strict(&cat);
     let a = Args::new().str("name", "Ana");
     assert_eq!(l.format("hello", &a).unwrap(), "Hello Ana from bslip!");
-    assert_eq!(l.format_attr("hello", Some("title"), &a).unwrap(), "The alt one");
+    assert_eq!(
+        l.format_attr("hello", Some("title"), &a).unwrap(),
+        "The alt one"
+    );
     assert_eq!(
         l.format("multi", &a).unwrap(),
         "First line\n  indented more\n\nafter a blank line"
@@ -526,14 +661,20 @@ esc = { \"{\" }\\u{ \"\\u00A0\" }{ 5 } \"quoted\"
         l.format("hello", &Args::new()).unwrap_err().problem,
         FormatProblem::MissingArgument("name".into())
     );
-    assert_eq!(l.format("nope", &a).unwrap_err().problem, FormatProblem::UnknownMessage);
+    assert_eq!(
+        l.format("nope", &a).unwrap_err().problem,
+        FormatProblem::UnknownMessage
+    );
     assert_eq!(
         l.format_attr("hello", Some("x"), &a).unwrap_err().problem,
         FormatProblem::UnknownAttribute("x".into())
     );
     let cycle = Catalogue::parse(Lang::En, "a = { b }\nb = { a }\n").unwrap();
     assert_eq!(
-        strict(&cycle).format("a", &Args::new()).unwrap_err().problem,
+        strict(&cycle)
+            .format("a", &Args::new())
+            .unwrap_err()
+            .problem,
         FormatProblem::TooDeep
     );
     // English behind another language: a message it lacks comes from English.
@@ -545,29 +686,48 @@ esc = { \"{\" }\\u{ \"\\u00A0\" }{ 5 } \"quoted\"
         plurals: &Cldr,
     };
     assert_eq!(with.format("hello", &a).unwrap(), "Hallo Ana");
-    assert_eq!(with.format("multi", &a).unwrap(), l.format("multi", &a).unwrap());
+    assert_eq!(
+        with.format("multi", &a).unwrap(),
+        l.format("multi", &a).unwrap()
+    );
     assert_eq!(with.text(&Msg::plain("nope")), "[nope]");
 }
 
 #[test]
 fn what_the_subset_does_not_support_is_refused_with_its_line() {
     let cases: [(&str, usize, fn(&Problem) -> bool); 16] = [
-        ("a = x\nb = { NUMBER($n) }\n", 2, |p| matches!(p, Problem::Unsupported(_))),
-        ("a = x\n\nb = { -t(x: 1) }\n-t = y\n", 3, |p| matches!(p, Problem::Unsupported(_))),
-        ("a = { b -> *[x] y }\n", 1, |p| matches!(p, Problem::Unsupported(_))),
+        ("a = x\nb = { NUMBER($n) }\n", 2, |p| {
+            matches!(p, Problem::Unsupported(_))
+        }),
+        ("a = x\n\nb = { -t(x: 1) }\n-t = y\n", 3, |p| {
+            matches!(p, Problem::Unsupported(_))
+        }),
+        ("a = { b -> *[x] y }\n", 1, |p| {
+            matches!(p, Problem::Unsupported(_))
+        }),
         ("  b = y\n", 1, |p| matches!(p, Problem::NotAnEntry)),
         ("a = x\n   \n   stray\n", 1, |_| true), // a continuation line: part of a
         ("a = x\n!b = y\n", 2, |p| matches!(p, Problem::NotAnEntry)),
         ("#bad\n", 1, |p| matches!(p, Problem::BadComment)),
         ("a x\n", 1, |p| matches!(p, Problem::ExpectedEquals)),
         ("a =\n", 1, |p| matches!(p, Problem::EmptyPattern)),
-        ("a = x\nb = y\na = z\n", 3, |p| matches!(p, Problem::Duplicate(id, 1) if id == "a")),
+        (
+            "a = x\nb = y\na = z\n",
+            3,
+            |p| matches!(p, Problem::Duplicate(id, 1) if id == "a"),
+        ),
         ("a = x }\n", 1, |p| matches!(p, Problem::UnbalancedBrace)),
-        ("a = x\nb = { $n\n", 2, |p| matches!(p, Problem::UnclosedPlaceable)),
+        ("a = x\nb = { $n\n", 2, |p| {
+            matches!(p, Problem::UnclosedPlaceable)
+        }),
         ("a = { \"x }\n", 1, |p| matches!(p, Problem::UnclosedString)),
         ("a = { \"\\q\" }\n", 1, |p| matches!(p, Problem::BadEscape)),
-        ("a = { $n ->\n  [one] x\n  [other] y\n}\n", 4, |p| matches!(p, Problem::DefaultVariant)),
-        ("a = { $n ->\n *[one] x\n *[other] y\n}\n", 3, |p| matches!(p, Problem::DefaultVariant)),
+        ("a = { $n ->\n  [one] x\n  [other] y\n}\n", 4, |p| {
+            matches!(p, Problem::DefaultVariant)
+        }),
+        ("a = { $n ->\n *[one] x\n *[other] y\n}\n", 3, |p| {
+            matches!(p, Problem::DefaultVariant)
+        }),
     ];
     for (src, line, want) in cases {
         match Catalogue::parse(Lang::En, src) {
@@ -577,7 +737,9 @@ fn what_the_subset_does_not_support_is_refused_with_its_line() {
                     assert_eq!(e.line, line, "{src:?}: {e}");
                 }
                 // The message names the place.
-                assert!(e.to_string().starts_with(&format!("line {}, column", e.line)));
+                assert!(e
+                    .to_string()
+                    .starts_with(&format!("line {}, column", e.line)));
             }
             Ok(c) => {
                 // Only the stray continuation is valid Fluent: part of a.
@@ -597,14 +759,26 @@ fn the_language_is_the_links_then_the_browsers_then_english() {
         (Some("zh-CN"), &[], Lang::ZhHans, Source::Url, None),
         (Some("zh"), &[], Lang::ZhHans, Source::Url, None),
         (Some("pt_BR"), &[], Lang::PtBr, Source::Url, None),
-        (Some("xx"), &["es-MX", "en"], Lang::Es, Source::Browser, Some("xx")),
+        (
+            Some("xx"),
+            &["es-MX", "en"],
+            Lang::Es,
+            Source::Browser,
+            Some("xx"),
+        ),
         (Some(""), &["fr-CA"], Lang::Fr, Source::Browser, None),
         (None, &["zh-TW", "pt-PT"], Lang::PtBr, Source::Browser, None),
         (None, &["zh-Hant-HK", "ja"], Lang::En, Source::Default, None),
         (None, &["zh-Hans-SG"], Lang::ZhHans, Source::Browser, None),
         (None, &["de-AT", "en"], Lang::De, Source::Browser, None),
         (None, &[], Lang::En, Source::Default, None),
-        (Some("de<script>"), &[], Lang::En, Source::Default, Some("de<script>")),
+        (
+            Some("de<script>"),
+            &[],
+            Lang::En,
+            Source::Default,
+            Some("de<script>"),
+        ),
         (None, &["en-GB", "de"], Lang::En, Source::Browser, None),
     ];
     for (url, browser, lang, source, ignored) in cases {
@@ -624,13 +798,20 @@ fn the_language_is_the_links_then_the_browsers_then_english() {
 /// index.html, entities decoded.
 fn page_texts() -> (Vec<String>, Vec<String>) {
     let html = std::fs::read_to_string(root().join("index.html")).unwrap();
-    let decode = |s: &str| s.replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">");
+    let decode = |s: &str| {
+        s.replace("&amp;", "&")
+            .replace("&lt;", "<")
+            .replace("&gt;", ">")
+    };
     let body = html.split("<head>").nth(1).unwrap();
     let mut texts = Vec::new();
     let mut attrs = Vec::new();
     let mut rest = body;
     while let Some(open) = rest.find('<') {
-        let t = rest[..open].split_whitespace().collect::<Vec<_>>().join(" ");
+        let t = rest[..open]
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
         if !t.is_empty() {
             texts.push(decode(&t));
         }
@@ -693,7 +874,10 @@ fn every_word_of_index_html_is_in_the_english_catalogue() {
             .rsplit_once(' ')
             .filter(|(_, last)| last.chars().count() <= 2)
             .map_or(t.as_str(), |(w, _)| w);
-        if !values.iter().any(|v| v.contains(t.as_str()) || v == words_only) {
+        if !values
+            .iter()
+            .any(|v| v.contains(t.as_str()) || v == words_only)
+        {
             missing.push(t.clone());
         }
     }
@@ -702,8 +886,16 @@ fn every_word_of_index_html_is_in_the_english_catalogue() {
             missing.push(a.clone());
         }
     }
-    assert!(texts.len() > 50 && attrs.len() > 30, "{} {}", texts.len(), attrs.len());
-    assert!(missing.is_empty(), "index.html's text without an English message: {missing:#?}");
+    assert!(
+        texts.len() > 50 && attrs.len() > 30,
+        "{} {}",
+        texts.len(),
+        attrs.len()
+    );
+    assert!(
+        missing.is_empty(),
+        "index.html's text without an English message: {missing:#?}"
+    );
 }
 
 #[test]
@@ -713,7 +905,8 @@ fn every_other_language_carries_the_review_mark() {
     for lang in Lang::ALL.into_iter().filter(|l| *l != Lang::En) {
         let head: String = source(lang).lines().take(5).collect::<Vec<_>>().join("\n");
         assert!(
-            head.contains("### Review-status: wanted") || head.contains("### Review-status: reviewed by "),
+            head.contains("### Review-status: wanted")
+                || head.contains("### Review-status: reviewed by "),
             "{}: no review mark in its first lines",
             lang.tag()
         );

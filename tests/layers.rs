@@ -188,9 +188,18 @@ fn the_words_of_the_page_do_no_io_and_know_no_web() {
     rust_files(&root, &mut files);
     assert!(files.len() >= 6, "{files:?}");
     let banned = [
-        "std::fs", "std::io", "std::net", "std::time", "std::thread", "std::env", "println!",
-        "eprintln!", "web_sys", "js_sys", "wasm_bindgen", "crate::plot", "crate::schedule",
-        "crate::embed",
+        "std::fs",
+        "std::io",
+        "std::net",
+        "std::time",
+        "std::thread",
+        "std::env",
+        "println!",
+        "eprintln!",
+        "web_sys",
+        "js_sys",
+        "wasm_bindgen",
+        "bslip::",
     ];
     let mut found = Vec::new();
     for f in files {
@@ -206,6 +215,12 @@ fn the_words_of_the_page_do_no_io_and_know_no_web() {
         }
     }
     assert!(found.is_empty(), "{found:?}");
+    // And it depends on nothing (no web-sys, no model).
+    let manifest = fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    assert!(
+        !manifest.contains("dependencies]"),
+        "src/i18n/Cargo.toml has dependencies"
+    );
 }
 
 #[test]

@@ -5,7 +5,7 @@
 //! passed off as text (except by [`Localizer::text`], which says so).
 
 use super::lang::Lang;
-use super::number::{apply_sign, Number, NumberFormat, Plural, PluralRules};
+use super::number::{apply_sign, Digits, Number, NumberFormat, Plural, PluralRules};
 use super::syntax::{Catalogue, Element, Entry, Expr, Key, Pattern};
 use std::collections::BTreeSet;
 use std::fmt;
@@ -154,7 +154,11 @@ impl Scope<'_> {
     }
 
     fn entry(&self, id: &str, attr: Option<&str>, term: bool) -> Result<&Pattern, FormatError> {
-        let shown = if term { format!("-{id}") } else { id.to_string() };
+        let shown = if term {
+            format!("-{id}")
+        } else {
+            id.to_string()
+        };
         let map = if term {
             &self.cat.terms
         } else {
@@ -262,10 +266,16 @@ impl Scope<'_> {
         Ok(())
     }
 
-    /// The value of `n` as its digits show it (for number keys such as `[0]`).
+    /// The value of `n` as its digits show it (for number keys such as
+    /// `[0]`): rounded to its fraction digits.
     fn shown_value(&self, n: &Number) -> f64 {
-        let t = super::number::Cldr.format(Lang::En, n);
-        t.replace('−', "-").parse().unwrap_or(n.value)
+        match n.digits {
+            Digits::Fraction { max, .. } => {
+                let p = 10f64.powi(max.min(20) as i32);
+                (n.value * p).round() / p
+            }
+            Digits::Significant(_) => n.value,
+        }
     }
 }
 

@@ -3,12 +3,13 @@
 //! [`syntax`]), formatted with typed arguments ([`format`]), numbers and
 //! plural categories through two traits the page implements with the
 //! browser's `Intl` ([`number`]), the language chosen from `lang=`, the
-//! browser's preferences and English ([`lang`]), inline markup that a
-//! message may carry ([`markup`]), and the model's typed values as messages
-//! ([`words`]: stability, failures, gait status, phases, classes).
+//! browser's preferences and English ([`lang`]), and inline markup that a
+//! message may carry ([`markup`]). The model's typed values as messages
+//! are `bslip::words` (stability, failures, gait status, phases, classes).
 //!
-//! Pure, like `embed` and `schedule`: no DOM, no web-sys, no I/O; native
-//! and wasm32, tested natively (`tests/i18n.rs`). English is built in
+//! Pure, like `embed` and `schedule`: no DOM, no web-sys, no I/O, no model;
+//! native and wasm32, tested natively (`tests/i18n.rs`). Its own package,
+//! `bslip-i18n`, so that the page's wasm gets it optimised for size. English is built in
 //! ([`EN_FTL`]); the page fetches another language's file when it is chosen.
 //! How to add a language: docs/translating.md.
 
@@ -17,7 +18,6 @@ pub mod lang;
 pub mod markup;
 pub mod number;
 pub mod syntax;
-pub mod words;
 
 pub use format::{Args, FormatError, FormatProblem, Localizer, Msg, Value};
 pub use lang::{negotiate, Choice, Lang, Source};

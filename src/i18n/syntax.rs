@@ -165,7 +165,11 @@ pub struct CatalogueError {
 
 impl fmt::Display for CatalogueError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "line {}, column {}: {}", self.line, self.column, self.problem)
+        write!(
+            f,
+            "line {}, column {}: {}",
+            self.line, self.column, self.problem
+        )
     }
 }
 
@@ -379,7 +383,9 @@ impl<'s> Parser<'s> {
                         break (spaces, p + spaces);
                     };
                     let next = self.at(q);
-                    if indent == 0 || next.is_none() || matches!(next, Some(b'[' | b'*' | b'.' | b'}'))
+                    if indent == 0
+                        || next.is_none()
+                        || matches!(next, Some(b'[' | b'*' | b'.' | b'}'))
                     {
                         break;
                     }
@@ -455,7 +461,11 @@ impl<'s> Parser<'s> {
         };
         self.skip_blank();
         if self.peek() != Some(b'}') {
-            let at = if self.peek().is_none() { open } else { self.pos };
+            let at = if self.peek().is_none() {
+                open
+            } else {
+                self.pos
+            };
             return self.err(at, Problem::UnclosedPlaceable);
         }
         self.pos += 1;

@@ -2,7 +2,7 @@
 // on their own loopback origin with <bslip-lab> elements and raw iframes,
 // the bslip: message API both ways, origin= restriction, focus and keys,
 // auto height, and the scroll of the host page.
-import { assert, near, cliStable, cliSteps, open, fpReady, report, test, errors, openPages, server, browser, DIST, ROOT } from './harness.mjs';
+import { assert, near, cliStable, cliSteps, open, fpReady, report, test, errors, openPages, server, browser, DIST, ROOT, inLanguage } from './harness.mjs';
 import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -302,7 +302,8 @@ test('embed: height="auto" follows the content; wheel scrolls the host; full scr
 // ---------------------------------------------------------------------------
 // Guided scenes (lesson=…).
 
-const PAPER = JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8'));
+// The paper's lesson as an English page shows it (its texts are per language).
+const PAPER = inLanguage(JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8')), 'en');
 const PRESET_ALPHA = { A: '69.00', B: '73.00', C: '76.50', running: '68.00' };
 
 async function scene(page, n) {

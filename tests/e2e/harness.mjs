@@ -201,3 +201,21 @@ console.log('measured:', JSON.stringify(report, null, 1));
 writeFileSync(join(ART, 'measurements.json'), JSON.stringify(report, null, 1));
 return failed ? 1 : 0;
 }
+
+/** A lesson (www/lessons/*.json) with every text in language `lang` as the
+ * lesson script picks it for a page of that language (the exact key, the
+ * same primary language, English, the first); plain texts as they are. */
+export function inLanguage(lesson, lang) {
+  const pick = (v) => {
+    if (v === null || typeof v !== 'object' || Array.isArray(v)) return v;
+    const keys = Object.keys(v), low = lang.toLowerCase(), primary = low.split('-')[0];
+    const k = keys.find((t) => t.toLowerCase() === low) || keys.find((t) => t.toLowerCase().split('-')[0] === primary)
+      || keys.find((t) => t.toLowerCase() === 'en') || keys[0];
+    return v[k];
+  };
+  return {
+    ...lesson,
+    title: pick(lesson.title),
+    scenes: lesson.scenes.map((s) => Object.fromEntries(Object.entries(s).map(([k, v]) => [k, pick(v)]))),
+  };
+}

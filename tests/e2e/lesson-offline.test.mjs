@@ -3,14 +3,15 @@
 // dist/index.html and in dist/bslip.html alone in an empty folder, with no
 // fetch and no request beyond the allowed ones; a lecturer's lesson file
 // from disk, refused with a notice that says it needs the page served.
-import { assert, open, test, errors, openPages, browser, DIST, ROOT } from './harness.mjs';
+import { assert, open, test, errors, openPages, browser, DIST, ROOT, inLanguage } from './harness.mjs';
 import { serve } from './serve.mjs';
 import { copyFileSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-const PAPER = JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8'));
+// The paper's lesson as an English page shows it (its texts are per language).
+const PAPER = inLanguage(JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8')), 'en');
 const PRESET_ALPHA = { A: '69.00', B: '73.00', C: '76.50', running: '68.00' };
 
 /** Waits until scene `n` of the paper lesson shows with its preset's α0; returns what the page shows. */

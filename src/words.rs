@@ -4,8 +4,7 @@
 //! kinds, the map's classes, presets). The page formats them in its
 //! language; nothing here is English text (that is in `www/locales/en.ftl`).
 
-use super::format::{Args, Msg};
-use super::number::Number;
+use crate::i18n::{Args, Msg, Number};
 use crate::model::maps::failure::{FailureKind, StepFailure};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::monitor::GaitStatus;
@@ -136,9 +135,10 @@ pub fn failure_kind(k: FailureKind) -> Msg {
 pub fn apex_error(e: &ApexError) -> Msg {
     match *e {
         ApexError::NotFinite => Msg::plain("apex-not-finite"),
-        ApexError::BelowGround { y } => {
-            Msg::new("apex-below-ground", Args::new().num("y", Number::fixed(y, 3)))
-        }
+        ApexError::BelowGround { y } => Msg::new(
+            "apex-below-ground",
+            Args::new().num("y", Number::fixed(y, 3)),
+        ),
         ApexError::LegTooLong { length, l0 } => Msg::new(
             "apex-leg-too-long",
             Args::new()
@@ -197,7 +197,7 @@ pub fn step_failure(f: &StepFailure) -> Msg {
 }
 
 /// The gait as it happens. A failure's `$reason` is its own message,
-/// formatted first by `format` (the page's [`super::Localizer::text`]).
+/// formatted first by `format` (the page's [`crate::i18n::Localizer::text`]).
 pub fn gait_status(s: &GaitStatus, format: impl Fn(&Msg) -> String) -> Msg {
     match s {
         GaitStatus::Starting => Msg::plain("status-starting"),

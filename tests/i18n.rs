@@ -753,7 +753,8 @@ fn what_the_subset_does_not_support_is_refused_with_its_line() {
 
 #[test]
 fn the_language_is_the_links_then_the_browsers_then_english() {
-    let cases: [(Option<&str>, &[&str], Lang, Source, Option<&str>); 14] = [
+    let cases: [(Option<&str>, &[&str], Lang, Source, Option<&str>); 15] = [
+        (None, &["zh-Hant", "de"], Lang::De, Source::Browser, None),
         (Some("de"), &["fr"], Lang::De, Source::Url, None),
         (Some("PT"), &[], Lang::PtBr, Source::Url, None),
         (Some("zh-CN"), &[], Lang::ZhHans, Source::Url, None),
@@ -838,6 +839,8 @@ fn every_word_of_index_html_is_in_the_english_catalogue() {
     let en = catalogue(Lang::En);
     let l = strict(&en);
     let mut values: Vec<String> = Vec::new();
+    // The plain text of the -rich messages, which index.html splits by its markup.
+    let mut rich: Vec<String> = Vec::new();
     for (id, e) in &en.messages {
         let mut args = Args::new();
         for v in en.variables(id).unwrap() {
@@ -852,10 +855,10 @@ fn every_word_of_index_html_is_in_the_english_catalogue() {
         }
         if e.value.is_some() {
             let t = l.format(id, &args).unwrap();
-            values.push(match markup::parse(&t) {
-                Ok(spans) if id.ends_with("-rich") => markup::plain(&spans),
-                _ => t,
-            });
+            match markup::parse(&t) {
+                Ok(spans) if id.ends_with("-rich") => rich.push(markup::plain(&spans)),
+                _ => values.push(t),
+            }
         }
         for (a, _) in &e.attributes {
             values.push(l.format_attr(id, Some(a), &args).unwrap());
@@ -874,10 +877,8 @@ fn every_word_of_index_html_is_in_the_english_catalogue() {
             .rsplit_once(' ')
             .filter(|(_, last)| last.chars().count() <= 2)
             .map_or(t.as_str(), |(w, _)| w);
-        if !values
-            .iter()
-            .any(|v| v.contains(t.as_str()) || v == words_only)
-        {
+        let whole = values.iter().any(|v| v == t || v == words_only);
+        if !whole && !rich.iter().any(|v| v.contains(t.as_str())) {
             missing.push(t.clone());
         }
     }

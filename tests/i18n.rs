@@ -693,9 +693,12 @@ esc = { \"{\" }\\u{ \"\\u00A0\" }{ 5 } \"quoted\"
     assert_eq!(with.text(&Msg::plain("nope")), "[nope]");
 }
 
+/// A broken file, the line of its error and what the error must be.
+type SyntaxCase = (&'static str, usize, fn(&Problem) -> bool);
+
 #[test]
 fn what_the_subset_does_not_support_is_refused_with_its_line() {
-    let cases: [(&str, usize, fn(&Problem) -> bool); 16] = [
+    let cases: [SyntaxCase; 16] = [
         ("a = x\nb = { NUMBER($n) }\n", 2, |p| {
             matches!(p, Problem::Unsupported(_))
         }),
@@ -751,9 +754,18 @@ fn what_the_subset_does_not_support_is_refused_with_its_line() {
     }
 }
 
+/// lang=, navigator.languages, and the language, its source, the ignored lang=.
+type LangCase = (
+    Option<&'static str>,
+    &'static [&'static str],
+    Lang,
+    Source,
+    Option<&'static str>,
+);
+
 #[test]
 fn the_language_is_the_links_then_the_browsers_then_english() {
-    let cases: [(Option<&str>, &[&str], Lang, Source, Option<&str>); 15] = [
+    let cases: [LangCase; 15] = [
         (None, &["zh-Hant", "de"], Lang::De, Source::Browser, None),
         (Some("de"), &["fr"], Lang::De, Source::Url, None),
         (Some("PT"), &[], Lang::PtBr, Source::Url, None),

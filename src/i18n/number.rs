@@ -389,7 +389,7 @@ impl PluralRules for Cldr {
         let i: u64 = int.parse().unwrap_or(u64::MAX);
         let is_int = frac.bytes().all(|b| b == b'0');
         let exactly_one = i == 1 && is_int;
-        let many = i != 0 && i % 1_000_000 == 0 && v == 0;
+        let many = i != 0 && i.is_multiple_of(1_000_000) && v == 0;
         match lang {
             Lang::En | Lang::De if i == 1 && v == 0 => Plural::One,
             Lang::En | Lang::De => Plural::Other,

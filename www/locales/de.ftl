@@ -267,6 +267,7 @@ notice-push-not-applied = Stoß nicht ausgeführt: { $reason }
 notice-not-a-number = { $key } ignoriert: keine Zahl (erlaubt { $allowed })
 notice-outside = { $name } = { $value } liegt außerhalb von { $allowed }: verwende { $using }
 notice-box-not-a-number = { $name }: keine Zahl (erlaubt { $allowed }); { $kept } beibehalten
+quantity-apex-height = Scheitelhöhe
 range = { $from }–{ $to } { $unit }
 range-whole = ganze Zahlen 1–{ $max }
 notice-speed-not-offered = speed = { $value } wird nicht angeboten ({ $offered }): verwende { $using }×

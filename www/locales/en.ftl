@@ -268,6 +268,8 @@ notice-push-not-applied = push not applied: { $reason }
 notice-not-a-number = ignored { $key }: not a number (allowed { $allowed })
 notice-outside = { $name } = { $value } is outside { $allowed }: using { $using }
 notice-box-not-a-number = { $name }: not a number (allowed { $allowed }); kept { $kept }
+# The number box of the apex height in the notices above ($name; the others are named by their URL keys alpha, k, energy).
+quantity-apex-height = apex height
 range = { $from }–{ $to } { $unit }
 range-whole = whole numbers 1–{ $max }
 notice-speed-not-offered = speed = { $value } is not offered ({ $offered }): using { $using }×

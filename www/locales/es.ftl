@@ -267,6 +267,7 @@ notice-push-not-applied = empujón no aplicado: { $reason }
 notice-not-a-number = { $key } ignorado: no es un número (permitido { $allowed })
 notice-outside = { $name } = { $value } está fuera de { $allowed }: se usa { $using }
 notice-box-not-a-number = { $name }: no es un número (permitido { $allowed }); se mantiene { $kept }
+quantity-apex-height = altura de ápice
 range = { $from }–{ $to } { $unit }
 range-whole = números enteros 1–{ $max }
 notice-speed-not-offered = speed = { $value } no se ofrece ({ $offered }): se usa { $using }×

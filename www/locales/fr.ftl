@@ -264,6 +264,7 @@ notice-push-not-applied = poussée non appliquée : { $reason }
 notice-not-a-number = { $key } ignoré : pas un nombre (autorisé { $allowed })
 notice-outside = { $name } = { $value } est hors de { $allowed } : on utilise { $using }
 notice-box-not-a-number = { $name } : pas un nombre (autorisé { $allowed }) ; { $kept } conservé
+quantity-apex-height = hauteur d'apex
 range = { $from }–{ $to } { $unit }
 range-whole = nombres entiers 1–{ $max }
 notice-speed-not-offered = speed = { $value } n'est pas proposé ({ $offered }) : on utilise { $using }×

@@ -267,6 +267,7 @@ notice-push-not-applied = empurrão não aplicado: { $reason }
 notice-not-a-number = { $key } ignorado: não é um número (permitido { $allowed })
 notice-outside = { $name } = { $value } está fora de { $allowed }: usando { $using }
 notice-box-not-a-number = { $name }: não é um número (permitido { $allowed }); mantido { $kept }
+quantity-apex-height = altura de ápice
 range = { $from }–{ $to } { $unit }
 range-whole = números inteiros 1–{ $max }
 notice-speed-not-offered = speed = { $value } não é oferecido ({ $offered }): usando { $using }×

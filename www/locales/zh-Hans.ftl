@@ -249,6 +249,7 @@ notice-push-not-applied = 推动未执行：{ $reason }
 notice-not-a-number = 已忽略 { $key }：不是数字（允许 { $allowed }）
 notice-outside = { $name } = { $value } 超出 { $allowed }：改用 { $using }
 notice-box-not-a-number = { $name }：不是数字（允许 { $allowed }）；保留 { $kept }
+quantity-apex-height = 顶点高度
 range = { $from }–{ $to } { $unit }
 range-whole = 整数 1–{ $max }
 notice-speed-not-offered = speed = { $value } 不可选（{ $offered }）：改用 { $using }×

@@ -925,3 +925,32 @@ fn every_other_language_carries_the_review_mark() {
         );
     }
 }
+
+// The fuzzing needs proptest, a native dev-dependency.
+#[cfg(not(target_arch = "wasm32"))]
+mod fuzz {
+    use super::*;
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+        /// Any file is read or refused with a place, never a panic; what is
+        /// read formats or fails with a typed error, never a panic.
+        #[test]
+        fn any_file_is_read_or_refused_without_a_panic(src in "((-?[a-z]{1,2} = |    |   \\*|  \\.[a-z] = )?([a-z$.*={}\\[\\]\"\\\\ #-]|é|-> |[0-9]){0,14}(\n|\r\n)){0,6}") {
+            match Catalogue::parse(Lang::De, &src) {
+                Ok(cat) => {
+                    let l = strict(&cat);
+                    let args = Args::new().num("a", Number::fixed(1.5, 1)).str("b", "x");
+                    for id in cat.ids() {
+                        let _ = l.format(id, &args);
+                    }
+                }
+                Err(e) => {
+                    let lines = src.split('\n').count();
+                    proptest::prop_assert!(e.line >= 1 && e.line <= lines, "{e} in {src:?}");
+                    proptest::prop_assert!(!e.to_string().is_empty());
+                }
+            }
+        }
+    }
+}

@@ -59,7 +59,7 @@ impl Args {
     }
 }
 
-/// A message to show: its id and arguments (what [`super::words`] builds
+/// A message to show: its id and arguments (what `bslip::words` builds
 /// from the model's typed values).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Msg {

@@ -1,6 +1,6 @@
 //! The page's words in six languages (issue 21): message catalogues in
 //! Project Fluent's syntax (`www/locales/{tag}.ftl`, a documented subset:
-//! [`syntax`]), formatted with typed arguments ([`format`]), numbers and
+//! [`syntax`]), formatted with typed arguments ([`mod@format`]), numbers and
 //! plural categories through two traits the page implements with the
 //! browser's `Intl` ([`number`]), the language chosen from `lang=`, the
 //! browser's preferences and English ([`lang`]), and inline markup that a

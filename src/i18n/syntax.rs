@@ -1,5 +1,5 @@
 //! The catalogue's syntax: the subset of Project Fluent (FTL 1.0,
-//! https://projectfluent.org/fluent/guide/) that bslip's message files
+//! <https://projectfluent.org/fluent/guide/>) that bslip's message files
 //! use, parsed into a [`Catalogue`]. Anything outside it is refused with a
 //! [`CatalogueError`] naming the line and column and what is not supported,
 //! never skipped (Fluent's own parsers skip broken entries as "junk").

@@ -154,34 +154,30 @@ impl Scope<'_> {
     }
 
     fn entry(&self, id: &str, attr: Option<&str>, term: bool) -> Result<&Pattern, FormatError> {
-        let shown = if term {
-            format!("-{id}")
-        } else {
-            id.to_string()
-        };
         let map = if term {
             &self.cat.terms
         } else {
             &self.cat.messages
         };
-        let e: &Entry = map.get(id).ok_or_else(|| FormatError {
-            id: shown.clone(),
-            problem: FormatProblem::UnknownMessage,
-        })?;
+        let fail = |problem| FormatError {
+            id: if term {
+                format!("-{id}")
+            } else {
+                id.to_string()
+            },
+            problem,
+        };
+        let e: &Entry = map
+            .get(id)
+            .ok_or_else(|| fail(FormatProblem::UnknownMessage))?;
         match attr {
-            None => e.value.as_ref().ok_or(FormatError {
-                id: shown,
-                problem: FormatProblem::NoValue,
-            }),
+            None => e.value.as_ref().ok_or_else(|| fail(FormatProblem::NoValue)),
             Some(a) => e
                 .attributes
                 .iter()
                 .find(|(n, _)| n == a)
                 .map(|(_, p)| p)
-                .ok_or(FormatError {
-                    id: shown,
-                    problem: FormatProblem::UnknownAttribute(a.to_string()),
-                }),
+                .ok_or_else(|| fail(FormatProblem::UnknownAttribute(a.to_string()))),
         }
     }
 

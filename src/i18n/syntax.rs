@@ -191,15 +191,21 @@ struct Parser<'s> {
 type Res<T> = Result<T, CatalogueError>;
 
 impl<'s> Parser<'s> {
-    fn err<T>(&self, at: usize, problem: Problem) -> Res<T> {
+    /// The error `problem` at byte `at` (one function, not one per result
+    /// type: the page's wasm is smaller).
+    fn error(&self, at: usize, problem: Problem) -> CatalogueError {
         let before = &self.src[..at.min(self.src.len())];
         let line = before.matches('\n').count() + 1;
         let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-        Err(CatalogueError {
+        CatalogueError {
             line,
             column,
             problem,
-        })
+        }
+    }
+
+    fn err<T>(&self, at: usize, problem: Problem) -> Res<T> {
+        Err(self.error(at, problem))
     }
 
     fn peek(&self) -> Option<u8> {

@@ -8,6 +8,9 @@
 //! the parser's errors name the line; index.html's text is in the English
 //! catalogue.
 
+// Native: the tests read the catalogues from disk and draw SVG.
+#![cfg(not(target_arch = "wasm32"))]
+
 use bslip::i18n::markup;
 use bslip::i18n::{
     negotiate, Args, Catalogue, Cldr, FormatProblem, Lang, Localizer, Msg, Number, NumberFormat,
@@ -926,8 +929,7 @@ fn every_other_language_carries_the_review_mark() {
     }
 }
 
-// The fuzzing needs proptest, a native dev-dependency.
-#[cfg(not(target_arch = "wasm32"))]
+// The fuzzing (proptest).
 mod fuzz {
     use super::*;
 
@@ -951,6 +953,72 @@ mod fuzz {
                     proptest::prop_assert!(!e.to_string().is_empty());
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn the_stance_pattern_draws_the_languages_words_and_english_is_the_catalogues() {
+    use bslip::model::studies::report::analyse_fixed_point;
+    use bslip::plot::{
+        draw_stance_pattern_labelled, PatternLabels, PatternStyle, StanceAxes, StanceX,
+    };
+    use plotters::prelude::*;
+    let labels = |cat: &Catalogue| {
+        let f = |id: &str| strict(cat).format(id, &Args::new()).unwrap();
+        [
+            f("pattern-axis-time"),
+            f("pattern-axis-stance"),
+            f("pattern-axis-grf"),
+            f("pattern-axis-dy"),
+            f("pattern-axis-energy"),
+            f("pattern-pendulum"),
+        ]
+    };
+    let e = PatternLabels::ENGLISH;
+    let english = [e.time, e.stance, e.grf, e.dy, e.energy, e.pendulum].map(String::from);
+    assert_eq!(labels(&catalogue(Lang::En)), english);
+    // Drawn in German: its words on the canvas, not the English ones.
+    let p = presets::A.params();
+    let cfg = SolverConfig::default();
+    let fps = walking_fixed_points(&presets::A);
+    let fp = fps.iter().find(|f| f.stable).unwrap();
+    let a = analyse_fixed_point(&p, &cfg, fp, 101).unwrap();
+    let de = labels(&catalogue(Lang::De));
+    for x in [StanceX::Time, StanceX::Percent] {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (500, 600)).into_drawing_area();
+            let l = PatternLabels {
+                time: &de[0],
+                stance: &de[1],
+                grf: &de[2],
+                dy: &de[3],
+                energy: &de[4],
+                pendulum: &de[5],
+            };
+            let style = PatternStyle {
+                x,
+                ..PatternStyle::default()
+            };
+            draw_stance_pattern_labelled(
+                &root,
+                &a.pattern,
+                "A",
+                &StanceAxes::fit(&[&a.pattern]),
+                &style,
+                &l,
+            )
+            .unwrap();
+            root.present().unwrap();
+        }
+        let x_word = if x == StanceX::Time { &de[0] } else { &de[1] };
+        for w in [x_word, &de[2], &de[3], &de[4], &de[5]] {
+            assert!(svg.contains(w.as_str()), "{x:?}: {w} not drawn");
+        }
+        // (Symbol-only labels such as "Δy (m)" are the same in both.)
+        for w in english.iter().filter(|w| !de.contains(w)) {
+            assert!(!svg.contains(w.as_str()), "{x:?}: English {w} drawn");
         }
     }
 }

@@ -22,8 +22,9 @@ pub use classes::{
 };
 pub use domains::{draw_domain_map, draw_energy_domains, draw_speed_panel, DomainMap};
 pub use pattern::{
-    draw_stance_pattern, draw_stance_patterns, PatternColors, PatternStyle, StanceAxes, StanceX,
-    COLOR_DOUBLE_SUPPORT, COLOR_PENDULUM, COLOR_X, COLOR_Y,
+    draw_stance_pattern, draw_stance_pattern_labelled, draw_stance_patterns, PatternColors,
+    PatternLabels, PatternStyle, StanceAxes, StanceX, COLOR_DOUBLE_SUPPORT, COLOR_PENDULUM,
+    COLOR_X, COLOR_Y,
 };
 
 use plotters::coord::Shift;

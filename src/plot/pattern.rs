@@ -196,6 +196,49 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     axes: &StanceAxes,
     style: &PatternStyle,
 ) -> DrawResult<DB> {
+    draw_stance_pattern_labelled(area, pattern, title, axes, style, &PatternLabels::ENGLISH)
+}
+
+/// The words of a stance pattern's axes and legends: the page gives its
+/// language's (the catalogue's `pattern-axis-*`, `pattern-pendulum`,
+/// docs/translating.md); symbols (Fx, Fy, Δy, ΔEk,x, ΔEp) stay.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatternLabels<'a> {
+    /// The x axis over time: "time since touchdown (s)".
+    pub time: &'a str,
+    /// The x axis over % stance: "stance (%)".
+    pub stance: &'a str,
+    /// The force chart's y axis: "GRF (bw)".
+    pub grf: &'a str,
+    /// The height chart's y axis: "Δy (m)".
+    pub dy: &'a str,
+    /// The energy chart's y axis: "ΔE (J)".
+    pub energy: &'a str,
+    /// The legend of the rigid leg's Δy: "inverted pendulum".
+    pub pendulum: &'a str,
+}
+
+impl PatternLabels<'static> {
+    /// The CLI's (and the English page's) words.
+    pub const ENGLISH: PatternLabels<'static> = PatternLabels {
+        time: "time since touchdown (s)",
+        stance: "stance (%)",
+        grf: "GRF (bw)",
+        dy: "Δy (m)",
+        energy: "ΔE (J)",
+        pendulum: "inverted pendulum",
+    };
+}
+
+/// [`draw_stance_pattern`] with the axes' and legends' words `labels`.
+pub fn draw_stance_pattern_labelled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    pattern: &StancePattern,
+    title: &str,
+    axes: &StanceAxes,
+    style: &PatternStyle,
+    labels: &PatternLabels,
+) -> DrawResult<DB> {
     let c = &style.colors;
     let area = area.titled(title, style.font(16.0))?;
     // Three charts, each with its margins, label areas and a plot.
@@ -211,7 +254,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         StanceX::Time => (
             &pattern.time,
             axes.time_max,
-            "time since touchdown (s)",
+            labels.time,
             pattern
                 .double_support
                 .iter()
@@ -226,7 +269,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
         StanceX::Percent => (
             &pattern.percent,
             100.0,
-            "stance (%)",
+            labels.stance,
             pattern.double_support.clone(),
         ),
     };
@@ -236,7 +279,7 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
     };
     let specs: [(&str, (f64, f64), [Series; 2]); 3] = [
         (
-            "GRF (bw)",
+            labels.grf,
             axes.force,
             [
                 ("Fx", &pattern.fx, c.fx, false),
@@ -244,15 +287,15 @@ pub fn draw_stance_pattern<DB: DrawingBackend>(
             ],
         ),
         (
-            "Δy (m)",
+            labels.dy,
             axes.dy,
             [
                 ("Δy", &pattern.dy, c.dy, false),
-                ("inverted pendulum", &pattern.pendulum_dy, c.pendulum, true),
+                (labels.pendulum, &pattern.pendulum_dy, c.pendulum, true),
             ],
         ),
         (
-            "ΔE (J)",
+            labels.energy,
             axes.energy,
             [
                 ("ΔEk,x", &pattern.d_ek_x, c.kinetic, false),

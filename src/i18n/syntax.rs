@@ -23,7 +23,6 @@
 //! and any line that is none of the above.
 
 use super::lang::Lang;
-use std::collections::BTreeMap;
 use std::fmt;
 
 /// A key of a select expression's variant.
@@ -82,15 +81,84 @@ pub struct Entry {
     pub line: usize,
 }
 
+/// Entries by id, sorted (a `Vec` searched by bisection: smaller in the
+/// page's wasm than a `BTreeMap`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Entries(Vec<(String, Entry)>);
+
+/// The iterator of [`Entries`] by reference.
+pub type EntriesIter<'a> = std::iter::Map<
+    std::slice::Iter<'a, (String, Entry)>,
+    fn(&(String, Entry)) -> (&String, &Entry),
+>;
+
+impl Entries {
+    fn find(&self, id: &str) -> Result<usize, usize> {
+        self.0.binary_search_by(|(k, _)| k.as_str().cmp(id))
+    }
+
+    /// The entry `id`.
+    pub fn get(&self, id: &str) -> Option<&Entry> {
+        self.find(id).ok().map(|i| &self.0[i].1)
+    }
+
+    /// Adds `entry` as `id`; if one is there, `id` back with its line.
+    fn insert(&mut self, id: String, entry: Entry) -> Result<(), (String, usize)> {
+        match self.find(&id) {
+            Ok(i) => Err((id, self.0[i].1.line)),
+            Err(i) => {
+                self.0.insert(i, (id, entry));
+                Ok(())
+            }
+        }
+    }
+
+    /// The ids, sorted.
+    pub fn keys(&self) -> impl Iterator<Item = &String> {
+        self.0.iter().map(|(k, _)| k)
+    }
+
+    /// How many.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// None at all.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// (id, entry), sorted by id.
+    pub fn iter(&self) -> EntriesIter<'_> {
+        self.0.iter().map(|(k, v)| (k, v))
+    }
+}
+
+impl<'a> IntoIterator for &'a Entries {
+    type Item = (&'a String, &'a Entry);
+    type IntoIter = EntriesIter<'a>;
+    fn into_iter(self) -> EntriesIter<'a> {
+        self.iter()
+    }
+}
+
+impl std::ops::Index<&str> for Entries {
+    type Output = Entry;
+    /// The entry `id`; panics if there is none (tests).
+    fn index(&self, id: &str) -> &Entry {
+        self.get(id).unwrap_or_else(|| panic!("no entry {id}"))
+    }
+}
+
 /// A parsed message file of one language.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Catalogue {
     /// Its language.
     pub lang: Lang,
     /// The messages by id.
-    pub messages: BTreeMap<String, Entry>,
+    pub messages: Entries,
     /// The terms by name (without the `-`).
-    pub terms: BTreeMap<String, Entry>,
+    pub terms: Entries,
 }
 
 /// What is wrong at a place of a message file.
@@ -267,8 +335,8 @@ impl<'s> Parser<'s> {
     fn resource(mut self, lang: Lang) -> Res<Catalogue> {
         let mut cat = Catalogue {
             lang,
-            messages: BTreeMap::new(),
-            terms: BTreeMap::new(),
+            messages: Entries::default(),
+            terms: Entries::default(),
         };
         // A byte-order mark is not text.
         if self.src.starts_with('\u{feff}') {
@@ -301,11 +369,11 @@ impl<'s> Parser<'s> {
                     if entry.value.is_none() {
                         return self.err(self.pos, Problem::EmptyPattern);
                     }
-                    insert(&self, &mut cat.terms, format!("-{id}"), id, entry)?;
+                    insert(&self, &mut cat.terms, id, entry, "-")?;
                 }
                 c if c.is_ascii_alphabetic() => {
                     let (id, entry) = self.entry()?;
-                    insert(&self, &mut cat.messages, id.clone(), id, entry)?;
+                    insert(&self, &mut cat.messages, id, entry, "")?;
                 }
                 _ => return self.err(self.pos, Problem::NotAnEntry),
             }
@@ -649,20 +717,13 @@ impl<'s> Parser<'s> {
     }
 }
 
-fn insert(
-    p: &Parser,
-    map: &mut BTreeMap<String, Entry>,
-    shown: String,
-    id: String,
-    entry: Entry,
-) -> Res<()> {
-    if let Some(first) = map.get(&id) {
-        let line = entry.line;
+/// Adds `entry` as `id` (shown with `prefix`: "-" for a term) unless it is there.
+fn insert(p: &Parser, map: &mut Entries, id: String, entry: Entry, prefix: &str) -> Res<()> {
+    let line = entry.line;
+    map.insert(id, entry).map_err(|(id, first)| {
         let before = p.src.split('\n').take(line - 1).map(|l| l.len() + 1).sum();
-        return p.err(before, Problem::Duplicate(shown, first.line));
-    }
-    map.insert(id, entry);
-    Ok(())
+        p.error(before, Problem::Duplicate(format!("{prefix}{id}"), first))
+    })
 }
 
 impl Catalogue {

@@ -84,13 +84,19 @@ fn path_of(token: &str) -> Option<String> {
     (ROOTS.iter().any(|r| t.starts_with(r)) || FILES.contains(&t)).then(|| t.to_string())
 }
 
-/// Whether `pattern` (with `*` or a `<placeholder>` in its last part)
+/// Whether `pattern` (with `*`, a `<placeholder>` or a `{placeholder}` in
+/// its last part)
 /// matches a file.
 fn matches(base: &Path, pattern: &str) -> bool {
-    let pattern = &match (pattern.find('<'), pattern.find('>')) {
-        (Some(a), Some(b)) if a < b => format!("{}*{}", &pattern[..a], &pattern[b + 1..]),
-        _ => pattern.to_string(),
-    };
+    let mut pattern = pattern.to_string();
+    for (open, close) in [('<', '>'), ('{', '}')] {
+        if let (Some(a), Some(b)) = (pattern.find(open), pattern.find(close)) {
+            if a < b {
+                pattern = format!("{}*{}", &pattern[..a], &pattern[b + 1..]);
+            }
+        }
+    }
+    let pattern = pattern.as_str();
     if !pattern.contains('*') {
         return base.join(pattern).exists();
     }

@@ -4,7 +4,7 @@
 //! caller turns a `model::studies::continuation::Branch` into plain lines
 //! and marks (the CLI's `bslip figure bifurcation`, later the page).
 
-use super::{font, has_room, DrawResult, FONT};
+use super::{font, has_room, DrawResult};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -43,13 +43,58 @@ pub struct BifurcationPlot {
     pub marks: Vec<ChangeMark>,
 }
 
-/// The colours of successive branches.
-const LINE_COLORS: [RGBColor; 4] = [
-    RGBColor(31, 90, 160),
-    RGBColor(200, 90, 20),
-    RGBColor(40, 140, 60),
-    RGBColor(120, 60, 150),
-];
+/// Colours and size of a diagram: the CLI's (the default) or a page theme's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BifurcationStyle {
+    /// The background.
+    pub background: RGBColor,
+    /// Text, axes, marks.
+    pub ink: RGBColor,
+    /// The colours of successive branches.
+    pub lines: [RGBColor; 4],
+    /// Text, lines and marks relative to the CLI's (device pixels per px).
+    pub scale: f64,
+}
+
+impl Default for BifurcationStyle {
+    /// Black on white at 1 px per px, as `bslip figure bifurcation`.
+    fn default() -> Self {
+        BifurcationStyle {
+            background: WHITE,
+            ink: BLACK,
+            lines: [
+                RGBColor(31, 90, 160),
+                RGBColor(200, 90, 20),
+                RGBColor(40, 140, 60),
+                RGBColor(120, 60, 150),
+            ],
+            scale: 1.0,
+        }
+    }
+}
+
+/// Where the plot lies in the drawing area: its pixel columns and the
+/// parameter range they span (to turn a click into a parameter value).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotFrame {
+    /// The plot's left and right pixel columns.
+    pub columns: (i32, i32),
+    /// The parameter at those columns.
+    pub x: (f64, f64),
+    /// The plot's top and bottom pixel rows.
+    pub rows: (i32, i32),
+    /// The quantity at those rows.
+    pub y: (f64, f64),
+}
+
+impl PlotFrame {
+    /// The parameter at pixel column `px` (None outside the plot).
+    pub fn value_at(&self, px: f64) -> Option<f64> {
+        let (a, b) = (self.columns.0 as f64, self.columns.1 as f64);
+        (b > a && (a..=b).contains(&px))
+            .then(|| self.x.0 + (px - a) / (b - a) * (self.x.1 - self.x.0))
+    }
+}
 
 /// The least room (px): label areas, margins, caption, some plot.
 const ROOM: (u32, u32) = (56 + 16 + 24, 40 + 16 + 24 + 24);
@@ -74,14 +119,30 @@ fn runs(points: &[(f64, f64, bool)]) -> Vec<(bool, Vec<(f64, f64)>)> {
     out
 }
 
-/// Draws the diagram into `area`.
+/// Draws the diagram into `area` as the CLI does.
 pub fn draw_bifurcation<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     plot: &BifurcationPlot,
 ) -> DrawResult<DB> {
-    area.fill(&WHITE)?;
-    if !has_room(area, ROOM.0, ROOM.1) {
-        return Ok(());
+    draw_bifurcation_styled(area, plot, &BifurcationStyle::default(), None).map(|_| ())
+}
+
+/// Draws the diagram into `area` in `style`, with the current point
+/// `current` (x, y) ringed; where the plot lies, if it was drawn. The
+/// legend (the branches, stable solid, unstable dashed) is laid out by
+/// hand along the plot's top (plotters' series labels parse a font name,
+/// which would put Unicode case tables into the page's wasm).
+pub fn draw_bifurcation_styled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plot: &BifurcationPlot,
+    style: &BifurcationStyle,
+    current: Option<(f64, f64)>,
+) -> Result<Option<PlotFrame>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let s = style.scale;
+    let px = |v: f64| (v * s).round() as i32;
+    area.fill(&style.background)?;
+    if !has_room(area, (ROOM.0 as f64 * s) as u32, (ROOM.1 as f64 * s) as u32) {
+        return Ok(None);
     }
     let all = plot
         .lines
@@ -93,7 +154,10 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
         f64::INFINITY,
         f64::NEG_INFINITY,
     );
-    for (x, y) in all.chain(plot.marks.iter().map(|m| (m.x, m.y))) {
+    for (x, y) in all
+        .chain(plot.marks.iter().map(|m| (m.x, m.y)))
+        .chain(current)
+    {
         if x.is_finite() && y.is_finite() {
             x0 = x0.min(x);
             x1 = x1.max(x);
@@ -105,65 +169,102 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
         (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
     }
     let pad = |a: f64, b: f64| 0.05 * (b - a).abs().max(1e-9);
-    let (px, py) = (pad(x0, x1), pad(y0, y1));
+    let (padx, pady) = (pad(x0, x1), pad(y0, y1));
+    // The legend's row above the plot.
+    let legend_h = px(18.0);
+    let ink = style.ink;
+    let caption = font(16.0 * s).color(&ink);
     let mut chart = ChartBuilder::on(area)
-        .caption(&plot.title, (FONT, 16))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(56)
-        .build_cartesian_2d((x0 - px)..(x1 + px), (y0 - py)..(y1 + py))?;
+        .caption(&plot.title, caption)
+        .margin(px(12.0))
+        .margin_top(px(12.0) + legend_h)
+        .x_label_area_size(px(40.0))
+        .y_label_area_size(px(56.0))
+        .build_cartesian_2d((x0 - padx)..(x1 + padx), (y0 - pady)..(y1 + pady))?;
     chart
         .configure_mesh()
         .disable_mesh()
         .x_desc(plot.x_label.as_str())
         .y_desc(plot.y_label.as_str())
-        .label_style((FONT, 12))
-        .axis_desc_style((FONT, 13))
+        .label_style(font(12.0 * s).color(&ink))
+        .axis_desc_style(font(13.0 * s).color(&ink))
+        .axis_style(ink)
         .draw()?;
     for (i, line) in plot.lines.iter().enumerate() {
-        let color = LINE_COLORS[i % LINE_COLORS.len()];
+        let color = style.lines[i % style.lines.len()];
         for (stable, run) in runs(&line.points) {
             if stable {
-                chart.draw_series(LineSeries::new(run, color.stroke_width(2)))?;
+                chart.draw_series(LineSeries::new(run, color.stroke_width(px(2.0) as u32)))?;
             } else {
-                chart.draw_series(DashedLineSeries::new(run, 6, 4, color.stroke_width(1)))?;
+                chart.draw_series(DashedLineSeries::new(
+                    run,
+                    px(6.0),
+                    px(4.0),
+                    color.stroke_width(px(1.0).max(1) as u32),
+                ))?;
             }
         }
-        chart
-            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
-            .label(line.label.as_str())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
-            });
     }
-    // The stable/unstable key.
-    let grey = RGBColor(90, 90, 90);
-    chart
-        .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
-        .label("stable")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], grey.stroke_width(2)));
-    chart
-        .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
-        .label("unstable")
-        .legend(move |(x, y)| {
-            EmptyElement::at((x, y))
-                + PathElement::new(vec![(0, 0), (6, 0)], grey.stroke_width(1))
-                + PathElement::new(vec![(10, 0), (16, 0)], grey.stroke_width(1))
-        });
     for m in &plot.marks {
         let mark = EmptyElement::at((m.x, m.y))
-            + Circle::new((0, 0), 4, BLACK.filled())
-            + Text::new(m.label.clone(), (6, -16), font(13.0).color(&BLACK));
+            + Circle::new((0, 0), px(4.0), ink.filled())
+            + Text::new(
+                m.label.clone(),
+                (px(6.0), px(-16.0)),
+                font(13.0 * s).color(&ink),
+            );
         chart.draw_series(std::iter::once(mark))?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, 12))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.5))
-        .draw()?;
-    Ok(())
+    if let Some(c) = current {
+        let ring =
+            EmptyElement::at(c) + Circle::new((0, 0), px(7.0), ink.stroke_width(px(2.0) as u32));
+        chart.draw_series(std::iter::once(ring))?;
+    }
+    let (cols, rows) = chart.plotting_area().get_pixel_range();
+    // The legend: each branch's colour, then the stable and unstable keys.
+    let mut keys: Vec<(String, RGBColor, bool)> = plot
+        .lines
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| !l.label.is_empty())
+        .map(|(i, l)| (l.label.clone(), style.lines[i % style.lines.len()], true))
+        .collect();
+    keys.push(("stable".into(), ink, true));
+    keys.push(("unstable".into(), ink, false));
+    let label_font = font(12.0 * s).color(&ink);
+    let (mut x, y) = (cols.start, rows.start - legend_h);
+    for (label, color, solid) in keys {
+        let w = px(20.0) + super::text_size(area, &label, &label_font).0;
+        if x + w > cols.end {
+            break;
+        }
+        let yl = y + legend_h / 2;
+        if solid {
+            area.draw(&PathElement::new(
+                vec![(x, yl), (x + px(16.0), yl)],
+                color.stroke_width(px(2.0) as u32),
+            ))?;
+        } else {
+            for (a, b) in [(0.0, 6.0), (10.0, 16.0)] {
+                area.draw(&PathElement::new(
+                    vec![(x + px(a), yl), (x + px(b), yl)],
+                    color.stroke_width(px(1.0).max(1) as u32),
+                ))?;
+            }
+        }
+        area.draw(&Text::new(
+            label,
+            (x + px(20.0), yl - px(7.0)),
+            label_font.clone(),
+        ))?;
+        x += w + px(12.0);
+    }
+    Ok(Some(PlotFrame {
+        columns: (cols.start, cols.end),
+        x: (x0 - padx, x1 + padx),
+        rows: (rows.start, rows.end),
+        y: (y1 + pady, y0 - pady),
+    }))
 }
 
 #[cfg(test)]
@@ -184,5 +285,25 @@ mod tests {
         assert_eq!(r[0], (true, vec![(0.0, 0.0), (1.0, 1.0)]));
         assert_eq!(r[1], (false, vec![(1.0, 1.0), (2.0, 2.0), (3.0, 3.0)]));
         assert_eq!(r[2], (true, vec![(3.0, 3.0), (4.0, 4.0)]));
+    }
+}
+
+#[cfg(test)]
+mod frame_tests {
+    use super::*;
+
+    #[test]
+    fn a_pixel_column_of_the_plot_is_a_parameter_value() {
+        let f = PlotFrame {
+            columns: (100, 300),
+            x: (10.0, 20.0),
+            rows: (0, 100),
+            y: (1.0, 0.0),
+        };
+        assert_eq!(f.value_at(100.0), Some(10.0));
+        assert_eq!(f.value_at(200.0), Some(15.0));
+        assert_eq!(f.value_at(300.0), Some(20.0));
+        assert_eq!(f.value_at(99.0), None);
+        assert_eq!(f.value_at(301.0), None);
     }
 }

@@ -1,6 +1,7 @@
 //! The page: everything it holds ([`Page`]), the frame loop and its start.
 
 use crate::embed;
+use crate::panels::branches::BranchesPanel;
 use crate::panels::domains::{CellsReply, DomainsPanel};
 use crate::panels::pattern::PatternPlot;
 use crate::panels::plots::LivePlots;
@@ -14,9 +15,9 @@ use crate::state::app::{App, Receipt};
 use crate::state::choices::{Choices, Panels};
 use crate::state::protocol::Response;
 use crate::state::url;
-use crate::workers::fixed_points::Fault;
 use crate::workers::pool::Lost;
-use crate::workers::{self, FixedPointWorker, Pool};
+use crate::workers::single::Fault;
+use crate::workers::{self, Pool, Role, SingleWorker};
 use bslip::model::studies::scan::Cell;
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -28,7 +29,11 @@ pub struct Page {
     /// State.
     pub app: App,
     /// The fixed-point worker.
-    pub fixed: FixedPointWorker,
+    pub fixed: SingleWorker,
+    /// The branches panel's worker.
+    pub branches: SingleWorker,
+    /// The branches panel.
+    pub branch_panel: BranchesPanel,
     /// The workers of the map and the basin.
     pub pool: Pool,
     /// The animation.
@@ -42,7 +47,7 @@ pub struct Page {
     /// The return map: apex section or cobweb, basin of attraction.
     pub returnmap: ReturnMap,
     /// Each panel's last drawing, in the order of [`Page::frame`]'s loop.
-    drawn: [Drawn; 5],
+    drawn: [Drawn; 6],
     /// Frame timing.
     pub perf: Perf,
     last_frame: Option<f64>,
@@ -87,22 +92,57 @@ impl Page {
         }
     }
 
-    /// What became of the fixed-point worker after a fault, in the notice
-    /// bar; on the main thread now, asks again.
-    fn on_fault(&mut self, f: Fault) {
+    /// What became of a single worker after a fault, in the notice bar;
+    /// on the main thread now, asks again.
+    fn on_fault(&mut self, role: Role, f: Fault) {
+        let (who, what) = match role {
+            Role::FixedPoints => ("the fixed-point worker", "fixed points"),
+            Role::Branches => ("the branches worker", "branches"),
+        };
         match f {
             Fault::Replaced(why) => self.app.notice(format!(
-                "{}the fixed-point worker failed ({why}): a new worker takes its place and is asked again",
+                "{}{who} failed ({why}): a new worker takes its place and is asked again",
                 disk_prefix()
             )),
             Fault::MainThread { reason, again } => {
                 self.app.notice(format!(
-                    "{}the fixed-point worker failed{} ({reason}): fixed points are computed on the main thread (the animation may pause briefly)",
+                    "{}{who} failed{} ({reason}): {what} are computed on the main thread (the animation may pause briefly)",
                     disk_prefix(),
                     if again { " again" } else { "" }
                 ));
-                self.request_analysis();
+                match role {
+                    Role::FixedPoints => self.request_analysis(),
+                    Role::Branches => self.app.forget_branch(),
+                }
             }
+        }
+    }
+
+    /// Asks the branches worker for the branch the choices show, if the
+    /// panel is shown and it was not asked already (moving the varied
+    /// slider keeps the branch).
+    fn request_branch(&mut self) {
+        if !Panels::shows(&self.app.choices, "branches") {
+            return;
+        }
+        if let Some(req) = self.app.branch_request() {
+            if let Some(r) = self.branches.send(req, now()) {
+                self.on_branch_reply(r);
+            }
+        }
+    }
+
+    /// Handles a reply of the branches worker.
+    pub fn on_branch_reply(&mut self, r: Response) {
+        if let Response::WorkerFailed { reason } = &r {
+            if let Some(f) = self.branches.fail(reason, now()) {
+                self.on_fault(Role::Branches, f);
+            }
+            return;
+        }
+        self.branches.on_response(&r, now());
+        if let Receipt::Rejected(msg) = self.app.receive(r) {
+            self.branch_panel.problem = Some(msg);
         }
     }
 
@@ -126,7 +166,10 @@ impl Page {
     /// Checks every worker's deadlines (each frame).
     fn check_workers(&mut self) {
         if let Some(f) = self.fixed.check(now()) {
-            self.on_fault(f);
+            self.on_fault(Role::FixedPoints, f);
+        }
+        if let Some(f) = self.branches.check(now()) {
+            self.on_fault(Role::Branches, f);
         }
         for l in self.pool.check(now()) {
             self.on_lost(l);
@@ -142,7 +185,7 @@ impl Page {
     fn on_response_(&mut self, r: Response) {
         if let Response::WorkerFailed { reason } = &r {
             if let Some(f) = self.fixed.fail(reason, now()) {
-                self.on_fault(f);
+                self.on_fault(Role::FixedPoints, f);
             }
             return;
         }
@@ -209,7 +252,7 @@ impl Page {
                     self.on_lost(l);
                 }
             }
-            Response::Analysis { .. } => {}
+            Response::Analysis { .. } | Response::Branch { .. } => {}
         }
     }
 
@@ -223,6 +266,7 @@ impl Page {
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
         self.last_frame = Some(t);
         self.check_workers();
+        self.request_branch();
         let t0 = now();
         self.app.advance(dt * self.app.choices.speed);
         self.perf.part("advance", now() - t0);
@@ -239,11 +283,12 @@ impl Page {
             pattern,
             map,
             returnmap,
+            branch_panel,
             drawn,
             perf,
             ..
         } = self;
-        let panels: [&mut dyn Panel; 5] = [stage, plots, pattern, map, returnmap];
+        let panels: [&mut dyn Panel; 6] = [stage, plots, pattern, map, returnmap, branch_panel];
         // Every shown canvas is fitted to its box before anything writes
         // to the DOM this frame (a layout read then is free).
         let shown = panels
@@ -365,13 +410,23 @@ pub fn start() {
     // reference (they only call back later, from their message events).
     let page: Shared = Rc::new_cyclic(|weak: &std::rc::Weak<RefCell<Page>>| {
         let w = weak.clone();
-        let fixed = FixedPointWorker::spawn(
+        let fixed = SingleWorker::spawn(
+            Role::FixedPoints,
             Rc::new(move |r| {
                 if let Some(page) = w.upgrade() {
                     page.borrow_mut().on_response(r);
                 }
             }),
             now(),
+        );
+        let w = weak.clone();
+        let branches = SingleWorker::later(
+            Role::Branches,
+            Rc::new(move |r| {
+                if let Some(page) = w.upgrade() {
+                    page.borrow_mut().on_branch_reply(r);
+                }
+            }),
         );
         let w = weak.clone();
         let replies: workers::pool::Spawner = Rc::new(move |i| {
@@ -387,6 +442,8 @@ pub fn start() {
         RefCell::new(Page {
             app,
             fixed,
+            branches,
+            branch_panel: BranchesPanel::attach(),
             pool,
             stage: Stage::attach(),
             plots: LivePlots::attach(),

@@ -445,9 +445,10 @@ test('the wasm is fetched once and each worker is started once', async () => {
   const count = await page.evaluate(() => window.bslipWorkerCount);
   report.wasmFetches = wasm.length;
   report.workers = count;
-  // One fixed-point worker and two map workers, none replaced; they get the
+  // One fixed-point worker, one for the branches panel and two map
+  // workers (this machine's pool), none replaced; they get the
   // page's compiled module, so the wasm travels once.
-  assert(count.created === 3 && count.terminated === 0, `workers: ${JSON.stringify(count)}`);
+  assert(count.created === 4 && count.terminated === 0, `workers: ${JSON.stringify(count)}`);
   assert(wasm.length === 1, `wasm fetches: ${wasm.length} (${wasm})`);
   await page._close();
 });

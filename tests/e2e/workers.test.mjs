@@ -126,7 +126,7 @@ test('workers: the pool has one worker per core but one, 2 to 8', async () => {
     await fpReady(page);
     await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapCoarseMs > 0, null, { timeout: 60000 });
     const created = await page.evaluate(() => window.bslipWorkerCount.created);
-    assert(created === pool + 1, `${cores} cores: ${created} workers, expected the fixed-point worker and ${pool}`);
+    assert(created === pool + 2, `${cores} cores: ${created} workers, expected the fixed-point and branches workers and ${pool}`);
     await page._close();
   }
 });

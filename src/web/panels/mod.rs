@@ -14,10 +14,13 @@
 //! - [`label`]: canvas labels measured before they are placed.
 //! - [`stage`]: the animation; [`plots`]: the live plots; [`pattern`]: the
 //!   stance pattern; [`domains`]: the α0 × k domain map; [`return_map`]:
-//!   the return-map panel (the apex section or the cobweb, and the basin).
+//!   the return-map panel (the apex section or the cobweb, and the basin);
+//!   [`branches`]: the branch of the current gait as a parameter moves,
+//!   with its changes.
 //!
 //! The key and the rule are [`crate::state::redraw`]'s.
 
+pub mod branches;
 pub mod domains;
 pub mod label;
 pub mod pattern;

@@ -95,6 +95,7 @@ pub fn sync(c: &Choices) {
     }
     dom::set_attr("theme", "aria-pressed", bool_text(c.projector));
     crate::panels::return_map::input::sync(c);
+    set_value("branch-axis", c.branch_axis.as_str());
 }
 
 fn bool_text(on: bool) -> &'static str {
@@ -275,6 +276,7 @@ pub fn wire(page: &Shared) {
     button(page, "help-toggle", |_| toggle_help());
     map::input::wire(page);
     crate::panels::return_map::input::wire(page);
+    crate::panels::branches::wire(page);
     wire_keys(page);
 }
 

@@ -4,15 +4,18 @@
 
 use super::choices::{Choice, Choices, StartMode};
 use super::config;
-use super::protocol::{AnalyseResult, Request, Response};
+use super::protocol::{AnalyseResult, BranchData, BranchJob, Request, Response};
+use super::quantity;
 use super::run::{status_text, Origin, Run};
 use super::text;
 use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::gait::Gait;
 use bslip::model::maps::monitor::GaitStatus;
+use bslip::model::maps::param::Param;
 use bslip::model::plant::events::EventKind;
 use bslip::model::plant::events::Phase;
 use bslip::model::plant::hybrid::{EventRecord, SolverConfig};
-use bslip::model::plant::params::Params;
+use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::plant::simulation::{Sample, Simulation};
 use bslip::schedule::Latest;
 use std::collections::VecDeque;
@@ -85,6 +88,36 @@ pub struct App {
     /// The ghost: a second simulation on the stable fixed point's orbit,
     /// from the same start time as the run (when `choices.ghost`).
     pub ghost: Option<Simulation>,
+    /// The worker's branch of exactly `branch_of`, for the branches panel.
+    pub branch: Option<BranchData>,
+    /// What the latest branch request is of.
+    pub branch_of: Option<BranchOf>,
+    /// The branch requests: only the reply to the latest is accepted.
+    pub branch_requests: Latest<()>,
+}
+
+/// What a branch is of: the parameters but the one varied (set to 0),
+/// the gait, the parameter varied. Moving the varied slider moves the
+/// current point along the same branch: it asks for no new one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BranchOf {
+    /// The parameters, the varied one set to 0.
+    pub others: ParamSpec,
+    /// The gait.
+    pub gait: Gait,
+    /// The parameter varied.
+    pub vary: Param,
+}
+
+impl BranchOf {
+    /// The branch the choices `c` show.
+    pub fn of(c: &Choices) -> BranchOf {
+        BranchOf {
+            others: c.vary.set(c.spec(), 0.0),
+            gait: c.gait,
+            vary: c.vary,
+        }
+    }
 }
 
 /// The most apexes [`App::apex_log`] keeps.
@@ -111,6 +144,9 @@ impl App {
             apex_log: Vec::new(),
             section: VecDeque::new(),
             ghost: None,
+            branch: None,
+            branch_of: None,
+            branch_requests: Latest::new(),
         }
     }
 
@@ -163,9 +199,57 @@ impl App {
         Some(Request::Analyse { id, spec: p.spec() })
     }
 
-    /// Takes a worker reply: the analysis of the latest request is stored,
-    /// anything older is dropped.
+    /// The request for the branch the choices show, with a new id, unless
+    /// it was asked already (None then, and while the parameters are
+    /// invalid). The branch is followed over the varied slider's range.
+    pub fn branch_request(&mut self) -> Option<Request> {
+        let of = BranchOf::of(&self.choices);
+        if self.branch_of == Some(of) {
+            return None;
+        }
+        self.branch = None;
+        self.branch_of = Some(of);
+        let Some(p) = self.params else {
+            self.branch_requests.forget();
+            return None;
+        };
+        let q = quantity::of_param(self.choices.vary);
+        let id = self.branch_requests.issue();
+        Some(Request::Branch {
+            id,
+            job: BranchJob {
+                spec: p.spec(),
+                gait: self.choices.gait,
+                vary: self.choices.vary,
+                range: [q.range.min, q.range.max],
+                state: None,
+            },
+        })
+    }
+
+    /// Forgets what the branch is of: the next [`App::branch_request`]
+    /// asks again (after the worker was replaced by the main thread).
+    pub fn forget_branch(&mut self) {
+        self.branch_of = None;
+        self.branch_requests.forget();
+    }
+
+    /// Takes a worker reply: the analysis (or the branch) of the latest
+    /// request is stored, anything older is dropped.
     pub fn receive(&mut self, r: Response) -> Receipt {
+        if let Response::Branch { id, result } = r {
+            if !self.branch_requests.settle(id) {
+                return Receipt::Stale;
+            }
+            self.dirty = true;
+            return match result {
+                Ok(b) => {
+                    self.branch = Some(*b);
+                    Receipt::Accepted
+                }
+                Err(msg) => Receipt::Rejected(msg),
+            };
+        }
         let Response::Analysis { id, result } = r else {
             return Receipt::Ignored;
         };
@@ -193,11 +277,23 @@ impl App {
     pub fn choose(&mut self, changes: impl IntoIterator<Item = Choice>) -> Effect {
         let before = self.choices;
         let mut preset = None;
+        let mut vary_chosen = false;
         for c in changes {
-            if let Choice::Preset(p) = c {
-                preset = Some(p);
+            match c {
+                Choice::Preset(p) => preset = Some(p),
+                Choice::Vary(_) => vary_chosen = true,
+                _ => {}
             }
             self.choices.apply(c);
+        }
+        // The branches panel varies the slider last moved: the one
+        // parameter of α0, k and Es that changed alone.
+        let moved: Vec<Param> = Param::ALL
+            .into_iter()
+            .filter(|p| param_value(&self.choices, *p) != param_value(&before, *p))
+            .collect();
+        if let ([p], None, false) = (moved.as_slice(), preset, vary_chosen) {
+            self.choices.vary = *p;
         }
         let now = self.choices;
         let params = now.spec() != before.spec();
@@ -501,6 +597,15 @@ impl App {
             }
             Err(err) => self.notice(format!("push not applied: {}", text::apex_error(&err))),
         }
+    }
+}
+
+/// The value of parameter `p` among the choices (α0 deg, k N/m, Es J).
+pub fn param_value(c: &Choices, p: Param) -> f64 {
+    match p {
+        Param::Alpha0 => c.alpha_deg,
+        Param::Stiffness => c.stiffness,
+        Param::Energy => c.energy,
     }
 }
 

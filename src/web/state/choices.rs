@@ -5,6 +5,7 @@
 //! them and does what follows (new parameters, a restart).
 
 use bslip::model::maps::gait::Gait;
+use bslip::model::maps::param::Param;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::presets::{self, Preset};
 use std::str::FromStr;
@@ -43,7 +44,7 @@ impl FromStr for StartMode {
 }
 
 /// The page's panels, as named in `panels=` and `data-panel`.
-pub const PANELS: [&str; 7] = [
+pub const PANELS: [&str; 8] = [
     "controls",
     "readouts",
     "stage",
@@ -51,6 +52,7 @@ pub const PANELS: [&str; 7] = [
     "pattern",
     "map",
     "returnmap",
+    "branches",
 ];
 
 /// A set of the page's panels ([`PANELS`]).
@@ -98,6 +100,39 @@ impl Panels {
     }
 }
 
+/// What the branches panel plots against the varied parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BranchAxis {
+    /// The fixed point's apex height y* (m).
+    Height,
+    /// The largest |λ| of its eigenvalues.
+    MaxAbsEigenvalue,
+}
+
+impl BranchAxis {
+    /// Both, in the order of the select.
+    pub const ALL: [BranchAxis; 2] = [BranchAxis::Height, BranchAxis::MaxAbsEigenvalue];
+
+    /// The name in the URL (`branch=`) and the select.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BranchAxis::Height => "y",
+            BranchAxis::MaxAbsEigenvalue => "lambda",
+        }
+    }
+}
+
+impl FromStr for BranchAxis {
+    /// What is allowed, in words.
+    type Err = &'static str;
+    fn from_str(s: &str) -> Result<BranchAxis, &'static str> {
+        BranchAxis::ALL
+            .into_iter()
+            .find(|a| a.as_str() == s)
+            .ok_or("expected y or lambda")
+    }
+}
+
 /// Everything the user chooses.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Choices {
@@ -138,6 +173,10 @@ pub struct Choices {
     /// from, y to] (m; running uses y only); `None`: the whole region
     /// where apex states exist.
     pub section: Option<[f64; 4]>,
+    /// The parameter the branches panel varies: the slider last moved.
+    pub vary: Param,
+    /// What the branches panel plots.
+    pub branch_axis: BranchAxis,
 }
 
 impl Default for Choices {
@@ -160,6 +199,8 @@ impl Default for Choices {
             ghost: false,
             basin_steps: 30,
             section: None,
+            vary: Param::Stiffness,
+            branch_axis: BranchAxis::Height,
         };
         c.apply(Choice::Preset(presets::A));
         c
@@ -218,6 +259,10 @@ pub enum Choice {
     BasinSteps(u32),
     /// The return map's view (`None`: the whole section).
     Section(Option<[f64; 4]>),
+    /// The parameter the branches panel varies.
+    Vary(Param),
+    /// What the branches panel plots.
+    BranchAxis(BranchAxis),
 }
 
 impl Choice {
@@ -285,6 +330,8 @@ impl Choices {
             Choice::Ghost(on) => self.ghost = on,
             Choice::BasinSteps(n) => self.basin_steps = n,
             Choice::Section(v) => self.section = v,
+            Choice::Vary(p) => self.vary = p,
+            Choice::BranchAxis(a) => self.branch_axis = a,
         }
     }
 

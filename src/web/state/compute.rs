@@ -9,13 +9,19 @@
 //! page answers here too when it has no worker.
 
 use super::protocol::basin::{BasinData, BasinJob};
-use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
+use super::protocol::{
+    self, AnalyseResult, BranchData, BranchJob, CellData, FixedPointData, Request, Response,
+};
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
 use bslip::model::studies::cobweb::running_graph;
+use bslip::model::studies::continuation::{
+    BranchPoint, Continuation, ContinuationConfig, Period, Start,
+};
+use bslip::model::studies::report::nearest_to_stable;
 use bslip::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
@@ -124,6 +130,10 @@ pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) ->
             id,
             result: analyse(spec, now).map(Box::new),
         },
+        Request::Branch { id, job } => Response::Branch {
+            id,
+            result: branch(&job, now).map(Box::new),
+        },
         Request::Basin { id, spec, job } => Response::Basin {
             id,
             result: basin_cells(spec, &job, now, &mut || beat(id)),
@@ -183,6 +193,69 @@ pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, 
         running,
         walking_analysis,
         running_analysis,
+        elapsed_ms: now() - t0,
+    })
+}
+
+/// The branch of `job`: from its fixed point (or the most stable the search
+/// finds) followed both ways over the range, joined in order of the
+/// parameter along the branch, with every change met.
+pub fn branch(job: &BranchJob, now: impl Fn() -> f64) -> Result<BranchData, String> {
+    let t0 = now();
+    let p = Params::new(job.spec).map_err(|e| e.to_string())?;
+    let cfg = SolverConfig::default();
+    let state = match job.state {
+        Some(s) => s,
+        None => {
+            let fps = fixed_point_reports(&p, &cfg, &SearchConfig::default(), job.gait.into());
+            let fp = nearest_to_stable(&fps)
+                .map(|r| r.fixed_point.clone())
+                .ok_or_else(|| format!("no {} fixed point to follow", job.gait))?;
+            [fp.dx.unwrap_or(0.0), fp.y]
+        }
+    };
+    let here = job.vary.value(&p);
+    let ccfg = ContinuationConfig::default();
+    let mut halves = Vec::new();
+    for to in job.range {
+        if (to - here).abs() < 1e-12 {
+            continue;
+        }
+        let start = Start {
+            params: p,
+            gait: job.gait,
+            period: Period::One,
+            state,
+            param: job.vary,
+            to,
+        };
+        let c = Continuation::new(&start, &ccfg).map_err(|e| e.to_string())?;
+        halves.push(c.run());
+    }
+    let mut points: Vec<[f64; 5]> = Vec::new();
+    let mut changes = Vec::new();
+    let row = |b: &BranchPoint| {
+        [
+            b.value,
+            b.dx.unwrap_or(f64::NAN),
+            b.y,
+            b.max_abs_eigenvalue,
+            if b.stable { 1.0 } else { 0.0 },
+        ]
+    };
+    // The first half backwards, then the second from its start on.
+    if let Some(first) = halves.first() {
+        points.extend(first.points.iter().rev().map(row));
+        changes.extend(first.changes.iter().rev().cloned());
+    }
+    if let Some(second) = halves.get(1) {
+        points.extend(second.points.iter().skip(1).map(row));
+        changes.extend(second.changes.iter().cloned());
+    }
+    Ok(BranchData {
+        vary: job.vary,
+        points,
+        changes,
         elapsed_ms: now() - t0,
     })
 }

@@ -4,6 +4,7 @@
 
 use super::choices::{Choice, Choices, Number};
 use super::text;
+use bslip::model::maps::param::Param;
 
 /// A closed range, in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -177,3 +178,12 @@ pub const APEX_Y: Quantity =
 
 /// Every number with a slider and a number box.
 pub const QUANTITIES: [Quantity; 4] = [ALPHA, STIFFNESS, ENERGY, APEX_Y];
+
+/// The quantity of the model's parameter `p`.
+pub fn of_param(p: Param) -> &'static Quantity {
+    match p {
+        Param::Alpha0 => &ALPHA,
+        Param::Stiffness => &STIFFNESS,
+        Param::Energy => &ENERGY,
+    }
+}

@@ -5,11 +5,12 @@
 
 use super::action::Action;
 use super::choices::PANELS;
-use super::choices::{Choice, Choices, Panels, StartMode};
+use super::choices::{BranchAxis, Choice, Choices, Panels, StartMode};
 use super::config;
 use super::quantity::{self, Quantity, Units};
 use super::text;
 use bslip::model::maps::gait::Gait;
+use bslip::model::maps::param::Param;
 use bslip::model::studies::presets;
 
 /// A number from the URL: NaN and garbage are ignored with a notice; a
@@ -179,6 +180,14 @@ where
                 }
             }
             "ghost" => rest.extend(flag(key, raw, n).map(Choice::Ghost)),
+            "vary" => match raw.trim().parse::<Param>() {
+                Ok(p) => rest.push(Choice::Vary(p)),
+                Err(_) => n.push("ignored vary: expected alpha, k or energy".to_string()),
+            },
+            "branch" => match raw.trim().parse::<BranchAxis>() {
+                Ok(a) => rest.push(Choice::BranchAxis(a)),
+                Err(expected) => n.push(format!("ignored branch: {expected}")),
+            },
             "basin_n" => rest.extend(basin_steps(raw, n).map(Choice::BasinSteps)),
             "section" => match section(raw) {
                 Some(v) => rest.push(Choice::Section(Some(v))),
@@ -249,6 +258,13 @@ pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
     }
     if c.basin_steps != Choices::default().basin_steps {
         parts.push(format!("basin_n={}", c.basin_steps));
+    }
+    let default = Choices::default();
+    if c.vary != default.vary {
+        parts.push(format!("vary={}", c.vary.as_str()));
+    }
+    if c.branch_axis != default.branch_axis {
+        parts.push(format!("branch={}", c.branch_axis.as_str()));
     }
     if let Some(v) = c.section {
         let v: Vec<String> = v.iter().map(|x| format!("{x}")).collect();

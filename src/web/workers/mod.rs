@@ -2,8 +2,9 @@
 //!
 //! - [`spawn`]: starting one (this page's wasm module, one download for
 //!   all), its replies and its failure.
-//! - [`fixed_points`]: [`FixedPointWorker`], the worker of the fixed-point
-//!   searches: at most one request in flight, only the latest waits.
+//! - [`single`]: [`SingleWorker`], one worker for one kind of request (the
+//!   fixed-point searches, the branches): at most one request in flight,
+//!   only the latest waits.
 //! - [`pool`]: [`Pool`], the workers the map and the basin share.
 //! - [`worker`]: the worker's side, its message loop.
 //!
@@ -16,13 +17,13 @@
 //! and then the fixed-point search runs on the main thread, and a batch is
 //! given up and reported (`bslip::schedule::pool::MAX_ATTEMPTS`).
 
-pub mod fixed_points;
 pub mod pool;
+pub mod single;
 pub mod spawn;
 pub mod worker;
 
-pub use fixed_points::FixedPointWorker;
 pub use pool::Pool;
+pub use single::{Role, SingleWorker};
 pub use spawn::{spawn_worker, Reply};
 
 use bslip::schedule::Budget;
@@ -37,6 +38,10 @@ pub mod budget {
     /// A fixed-point search of both gaits with the stance analyses (ms):
     /// they take 3–100 ms in Chromium on a 2-core machine.
     pub const ANALYSIS_MS: f64 = 6_000.0;
+    /// A branch over a slider's whole range, both ways from the fixed
+    /// point, with its changes located (ms): 0.1–2 s in Chromium on a
+    /// 2-core machine.
+    pub const BRANCH_MS: f64 = 30_000.0;
     /// The most silence while a batch of cells is computed (ms): the worker
     /// sends a heartbeat at least every 250 ms between cells.
     pub const SILENCE_MS: f64 = 4_000.0;
@@ -77,4 +82,9 @@ pub fn pool_size_here() -> usize {
         Some(n) => n as usize,
         None => pool_size(Some(w.navigator().hardware_concurrency())),
     }
+}
+
+/// Seconds, as a notice says them.
+pub fn secs(ms: f64) -> String {
+    crate::state::text::fixed(ms / 1000.0, 0)
 }

@@ -10,8 +10,10 @@ pub mod basin;
 
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::maps::param::Param;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::{Analysis, GaitSummary};
+use bslip::model::studies::continuation::Change;
 use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
 use bslip::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use serde::{Deserialize, Serialize};
@@ -130,6 +132,14 @@ pub enum Request {
         /// Gaits to classify.
         gait: GaitChoice,
     },
+    /// The branch of fixed points through the current parameters
+    /// (`model::studies::continuation`).
+    Branch {
+        /// Request number; the reply carries it back.
+        id: u32,
+        /// What to follow.
+        job: BranchJob,
+    },
     /// The basin outcomes of some cells (`model::studies::basin::outcome`),
     /// and for running the graph of the map: the job packed as numbers
     /// (`super::returnmap::wire`; serde for its own types would cost the
@@ -143,6 +153,39 @@ pub enum Request {
         /// ([`basin::BasinJob::pack`]).
         job: Vec<f64>,
     },
+}
+
+/// What the branches panel asks: the branch of fixed points of `gait`
+/// through `spec` as `vary` moves over `range`, from the fixed point at
+/// `state` (or, without one, the most stable the search finds).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BranchJob {
+    /// The parameters (the start).
+    pub spec: ParamSpec,
+    /// The gait.
+    pub gait: Gait,
+    /// The parameter varied.
+    pub vary: Param,
+    /// Its range: the branch is followed both ways to these ends (or to
+    /// where it ends).
+    pub range: [f64; 2],
+    /// The fixed point to start from ([Δx, y]; running [0, y]).
+    pub state: Option<[f64; 2]>,
+}
+
+/// A branch as the page draws it: its points in order of the varied
+/// parameter along the branch, and its changes, typed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BranchData {
+    /// The parameter varied.
+    pub vary: Param,
+    /// Each point: the parameter's value, Δx* (NaN for running), y*,
+    /// |λ|max, 1 if stable else 0.
+    pub points: Vec<[f64; 5]>,
+    /// The changes located along it, in the order met.
+    pub changes: Vec<Change>,
+    /// Time the worker spent (ms).
+    pub elapsed_ms: f64,
 }
 
 /// The worker's analysis of one parameter set.
@@ -206,6 +249,13 @@ pub enum Response {
         /// The result, or the parameter error's message.
         result: Result<Box<AnalyseResult>, String>,
     },
+    /// The answer to [`Request::Branch`], or why there is none.
+    Branch {
+        /// The request's number.
+        id: u32,
+        /// The branch, or why it cannot be followed.
+        result: Result<Box<BranchData>, String>,
+    },
     /// The answer to [`Request::Basin`] ([`basin::BasinData::pack`]), or
     /// why there is none.
     Basin {
@@ -232,7 +282,7 @@ pub enum Response {
 /// independently, so the same id may be both a map's and a basin's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Asked {
-    /// The kind: 0 analysis, 1 map cells, 2 basin cells.
+    /// The kind: 0 analysis, 1 map cells, 2 basin cells, 3 a branch.
     pub kind: u8,
     /// The request's id.
     pub id: u32,
@@ -245,6 +295,7 @@ impl Asked {
             Request::Analyse { id, .. } => Asked { kind: 0, id: *id },
             Request::ScanCells { id, .. } => Asked { kind: 1, id: *id },
             Request::Basin { id, .. } => Asked { kind: 2, id: *id },
+            Request::Branch { id, .. } => Asked { kind: 3, id: *id },
         }
     }
 
@@ -254,6 +305,7 @@ impl Asked {
             Response::Analysis { id, .. } => Some(Asked { kind: 0, id: *id }),
             Response::ScanCells { id, .. } => Some(Asked { kind: 1, id: *id }),
             Response::Basin { id, .. } => Some(Asked { kind: 2, id: *id }),
+            Response::Branch { id, .. } => Some(Asked { kind: 3, id: *id }),
             Response::Ready | Response::Working { .. } | Response::WorkerFailed { .. } => None,
         }
     }

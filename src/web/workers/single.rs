@@ -1,9 +1,10 @@
-//! [`FixedPointWorker`]: the worker of the fixed-point searches.
+//! [`SingleWorker`]: one worker for one kind of request: the fixed-point
+//! searches ([`Role::FixedPoints`]) or the branches ([`Role::Branches`]).
 //!
 //! At most one request is in flight, and of the requests made meanwhile
 //! only the latest is sent next, so a dragged slider never builds a queue.
-//! Every request has a deadline ([`super::budget::ANALYSIS_MS`], the start
-//! [`super::budget::START_MS`]). A worker that started and then misses a
+//! Every request has a deadline (the role's, [`Role::budget_ms`]; the
+//! start [`super::budget::START_MS`]). A worker that started and then misses a
 //! deadline, or fails, is terminated and replaced, and the latest request
 //! goes to the new one; if that one fails too, before it answered
 //! anything, requests are answered on the main thread from then on. A
@@ -18,8 +19,32 @@ use crate::state::protocol::{Asked, Request, Response};
 use bslip::schedule::{Budget, Latest, Watch};
 use web_sys::Worker;
 
-/// The role of this worker (the test hook's key).
-const ROLE: &str = "fixed-points";
+/// What a single worker computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// The fixed points of both gaits and their stance analyses.
+    FixedPoints,
+    /// A branch of fixed points as a parameter moves (the branches panel).
+    Branches,
+}
+
+impl Role {
+    /// Its name (the test hook's key, `bslipTestWorkerScript[role]`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::FixedPoints => "fixed-points",
+            Role::Branches => "branches",
+        }
+    }
+
+    /// The deadline of one request (ms).
+    pub fn budget_ms(self) -> f64 {
+        match self {
+            Role::FixedPoints => budget::ANALYSIS_MS,
+            Role::Branches => budget::BRANCH_MS,
+        }
+    }
+}
 
 /// The id under which a worker's start is waited for (requests have ids ≥ 1).
 const START: u64 = u64::MAX;
@@ -52,12 +77,15 @@ enum Link {
         /// The latest request made meanwhile.
         queued: Latest<Box<Request>>,
     },
+    /// No worker yet: it starts with the first request.
+    Later,
     /// No worker: answered on the main thread.
     Local,
 }
 
-/// The fixed-point worker; see the module documentation.
-pub struct FixedPointWorker {
+/// One worker of one role; see the module documentation.
+pub struct SingleWorker {
+    role: Role,
     link: Link,
     on_reply: Reply,
     watch: Watch,
@@ -66,26 +94,33 @@ pub struct FixedPointWorker {
     scale: f64,
 }
 
-impl FixedPointWorker {
-    /// Spawns the worker; `on_reply` receives its replies (and failures)
-    /// later, from its message events. Without a worker, requests are
-    /// answered on the main thread.
-    pub fn spawn(on_reply: Reply, now: f64) -> FixedPointWorker {
-        let mut w = FixedPointWorker {
-            link: Link::Local,
+impl SingleWorker {
+    /// Spawns the worker of `role`; `on_reply` receives its replies (and
+    /// failures) later, from its message events. Without a worker,
+    /// requests are answered on the main thread.
+    pub fn spawn(role: Role, on_reply: Reply, now: f64) -> SingleWorker {
+        let mut w = SingleWorker::later(role, on_reply);
+        w.start(None, now);
+        w
+    }
+
+    /// The worker of `role`, started by its first request (a panel that
+    /// is never shown costs no worker).
+    pub fn later(role: Role, on_reply: Reply) -> SingleWorker {
+        SingleWorker {
+            role,
+            link: Link::Later,
             on_reply,
             watch: Watch::new(),
             on_trial: false,
             scale: spawn::deadline_scale(),
-        };
-        w.start(None, now);
-        w
+        }
     }
 
     /// Starts a worker (None: requests are answered on the main thread),
     /// with `queued` to send once it is ready.
     fn start(&mut self, retry: Option<Box<Request>>, now: f64) -> bool {
-        match spawn_worker(ROLE, self.on_reply.clone()) {
+        match spawn_worker(self.role.name(), self.on_reply.clone()) {
             Some(worker) => {
                 self.watch.wait(
                     0,
@@ -114,8 +149,11 @@ impl FixedPointWorker {
 
     /// Sends `req`; when answered on the spot (no worker), returns the answer.
     pub fn send(&mut self, req: Request, now: f64) -> Option<Response> {
+        if matches!(self.link, Link::Later) && self.start(Some(Box::new(req.clone())), now) {
+            return None;
+        }
         match &mut self.link {
-            Link::Local => Some(compute::answer(req, dom_now, &mut |_| {})),
+            Link::Local | Link::Later => Some(compute::answer(req, dom_now, &mut |_| {})),
             Link::Worker {
                 worker,
                 ready,
@@ -124,7 +162,7 @@ impl FixedPointWorker {
             } => {
                 if *ready && in_flight.is_none() {
                     post(worker, &req);
-                    let b = Budget::total(budget::ANALYSIS_MS).scaled(self.scale);
+                    let b = Budget::total(self.role.budget_ms()).scaled(self.scale);
                     self.watch.wait(0, Asked::of(&req).token(), now, b);
                     *in_flight = Some(Box::new(req));
                 } else {
@@ -135,7 +173,7 @@ impl FixedPointWorker {
         }
     }
 
-    /// Notes a reply (not a failure: [`FixedPointWorker::fail`]): frees the
+    /// Notes a reply (not a failure: [`SingleWorker::fail`]): frees the
     /// slot and sends the queued request, if any.
     pub fn on_response(&mut self, r: &Response, now: f64) {
         let Link::Worker {
@@ -152,7 +190,7 @@ impl FixedPointWorker {
                 *ready = true;
                 self.watch.done(0, START);
             }
-            Response::Analysis { .. } => {
+            Response::Analysis { .. } | Response::Branch { .. } => {
                 let asked = Asked::answered_by(r);
                 if in_flight.as_deref().map(Asked::of) == asked {
                     *in_flight = None;
@@ -204,9 +242,9 @@ impl FixedPointWorker {
         self.watch.tick(now);
         let late = self.watch.overdue(now).into_iter().next()?;
         let why = if late.id == START {
-            format!("it did not start within {} s", secs(late.waited_ms))
+            format!("it did not start within {} s", super::secs(late.waited_ms))
         } else {
-            format!("it did not answer within {} s", secs(late.waited_ms))
+            format!("it did not answer within {} s", super::secs(late.waited_ms))
         };
         self.fail(&why, now)
     }
@@ -215,11 +253,6 @@ impl FixedPointWorker {
     pub fn is_worker(&self) -> bool {
         matches!(self.link, Link::Worker { .. })
     }
-}
-
-/// Seconds, as a notice says them.
-pub fn secs(ms: f64) -> String {
-    crate::state::text::fixed(ms / 1000.0, 0)
 }
 
 fn dom_now() -> f64 {

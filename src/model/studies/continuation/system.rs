@@ -111,32 +111,13 @@ impl ChangeCurve {
         let j = &e.jacobian;
         match self.test {
             CurveTest::Eigen(TestKind::ComplexPair) => j[0][0] * j[1][1] - j[0][1] * j[1][0] - 1.0,
-            // det(J ∓ I) = (λ1 ∓ 1)(λ2 ∓ 1), divided by the other factor:
-            // the critical eigenvalue's own distance λ ∓ 1, whose noise
-            // (about 1e-9) does not grow with the other eigenvalue (a fold
-            // of C's branch has λ2 ≈ 46).
+            // det(J ∓ I) = (λ1 ∓ 1)(λ2 ∓ 1), scaled by 1 + |tr J| so that
+            // its noise (about 1e-9 of the entries) does not grow with the
+            // other eigenvalue (a fold of C's branch has λ2 ≈ 46); smooth,
+            // unlike a division by the other factor.
             CurveTest::Eigen(t) => {
                 let psi = t.value(self.problem.orbit, j).unwrap_or(f64::NAN);
-                let target = if t == TestKind::PlusOne { 1.0 } else { -1.0 };
-                match self.problem.orbit {
-                    Orbit::Running => psi,
-                    _ => {
-                        let eig = e.eigenvalues(self.problem.orbit);
-                        let d =
-                            |l: &crate::model::maps::linalg::Complex| (l.re - target).hypot(l.im);
-                        let other = if d(&eig[0]) <= d(&eig[1]) {
-                            eig[1]
-                        } else {
-                            eig[0]
-                        };
-                        let f = (other.re - target).hypot(other.im);
-                        if f > 1e-3 {
-                            psi / f
-                        } else {
-                            psi
-                        }
-                    }
-                }
+                psi / (1.0 + (j[0][0] + j[1][1]).abs())
             }
             // A hair inside the map's domain, so that Newton's iterates
             // around the curve can be evaluated.

@@ -463,9 +463,10 @@ test('a failing worker is reported as a notice and the page carries on', async (
   assert(r.stable === 'true' && r.stability === 'stable', `fixed point without its worker: ${r.fp}`);
   assert(r.notices.some((n) => /fixed-point worker failed/.test(n) && n.includes(fault) && /main thread/.test(n)), `notice: ${JSON.stringify(r.notices)}`);
   await page._close();
-  // A map worker that crashes on its first line: its line goes to the other
+  // A map worker that says it is ready (a packed Response::Ready, tag 11:
+  // web::state::protocol) and crashes on its first line: its line goes to the other
   // worker, the coarse map completes, and the notice says so.
-  const crash = 'let n = 0; self.onmessage = () => { if (++n > 1) throw new Error("injected crash"); }; self.postMessage(JSON.stringify("Ready"));';
+  const crash = 'let n = 0; self.onmessage = () => { if (++n > 1) throw new Error("injected crash"); }; self.postMessage(new Float64Array([11]));';
   const page2 = await open('', { init: [(c) => { window.bslipTestWorkerScript = { 'map-2': c }; }, crash], allowErrors: /injected crash/ });
   // Its replacements crash too (the hook's script is every map-2's): after
   // the last one the map goes on with the other worker.

@@ -344,12 +344,13 @@ test('return map: the basin fills coarse to fine in the workers, agrees with bsl
 });
 
 test('return map: hidden, the basin posts no work and its check pauses; shown again, the check goes on', async () => {
-  // Counts the basin batches the page posts to its workers.
+  // Counts the basin batches the page posts to its workers (packed
+  // requests whose tag is 3: web::state::protocol).
   const count = () => {
     window.bslipTestBasinPosts = 0;
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (m, ...rest) {
-      if (typeof m === 'string' && m.startsWith('{"Basin"')) window.bslipTestBasinPosts += 1;
+      if (m instanceof Float64Array && m[0] === 3) window.bslipTestBasinPosts += 1;
       return post.call(this, m, ...rest);
     };
   };

@@ -314,7 +314,7 @@ fn the_app_keeps_every_distinct_notice_once() {
 }
 
 #[test]
-fn worker_protocol_round_trips_through_json() {
+fn worker_protocol_round_trips_as_numbers() {
     let req = Request::Analyse {
         id: 7,
         spec: ParamSpec::new(69.0, 14_000.0, 816.0),
@@ -331,17 +331,18 @@ fn worker_protocol_round_trips_through_json() {
     let err = worker::analyse(ParamSpec::new(95.0, 14_000.0, 816.0), || 0.0).unwrap_err();
     assert!(err.contains("alpha") && err.contains("90"), "{err}");
     // Not a request: no reply.
-    assert_eq!(worker::handle("\"Ready\"", || 0.0), None);
-    assert_eq!(protocol::decode_response("{\"nonsense\":1}"), None);
+    let ready = protocol::encode(&protocol::Response::Ready);
+    assert_eq!(worker::handle(&ready, || 0.0), None);
+    assert_eq!(protocol::decode_response(&[99.0, 1.0]), None);
 }
 
-/// The worker's JSON reply, as it posts it, for `req` as the page posts it.
-fn worker_reply(req: &Request) -> String {
+/// The worker's packed reply, as it posts it, for `req` as the page posts it.
+fn worker_reply(req: &Request) -> Vec<f64> {
     worker::handle(&protocol::encode(req), || 0.0).expect("a reply")
 }
 
 #[test]
-fn the_page_takes_the_worker_json_reply_to_its_latest_request_only() {
+fn the_page_takes_the_worker_reply_to_its_latest_request_only() {
     let mut app = App::new(a());
     app.restart();
     assert!(app.pending_fixed_point());
@@ -403,8 +404,8 @@ fn map_cells_travel_as_compact_data_and_keep_their_class() {
         &ScanSettings::new(bslip::model::maps::gait::GaitChoice::Both),
     );
     let data: Vec<CellData> = cells.iter().map(CellData::from).collect();
-    let text = serde_json::to_string(&data).unwrap();
-    let back: Vec<CellData> = serde_json::from_str(&text).unwrap();
+    let words = protocol::pack::write(&data);
+    let back: Vec<CellData> = protocol::pack::read(&words).unwrap();
     for (c, d) in cells.iter().zip(&back) {
         let c2 = Cell::from(d);
         assert_eq!(c.class, c2.class);
@@ -421,7 +422,7 @@ fn map_cells_travel_as_compact_data_and_keep_their_class() {
     );
 }
 
-/// Answers the app's latest request the way the page does (JSON both ways).
+/// Answers the app's latest request the way the page does (packed both ways).
 fn answer(app: &mut App) -> Receipt {
     let req = app.analysis_request().expect("valid parameters");
     app.receive(protocol::decode_response(&worker_reply(&req)).unwrap())
@@ -624,7 +625,7 @@ fn without_a_fixed_point_the_run_starts_from_the_apex_height_and_says_why() {
     );
 }
 
-/// The worker's reply to `req`, through JSON as on the wire.
+/// The worker's reply to `req`, packed as on the wire.
 fn through_worker(req: &Request) -> protocol::Response {
     protocol::decode_response(&worker::handle(&protocol::encode(req), || 0.0).unwrap()).unwrap()
 }

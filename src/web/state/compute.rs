@@ -103,16 +103,20 @@ pub fn basin_cells(
     .pack())
 }
 
-/// What the worker does with a message: the JSON reply to a JSON request,
-/// None for anything that is not a request.
-pub fn handle(text: &str, now: impl Fn() -> f64) -> Option<String> {
-    handle_with(text, now, &mut |_| {})
+/// What the worker does with a message: the packed reply to a packed
+/// request, None for anything that is not a request.
+pub fn handle(words: &[f64], now: impl Fn() -> f64) -> Option<Vec<f64>> {
+    handle_with(words, now, &mut |_| {})
 }
 
 /// [`handle`], calling `beat` with the request's id after each cell of a
 /// batch.
-pub fn handle_with(text: &str, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) -> Option<String> {
-    let req = protocol::decode_request(text)?;
+pub fn handle_with(
+    words: &[f64],
+    now: impl Fn() -> f64,
+    beat: &mut dyn FnMut(u32),
+) -> Option<Vec<f64>> {
+    let req = protocol::decode_request(words)?;
     Some(protocol::encode(&answer(req, now, beat)))
 }
 

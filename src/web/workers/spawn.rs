@@ -138,8 +138,8 @@ pub fn spawn_worker(role: &str, on_reply: Reply) -> Option<Worker> {
     let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
         if let Some(r) = e
             .data()
-            .as_string()
-            .and_then(|t| protocol::decode_response(&t))
+            .dyn_ref::<js_sys::Float64Array>()
+            .and_then(|a| protocol::decode_response(&a.to_vec()))
         {
             on_reply(r);
         }
@@ -171,5 +171,5 @@ pub fn spawn_worker(role: &str, on_reply: Reply) -> Option<Worker> {
 
 /// Posts `req` to `worker`.
 pub fn post(worker: &Worker, req: &Request) {
-    let _ = worker.post_message(&JsValue::from_str(&protocol::encode(req)));
+    let _ = worker.post_message(&js_sys::Float64Array::from(&protocol::encode(req)[..]));
 }

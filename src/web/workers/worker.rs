@@ -8,6 +8,7 @@
 
 use crate::state::compute::handle_with;
 use crate::state::protocol::{self, Response};
+use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent};
@@ -21,7 +22,7 @@ pub fn start() {
     let scope: DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
     let reply_scope = scope.clone();
     let handler = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
-        let Some(text) = e.data().as_string() else {
+        let Some(words) = e.data().dyn_ref::<Float64Array>().map(Float64Array::to_vec) else {
             return;
         };
         let now = || reply_scope.performance().map(|p| p.now()).unwrap_or(0.0);
@@ -31,14 +32,14 @@ pub fn start() {
             if t - last >= HEARTBEAT_MS {
                 last = t;
                 let msg = protocol::encode(&Response::Working { id });
-                let _ = reply_scope.post_message(&JsValue::from_str(&msg));
+                let _ = reply_scope.post_message(&Float64Array::from(&msg[..]));
             }
         };
-        if let Some(reply) = handle_with(&text, now, &mut beat) {
-            let _ = reply_scope.post_message(&JsValue::from_str(&reply));
+        if let Some(reply) = handle_with(&words, now, &mut beat) {
+            let _ = reply_scope.post_message(&Float64Array::from(&reply[..]));
         }
     });
     scope.set_onmessage(Some(handler.as_ref().unchecked_ref()));
     handler.forget();
-    let _ = scope.post_message(&JsValue::from_str(&protocol::encode(&Response::Ready)));
+    let _ = scope.post_message(&Float64Array::from(&protocol::encode(&Response::Ready)[..]));
 }

@@ -1,4 +1,4 @@
-//! The basin's messages as flat lists of numbers (inside the JSON of
+//! The basin's messages as flat lists of numbers (inside the messages of
 //! [`super`]): a job ([`BasinJob`]) and its answer
 //! ([`BasinData`]). Packing by hand keeps serde's per-type code out of the
 //! page's wasm; every unpack checks lengths and ranges and fails with
@@ -8,6 +8,8 @@ use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::basin::{BasinGrid, Outcome};
 use bslip::model::studies::scan::Axis;
+
+use super::pack::{Pack, Reader};
 
 /// What a worker computes: the outcomes of `cells` of `grid` with N =
 /// `steps` and `radius`, and `graph` points of the running map.
@@ -24,9 +26,6 @@ pub struct BasinJob {
     /// The cells (Δx index, y index).
     pub cells: Vec<(u16, u16)>,
 }
-
-/// The numbers before the cells of a packed job.
-const JOB_HEAD: usize = 10;
 
 /// A whole number in `0..=max` (exactly), or None.
 fn whole(v: f64, max: f64) -> Option<f64> {
@@ -63,31 +62,24 @@ impl BasinJob {
     /// The job packed in `v`; None if it is no job (the grid itself is
     /// checked by the worker, `BasinGrid::new`).
     pub fn unpack(v: &[f64]) -> Option<BasinJob> {
-        if v.len() < JOB_HEAD || !(v.len() - JOB_HEAD).is_multiple_of(2) {
+        let r = &mut Reader::new(v);
+        let gait = Gait::unpack(r)?;
+        let (dx, y) = (Axis::unpack(r)?, Axis::unpack(r)?);
+        let steps = u32::unpack(r)?;
+        let radius = r.num()?;
+        let graph = u32::unpack(r)?;
+        if !r.left().is_multiple_of(2) {
             return None;
         }
-        let gait = match whole(v[0], 1.0)? as u8 {
-            0 => Gait::Walking,
-            _ => Gait::Running,
-        };
-        let axis = |k: usize| Axis {
-            from: v[k],
-            to: v[k + 1],
-            step: v[k + 2],
-        };
-        let cells = v[JOB_HEAD..]
-            .chunks(2)
-            .map(|c| Some((whole(c[0], 65535.0)? as u16, whole(c[1], 65535.0)? as u16)))
-            .collect::<Option<Vec<_>>>()?;
+        let mut cells = Vec::new();
+        while r.left() > 0 {
+            cells.push((r.whole(65535.0)? as u16, r.whole(65535.0)? as u16));
+        }
         Some(BasinJob {
-            grid: BasinGrid {
-                gait,
-                dx: axis(1),
-                y: axis(4),
-            },
-            steps: whole(v[7], u32::MAX as f64)? as u32,
-            radius: v[8],
-            graph: whole(v[9], u32::MAX as f64)? as u32,
+            grid: BasinGrid { gait, dx, y },
+            steps,
+            radius,
+            graph,
             cells,
         })
     }
@@ -171,29 +163,22 @@ impl BasinData {
 
     /// The answer packed in `v`; None if it is none.
     pub fn unpack(v: &[f64]) -> Option<BasinData> {
-        let mut k = 0;
-        let mut take = |n: usize| {
-            let s = v.get(k..k + n)?;
-            k += n;
-            Some(s)
-        };
-        let elapsed_ms = take(1)?[0];
-        let na = whole(take(1)?[0], 1e6)? as usize;
-        let attractors = (0..na)
-            .map(|_| take(2).map(|s| [s[0], s[1]]))
-            .collect::<Option<Vec<_>>>()?;
-        let no = whole(take(1)?[0], 1e7)? as usize;
-        let outcomes = (0..no)
-            .map(|_| outcome_of(take(3)?))
-            .collect::<Option<Vec<_>>>()?;
-        let ng = whole(take(1)?[0], 1e7)? as usize;
-        let graph = (0..ng)
-            .map(|_| take(2).map(|s| (s[0], (s[1] >= 0.0).then_some(s[1]))))
-            .collect::<Option<Vec<_>>>()?;
-        if k != v.len() {
-            return None;
+        let r = &mut Reader::new(v);
+        let elapsed_ms = r.num()?;
+        let mut attractors = Vec::new();
+        for _ in 0..r.whole(1e6)? {
+            attractors.push(<[f64; 2]>::unpack(r)?);
         }
-        Some(BasinData {
+        let mut outcomes = Vec::new();
+        for _ in 0..r.whole(1e7)? {
+            outcomes.push(outcome_of(r.nums(3)?)?);
+        }
+        let mut graph = Vec::new();
+        for _ in 0..r.whole(1e7)? {
+            let (y, next) = <(f64, f64)>::unpack(r)?;
+            graph.push((y, (next >= 0.0).then_some(next)));
+        }
+        (r.left() == 0).then_some(BasinData {
             outcomes,
             attractors,
             graph,

@@ -1,12 +1,15 @@
 //! The page ↔ worker protocol: the messages between the page and its Web
-//! Workers, as JSON strings ([`Request`], [`Response`]).
+//! Workers ([`Request`], [`Response`]), as flat lists of numbers
+//! ([`pack`]; a `Float64Array` on the way).
 //!
-//! The messages avoid serde's internally tagged enums and `flatten` (the
-//! CLI's JSON uses them): those need buffered deserialization, which costs
-//! tens of kilobytes of wasm. Cells travel as [`CellData`], the basin's
-//! jobs and answers as flat lists of numbers ([`basin`]).
+//! Each message starts with its tag: a request 1 (analyse), 2 (map cells)
+//! or 3 (basin cells); a response 11 (ready), 12 (worker failed), 13
+//! (working), 14 (analysis), 15 (basin) or 16 (map cells); then its fields
+//! in order. The basin's job and answer are lists of numbers of their own
+//! inside ([`basin`]).
 
 pub mod basin;
+pub mod pack;
 
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::{Gait, GaitChoice};
@@ -14,10 +17,10 @@ use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::{Analysis, GaitSummary};
 use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
 use bslip::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
-use serde::{Deserialize, Serialize};
+use pack::{Pack, Reader};
 
 /// A fixed point with its gait's scalars (the CLI's `FixedPointReport`, unflattened).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct FixedPointData {
     /// The fixed point and its stability.
     pub fixed_point: FixedPoint,
@@ -43,7 +46,7 @@ impl From<FixedPointReport> for FixedPointData {
 }
 
 /// A map cell as it travels: the class as a code and the numbers the page uses.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CellData {
     /// α0 (deg), k (N/m), Es (J).
     pub at: [f64; 3],
@@ -108,7 +111,7 @@ impl From<&CellData> for Cell {
 }
 
 /// A request to the worker.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Request {
     /// Every fixed point of both gaits and the analysis of the most stable of each.
     Analyse {
@@ -132,8 +135,7 @@ pub enum Request {
     },
     /// The basin outcomes of some cells (`model::studies::basin::outcome`),
     /// and for running the graph of the map: the job packed as numbers
-    /// (`super::returnmap::wire`; serde for its own types would cost the
-    /// page tens of kilobytes of wasm).
+    /// ([`basin::BasinJob`]).
     Basin {
         /// The hand-out's number; the reply carries it back.
         id: u32,
@@ -146,7 +148,7 @@ pub enum Request {
 }
 
 /// The worker's analysis of one parameter set.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct AnalyseResult {
     /// The parameters with k̂ and Ês.
     pub params: ParamsReport,
@@ -183,7 +185,7 @@ impl AnalyseResult {
 }
 
 /// A reply from the worker.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Response {
     /// The worker has loaded and waits for requests.
     Ready,
@@ -264,18 +266,194 @@ impl Asked {
     }
 }
 
-/// A message as it travels: JSON text.
-pub fn encode<T: Serialize>(msg: &T) -> String {
-    // Plain data (no maps with non-string keys): serializing cannot fail.
-    serde_json::to_string(msg).unwrap_or_default()
+/// A message's tag (its first number).
+fn tag(r: &mut Reader) -> Option<usize> {
+    r.whole(255.0)
+}
+
+impl Pack for CellData {
+    fn pack(&self, out: &mut Vec<f64>) {
+        self.at.pack(out);
+        out.extend_from_slice(&[self.class as f64, self.peaks as f64]);
+        self.symmetric.pack(out);
+        for v in &self.values {
+            v.pack(out);
+        }
+    }
+    fn unpack(r: &mut Reader) -> Option<Self> {
+        Some(CellData {
+            at: Pack::unpack(r)?,
+            class: r.whole(3.0)? as u8,
+            peaks: r.whole(255.0)? as u8,
+            symmetric: Pack::unpack(r)?,
+            values: [
+                Pack::unpack(r)?,
+                Pack::unpack(r)?,
+                Pack::unpack(r)?,
+                Pack::unpack(r)?,
+                Pack::unpack(r)?,
+            ],
+        })
+    }
+}
+
+impl Pack for FixedPointData {
+    fn pack(&self, out: &mut Vec<f64>) {
+        self.fixed_point.pack(out);
+        self.summary.pack(out);
+    }
+    fn unpack(r: &mut Reader) -> Option<Self> {
+        Some(FixedPointData {
+            fixed_point: Pack::unpack(r)?,
+            summary: Pack::unpack(r)?,
+        })
+    }
+}
+
+impl Pack for AnalyseResult {
+    fn pack(&self, out: &mut Vec<f64>) {
+        self.params.pack(out);
+        self.fixed_points.pack(out);
+        self.walking.pack(out);
+        self.running.pack(out);
+        self.walking_analysis.pack(out);
+        self.running_analysis.pack(out);
+        self.elapsed_ms.pack(out);
+    }
+    fn unpack(r: &mut Reader) -> Option<Self> {
+        Some(AnalyseResult {
+            params: Pack::unpack(r)?,
+            fixed_points: Pack::unpack(r)?,
+            walking: Pack::unpack(r)?,
+            running: Pack::unpack(r)?,
+            walking_analysis: Pack::unpack(r)?,
+            running_analysis: Pack::unpack(r)?,
+            elapsed_ms: Pack::unpack(r)?,
+        })
+    }
+}
+
+impl Pack for Request {
+    fn pack(&self, out: &mut Vec<f64>) {
+        match self {
+            Request::Analyse { id, spec } => {
+                out.extend_from_slice(&[1.0, *id as f64]);
+                spec.pack(out);
+            }
+            Request::ScanCells {
+                id,
+                grid,
+                cells,
+                hints,
+                gait,
+            } => {
+                out.extend_from_slice(&[2.0, *id as f64]);
+                grid.pack(out);
+                cells.pack(out);
+                hints.pack(out);
+                gait.pack(out);
+            }
+            Request::Basin { id, spec, job } => {
+                out.extend_from_slice(&[3.0, *id as f64]);
+                spec.pack(out);
+                job.pack(out);
+            }
+        }
+    }
+    fn unpack(r: &mut Reader) -> Option<Self> {
+        let kind = tag(r)?;
+        let id = u32::unpack(r)?;
+        match kind {
+            1 => Some(Request::Analyse {
+                id,
+                spec: Pack::unpack(r)?,
+            }),
+            2 => Some(Request::ScanCells {
+                id,
+                grid: Pack::unpack(r)?,
+                cells: Pack::unpack(r)?,
+                hints: Pack::unpack(r)?,
+                gait: Pack::unpack(r)?,
+            }),
+            3 => Some(Request::Basin {
+                id,
+                spec: Pack::unpack(r)?,
+                job: Pack::unpack(r)?,
+            }),
+            _ => None,
+        }
+    }
+}
+
+impl Pack for Response {
+    fn pack(&self, out: &mut Vec<f64>) {
+        match self {
+            Response::Ready => out.push(11.0),
+            Response::WorkerFailed { reason } => {
+                out.push(12.0);
+                reason.pack(out);
+            }
+            Response::Working { id } => out.extend_from_slice(&[13.0, *id as f64]),
+            Response::Analysis { id, result } => {
+                out.extend_from_slice(&[14.0, *id as f64]);
+                result.pack(out);
+            }
+            Response::Basin { id, result } => {
+                out.extend_from_slice(&[15.0, *id as f64]);
+                result.pack(out);
+            }
+            Response::ScanCells {
+                id,
+                cells,
+                results,
+                elapsed_ms,
+            } => {
+                out.extend_from_slice(&[16.0, *id as f64]);
+                cells.pack(out);
+                results.pack(out);
+                elapsed_ms.pack(out);
+            }
+        }
+    }
+    fn unpack(r: &mut Reader) -> Option<Self> {
+        match tag(r)? {
+            11 => Some(Response::Ready),
+            12 => Some(Response::WorkerFailed {
+                reason: Pack::unpack(r)?,
+            }),
+            13 => Some(Response::Working {
+                id: Pack::unpack(r)?,
+            }),
+            14 => Some(Response::Analysis {
+                id: Pack::unpack(r)?,
+                result: Pack::unpack(r)?,
+            }),
+            15 => Some(Response::Basin {
+                id: Pack::unpack(r)?,
+                result: Pack::unpack(r)?,
+            }),
+            16 => Some(Response::ScanCells {
+                id: Pack::unpack(r)?,
+                cells: Pack::unpack(r)?,
+                results: Pack::unpack(r)?,
+                elapsed_ms: Pack::unpack(r)?,
+            }),
+            _ => None,
+        }
+    }
+}
+
+/// A message as it travels: numbers.
+pub fn encode<T: Pack>(msg: &T) -> Vec<f64> {
+    pack::write(msg)
 }
 
 /// The page's reading of a worker's message; None for anything else.
-pub fn decode_response(text: &str) -> Option<Response> {
-    serde_json::from_str(text).ok()
+pub fn decode_response(words: &[f64]) -> Option<Response> {
+    pack::read(words)
 }
 
 /// The worker's reading of a page's message; None for anything else.
-pub fn decode_request(text: &str) -> Option<Request> {
-    serde_json::from_str(text).ok()
+pub fn decode_request(words: &[f64]) -> Option<Request> {
+    pack::read(words)
 }

@@ -1,0 +1,454 @@
+//! The page ↔ worker protocol packed as numbers (`web::state::protocol`):
+//! every kind of message comes back as it went, a request is never read as
+//! a response (nor the reverse), and anything else — a cut message, one
+//! number too many, numbers out of range, random numbers — is refused
+//! (None), never a panic.
+
+use bslip::model::maps::fixed_points::{FixedPoint, FoundBy};
+use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::maps::linalg::Complex;
+use bslip::model::plant::params::ParamSpec;
+use bslip::model::studies::analysis::{Analysis, GaitSummary, StancePattern};
+use bslip::model::studies::report::ParamsReport;
+use bslip::model::studies::scan::{Axis, Guess, ScanGrid};
+use bslip_web::state::compute;
+use bslip_web::state::protocol::{
+    self, AnalyseResult, CellData, FixedPointData, Request, Response,
+};
+
+/// Distinct numbers, so that two fields read in each other's place differ.
+struct Numbers(f64);
+
+impl Numbers {
+    fn next(&mut self) -> f64 {
+        self.0 += 1.0;
+        self.0 * 1.125 - 0.0625
+    }
+    fn list(&mut self, n: usize) -> Vec<f64> {
+        (0..n).map(|_| self.next()).collect()
+    }
+}
+
+fn fixed_point(n: &mut Numbers, gait: Gait, found_by: FoundBy) -> FixedPoint {
+    FixedPoint {
+        gait,
+        dx: (gait == Gait::Walking).then(|| n.next()),
+        y: n.next(),
+        eigenvalues: vec![
+            Complex {
+                re: n.next(),
+                im: n.next(),
+            },
+            Complex {
+                re: n.next(),
+                im: -0.5,
+            },
+        ],
+        eigenvectors: vec![
+            vec![
+                Complex {
+                    re: n.next(),
+                    im: n.next(),
+                },
+                Complex {
+                    re: n.next(),
+                    im: 0.0,
+                },
+            ],
+            vec![Complex {
+                re: n.next(),
+                im: n.next(),
+            }],
+        ],
+        max_abs_eigenvalue: n.next(),
+        stable: gait == Gait::Walking,
+        residual: n.next(),
+        found_by,
+        seeds: vec![3, 0, 49],
+    }
+}
+
+fn summary(n: &mut Numbers, peaks: usize, symmetric: bool) -> GaitSummary {
+    GaitSummary {
+        speed: n.next(),
+        step_length: n.next(),
+        step_time: n.next(),
+        double_support_time: n.next(),
+        duty_factor: n.next(),
+        peaks,
+        symmetric,
+        recovery_percent: n.next(),
+        vertical_excursion: n.next(),
+        peak_ratio: n.next(),
+    }
+}
+
+fn analysis(n: &mut Numbers) -> Analysis {
+    Analysis {
+        pattern: StancePattern {
+            percent: n.list(3),
+            time: n.list(3),
+            fx: n.list(3),
+            fy: n.list(3),
+            dy: n.list(3),
+            d_ek_x: n.list(3),
+            d_ep: n.list(3),
+            pendulum_dy: n.list(2),
+            double_support: vec![(n.next(), n.next()), (n.next(), n.next())],
+            stance_time: n.next(),
+        },
+        summary: summary(n, 2, false),
+    }
+}
+
+/// An analysis with every field set and every number different.
+fn analyse_result() -> AnalyseResult {
+    let n = &mut Numbers(0.0);
+    AnalyseResult {
+        params: ParamsReport {
+            alpha_deg: n.next(),
+            k: n.next(),
+            energy: n.next(),
+            mass: n.next(),
+            leg_length: n.next(),
+            gravity: n.next(),
+            k_hat: n.next(),
+            energy_hat: n.next(),
+        },
+        fixed_points: vec![
+            FixedPointData {
+                fixed_point: fixed_point(n, Gait::Walking, FoundBy::NewtonFromSeed),
+                summary: Some(summary(n, 3, true)),
+            },
+            FixedPointData {
+                fixed_point: fixed_point(n, Gait::Walking, FoundBy::NewtonFromIterate),
+                summary: None,
+            },
+            FixedPointData {
+                fixed_point: fixed_point(n, Gait::Running, FoundBy::Bracket),
+                summary: Some(summary(n, 1, true)),
+            },
+            FixedPointData {
+                fixed_point: fixed_point(n, Gait::Running, FoundBy::NewtonFromGuess),
+                summary: None,
+            },
+        ],
+        walking: Some(0),
+        running: Some(2),
+        walking_analysis: Some(analysis(n)),
+        running_analysis: Some(analysis(n)),
+        elapsed_ms: n.next(),
+    }
+}
+
+fn grid() -> ScanGrid {
+    let axis = |from, to, step| Axis { from, to, step };
+    ScanGrid::new(
+        axis(60.0, 80.0, 0.25),
+        axis(5_000.0, 30_000.0, 250.0),
+        Axis::single(816.0),
+    )
+    .unwrap()
+}
+
+fn requests() -> Vec<Request> {
+    vec![
+        Request::Analyse {
+            id: 7,
+            spec: ParamSpec {
+                alpha0_deg: 69.5,
+                stiffness: 14_250.0,
+                energy: 816.25,
+                mass: 80.5,
+                leg_length: 1.125,
+                gravity: 9.81,
+            },
+        },
+        Request::ScanCells {
+            id: 4_000_000_000,
+            grid: grid(),
+            cells: vec![0, 81, 8180],
+            hints: vec![
+                Guess::default(),
+                Guess {
+                    walking: vec![[0.0, 0.97], [-0.01, 0.98]],
+                    running: vec![1.01],
+                },
+                Guess {
+                    walking: vec![],
+                    running: vec![0.99, 1.02],
+                },
+            ],
+            gait: GaitChoice::Both,
+        },
+        Request::ScanCells {
+            id: 0,
+            grid: grid(),
+            cells: vec![],
+            hints: vec![],
+            gait: GaitChoice::Running,
+        },
+        Request::Basin {
+            id: 9,
+            spec: ParamSpec::new(69.0, 14_000.0, 816.0),
+            job: vec![
+                0.0, -0.3, 0.3, 0.1, 0.97, 0.97, 1.0, 30.0, 0.01, 0.0, 2.0, 0.0,
+            ],
+        },
+    ]
+}
+
+fn responses() -> Vec<Response> {
+    let cell = |class, peaks, symmetric, values| CellData {
+        at: [69.25, 14_500.0, 816.0],
+        class,
+        peaks,
+        symmetric,
+        values,
+    };
+    vec![
+        Response::Ready,
+        Response::WorkerFailed {
+            reason: "α0 ≥ 90°: «it could not load» 😀".to_string(),
+        },
+        Response::WorkerFailed {
+            reason: String::new(),
+        },
+        Response::Working { id: 12 },
+        Response::Analysis {
+            id: 3,
+            result: Ok(Box::new(analyse_result())),
+        },
+        Response::Analysis {
+            id: 4,
+            result: Ok(Box::new(AnalyseResult {
+                fixed_points: vec![],
+                walking: None,
+                running: None,
+                walking_analysis: None,
+                running_analysis: None,
+                ..analyse_result()
+            })),
+        },
+        Response::Analysis {
+            id: 5,
+            result: Err("invalid alpha0 95: allowed is 0 < alpha0 < 90 deg".to_string()),
+        },
+        Response::Basin {
+            id: 6,
+            result: Ok(vec![3.5, 1.0, 0.0, 0.97, 1.0, 0.0, 0.0, 7.0, 0.0]),
+        },
+        Response::Basin {
+            id: 7,
+            result: Err("invalid basin job".to_string()),
+        },
+        Response::ScanCells {
+            id: 8,
+            cells: vec![5, 6, 7],
+            results: vec![
+                cell(0, 0, false, [None; 5]),
+                cell(
+                    1,
+                    2,
+                    true,
+                    [Some(0.0), Some(0.97), Some(0.5), Some(1.1), None],
+                ),
+                cell(
+                    3,
+                    3,
+                    false,
+                    [Some(-0.01), Some(0.96), Some(0.8), Some(1.2), Some(1.01)],
+                ),
+            ],
+            elapsed_ms: 250.5,
+        },
+    ]
+}
+
+/// Every message the tests send, packed.
+fn all_packed() -> Vec<Vec<f64>> {
+    let mut v: Vec<Vec<f64>> = requests().iter().map(protocol::encode).collect();
+    v.extend(responses().iter().map(protocol::encode));
+    v
+}
+
+/// Decoded as either kind (a panic fails the test).
+fn decodes(words: &[f64]) -> bool {
+    protocol::decode_request(words).is_some() || protocol::decode_response(words).is_some()
+}
+
+#[test]
+fn every_message_kind_round_trips() {
+    for req in requests() {
+        assert_eq!(
+            protocol::decode_request(&protocol::encode(&req)),
+            Some(req.clone()),
+            "{req:?}"
+        );
+    }
+    for r in responses() {
+        assert_eq!(
+            protocol::decode_response(&protocol::encode(&r)),
+            Some(r.clone()),
+            "{r:?}"
+        );
+    }
+}
+
+#[test]
+fn the_worker_analysis_of_a_comes_back_whole() {
+    // A real answer (fixed points of both gaits, two stance patterns of
+    // 201 samples), every number exactly.
+    let result = compute::analyse(ParamSpec::new(69.0, 14_000.0, 816.0), || 0.0).unwrap();
+    assert!(result.walking_analysis.is_some() && result.fixed_points.len() >= 2);
+    let r = Response::Analysis {
+        id: 1,
+        result: Ok(Box::new(result)),
+    };
+    assert_eq!(protocol::decode_response(&protocol::encode(&r)), Some(r));
+}
+
+#[test]
+fn a_request_is_not_a_response_nor_the_reverse() {
+    for req in requests() {
+        assert_eq!(
+            protocol::decode_response(&protocol::encode(&req)),
+            None,
+            "{req:?}"
+        );
+    }
+    for r in responses() {
+        assert_eq!(
+            protocol::decode_request(&protocol::encode(&r)),
+            None,
+            "{r:?}"
+        );
+    }
+}
+
+#[test]
+fn a_cut_message_or_one_with_a_number_too_many_is_refused() {
+    for words in all_packed() {
+        for k in 0..words.len() {
+            assert!(!decodes(&words[..k]), "the first {k} numbers of {words:?}");
+        }
+        let mut more = words.clone();
+        more.push(0.0);
+        assert!(!decodes(&more), "one more number: {more:?}");
+    }
+}
+
+#[test]
+fn numbers_out_of_range_are_refused() {
+    let analyse = protocol::encode(&requests()[0]);
+    let ready = protocol::encode(&Response::Ready);
+    let failed = protocol::encode(&Response::WorkerFailed {
+        reason: "ab".into(),
+    });
+    let cells = protocol::encode(&responses()[9]);
+    let with = |w: &[f64], i: usize, x: f64| {
+        let mut w = w.to_vec();
+        w[i] = x;
+        w
+    };
+    let cases: Vec<(&str, Vec<f64>)> = vec![
+        ("nothing", vec![]),
+        ("tag 0", vec![0.0]),
+        ("tag 4, no request", with(&analyse, 0, 4.0)),
+        ("tag 10, no response", with(&ready, 0, 10.0)),
+        ("tag 17", with(&ready, 0, 17.0)),
+        ("a fractional tag", with(&analyse, 0, 1.5)),
+        ("a NaN tag", with(&analyse, 0, f64::NAN)),
+        ("a fractional id", with(&analyse, 1, 7.5)),
+        ("a negative id", with(&analyse, 1, -1.0)),
+        ("an id beyond u32", with(&analyse, 1, 4_294_967_296.0)),
+        ("an infinite id", with(&analyse, 1, f64::INFINITY)),
+        ("a surrogate for a character", with(&failed, 2, 55_296.0)),
+        ("a character beyond Unicode", with(&failed, 2, 1_114_112.0)),
+        ("a length longer than the message", with(&failed, 1, 3.0)),
+        ("a huge length", with(&failed, 1, 4e9)),
+        // Cells: tag, id, the cells' list (its length, three cells), the
+        // results' length, then the first cell: α0, k, Es, class, peaks,
+        // symmetric, its first option.
+        ("class 4", with(&cells, 10, 4.0)),
+        ("peaks 256", with(&cells, 11, 256.0)),
+        ("symmetric 2", with(&cells, 12, 2.0)),
+        ("an option flag 2", with(&cells, 13, 2.0)),
+    ];
+    for (what, words) in cases {
+        assert!(!decodes(&words), "{what}: {words:?}");
+    }
+    // The unchanged messages are read (so the cases above fail for their one number).
+    for w in [&analyse, &ready, &failed, &cells] {
+        assert!(decodes(w), "{w:?}");
+    }
+}
+
+#[test]
+fn an_invalid_grid_is_refused_as_it_is_read() {
+    assert!(matches!(requests()[1], Request::ScanCells { .. }));
+    let words = protocol::encode(&requests()[1]);
+    // Tag, id, then the α0 axis (from, to, step): α0 up to 95° is no grid.
+    let mut bad = words.clone();
+    bad[3] = 95.0;
+    assert_eq!(protocol::decode_request(&bad), None);
+    let mut reversed = words.clone();
+    reversed[2] = 81.0;
+    assert_eq!(protocol::decode_request(&reversed), None);
+    assert!(protocol::decode_request(&words).is_some());
+}
+
+#[test]
+fn no_numbers_make_the_reader_panic() {
+    // Every number of every message replaced by each of a few awkward
+    // ones, and random lists of small whole numbers (which hit the tags
+    // and lengths): decoded or refused, never a panic.
+    let awkward = [
+        f64::NAN,
+        -1.0,
+        0.5,
+        1e300,
+        f64::INFINITY,
+        4e9,
+        0.0,
+        1.0,
+        16.0,
+    ];
+    for words in all_packed() {
+        for i in 0..words.len() {
+            for x in awkward {
+                let mut w = words.clone();
+                w[i] = x;
+                let _ = decodes(&w);
+            }
+        }
+    }
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let mut read = 0;
+    for _ in 0..20_000 {
+        let len = (next() % 40) as usize;
+        let w: Vec<f64> = (0..len).map(|_| (next() % 18) as f64).collect();
+        read += decodes(&w) as usize;
+    }
+    // Some random lists are messages (e.g. [11] or [13, id]): the reader
+    // was reached past the tag.
+    assert!(read > 0);
+}
+
+#[test]
+fn the_worker_ignores_what_is_not_a_request() {
+    for words in [
+        vec![],
+        vec![11.0],
+        vec![f64::NAN],
+        protocol::encode(&Response::Working { id: 1 }),
+    ] {
+        assert_eq!(compute::handle(&words, || 0.0), None, "{words:?}");
+    }
+}

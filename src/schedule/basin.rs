@@ -438,12 +438,21 @@ impl BasinFill {
                 }
             }
         }
-        order.sort_by_key(|o| std::cmp::Reverse(o.0));
-        for (t, i, j) in order {
-            let o = self.outcomes[j * cols + i].unwrap_or(Outcome::Wandering);
-            for (jj, ii) in square(i, j, t, cols, rows) {
-                out[jj * cols + ii] = Some((o, ii == i && jj == j));
+        // Level by level, coarsest first (every spacing is `s` halved
+        // some times; a checked cell's is 1): the order of a stable sort
+        // by spacing, without a sort's code in the page's wasm.
+        let mut t = s;
+        loop {
+            for &(_, i, j) in order.iter().filter(|o| o.0 == t) {
+                let o = self.outcomes[j * cols + i].unwrap_or(Outcome::Wandering);
+                for (jj, ii) in square(i, j, t, cols, rows) {
+                    out[jj * cols + ii] = Some((o, ii == i && jj == j));
+                }
             }
+            if t <= 1 {
+                break;
+            }
+            t /= 2;
         }
         out
     }

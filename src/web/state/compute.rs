@@ -19,7 +19,7 @@ use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
 use bslip::model::studies::cobweb::running_graph;
 use bslip::model::studies::continuation::{
-    BranchPoint, Continuation, ContinuationConfig, Period, Start,
+    Branch, BranchPoint, Continuation, ContinuationConfig, Period, Start,
 };
 use bslip::model::studies::report::nearest_to_stable;
 use bslip::model::studies::report::{
@@ -109,16 +109,20 @@ pub fn basin_cells(
     .pack())
 }
 
-/// What the worker does with a message: the JSON reply to a JSON request,
-/// None for anything that is not a request.
-pub fn handle(text: &str, now: impl Fn() -> f64) -> Option<String> {
-    handle_with(text, now, &mut |_| {})
+/// What the worker does with a message: the packed reply to a packed
+/// request, None for anything that is not a request.
+pub fn handle(words: &[f64], now: impl Fn() -> f64) -> Option<Vec<f64>> {
+    handle_with(words, now, &mut |_| {})
 }
 
 /// [`handle`], calling `beat` with the request's id after each cell of a
 /// batch.
-pub fn handle_with(text: &str, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) -> Option<String> {
-    let req = protocol::decode_request(text)?;
+pub fn handle_with(
+    words: &[f64],
+    now: impl Fn() -> f64,
+    beat: &mut dyn FnMut(u32),
+) -> Option<Vec<f64>> {
+    let req = protocol::decode_request(words)?;
     Some(protocol::encode(&answer(req, now, beat)))
 }
 
@@ -216,10 +220,12 @@ pub fn branch(job: &BranchJob, now: impl Fn() -> f64) -> Result<BranchData, Stri
     };
     let here = job.vary.value(&p);
     let ccfg = ContinuationConfig::default();
-    let mut halves = Vec::new();
-    for to in job.range {
+    let [lo, hi] = job.range;
+    // Each half from the start to one end of the range (none if the start
+    // is at that end).
+    let half = |to: f64| -> Result<Option<Branch>, String> {
         if (to - here).abs() < 1e-12 {
-            continue;
+            return Ok(None);
         }
         let start = Start {
             params: p,
@@ -230,10 +236,9 @@ pub fn branch(job: &BranchJob, now: impl Fn() -> f64) -> Result<BranchData, Stri
             to,
         };
         let c = Continuation::new(&start, &ccfg).map_err(|e| e.to_string())?;
-        halves.push(c.run());
-    }
-    let mut points: Vec<[f64; 5]> = Vec::new();
-    let mut changes = Vec::new();
+        Ok(Some(c.run()))
+    };
+    let (down, up) = (half(lo.min(hi))?, half(lo.max(hi))?);
     let row = |b: &BranchPoint| {
         [
             b.value,
@@ -243,14 +248,18 @@ pub fn branch(job: &BranchJob, now: impl Fn() -> f64) -> Result<BranchData, Stri
             if b.stable { 1.0 } else { 0.0 },
         ]
     };
-    // The first half backwards, then the second from its start on.
-    if let Some(first) = halves.first() {
-        points.extend(first.points.iter().rev().map(row));
-        changes.extend(first.changes.iter().rev().cloned());
+    // The lower half backwards (it ends at the start), then the upper
+    // from its start on (the start once).
+    let mut points: Vec<[f64; 5]> = Vec::new();
+    let mut changes = Vec::new();
+    if let Some(d) = &down {
+        points.extend(d.points.iter().rev().map(row));
+        changes.extend(d.changes.iter().rev().cloned());
     }
-    if let Some(second) = halves.get(1) {
-        points.extend(second.points.iter().skip(1).map(row));
-        changes.extend(second.changes.iter().cloned());
+    if let Some(u) = &up {
+        let skip = usize::from(down.is_some());
+        points.extend(u.points.iter().skip(skip).map(row));
+        changes.extend(u.changes.iter().cloned());
     }
     Ok(BranchData {
         vary: job.vary,

@@ -4,7 +4,7 @@
 // auto height, and the scroll of the host page.
 import {
   assert, near, cliStable, cliSteps, open, openOther, fpReady, report, test, errors, openPages, server, browser, DIST, ROOT,
-  ALL, ENGINE, serveDir, frameOf as frameOfPage, isHidden,
+  ALL, ENGINE, serveDir, frameOf as frameOfPage, isHidden, inLanguage,
 } from './harness.mjs';
 import { mkdtempSync, readdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -311,7 +311,8 @@ test('embed: height="auto" follows the content; wheel scrolls the host; full scr
 // ---------------------------------------------------------------------------
 // Guided scenes (lesson=…).
 
-const PAPER = JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8'));
+// The paper's lesson as an English page shows it (its texts are per language).
+const PAPER = inLanguage(JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8')), 'en');
 const PRESET_ALPHA = { A: '69.00', B: '73.00', C: '76.50', running: '68.00' };
 
 async function scene(page, n) {

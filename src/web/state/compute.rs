@@ -9,13 +9,19 @@
 //! page answers here too when it has no worker.
 
 use super::protocol::basin::{BasinData, BasinJob};
-use super::protocol::{self, AnalyseResult, CellData, FixedPointData, Request, Response};
+use super::protocol::{
+    self, AnalyseResult, BranchData, BranchJob, CellData, FixedPointData, Request, Response,
+};
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
 use bslip::model::studies::cobweb::running_graph;
+use bslip::model::studies::continuation::{
+    Branch, BranchPoint, Continuation, ContinuationConfig, Period, Start,
+};
+use bslip::model::studies::report::nearest_to_stable;
 use bslip::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
@@ -103,16 +109,20 @@ pub fn basin_cells(
     .pack())
 }
 
-/// What the worker does with a message: the JSON reply to a JSON request,
-/// None for anything that is not a request.
-pub fn handle(text: &str, now: impl Fn() -> f64) -> Option<String> {
-    handle_with(text, now, &mut |_| {})
+/// What the worker does with a message: the packed reply to a packed
+/// request, None for anything that is not a request.
+pub fn handle(words: &[f64], now: impl Fn() -> f64) -> Option<Vec<f64>> {
+    handle_with(words, now, &mut |_| {})
 }
 
 /// [`handle`], calling `beat` with the request's id after each cell of a
 /// batch.
-pub fn handle_with(text: &str, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) -> Option<String> {
-    let req = protocol::decode_request(text)?;
+pub fn handle_with(
+    words: &[f64],
+    now: impl Fn() -> f64,
+    beat: &mut dyn FnMut(u32),
+) -> Option<Vec<f64>> {
+    let req = protocol::decode_request(words)?;
     Some(protocol::encode(&answer(req, now, beat)))
 }
 
@@ -123,6 +133,10 @@ pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) ->
         Request::Analyse { id, spec } => Response::Analysis {
             id,
             result: analyse(spec, now).map(Box::new),
+        },
+        Request::Branch { id, job } => Response::Branch {
+            id,
+            result: branch(&job, now).map(Box::new),
         },
         Request::Basin { id, spec, job } => Response::Basin {
             id,
@@ -183,6 +197,74 @@ pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, 
         running,
         walking_analysis,
         running_analysis,
+        elapsed_ms: now() - t0,
+    })
+}
+
+/// The branch of `job`: from its fixed point (or the most stable the search
+/// finds) followed both ways over the range, joined in order of the
+/// parameter along the branch, with every change met.
+pub fn branch(job: &BranchJob, now: impl Fn() -> f64) -> Result<BranchData, String> {
+    let t0 = now();
+    let p = Params::new(job.spec).map_err(|e| e.to_string())?;
+    let cfg = SolverConfig::default();
+    let state = match job.state {
+        Some(s) => s,
+        None => {
+            let fps = fixed_point_reports(&p, &cfg, &SearchConfig::default(), job.gait.into());
+            let fp = nearest_to_stable(&fps)
+                .map(|r| r.fixed_point.clone())
+                .ok_or_else(|| format!("no {} fixed point to follow", job.gait))?;
+            [fp.dx.unwrap_or(0.0), fp.y]
+        }
+    };
+    let here = job.vary.value(&p);
+    let ccfg = ContinuationConfig::default();
+    let [lo, hi] = job.range;
+    // Each half from the start to one end of the range (none if the start
+    // is at that end).
+    let half = |to: f64| -> Result<Option<Branch>, String> {
+        if (to - here).abs() < 1e-12 {
+            return Ok(None);
+        }
+        let start = Start {
+            params: p,
+            gait: job.gait,
+            period: Period::One,
+            state,
+            param: job.vary,
+            to,
+        };
+        let c = Continuation::new(&start, &ccfg).map_err(|e| e.to_string())?;
+        Ok(Some(c.run()))
+    };
+    let (down, up) = (half(lo.min(hi))?, half(lo.max(hi))?);
+    let row = |b: &BranchPoint| {
+        [
+            b.value,
+            b.dx.unwrap_or(f64::NAN),
+            b.y,
+            b.max_abs_eigenvalue,
+            if b.stable { 1.0 } else { 0.0 },
+        ]
+    };
+    // The lower half backwards (it ends at the start), then the upper
+    // from its start on (the start once).
+    let mut points: Vec<[f64; 5]> = Vec::new();
+    let mut changes = Vec::new();
+    if let Some(d) = &down {
+        points.extend(d.points.iter().rev().map(row));
+        changes.extend(d.changes.iter().rev().cloned());
+    }
+    if let Some(u) = &up {
+        let skip = usize::from(down.is_some());
+        points.extend(u.points.iter().skip(skip).map(row));
+        changes.extend(u.changes.iter().cloned());
+    }
+    Ok(BranchData {
+        vary: job.vary,
+        points,
+        changes,
         elapsed_ms: now() - t0,
     })
 }

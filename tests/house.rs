@@ -214,7 +214,11 @@ fn use_paths(prefix: &[String], tree: &str, out: &mut Vec<(Vec<String>, Option<S
             let head = item[..open].trim_end_matches(':').trim();
             let inner = &item[open + 1..item.rfind('}').unwrap_or(item.len())];
             let mut p = prefix.to_vec();
-            p.extend(head.split("::").filter(|s| !s.is_empty()).map(|s| s.trim().to_string()));
+            p.extend(
+                head.split("::")
+                    .filter(|s| !s.is_empty())
+                    .map(|s| s.trim().to_string()),
+            );
             use_paths(&p, inner, out);
             continue;
         }
@@ -496,11 +500,20 @@ impl Crate {
             .imports
             .iter()
             .map(|(f, tos)| {
-                let kept = tos.iter().filter(|t| !up.contains(&(f.clone(), (*t).clone()))).cloned().collect();
+                let kept = tos
+                    .iter()
+                    .filter(|t| !up.contains(&(f.clone(), (*t).clone())))
+                    .cloned()
+                    .collect();
                 (f.clone(), kept)
             })
             .collect();
-        Crate { name: self.name, files: self.files.clone(), imports }.circles()
+        Crate {
+            name: self.name,
+            files: self.files.clone(),
+            imports,
+        }
+        .circles()
     }
 
     /// Every arrow back up: a file and the module above it that it imports.
@@ -517,7 +530,11 @@ impl Crate {
     }
 
     fn show(&self, m: &[String]) -> String {
-        let rel = self.files[m].strip_prefix(repo()).unwrap().display().to_string();
+        let rel = self.files[m]
+            .strip_prefix(repo())
+            .unwrap()
+            .display()
+            .to_string();
         rel
     }
 }
@@ -539,11 +556,21 @@ fn describe(k: &Crate) -> String {
     let mut lines = Vec::new();
     for c in k.circles() {
         let files: Vec<String> = c.iter().map(|m| k.show(m)).collect();
-        lines.push(format!("{}: circle of {}: {}", k.name, files.len(), files.join(", ")));
+        lines.push(format!(
+            "{}: circle of {}: {}",
+            k.name,
+            files.len(),
+            files.join(", ")
+        ));
     }
     for c in k.circles_beside_arrows_up() {
         let files: Vec<String> = c.iter().map(|m| k.show(m)).collect();
-        lines.push(format!("{}: circle beside the arrows up, of {}: {}", k.name, files.len(), files.join(", ")));
+        lines.push(format!(
+            "{}: circle beside the arrows up, of {}: {}",
+            k.name,
+            files.len(),
+            files.join(", ")
+        ));
     }
     for (from, to) in k.arrows_back_up() {
         lines.push(format!(
@@ -619,7 +646,11 @@ fn after() { crate::h::k(); }
 "##;
     let mut files = BTreeMap::new();
     for m in ["", "a", "a/b", "a/c", "d", "e", "f", "g", "h", "x", "x/y"] {
-        let module: Module = m.split('/').filter(|s| !s.is_empty()).map(String::from).collect();
+        let module: Module = m
+            .split('/')
+            .filter(|s| !s.is_empty())
+            .map(String::from)
+            .collect();
         files.insert(module, PathBuf::from(m));
     }
     let k = Crate {
@@ -640,7 +671,12 @@ fn after() { crate::h::k(); }
     assert_eq!(got, want);
     // A circle and an arrow back up in a made-up crate.
     let mut k = k;
-    let m = |s: &str| -> Module { s.split('/').filter(|s| !s.is_empty()).map(String::from).collect() };
+    let m = |s: &str| -> Module {
+        s.split('/')
+            .filter(|s| !s.is_empty())
+            .map(String::from)
+            .collect()
+    };
     k.imports.insert(m("a"), [m("a/b")].into());
     k.imports.insert(m("a/b"), [m("a/c")].into());
     k.imports.insert(m("a/c"), [m("a")].into());

@@ -1,16 +1,18 @@
 //! The parser and the dispatch: the commands and their arguments, and the
-//! one line on stderr and the exit code that an error becomes, here at the
-//! boundary. Each command lives in its own file.
+//! one line on stderr and the exit code that an error becomes
+//! ([`Failure::report`]), here at the boundary. Each command lives in its
+//! own file (`commands/`); only this file knows them all.
 
-use crate::args::{usage_line, value_line};
-use crate::basin_cmd::BasinArgs;
-use crate::boundaries_cmd::BoundariesArgs;
-use crate::continue_cmd::ContinueArgs;
-use crate::figure::FigureArgs;
-use crate::fixed_points_cmd::FixedPointsArgs;
-use crate::pattern_cmd::PatternArgs;
-use crate::scan_cmd::ScanArgs;
-use crate::step_cmd::StepArgs;
+use crate::commands::basin::{self, BasinArgs};
+use crate::commands::boundaries::{self, BoundariesArgs};
+use crate::commands::continuation::{self, ContinueArgs};
+use crate::commands::figure::{self, FigureArgs};
+use crate::commands::fixed_points::{self, FixedPointsArgs};
+use crate::commands::pattern::{self, PatternArgs};
+use crate::commands::scan::{self, ScanArgs};
+use crate::commands::step::{self, StepArgs};
+use crate::failure::{Failure, SUCCESS, USAGE};
+use crate::usage::refusal::{usage_line, value_line};
 use clap::{CommandFactory, Parser, Subcommand};
 use std::ffi::OsString;
 use std::io::Write as _;
@@ -53,12 +55,12 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
             return match e.kind() {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                     print!("{e}");
-                    0
+                    SUCCESS
                 }
                 _ => {
                     let line = value_line(&Cli::command(), &args);
                     eprintln!("error: {}", line.unwrap_or_else(|| usage_line(&e)));
-                    2
+                    USAGE
                 }
             };
         }
@@ -67,42 +69,25 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> i32 {
     let mut out = std::io::BufWriter::new(stdout.lock());
     let result = execute(cli.command, &mut out).and_then(|()| out.flush().map_err(Failure::from));
     match result {
-        Ok(()) => 0,
-        Err(Failure::Usage(msg)) => {
-            eprintln!("error: {msg}");
-            2
+        Ok(()) => SUCCESS,
+        Err(failure) => {
+            let (line, code) = failure.report();
+            eprintln!("{line}");
+            code
         }
-        Err(Failure::Nothing(msg)) => {
-            eprintln!("{msg}");
-            1
-        }
-    }
-}
-
-/// Why a command did not succeed.
-pub enum Failure {
-    /// Bad arguments: exit code 2.
-    Usage(String),
-    /// Nothing to show, or the output could not be computed or written: exit code 1.
-    Nothing(String),
-}
-
-impl From<std::io::Error> for Failure {
-    fn from(e: std::io::Error) -> Self {
-        Failure::Nothing(format!("error: cannot write the output: {e}"))
     }
 }
 
 fn execute(cmd: Command, out: &mut dyn std::io::Write) -> Result<(), Failure> {
     let text = match cmd {
-        Command::FixedPoints(args) => crate::fixed_points_cmd::run(&args)?,
-        Command::Step(args) => crate::step_cmd::run(&args)?,
-        Command::Pattern(args) => crate::pattern_cmd::run(&args)?,
-        Command::Scan(args) => return crate::scan_cmd::run(&args, out),
-        Command::Basin(args) => return crate::basin_cmd::run(&args, out),
-        Command::Figure(args) => crate::figure::run(&args)?,
-        Command::Continue(args) => crate::continue_cmd::run(&args)?,
-        Command::Boundaries(args) => return crate::boundaries_cmd::run(&args, out),
+        Command::FixedPoints(args) => fixed_points::run(&args)?,
+        Command::Step(args) => step::run(&args)?,
+        Command::Pattern(args) => pattern::run(&args)?,
+        Command::Scan(args) => return scan::run(&args, out),
+        Command::Basin(args) => return basin::run(&args, out),
+        Command::Figure(args) => figure::run(&args)?,
+        Command::Continue(args) => continuation::run(&args)?,
+        Command::Boundaries(args) => return boundaries::run(&args, out),
     };
     out.write_all(text.as_bytes())?;
     Ok(())

@@ -2,36 +2,30 @@
 //!
 //! Exit codes: 0 success (also when no fixed point exists: an empty list),
 //! 1 nothing to show (`pattern` without a stable fixed point) or the output
-//! could not be written, 2 bad arguments.
+//! could not be written, 2 bad arguments (`failure`).
 //!
-//! `cli` parses and dispatches; each command has its file (`fixed_points_cmd`,
-//! `step_cmd`, `pattern_cmd`, `scan_cmd`, `basin_cmd`, `continue_cmd`,
-//! `boundaries_cmd`, `figure`); `args` holds what they
-//! share (value parsers, the body and model flags, the usage line) and
-//! `numbers` how they write numbers.
+//! `cli` parses and dispatches; each command has its file in `commands/`
+//! (`fixed_points`, `step`, `pattern`, `scan`, `basin`, `figure`,
+//! `continuation`, `boundaries`). What they share: `usage` (the allowed
+//! values, the value parsers, the shared flags, the requests and the error
+//! lines), `runners` (the studies on every core, with progress), `output`
+//! (numbers, fixed points and branches as text and JSON) and `failure` (a
+//! failure and its exit code). A command imports only these and the
+//! library, never another command; the shared modules never import a
+//! command (tests/house.rs).
 
-#[cfg(not(target_arch = "wasm32"))]
-mod args;
-#[cfg(not(target_arch = "wasm32"))]
-mod basin_cmd;
-#[cfg(not(target_arch = "wasm32"))]
-mod boundaries_cmd;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
-mod continue_cmd;
+mod commands;
 #[cfg(not(target_arch = "wasm32"))]
-mod figure;
+mod failure;
 #[cfg(not(target_arch = "wasm32"))]
-mod fixed_points_cmd;
+mod output;
 #[cfg(not(target_arch = "wasm32"))]
-mod numbers;
+mod runners;
 #[cfg(not(target_arch = "wasm32"))]
-mod pattern_cmd;
-#[cfg(not(target_arch = "wasm32"))]
-mod scan_cmd;
-#[cfg(not(target_arch = "wasm32"))]
-mod step_cmd;
+mod usage;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

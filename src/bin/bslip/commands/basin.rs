@@ -3,56 +3,28 @@
 //! a grid of apex states goes within N steps — the stable fixed point it
 //! arrives at, the failure, or wandering — rows in parallel (rayon), with a
 //! progress line on stderr when it is a terminal; a summary, CSV or JSON.
-//! `figure basin` draws the same basin (`crate::figure`).
+//! `figure basin` draws the same basin (`commands/figure.rs`).
 
-use crate::args::{echo, integer, named, positive, ParamArgs};
-use crate::cli::Failure;
-use crate::fixed_points_cmd::{fixed_point_lines, header, FixedPointJson};
+use crate::failure::Failure;
+use crate::output::fixed_points::{fixed_point_lines, header, FixedPointJson};
+use crate::output::numbers::short;
+use crate::runners::basin::compute;
+use crate::usage::flags::{BasinGridArgs, ParamArgs};
+use crate::usage::parse::named;
+use crate::usage::requests::basin_request;
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{Compact, Params};
-use bslip::model::studies::basin::{
-    attractors, basin_row, check_settings, Basin, BasinError, BasinGrid, BasinSettings, Outcome,
-    MAX_BASIN_CELLS, MAX_STEPS,
-};
+use bslip::model::studies::basin::{Basin, BasinSettings, Outcome};
 use bslip::model::studies::report::{
     analyse_fixed_point, FixedPointReport, ParamsReport, SUMMARY_SAMPLES,
 };
-use bslip::model::studies::scan::{Axis, AxisProblem};
+use bslip::model::studies::scan::Axis;
 use clap::Args;
-use rayon::prelude::*;
 use serde::{Serialize, Serializer};
 use std::fmt::Write as _;
 use std::io::{IsTerminal, Write};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// Values per axis of the default grid (`BasinGrid::default_for`).
-pub const DEFAULT_VALUES: usize = 101;
-
-/// The allowed Δx axis, in words.
-pub const DX_AXIS_ALLOWED: &str = "FROM:TO:STEP or one value, finite numbers of metres";
-/// The allowed y axis, in words.
-pub const Y_AXIS_ALLOWED: &str = "FROM:TO:STEP or one value, every y > 0 m";
-/// The allowed radius, in words.
-pub const RADIUS_ALLOWED: &str = "radius > 0 (units of l0)";
-
-/// The grid and the rule of a basin: shared by `basin` and `figure basin`.
-#[derive(Args, Debug, Clone, Copy)]
-pub struct BasinGridArgs {
-    /// Basin: Δx axis (m), FROM:TO:STEP or one value [default: ±l0 cos α0 in 101 values]; walking only.
-    #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = coordinate("dx"))]
-    pub dx: Option<Axis>,
-    /// Basin: apex height axis y (m), FROM:TO:STEP or one value [default: y_TD to l0 (running: to Es/(m g)) in 101 values].
-    #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = coordinate("y"))]
-    pub y: Option<Axis>,
-    /// Basin: N, the most steps of the map per cell.
-    #[arg(long, value_name = "N", default_value_t = BasinSettings::default().steps, allow_hyphen_values = true, value_parser = integer("steps", 1, MAX_STEPS))]
-    pub steps: u32,
-    /// Basin: distance to a stable fixed point that counts as arrived (units of l0).
-    #[arg(long, value_name = "R", default_value_t = BasinSettings::default().radius, allow_hyphen_values = true, value_parser = positive(RADIUS_ALLOWED))]
-    pub radius: f64,
-}
 
 /// Arguments of `bslip basin`.
 #[derive(Args, Debug, Clone, Copy)]
@@ -72,157 +44,10 @@ pub struct BasinArgs {
     json: bool,
 }
 
-/// A value parser for the axis of the apex coordinate `coordinate` (`dx`
-/// or `y`): `FROM:TO:STEP` or one value, a list of values by the model's
-/// rules (`Axis::shape_problem`), y above the ground. Its error is the
-/// model's [`BasinError`], which [`basin_error_line`] words.
-pub fn coordinate(coordinate: &'static str) -> impl Fn(&str) -> Result<Axis, BasinError> + Clone {
-    move |text: &str| {
-        let err = |problem| BasinError::Axis {
-            coordinate,
-            problem,
-        };
-        let numbers: Result<Vec<f64>, _> = text.split(':').map(|s| s.trim().parse()).collect();
-        let axis = match numbers.map_err(|_| err(AxisProblem::Syntax))?[..] {
-            [v] => Axis::single(v),
-            [from, to, step] => Axis { from, to, step },
-            _ => return Err(err(AxisProblem::Syntax)),
-        };
-        if let Some(problem) = axis.shape_problem() {
-            return Err(err(problem));
-        }
-        if coordinate == "y" && axis.from <= 0.0 {
-            return Err(err(AxisProblem::OutOfRange));
-        }
-        Ok(axis)
-    }
-}
-
-/// The line of a rejected basin axis or setting, naming its flag; `text` is
-/// the value as given (for an axis).
-pub fn basin_error_line(e: &BasinError, text: &str) -> String {
-    match e {
-        BasinError::Axis {
-            coordinate,
-            problem,
-        } => {
-            let (allowed, range) = match *coordinate {
-                "y" => (Y_AXIS_ALLOWED, "y > 0 m"),
-                _ => (DX_AXIS_ALLOWED, "finite numbers of metres"),
-            };
-            let shown = if text.is_empty() {
-                "''".into()
-            } else {
-                echo(text)
-            };
-            match problem {
-                AxisProblem::OutOfRange => {
-                    format!("invalid --{coordinate} {shown}: every value must lie in {range}")
-                }
-                AxisProblem::TooManyValues => format!(
-                    "invalid --{coordinate} {shown}: too many values; allowed: at most {} values per axis, {MAX_BASIN_CELLS} cells per basin",
-                    bslip::model::studies::scan::MAX_AXIS_VALUES
-                ),
-                other => format!("invalid --{coordinate} {shown}: {}; allowed: {allowed}", other.words()),
-            }
-        }
-        BasinError::Steps { steps } => {
-            format!("invalid --steps {steps}: allowed range is 1 <= steps <= {MAX_STEPS}")
-        }
-        BasinError::Radius { radius } => format!(
-            "invalid --radius {}: allowed range is {RADIUS_ALLOWED}",
-            Compact(*radius)
-        ),
-        BasinError::TooManyCells { cells } => {
-            format!("invalid grid: {cells} cells; allowed are at most {MAX_BASIN_CELLS} cells per basin")
-        }
-    }
-}
-
-/// An axis as a user would type it, with compact numbers.
-fn axis_text(a: &Axis) -> String {
-    crate::scan_cmd::axis_text(a)
-}
-
-/// The grid and the settings of `args` for `gait` at `p`, or the usage
-/// error: `--dx` with running, a grid over [`MAX_BASIN_CELLS`] cells (with
-/// its flags and the cap), N or the radius (the model's `check_settings`).
-pub fn request(
-    p: &Params,
-    gait: Gait,
-    args: &BasinGridArgs,
-) -> Result<(BasinGrid, BasinSettings), Failure> {
-    if gait == Gait::Running && args.dx.is_some() {
-        return Err(Failure::Usage(
-            "invalid --dx: it applies to walking only (a running apex is in flight); allowed with --gait walking".into(),
-        ));
-    }
-    let default = BasinGrid::default_for(p, gait, DEFAULT_VALUES);
-    let (dx, y) = (args.dx.unwrap_or(default.dx), args.y.unwrap_or(default.y));
-    let grid = BasinGrid::new(gait, dx, y).map_err(|e| {
-        Failure::Usage(match e.clone() {
-            BasinError::TooManyCells { cells } => {
-                let flag = |name: &str, given: Option<Axis>, a: &Axis| match given {
-                    Some(g) => format!("--{name} {} ({} values)", axis_text(&g), a.len()),
-                    None => format!("default --{name} ({} values)", a.len()),
-                };
-                format!(
-                    "invalid grid: {} × {} = {cells} cells; allowed are at most {MAX_BASIN_CELLS} cells per basin",
-                    flag("dx", args.dx, &dx),
-                    flag("y", args.y, &y)
-                )
-            }
-            BasinError::Axis { coordinate, .. } => {
-                let axis = if coordinate == "dx" { &dx } else { &y };
-                basin_error_line(&e, &axis_text(axis))
-            }
-            other => basin_error_line(&other, ""),
-        })
-    })?;
-    let settings = BasinSettings {
-        steps: args.steps,
-        radius: args.radius,
-        solver: SolverConfig::default(),
-    };
-    check_settings(&settings).map_err(|e| Failure::Usage(basin_error_line(&e, "")))?;
-    Ok((grid, settings))
-}
-
-/// The basin of `grid` at `p`: the model's attractors, then the rows in
-/// parallel (each row as `model::studies::basin::basin_row` computes it), a
-/// progress line on stderr if `progress`.
-pub fn compute(p: &Params, grid: &BasinGrid, settings: &BasinSettings, progress: bool) -> Basin {
-    let attractors = attractors(p, &settings.solver, grid.gait);
-    let rows = grid.y.len();
-    let done = AtomicUsize::new(0);
-    let outcomes: Vec<Vec<Outcome>> = (0..rows)
-        .into_par_iter()
-        .map(|j| {
-            let row = basin_row(p, grid, &attractors, settings, j);
-            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if progress {
-                eprint!(
-                    "\rbasin: {n}/{rows} rows ({:.0} %)",
-                    100.0 * n as f64 / rows as f64
-                );
-            }
-            row
-        })
-        .collect();
-    if progress {
-        eprintln!("\rbasin: {} cells                    ", grid.cells());
-    }
-    Basin {
-        grid: *grid,
-        attractors,
-        outcomes: outcomes.concat(),
-    }
-}
-
 /// Runs `basin`, writing the summary, the CSV rows or the JSON to `out`.
 pub fn run(args: &BasinArgs, out: &mut dyn Write) -> Result<(), Failure> {
     let p = args.params.params()?;
-    let (grid, settings) = request(&p, args.gait, &args.grid)?;
+    let (grid, settings) = basin_request(&p, args.gait, &args.grid)?;
     let basin = compute(&p, &grid, &settings, std::io::stderr().is_terminal());
     if args.json {
         write_json(out, &p, &basin, &settings)?;
@@ -405,7 +230,6 @@ impl Counts {
 
 /// A coordinate's axis in the summary: `0.933581 to 1 m (101 values)`.
 fn axis_words(a: &Axis) -> String {
-    use crate::numbers::short;
     if a.len() == 1 {
         format!("{} m", short(a.from))
     } else {

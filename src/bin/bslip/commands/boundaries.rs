@@ -4,29 +4,24 @@
 //! jobs run here in parallel with rayon — the coarse cells, the segments,
 //! each round of traces — then merged.
 
-use crate::args::BodyArgs;
-use crate::cli::Failure;
-use crate::numbers::fixed;
+use crate::failure::Failure;
+use crate::output::numbers::fixed;
+use crate::runners::boundaries::compute;
+use crate::usage::flags::BodyArgs;
+use crate::usage::parse::{integer, param, range};
+use crate::usage::requests::boundaries_config;
 use bslip::model::plant::params::{Compact, ParamName, Params};
-use bslip::model::studies::continuation::{
-    coarse_cell, coarse_jobs, first_of_each, merge, segment_jobs, trace_seed, trace_segment,
-    uncovered, Boundaries, BoundariesConfig, Change, CoarseCell, Curve, CurveEnd, Window,
-    MAX_ROUNDS,
-};
+use bslip::model::studies::continuation::{Boundaries, CurveEnd, Window};
 use clap::Args;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::{IsTerminal, Write};
-
-/// The allowed form of a window flag, in words.
-const RANGE_ALLOWED: &str = "FROM:TO with FROM < TO";
 
 /// Arguments of `bslip boundaries`.
 #[derive(Args, Debug, Clone, Copy)]
 pub struct BoundariesArgs {
     /// System energy Es (J).
-    #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = crate::args::param(ParamName::Energy))]
+    #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = param(ParamName::Energy))]
     pub energy: f64,
     /// The window's α0 range (deg).
     #[arg(long, value_name = "FROM:TO", default_value = "60:80", allow_hyphen_values = true, value_parser = range(ParamName::Alpha0))]
@@ -38,7 +33,7 @@ pub struct BoundariesArgs {
     /// fast (figure 4b at 816 J); below 8, the careful setting (50 seeds,
     /// tolerance 1e-12, more branches followed) for narrow domains such as
     /// 780 J's multi-peak walking (4).
-    #[arg(long, value_name = "N", default_value_t = 8, allow_hyphen_values = true, value_parser = crate::args::integer("stride", 1, 40))]
+    #[arg(long, value_name = "N", default_value_t = 8, allow_hyphen_values = true, value_parser = integer("stride", 1, 40))]
     pub stride: u32,
     #[command(flatten)]
     pub body: BodyArgs,
@@ -48,99 +43,6 @@ pub struct BoundariesArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
-}
-
-/// A value parser for a window `FROM:TO` of the parameter `name`.
-pub fn range(name: ParamName) -> impl Fn(&str) -> Result<(f64, f64), String> + Clone {
-    move |s: &str| {
-        let bad = |why: &str| format!("{why}; allowed: {RANGE_ALLOWED}, {}", name.allowed());
-        let (a, b) = s.split_once(':').ok_or_else(|| bad("expected FROM:TO"))?;
-        let num = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-        let (Some(a), Some(b)) = (num(a), num(b)) else {
-            return Err(bad("FROM and TO must be finite numbers"));
-        };
-        if a >= b {
-            return Err(bad("FROM must be below TO"));
-        }
-        let ok = |v: f64| match name {
-            ParamName::Alpha0 => v > 0.0 && v < 90.0,
-            _ => v > 0.0,
-        };
-        if !ok(a) || !ok(b) {
-            return Err(format!("every value must lie in {}", name.allowed()));
-        }
-        Ok((a, b))
-    }
-}
-
-/// The configuration of `args`, its parameters checked at the window's
-/// corners (k̂ and Ês grow with k and Es: the corners bound them).
-pub fn config(
-    energy: f64,
-    alpha: (f64, f64),
-    k: (f64, f64),
-    stride: u32,
-    body: &BodyArgs,
-) -> Result<BoundariesConfig, Failure> {
-    for kk in [k.0, k.1] {
-        for a in [alpha.0, alpha.1] {
-            body.params(a, kk, energy)?;
-        }
-    }
-    let mut cfg = if stride >= 8 {
-        let mut c = BoundariesConfig::figure_4b(energy);
-        c.stride = (stride as usize, stride as usize);
-        c
-    } else {
-        BoundariesConfig::thorough(energy, stride as usize)
-    };
-    cfg.window = Window { alpha, k };
-    cfg.body = body.body();
-    Ok(cfg)
-}
-
-/// Every boundary of `cfg`: each phase's jobs in parallel.
-pub fn compute(cfg: &BoundariesConfig, progress: bool) -> Result<Boundaries, Failure> {
-    let jobs = coarse_jobs(cfg).map_err(|e| Failure::Usage(format!("invalid window: {e}")))?;
-    let note = |text: String| {
-        if progress {
-            eprint!("\rboundaries: {text}          ");
-        }
-    };
-    note(format!("{} coarse cells…", jobs.len()));
-    let cells: Vec<CoarseCell> = jobs.par_iter().map(|j| coarse_cell(j, cfg)).collect();
-    let segments = segment_jobs(&cells, cfg);
-    note(format!("{} segments…", segments.len()));
-    let seeds: Vec<Change> = segments
-        .par_iter()
-        .flat_map_iter(|j| trace_segment(j, cfg))
-        .collect();
-    let mut curves: Vec<Curve> = Vec::new();
-    let mut tried: Vec<Change> = Vec::new();
-    for round in 0..MAX_ROUNDS {
-        let todo = first_of_each(uncovered(&seeds, &curves, &tried));
-        if todo.is_empty() {
-            break;
-        }
-        note(format!("round {}: {} curves…", round + 1, todo.len()));
-        let traced: Vec<Curve> = todo.par_iter().filter_map(|s| trace_seed(s, cfg)).collect();
-        curves.extend(traced);
-        tried.extend(todo);
-    }
-    let curves = merge(curves);
-    if progress {
-        eprintln!(
-            "\rboundaries: {} curves from {} seeds          ",
-            curves.len(),
-            seeds.len()
-        );
-    }
-    Ok(Boundaries {
-        config: *cfg,
-        cells,
-        seeds,
-        curves,
-    })
 }
 
 #[derive(Serialize)]
@@ -208,7 +110,7 @@ pub fn end_words(e: &CurveEnd) -> String {
 
 /// Runs `boundaries`.
 pub fn run(args: &BoundariesArgs, out: &mut dyn Write) -> Result<(), Failure> {
-    let cfg = config(args.energy, args.alpha, args.k, args.stride, &args.body)?;
+    let cfg = boundaries_config(args.energy, args.alpha, args.k, args.stride, &args.body)?;
     let b = compute(&cfg, std::io::stderr().is_terminal())?;
     if args.json {
         let doc = BoundariesJson {

@@ -3,30 +3,25 @@
 //! `--dx/--y`) in α0, k or Es to `--to`: the branch point by point, and
 //! every change it meets, in words and numbers; as a table, CSV or JSON.
 
-use crate::args::{named, number, param_line_with, positive, ParamArgs};
-use crate::cli::Failure;
-use crate::fixed_points_cmd::{header, symmetry};
-use crate::numbers::{fixed, imaginary, signed};
-use crate::step_cmd::{DX_ALLOWED, Y_ALLOWED};
-use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
+use crate::failure::Failure;
+use crate::output::branch::{points, PointJson};
+use crate::output::fixed_points::{header, symmetry};
+use crate::output::numbers::{fixed, imaginary, signed};
+use crate::runners::branch::follow;
+use crate::usage::allowed::{DX_ALLOWED, TO_ALLOWED, Y_ALLOWED};
+use crate::usage::flags::ParamArgs;
+use crate::usage::parse::{named, number, positive};
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::linalg::Complex;
 use bslip::model::maps::param::Param;
-use bslip::model::maps::search::{find_running, find_walking};
-use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{Compact, Params};
-use bslip::model::studies::analysis::GaitSummary;
 use bslip::model::studies::continuation::{
-    point_summary, sentence, Branch, BranchStop, Change, ChangeKind, Continuation,
-    ContinuationConfig, Orbit, Period, Start,
+    sentence, Branch, BranchStop, Change, ChangeKind, Orbit, Period,
 };
-use bslip::model::studies::report::{nearest_to_stable, ParamsReport};
+use bslip::model::studies::report::ParamsReport;
 use clap::Args;
 use serde::Serialize;
 use std::fmt::Write as _;
-
-/// The allowed values of `--to`, in words.
-pub const TO_ALLOWED: &str = "a value of the varied parameter in its range, other than the start";
 
 /// Arguments of `bslip continue`.
 #[derive(Args, Debug, Clone, Copy)]
@@ -54,25 +49,6 @@ pub struct ContinueArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
-}
-
-/// A branch point as printed, with the gait's scalars.
-#[derive(Serialize)]
-pub struct PointJson {
-    /// The varied parameter's value.
-    pub value: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub dx: Option<f64>,
-    pub y: f64,
-    pub eigenvalues: Vec<Complex>,
-    pub max_abs_eigenvalue: f64,
-    pub stable: bool,
-    pub speed: Option<f64>,
-    pub peaks: Option<usize>,
-    pub symmetric: Option<bool>,
-    /// Period two: the apex after the first step.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub second: Option<[f64; 2]>,
 }
 
 /// A change as printed: its kind's code, the numbers and the sentence.
@@ -140,93 +116,6 @@ struct ContinueJson<'a> {
     stop: Option<BranchStop>,
     branch: Vec<PointJson>,
     changes: Vec<ChangeJson<'a>>,
-}
-
-/// The most stable fixed point of `gait` at `p` (the closest to stability
-/// where none is stable).
-pub fn starting_point(p: &Params, gait: Gait) -> Option<FixedPoint> {
-    let (cfg, opts) = (SolverConfig::default(), SearchConfig::default());
-    let fps = match gait {
-        Gait::Walking => find_walking(p, &cfg, &opts).fixed_points,
-        Gait::Running => find_running(p, &cfg, &opts).fixed_points,
-    };
-    nearest_to_stable(&fps).cloned()
-}
-
-/// The branch of `args`: the start checked (`--to`, `--dx`), the start
-/// state found, the branch followed to its end.
-pub fn follow(
-    p: &Params,
-    gait: Gait,
-    vary: Param,
-    to: f64,
-    start: Option<[f64; 2]>,
-) -> Result<Branch, Failure> {
-    let spec = vary.set(p.spec(), to);
-    Params::new(spec).map_err(|e| {
-        Failure::Usage(param_line_with(&e, &spec, &|n| {
-            if n == vary.name() {
-                "--to".to_string()
-            } else {
-                format!("--{}", n.as_str())
-            }
-        }))
-    })?;
-    if to == vary.value(p) {
-        return Err(Failure::Usage(format!(
-            "invalid --to {}: allowed is {TO_ALLOWED} ({} = {} at the start)",
-            Compact(to),
-            vary.as_str(),
-            Compact(vary.value(p))
-        )));
-    }
-    let state = match start {
-        Some(s) => s,
-        None => {
-            let fp = starting_point(p, gait).ok_or_else(|| {
-                Failure::Nothing(format!(
-                    "no {gait} fixed point at {} to start from",
-                    crate::numbers::given(p)
-                ))
-            })?;
-            [fp.dx.unwrap_or(0.0), fp.y]
-        }
-    };
-    let start = Start {
-        params: *p,
-        gait,
-        period: Period::One,
-        state,
-        param: vary,
-        to,
-    };
-    let c = Continuation::new(&start, &ContinuationConfig::default())
-        .map_err(|e| Failure::Nothing(format!("cannot continue: {e}")))?;
-    Ok(c.run())
-}
-
-/// The points of `branch` with their gait's scalars.
-pub fn points(branch: &Branch) -> Vec<PointJson> {
-    let solver = SolverConfig::default();
-    branch
-        .points
-        .iter()
-        .map(|pt| {
-            let s: Option<GaitSummary> = point_summary(branch, pt, &solver);
-            PointJson {
-                value: pt.value,
-                dx: pt.dx,
-                y: pt.y,
-                eigenvalues: pt.eigenvalues.clone(),
-                max_abs_eigenvalue: pt.max_abs_eigenvalue,
-                stable: pt.stable,
-                speed: s.map(|s| s.speed),
-                peaks: s.map(|s| s.peaks),
-                symmetric: s.map(|s| s.symmetric),
-                second: pt.second,
-            }
-        })
-        .collect()
 }
 
 /// Runs `continue`.

@@ -1,12 +1,17 @@
 //! `bslip figure 3|4a|4b|basin --out FILE.svg`: the paper's figures and a
 //! basin of attraction, drawn by `bslip::plot` into plotters' SVG backend.
 
-use crate::args::{named, number, BodyArgs};
-use crate::basin_cmd::BasinGridArgs;
-use crate::cli::Failure;
-use crate::fixed_points_cmd::symmetry;
-use crate::pattern_cmd::most_stable;
-use crate::scan_cmd::{axis, scan, Progress};
+use crate::failure::Failure;
+use crate::output::branch::{points, PointJson};
+use crate::output::fixed_points::symmetry;
+use crate::runners::gaits::most_stable;
+use crate::runners::progress::Progress;
+use crate::runners::scan::scan;
+use crate::runners::{basin, boundaries, branch};
+use crate::usage::allowed::TO_ALLOWED;
+use crate::usage::flags::{BasinGridArgs, BodyArgs};
+use crate::usage::parse::{axis, named, number};
+use crate::usage::requests::{axis_text, basin_request, boundaries_config, scan_grid};
 use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::maps::param::Param;
@@ -97,7 +102,7 @@ pub struct FigureArgs {
     #[arg(long, value_parser = named(Param::ALL, Param::as_str))]
     pub vary: Option<Param>,
     /// bifurcation: the value to continue to [default: 5000 and 30000 for k, 60 and 80 for alpha, 780 and 880 for energy: both ways].
-    #[arg(long, value_name = "VALUE", allow_hyphen_values = true, value_parser = number(crate::continue_cmd::TO_ALLOWED))]
+    #[arg(long, value_name = "VALUE", allow_hyphen_values = true, value_parser = number(TO_ALLOWED))]
     pub to: Option<f64>,
     /// bifurcation: the gait.
     #[arg(long, default_value_t = Gait::Walking, value_parser = named(Gait::BOTH, Gait::as_str))]
@@ -175,7 +180,7 @@ fn grid(
     energy: Axis,
     energy_flag: &str,
 ) -> Result<ScanGrid, Failure> {
-    crate::scan_cmd::grid(alpha, k, energy, energy_flag, args.body.body()).map_err(Failure::Usage)
+    scan_grid(alpha, k, energy, energy_flag, args.body.body()).map_err(Failure::Usage)
 }
 
 /// Scans `grid` with progress on stderr: on a terminal one line in place,
@@ -211,7 +216,7 @@ fn one_value(
         return Err(Failure::Usage(format!(
             "invalid --{} {}: {what}; allowed is one value, {}",
             name.as_str(),
-            crate::scan_cmd::axis_text(&axis),
+            axis_text(&axis),
             name.allowed()
         )));
     }
@@ -244,7 +249,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     let boundaries = if args.boundaries {
         let a = g.alpha();
         let k = g.k();
-        Some(crate::boundaries_cmd::config(
+        Some(boundaries_config(
             energy.from,
             (a.from, a.value(a.len() - 1)),
             (k.from, k.value(k.len() - 1)),
@@ -256,7 +261,7 @@ fn figure4b(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     };
     let cells = run_scan(&g, GaitChoice::Walking, "figure 4b");
     let curves = match boundaries {
-        Some(cfg) => crate::boundaries_cmd::compute(&cfg, std::io::stderr().is_terminal())?.curves,
+        Some(cfg) => boundaries::compute(&cfg, std::io::stderr().is_terminal())?.curves,
         None => Vec::new(),
     };
     let speed = speed_summary(&cells)
@@ -338,8 +343,8 @@ fn figure_basin(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> 
     let k = one_value(args.k, ParamName::Stiffness, one, A.stiffness)?;
     let energy = one_value(args.energy, ParamName::Energy, one, A.energy)?;
     let p = args.body.params(alpha, k, energy)?;
-    let (grid, settings) = crate::basin_cmd::request(&p, Gait::Walking, &args.basin)?;
-    let basin = crate::basin_cmd::compute(&p, &grid, &settings, std::io::stderr().is_terminal());
+    let (grid, settings) = basin_request(&p, Gait::Walking, &args.basin)?;
+    let basin = basin::compute(&p, &grid, &settings, std::io::stderr().is_terminal());
     let fixed_points =
         find_walking(&p, &SolverConfig::default(), &SearchConfig::default()).fixed_points;
     let name = FIGURE_3
@@ -426,9 +431,9 @@ fn figure_bifurcation(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Fai
         if to == vary.value(&p) {
             continue;
         }
-        let b = crate::continue_cmd::follow(&p, args.gait, vary, to, start)?;
-        let pts = crate::continue_cmd::points(&b);
-        let q = |pt: &crate::continue_cmd::PointJson| match args.show {
+        let b = branch::follow(&p, args.gait, vary, to, start)?;
+        let pts = points(&b);
+        let q = |pt: &PointJson| match args.show {
             Show::Y => Some(pt.y),
             Show::Speed => pt.speed,
             Show::Lambda => Some(pt.max_abs_eigenvalue),

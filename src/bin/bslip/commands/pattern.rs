@@ -2,18 +2,16 @@
 //! most stable fixed point ([`best`]): one leg from touchdown to takeoff, as
 //! a table or CSV.
 
-use crate::args::{integer, named, ParamArgs};
-use crate::cli::Failure;
-use crate::fixed_points_cmd::symmetry;
-use crate::numbers::{fixed, given, signed};
-use bslip::model::maps::fixed_points::SearchConfig;
+use crate::failure::Failure;
+use crate::output::fixed_points::symmetry;
+use crate::output::numbers::{fixed, given, signed};
+use crate::runners::gaits::most_stable;
+use crate::usage::flags::ParamArgs;
+use crate::usage::parse::{integer, named};
 use bslip::model::maps::gait::Gait;
-use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::analysis::{Analysis, StancePattern};
-use bslip::model::studies::report::{
-    analyse_fixed_point, best, fixed_point_reports, FixedPointReport,
-};
+use bslip::model::studies::report::FixedPointReport;
 use clap::Args;
 use std::fmt::Write as _;
 
@@ -38,23 +36,6 @@ pub fn run(args: &PatternArgs) -> Result<String, Failure> {
     let p = args.params.params()?;
     let (r, a) = most_stable(&p, args.gait, args.samples as usize).map_err(Failure::Nothing)?;
     Ok(if args.csv { csv(&a) } else { table(&p, &r, &a) })
-}
-
-/// The most stable fixed point of `gait` at `p` ([`best`]) and its gait
-/// analysed with `samples` points over the stance, or why there is none.
-pub fn most_stable(
-    p: &Params,
-    gait: Gait,
-    samples: usize,
-) -> Result<(FixedPointReport, Analysis), String> {
-    let cfg = SolverConfig::default();
-    let reports = fixed_point_reports(p, &cfg, &SearchConfig::default(), gait.into());
-    let Some(best) = best(&reports) else {
-        return Err(format!("no stable {gait} fixed point at {}", given(p)));
-    };
-    let a = analyse_fixed_point(p, &cfg, &best.fixed_point, samples)
-        .ok_or_else(|| "the fixed point's gait could not be analysed".to_string())?;
-    Ok((best.clone(), a))
 }
 
 /// The CSV columns of `bslip pattern --csv`.

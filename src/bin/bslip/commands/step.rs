@@ -3,9 +3,11 @@
 //! apex that cannot start a step is a usage error (exit 2), a physical
 //! failure a result; then it is written as text or JSON.
 
-use crate::args::{named, number, positive, ParamArgs};
-use crate::cli::Failure;
-use crate::numbers::{at_least, fixed, short, signed};
+use crate::failure::Failure;
+use crate::output::numbers::{at_least, fixed, short, signed};
+use crate::usage::allowed::{DX_ALLOWED, Y_ALLOWED};
+use crate::usage::flags::ParamArgs;
+use crate::usage::parse::{named, number, positive};
 use bslip::model::maps::failure::StepFailure;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::step::{running_step, walking_step};
@@ -17,11 +19,6 @@ use bslip::model::studies::report::ParamsReport;
 use clap::Args;
 use serde::Serialize;
 use std::fmt::Write as _;
-
-/// The allowed apex heights of `step`, in words.
-pub const Y_ALLOWED: &str = "y >= y_TD = l0 sin(alpha) m (walking: dx^2 + y^2 <= l0^2)";
-/// The allowed Δx of `step`, in words.
-pub const DX_ALLOWED: &str = "a finite number of metres with dx^2 + y^2 <= l0^2";
 
 /// Arguments of `bslip step`.
 #[derive(Args, Debug, Clone, Copy)]

@@ -1,0 +1,7 @@
+//! Output: how the commands write numbers ([`numbers`]) and the text and
+//! JSON pieces that more than one command prints ([`fixed_points`],
+//! [`branch`]).
+
+pub mod branch;
+pub mod fixed_points;
+pub mod numbers;

@@ -1,0 +1,53 @@
+//! The stability and existence boundaries of a window, each phase's jobs
+//! in parallel.
+
+use crate::failure::Failure;
+use bslip::model::studies::continuation::{
+    coarse_cell, coarse_jobs, first_of_each, merge, segment_jobs, trace_seed, trace_segment,
+    uncovered, Boundaries, BoundariesConfig, Change, CoarseCell, Curve, MAX_ROUNDS,
+};
+use rayon::prelude::*;
+
+/// Every boundary of `cfg`: each phase's jobs in parallel.
+pub fn compute(cfg: &BoundariesConfig, progress: bool) -> Result<Boundaries, Failure> {
+    let jobs = coarse_jobs(cfg).map_err(|e| Failure::Usage(format!("invalid window: {e}")))?;
+    let note = |text: String| {
+        if progress {
+            eprint!("\rboundaries: {text}          ");
+        }
+    };
+    note(format!("{} coarse cells…", jobs.len()));
+    let cells: Vec<CoarseCell> = jobs.par_iter().map(|j| coarse_cell(j, cfg)).collect();
+    let segments = segment_jobs(&cells, cfg);
+    note(format!("{} segments…", segments.len()));
+    let seeds: Vec<Change> = segments
+        .par_iter()
+        .flat_map_iter(|j| trace_segment(j, cfg))
+        .collect();
+    let mut curves: Vec<Curve> = Vec::new();
+    let mut tried: Vec<Change> = Vec::new();
+    for round in 0..MAX_ROUNDS {
+        let todo = first_of_each(uncovered(&seeds, &curves, &tried));
+        if todo.is_empty() {
+            break;
+        }
+        note(format!("round {}: {} curves…", round + 1, todo.len()));
+        let traced: Vec<Curve> = todo.par_iter().filter_map(|s| trace_seed(s, cfg)).collect();
+        curves.extend(traced);
+        tried.extend(todo);
+    }
+    let curves = merge(curves);
+    if progress {
+        eprintln!(
+            "\rboundaries: {} curves from {} seeds          ",
+            curves.len(),
+            seeds.len()
+        );
+    }
+    Ok(Boundaries {
+        config: *cfg,
+        cells,
+        seeds,
+        curves,
+    })
+}

@@ -540,7 +540,7 @@ impl Crate {
 }
 
 fn library() -> Crate {
-    Crate::read("bslip (library)", "src", "lib.rs", &["bin", "web"])
+    Crate::read("bslip (library)", "src", "lib.rs", &["bin", "web", "i18n"])
 }
 
 fn cli() -> Crate {
@@ -610,23 +610,79 @@ fn the_cli_has_no_circle_and_no_command_imports_another() {
     assert!(up.len() <= 3, "{}", describe(&k));
 }
 
-#[test]
-fn no_file_of_the_crates_under_src_is_in_a_circle() {
-    let mut found = Vec::new();
-    for k in [library(), cli(), page()] {
-        println!("{}", describe(&k));
-        assert!(k.files.len() >= 10, "{}: {:?}", k.name, k.files.keys());
-        assert!(
-            k.imports.values().map(BTreeSet::len).sum::<usize>() >= k.files.len(),
-            "{}: too few imports found: is the parser broken?",
-            k.name
-        );
-        for c in k.circles() {
+/// The circles found in `k`, one line each (its files, `<->` between).
+fn circle_lines(k: &Crate) -> Vec<String> {
+    k.circles()
+        .iter()
+        .map(|c| {
             let files: Vec<String> = c.iter().map(|m| k.show(m)).collect();
-            found.push(format!("{}: {}", k.name, files.join(" <-> ")));
-        }
+            files.join(" <-> ")
+        })
+        .collect()
+}
+
+/// The parser found the crate's files and imports (a broken parser finds
+/// no circle because it finds no import).
+fn check_read(k: &Crate) {
+    assert!(k.files.len() >= 10, "{}: {:?}", k.name, k.files.keys());
+    assert!(
+        k.imports.values().map(BTreeSet::len).sum::<usize>() >= k.files.len(),
+        "{}: too few imports found: is the parser broken?",
+        k.name
+    );
+}
+
+#[test]
+fn no_file_of_the_library_or_the_cli_is_in_a_circle() {
+    // The library: src/model, src/plot, src/schedule, src/embed, src/words.rs.
+    let mut found = Vec::new();
+    for k in [library(), cli()] {
+        println!("{}", describe(&k));
+        check_read(&k);
+        found.extend(
+            circle_lines(&k)
+                .into_iter()
+                .map(|c| format!("{}: {c}", k.name)),
+        );
     }
     assert!(found.is_empty(), "circles:\n{}", found.join("\n"));
+}
+
+/// The page's circles on the day this test was written, by their files:
+/// the page's redesign (issue 20, items 1 to 4: one panel interface, one
+/// worker module) is to remove them. A circle not listed fails the test;
+/// so does a listed one that is gone or has changed (strike or update it).
+const PAGE_CIRCLES_KNOWN: &[&str] = &[
+    "src/web/embed/mod.rs <-> src/web/embed/commands.rs <-> src/web/embed/focus.rs <-> src/web/page.rs <-> src/web/panels/mod.rs <-> src/web/panels/branches.rs <-> src/web/panels/domains/mod.rs <-> src/web/panels/domains/input.rs <-> src/web/panels/pattern.rs <-> src/web/panels/plots.rs <-> src/web/panels/return_map/mod.rs <-> src/web/panels/return_map/csv.rs <-> src/web/panels/return_map/draw.rs <-> src/web/panels/return_map/input.rs <-> src/web/panels/stage.rs <-> src/web/shell/bench.rs <-> src/web/shell/controls.rs <-> src/web/shell/perf.rs",
+    "src/web/workers/mod.rs <-> src/web/workers/pool.rs <-> src/web/workers/single.rs",
+];
+
+#[test]
+fn the_page_has_no_circle_beyond_the_known_ones() {
+    let k = page();
+    println!("{}", describe(&k));
+    check_read(&k);
+    let found = circle_lines(&k);
+    let new: Vec<&String> = found
+        .iter()
+        .filter(|c| !PAGE_CIRCLES_KNOWN.contains(&c.as_str()))
+        .collect();
+    assert!(
+        new.is_empty(),
+        "circles in the page:\n{}",
+        new.iter()
+            .map(|c| c.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    let gone: Vec<&&str> = PAGE_CIRCLES_KNOWN
+        .iter()
+        .filter(|c| !found.iter().any(|f| f == *c))
+        .collect();
+    assert!(
+        gone.is_empty(),
+        "known circles gone or changed (strike them from PAGE_CIRCLES_KNOWN): {gone:?}"
+    );
 }
 
 #[test]

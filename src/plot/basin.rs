@@ -8,7 +8,7 @@
 //! arc that a small disturbance turns through in one step of the
 //! linearised map. Generic over any [`DrawingBackend`] (SVG in the CLI).
 
-use super::{has_room, DrawResult, FONT};
+use super::layout::{has_room, DrawResult, FONT};
 use crate::model::maps::failure::FailureKind;
 use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::linalg::Complex;

@@ -4,7 +4,7 @@
 //! caller turns a `model::studies::continuation::Branch` into plain lines
 //! and marks (the CLI's `bslip figure bifurcation`, later the page).
 
-use super::{font, has_room, DrawResult};
+use super::layout::{font, has_room, text_size, DrawResult};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -234,7 +234,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     let label_font = font(12.0 * s).color(&ink);
     let (mut x, y) = (cols.start, rows.start - legend_h);
     for (label, color, solid) in keys {
-        let w = px(20.0) + super::text_size(area, &label, &label_font).0;
+        let w = px(20.0) + text_size(area, &label, &label_font).0;
         if x + w > cols.end {
             break;
         }

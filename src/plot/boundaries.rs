@@ -4,7 +4,7 @@
 //! with one legend entry per kind.
 
 use super::domains::{draw_domain_map_with, DomainMap};
-use super::DrawResult;
+use super::layout::DrawResult;
 use crate::model::studies::continuation::Curve;
 use crate::model::studies::scan::Cell;
 use plotters::coord::Shift;

@@ -1,7 +1,7 @@
 //! The classes of the domain maps (the paper's figure 4): their colours,
 //! names and the one order in which every legend lists them.
 
-use super::{DrawResult, FONT};
+use super::layout::{DrawResult, FONT};
 use crate::model::studies::scan::{Cell, CellClass};
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -4,7 +4,7 @@
 use super::classes::{
     class_color, classes_present, draw_class_legend, legend_classes, legend_label,
 };
-use super::{has_room, DrawResult, FONT};
+use super::layout::{has_room, DrawResult, FONT};
 use crate::model::studies::scan::{Cell, CellClass, SpeedSummary};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;

@@ -5,7 +5,7 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::{fit_words, font, has_room, label_count, text_size, DrawResult};
+use super::layout::{fit_words, font, has_room, label_count, text_size, DrawResult};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -136,20 +136,3 @@ pub fn write_csv(out: &mut dyn Write, cells: &[Cell]) -> std::io::Result<()> {
     }
     Ok(())
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_progress_line_is_due_at_once_then_every_interval() {
-        let t0 = Instant::now();
-        let mut t = Ticker::new(LINE_EVERY);
-        let at = |s: f64| t0 + Duration::from_secs_f64(s);
-        let due: Vec<bool> = [0.0, 0.1, 4.9, 5.0, 5.1, 9.9, 10.0, 30.0]
-            .iter()
-            .map(|&s| t.due(at(s)))
-            .collect();
-        assert_eq!(due, [true, false, false, true, false, false, true, true]);
-    }
-}

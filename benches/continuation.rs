@@ -7,10 +7,10 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
+    use bslip::model::maps::fixed_points::find_walking;
     use bslip::model::maps::fixed_points::SearchConfig;
     use bslip::model::maps::gait::{Gait, GaitChoice};
     use bslip::model::maps::param::Param;
-    use bslip::model::maps::search::find_walking;
     use bslip::model::plant::hybrid::SolverConfig;
     use bslip::model::studies::continuation::{
         coarse_cell, coarse_jobs, first_of_each, merge, segment_jobs, trace_seed, trace_segment,

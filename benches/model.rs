@@ -4,8 +4,8 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
+    use bslip::model::maps::fixed_points::find_walking;
     use bslip::model::maps::fixed_points::SearchConfig;
-    use bslip::model::maps::search::find_walking;
     use bslip::model::maps::step::walking_step;
     use bslip::model::maps::variational::walking_step_jacobian;
     use bslip::model::plant::apex::WalkingApex;

@@ -13,11 +13,11 @@
 
 mod common;
 
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::{polish_walking, FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::maps::param::Param;
 use bslip::model::maps::return_map::walking_map;
-use bslip::model::maps::search::find_walking;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::continuation::{

@@ -7,6 +7,7 @@
 
 mod common;
 
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::{
     polish_running, polish_walking, walking_fixed_point, FixedPoint, FoundBy, SearchConfig,
 };
@@ -14,7 +15,6 @@ use bslip::model::maps::gait::Gait;
 use bslip::model::maps::linalg::Complex;
 use bslip::model::maps::param::Param;
 use bslip::model::maps::return_map::{running_map, walking_map};
-use bslip::model::maps::search::find_walking;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::continuation::{

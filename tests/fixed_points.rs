@@ -3,10 +3,10 @@
 
 mod common;
 
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::return_map::walking_map;
-use bslip::model::maps::search::find_walking;
 use bslip::model::maps::step::walking_step;
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;

@@ -26,9 +26,9 @@
 
 mod common;
 
+use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::Gait;
-use bslip::model::maps::search::{find_running, find_walking};
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::dynamics::{energies, leg_length, Leg, State};
 use bslip::model::plant::events::EventKind;

@@ -17,11 +17,11 @@ use bslip::i18n::{
     Plural, PluralRules, Problem, Source,
 };
 use bslip::model::maps::failure::{FailureKind, StepFailure};
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::linalg::Complex;
 use bslip::model::maps::monitor::GaitStatus;
-use bslip::model::maps::search::find_walking;
 use bslip::model::plant::apex::ApexError;
 use bslip::model::plant::dynamics::Leg;
 use bslip::model::plant::events::Phase;

@@ -8,12 +8,12 @@ mod common;
 
 use common::ridders::ridders_best;
 
+use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::fixed_points::{polish_walking, FixedPoint, SearchConfig};
 use bslip::model::maps::linalg::{eigenvalues2, Complex, Mat2};
 use bslip::model::maps::return_map::{
     running_map, running_map_derivative, walking_map, walking_map_jacobian,
 };
-use bslip::model::maps::search::{find_running, find_walking};
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;

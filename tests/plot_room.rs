@@ -8,9 +8,9 @@
 //! backend is a native dependency.
 #![cfg(not(target_arch = "wasm32"))]
 
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::{Gait, GaitChoice};
-use bslip::model::maps::search::find_walking;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::studies::basin::{basin, BasinGrid, BasinSettings};
 use bslip::model::studies::presets;

@@ -5,7 +5,7 @@
 
 use bslip::model::maps::failure::StepFailure;
 use bslip::model::maps::fixed_points::SearchConfig;
-use bslip::model::maps::search::{find_running, find_walking};
+use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::step::{running_step, walking_step, STEP_TIME_LIMIT};
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::dynamics::leg_length;

@@ -6,12 +6,12 @@
 
 mod common;
 
+use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::fixed_points::{polish_walking, SearchConfig};
 use bslip::model::maps::param::Param;
 use bslip::model::maps::return_map::{
     running_map, running_map_derivative, walking_map, walking_map_jacobian,
 };
-use bslip::model::maps::search::{find_running, find_walking};
 use bslip::model::maps::sensitivity::{running_sensitivity, walking_sensitivity};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;

@@ -6,9 +6,9 @@
 
 pub mod ridders;
 
+use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::fixed_points::{FixedPoint, Search, SearchConfig};
 use bslip::model::maps::gait::Gait;
-use bslip::model::maps::search::{find_running, find_walking};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::presets::{A, B, C, RUNNING};

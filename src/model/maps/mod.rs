@@ -1,6 +1,5 @@
 //! The apex return maps and their fixed points (appendix b–d).
 
-pub mod bracket;
 pub mod failure;
 pub mod fixed_points;
 pub mod gait;
@@ -9,7 +8,6 @@ pub mod monitor;
 pub mod newton;
 pub mod param;
 pub mod return_map;
-pub mod search;
 pub mod sensitivity;
 pub mod step;
 pub mod variational;

@@ -15,10 +15,10 @@
 
 use super::scan::{Axis, AxisProblem};
 use crate::model::maps::failure::FailureKind;
+use crate::model::maps::fixed_points::{find_running, find_walking};
 use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::return_map::{running_map, walking_map};
-use crate::model::maps::search::{find_running, find_walking};
 use crate::model::plant::apex::{running_start, walking_start, WalkingApex};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;

@@ -3,9 +3,9 @@
 //! analysis of its gait.
 
 use super::analysis::{analyse, analyse_running, Analysis, GaitSummary};
+use crate::model::maps::fixed_points::{find_running, find_walking};
 use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use crate::model::maps::gait::{Gait, GaitChoice};
-use crate::model::maps::search::{find_running, find_walking};
 use crate::model::plant::apex::WalkingApex;
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;

@@ -9,9 +9,9 @@
 //! of the walking fixed-point search at A (`fixed_point_search_A`).
 
 use super::dom;
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::SearchConfig;
 use bslip::model::maps::gait::GaitChoice;
-use bslip::model::maps::search::find_walking;
 use bslip::model::maps::step::walking_step;
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;

@@ -6,7 +6,7 @@
 //! per Web Worker):
 //!
 //! 1. **coarse cells** ([`coarse_jobs`], [`coarse_cell`]): the full search
-//!    of `maps::search` at every `stride`-th cell of the fine grid (the
+//!    of `maps::fixed_points::search` at every `stride`-th cell of the fine grid (the
 //!    grid of `studies::scan`), every fixed point kept;
 //! 2. **segments** ([`segment_jobs`], [`trace_segment`]): each fixed point
 //!    of a coarse cell followed by one-parameter continuation to the next
@@ -24,10 +24,10 @@ use super::change::{Change, ChangeKind};
 use super::config::ContinuationConfig;
 use super::curve::{trace_curve, Curve, Window};
 use super::problem::{scale, Period};
+use crate::model::maps::fixed_points::find_walking;
 use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::param::Param;
-use crate::model::maps::search::find_walking;
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::{Body, Params};
 use crate::model::studies::report::{analyse_fixed_point, best, SUMMARY_SAMPLES};

@@ -2,9 +2,9 @@
 //! finds no stable fixed point.
 
 use super::cell::{Cell, CellClass, CellSource, Guess};
+use crate::model::maps::fixed_points::{find_running, find_walking};
 use crate::model::maps::fixed_points::{polish_running, polish_walking, FixedPoint, SearchConfig};
 use crate::model::maps::gait::{Gait, GaitChoice};
-use crate::model::maps::search::{find_running, find_walking};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
 use crate::model::studies::analysis::GaitSummary;

@@ -7,7 +7,7 @@
 //! symmetry from [`crate::model::studies::analysis::GaitSummary`]).
 //!
 //! Every cell gets the full search of the single-point analysis
-//! ([`crate::model::maps::search::find_walking`], [`crate::model::maps::search::find_running`]; about 2 ms a cell), so wherever that
+//! ([`crate::model::maps::fixed_points::find_walking`], [`crate::model::maps::fixed_points::find_running`]; about 2 ms a cell), so wherever that
 //! finds a stable fixed point the scan's answer is exactly
 //! `bslip fixed-points`'. Where it finds none, **continuation** may add one:
 //! Newton ([`crate::model::maps::fixed_points::polish_walking`], [`crate::model::maps::fixed_points::polish_running`]) from the stable fixed

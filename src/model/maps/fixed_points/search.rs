@@ -4,13 +4,15 @@
 //! Newton at the caller's solver ([`polish_walking`], [`polish_running`]).
 
 use super::bracket::bracket_running;
-use super::failure::StepFailure;
-use super::fixed_points::{
-    polish_running, polish_walking, running_seeds, walking_seeds, FixedPoint, FoundBy, Search,
-    SearchConfig, SeedOutcome,
+use super::config::SearchConfig;
+use super::point::{FixedPoint, FoundBy, Search, SeedOutcome};
+use super::polish::{polish_running, polish_walking};
+use super::seeds::{running_seeds, walking_seeds};
+use crate::model::maps::failure::StepFailure;
+use crate::model::maps::newton::{broyden, Known, MapPoint, NewtonConfig, NewtonOutcome};
+use crate::model::maps::return_map::{
+    running_map, running_map_derivative, walking_map, walking_map_jacobian,
 };
-use super::newton::{broyden, Known, MapPoint, NewtonConfig, NewtonOutcome};
-use super::return_map::{running_map, running_map_derivative, walking_map, walking_map_jacobian};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
 

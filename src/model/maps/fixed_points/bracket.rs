@@ -2,9 +2,9 @@
 //! running map's domain, each solved inside its bracket (appendix d; a 1-D
 //! map has no other place for a fixed point to hide).
 
-use super::failure::StepFailure;
-use super::fixed_points::SearchConfig;
-use super::newton::{MapPoint, NewtonConfig, NewtonOutcome};
+use super::config::SearchConfig;
+use crate::model::maps::failure::StepFailure;
+use crate::model::maps::newton::{MapPoint, NewtonConfig, NewtonOutcome};
 use crate::model::plant::params::Params;
 
 /// Deepest subdivision of one grid interval of the bracket search.

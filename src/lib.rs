@@ -12,6 +12,8 @@
 //!   page's canvas.
 //! - [`schedule`]: work for a pool of workers as pure logic (the page's map
 //!   and basin).
+//! - [`format`]: how numbers are written, one formatter for the CLI and
+//!   the page.
 //! - [`embed`]: the embedding protocol's inbound messages, parsed without a
 //!   DOM.
 //! - [`i18n`]: the page's words in six languages (the package
@@ -23,6 +25,7 @@
 //! `src/web/` (ARCHITECTURE.md).
 
 pub mod embed;
+pub mod format;
 pub use bslip_i18n as i18n;
 pub mod model;
 pub mod plot;

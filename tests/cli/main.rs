@@ -11,7 +11,7 @@ mod continuation;
 mod errors;
 mod output;
 
-use bslip::model::plant::params::Compact;
+use bslip::format::Compact;
 use bslip::model::studies::presets::Preset;
 use std::io::Read;
 use std::process::{Command, Output, Stdio};

@@ -4,6 +4,7 @@
 //! [`Params::new`], which checks every field and names the first bad one in a
 //! [`ParamError`].
 
+use crate::format::Compact;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -220,25 +221,6 @@ impl ParamName {
             ParamName::EnergyHat => Some("Es/(m g l0)"),
             _ => None,
         }
-    }
-}
-
-/// A number in a short form that parses back to the same `f64`: Rust's
-/// shortest round-trip digits, positional (`14000`, `0.97`) unless the
-/// exponent form is more than two characters shorter (`1e308`, `1.5e-9`,
-/// never 309 digits). At most 24 characters.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Compact(pub f64);
-
-impl fmt::Display for Compact {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let plain = format!("{}", self.0);
-        let exp = format!("{:e}", self.0);
-        f.write_str(if plain.len() <= exp.len() + 2 {
-            &plain
-        } else {
-            &exp
-        })
     }
 }
 

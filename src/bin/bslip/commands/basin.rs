@@ -12,10 +12,11 @@ use crate::runners::basin::compute;
 use crate::usage::flags::{BasinGridArgs, ParamArgs};
 use crate::usage::parse::named;
 use crate::usage::requests::basin_request;
+use bslip::format::Compact;
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::hybrid::SolverConfig;
-use bslip::model::plant::params::{Compact, Params};
+use bslip::model::plant::params::Params;
 use bslip::model::studies::basin::{Basin, BasinSettings, Outcome};
 use bslip::model::studies::report::{
     analyse_fixed_point, FixedPointReport, ParamsReport, SUMMARY_SAMPLES,

@@ -11,10 +11,11 @@ use crate::runners::branch::follow;
 use crate::usage::allowed::{DX_ALLOWED, TO_ALLOWED, Y_ALLOWED};
 use crate::usage::flags::ParamArgs;
 use crate::usage::parse::{named, number, positive};
+use bslip::format::Compact;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::linalg::Complex;
 use bslip::model::maps::param::Param;
-use bslip::model::plant::params::{Compact, Params};
+use bslip::model::plant::params::Params;
 use bslip::model::studies::continuation::{
     sentence, Branch, BranchStop, Change, ChangeKind, Orbit, Period,
 };

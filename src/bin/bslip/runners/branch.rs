@@ -5,12 +5,13 @@ use crate::failure::Failure;
 use crate::output::numbers::given;
 use crate::usage::allowed::TO_ALLOWED;
 use crate::usage::lines::param_line_with;
+use bslip::format::Compact;
 use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::param::Param;
 use bslip::model::plant::hybrid::SolverConfig;
-use bslip::model::plant::params::{Compact, Params};
+use bslip::model::plant::params::Params;
 use bslip::model::studies::continuation::{
     Branch, Continuation, ContinuationConfig, Period, Start,
 };

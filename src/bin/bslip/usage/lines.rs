@@ -4,7 +4,8 @@
 
 use crate::usage::allowed::{DX_AXIS_ALLOWED, RADIUS_ALLOWED, Y_AXIS_ALLOWED};
 use crate::usage::parse::echo;
-use bslip::model::plant::params::{Compact, ParamError, ParamName, ParamSpec};
+use bslip::format::Compact;
+use bslip::model::plant::params::{ParamError, ParamName, ParamSpec};
 use bslip::model::studies::basin::{BasinError, MAX_BASIN_CELLS, MAX_STEPS};
 use bslip::model::studies::scan::{AxisProblem, ScanError, MAX_AXIS_VALUES};
 

@@ -5,9 +5,10 @@
 use crate::failure::Failure;
 use crate::usage::flags::{BasinGridArgs, BodyArgs};
 use crate::usage::lines::{basin_error_line, param_line_with, scan_error_line};
+use bslip::format::Compact;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::hybrid::SolverConfig;
-use bslip::model::plant::params::{Body, Compact, ParamName, Params};
+use bslip::model::plant::params::{Body, ParamName, Params};
 use bslip::model::studies::basin::{
     check_settings, BasinError, BasinGrid, BasinSettings, MAX_BASIN_CELLS,
 };

@@ -29,8 +29,13 @@ struct Crate {
     imports: BTreeMap<Module, BTreeSet<Module>>,
 }
 
+/// The repository read: this one, or the tree `HOUSE_ROOT` names (to
+/// measure another version: `HOUSE_ROOT=/tmp/old cargo test --test house
+/// -- --nocapture` prints its counts).
 fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    std::env::var_os("HOUSE_ROOT")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")))
 }
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -553,7 +558,14 @@ fn page() -> Crate {
 
 /// One line per circle and per arrow back up, for the failure messages.
 fn describe(k: &Crate) -> String {
-    let mut lines = Vec::new();
+    let mut lines = vec![format!(
+        "{}: {} files, {} imports between them, {} circles, {} arrows back up",
+        k.name,
+        k.files.len(),
+        k.imports.values().map(BTreeSet::len).sum::<usize>(),
+        k.circles().len(),
+        k.arrows_back_up().len()
+    )];
     for c in k.circles() {
         let files: Vec<String> = c.iter().map(|m| k.show(m)).collect();
         lines.push(format!(

@@ -468,3 +468,88 @@ fn a_branch_that_cannot_start_is_a_typed_error_never_the_input_state() {
     let first = &c.branch().points[0];
     assert!(first.residual < 1e-10 && (first.y - 0.97).abs() > 1e-4);
 }
+
+#[test]
+fn a_close_pair_of_period_doublings_is_found_whatever_the_step_sizes() {
+    // From A at α0 = 69.2° down in α0 an eigenvalue passes −1 near 61.52°
+    // and back near 61.38°: two changes 0.15° apart, closer than the
+    // largest steps. Whatever the initial and largest step, both are found
+    // at the same values (the first to 1e-7°; the second, where the
+    // eigenvalue turns back, varies by 3e-5° with the step sequence), and
+    // between them the eigenvalue lies beyond −1 (checked on the fixed
+    // point found by Newton there, a second method).
+    let solver = SolverConfig::default();
+    let p = Params::new(bslip::model::plant::params::ParamSpec::new(
+        69.2, 14_000.0, 816.0,
+    ))
+    .unwrap();
+    let fp = find_walking(&p, &solver, &SearchConfig::default())
+        .fixed_points
+        .into_iter()
+        .filter(|f| f.stable)
+        .min_by(|a, b| a.max_abs_eigenvalue.total_cmp(&b.max_abs_eigenvalue))
+        .expect("a stable gait at 69.2°");
+    let mut seen: Vec<Vec<f64>> = Vec::new();
+    let mut state = [0.0; 2];
+    for (initial, max) in [
+        (0.05, 0.25),
+        (0.013, 0.25),
+        (0.11, 0.25),
+        (0.2, 0.2),
+        (0.03, 0.15),
+        (0.07, 0.22),
+    ] {
+        let cfg = ContinuationConfig {
+            initial_step: initial,
+            max_step: max,
+            ..ContinuationConfig::default()
+        };
+        let start = Start {
+            params: p,
+            gait: Gait::Walking,
+            period: Period::One,
+            state: [fp.dx.unwrap_or(0.0), fp.y],
+            param: Param::Alpha0,
+            to: 55.0,
+        };
+        let b = Continuation::new(&start, &cfg).unwrap().run();
+        let pd: Vec<f64> = b
+            .changes
+            .iter()
+            .filter(|c| c.kind == ChangeKind::PeriodDoubling)
+            .map(|c| c.value)
+            .collect();
+        assert_eq!(
+            pd.len(),
+            2,
+            "steps {initial}/{max}: period doublings at {pd:?}; stop {:?}; changes {:?}",
+            b.stop,
+            b.changes
+                .iter()
+                .map(|c| (c.kind, c.value))
+                .collect::<Vec<_>>()
+        );
+        let c = b
+            .changes
+            .iter()
+            .find(|c| c.kind == ChangeKind::PeriodDoubling)
+            .unwrap();
+        state = [c.dx.unwrap_or(0.0), c.y];
+        seen.push(pd);
+    }
+    for pd in &seen[1..] {
+        assert!((pd[0] - seen[0][0]).abs() < 1e-7, "{seen:?}");
+        assert!((pd[1] - seen[0][1]).abs() < 1e-4, "{seen:?}");
+    }
+    // Between the two, an eigenvalue of the polished fixed point is below −1.
+    let mid = 0.5 * (seen[0][0] + seen[0][1]);
+    let q = Params::new(bslip::model::plant::params::ParamSpec::new(
+        mid, 14_000.0, 816.0,
+    ))
+    .unwrap();
+    let f = polish(&q, Gait::Walking, state).expect("Newton from the change's state");
+    assert!(
+        f.eigenvalues.iter().any(|l| l.im == 0.0 && l.re < -1.0),
+        "no eigenvalue below −1 at {mid}°: {f:?}"
+    );
+}

@@ -205,14 +205,35 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
             }
         }
     }
+    // Each label beside its mark, moved up a line (or down, at the top)
+    // while it would overlap one placed before: marks a few pixels apart
+    // (a fold beside a branch end) keep legible labels.
+    let mark_font = font(13.0 * s).color(&ink);
+    let line = px(14.0);
+    let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
     for m in &plot.marks {
+        let (w, h) = super::text_size(area, &m.label, &mark_font);
+        let (mx, my) = chart.backend_coord(&(m.x, m.y));
+        let left = mx + px(6.0);
+        let overlaps = |top: i32, placed: &[(i32, i32, i32, i32)]| {
+            placed.iter().any(|&(l, t, r, b)| {
+                left < r && left + w as i32 > l && top < b && top + h as i32 > t
+            })
+        };
+        let mut dy = px(-16.0);
+        let mut tries = 0;
+        while overlaps(my + dy, &placed) && tries < 6 {
+            dy = if my + dy - line > 0 {
+                dy - line
+            } else {
+                dy + 2 * line
+            };
+            tries += 1;
+        }
+        placed.push((left, my + dy, left + w as i32, my + dy + h as i32));
         let mark = EmptyElement::at((m.x, m.y))
             + Circle::new((0, 0), px(4.0), ink.filled())
-            + Text::new(
-                m.label.clone(),
-                (px(6.0), px(-16.0)),
-                font(13.0 * s).color(&ink),
-            );
+            + Text::new(m.label.clone(), (px(6.0), dy), mark_font.clone());
         chart.draw_series(std::iter::once(mark))?;
     }
     if let Some(c) = current {

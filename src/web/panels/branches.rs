@@ -142,17 +142,26 @@ impl BranchesPanel {
             return;
         };
         ul.set_text_content(None);
-        let lines: Vec<String> = match (&app.branch, &self.problem) {
+        // Each change's line carries its kind and value (locale-neutral,
+        // every digit) for tests and tools; the words are for the class.
+        let lines: Vec<(String, Option<&Change>)> = match (&app.branch, &self.problem) {
             (Some(b), _) if b.changes.is_empty() => {
-                vec!["No change along this branch over the slider's range.".into()]
+                vec![(
+                    "No change along this branch over the slider's range.".into(),
+                    None,
+                )]
             }
-            (Some(b), _) => b.changes.iter().map(sentence).collect(),
-            (None, Some(p)) => vec![format!("No branch: {p}")],
+            (Some(b), _) => b.changes.iter().map(|c| (sentence(c), Some(c))).collect(),
+            (None, Some(p)) => vec![(format!("No branch: {p}"), None)],
             (None, None) => Vec::new(),
         };
-        for line in lines {
+        for (line, change) in lines {
             if let Ok(li) = doc.create_element("li") {
                 li.set_text_content(Some(&line));
+                if let Some(c) = change {
+                    let _ = li.set_attribute("data-kind", c.kind.code());
+                    let _ = li.set_attribute("data-value", &format!("{}", c.value));
+                }
                 let _ = ul.append_child(&li);
             }
         }
@@ -199,6 +208,9 @@ impl Panel for BranchesPanel {
                 (None, None) => "computing",
             },
         );
+        if let Some(b) = &app.branch {
+            dom::set_attr("branches", "data-vary", b.vary.as_str());
+        }
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();

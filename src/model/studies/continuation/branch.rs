@@ -13,7 +13,9 @@ use super::locate::{locate_end, locate_zero};
 use super::problem::{scale, Eval, EvalError, Orbit, Period, Problem};
 use super::system::FixedPoints;
 use super::test_functions::{changes_sign, TestKind, TestValues};
-use super::tracer::{correct, distance, tangent_at, CorrectorFailure, Point, System, Tracer};
+use super::tracer::{
+    correct, distance, point_at, tangent_at, CorrectorFailure, Point, System, Tracer,
+};
 use crate::model::maps::failure::StepFailure;
 use crate::model::maps::fixed_points::{FixedPoint, FoundBy};
 use crate::model::maps::gait::Gait;
@@ -197,6 +199,46 @@ struct Marks {
     /// dq/dσ: the parameter's component of the tangent.
     tq: f64,
     stable: bool,
+}
+
+/// A test function of opposite signs at two points of a step.
+struct Bracket {
+    test: TestKind,
+    from: Point,
+    f_from: f64,
+    to: Point,
+    f_to: f64,
+    /// The direction the zero is sought along from `from`.
+    tangent: Vector,
+    /// The arclength from `from` to `to` along `tangent`.
+    sigma: f64,
+    stable_before: bool,
+    stable_after: bool,
+}
+
+/// How near the critical value (+1, −1, or the unit circle) an eigenvalue
+/// at an end of a step must lie for the step to be searched for two
+/// crossings ([`Continuation::double_crossing`]).
+pub const NEAR_CRITICAL: f64 = 0.1;
+
+/// Golden-section probes of such a search.
+const PROBES: usize = 12;
+
+/// Whether an eigenvalue at `e` lies within [`NEAR_CRITICAL`] of where
+/// `test` vanishes.
+fn near_critical(test: TestKind, orbit: Orbit, e: &Eval) -> bool {
+    let eig = e.eigenvalues(orbit);
+    match test {
+        TestKind::PlusOne => eig
+            .iter()
+            .any(|l| l.im == 0.0 && (l.re - 1.0).abs() < NEAR_CRITICAL),
+        TestKind::MinusOne => eig
+            .iter()
+            .any(|l| l.im == 0.0 && (l.re + 1.0).abs() < NEAR_CRITICAL),
+        TestKind::ComplexPair => eig
+            .iter()
+            .any(|l| l.im != 0.0 && (l.abs() - 1.0).abs() < NEAR_CRITICAL),
+    }
 }
 
 /// A one-parameter continuation in progress.
@@ -445,20 +487,74 @@ impl Continuation {
     ) -> Option<Point> {
         let mut collapse = None;
         let orbit = self.sys.problem.orbit;
+        let start = a;
         let mut found: Vec<(f64, Change)> = Vec::new();
-        let mut candidates: Vec<(TestKind, f64, f64)> = Vec::new();
-        if changes_sign(ma.tests.plus_one, mb.tests.plus_one) {
-            candidates.push((TestKind::PlusOne, ma.tests.plus_one, mb.tests.plus_one));
-        }
-        if changes_sign(ma.tests.minus_one, mb.tests.minus_one) {
-            candidates.push((TestKind::MinusOne, ma.tests.minus_one, mb.tests.minus_one));
-        }
-        if let (Some(fa), Some(fb)) = (ma.tests.complex_pair, mb.tests.complex_pair) {
+        // Each bracket: a test function of opposite signs at its two ends,
+        // with the stability on either side.
+        let mut candidates: Vec<Bracket> = Vec::new();
+        let whole = |test, fa, fb| Bracket {
+            test,
+            from: a.clone(),
+            f_from: fa,
+            to: b.clone(),
+            f_to: fb,
+            tangent: *t,
+            sigma,
+            stable_before: ma.stable,
+            stable_after: mb.stable,
+        };
+        let pairs = [
+            (
+                TestKind::PlusOne,
+                Some(ma.tests.plus_one),
+                Some(mb.tests.plus_one),
+            ),
+            (
+                TestKind::MinusOne,
+                Some(ma.tests.minus_one),
+                Some(mb.tests.minus_one),
+            ),
+            (
+                TestKind::ComplexPair,
+                ma.tests.complex_pair,
+                mb.tests.complex_pair,
+            ),
+        ];
+        for (test, fa, fb) in pairs {
+            let (Some(fa), Some(fb)) = (fa, fb) else {
+                continue;
+            };
             if changes_sign(fa, fb) {
-                candidates.push((TestKind::ComplexPair, fa, fb));
+                candidates.push(whole(test, fa, fb));
+            } else if let Some(pair) = self.double_crossing(test, a, t, fa, b, sigma, fb) {
+                candidates.extend(pair.map(|mut k| {
+                    k.stable_before = if k.from.x == a.x {
+                        ma.stable
+                    } else {
+                        k.stable_before
+                    };
+                    k.stable_after = if k.to.x == b.x {
+                        mb.stable
+                    } else {
+                        k.stable_after
+                    };
+                    k
+                }));
             }
         }
-        for (test, fa, fb) in candidates {
+        for k in candidates {
+            let Bracket {
+                test,
+                from,
+                f_from: fa,
+                to,
+                f_to: fb,
+                tangent,
+                sigma,
+                stable_before,
+                stable_after,
+            } = k;
+            let (a, b, t) = (&from, &to, &tangent);
             let psi = |e: &Eval| match test {
                 TestKind::ComplexPair => {
                     let j = &e.jacobian;
@@ -495,19 +591,121 @@ impl Continuation {
                     }
                 }
             };
-            let s = if at.x[..n] == a.x[..n] || self.sys.problem.orbit.dim() != 2 {
-                dot(t, &sub(&at.x, &a.x), n)
+            let s = if at.x[..n] == start.x[..n] || self.sys.problem.orbit.dim() != 2 {
+                dot(t, &sub(&at.x, &start.x), n)
             } else {
                 // The symmetric point's coordinates differ: order by q.
-                (at.eval.params.spec().alpha0_deg - a.eval.params.spec().alpha0_deg).abs()
+                (at.eval.params.spec().alpha0_deg - start.eval.params.spec().alpha0_deg).abs()
             };
-            found.push((s, self.change_at(kind, &at, ma.stable, mb.stable, ma.tq)));
+            found.push((
+                s,
+                self.change_at(kind, &at, stable_before, stable_after, ma.tq),
+            ));
         }
         found.sort_by(|x, y| x.0.total_cmp(&y.0));
         self.branch
             .changes
             .extend(found.into_iter().map(|(_, c)| c));
         collapse
+    }
+
+    /// Two crossings of `test` within one step: its values at `a` and `b`
+    /// have the same sign, but near either end an eigenvalue lies within
+    /// [`NEAR_CRITICAL`] of where the test vanishes, so an eigenvalue may
+    /// cross and cross back between them (two period doublings a tenth of
+    /// a degree apart). A golden-section search for the least |ψ| along
+    /// the step looks for a point of the other sign; if one is found, the
+    /// two brackets on either side of it. (Without it the pair is found or
+    /// missed by the step sizes' accident.)
+    #[allow(clippy::too_many_arguments)]
+    fn double_crossing(
+        &self,
+        test: TestKind,
+        a: &Point,
+        t: &Vector,
+        fa: f64,
+        b: &Point,
+        sigma: f64,
+        fb: f64,
+    ) -> Option<[Bracket; 2]> {
+        let orbit = self.sys.problem.orbit;
+        if !(near_critical(test, orbit, &a.eval) || near_critical(test, orbit, &b.eval))
+            || sigma.abs() <= 1e3 * self.cfg.locate_tol
+        {
+            return None;
+        }
+        let sign = fa.signum();
+        let value = |e: &Eval| -> f64 {
+            match test {
+                TestKind::ComplexPair => TestValues::of(orbit, &e.jacobian)
+                    .complex_pair
+                    .unwrap_or(f64::NAN),
+                _ => test.value(orbit, &e.jacobian).unwrap_or(f64::NAN),
+            }
+        };
+        let n = self.sys.unknowns();
+        let at = |s: f64| -> Option<(Point, f64)> {
+            let p = point_at(&self.sys, &self.cfg, &a.x, t, s).ok()?;
+            let f = value(&p.eval);
+            f.is_finite().then_some((p, f))
+        };
+        // Golden section on sign·ψ (positive at both ends) over (0, σ).
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut lo, mut hi) = (0.0, sigma);
+        let mut x1 = hi - g * (hi - lo);
+        let mut x2 = lo + g * (hi - lo);
+        let (mut p1, mut f1) = at(x1)?;
+        let (mut p2, mut f2) = at(x2)?;
+        for _ in 0..PROBES {
+            let (mid, fm) = if sign * f1 <= 0.0 {
+                (p1, f1)
+            } else if sign * f2 <= 0.0 {
+                (p2, f2)
+            } else {
+                if sign * f1 < sign * f2 {
+                    hi = x2;
+                    (x2, p2, f2) = (x1, p1, f1);
+                    x1 = hi - g * (hi - lo);
+                    (p1, f1) = at(x1)?;
+                } else {
+                    lo = x1;
+                    (x1, p1, f1) = (x2, p2, f2);
+                    x2 = lo + g * (hi - lo);
+                    (p2, f2) = at(x2)?;
+                }
+                continue;
+            };
+            let stable_mid = mid.eval.eigenvalues(orbit).iter().all(|l| l.abs() < 1.0);
+            // From the middle on along the branch's own tangent there (the
+            // step's, from `a`, may meet the branch at a slant).
+            let t_mid = tangent_at(&self.sys, &mid, &sub(&b.x, &mid.x)).unwrap_or(*t);
+            let to_b = dot(&t_mid, &sub(&b.x, &mid.x), n);
+            return Some([
+                Bracket {
+                    test,
+                    from: a.clone(),
+                    f_from: fa,
+                    to: mid.clone(),
+                    f_to: fm,
+                    tangent: *t,
+                    sigma: dot(t, &sub(&mid.x, &a.x), n),
+                    stable_before: false,
+                    stable_after: stable_mid,
+                },
+                Bracket {
+                    test,
+                    from: mid,
+                    f_from: fm,
+                    to: b.clone(),
+                    f_to: fb,
+                    tangent: t_mid,
+                    sigma: to_b,
+                    stable_before: stable_mid,
+                    stable_after: false,
+                },
+            ]);
+        }
+        None
     }
 
     /// The point where the asymmetric branch between `a` and `b` crosses

@@ -25,9 +25,12 @@ function sameChanges(got, want, what) {
   assert(got.length === want.length, `${what}: ${JSON.stringify(got.map((c) => c.kind))} vs the CLI's ${JSON.stringify(want.map((c) => c.kind))}`);
   got.forEach((c, i) => {
     assert(c.kind === want[i].kind, `${what} ${i}: ${c.kind} vs ${want[i].kind}`);
-    // The same code on the same numbers: wasm and native may differ in the
-    // last bits of a transcendental function, so not bit for bit.
-    near(c.value, want[i].value, 1e-6 * Math.abs(want[i].value), `${what} ${c.kind}`);
+    // The same code on the same numbers from a start that differs in the
+    // last bits (the page's fixed point against the CLI's search), so
+    // not bit for bit: a change is located to 1e-6 relative, a branch end
+    // (where corrections stop converging, found by bisection) to 1e-5.
+    const tol = c.kind === 'branch_end' ? 1e-5 : 1e-6;
+    near(c.value, want[i].value, tol * Math.abs(want[i].value), `${what} ${c.kind}`);
   });
 }
 
@@ -86,13 +89,13 @@ test('a click on the branch moves the slider there and keeps the branch', async 
     c.dispatchEvent(new MouseEvent('click', { clientX: x, clientY: y, bubbles: true }));
   }, fx);
   const k = () => page.evaluate(() => +document.getElementById('k').value);
-  await click(0.4);
+  await click(0.25);
   await page.waitForFunction(() => +document.getElementById('k').value !== 14, null, { timeout: 10000 });
   const k1 = await k();
-  await click(0.7);
+  await click(0.75);
   await page.waitForFunction((k1) => +document.getElementById('k').value !== k1, k1, { timeout: 10000 });
   const k2 = await k();
-  assert(k2 > k1 && k1 >= 2 && k2 <= 60, `k after clicks at 40 % and 70 % of the width: ${k1}, ${k2} kN/m`);
+  assert(k2 > k1 && k1 >= 2 && k2 <= 60, `k after clicks at 25 % and 75 % of the width: ${k1}, ${k2} kN/m`);
   // Moving k along its own branch asks for no new branch.
   const s = await page.evaluate(() => [document.getElementById('branches').dataset.state, document.getElementById('branches').dataset.vary]);
   assert(s[0] === 'ready' && s[1] === 'k', `after the clicks: ${s}`);

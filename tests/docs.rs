@@ -154,6 +154,30 @@ fn every_path_named_in_the_docs_exists() {
     );
 }
 
+/// The documents a newcomer reads first stay short (issue 20): their
+/// longest allowed length in lines.
+const LINE_LIMITS: [(&str, usize); 2] = [("README.md", 200), ("ARCHITECTURE.md", 250)];
+
+/// The documents of `LINE_LIMITS` that are longer than allowed, in words.
+fn too_long(limits: &[(&str, usize)]) -> Vec<String> {
+    limits
+        .iter()
+        .filter_map(|&(name, limit)| {
+            let text = fs::read_to_string(root().join(name)).unwrap();
+            let lines = text.lines().count();
+            (lines > limit).then(|| format!("{name} has {lines} lines: at most {limit} are allowed"))
+        })
+        .collect()
+}
+
+#[test]
+fn the_readme_and_the_architecture_stay_short() {
+    let long = too_long(&LINE_LIMITS);
+    assert!(long.is_empty(), "{}", long.join("\n"));
+    // The check itself: a limit below a document's length is reported.
+    assert_eq!(too_long(&[("README.md", 1)]).len(), 1);
+}
+
 #[test]
 fn the_scan_finds_paths_and_ignores_the_rest() {
     let md = "See `src/model/plant/hybrid.rs:42` and [the guide](docs/guide.md#offline).\n\

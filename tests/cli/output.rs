@@ -393,13 +393,14 @@ fn every_printed_fixed_point_is_accepted_back_by_step() {
     );
 }
 
-/// The README's examples of text output (a `$ bslip …` line without a
-/// redirect or comment, then the lines it prints up to the block's end or a
-/// line `...`, which elides the rest).
+/// The documented examples of text output, in the README and the CLI's
+/// reference `docs/cli.md` (a `$ bslip …` line without a redirect or
+/// comment, then the lines it prints up to the block's end or a line
+/// `...`, which elides the rest; one example per block).
 fn readme_examples() -> Vec<(Vec<&'static str>, Vec<&'static str>)> {
-    let readme = include_str!("../../README.md");
+    let docs = [include_str!("../../README.md"), include_str!("../../docs/cli.md")];
     let mut examples = Vec::new();
-    let mut lines = readme.lines();
+    let mut lines = docs.iter().flat_map(|d| d.lines());
     while let Some(line) = lines.next() {
         let Some(command) = line.strip_prefix("$ bslip ") else {
             continue;
@@ -423,17 +424,25 @@ fn the_readmes_examples_are_what_the_commands_print() {
     // legs and invalid cells of A had moved since the grazing-takeoff fix).
     let examples = readme_examples();
     let commands: Vec<&str> = examples.iter().map(|(c, _)| c[0]).collect();
-    assert!(
-        commands.contains(&"basin") && commands.contains(&"fixed-points"),
-        "{commands:?}"
-    );
+    // Every command that prints text has a checked example.
+    for command in [
+        "fixed-points",
+        "step",
+        "pattern",
+        "scan",
+        "basin",
+        "continue",
+        "boundaries",
+    ] {
+        assert!(commands.contains(&command), "no example of {command}: {commands:?}");
+    }
     for (args, printed) in examples {
         assert!(!printed.is_empty(), "{args:?} shows no output");
         let out = stdout_of(&args);
         let got: Vec<&str> = out.lines().collect();
         assert!(got.len() >= printed.len(), "{args:?}: {out}");
         for (n, (want, got)) in printed.iter().zip(&got).enumerate() {
-            assert_eq!(got, want, "{args:?}: README line {n} of the output");
+            assert_eq!(got, want, "{args:?}: documented line {n} of the output");
         }
     }
 }

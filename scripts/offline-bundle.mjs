@@ -160,7 +160,8 @@ const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and 
   var wasmUrl = URL.createObjectURL(new Blob([bytes], { type: 'application/wasm' }));
   // The workers' classic script: the glue without its export, then a start
   // from the compiled module the page posts first, failing loudly like
-  // client.rs's module worker (a failed start, no module, no start in 15 s).
+  // the module worker of src/web/workers/spawn.rs (a failed start, no module,
+  // no start in 15 s).
   var worker = glue.replace(${literal(glueExport)}, 'var bslipGlue = { initSync: initSync, default: __wbg_init };')
     .replace('import.meta.url', 'self.location.href') +
     "\\nvar fail = function (err) { setTimeout(function () { throw err; }); };" +

@@ -165,7 +165,8 @@ fn too_long(limits: &[(&str, usize)]) -> Vec<String> {
         .filter_map(|&(name, limit)| {
             let text = fs::read_to_string(root().join(name)).unwrap();
             let lines = text.lines().count();
-            (lines > limit).then(|| format!("{name} has {lines} lines: at most {limit} are allowed"))
+            (lines > limit)
+                .then(|| format!("{name} has {lines} lines: at most {limit} are allowed"))
         })
         .collect()
 }

@@ -1,7 +1,7 @@
-//! The page's URL as an embedding host writes it (README, "URL
+//! The page's URL as an embedding host writes it (docs/guide.md, "URL
 //! parameters"; docs/embedding.md): which value of a repeated key counts,
 //! and the `origin=` allowed to drive the page, compared as browsers
-//! compare origins. Pure, for the page (`web::url`, `web::embed`) and the
+//! compare origins. Pure, for the page (`web::state::url`, `web::embed`) and the
 //! native tests; `www/bslip-lesson.js` follows the same rule for its keys.
 
 /// The pairs with each key once, with its **last** value, at the place of

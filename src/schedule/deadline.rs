@@ -1,6 +1,6 @@
 //! [`Watch`]: deadlines for requests to workers, as pure logic over times
 //! the caller passes in (ms). A worker that misses one is taken for dead:
-//! the caller terminates and replaces it (`src/web/client.rs`).
+//! the caller terminates and replaces it (`src/web/workers/`).
 //!
 //! Each request waits under a [`Budget`]: a limit on its whole time, scaled
 //! by the caller to its work, and, for requests whose worker sends

@@ -1,6 +1,6 @@
 //! Scheduling work for a pool of workers, as pure logic: no DOM, no
 //! clock, no threads. It compiles for native and for wasm32 and is tested
-//! natively (`cargo test`); the page's map (`src/web/map/`) only posts
+//! natively (`cargo test`); the page's map (`src/web/panels/domains/`) only posts
 //! what it is told to and hands back what its Web Workers answer.
 //!
 //! - [`mod@pool`]: [`Scheduler`], generic over the job: which job goes to which

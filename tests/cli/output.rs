@@ -398,7 +398,10 @@ fn every_printed_fixed_point_is_accepted_back_by_step() {
 /// comment, then the lines it prints up to the block's end or a line
 /// `...`, which elides the rest; one example per block).
 fn readme_examples() -> Vec<(Vec<&'static str>, Vec<&'static str>)> {
-    let docs = [include_str!("../../README.md"), include_str!("../../docs/cli.md")];
+    let docs = [
+        include_str!("../../README.md"),
+        include_str!("../../docs/cli.md"),
+    ];
     let mut examples = Vec::new();
     let mut lines = docs.iter().flat_map(|d| d.lines());
     while let Some(line) = lines.next() {
@@ -434,7 +437,10 @@ fn the_readmes_examples_are_what_the_commands_print() {
         "continue",
         "boundaries",
     ] {
-        assert!(commands.contains(&command), "no example of {command}: {commands:?}");
+        assert!(
+            commands.contains(&command),
+            "no example of {command}: {commands:?}"
+        );
     }
     for (args, printed) in examples {
         assert!(!printed.is_empty(), "{args:?} shows no output");

@@ -94,7 +94,7 @@ test('a worker that never starts is detected, from disk and served: main thread 
     };
   };
   const late = /did not start within 15 s/;
-  // From disk (the offline bundle's classic worker) and served (client.rs's
+  // From disk (the offline bundle's classic worker) and served (src/web/workers/spawn.rs's
   // module worker), side by side with a healthy served page.
   const disk = await open('', { file: true, init: drop, allowErrors: late });
   const served = await open('', { init: drop, allowErrors: late });

@@ -42,7 +42,7 @@ fn max(v: &VecDeque<f64>) -> f64 {
 
 /// `v` in ascending order (NaN last), by the browser's numeric sort of a
 /// `Float64Array`: Rust's sort of f64 is about 5 kB of the page's wasm
-/// (the transfer bar, ARCHITECTURE.md, Size), for statistics only.
+/// (the transfer bar, docs/performance.md), for statistics only.
 pub fn sorted(v: &[f64]) -> Vec<f64> {
     js_sys::Float64Array::new_from_slice(v).to_sorted().to_vec()
 }

@@ -11,7 +11,7 @@
 //!
 //! (The page packs by hand because serde's derived code for these types
 //! and serde_json's for them cost the page's wasm 33 kB gzip:
-//! ARCHITECTURE.md, Size.)
+//! docs/performance.md.)
 
 use bslip::model::maps::fixed_points::{FixedPoint, FoundBy};
 use bslip::model::maps::gait::{Gait, GaitChoice};

@@ -350,8 +350,8 @@ function expectScene(s, i, what) {
 }
 
 test('lesson: every scene of lesson=paper opens with its parameters, panels and text; Next, Back and keys move', async () => {
-  // The paper's story: six scenes of two to four sentences, each citing the paper and asking one question.
-  assert(PAPER.scenes.length === 6, 'six scenes');
+  // The paper's story: seven scenes of two to four sentences, each citing the paper and asking one question.
+  assert(PAPER.scenes.length === 7, 'seven scenes');
   for (const [i, s] of PAPER.scenes.entries()) {
     assert(s.text.length >= 2 && s.text.length <= 4 && s.text.some((p) => /figure|appendix/.test(p)) && s.question.endsWith('?') && s.try, `scene ${i + 1} of paper.json`);
   }
@@ -378,7 +378,7 @@ test('lesson: every scene of lesson=paper opens with its parameters, panels and 
   // A scene out of range opens the first, with a notice.
   const out = await open('?lesson=paper&scene=99');
   expectScene(await scene(out, 1), 0, 'scene=99');
-  assert((await out.textContent('#lesson-note')).includes('ignored scene: expected 1–6'), 'note for scene=99');
+  assert((await out.textContent('#lesson-note')).includes('ignored scene: expected 1–7'), 'note for scene=99');
   // A scene's values are clamped with the page's own notice.
   const clamped = await open('?lesson=paper');
   await scene(clamped, 1);

@@ -299,6 +299,7 @@ fn table(p: &Params, args: &ContinueArgs, b: &Branch, pts: &[PointJson]) -> Stri
     let mut out = header(p);
     let orbit = match b.orbit {
         Orbit::SymmetricWalking => "walking, symmetric branch (dx = 0)",
+        Orbit::MirrorWalking => "walking, symmetric branch (apex off midstance)",
         Orbit::Walking => "walking",
         Orbit::Running => "running",
     };

@@ -218,6 +218,10 @@ pub struct Continuation {
 /// |Δx| (units of l0) below which a start is on a symmetric branch.
 pub const SYMMETRIC_START: f64 = 1e-9;
 
+/// How near (units of l0) the mirror-symmetric gait must lie to the points
+/// of an asymmetric branch that bracket their crossing.
+pub const CROSSING_NEAR: f64 = 0.02;
+
 /// |R(s) − s| (units of l0) below which a point of a period-two branch is
 /// a period-one gait.
 pub const PERIOD_ONE: f64 = 1e-6;
@@ -470,8 +474,13 @@ impl Continuation {
             // An asymmetric branch crossing the symmetric one: located on
             // the symmetric branch, where the crossing is a regular zero
             // (the asymmetric branch's equations are singular there).
+            // A multi-peak gait's symmetric branch has Δx* ≠ 0: there the
+            // crossing is located on the mirror-symmetric problem instead.
             let crossing = (test == TestKind::PlusOne && !fold && orbit == Orbit::Walking)
-                .then(|| self.locate_crossing(a, b, &psi))
+                .then(|| {
+                    self.locate_crossing(a, b, &psi, Orbit::SymmetricWalking)
+                        .or_else(|| self.locate_crossing(a, b, &psi, Orbit::MirrorWalking))
+                })
                 .flatten();
             let at = crossing
                 .unwrap_or_else(|| locate_zero(&self.sys, &self.cfg, a, t, fa, b, sigma, fb, &psi));
@@ -511,18 +520,44 @@ impl Continuation {
     }
 
     /// The point where the asymmetric branch between `a` and `b` crosses
-    /// the symmetric branch: on the symmetric problem, the zero of `psi`
-    /// (det(J − I)) between its points at the parameter values of `a` and `b`.
-    fn locate_crossing(&self, a: &Point, b: &Point, psi: &dyn Fn(&Eval) -> f64) -> Option<Point> {
+    /// the symmetric branch of `orbit` (Δx = 0, or the mirror-symmetric
+    /// one): on the symmetric problem, the zero of `psi` (det(J − I))
+    /// between its points at the parameter values of `a` and `b`. For the
+    /// mirror-symmetric problem those points must lie within
+    /// [`CROSSING_NEAR`] l0 of `a` and `b` (not another gait's).
+    fn locate_crossing(
+        &self,
+        a: &Point,
+        b: &Point,
+        psi: &dyn Fn(&Eval) -> f64,
+        orbit: Orbit,
+    ) -> Option<Point> {
         let mut problem = self.sys.problem.clone();
-        problem.orbit = Orbit::SymmetricWalking;
+        problem.orbit = orbit;
         let sym = FixedPoints::new(problem, &self.cfg);
         let n = self.sys.unknowns();
+        let m = sym.unknowns();
+        let l0 = self.sys.problem.base.leg_length();
         let on_symmetric = |p: &Point| {
-            let x = [p.x[1], p.x[n - 1], 0.0, 0.0];
-            correct(&sym, &self.cfg, &x, &[0.0, 1.0, 0.0, 0.0])
+            let mut x = [0.0; 4];
+            let u = orbit.coordinates([p.x[0], p.x[1]]);
+            x[..m - 1].copy_from_slice(&u[..m - 1]);
+            x[m - 1] = p.x[n - 1];
+            let mut hold = [0.0; 4];
+            hold[m - 1] = 1.0;
+            correct(&sym, &self.cfg, &x, &hold)
                 .ok()
                 .map(|(pt, _)| pt)
+                .filter(|s| {
+                    orbit == Orbit::SymmetricWalking
+                        || (s.eval.state[0] - p.eval.state[0])
+                            .hypot(s.eval.state[1] - p.eval.state[1])
+                            < CROSSING_NEAR * l0
+                })
+                .filter(|s| {
+                    sym.problem.symmetry_residual(&s.eval).abs() < self.cfg.symmetry_tol * l0
+                        || orbit == Orbit::SymmetricWalking
+                })
         };
         let (sa, sb) = (on_symmetric(a)?, on_symmetric(b)?);
         let (fa, fb) = (psi(&sa.eval), psi(&sb.eval));
@@ -531,7 +566,7 @@ impl Continuation {
         }
         let d = sub(&sb.x, &sa.x);
         let t = tangent_at(&sym, &sa, &d)?;
-        let sigma = dot(&t, &d, 2);
+        let sigma = dot(&t, &d, m);
         Some(locate_zero(
             &sym, &self.cfg, &sa, &t, fa, &sb, sigma, fb, psi,
         ))
@@ -560,7 +595,10 @@ impl Continuation {
             eigenvalues: point.eigenvalues,
             eigenvector,
             max_abs_eigenvalue: point.max_abs_eigenvalue,
-            symmetric: problem.orbit == Orbit::SymmetricWalking,
+            symmetric: matches!(
+                problem.orbit,
+                Orbit::SymmetricWalking | Orbit::MirrorWalking
+            ),
             stable_before,
             stable_after,
             direction: if direction > 0.0 {

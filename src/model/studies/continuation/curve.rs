@@ -17,6 +17,7 @@
 //!   the normal of the curve so far, and bisecting where it ends
 //!   ([`super::system::Across`]).
 
+use super::branch::SYMMETRIC_START;
 use super::change::{Change, ChangeKind, EndCause};
 use super::config::ContinuationConfig;
 use super::linear::{axpy, Vector};
@@ -154,9 +155,13 @@ const PLANE: [Param; 2] = [Param::Alpha0, Param::Stiffness];
 /// The problem of a change in the plane.
 fn plane_problem(change: &Change, cfg: &ContinuationConfig) -> Result<Problem, CurveError> {
     let base = Params::new(change.params).map_err(|error| CurveError::Params { error })?;
+    // A symmetric gait with its apex off midstance (Δx* ≠ 0: multi-peak
+    // gaits) is followed on the mirror-symmetric problem.
+    let at_midstance = change.dx.unwrap_or(0.0).abs() < SYMMETRIC_START * base.leg_length();
     let orbit = match (change.gait, change.on_symmetric_branch()) {
         (Gait::Running, _) => Orbit::Running,
-        (Gait::Walking, true) => Orbit::SymmetricWalking,
+        (Gait::Walking, true) if at_midstance => Orbit::SymmetricWalking,
+        (Gait::Walking, true) => Orbit::MirrorWalking,
         (Gait::Walking, false) => Orbit::Walking,
     };
     Ok(Problem {
@@ -238,7 +243,10 @@ pub fn trace_curve(
         kind: change.kind,
         gait: change.gait,
         period: change.period,
-        symmetric: problem.orbit == Orbit::SymmetricWalking,
+        symmetric: matches!(
+            problem.orbit,
+            Orbit::SymmetricWalking | Orbit::MirrorWalking
+        ),
         energy: change.params.energy,
         points,
         ends,

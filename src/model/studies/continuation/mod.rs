@@ -17,6 +17,7 @@ mod config;
 mod curve;
 mod linear;
 mod locate;
+mod mirror;
 mod period_two;
 mod problem;
 mod report;
@@ -37,6 +38,7 @@ pub use branch::{
 pub use change::{Change, ChangeKind, EndCause};
 pub use config::ContinuationConfig;
 pub use curve::{trace_curve, Curve, CurveEnd, CurveError, CurvePoint, Window};
+pub use mirror::mirror_offset;
 pub use period_two::period_two_branch;
 pub use problem::{scale, Eval, EvalError, Orbit, Period, Problem};
 pub use report::{params_at, point_summary};

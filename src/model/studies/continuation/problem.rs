@@ -28,6 +28,10 @@ use crate::model::plant::params::{ParamError, Params};
 use serde::{Deserialize, Serialize};
 
 use super::linear::Vector;
+use super::mirror::mirror_offset;
+
+/// The relative difference step of the mirror offset's gradient.
+pub const MIRROR_STEP: f64 = 1e-6;
 
 /// Which fixed points are followed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -37,6 +41,10 @@ pub enum Orbit {
     Walking,
     /// Symmetric walking, u = y with Δx = 0.
     SymmetricWalking,
+    /// Symmetric walking whose apex is not at midstance (multi-peak gaits
+    /// with a valley at midstance): u = (Δx, y), the equations
+    /// R_Δx(s) − Δx = 0 and the mirror offset σ(s) = 0 (`super::mirror`).
+    MirrorWalking,
     /// Running, u = y.
     Running,
 }
@@ -45,7 +53,7 @@ impl Orbit {
     /// The number of free coordinates u.
     pub fn dim(self) -> usize {
         match self {
-            Orbit::Walking => 2,
+            Orbit::Walking | Orbit::MirrorWalking => 2,
             Orbit::SymmetricWalking | Orbit::Running => 1,
         }
     }
@@ -53,7 +61,7 @@ impl Orbit {
     /// The gait.
     pub fn gait(self) -> Gait {
         match self {
-            Orbit::Walking | Orbit::SymmetricWalking => Gait::Walking,
+            Orbit::Walking | Orbit::SymmetricWalking | Orbit::MirrorWalking => Gait::Walking,
             Orbit::Running => Gait::Running,
         }
     }
@@ -61,7 +69,7 @@ impl Orbit {
     /// The apex state (Δx, y) of the coordinates `u`.
     pub fn state(self, u: &[f64]) -> [f64; 2] {
         match self {
-            Orbit::Walking => [u[0], u[1]],
+            Orbit::Walking | Orbit::MirrorWalking => [u[0], u[1]],
             Orbit::SymmetricWalking | Orbit::Running => [0.0, u[0]],
         }
     }
@@ -69,7 +77,7 @@ impl Orbit {
     /// The coordinates u of the apex state `s` (its first `dim` entries used).
     pub fn coordinates(self, s: [f64; 2]) -> [f64; 2] {
         match self {
-            Orbit::Walking => s,
+            Orbit::Walking | Orbit::MirrorWalking => s,
             Orbit::SymmetricWalking | Orbit::Running => [s[1], 0.0],
         }
     }
@@ -141,6 +149,9 @@ pub struct Eval {
     pub jacobian: Mat2,
     /// ∂(R^period)/∂q for each free parameter (per scaled unit), if asked for.
     pub dq: Vec<[f64; 2]>,
+    /// [`Orbit::MirrorWalking`]: the mirror offset σ (m) and, if asked for
+    /// with ∂/∂q, its gradient by (u, q) (forward differences).
+    pub mirror: Option<(f64, Option<Vector>)>,
 }
 
 impl Eval {
@@ -254,13 +265,57 @@ impl Problem {
             .zip(&self.free)
             .map(|(v, param)| [v[0] * scale(*param), v[1] * scale(*param)])
             .collect();
+        let mirror = match self.orbit {
+            Orbit::MirrorWalking => Some(self.mirror(x, &p, s, with_dp)?),
+            _ => None,
+        };
         Ok(Eval {
             params: p,
             state: s,
             images,
             jacobian,
             dq,
+            mirror,
         })
+    }
+
+    /// σ at the point `x` (apex `s`, parameters `p`) and, if `with_grad`,
+    /// its gradient by (u, q): forward differences, step
+    /// [`MIRROR_STEP`] (backward where a step forward fails).
+    fn mirror(
+        &self,
+        x: &Vector,
+        p: &Params,
+        s: [f64; 2],
+        with_grad: bool,
+    ) -> Result<(f64, Option<Vector>), EvalError> {
+        let sigma_at =
+            |p: &Params, s: [f64; 2]| mirror_offset(p, &self.solver, s).map_err(EvalError::Step);
+        let sigma = sigma_at(p, s)?;
+        if !with_grad {
+            return Ok((sigma, None));
+        }
+        let d = self.orbit.dim();
+        let mut g = [0.0; 4];
+        for (c, gc) in g.iter_mut().enumerate().take(self.unknowns()) {
+            let h = MIRROR_STEP * x[c].abs().max(1.0);
+            let at = |xh: &Vector| -> Result<f64, EvalError> {
+                let ph = self
+                    .params_at(&xh[d..d + self.free.len()])
+                    .map_err(EvalError::Params)?;
+                sigma_at(&ph, self.orbit.state(&xh[..d]))
+            };
+            let mut xh = *x;
+            xh[c] += h;
+            *gc = match at(&xh) {
+                Ok(v) => (v - sigma) / h,
+                Err(_) => {
+                    xh[c] = x[c] - h;
+                    (sigma - at(&xh)?) / h
+                }
+            };
+        }
+        Ok((sigma, Some(g)))
     }
 
     /// The residual F(u, q) = R(s) − s in the free coordinates (first
@@ -270,6 +325,7 @@ impl Problem {
         match self.orbit {
             Orbit::Walking => [r[0] - e.state[0], r[1] - e.state[1]],
             Orbit::SymmetricWalking => [r[0], 0.0],
+            Orbit::MirrorWalking => [r[0] - e.state[0], e.mirror.map_or(f64::NAN, |m| m.0)],
             Orbit::Running => [r[1] - e.state[1], 0.0],
         }
     }
@@ -285,6 +341,12 @@ impl Problem {
                 rows[1][..2].copy_from_slice(&[j[1][0], j[1][1] - 1.0]);
             }
             Orbit::SymmetricWalking => rows[0][0] = j[0][1],
+            Orbit::MirrorWalking => {
+                rows[0][..2].copy_from_slice(&[j[0][0] - 1.0, j[0][1]]);
+                if let Some((_, Some(g))) = e.mirror {
+                    rows[1] = g;
+                }
+            }
             Orbit::Running => rows[0][0] = j[1][1] - 1.0,
         }
         for (i, dq) in e.dq.iter().enumerate() {
@@ -293,17 +355,17 @@ impl Problem {
                     rows[0][d + i] = dq[0];
                     rows[1][d + i] = dq[1];
                 }
-                Orbit::SymmetricWalking => rows[0][d + i] = dq[0],
+                Orbit::SymmetricWalking | Orbit::MirrorWalking => rows[0][d + i] = dq[0],
                 Orbit::Running => rows[0][d + i] = dq[1],
             }
         }
         rows
     }
 
-    /// For a symmetric orbit, R_y(0, y) − y: zero on the symmetric branch.
+    /// For a symmetric orbit, R_y(s) − y: zero on the symmetric branch.
     pub fn symmetry_residual(&self, e: &Eval) -> f64 {
         match self.orbit {
-            Orbit::SymmetricWalking => e.image()[1] - e.state[1],
+            Orbit::SymmetricWalking | Orbit::MirrorWalking => e.image()[1] - e.state[1],
             _ => 0.0,
         }
     }

@@ -549,14 +549,12 @@ impl Continuation {
                 .ok()
                 .map(|(pt, _)| pt)
                 .filter(|s| {
-                    orbit == Orbit::SymmetricWalking
-                        || (s.eval.state[0] - p.eval.state[0])
-                            .hypot(s.eval.state[1] - p.eval.state[1])
-                            < CROSSING_NEAR * l0
-                })
-                .filter(|s| {
-                    sym.problem.symmetry_residual(&s.eval).abs() < self.cfg.symmetry_tol * l0
-                        || orbit == Orbit::SymmetricWalking
+                    let near = (s.eval.state[0] - p.eval.state[0])
+                        .hypot(s.eval.state[1] - p.eval.state[1])
+                        < CROSSING_NEAR * l0;
+                    let periodic =
+                        sym.problem.symmetry_residual(&s.eval).abs() < self.cfg.symmetry_tol * l0;
+                    orbit == Orbit::SymmetricWalking || (near && periodic)
                 })
         };
         let (sa, sb) = (on_symmetric(a)?, on_symmetric(b)?);

@@ -133,7 +133,9 @@ pub struct Change {
     pub max_abs_eigenvalue: f64,
     /// The branch followed is the symmetric one (Δx* = 0 held). (A
     /// branch point met on an asymmetric branch is located where it
-    /// crosses the symmetric one: its Δx* is 0 there too.)
+    /// crosses the symmetric one: its Δx* is 0 there too, or, for a
+    /// multi-peak gait whose apex is off midstance, its mirror offset σ
+    /// is: `super::mirror`.)
     pub symmetric: bool,
     /// Stable just before the change, in the direction the branch was followed.
     pub stable_before: bool,

@@ -12,7 +12,10 @@
 //! asymmetric gaits cross, ∂R_y/∂y = 1 and ∂R_y/∂q = 0 there, so its
 //! solutions cross too; ∂R_Δx/∂y stays away from zero there. At a fold of
 //! the symmetric branch ∂R_Δx/∂y = 0 and the parameter turns, a regular
-//! fold.) A running orbit has u = y (the state's Δx is unused).
+//! fold.) A **mirror-symmetric** walking orbit (a multi-peak gait whose
+//! apex is off midstance, Δx* ≠ 0, `super::mirror`) has u = (Δx, y) and
+//! the equations R_Δx(s) − Δx = 0 and σ(s) = 0, R_y(s) − y checked the
+//! same way. A running orbit has u = y (the state's Δx is unused).
 //!
 //! Parameters are scaled so that one unit of q is comparable to the
 //! others in the arclength: 1° of α0, 1 kN/m of k, 10 J of Es

@@ -13,7 +13,9 @@ use super::locate::{locate_end, locate_zero};
 use super::problem::{scale, Eval, EvalError, Orbit, Period, Problem};
 use super::system::FixedPoints;
 use super::test_functions::{changes_sign, TestKind, TestValues};
-use super::tracer::{correct, distance, tangent_at, CorrectorFailure, Point, System, Tracer};
+use super::tracer::{
+    correct, distance, point_at, tangent_at, CorrectorFailure, Point, System, Tracer,
+};
 use crate::model::maps::failure::StepFailure;
 use crate::model::maps::fixed_points::{FixedPoint, FoundBy};
 use crate::model::maps::gait::Gait;
@@ -199,6 +201,46 @@ struct Marks {
     stable: bool,
 }
 
+/// A test function of opposite signs at two points of a step.
+struct Bracket {
+    test: TestKind,
+    from: Point,
+    f_from: f64,
+    to: Point,
+    f_to: f64,
+    /// The direction the zero is sought along from `from`.
+    tangent: Vector,
+    /// The arclength from `from` to `to` along `tangent`.
+    sigma: f64,
+    stable_before: bool,
+    stable_after: bool,
+}
+
+/// How near the critical value (+1, −1, or the unit circle) an eigenvalue
+/// at an end of a step must lie for the step to be searched for two
+/// crossings ([`Continuation::double_crossing`]).
+pub const NEAR_CRITICAL: f64 = 0.1;
+
+/// Golden-section probes of such a search.
+const PROBES: usize = 12;
+
+/// Whether an eigenvalue at `e` lies within [`NEAR_CRITICAL`] of where
+/// `test` vanishes.
+fn near_critical(test: TestKind, orbit: Orbit, e: &Eval) -> bool {
+    let eig = e.eigenvalues(orbit);
+    match test {
+        TestKind::PlusOne => eig
+            .iter()
+            .any(|l| l.im == 0.0 && (l.re - 1.0).abs() < NEAR_CRITICAL),
+        TestKind::MinusOne => eig
+            .iter()
+            .any(|l| l.im == 0.0 && (l.re + 1.0).abs() < NEAR_CRITICAL),
+        TestKind::ComplexPair => eig
+            .iter()
+            .any(|l| l.im != 0.0 && (l.abs() - 1.0).abs() < NEAR_CRITICAL),
+    }
+}
+
 /// A one-parameter continuation in progress.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Continuation {
@@ -217,6 +259,10 @@ pub struct Continuation {
 
 /// |Δx| (units of l0) below which a start is on a symmetric branch.
 pub const SYMMETRIC_START: f64 = 1e-9;
+
+/// How near (units of l0) the mirror-symmetric gait must lie to the points
+/// of an asymmetric branch that bracket their crossing.
+pub const CROSSING_NEAR: f64 = 0.02;
 
 /// |R(s) − s| (units of l0) below which a point of a period-two branch is
 /// a period-one gait.
@@ -445,20 +491,74 @@ impl Continuation {
     ) -> Option<Point> {
         let mut collapse = None;
         let orbit = self.sys.problem.orbit;
+        let start = a;
         let mut found: Vec<(f64, Change)> = Vec::new();
-        let mut candidates: Vec<(TestKind, f64, f64)> = Vec::new();
-        if changes_sign(ma.tests.plus_one, mb.tests.plus_one) {
-            candidates.push((TestKind::PlusOne, ma.tests.plus_one, mb.tests.plus_one));
-        }
-        if changes_sign(ma.tests.minus_one, mb.tests.minus_one) {
-            candidates.push((TestKind::MinusOne, ma.tests.minus_one, mb.tests.minus_one));
-        }
-        if let (Some(fa), Some(fb)) = (ma.tests.complex_pair, mb.tests.complex_pair) {
+        // Each bracket: a test function of opposite signs at its two ends,
+        // with the stability on either side.
+        let mut candidates: Vec<Bracket> = Vec::new();
+        let whole = |test, fa, fb| Bracket {
+            test,
+            from: a.clone(),
+            f_from: fa,
+            to: b.clone(),
+            f_to: fb,
+            tangent: *t,
+            sigma,
+            stable_before: ma.stable,
+            stable_after: mb.stable,
+        };
+        let pairs = [
+            (
+                TestKind::PlusOne,
+                Some(ma.tests.plus_one),
+                Some(mb.tests.plus_one),
+            ),
+            (
+                TestKind::MinusOne,
+                Some(ma.tests.minus_one),
+                Some(mb.tests.minus_one),
+            ),
+            (
+                TestKind::ComplexPair,
+                ma.tests.complex_pair,
+                mb.tests.complex_pair,
+            ),
+        ];
+        for (test, fa, fb) in pairs {
+            let (Some(fa), Some(fb)) = (fa, fb) else {
+                continue;
+            };
             if changes_sign(fa, fb) {
-                candidates.push((TestKind::ComplexPair, fa, fb));
+                candidates.push(whole(test, fa, fb));
+            } else if let Some(pair) = self.double_crossing(test, a, t, fa, b, sigma, fb) {
+                candidates.extend(pair.map(|mut k| {
+                    k.stable_before = if k.from.x == a.x {
+                        ma.stable
+                    } else {
+                        k.stable_before
+                    };
+                    k.stable_after = if k.to.x == b.x {
+                        mb.stable
+                    } else {
+                        k.stable_after
+                    };
+                    k
+                }));
             }
         }
-        for (test, fa, fb) in candidates {
+        for k in candidates {
+            let Bracket {
+                test,
+                from,
+                f_from: fa,
+                to,
+                f_to: fb,
+                tangent,
+                sigma,
+                stable_before,
+                stable_after,
+            } = k;
+            let (a, b, t) = (&from, &to, &tangent);
             let psi = |e: &Eval| match test {
                 TestKind::ComplexPair => {
                     let j = &e.jacobian;
@@ -470,8 +570,13 @@ impl Continuation {
             // An asymmetric branch crossing the symmetric one: located on
             // the symmetric branch, where the crossing is a regular zero
             // (the asymmetric branch's equations are singular there).
+            // A multi-peak gait's symmetric branch has Δx* ≠ 0: there the
+            // crossing is located on the mirror-symmetric problem instead.
             let crossing = (test == TestKind::PlusOne && !fold && orbit == Orbit::Walking)
-                .then(|| self.locate_crossing(a, b, &psi))
+                .then(|| {
+                    self.locate_crossing(a, b, &psi, Orbit::SymmetricWalking)
+                        .or_else(|| self.locate_crossing(a, b, &psi, Orbit::MirrorWalking))
+                })
                 .flatten();
             let at = crossing
                 .unwrap_or_else(|| locate_zero(&self.sys, &self.cfg, a, t, fa, b, sigma, fb, &psi));
@@ -495,13 +600,16 @@ impl Continuation {
                     }
                 }
             };
-            let s = if at.x[..n] == a.x[..n] || self.sys.problem.orbit.dim() != 2 {
-                dot(t, &sub(&at.x, &a.x), n)
+            let s = if at.x[..n] == start.x[..n] || self.sys.problem.orbit.dim() != 2 {
+                dot(t, &sub(&at.x, &start.x), n)
             } else {
                 // The symmetric point's coordinates differ: order by q.
-                (at.eval.params.spec().alpha0_deg - a.eval.params.spec().alpha0_deg).abs()
+                (at.eval.params.spec().alpha0_deg - start.eval.params.spec().alpha0_deg).abs()
             };
-            found.push((s, self.change_at(kind, &at, ma.stable, mb.stable, ma.tq)));
+            found.push((
+                s,
+                self.change_at(kind, &at, stable_before, stable_after, ma.tq),
+            ));
         }
         found.sort_by(|x, y| x.0.total_cmp(&y.0));
         self.branch
@@ -510,19 +618,142 @@ impl Continuation {
         collapse
     }
 
+    /// Two crossings of `test` within one step: its values at `a` and `b`
+    /// have the same sign, but near either end an eigenvalue lies within
+    /// [`NEAR_CRITICAL`] of where the test vanishes, so an eigenvalue may
+    /// cross and cross back between them (two period doublings a tenth of
+    /// a degree apart). A golden-section search for the least |ψ| along
+    /// the step looks for a point of the other sign; if one is found, the
+    /// two brackets on either side of it. (Without it the pair is found or
+    /// missed by the step sizes' accident.)
+    #[allow(clippy::too_many_arguments)]
+    fn double_crossing(
+        &self,
+        test: TestKind,
+        a: &Point,
+        t: &Vector,
+        fa: f64,
+        b: &Point,
+        sigma: f64,
+        fb: f64,
+    ) -> Option<[Bracket; 2]> {
+        let orbit = self.sys.problem.orbit;
+        if !(near_critical(test, orbit, &a.eval) || near_critical(test, orbit, &b.eval))
+            || sigma.abs() <= 1e3 * self.cfg.locate_tol
+        {
+            return None;
+        }
+        let sign = fa.signum();
+        let value = |e: &Eval| -> f64 {
+            match test {
+                TestKind::ComplexPair => TestValues::of(orbit, &e.jacobian)
+                    .complex_pair
+                    .unwrap_or(f64::NAN),
+                _ => test.value(orbit, &e.jacobian).unwrap_or(f64::NAN),
+            }
+        };
+        let n = self.sys.unknowns();
+        let at = |s: f64| -> Option<(Point, f64)> {
+            let p = point_at(&self.sys, &self.cfg, &a.x, t, s).ok()?;
+            let f = value(&p.eval);
+            f.is_finite().then_some((p, f))
+        };
+        // Golden section on sign·ψ (positive at both ends) over (0, σ).
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut lo, mut hi) = (0.0, sigma);
+        let mut x1 = hi - g * (hi - lo);
+        let mut x2 = lo + g * (hi - lo);
+        let (mut p1, mut f1) = at(x1)?;
+        let (mut p2, mut f2) = at(x2)?;
+        for _ in 0..PROBES {
+            let (mid, fm) = if sign * f1 <= 0.0 {
+                (p1, f1)
+            } else if sign * f2 <= 0.0 {
+                (p2, f2)
+            } else {
+                if sign * f1 < sign * f2 {
+                    hi = x2;
+                    (x2, p2, f2) = (x1, p1, f1);
+                    x1 = hi - g * (hi - lo);
+                    (p1, f1) = at(x1)?;
+                } else {
+                    lo = x1;
+                    (x1, p1, f1) = (x2, p2, f2);
+                    x2 = lo + g * (hi - lo);
+                    (p2, f2) = at(x2)?;
+                }
+                continue;
+            };
+            let stable_mid = mid.eval.eigenvalues(orbit).iter().all(|l| l.abs() < 1.0);
+            // From the middle on along the branch's own tangent there (the
+            // step's, from `a`, may meet the branch at a slant).
+            let t_mid = tangent_at(&self.sys, &mid, &sub(&b.x, &mid.x)).unwrap_or(*t);
+            let to_b = dot(&t_mid, &sub(&b.x, &mid.x), n);
+            return Some([
+                Bracket {
+                    test,
+                    from: a.clone(),
+                    f_from: fa,
+                    to: mid.clone(),
+                    f_to: fm,
+                    tangent: *t,
+                    sigma: dot(t, &sub(&mid.x, &a.x), n),
+                    stable_before: false,
+                    stable_after: stable_mid,
+                },
+                Bracket {
+                    test,
+                    from: mid,
+                    f_from: fm,
+                    to: b.clone(),
+                    f_to: fb,
+                    tangent: t_mid,
+                    sigma: to_b,
+                    stable_before: stable_mid,
+                    stable_after: false,
+                },
+            ]);
+        }
+        None
+    }
+
     /// The point where the asymmetric branch between `a` and `b` crosses
-    /// the symmetric branch: on the symmetric problem, the zero of `psi`
-    /// (det(J − I)) between its points at the parameter values of `a` and `b`.
-    fn locate_crossing(&self, a: &Point, b: &Point, psi: &dyn Fn(&Eval) -> f64) -> Option<Point> {
+    /// the symmetric branch of `orbit` (Δx = 0, or the mirror-symmetric
+    /// one): on the symmetric problem, the zero of `psi` (det(J − I))
+    /// between its points at the parameter values of `a` and `b`. For the
+    /// mirror-symmetric problem those points must lie within
+    /// [`CROSSING_NEAR`] l0 of `a` and `b` (not another gait's).
+    fn locate_crossing(
+        &self,
+        a: &Point,
+        b: &Point,
+        psi: &dyn Fn(&Eval) -> f64,
+        orbit: Orbit,
+    ) -> Option<Point> {
         let mut problem = self.sys.problem.clone();
-        problem.orbit = Orbit::SymmetricWalking;
+        problem.orbit = orbit;
         let sym = FixedPoints::new(problem, &self.cfg);
         let n = self.sys.unknowns();
+        let m = sym.unknowns();
+        let l0 = self.sys.problem.base.leg_length();
         let on_symmetric = |p: &Point| {
-            let x = [p.x[1], p.x[n - 1], 0.0, 0.0];
-            correct(&sym, &self.cfg, &x, &[0.0, 1.0, 0.0, 0.0])
+            let mut x = [0.0; 4];
+            let u = orbit.coordinates([p.x[0], p.x[1]]);
+            x[..m - 1].copy_from_slice(&u[..m - 1]);
+            x[m - 1] = p.x[n - 1];
+            let mut hold = [0.0; 4];
+            hold[m - 1] = 1.0;
+            correct(&sym, &self.cfg, &x, &hold)
                 .ok()
                 .map(|(pt, _)| pt)
+                .filter(|s| {
+                    let near = (s.eval.state[0] - p.eval.state[0])
+                        .hypot(s.eval.state[1] - p.eval.state[1])
+                        < CROSSING_NEAR * l0;
+                    let periodic =
+                        sym.problem.symmetry_residual(&s.eval).abs() < self.cfg.symmetry_tol * l0;
+                    orbit == Orbit::SymmetricWalking || (near && periodic)
+                })
         };
         let (sa, sb) = (on_symmetric(a)?, on_symmetric(b)?);
         let (fa, fb) = (psi(&sa.eval), psi(&sb.eval));
@@ -531,7 +762,7 @@ impl Continuation {
         }
         let d = sub(&sb.x, &sa.x);
         let t = tangent_at(&sym, &sa, &d)?;
-        let sigma = dot(&t, &d, 2);
+        let sigma = dot(&t, &d, m);
         Some(locate_zero(
             &sym, &self.cfg, &sa, &t, fa, &sb, sigma, fb, psi,
         ))
@@ -560,7 +791,10 @@ impl Continuation {
             eigenvalues: point.eigenvalues,
             eigenvector,
             max_abs_eigenvalue: point.max_abs_eigenvalue,
-            symmetric: problem.orbit == Orbit::SymmetricWalking,
+            symmetric: matches!(
+                problem.orbit,
+                Orbit::SymmetricWalking | Orbit::MirrorWalking
+            ),
             stable_before,
             stable_after,
             direction: if direction > 0.0 {

@@ -6,7 +6,7 @@
 //! folder's `mod.rs` the folder). A file imports a module when its code
 //! (not its comments, strings or `#[cfg(test)]` items) names it: in a `use`
 //! tree (`crate::`, `self::`, `super::`, a child module's name, or a module
-//! imported before) or in a path in the code (`crate::args::echo(…)`). The
+//! imported before) or in a path in the code (`crate::usage::parse::echo(…)`). The
 //! module named is the longest prefix of the path that is a file of the
 //! crate; `mod x;` declarations are not imports.
 //!

@@ -7,11 +7,11 @@
 //! its curve against both, and against the cells of the 780 J scan on
 //! either side of it.
 
+use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::{walking_fixed_point, FoundBy, SearchConfig};
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::param::Param;
 use bslip::model::maps::return_map::walking_map;
-use bslip::model::maps::search::find_walking;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::continuation::{

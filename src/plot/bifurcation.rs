@@ -212,7 +212,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     let line = px(14.0);
     let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
     for m in &plot.marks {
-        let (w, h) = super::text_size(area, &m.label, &mark_font);
+        let (w, h) = text_size(area, &m.label, &mark_font);
         let (mx, my) = chart.backend_coord(&(m.x, m.y));
         let left = mx + px(6.0);
         let overlaps = |top: i32, placed: &[(i32, i32, i32, i32)]| {

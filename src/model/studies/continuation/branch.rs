@@ -221,8 +221,8 @@ struct Bracket {
 /// crossings ([`Continuation::double_crossing`]).
 pub const NEAR_CRITICAL: f64 = 0.1;
 
-/// Golden-section probes of such a search.
-const PROBES: usize = 12;
+/// Rounds (two probes each) of such a search.
+const PROBES: usize = 8;
 
 /// Whether an eigenvalue at `e` lies within [`NEAR_CRITICAL`] of where
 /// `test` vanishes.
@@ -619,13 +619,13 @@ impl Continuation {
     }
 
     /// Two crossings of `test` within one step: its values at `a` and `b`
-    /// have the same sign, but near either end an eigenvalue lies within
-    /// [`NEAR_CRITICAL`] of where the test vanishes, so an eigenvalue may
-    /// cross and cross back between them (two period doublings a tenth of
-    /// a degree apart). A golden-section search for the least |ψ| along
-    /// the step looks for a point of the other sign; if one is found, the
-    /// two brackets on either side of it. (Without it the pair is found or
-    /// missed by the step sizes' accident.)
+    /// have the same sign, but at both ends an eigenvalue lies within
+    /// [`NEAR_CRITICAL`] of where the test vanishes, so it may cross and
+    /// cross back between them (two period doublings a tenth of a degree
+    /// apart). A ternary search for the least |ψ| along the step looks for
+    /// a point of the other sign; if one is found, the two brackets on
+    /// either side of it. (Without it the pair is found or missed by the
+    /// step sizes' accident.)
     #[allow(clippy::too_many_arguments)]
     fn double_crossing(
         &self,
@@ -638,7 +638,7 @@ impl Continuation {
         fb: f64,
     ) -> Option<[Bracket; 2]> {
         let orbit = self.sys.problem.orbit;
-        if !(near_critical(test, orbit, &a.eval) || near_critical(test, orbit, &b.eval))
+        if !(near_critical(test, orbit, &a.eval) && near_critical(test, orbit, &b.eval))
             || sigma.abs() <= 1e3 * self.cfg.locate_tol
         {
             return None;
@@ -658,63 +658,65 @@ impl Continuation {
             let f = value(&p.eval);
             f.is_finite().then_some((p, f))
         };
-        // Golden section on sign·ψ (positive at both ends) over (0, σ).
-        let g = 0.5 * (5f64.sqrt() - 1.0);
+        // A ternary search on sign·ψ (positive at both ends) over (0, σ):
+        // probes at a third and two thirds; it goes on only while a probe
+        // lies lower than both ends (an interior minimum), so a test
+        // function that merely approaches zero costs two corrections.
+        let (ga, gb) = (sign * fa, sign * fb);
         let (mut lo, mut hi) = (0.0, sigma);
-        let mut x1 = hi - g * (hi - lo);
-        let mut x2 = lo + g * (hi - lo);
-        let (mut p1, mut f1) = at(x1)?;
-        let (mut p2, mut f2) = at(x2)?;
-        for _ in 0..PROBES {
-            let (mid, fm) = if sign * f1 <= 0.0 {
-                (p1, f1)
-            } else if sign * f2 <= 0.0 {
-                (p2, f2)
+        let mut mid = None;
+        for round in 0..PROBES {
+            let (x1, x2) = (lo + (hi - lo) / 3.0, lo + 2.0 * (hi - lo) / 3.0);
+            let (p1, f1) = at(x1)?;
+            let (p2, f2) = at(x2)?;
+            let (g1, g2) = (sign * f1, sign * f2);
+            if g1 <= 0.0 {
+                mid = Some((p1, f1));
+                break;
+            }
+            if g2 <= 0.0 {
+                mid = Some((p2, f2));
+                break;
+            }
+            if round == 0 && g1.min(g2) >= ga.min(gb) {
+                return None;
+            }
+            if g1 < g2 {
+                hi = x2;
             } else {
-                if sign * f1 < sign * f2 {
-                    hi = x2;
-                    (x2, p2, f2) = (x1, p1, f1);
-                    x1 = hi - g * (hi - lo);
-                    (p1, f1) = at(x1)?;
-                } else {
-                    lo = x1;
-                    (x1, p1, f1) = (x2, p2, f2);
-                    x2 = lo + g * (hi - lo);
-                    (p2, f2) = at(x2)?;
-                }
-                continue;
-            };
-            let stable_mid = mid.eval.eigenvalues(orbit).iter().all(|l| l.abs() < 1.0);
-            // From the middle on along the branch's own tangent there (the
-            // step's, from `a`, may meet the branch at a slant).
-            let t_mid = tangent_at(&self.sys, &mid, &sub(&b.x, &mid.x)).unwrap_or(*t);
-            let to_b = dot(&t_mid, &sub(&b.x, &mid.x), n);
-            return Some([
-                Bracket {
-                    test,
-                    from: a.clone(),
-                    f_from: fa,
-                    to: mid.clone(),
-                    f_to: fm,
-                    tangent: *t,
-                    sigma: dot(t, &sub(&mid.x, &a.x), n),
-                    stable_before: false,
-                    stable_after: stable_mid,
-                },
-                Bracket {
-                    test,
-                    from: mid,
-                    f_from: fm,
-                    to: b.clone(),
-                    f_to: fb,
-                    tangent: t_mid,
-                    sigma: to_b,
-                    stable_before: stable_mid,
-                    stable_after: false,
-                },
-            ]);
+                lo = x1;
+            }
         }
-        None
+        let (mid, fm) = mid?;
+        let stable_mid = mid.eval.eigenvalues(orbit).iter().all(|l| l.abs() < 1.0);
+        // From the middle on along the branch's own tangent there (the
+        // step's, from `a`, may meet the branch at a slant).
+        let t_mid = tangent_at(&self.sys, &mid, &sub(&b.x, &mid.x)).unwrap_or(*t);
+        let to_b = dot(&t_mid, &sub(&b.x, &mid.x), n);
+        Some([
+            Bracket {
+                test,
+                from: a.clone(),
+                f_from: fa,
+                to: mid.clone(),
+                f_to: fm,
+                tangent: *t,
+                sigma: dot(t, &sub(&mid.x, &a.x), n),
+                stable_before: false,
+                stable_after: stable_mid,
+            },
+            Bracket {
+                test,
+                from: mid,
+                f_from: fm,
+                to: b.clone(),
+                f_to: fb,
+                tangent: t_mid,
+                sigma: to_b,
+                stable_before: stable_mid,
+                stable_after: false,
+            },
+        ])
     }
 
     /// The point where the asymmetric branch between `a` and `b` crosses

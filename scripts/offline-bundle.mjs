@@ -149,9 +149,21 @@ if (count(glueSrc, 'import.meta.url') > 1) throw new Error('the glue uses import
 const rest = glueSrc.replace(glueExport, '').replace('import.meta.url', '');
 if (/^\s*(import|export)\b/m.test(rest) || rest.includes('import.meta')) throw new Error('the glue has imports or exports beyond the known ones');
 
+// Every language but English (built into the wasm) inline, for pages that
+// cannot fetch locales/{tag}.ftl (src/web/shell/i18n.rs reads
+// window.bslipLocales first): Trunk's copy of www/locales/, the one source.
+const localeDir = join(dir, 'locales');
+const locales = {};
+for (const f of readdirSync(localeDir).sort()) {
+  const m = /^(.+)\.ftl$/.exec(f);
+  if (m && m[1] !== 'en') locales[m[1]] = readFileSync(join(localeDir, f), 'utf8');
+}
+if (Object.keys(locales).length < 5) throw new Error(`only ${Object.keys(locales)} in ${localeDir}`);
+
 const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and the wasm module
 // inline, started from blob: URLs (scripts/offline-bundle.mjs).
 (function () {
+  window.bslipLocales = ${JSON.stringify(locales).replace(/</g, '\\u003c')};
   var glue = ${literal(glueSrc)};
   var b64 = "${wasmB64}";
   var bin = atob(b64), bytes = new Uint8Array(bin.length);

@@ -19,6 +19,8 @@ use crate::workers::pool::Lost;
 use crate::workers::single::Fault;
 use crate::workers::{self, Pool, Role, SingleWorker};
 use bslip::model::studies::scan::Cell;
+use crate::state::words;
+use bslip::i18n::{Args, Lang, Number};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -52,6 +54,12 @@ pub struct Page {
     pub perf: Perf,
     last_frame: Option<f64>,
     shown_notices: Option<u64>,
+    /// The language whose words were last asked for (fetched or shown).
+    pub lang_asked: Option<Lang>,
+    /// The page's query pairs and the notices they gave, in the words
+    /// shown: a language switch writes them again in the new words.
+    url_pairs: Vec<(String, String)>,
+    url_notices: Vec<String>,
     /// The page's side of an embedding host page.
     pub host: embed::Host,
 }
@@ -352,7 +360,10 @@ impl Page {
         if self.app.notices_dropped > 0 {
             lines.insert(
                 0,
-                format!("({} earlier notices not shown)", self.app.notices_dropped),
+                words::ta(
+                    "notice-earlier-hidden",
+                    Args::new().num("count", Number::int(self.app.notices_dropped as f64)),
+                ),
             );
         }
         for line in &lines {
@@ -392,6 +403,22 @@ impl Page {
         self.perf.part("choose", now() - t0);
     }
 
+    /// The words on screen changed (`shell::i18n`): the readouts, the
+    /// notices, the controls' own words written again; the panels redraw
+    /// by their keys. The run, the parameters and the panels stay.
+    pub fn words_changed(&mut self) {
+        self.app.dirty = true;
+        self.shown_notices = None;
+        let (_, fresh) = url::parse(self.url_pairs.iter().map(|(k, v)| (k, v)));
+        for (old, new) in self.url_notices.iter().zip(&fresh) {
+            if let Some(n) = self.app.notices.iter_mut().find(|n| *n == old) {
+                n.clone_from(new);
+            }
+        }
+        self.url_notices = fresh;
+        controls::relabel(&self.app);
+    }
+
     /// Resets the frame clock (after a pause, so the first frame does not jump).
     pub fn resume_clock(&mut self) {
         self.last_frame = None;
@@ -403,8 +430,14 @@ impl Page {
 pub fn start() {
     console_error_panic_hook::set_once();
     bench::install();
+    let pairs = dom::query_pairs();
     let mut app = App::new(Choices::default());
-    app.dispatch(url::actions(dom::query_pairs()));
+    let nav = dom::languages();
+    let nav: Vec<&str> = nav.iter().map(String::as_str).collect();
+    let lang = url::initial_lang(pairs.iter().map(|(k, v)| (k, v)), &nav);
+    app.dispatch([Action::Choose(crate::state::choices::Choice::Lang(lang))]);
+    let (_, url_notices) = url::parse(pairs.iter().map(|(k, v)| (k, v)));
+    app.dispatch(url::actions(pairs.iter().map(|(k, v)| (k, v))));
     let choices = app.choices;
     // The workers answer into the page, which they reach through a weak
     // reference (they only call back later, from their message events).
@@ -454,14 +487,16 @@ pub fn start() {
             perf: Perf::default(),
             last_frame: None,
             shown_notices: None,
+            lang_asked: None,
+            url_pairs: pairs,
+            url_notices,
             host: embed::Host::new(),
         })
     });
     {
         let mut p = page.borrow_mut();
         if !p.fixed.is_worker() {
-            p.app
-                .notice("Web Workers unavailable: computing on the main thread");
+            p.app.notice(words::t("notice-no-workers"));
         }
         // A placeholder at the apex height until the worker's fixed point
         // (or, for an apex start, the run itself).
@@ -470,6 +505,8 @@ pub fn start() {
     }
     controls::apply_view(&choices);
     controls::wire(&page);
+    crate::shell::i18n::wire(&page);
+    crate::shell::i18n::follow(&page);
     controls::sync(&choices);
     embed::attach(&page);
     run_loop(page);
@@ -480,6 +517,7 @@ fn run_loop(page: Shared) {
     let cell: Rc<RefCell<Option<FrameFn>>> = Rc::new(RefCell::new(None));
     let again = cell.clone();
     *cell.borrow_mut() = Some(Closure::new(move |t: f64| {
+        crate::shell::i18n::follow(&page);
         page.borrow_mut().frame(t);
         if let Some(cb) = again.borrow().as_ref() {
             let _ = dom::window().request_animation_frame(cb.as_ref().unchecked_ref());

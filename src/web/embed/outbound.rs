@@ -5,7 +5,7 @@
 //! field by field rather than through serde: far less code in the wasm.)
 
 use crate::state::app::App;
-use crate::state::run::status_text;
+use crate::state::run::status_text_en;
 use bslip::embed::message::VERSION;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::plant::events::Phase;
@@ -143,7 +143,7 @@ pub fn gait_status(app: &App) -> (&'static str, String, Option<u32>) {
                 GaitStatus::Running { steps } => ("running", *steps),
                 GaitStatus::Failed { failure, steps } => (failure.code(), *steps),
             };
-            (key, status_text(&st), Some(steps))
+            (key, status_text_en(&st), Some(steps))
         }
     }
 }

@@ -12,7 +12,8 @@ use crate::state::app::App;
 use crate::state::choices::{Choice, Choices, StartMode};
 use crate::state::config;
 use crate::state::quantity::{self, Quantity};
-use crate::state::{text, url};
+use crate::state::{text, url, words};
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::presets;
 use wasm_bindgen::JsCast;
@@ -34,11 +35,10 @@ pub fn apply_view(c: &Choices) {
     if c.present {
         let _ = cl.add_1("present");
         // The plots canvas shows the forces alone (plots.rs).
-        dom::set_attr(
-            "plots",
-            "aria-label",
-            "Live ground reaction forces of the left and right leg and their sum",
-        );
+        let _ = dom::by_id::<Element>("plots").set_attribute("data-i18n", "plots-canvas-present");
+        if let Some(v) = words::attr("plots-canvas-present", "aria-label") {
+            dom::set_attr("plots", "aria-label", &v);
+        }
     }
     if let Some(panels) = c.panels {
         for e in dom::all("[data-panel]") {
@@ -110,8 +110,44 @@ fn bool_text(on: bool) -> &'static str {
 /// run plays.
 pub fn sync_playing(app: &App) {
     let on = app.is_playing();
-    dom::set_text("play", if on { "Pause" } else { "Play" });
+    dom::set_text("play", &words::t(if on { "play-pause" } else { "play-play" }));
     dom::set_attr("play", "aria-pressed", bool_text(on));
+}
+
+/// The controls' words that index.html cannot hold (`data-i18n` covers
+/// the rest): the presets' titles, the push and speed options with the
+/// language's numbers, the play button. Called at the start and after a
+/// language switch.
+pub fn relabel(app: &App) {
+    for b in dom::all("[data-preset]") {
+        let name = b.get_attribute("data-preset").unwrap_or_default();
+        let Some(pr) = presets::preset(&name) else {
+            continue;
+        };
+        let description = bslip::words::preset_description(pr.name)
+            .map(|m| words::tr(&m))
+            .unwrap_or_default();
+        let title = words::ta(
+            "preset-title",
+            Args::new()
+                .num("alpha", Number::compact(pr.alpha_deg))
+                .num("k", Number::compact(quantity::STIFFNESS.shown(pr.stiffness)))
+                .num("energy", Number::compact(pr.energy))
+                .str("description", description),
+        );
+        let _ = b.set_attribute("title", &title);
+    }
+    for o in dom::all("#push-size option") {
+        let v: f64 = o.get_attribute("value").and_then(|v| v.parse().ok()).unwrap_or(0.0);
+        let mm = words::ta("push-option", Args::new().num("mm", Number::signed(v * 1000.0, 0)));
+        o.set_text_content(Some(&mm));
+    }
+    for o in dom::all("#speed option") {
+        let v: f64 = o.get_attribute("value").and_then(|v| v.parse().ok()).unwrap_or(1.0);
+        let x = words::ta("speed-option", Args::new().num("speed", Number::compact(v)));
+        o.set_text_content(Some(&x));
+    }
+    sync_playing(app);
 }
 
 /// The slider and the number box of `q`: a value read (in the units shown)
@@ -208,14 +244,6 @@ pub fn wire(page: &Shared) {
         let Some(pr) = presets::preset(&name) else {
             continue;
         };
-        let title = format!(
-            "α0 {}°, k {} kN/m, Es {} J: {}",
-            text::num(pr.alpha_deg),
-            text::num(quantity::STIFFNESS.shown(pr.stiffness)),
-            text::num(pr.energy),
-            pr.description
-        );
-        let _ = b.set_attribute("title", &title);
         let page = page.clone();
         dom::on(&b, "click", move |_: Event| {
             page.borrow_mut().act([Action::Choose(Choice::Preset(pr))]);
@@ -243,16 +271,20 @@ pub fn wire(page: &Shared) {
     button(page, "reset", |p| act(p, Action::Reset));
     button(page, "push", |p| act(p, Action::Push(None)));
     button(page, "share", |page| {
-        show_share("Link to this state", &share_link(page, &[]));
+        show_share(&words::t("share-link-label"), &share_link(page, &[]));
     });
     button(page, "embed", |page| {
         let src = share_link(page, &[("embed", "1")])
             .replace('&', "&amp;")
             .replace('"', "&quot;");
+        let title = words::t("share-iframe-title")
+            .replace('&', "&amp;")
+            .replace('"', "&quot;")
+            .replace('<', "&lt;");
         let snippet = format!(
-            "<iframe src=\"{src}\" width=\"900\" height=\"600\" style=\"border:0\" title=\"bslip: bipedal spring-mass model\" loading=\"lazy\"></iframe>"
+            "<iframe src=\"{src}\" width=\"900\" height=\"600\" style=\"border:0\" title=\"{title}\" loading=\"lazy\"></iframe>"
         );
-        show_share("Embed code", &snippet);
+        show_share(&words::t("share-embed-label"), &snippet);
     });
     button(page, "notice-close", |p| act(p, Action::DismissNotices));
     button(page, "share-close", |_| {

@@ -129,3 +129,13 @@ pub fn query_pairs() -> Vec<(String, String)> {
 pub fn now() -> f64 {
     window().performance().map(|p| p.now()).unwrap_or(0.0)
 }
+
+/// The browser's preferred languages (`navigator.languages`, in order).
+pub fn languages() -> Vec<String> {
+    let nav = window().navigator();
+    let mut out: Vec<String> = nav.languages().iter().filter_map(|v| v.as_string()).collect();
+    if out.is_empty() {
+        out.extend(nav.language());
+    }
+    out
+}

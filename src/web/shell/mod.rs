@@ -12,6 +12,7 @@ pub mod bench;
 pub mod controls;
 pub mod dom;
 pub mod export;
+pub mod i18n;
 pub mod perf;
 pub mod readouts;
 pub mod theme;

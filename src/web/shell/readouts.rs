@@ -5,7 +5,8 @@ use super::dom;
 use crate::state::app::App;
 use crate::state::protocol::FixedPointData;
 use crate::state::run::{status_text, Origin};
-use crate::state::text::{fixed, signed};
+use crate::state::words::{fixed, t, ta, tr};
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::studies::report::nearest_to_stable;
@@ -19,16 +20,17 @@ fn fmt_eig(fp: &FixedPoint) -> String {
             if l.im.abs() < 1e-12 {
                 fixed(l.re, 4)
             } else {
-                format!(
-                    "{}\u{a0}{}\u{a0}{}i",
-                    fixed(l.re, 4),
-                    if l.im < 0.0 { "−" } else { "+" },
-                    fixed(l.im.abs(), 4)
+                ta(
+                    "eigen-complex",
+                    Args::new()
+                        .num("re", Number::fixed(l.re, 4))
+                        .str("sign", if l.im < 0.0 { "−" } else { "+" })
+                        .num("im", Number::fixed(l.im.abs(), 4)),
                 )
             }
         })
         .collect::<Vec<_>>()
-        .join(", ")
+        .join(&t("eigen-separator"))
 }
 
 /// Writes every readout from `app`.
@@ -43,7 +45,7 @@ pub fn update(app: &mut App) {
     // The gait as the animation goes.
     match app.run.as_ref() {
         _ if app.pending_fixed_point() => {
-            dom::set_text("gait-status", "waiting for the fixed point…");
+            dom::set_text("gait-status", &t("readout-waiting"));
             dom::set_attr("gait-status", "data-status", "pending");
             dom::set_attr("gait-status", "data-failure", "");
             dom::set_text("phase", "–");
@@ -65,16 +67,21 @@ pub fn update(app: &mut App) {
             } else {
                 dom::set_attr("gait-status", "data-failure", "");
             }
-            dom::set_text("phase", run.sim.phase().name());
-            let show = |v: Option<f64>, unit: &str| {
-                v.map_or("–".to_string(), |v| format!("{} {unit}", fixed(v, 3)))
+            dom::set_text("phase", &tr(&bslip::words::phase(run.sim.phase())));
+            let show = |v: Option<f64>, id: &'static str, name: &'static str| {
+                v.map_or("–".to_string(), |v| {
+                    ta(id, Args::new().num(name, Number::fixed(v, 3)))
+                })
             };
             let live = run.live();
-            dom::set_text("speed-out", &show(live.speed, "m/s"));
-            dom::set_text("step-length", &show(live.step_length, "m"));
+            dom::set_text("speed-out", &show(live.speed, "readout-speed-value", "speed"));
+            dom::set_text(
+                "step-length",
+                &show(live.step_length, "readout-length-value", "length"),
+            );
         }
         None => {
-            dom::set_text("gait-status", "no valid start");
+            dom::set_text("gait-status", &t("readout-no-start"));
             dom::set_attr("gait-status", "data-status", "none");
             dom::set_attr("gait-status", "data-failure", "");
             dom::set_text("phase", "–");
@@ -86,7 +93,7 @@ pub fn update(app: &mut App) {
     match (&app.analysis, app.params) {
         // Nothing of the last parameters' analysis stays on screen.
         (None, Some(_)) => {
-            dom::set_text("fp", "searching…");
+            dom::set_text("fp", &t("readout-searching"));
             dom::set_attr("fp", "data-stable", "pending");
             dom::set_text("eigen", "–");
             dom::set_text("stability", "–");
@@ -97,7 +104,7 @@ pub fn update(app: &mut App) {
             }
         }
         (None, None) => {
-            dom::set_text("fp", "invalid parameters");
+            dom::set_text("fp", &t("readout-invalid-params"));
             dom::set_attr("fp", "data-stable", "none");
             dom::set_text("eigen", "–");
             dom::set_text("stability", "–");
@@ -122,11 +129,13 @@ pub fn update(app: &mut App) {
                     fixed_point: ref fp,
                     summary,
                 }) => {
+                    let y = Number::fixed(fp.y, 4);
                     let text = match fp.dx {
-                        Some(dx) => {
-                            format!("Δx* = {} m, y* = {} m", signed(dx, 4), fixed(fp.y, 4))
-                        }
-                        None => format!("y* = {} m", fixed(fp.y, 4)),
+                        Some(dx) => ta(
+                            "readout-fp-walking",
+                            Args::new().num("dx", Number::signed(dx, 4)).num("y", y),
+                        ),
+                        None => ta("readout-fp-running", Args::new().num("y", y)),
                     };
                     dom::set_text("fp", &text);
                     dom::set_attr(
@@ -136,18 +145,27 @@ pub fn update(app: &mut App) {
                     );
                     dom::set_text(
                         "eigen",
-                        &format!(
-                            // Word joiners keep "(|λ|max" whole (a bar allows a break after it).
-                            "{}   (|\u{2060}λ|\u{2060}max\u{a0}=\u{a0}{})",
-                            fmt_eig(fp),
-                            fixed(fp.max_abs_eigenvalue, 4)
+                        &ta(
+                            "readout-eigenvalues-value",
+                            Args::new()
+                                .str("list", fmt_eig(fp))
+                                .num("max", Number::fixed(fp.max_abs_eigenvalue, 4)),
                         ),
                     );
-                    dom::set_text("stability", if fp.stable { "stable" } else { "unstable" });
+                    dom::set_text(
+                        "stability",
+                        &t(if fp.stable {
+                            "readout-stable"
+                        } else {
+                            "readout-unstable"
+                        }),
+                    );
                     // The same eigenvalues in words, as the CLI prints them.
                     dom::set_text(
                         "stability-words",
-                        &bslip::model::studies::stability::describe(fp).sentence,
+                        &tr(&bslip::words::stability(
+                            &bslip::model::studies::stability::describe(fp),
+                        )),
                     );
                     let cls = if fp.stable { "stable" } else { "unstable" };
                     if let Some(e) = dom::document().get_element_by_id("stability") {
@@ -156,40 +174,46 @@ pub fn update(app: &mut App) {
                     // Only a stable fixed point is a steady state the model
                     // settles into; an unstable one is a periodic gait that
                     // perturbations carry it away from.
-                    let kind = if fp.stable {
-                        "stable periodic gait (the steady state)"
-                    } else {
-                        "unstable periodic gait (not a steady state: perturbations grow)"
-                    };
+                    let yes = |b: bool| if b { "yes" } else { "no" };
+                    let kind = ta(
+                        "readout-gait-kind",
+                        Args::new().str("stable", yes(fp.stable)),
+                    );
                     let mut note = match summary {
-                        Some(s) => format!(
-                            "{kind}: {} m/s, step {} m, {} GRF peak{}, {}, recovery {} %",
-                            fixed(s.speed, 3),
-                            fixed(s.step_length, 3),
-                            s.peaks,
-                            if s.peaks == 1 { "" } else { "s" },
-                            if s.symmetric {
-                                "symmetric"
-                            } else {
-                                "asymmetric"
-                            },
-                            fixed(s.recovery_percent, 0)
+                        Some(s) => ta(
+                            "readout-gait-summary",
+                            Args::new()
+                                .str("kind", kind)
+                                .num("speed", Number::fixed(s.speed, 3))
+                                .num("step", Number::fixed(s.step_length, 3))
+                                .num("peaks", Number::int(s.peaks as f64))
+                                .str("symmetric", yes(s.symmetric))
+                                .num("recovery", Number::fixed(s.recovery_percent, 0)),
                         ),
-                        None => kind.to_string(),
+                        None => kind,
                     };
                     if others > 1 {
-                        note.push_str(&format!(
-                            " · {others} {} fixed points in all",
-                            gait.as_str()
+                        note.push(' ');
+                        note.push_str(&ta(
+                            "readout-fixed-points-count",
+                            Args::new()
+                                .num("count", Number::int(others as f64))
+                                .str("gait", gait.as_str()),
                         ));
                     }
                     dom::set_text("fp-note", &note);
                 }
                 None => {
-                    dom::set_text("fp", &format!("no {gait} fixed point"));
+                    dom::set_text(
+                        "fp",
+                        &ta(
+                            "readout-no-fixed-point",
+                            Args::new().str("gait", gait.as_str()),
+                        ),
+                    );
                     dom::set_attr("fp", "data-stable", "none");
                     dom::set_text("eigen", "–");
-                    dom::set_text("stability", "no periodic gait");
+                    dom::set_text("stability", &t("readout-no-periodic-gait"));
                     dom::set_text("stability-words", "–");
                     if let Some(e) = dom::document().get_element_by_id("stability") {
                         e.set_class_name("unstable");
@@ -204,7 +228,10 @@ pub fn update(app: &mut App) {
             let current = dom::by_id::<web_sys::Element>("fp-note")
                 .text_content()
                 .unwrap_or_default();
-            let add = format!("Started from the apex height: {why}.");
+            let add = ta(
+                "readout-started-from-apex",
+                Args::new().str("reason", why.as_str()),
+            );
             if !current.contains(&add) {
                 dom::set_text("fp-note", &format!("{current} {add}"));
             }

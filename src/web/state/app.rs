@@ -8,6 +8,8 @@ use super::protocol::{AnalyseResult, BranchData, BranchJob, Request, Response};
 use super::quantity;
 use super::run::{status_text, Origin, Run};
 use super::text;
+use super::words;
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::monitor::GaitStatus;
@@ -316,7 +318,7 @@ impl App {
             self.ghost = None;
         }
         if let Some(p) = preset {
-            self.announce = Some(format!("preset {}", p.name));
+            self.announce = Some(words::ta("announce-preset", Args::new().str("name", p.name)));
         }
         self.dirty = true;
         Effect { params, restarted }
@@ -333,7 +335,7 @@ impl App {
             }
             self.choices.apply(Choice::Play(true));
             if self.run.is_none() && !self.pending_fixed_point() {
-                self.announce = Some("no valid start: nothing to play".into());
+                self.announce = Some(words::t("announce-nothing-to-play"));
             }
         }
         self.dirty = true;
@@ -374,7 +376,10 @@ impl App {
             (StartMode::FixedPoint, Some(fp)) => ((fp.dx.unwrap_or(0.0), fp.y), Origin::FixedPoint),
             (StartMode::FixedPoint, None) => (
                 (0.0, c.apex_y),
-                Origin::Apex(Some(format!("no stable {} fixed point here", c.gait))),
+                Origin::Apex(Some(words::ta(
+                    "reason-no-stable-fixed-point",
+                    Args::new().str("gait", c.gait.as_str()),
+                ))),
             ),
             (StartMode::Apex, _) => ((0.0, c.apex_y), Origin::Apex(None)),
         };
@@ -434,7 +439,10 @@ impl App {
                 // A placeholder that cannot start says nothing: the real
                 // start follows with the worker's answer.
                 if tell {
-                    self.notice(format!("cannot start: {}", text::apex_error(&e)));
+                    self.notice(words::ta(
+                        "notice-cannot-start",
+                        Args::new().str("reason", text::apex_error(&e)),
+                    ));
                 }
                 false
             }
@@ -471,7 +479,7 @@ impl App {
             Ok(e) => e,
             Err(e) => {
                 run.finished = true;
-                failed = Some(e.to_string());
+                failed = Some(stopped(&e));
                 Vec::new()
             }
         };
@@ -481,8 +489,8 @@ impl App {
         if run.finished {
             self.dirty = true; // the Play button and readouts show the end
         }
-        if let Some(e) = failed {
-            self.notice(format!("simulation stopped: {e}"));
+        if let Some(n) = failed {
+            self.notice(n);
         }
         self.absorb(samples, &events);
         self.sync_ghost();
@@ -517,7 +525,7 @@ impl App {
                 }
                 Err(e) => {
                     run.finished = true;
-                    self.notice(format!("simulation stopped: {e}"));
+                    self.notice(stopped(&e));
                     return;
                 }
             };
@@ -593,9 +601,15 @@ impl App {
                 if let Some(at) = section_point(e) {
                     self.section.push_back([at[0], at[1] + dy]);
                 }
-                self.announce = Some(format!("pushed: apex {} mm", text::signed(dy * 1000.0, 1)));
+                self.announce = Some(words::ta(
+                    "announce-pushed",
+                    Args::new().num("mm", Number::signed(dy * 1000.0, 1)),
+                ));
             }
-            Err(err) => self.notice(format!("push not applied: {}", text::apex_error(&err))),
+            Err(err) => self.notice(words::ta(
+                "notice-push-not-applied",
+                Args::new().str("reason", text::apex_error(&err)),
+            )),
         }
     }
 }
@@ -625,4 +639,12 @@ pub fn section_point(e: &EventRecord) -> Option<[f64; 2]> {
 pub fn sample_key(s: &Sample) -> [f64; 9] {
     let (p, v, g) = (s.state.pos, s.state.vel, s.grf);
     [s.time, p.x, p.y, v.x, v.y, g[0].x, g[0].y, g[1].x, g[1].y]
+}
+
+/// "simulation stopped: …" in the words on screen.
+fn stopped(e: &bslip::model::plant::hybrid::SimError) -> String {
+    words::ta(
+        "notice-simulation-stopped",
+        Args::new().str("reason", words::tr(&bslip::words::sim_error(e))),
+    )
 }

@@ -4,6 +4,7 @@
 //! and share links all make `Choice`s; [`super::app::App::choose`] applies
 //! them and does what follows (new parameters, a restart).
 
+use bslip::i18n::Lang;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::param::Param;
 use bslip::model::plant::params::ParamSpec;
@@ -177,6 +178,8 @@ pub struct Choices {
     pub vary: Param,
     /// What the branches panel plots.
     pub branch_axis: BranchAxis,
+    /// The page's language.
+    pub lang: Lang,
 }
 
 impl Default for Choices {
@@ -201,6 +204,7 @@ impl Default for Choices {
             section: None,
             vary: Param::Stiffness,
             branch_axis: BranchAxis::Height,
+            lang: Lang::En,
         };
         c.apply(Choice::Preset(presets::A));
         c
@@ -263,6 +267,9 @@ pub enum Choice {
     Vary(Param),
     /// What the branches panel plots.
     BranchAxis(BranchAxis),
+    /// The page's language (`lang=`, the language menu, a host's
+    /// `bslip:set {lang}`): only the words change.
+    Lang(Lang),
 }
 
 impl Choice {
@@ -332,6 +339,7 @@ impl Choices {
             Choice::Section(v) => self.section = v,
             Choice::Vary(p) => self.vary = p,
             Choice::BranchAxis(a) => self.branch_axis = a,
+            Choice::Lang(l) => self.lang = l,
         }
     }
 

@@ -27,3 +27,4 @@ pub mod redraw;
 pub mod run;
 pub mod text;
 pub mod url;
+pub mod words;

@@ -97,7 +97,9 @@ impl Key {
                 .u(h as u64)
                 .f(dpr)
                 .s(theme.0)
-                .f(theme.1),
+                .f(theme.1)
+                // The words on screen (a language switch redraws every panel).
+                .u(super::words::generation() as u64),
             ..self
         }
     }

@@ -3,8 +3,7 @@
 //! whether it is over. The physics is the model's; this only starts,
 //! pushes and words it.
 
-use super::text;
-use bslip::model::maps::failure::StepFailure;
+use super::words;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::monitor::{GaitStatus, GaitTracker, LiveStep, StepKind};
 use bslip::model::plant::apex::{apex_state, ApexError, WalkingApex};
@@ -137,27 +136,13 @@ impl Run {
     }
 }
 
-/// A sentence for the gait status.
+/// The gait as it happens, in the words on screen (`bslip::words::gait_status`).
 pub fn status_text(s: &GaitStatus) -> String {
-    match s {
-        GaitStatus::Starting => "starting".to_string(),
-        GaitStatus::Walking { steps } => format!("walking ({steps} steps)"),
-        GaitStatus::Running { steps } => format!("running ({steps} steps)"),
-        GaitStatus::Failed { failure, steps } => {
-            let what = match failure {
-                StepFailure::Fell { .. } => "fell",
-                StepFailure::TookOff { .. } => "took off",
-                StepFailure::TurnedBack { .. } => "turned back",
-                StepFailure::LeadingLegLifted { .. } => "stumbled",
-                StepFailure::DoubleSupport { .. } => "landed on both legs",
-                StepFailure::InvalidApex(_)
-                | StepFailure::NoApex { .. }
-                | StepFailure::Numerical(_) => "stopped",
-            };
-            format!(
-                "{what} after {steps} steps: {}",
-                text::step_failure(failure)
-            )
-        }
-    }
+    words::tr(&bslip::words::gait_status(s, words::tr))
+}
+
+/// The same in English, for the host's messages (`bslip:gait`), which stay
+/// the same in every language.
+pub fn status_text_en(s: &GaitStatus) -> String {
+    words::en(&bslip::words::gait_status(s, words::en))
 }

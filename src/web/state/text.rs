@@ -93,54 +93,12 @@ fn no_negative_zero(s: String) -> String {
     }
 }
 
-/// Why an apex state cannot start a run, in the page's words.
+/// Why an apex state cannot start a run, in the words on screen.
 pub fn apex_error(e: &ApexError) -> String {
-    match *e {
-        ApexError::NotFinite => "the apex state is not a finite number".into(),
-        ApexError::BelowGround { y } => {
-            format!("the apex y = {} m is not above the ground", fixed(y, 3))
-        }
-        ApexError::LegTooLong { length, l0 } => format!(
-            "the stance leg would be {} m long, longer than its rest length l0 = {} m",
-            fixed(length, 4),
-            num(l0)
-        ),
-        ApexError::BelowTouchdown { y, y_td } => format!(
-            "the apex y = {} m is below the touchdown height y_TD = l0 sin α0 = {} m (the swing leg would be in the ground)",
-            fixed(y, 3),
-            fixed(y_td, 4)
-        ),
-        ApexError::EnergyTooLow { energy, needed } => format!(
-            "Es = {} J is below the {} J of potential and spring energy at that apex",
-            num(energy),
-            fixed(needed, 1)
-        ),
-    }
+    super::words::tr(&bslip::words::apex_error(e))
 }
 
-/// A failed step, in the page's words.
+/// A failed step, in the words on screen.
 pub fn step_failure(f: &StepFailure) -> String {
-    match f {
-        StepFailure::InvalidApex(e) => apex_error(e),
-        StepFailure::TurnedBack { time } => {
-            format!("turned backward at t = {} s", fixed(*time, 4))
-        }
-        StepFailure::TookOff { time } => {
-            format!("took off in single support at t = {} s", fixed(*time, 4))
-        }
-        StepFailure::Fell { time, y } => format!(
-            "fell at t = {} s (COM height {} m)",
-            fixed(*time, 4),
-            fixed(*y, 4)
-        ),
-        StepFailure::LeadingLegLifted { time } => {
-            format!("the leading leg lifted first at t = {} s", fixed(*time, 4))
-        }
-        StepFailure::DoubleSupport { time } => format!(
-            "the second leg touched down in a running step at t = {} s",
-            fixed(*time, 4)
-        ),
-        StepFailure::NoApex { limit } => format!("no apex within {} s", fixed(*limit, 2)),
-        StepFailure::Numerical(e) => e.to_string(),
-    }
+    super::words::tr(&bslip::words::step_failure(f))
 }

@@ -9,6 +9,8 @@ use super::choices::{BranchAxis, Choice, Choices, Panels, StartMode};
 use super::config;
 use super::quantity::{self, Quantity, Units};
 use super::text;
+use super::words;
+use bslip::i18n::{Args, Lang};
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::param::Param;
 use bslip::model::studies::presets;
@@ -112,6 +114,29 @@ fn preset_names() -> String {
     }
 }
 
+/// The page's language tags, as a notice lists them.
+fn lang_tags() -> String {
+    Lang::ALL.map(Lang::tag).join(", ")
+}
+
+/// The language the page starts in: the last `lang=` of the query `pairs`
+/// if it names one the page speaks, else the first of the browser's
+/// `preferred` languages (`navigator.languages`) it speaks, else English
+/// (`bslip::i18n::negotiate`).
+pub fn initial_lang<I, K, V>(pairs: I, preferred: &[&str]) -> Lang
+where
+    I: IntoIterator<Item = (K, V)>,
+    K: AsRef<str>,
+    V: AsRef<str>,
+{
+    let last = pairs
+        .into_iter()
+        .filter(|(k, _)| k.as_ref() == "lang")
+        .last()
+        .map(|(_, v)| v.as_ref().to_string());
+    bslip::i18n::negotiate(last.as_deref(), preferred).lang
+}
+
 /// Parses the query pairs: the choices they make, to be applied in order
 /// (a preset first, then the embed view and the layout, then the rest as given, so that
 /// explicit values override the preset), and the notices to show.
@@ -187,6 +212,13 @@ where
             "branch" => match raw.trim().parse::<BranchAxis>() {
                 Ok(a) => rest.push(Choice::BranchAxis(a)),
                 Err(expected) => n.push(format!("ignored branch: {expected}")),
+            },
+            "lang" => match Lang::from_tag(raw) {
+                Some(l) => rest.push(Choice::Lang(l)),
+                None => n.push(words::ta(
+                    "notice-ignored-lang",
+                    Args::new().str("languages", lang_tags()),
+                )),
             },
             "basin_n" => rest.extend(basin_steps(raw, n).map(Choice::BasinSteps)),
             "section" => match section(raw) {
@@ -269,6 +301,9 @@ pub fn query(c: &Choices, extra: &[(&str, &str)]) -> String {
     if let Some(v) = c.section {
         let v: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
         parts.push(format!("section={}", v.join(",")));
+    }
+    if c.lang != Lang::En {
+        parts.push(format!("lang={}", c.lang.tag()));
     }
     for (k, v) in extra {
         parts.push(format!("{k}={v}"));

@@ -12,7 +12,7 @@
   if (!window.customElements || customElements.get('bslip-lab')) return;
   const script = document.currentScript;
   const BASE = script && script.src ? new URL('./', script.src).href : new URL('./', location.href).href;
-  const PARAMS = ['alpha', 'k', 'energy', 'gait', 'start', 'y', 'speed'];
+  const PARAMS = ['alpha', 'k', 'energy', 'gait', 'start', 'y', 'speed', 'lang'];
   const TIMEOUT_MS = 10000;
   const labs = new Set();
 

@@ -15,7 +15,9 @@ use serde_json::{Map, Value};
 pub const VERSION: u64 = 1;
 
 /// The keys of `bslip:set`'s `params`, as in the page's URL.
-pub const SET_KEYS: [&str; 7] = ["alpha", "k", "energy", "gait", "start", "y", "speed"];
+pub const SET_KEYS: [&str; 8] = [
+    "alpha", "k", "energy", "gait", "start", "y", "speed", "lang",
+];
 
 /// The largest push (m) either way: a push moves the next apex by at most this.
 pub const MAX_PUSH: f64 = 0.05;

@@ -32,3 +32,10 @@ pub fn overlap(a: &Box4, b: &Box4) -> bool {
 pub fn inside(b: &Box4, outer: &Box4) -> bool {
     b[0] >= outer[0] && b[1] >= outer[1] && b[2] <= outer[2] && b[3] <= outer[3]
 }
+
+/// The start of `text` up to its first colon or ellipsis (a sentence's
+/// short form where the whole does not fit: "No valid start", "searching").
+pub fn first_clause(text: &str) -> &str {
+    let end = text.find([':', '…', '：']).unwrap_or(text.len());
+    text[..end].trim_end()
+}

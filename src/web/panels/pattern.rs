@@ -2,12 +2,16 @@
 //! figure 3 (`bslip::plot::draw_stance_pattern`, as `bslip figure 3`
 //! draws a column).
 
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use super::{Key, Panel, Print, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
 use crate::state::app::App;
 use bslip::model::studies::analysis::StancePattern;
-use bslip::plot::{draw_stance_pattern, PatternColors, PatternStyle, StanceAxes, StanceX};
+use bslip::plot::{
+    draw_stance_pattern_labelled, PatternColors, PatternLabels, PatternStyle, StanceAxes, StanceX,
+};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
@@ -61,7 +65,29 @@ impl PatternPlot {
         root.fill(&rgb(pal.background))?;
         let style = pattern_style(pal);
         match pattern {
-            Some(p) => draw_stance_pattern(&root, p, title, &StanceAxes::fit(&[p]), &style)?,
+            Some(p) => {
+                let w = [
+                    "pattern-axis-time",
+                    "pattern-axis-stance",
+                    "pattern-axis-grf",
+                    "pattern-axis-dy",
+                    "pattern-axis-energy",
+                    "pattern-pendulum",
+                    "pattern-pendulum-short",
+                ]
+                .map(words::t);
+                let labels = PatternLabels {
+                    time: &w[0],
+                    stance: &w[1],
+                    grf: &w[2],
+                    dy: &w[3],
+                    energy: &w[4],
+                    pendulum: &w[5],
+                    pendulum_short: &w[6],
+                };
+                let axes = StanceAxes::fit(&[p]);
+                draw_stance_pattern_labelled(&root, p, title, &axes, &style, &labels)?
+            }
             None => {
                 root.titled(title, style.font(16.0))?;
             }
@@ -76,19 +102,19 @@ impl PatternPlot {
 fn pattern_view(app: &App) -> (Option<&StancePattern>, String) {
     let gait = app.choices.gait;
     let Some(a) = app.analysis.as_ref() else {
-        return (None, "Steady-state stance pattern: searching…".into());
+        return (None, words::t("pattern-title-searching"));
     };
     match a.analysis(gait) {
         Some(an) => (
             Some(&an.pattern),
-            format!(
-                "Stance at the stable fixed point ({:.3} s)",
-                an.pattern.stance_time
+            words::ta(
+                "pattern-title",
+                Args::new().num("time", Number::fixed(an.pattern.stance_time, 3)),
             ),
         ),
         None => (
             None,
-            format!("No stable {gait} fixed point: no steady state"),
+            words::ta("pattern-title-none", Args::new().str("gait", gait.as_str())),
         ),
     }
 }

@@ -3,6 +3,8 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
+use crate::state::words;
+use bslip::i18n::Number;
 use super::{Key, Panel, Print, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
@@ -91,9 +93,13 @@ fn chart(
         .x_label_area_size((x_area * dpr) as i32)
         .y_label_area_size((52.0 * dpr) as i32)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
+    // Tick labels in the language's numbers (plotters' own are "0.5").
+    let tick = |v: &f64| words::num(Number::compact((v * 1e6).round() / 1e6));
     ch.configure_mesh()
         .x_labels(label_count(plot_w, label_w, 6))
         .y_labels(5)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .x_desc(x_desc)
         .y_desc(y_desc)
         .label_style(labels)
@@ -259,20 +265,23 @@ impl LivePlots {
             dashed(grf(0, false), pal.left, 1.5),
             dashed(grf(1, false), pal.right, 1.5),
         ];
-        let x_desc = if present || side_by_side {
-            "time [s]"
-        } else {
-            ""
-        };
-        chart(&rows[0], pal, (x, yr), (x_desc, "GRF [bw]"), &forces)?;
+        let time = words::t("plot-time-axis");
+        let x_desc = if present || side_by_side { time.as_str() } else { "" };
+        chart(&rows[0], pal, (x, yr), (x_desc, &words::t("plot-grf-axis")), &forces)?;
+        let (left, right, sum, fx) = (
+            words::t("plot-fy-left"),
+            words::t("plot-fy-right"),
+            words::t("plot-fy-sum"),
+            words::t("plot-fx-dashed"),
+        );
         legend(
             &rows[0],
             pal,
             &[
-                ("Fy left", pal.left),
-                ("Fy right", pal.right),
-                ("Fy sum", pal.sum),
-                ("Fx dashed", pal.muted),
+                (left.as_str(), pal.left),
+                (right.as_str(), pal.right),
+                (sum.as_str(), pal.sum),
+                (fx.as_str(), pal.muted),
             ],
         )?;
         if present {
@@ -287,8 +296,8 @@ impl LivePlots {
             pal.ink,
             2.0,
         )];
-        chart(&rows[1], pal, (x, yr), (x_desc, "Δy [m]"), &dy)?;
-        legend(&rows[1], pal, &[("Δy = y − l0 sin α0", pal.ink)])?;
+        chart(&rows[1], pal, (x, yr), (x_desc, &words::t("plot-dy-axis")), &dy)?;
+        legend(&rows[1], pal, &[(words::t("plot-dy-legend").as_str(), pal.ink)])?;
 
         // Forward kinetic and potential energy, relative to the run's start.
         let (ek0, ep0) = (run.energy_zero.kinetic_x, run.energy_zero.potential);
@@ -300,7 +309,7 @@ impl LivePlots {
             20.0,
         );
         let energies = [curve(ekx, pal.series3, 2.0), curve(ep, pal.series4, 2.0)];
-        chart(&rows[2], pal, (x, yr), ("time [s]", "ΔE [J]"), &energies)?;
+        chart(&rows[2], pal, (x, yr), (&time, &words::t("plot-energy-axis")), &energies)?;
         legend(
             &rows[2],
             pal,

@@ -2,6 +2,8 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use super::{label, Key, Panel, Print, Tick, View};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
@@ -124,14 +126,12 @@ impl Panel for Stage {
             c.set_fill_style_str(pal.ink);
             label::set_font(c, 16.0 * dpr);
             // The sentence, or where it is too wide its first words.
-            let msg: [&str; 2] = if app.pending_fixed_point() {
-                ["Searching for the fixed point…", "Searching…"]
+            let full = words::t(if app.pending_fixed_point() {
+                "stage-searching"
             } else {
-                [
-                    "No valid start: choose another apex height or energy.",
-                    "No valid start.",
-                ]
-            };
+                "stage-no-start"
+            });
+            let msg = [full.as_str(), label::first_clause(&full)];
             if let Some(text) = label::fitting(c, &msg, w - 24.0 * dpr) {
                 let _ = c.fill_text(text, 12.0 * dpr, 30.0 * dpr);
             }
@@ -211,11 +211,15 @@ impl Panel for Stage {
         c.set_fill_style_str(pal.ink);
         label::set_font(c, 15.0 * dpr);
         let caption = if app.pending_fixed_point() {
-            "searching for the fixed point…"
+            words::t("stage-caption-searching")
         } else {
-            s.contacts.phase().name()
+            words::tr(&bslip::words::phase(s.contacts.phase()))
         };
-        let clock = format!("t = {} s", crate::state::text::fixed(s.time, 2));
+        let caption = caption.as_str();
+        let clock = words::ta(
+            "stage-clock",
+            Args::new().num("time", Number::fixed(s.time, 2)),
+        );
         let line = format!("{clock}   {caption}");
         // On a narrow stage the phase goes below the clock, clear of the
         // Full screen button in the top right corner (about 9 em of the
@@ -227,7 +231,7 @@ impl Panel for Stage {
             let _ = c.fill_text(&line, 10.0 * dpr, 22.0 * dpr);
         } else {
             let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
-            if let Some(text) = label::fitting(c, &[caption, "searching…"], w - 20.0 * dpr) {
+            if let Some(text) = label::fitting(c, &[caption, label::first_clause(caption)], w - 20.0 * dpr) {
                 let _ = c.fill_text(text, 10.0 * dpr, 42.0 * dpr);
             }
         }

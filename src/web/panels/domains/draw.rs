@@ -8,7 +8,11 @@ use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::quantity::STIFFNESS;
 use bslip::model::studies::scan::Axis;
+use bslip::plot::classes::SHARED_PEAKS;
 use bslip::plot::{class_color, legend_classes, legend_label, legend_short};
+use crate::state::words;
+use bslip::i18n::{Args, Lang, Number};
+use bslip::model::studies::scan::CellClass;
 
 /// Axis labels every 5° of α0 and every 5 kN/m of k.
 const TICK_ALPHA: f64 = 5.0;
@@ -21,6 +25,30 @@ const FONT_PX: f64 = 12.0;
 /// `plot::legend_short`): the legend's room is theirs, so that the plot
 /// keeps its place while classes appear.
 const WIDEST: [&str; 2] = ["walking, 8+ peaks, asymmetric", "8+ peaks, asym."];
+
+/// [`WIDEST`] in the words on screen (another language has no short
+/// entries: its full ones are measured for both).
+fn widest_legend() -> [String; 2] {
+    if words::lang() == Lang::En {
+        return WIDEST.map(String::from);
+    }
+    let walking = CellClass::Walking {
+        peaks: SHARED_PEAKS,
+        symmetric: false,
+    };
+    let w = words::tr(&bslip::words::cell_class(&walking, true, SHARED_PEAKS));
+    [w.clone(), w]
+}
+
+/// A class's legend entry in the words on screen (`short`: English's short
+/// form where the legend has little room).
+pub fn legend_words(class: &CellClass, short: bool) -> String {
+    match (words::lang(), short) {
+        (Lang::En, true) => legend_short(class),
+        (Lang::En, false) => legend_label(class),
+        _ => words::tr(&bslip::words::cell_class(class, true, SHARED_PEAKS)),
+    }
+}
 
 /// Where the cells go on the canvas: the plot's rectangle (device pixels)
 /// and the axes it spans (each cell centred on its value).
@@ -95,13 +123,14 @@ impl DomainsPanel {
         let c = &self.ctx;
         label::set_font(c, FONT_PX * dpr);
         let w = self.canvas.width() as f64;
-        let full = label::width(c, WIDEST[0]) + 36.0 * dpr;
+        let widest = widest_legend();
+        let full = label::width(c, &widest[0]) + 36.0 * dpr;
         if full <= 0.45 * w {
             (false, full)
         } else {
             (
                 true,
-                (label::width(c, WIDEST[1]) + 36.0 * dpr).min(0.45 * w),
+                (label::width(c, &widest[1]) + 36.0 * dpr).min(0.45 * w),
             )
         }
     }
@@ -181,7 +210,8 @@ impl DomainsPanel {
         };
         for (i, a) in ticks(f.alpha.value(0), last(&f.alpha), TICK_ALPHA).enumerate() {
             if i % every == 0 {
-                let _ = c.fill_text(&format!("{a:.0}°"), f.x_of(a) - half, t + ph + 16.0 * dpr);
+                let text = words::ta("map-tick-alpha", Args::new().num("alpha", Number::int(a)));
+                let _ = c.fill_text(&text, f.x_of(a) - half, t + ph + 16.0 * dpr);
             }
         }
         let pitch = f.y_of(0.0) - f.y_of(TICK_K);
@@ -193,26 +223,28 @@ impl DomainsPanel {
                 let _ = c.fill_text(&text, x.max(0.0), f.y_of(k) + 4.0 * dpr);
             }
         }
-        let title = "α0 [deg]";
-        let half = label::width(c, title) / 2.0;
-        let _ = c.fill_text(title, (l + pw / 2.0 - half).max(0.0), t + ph + 32.0 * dpr);
+        let title = words::t("map-axis-alpha");
+        let half = label::width(c, &title) / 2.0;
+        let _ = c.fill_text(&title, (l + pw / 2.0 - half).max(0.0), t + ph + 32.0 * dpr);
         // The k axis's unit, then the progress after it, in the words that fit.
-        let unit = "k [kN/m]";
-        let _ = c.fill_text(unit, 4.0 * dpr, t - 8.0 * dpr);
-        let from = l.max(4.0 * dpr + label::width(c, unit) + 2.0 * gap);
+        let unit = words::t("map-axis-k");
+        let _ = c.fill_text(&unit, 4.0 * dpr, t - 8.0 * dpr);
+        let from = l.max(4.0 * dpr + label::width(c, &unit) + 2.0 * gap);
         let energy = self.scan.energy().unwrap_or(f64::NAN);
         let cells = self.scan.counts().0;
-        let progress = match self.times.full_ms {
-            Some(ms) => format!(
-                " · full resolution in {:.1} s ({cells} cells computed)",
-                ms / 1000.0
+        let args = Args::new()
+            .num("energy", Number::int(energy.round()))
+            .num("cells", Number::int(cells as f64));
+        let full = match self.times.full_ms {
+            Some(ms) => words::ta(
+                "map-progress-full",
+                args.clone().num("seconds", Number::fixed(ms / 1000.0, 1)),
             ),
-            None if self.scan.coarse_done() => format!(" · refining the boundaries… {cells} cells"),
-            None if self.scan.grid().is_some() => format!(" · coarse grid… {cells} cells"),
-            None => String::new(),
+            None if self.scan.coarse_done() => words::ta("map-progress-refining", args.clone()),
+            None if self.scan.grid().is_some() => words::ta("map-progress-coarse", args.clone()),
+            None => words::ta("map-progress-idle", args.clone()),
         };
-        let es = format!("Es = {energy:.0} J");
-        let full = format!("{es}{progress}");
+        let es = words::ta("map-progress-idle", args);
         if let Some(text) = label::fitting(c, &[&full, &es], w - from - 4.0 * dpr) {
             let _ = c.fill_text(text, from, t - 8.0 * dpr);
         }
@@ -247,37 +279,29 @@ impl DomainsPanel {
             c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
             c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
             c.set_fill_style_str(pal.ink);
-            let text = if short {
-                legend_short(class)
-            } else {
-                legend_label(class)
-            };
+            let text = legend_words(class, short);
             if label::width(c, &text) <= text_room {
                 let _ = c.fill_text(&text, x0 + 20.0 * dpr, y + 12.0 * dpr);
             }
             y += row;
         }
         if classes.is_empty() && self.times.full_ms.is_some() {
-            if let Some(text) = label::fitting(c, &["no stable gait here", "none"], w - x0) {
+            let none = words::t("map-no-stable-gait");
+            if let Some(text) = label::fitting(c, &[&none, label::first_clause(&none)], w - x0) {
                 let _ = c.fill_text(text, x0, y + 12.0 * dpr);
             }
         }
         let trouble = if self.scan.workers() == 0 {
-            Some([
-                "needs Web Workers, and this browser started none",
-                "needs Web Workers",
-            ])
+            Some(words::t("map-no-workers"))
         } else if self.scan.alive() == 0 {
-            Some(["the map's workers failed (see the notice)", "no workers"])
+            Some(words::t("map-workers-failed"))
         } else if self.stopped {
-            Some([
-                "stopped: some cells failed twice (see the notice)",
-                "stopped",
-            ])
+            Some(words::t("map-stopped"))
         } else {
             None
         };
-        if let Some(text) = trouble.and_then(|texts| label::fitting(c, &texts, pw - 20.0 * dpr)) {
+        let texts = trouble.as_deref().map(|t| [t, label::first_clause(t)]);
+        if let Some(text) = texts.and_then(|texts| label::fitting(c, &texts, pw - 20.0 * dpr)) {
             let _ = c.fill_text(text, l + 10.0 * dpr, t + 20.0 * dpr);
         }
     }

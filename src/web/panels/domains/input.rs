@@ -2,6 +2,8 @@
 //! the keyboard cursor, moved by the arrows) is described below the map; a
 //! click, or Enter, moves the sliders there.
 
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use super::DomainPoint;
 use crate::page::Shared;
 use crate::shell::dom;
@@ -11,14 +13,13 @@ use crate::state::quantity::STIFFNESS;
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
 
 /// The hint shown while no cell is under the pointer or the cursor.
-const HINT: &str = "Hover over the map for a cell; click (or Enter) to move the sliders there.";
 
 /// Writes the description of the cursor's cell (or the hint) below the map.
 fn show(page: &Shared) {
     let p = page.borrow();
     let text = match p.map.cursor {
         Some(at) => p.map.describe(at),
-        None => HINT.into(),
+        None => words::t("map-hint"),
     };
     dom::set_text("map-info", &text);
 }
@@ -30,10 +31,11 @@ fn jump(page: &Shared, at: DomainPoint) {
         Action::Choose(Choice::Alpha(at.alpha_deg)),
         Action::Choose(Choice::Stiffness(at.stiffness)),
     ]);
-    p.app.announce = Some(format!(
-        "moved to α0 {:.2}°, k {:.2} kN/m",
-        at.alpha_deg,
-        STIFFNESS.shown(at.stiffness)
+    p.app.announce = Some(words::ta(
+        "announce-moved",
+        Args::new()
+            .num("alpha", Number::fixed(at.alpha_deg, 2))
+            .num("k", Number::fixed(STIFFNESS.shown(at.stiffness), 2)),
     ));
 }
 

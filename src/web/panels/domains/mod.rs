@@ -23,7 +23,10 @@ use crate::state::quantity::STIFFNESS;
 use crate::workers::{budget, Pool};
 use bslip::model::maps::gait::GaitChoice;
 use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
-use bslip::plot::{class_color, class_label};
+use crate::state::words;
+use bslip::i18n::{Args, Number};
+use bslip::plot::class_color;
+use bslip::plot::classes::SHARED_PEAKS;
 use bslip::schedule::{DomainCell, DomainFill};
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
@@ -289,26 +292,24 @@ impl DomainsPanel {
             if !self.stopped {
                 self.stopped = true;
                 let w = grid.alpha().len();
-                let at = |c: usize| {
-                    format!(
-                        "{:.2}°, {:.2} kN/m",
-                        grid.alpha().value(c % w),
-                        STIFFNESS.shown(grid.k().value(c / w))
-                    )
-                };
-                let first = cells.first().map_or(String::new(), |&c| at(c));
-                return Some(format!(
-                    "the map stopped: {} cells from α0, k = {first} on failed twice, each time with its worker",
-                    cells.len()
+                let first = cells.first().copied().unwrap_or(0);
+                return Some(words::ta(
+                    "map-outcome-stopped",
+                    Args::new()
+                        .num("cells", Number::int(cells.len() as f64))
+                        .num("alpha", Number::fixed(grid.alpha().value(first % w), 2))
+                        .num("k", Number::fixed(STIFFNESS.shown(grid.k().value(first / w)), 2)),
                 ));
             }
         }
         let left = self.scan.alive();
         Some(match (replaced, left) {
-            (true, _) => "a new worker takes its place".to_string(),
-            (false, 0) => "the map cannot be computed".to_string(),
-            (false, 1) => "the map goes on with 1 worker".to_string(),
-            (false, _) => format!("the map goes on with {left} workers"),
+            (true, _) => words::t("map-outcome-replaced"),
+            (false, 0) => words::t("map-outcome-none-left"),
+            (false, _) => words::ta(
+                "map-outcome-going-on",
+                Args::new().num("workers", Number::int(left as f64)),
+            ),
         })
     }
 
@@ -338,30 +339,36 @@ impl DomainsPanel {
 
     /// A sentence about the cell at `at`.
     pub fn describe(&self, at: DomainPoint) -> String {
-        let head = format!(
-            "α0 = {:.2}°, k = {:.2} kN/m: ",
-            at.alpha_deg,
-            STIFFNESS.shown(at.stiffness)
-        );
-        match self.scan.cell_at(at.alpha_deg, at.stiffness) {
-            None => format!("{head}not computed yet"),
-            Some(DomainCell::Filled(class)) => {
-                format!(
-                    "{head}{} (as the computed cells around it)",
-                    class_label(&class)
-                )
+        let class = |c: &CellClass| words::tr(&bslip::words::cell_class(c, false, SHARED_PEAKS));
+        let what = match self.scan.cell_at(at.alpha_deg, at.stiffness) {
+            None => words::t("map-cell-not-computed"),
+            Some(DomainCell::Filled(c)) => {
+                words::ta("map-cell-filled", Args::new().str("class", class(&c)))
             }
             Some(DomainCell::Computed(c)) => {
-                let mut s = format!("{head}{}", class_label(&c.class));
-                if let Some(l) = c.max_abs_eigenvalue {
-                    s.push_str(&format!(", |λ|max = {l:.3}"));
-                }
-                if let Some(v) = c.speed {
-                    s.push_str(&format!(", v = {v:.2} m/s"));
-                }
-                s
+                let shown = match (c.max_abs_eigenvalue, c.speed) {
+                    (Some(_), Some(_)) => "both",
+                    (Some(_), None) => "lambda",
+                    (None, Some(_)) => "speed",
+                    (None, None) => "none",
+                };
+                words::ta(
+                    "map-cell-computed",
+                    Args::new()
+                        .str("shown", shown)
+                        .str("class", class(&c.class))
+                        .num("lambda", Number::fixed(c.max_abs_eigenvalue.unwrap_or(0.0), 3))
+                        .num("speed", Number::fixed(c.speed.unwrap_or(0.0), 2)),
+                )
             }
-        }
+        };
+        words::ta(
+            "map-cell",
+            Args::new()
+                .num("alpha", Number::fixed(at.alpha_deg, 2))
+                .num("k", Number::fixed(STIFFNESS.shown(at.stiffness), 2))
+                .str("what", what),
+        )
     }
 }
 

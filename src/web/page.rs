@@ -67,13 +67,12 @@ pub struct Page {
 /// The page, shared by the event handlers.
 pub type Shared = Rc<RefCell<Page>>;
 
-/// "opened from disk, " when the page was (`file:`), else nothing: the start
-/// of a worker's failure notice.
-fn disk_prefix() -> &'static str {
+/// A worker's failure notice, "opened from disk, …" when the page was (`file:`).
+fn from_disk(notice: String) -> String {
     if dom::window().location().protocol().as_deref() == Ok("file:") {
-        "opened from disk, "
+        words::ta("notice-from-disk", Args::new().str("notice", notice))
     } else {
-        ""
+        notice
     }
 }
 
@@ -103,21 +102,29 @@ impl Page {
     /// What became of a single worker after a fault, in the notice bar;
     /// on the main thread now, asks again.
     fn on_fault(&mut self, role: Role, f: Fault) {
-        let (who, what) = match role {
-            Role::FixedPoints => ("the fixed-point worker", "fixed points"),
-            Role::Branches => ("the branches worker", "branches"),
+        let (replaced, main) = match role {
+            Role::FixedPoints => (
+                "notice-fixed-worker-replaced",
+                "notice-fixed-worker-main-thread",
+            ),
+            Role::Branches => (
+                "notice-branches-worker-replaced",
+                "notice-branches-worker-main-thread",
+            ),
         };
         match f {
-            Fault::Replaced(why) => self.app.notice(format!(
-                "{}{who} failed ({why}): a new worker takes its place and is asked again",
-                disk_prefix()
-            )),
+            Fault::Replaced(why) => {
+                let n = words::ta(replaced, Args::new().str("reason", why));
+                self.app.notice(from_disk(n));
+            }
             Fault::MainThread { reason, again } => {
-                self.app.notice(format!(
-                    "{}{who} failed{} ({reason}): {what} are computed on the main thread (the animation may pause briefly)",
-                    disk_prefix(),
-                    if again { " again" } else { "" }
-                ));
+                let n = words::ta(
+                    main,
+                    Args::new()
+                        .str("reason", reason)
+                        .str("again", if again { "yes" } else { "no" }),
+                );
+                self.app.notice(from_disk(n));
                 match role {
                     Role::FixedPoints => self.request_analysis(),
                     Role::Branches => self.app.forget_branch(),
@@ -162,12 +169,14 @@ impl Page {
         self.returnmap
             .on_failed(l.slot, l.replaced, &mut self.pool, steps, t);
         if let Some(msg) = self.map.on_failed(l.slot, l.replaced, &mut self.pool, t) {
-            self.app.notice(format!(
-                "{}map worker {} failed ({}): {msg}",
-                disk_prefix(),
-                l.slot + 1,
-                l.reason
-            ));
+            let n = words::ta(
+                "notice-map-worker-failed",
+                Args::new()
+                    .num("worker", Number::int(l.slot as f64 + 1.0))
+                    .str("reason", l.reason.clone())
+                    .str("outcome", msg),
+            );
+            self.app.notice(from_disk(n));
         }
     }
 
@@ -416,6 +425,8 @@ impl Page {
             }
         }
         self.url_notices = fresh;
+        self.returnmap.forget_words();
+        self.branch_panel.forget_words();
         controls::relabel(&self.app);
     }
 

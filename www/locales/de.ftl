@@ -450,3 +450,33 @@ returnmap-axis-dx = Δx = x_COM − x_Fuß im Scheitel (m)
 returnmap-axis-y = Scheitelhöhe y (m)
 returnmap-axis-yi = Scheitelhöhe y_i (m)
 returnmap-axis-next = nächster Scheitel y_i+1 (m)
+
+## The branches panel (issue 19)
+
+branches-panel =
+    .aria-label = Zweige
+branches-tools =
+    .aria-label = Ansicht der Zweige
+branches-title = Zweige
+branches-show = Zeigen
+branches-axis =
+    .title = Was der Zweig über dem zuletzt bewegten Schieberegler zeigt
+branches-axis-y = Scheitelhöhe y*
+branches-canvas =
+    .aria-label = Die Fixpunkte der aktuellen Gangart, während der Parameter des zuletzt bewegten Schiebereglers seinen Bereich durchläuft: stabil durchgezogen, instabil gestrichelt, jede Änderung markiert; ein Klick setzt den Regler dorthin
+branches-changes =
+    .aria-label = Die Änderungen des Zweigs in Worten
+branches-plot-title = { $gait ->
+    [walking] Gehen, während sich { $param } ändert
+   *[running] Laufen, während sich { $param } ändert
+}
+branches-no-change = Keine Änderung entlang dieses Zweigs im Bereich des Reglers.
+branches-none = Kein Zweig: { $reason }
+branches-none-here = Hier kein Zweig (siehe unten)
+branches-following = Der Zweig wird verfolgt …
+notice-branches-worker-replaced = der Worker der Zweige ist ausgefallen ({ $reason }): ein neuer Worker übernimmt und wird erneut gefragt
+notice-branches-worker-main-thread = { $again ->
+    [yes] der Worker der Zweige ist erneut ausgefallen ({ $reason }): Zweige werden im Hauptthread berechnet (die Animation kann kurz stocken)
+   *[no] der Worker der Zweige ist ausgefallen ({ $reason }): Zweige werden im Hauptthread berechnet (die Animation kann kurz stocken)
+}
+notice-locale-failed = { $file }: { $reason } (die Seite bleibt auf { $language })

@@ -452,3 +452,33 @@ returnmap-axis-dx = Δx = x_COM − x_foot at apex (m)
 returnmap-axis-y = apex height y (m)
 returnmap-axis-yi = apex height y_i (m)
 returnmap-axis-next = next apex y_i+1 (m)
+
+## The branches panel (issue 19)
+
+branches-panel =
+    .aria-label = Branches
+branches-tools =
+    .aria-label = Branch view
+branches-title = Branches
+branches-show = Show
+branches-axis =
+    .title = What the branch shows against the slider last moved
+branches-axis-y = apex height y*
+branches-canvas =
+    .aria-label = The current gait's fixed points as the parameter of the slider last moved goes over its range: stable solid, unstable dashed, each change marked; click to move the slider there
+branches-changes =
+    .aria-label = The branch's changes in words
+branches-plot-title = { $gait ->
+    [walking] walking gait as { $param } moves
+   *[running] running gait as { $param } moves
+}
+branches-no-change = No change along this branch over the slider's range.
+branches-none = No branch: { $reason }
+branches-none-here = No branch here (see below)
+branches-following = Following the branch…
+notice-branches-worker-replaced = the branches worker failed ({ $reason }): a new worker takes its place and is asked again
+notice-branches-worker-main-thread = { $again ->
+    [yes] the branches worker failed again ({ $reason }): branches are computed on the main thread (the animation may pause briefly)
+   *[no] the branches worker failed ({ $reason }): branches are computed on the main thread (the animation may pause briefly)
+}
+notice-locale-failed = { $file }: { $reason } (the page stays in { $language })

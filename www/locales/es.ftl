@@ -450,3 +450,33 @@ returnmap-axis-dx = Δx = x_COM − x_pie en el ápice (m)
 returnmap-axis-y = altura de ápice y (m)
 returnmap-axis-yi = altura de ápice y_i (m)
 returnmap-axis-next = siguiente ápice y_i+1 (m)
+
+## The branches panel (issue 19)
+
+branches-panel =
+    .aria-label = Ramas
+branches-tools =
+    .aria-label = Vista de ramas
+branches-title = Ramas
+branches-show = Mostrar
+branches-axis =
+    .title = Qué muestra la rama frente al último control deslizante movido
+branches-axis-y = altura del ápice y*
+branches-canvas =
+    .aria-label = Los puntos fijos de la marcha actual mientras el parámetro del último control movido recorre su rango: estables en trazo continuo, inestables en discontinuo, cada cambio marcado; un clic mueve el control allí
+branches-changes =
+    .aria-label = Los cambios de la rama en palabras
+branches-plot-title = { $gait ->
+    [walking] marcha al variar { $param }
+   *[running] carrera al variar { $param }
+}
+branches-no-change = Ningún cambio a lo largo de esta rama en el rango del control.
+branches-none = Sin rama: { $reason }
+branches-none-here = Aquí no hay rama (ver abajo)
+branches-following = Siguiendo la rama…
+notice-branches-worker-replaced = el worker de las ramas falló ({ $reason }): un nuevo worker ocupa su lugar y se le pregunta de nuevo
+notice-branches-worker-main-thread = { $again ->
+    [yes] el worker de las ramas volvió a fallar ({ $reason }): las ramas se calculan en el hilo principal (la animación puede detenerse un momento)
+   *[no] el worker de las ramas falló ({ $reason }): las ramas se calculan en el hilo principal (la animación puede detenerse un momento)
+}
+notice-locale-failed = { $file }: { $reason } (la página sigue en { $language })

@@ -444,3 +444,33 @@ returnmap-axis-dx = Δx = x_COM − x_pied à l'apex (m)
 returnmap-axis-y = hauteur d'apex y (m)
 returnmap-axis-yi = hauteur d'apex y_i (m)
 returnmap-axis-next = apex suivant y_i+1 (m)
+
+## The branches panel (issue 19)
+
+branches-panel =
+    .aria-label = Branches
+branches-tools =
+    .aria-label = Vue des branches
+branches-title = Branches
+branches-show = Afficher
+branches-axis =
+    .title = Ce que la branche montre en fonction du dernier curseur déplacé
+branches-axis-y = hauteur d’apex y*
+branches-canvas =
+    .aria-label = Les points fixes de l’allure actuelle quand le paramètre du dernier curseur déplacé parcourt sa plage : stables en trait plein, instables en pointillés, chaque changement marqué ; un clic y place le curseur
+branches-changes =
+    .aria-label = Les changements de la branche en mots
+branches-plot-title = { $gait ->
+    [walking] marche quand { $param } varie
+   *[running] course quand { $param } varie
+}
+branches-no-change = Aucun changement le long de cette branche sur la plage du curseur.
+branches-none = Pas de branche : { $reason }
+branches-none-here = Pas de branche ici (voir ci-dessous)
+branches-following = Suivi de la branche…
+notice-branches-worker-replaced = le worker des branches a échoué ({ $reason }) : un nouveau worker prend sa place et est interrogé à nouveau
+notice-branches-worker-main-thread = { $again ->
+    [yes] le worker des branches a de nouveau échoué ({ $reason }) : les branches sont calculées dans le fil principal (l’animation peut marquer une courte pause)
+   *[no] le worker des branches a échoué ({ $reason }) : les branches sont calculées dans le fil principal (l’animation peut marquer une courte pause)
+}
+notice-locale-failed = { $file } : { $reason } (la page reste en { $language })

@@ -450,3 +450,33 @@ returnmap-axis-dx = Δx = x_COM − x_pé no ápice (m)
 returnmap-axis-y = altura de ápice y (m)
 returnmap-axis-yi = altura de ápice y_i (m)
 returnmap-axis-next = próximo ápice y_i+1 (m)
+
+## The branches panel (issue 19)
+
+branches-panel =
+    .aria-label = Ramos
+branches-tools =
+    .aria-label = Vista dos ramos
+branches-title = Ramos
+branches-show = Mostrar
+branches-axis =
+    .title = O que o ramo mostra em função do último controle deslizante movido
+branches-axis-y = altura do ápice y*
+branches-canvas =
+    .aria-label = Os pontos fixos da marcha atual enquanto o parâmetro do último controle movido percorre sua faixa: estáveis em linha contínua, instáveis tracejados, cada mudança marcada; um clique move o controle para lá
+branches-changes =
+    .aria-label = As mudanças do ramo em palavras
+branches-plot-title = { $gait ->
+    [walking] caminhada conforme { $param } varia
+   *[running] corrida conforme { $param } varia
+}
+branches-no-change = Nenhuma mudança ao longo deste ramo na faixa do controle.
+branches-none = Sem ramo: { $reason }
+branches-none-here = Nenhum ramo aqui (veja abaixo)
+branches-following = Seguindo o ramo…
+notice-branches-worker-replaced = o worker dos ramos falhou ({ $reason }): um novo worker toma seu lugar e é consultado de novo
+notice-branches-worker-main-thread = { $again ->
+    [yes] o worker dos ramos falhou de novo ({ $reason }): os ramos são calculados na thread principal (a animação pode pausar brevemente)
+   *[no] o worker dos ramos falhou ({ $reason }): os ramos são calculados na thread principal (a animação pode pausar brevemente)
+}
+notice-locale-failed = { $file }: { $reason } (a página continua em { $language })

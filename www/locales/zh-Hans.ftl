@@ -426,3 +426,33 @@ returnmap-axis-dx = Δx = x_COM − x_足，顶点处 (m)
 returnmap-axis-y = 顶点高度 y (m)
 returnmap-axis-yi = 顶点高度 y_i (m)
 returnmap-axis-next = 下一顶点 y_i+1 (m)
+
+## The branches panel (issue 19)
+
+branches-panel =
+    .aria-label = 分支
+branches-tools =
+    .aria-label = 分支视图
+branches-title = 分支
+branches-show = 显示
+branches-axis =
+    .title = 分支相对于最后移动的滑块显示的量
+branches-axis-y = 顶点高度 y*
+branches-canvas =
+    .aria-label = 当最后移动的滑块的参数扫过其范围时当前步态的不动点：稳定为实线，不稳定为虚线，每个变化都有标记；点击可将滑块移到该处
+branches-changes =
+    .aria-label = 分支变化的文字说明
+branches-plot-title = { $gait ->
+    [walking] 随 { $param } 变化的行走步态
+   *[running] 随 { $param } 变化的奔跑步态
+}
+branches-no-change = 在滑块范围内此分支没有变化。
+branches-none = 没有分支：{ $reason }
+branches-none-here = 此处没有分支（见下文）
+branches-following = 正在追踪分支…
+notice-branches-worker-replaced = 分支计算线程失败（{ $reason }）：新的线程接替并重新请求
+notice-branches-worker-main-thread = { $again ->
+    [yes] 分支计算线程再次失败（{ $reason }）：分支改在主线程计算（动画可能短暂停顿）
+   *[no] 分支计算线程失败（{ $reason }）：分支改在主线程计算（动画可能短暂停顿）
+}
+notice-locale-failed = { $file }：{ $reason }（页面保持为{ $language }）

@@ -6,6 +6,8 @@
 //! `continuation::sentence`), the current point ringed. A click on the
 //! plot moves the slider there.
 
+use crate::state::words;
+use bslip::i18n::Args;
 use super::{Key, Panel, Print, View};
 use crate::page::Shared;
 use crate::shell::dom;
@@ -79,7 +81,12 @@ fn plot_of(app: &App, b: &BranchData) -> BifurcationPlot {
         })
         .collect();
     BifurcationPlot {
-        title: format!("{} gait as {} moves", c.gait.as_str(), b.vary.symbol()),
+        title: words::ta(
+            "branches-plot-title",
+            Args::new()
+                .str("gait", c.gait.as_str())
+                .str("param", b.vary.symbol()),
+        ),
         x_label: format!("{} [{}]", b.vary.symbol(), q.shown_unit),
         y_label: match axis {
             BranchAxis::Height => "y* [m]".into(),
@@ -116,6 +123,11 @@ fn current(app: &App, b: &BranchData) -> Option<(f64, f64)> {
 }
 
 impl BranchesPanel {
+    /// The words changed: the changes' list is written again.
+    pub fn forget_words(&mut self) {
+        self.listed = None;
+    }
+
     /// On `#branches`.
     pub fn attach() -> BranchesPanel {
         BranchesPanel {
@@ -144,10 +156,10 @@ impl BranchesPanel {
         ul.set_text_content(None);
         let lines: Vec<String> = match (&app.branch, &self.problem) {
             (Some(b), _) if b.changes.is_empty() => {
-                vec!["No change along this branch over the slider's range.".into()]
+                vec![words::t("branches-no-change")]
             }
             (Some(b), _) => b.changes.iter().map(sentence).collect(),
-            (None, Some(p)) => vec![format!("No branch: {p}")],
+            (None, Some(p)) => vec![words::ta("branches-none", Args::new().str("reason", p.as_str()))],
             (None, None) => Vec::new(),
         };
         for line in lines {
@@ -206,13 +218,13 @@ impl Panel for BranchesPanel {
         let Some(b) = &app.branch else {
             self.frame = None;
             root.fill(&style.background).map_err(|e| e.to_string())?;
-            let msg = match &self.problem {
-                Some(_) => "No branch here (see below)",
-                None => "Following the branch…",
-            };
+            let msg = words::t(match &self.problem {
+                Some(_) => "branches-none-here",
+                None => "branches-following",
+            });
             let f = bslip::plot::font(16.0 * style.scale).color(&style.ink);
             root.draw(&Text::new(
-                msg,
+                msg.as_str(),
                 ((12.0 * style.scale) as i32, (12.0 * style.scale) as i32),
                 f,
             ))

@@ -77,11 +77,14 @@ pub fn load(page: &Shared, lang: Lang) {
 }
 
 fn failed(page: &Shared, lang: Lang, why: &str) {
-    page.borrow_mut().app.notice(format!(
-        "locales/{}.ftl: {why} (the page stays in {})",
-        lang.tag(),
-        words::lang().native_name()
-    ));
+    let n = words::ta(
+        "notice-locale-failed",
+        Args::new()
+            .str("file", format!("locales/{}.ftl", lang.tag()))
+            .str("reason", why)
+            .str("language", words::lang().native_name()),
+    );
+    page.borrow_mut().app.notice(n);
 }
 
 fn parsed(page: &Shared, lang: Lang, text: &str) {

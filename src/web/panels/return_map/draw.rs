@@ -6,6 +6,8 @@
 //! graph, the live iterates as a staircase (`model::studies::cobweb`) and
 //! the basin as a band along the y axis.
 
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use super::ReturnMap;
 use crate::panels::label::{self, Box4};
 use crate::panels::{Key, Print};
@@ -164,14 +166,11 @@ fn label(v: f64, step: f64) -> String {
     } else {
         (-step.log10()).ceil().clamp(0.0, 4.0) as usize
     };
-    let t = format!("{v:.d$}");
-    if t.trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        format!("{:.d$}", 0.0)
-    } else {
-        t.replace('-', "−")
+    // The language's decimal separator; no sign on zero, U+2212 for a minus.
+    let t = words::fixed(v, d as u8);
+    match t.strip_prefix('-') {
+        Some(rest) => format!("−{rest}"),
+        None => t,
     }
 }
 
@@ -249,7 +248,12 @@ fn marker(
     c.set_stroke_style_str(pal.ink);
     c.set_line_width(2.0 * dpr);
     c.stroke();
-    let text = format!("#{n} |λ|max {:.3}", fp.max_abs_eigenvalue);
+    let text = words::ta(
+        "returnmap-marker",
+        Args::new()
+            .num("number", Number::int(n as f64))
+            .num("lambda", Number::fixed(fp.max_abs_eigenvalue, 3)),
+    );
     label::set_font(c, 12.0 * dpr);
     let (w, h) = (label::width(c, &text) + 6.0 * dpr, 16.0 * dpr);
     // The background box's corner, right or left of the marker, above or below.
@@ -322,8 +326,9 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
     let Some(f) = frame(rm, w, h) else {
         c.set_fill_style_str(pal.ink);
         label::set_font(c, 14.0 * dpr);
-        let text = rm.problem.as_deref().unwrap_or("no basin");
-        if let Some(text) = label::fitting(c, &[text, "no basin"], w - 24.0 * dpr) {
+        let none = words::t("returnmap-no-basin");
+        let text = rm.problem.as_deref().unwrap_or(&none);
+        if let Some(text) = label::fitting(c, &[text, &none], w - 24.0 * dpr) {
             let _ = c.fill_text(text, 12.0 * dpr, 24.0 * dpr);
         }
         return;
@@ -443,19 +448,13 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
     }
     c.restore();
     match gait {
-        Gait::Walking => axes(
-            c,
-            &f,
-            pal,
-            ["Δx = x_COM − x_foot at apex (m)", "Δx (m)"],
-            ["apex height y (m)", "y (m)"],
-        ),
-        Gait::Running => axes(
-            c,
-            &f,
-            pal,
-            ["apex height y_i (m)", "y_i (m)"],
-            ["next apex y_i+1 (m)", "y_i+1 (m)"],
-        ),
+        Gait::Walking => {
+            let (x, y) = (words::t("returnmap-axis-dx"), words::t("returnmap-axis-y"));
+            axes(c, &f, pal, [&x, "Δx (m)"], [&y, "y (m)"])
+        }
+        Gait::Running => {
+            let (x, y) = (words::t("returnmap-axis-yi"), words::t("returnmap-axis-next"));
+            axes(c, &f, pal, [&x, "y_i (m)"], [&y, "y_i+1 (m)"])
+        }
     }
 }

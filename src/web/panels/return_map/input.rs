@@ -7,6 +7,8 @@
 //! with its stability in words (`model::studies::stability::describe`,
 //! the CLI's sentences).
 
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use super::draw::{fixed_points, frame};
 use super::{view, whole_section, Present, ReturnMap};
 use crate::page::Shared;
@@ -15,7 +17,6 @@ use crate::state::action::Action;
 use crate::state::app::App;
 use crate::state::choices::Choice;
 use crate::state::config::BASIN_STEPS;
-use crate::state::text;
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::basin::Outcome;
@@ -25,9 +26,6 @@ use plotters::style::RGBColor;
 use wasm_bindgen::JsCast;
 use web_sys::{Element, Event, HtmlCanvasElement, HtmlSelectElement, KeyboardEvent, MouseEvent};
 
-/// The hint while there is no cursor.
-const HINT: &str =
-    "Click a point of the section (or use the arrows and Enter) to start the walker there.";
 
 /// The cell (Δx index, y index) at canvas pixel (x, y).
 fn cell_at(rm: &ReturnMap, gait: Gait, x: f64, y: f64) -> Option<(usize, usize)> {
@@ -252,11 +250,19 @@ pub fn sync(c: &crate::state::choices::Choices) {
 /// The words for an outcome.
 fn outcome_words(o: &Outcome, number: impl Fn(usize) -> String) -> String {
     match *o {
-        Outcome::Converged { target, steps } => {
-            format!("arrives at {} in {steps} steps", number(target))
-        }
-        Outcome::Failed { failure, step } => format!("{} at step {}", failure.label(), step + 1),
-        Outcome::Wandering => "still wandering after N steps".to_string(),
+        Outcome::Converged { target, steps } => words::ta(
+            "returnmap-arrives",
+            Args::new()
+                .str("target", number(target))
+                .num("steps", Number::int(steps as f64)),
+        ),
+        Outcome::Failed { failure, step } => words::ta(
+            "returnmap-fails-at",
+            Args::new()
+                .str("failure", words::tr(&bslip::words::failure_kind(failure)))
+                .num("step", Number::int(step as f64 + 1.0)),
+        ),
+        Outcome::Wandering => words::t("returnmap-wanders"),
     }
 }
 
@@ -296,7 +302,10 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                     (f.dx.unwrap_or(0.0) - a[0]).abs() < 1e-7 && (f.y - a[1]).abs() < 1e-7
                 })
             })
-            .map_or(format!("attractor {}", i + 1), |k| format!("#{}", k + 1))
+            .map_or_else(
+                || words::ta("returnmap-attractor", Args::new().num("number", Number::int(i as f64 + 1.0))),
+                |k| words::ta("returnmap-fixed-point", Args::new().num("number", Number::int(k as f64 + 1.0))),
+            )
     };
     let n = app.choices.basin_steps;
     let progress = match (&rm.problem, rm.grid()) {
@@ -304,30 +313,29 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
         (None, Some(g)) => {
             let f = rm.fill();
             let all = g.cells();
-            let at = |t: Option<f64>| t.map_or(String::new(), |t| text::fixed(t / 1000.0, 2));
-            let secs = |t: Option<f64>| t.map_or(String::new(), |_| format!(" ({} s)", at(t)));
+            let at = |t: Option<f64>| Number::fixed(t.unwrap_or(0.0) / 1000.0, 2);
+            let int = |v: usize| Number::int(v as f64);
+            let args = Args::new()
+                .num("steps", Number::int(n))
+                .num("columns", int(g.dx.len()))
+                .num("rows", int(g.y.len()))
+                .num("computed", int(f.computed()));
             if f.is_checked() {
-                format!(
-                    "basin within N = {n} steps: {} × {} cells, every one computed (full resolution after {} s, all cells after {} s)",
-                    g.dx.len(),
-                    g.y.len(),
-                    at(rm.times.full_ms),
-                    at(rm.times.checked_ms)
+                words::ta(
+                    "returnmap-progress-checked",
+                    args.num("full", at(rm.times.full_ms))
+                        .num("all", at(rm.times.checked_ms)),
                 )
             } else if f.is_complete() {
-                format!(
-                    "basin within N = {n} steps: {} × {} cells, {} computed{}; checking the rest, inside blocks whose corners agree{}…",
-                    g.dx.len(),
-                    g.y.len(),
-                    f.computed(),
-                    secs(rm.times.full_ms),
-                    if f.check_held() { " once the map is done" } else { "" }
+                words::ta(
+                    "returnmap-progress-checking",
+                    args.num("full", at(rm.times.full_ms))
+                        .str("held", if f.check_held() { "yes" } else { "no" }),
                 )
             } else {
-                format!(
-                    "basin within N = {n} steps: computing, {} of {all} cells, spacing {}…",
-                    f.computed(),
-                    f.spacing()
+                words::ta(
+                    "returnmap-progress-computing",
+                    args.num("cells", int(all)).num("spacing", int(f.spacing())),
                 )
             }
         }
@@ -339,19 +347,24 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
         let what = rm
             .fill()
             .outcome(i, j)
-            .map_or("not computed".to_string(), |o| outcome_words(&o, number));
+            .map_or_else(|| words::t("returnmap-not-computed"), |o| outcome_words(&o, number));
+        let args = Args::new()
+            .num("dx", Number::fixed(s[0], 4))
+            .num("y", Number::fixed(s[1], 4))
+            .str("what", what);
         Some(match app.choices.gait {
-            Gait::Walking => format!(
-                "Δx = {} m, y = {} m: {what}",
-                text::fixed(s[0], 4),
-                text::fixed(s[1], 4)
-            ),
-            Gait::Running => format!("y = {} m: {what}", text::fixed(s[1], 4)),
+            Gait::Walking => words::ta("returnmap-cursor-walking", args),
+            Gait::Running => words::ta("returnmap-cursor-running", args),
         })
     });
     dom::set_text(
         "rm-info",
-        &format!("{progress}. {}", cursor.as_deref().unwrap_or(HINT)),
+        &words::ta(
+            "returnmap-info",
+            Args::new()
+                .str("progress", progress)
+                .str("cursor", cursor.unwrap_or_else(|| words::t("returnmap-hint"))),
+        ),
     );
     // The legend, when the outcomes present change.
     let key = (rm.present, n, rm.attractors.len(), fps.len());
@@ -381,7 +394,10 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                 entry(
                     &list,
                     &shades,
-                    &format!("arrives at {} (0 … {n} steps)", number(i)),
+                    &words::ta(
+                        "returnmap-legend-arrives",
+                        Args::new().str("target", number(i)).num("steps", Number::int(n)),
+                    ),
                 );
             }
         }
@@ -390,7 +406,10 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                 entry(
                     &list,
                     &[failure_color(*kind)],
-                    &format!("fails: {}", kind.label()),
+                    &words::ta(
+                        "returnmap-legend-fails",
+                        Args::new().str("failure", words::tr(&bslip::words::failure_kind(*kind))),
+                    ),
                 );
             }
         }
@@ -398,7 +417,7 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
             entry(
                 &list,
                 &[WANDERING],
-                &format!("still wandering after {n} steps"),
+                &words::ta("returnmap-legend-wanders", Args::new().num("steps", Number::int(n))),
             );
         }
     }
@@ -414,21 +433,25 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
         let list: Element = dom::by_id("rm-points");
         list.set_text_content(None);
         for (k, fp) in fps.iter().enumerate() {
+            let y = Number::fixed(fp.y, 4);
             let at = match fp.dx {
-                Some(dx) => format!(
-                    "Δx* = {} m, y* = {} m",
-                    text::signed(dx, 4),
-                    text::fixed(fp.y, 4)
+                Some(dx) => words::ta(
+                    "readout-fp-walking",
+                    Args::new().num("dx", Number::signed(dx, 4)).num("y", y),
                 ),
-                None => format!("y* = {} m", text::fixed(fp.y, 4)),
+                None => words::ta("readout-fp-running", Args::new().num("y", y)),
             };
-            let words = describe(fp).sentence;
-            let line = format!(
-                "#{} {} at {at}, |λ|max = {}: {words}",
-                k + 1,
-                if fp.stable { "stable" } else { "unstable" },
-                text::fixed(fp.max_abs_eigenvalue, 3)
+            let described = describe(fp);
+            let line = words::ta(
+                "returnmap-point",
+                Args::new()
+                    .num("number", Number::int(k as f64 + 1.0))
+                    .str("stable", if fp.stable { "yes" } else { "no" })
+                    .str("at", at)
+                    .num("lambda", Number::fixed(fp.max_abs_eigenvalue, 3))
+                    .str("words", words::tr(&bslip::words::stability(&described))),
             );
+            let words = described.sentence;
             if let Ok(li) = dom::document().create_element("li") {
                 li.set_text_content(Some(&line));
                 let _ = li.set_attribute("data-words", &words);

@@ -20,6 +20,8 @@ pub mod csv;
 pub mod draw;
 pub mod input;
 
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use crate::panels::{Panel, Tick, View};
 use crate::shell::dom;
 use crate::state::app::App;
@@ -214,6 +216,13 @@ pub fn grid_of(gait: Gait, v: [f64; 4]) -> Option<BasinGrid> {
 }
 
 impl ReturnMap {
+    /// The words changed: the legend and the fixed points' lines are
+    /// written again.
+    pub fn forget_words(&mut self) {
+        self.legend_key = None;
+        self.points_key = None;
+    }
+
     /// The panel on `#returnmap`, for the map's `workers` workers.
     pub fn attach(workers: usize) -> ReturnMap {
         let canvas: HtmlCanvasElement = dom::by_id("returnmap");
@@ -288,12 +297,11 @@ impl ReturnMap {
             self.fill.replace(i);
         }
         if self.fill.alive() == 0 {
-            self.problem =
-                Some("the basin needs the map's Web Workers, and none is running".into());
+            self.problem = Some(words::t("returnmap-needs-workers"));
         } else if let Some(cells) = self.fill.abandoned() {
-            self.problem = Some(format!(
-                "the basin stopped: a batch of {} cells failed twice, each time with its worker",
-                cells.len()
+            self.problem = Some(words::ta(
+                "returnmap-stopped",
+                Args::new().num("cells", Number::int(cells.len() as f64)),
             ));
         }
         self.revision += 1;
@@ -347,17 +355,17 @@ impl ReturnMap {
                 self.fill.start(k.grid, BASIN_COARSE);
                 self.image = Image::new(k.grid.dx.len(), k.grid.y.len());
                 if self.workers == 0 {
-                    self.problem = Some(
-                        "the basin needs Web Workers, and this browser started none".to_string(),
-                    );
+                    self.problem = Some(words::t("returnmap-needs-workers"));
                 } else if self.fill.alive() == 0 {
-                    self.problem =
-                        Some("the basin needs the map's Web Workers, and none is running".into());
+                    self.problem = Some(words::t("returnmap-needs-workers"));
                 }
             }
             None => {
                 self.fill.stop();
-                self.problem = Some("no basin: the parameters are invalid".to_string());
+                self.problem = Some(words::ta(
+                    "returnmap-no-basin-reason",
+                    Args::new().str("reason", words::t("readout-invalid-params")),
+                ));
             }
         }
     }
@@ -411,7 +419,10 @@ impl ReturnMap {
             Err(msg) => {
                 // The worker refused the parameters: say so, stop asking.
                 if self.fill.on_refused(i, id) {
-                    self.problem = Some(format!("no basin: {msg}"));
+                    self.problem = Some(words::ta(
+                        "returnmap-no-basin-reason",
+                        Args::new().str("reason", msg.as_str()),
+                    ));
                     self.revision += 1;
                 }
             }

@@ -80,7 +80,14 @@ const boot = `<script>
   }
   var abs = function (u) { return new URL(u, document.baseURI).href; };
   window.bslipModuleUrls = { glue: abs(glue), wasm: abs(wasm) };
-  import(glue).then(function (m) { return m.default({ module_or_path: wasm }); }).then(function () {
+  // The English words (www/locales/en.ftl, not compiled into the wasm: 6 kB
+  // gzip less to fetch before the page starts), fetched beside the module;
+  // src/web/shell/i18n.rs reads window.bslipLocales.en at the start.
+  var en = fetch(${JSON.stringify(glueHref.replace(/[^/]*$/, 'locales/en.ftl'))}).then(function (r) { return r.ok ? r.text() : ''; }, function () { return ''; });
+  Promise.all([import(glue), en]).then(function (a) {
+    (window.bslipLocales = window.bslipLocales || {}).en = a[1];
+    return a[0].default({ module_or_path: wasm });
+  }).then(function () {
     // The lesson script, once the page listens to its messages.
     if (!${isLesson}) return;
     var l = document.createElement('script');
@@ -149,16 +156,17 @@ if (count(glueSrc, 'import.meta.url') > 1) throw new Error('the glue uses import
 const rest = glueSrc.replace(glueExport, '').replace('import.meta.url', '');
 if (/^\s*(import|export)\b/m.test(rest) || rest.includes('import.meta')) throw new Error('the glue has imports or exports beyond the known ones');
 
-// Every language but English (built into the wasm) inline, for pages that
-// cannot fetch locales/{tag}.ftl (src/web/shell/i18n.rs reads
-// window.bslipLocales first): Trunk's copy of www/locales/, the one source.
+// Every language inline, English too (which the served page fetches beside
+// the module), for pages that cannot fetch locales/{tag}.ftl
+// (src/web/shell/i18n.rs reads window.bslipLocales first): Trunk's copy of
+// www/locales/, the one source.
 const localeDir = join(dir, 'locales');
 const locales = {};
 for (const f of readdirSync(localeDir).sort()) {
   const m = /^(.+)\.ftl$/.exec(f);
-  if (m && m[1] !== 'en') locales[m[1]] = readFileSync(join(localeDir, f), 'utf8');
+  if (m) locales[m[1]] = readFileSync(join(localeDir, f), 'utf8');
 }
-if (Object.keys(locales).length < 5) throw new Error(`only ${Object.keys(locales)} in ${localeDir}`);
+if (Object.keys(locales).length < 6 || !locales.en) throw new Error(`only ${Object.keys(locales)} in ${localeDir}`);
 
 const offline = `// bslip for pages opened from disk: the wasm-bindgen glue and the wasm module
 // inline, started from blob: URLs (scripts/offline-bundle.mjs).

@@ -441,6 +441,7 @@ impl Page {
 pub fn start() {
     console_error_panic_hook::set_once();
     bench::install();
+    crate::shell::i18n::english();
     let pairs = dom::query_pairs();
     let mut app = App::new(Choices::default());
     let nav = dom::languages();

@@ -281,10 +281,13 @@ export async function readouts(page) {
   });
 }
 
+/** A number as the page shows it, in any of its languages (decimal comma, U+2212 minus). */
+export const pageNumber = (t) => parseFloat(t.replace('−', '-').replace(',', '.'));
+
 export function parseFp(text) {
-  const dx = /Δx\* = ([+−-]?[0-9.]+)/.exec(text);
-  const y = /y\* = ([0-9.]+)/.exec(text);
-  return { dx: dx ? parseFloat(dx[1].replace('−', '-')) : null, y: y ? parseFloat(y[1]) : null };
+  const dx = /Δx\* = ([+−-]?[0-9.,]+)/.exec(text);
+  const y = /y\* = ([0-9.,]+)/.exec(text);
+  return { dx: dx ? pageNumber(dx[1]) : null, y: y ? pageNumber(y[1]) : null };
 }
 
 export async function shot(page, name) {

@@ -13,10 +13,9 @@ import { serve } from './serve.mjs';
 const RAW = JSON.parse(readFileSync(join(ROOT, 'www/lessons/paper.json'), 'utf8'));
 const LANGS = ['en', 'de', 'es', 'fr', 'pt-BR', 'zh-Hans'];
 
-// The page's language as the page will set it: <html lang> before the
-// lesson script starts; and a count of the lesson's messages to the page.
-const setLang = (lang) => {
-  document.addEventListener('DOMContentLoaded', () => { document.documentElement.lang = lang; });
+// A count of the lesson's messages to the page (the page's language is
+// lang=, which the page puts in <html lang> before the lesson starts).
+const setLang = () => {
   window.bslipTestPosts = 0;
   window.addEventListener('message', (e) => { if (e.data && /^bslip:(preset|set|panels|theme|play|pause)$/.test(e.data.type)) window.bslipTestPosts++; });
 };
@@ -47,19 +46,19 @@ test('lesson languages: lesson=paper in each of the six languages; a change of <
   const titles = new Set(LANGS.map((l) => inLanguage(RAW, l).scenes[3].question));
   assert(titles.size === 6, `six different questions: ${[...titles]}`);
   for (const lang of LANGS) {
-    const page = await open('?lesson=paper&scene=4', { init: [setLang, lang] });
+    const page = await open(`?lesson=paper&scene=4&lang=${lang}`, { init: setLang });
     await page.waitForFunction((l) => document.getElementById('lesson').dataset.lang === l, lang, { timeout: 15000 });
     expectIn(await shown(page), lang, 4, `lang ${lang}`);
     await page._close();
   }
   // At run time: German → French, the same scene, no message to the page
   // (the run, the parameters and the panels stay).
-  const page = await open('?lesson=paper&scene=2', { init: [setLang, 'de'] });
+  const page = await open('?lesson=paper&scene=2&lang=de', { init: setLang });
   await page.waitForFunction(() => document.getElementById('lesson').dataset.lang === 'de' && document.getElementById('alpha-num').value === '69.00', null, { timeout: 15000 });
   const before = await shown(page);
   expectIn(before, 'de', 2, 'de before the switch');
   const t0 = +(await page.getAttribute('#stage', 'data-time'));
-  await page.evaluate(() => { document.documentElement.lang = 'fr'; });
+  await page.selectOption('#lang', 'fr');
   await page.waitForFunction(() => document.getElementById('lesson').dataset.lang === 'fr');
   const after = await shown(page);
   expectIn(after, 'fr', 2, 'fr after the switch');
@@ -71,10 +70,10 @@ test('lesson languages: lesson=paper in each of the six languages; a change of <
 });
 
 test('lesson languages: the fallbacks, a lesson in one language, the box\'s words from the page, a bad key', async () => {
-  // pt → pt-BR, zh-CN → zh-Hans (the same language), ja → English.
+  // lang=pt → pt-BR, zh-CN → zh-Hans (the page's languages), ja → English.
   for (const [lang, as] of [['pt', 'pt-BR'], ['zh-CN', 'zh-Hans'], ['ja', 'en'], ['de-AT', 'de']]) {
-    const page = await open('?lesson=paper&scene=1', { init: [setLang, lang] });
-    await page.waitForFunction((l) => document.getElementById('lesson').dataset.lang === l, lang, { timeout: 15000 });
+    const page = await open(`?lesson=paper&scene=1&lang=${lang}`, { init: setLang });
+    await page.waitForFunction((l) => document.getElementById('lesson').dataset.lang === l, as, { timeout: 15000 });
     expectIn(await shown(page), as, 1, `lang ${lang} as ${as}`);
     await page._close();
   }
@@ -91,13 +90,12 @@ test('lesson languages: the fallbacks, a lesson in one language, the box\'s word
   writeFileSync(join(dir, 'bad.json'), JSON.stringify(bad));
   writeFileSync(join(dir, 'badtext.json'), JSON.stringify(badText));
   const srv = await serve(dir);
-  const at = async (q, lang, bslipText) => {
+  const at = async (q, lang) => {
     const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
-    await context.addInitScript(setLang, lang);
-    if (bslipText) await context.addInitScript(() => { window.bslipText = (id, a) => (id === 'lesson-count' ? `Szene ${a.scene} von ${a.scenes}` : undefined); });
+    await context.addInitScript(setLang);
     const page = await context.newPage();
     page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-    await page.goto(srv.url + q);
+    await page.goto(`${srv.url}${q}&lang=${lang}`);
     openPages.push(page);
     page._close = async () => { openPages.splice(openPages.indexOf(page), 1); await context.close(); };
     await page.waitForFunction(() => document.getElementById('lesson').dataset.scene || document.getElementById('lesson').dataset.error, null, { timeout: 15000 });
@@ -115,10 +113,10 @@ test('lesson languages: the fallbacks, a lesson in one language, the box\'s word
   s = await shown(page);
   assert(s.title === 'Un' && s.head === 'Deux' && JSON.stringify(s.text) === '["Première phrase."]' && s.question === 'Pourquoi ?', `fr: ${JSON.stringify(s)}`);
   await page._close();
-  page = await at('?lesson=two.json', 'es', true);
+  page = await at('?lesson=two.json', 'es');
   s = await shown(page);
   assert(s.title === 'Eins' && s.text.length === 2 && s.question === 'Warum?', `es without es or en: the first language: ${JSON.stringify(s)}`);
-  assert(s.count === 'Szene 1 von 1', `the box's words from window.bslipText: ${s.count}`);
+  assert(s.count === 'escena 1 de 1', `the box's words from the page's catalogue (window.bslipText): ${s.count}`);
   await page._close();
   page = await at('?lesson=bad.json', 'en');
   s = await shown(page);

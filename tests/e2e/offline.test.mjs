@@ -2,7 +2,7 @@
 // disk runs its workers as when served, and dist/bslip.html, the page in one
 // file, works alone in an empty folder without any request (issue #11).
 import {
-  assert, near, cliStable, open, fpReady, readouts, parseFp, shot, test, report, errors, DIST, ALL, ENGINE, isHidden,
+  assert, near, cliStable, open, pageNumber, fpReady, readouts, parseFp, shot, test, report, errors, DIST, ALL, ENGINE, isHidden,
 } from './harness.mjs';
 import { copyFileSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -21,7 +21,7 @@ function matchesPresetA(r, where) {
   near(fp.y, ref.y, 6e-5, `${where}: y*`);
   near(fp.dx, ref.dx, 6e-5, `${where}: Δx*`);
   assert(r.eigen.includes(ref.max_abs_eigenvalue.toFixed(4)), `${where}: |λ| ${r.eigen} vs ${ref.max_abs_eigenvalue}`);
-  const speed = parseFloat(/([0-9.]+) m\/s/.exec(r.note)[1]);
+  const speed = pageNumber(/([0-9.,]+) m\/s/.exec(r.note)[1]);
   near(speed, ref.speed, 6e-4, `${where}: steady-state speed`);
 }
 

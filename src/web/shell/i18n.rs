@@ -42,6 +42,17 @@ pub fn follow(page: &Shared) {
     }
 }
 
+/// English, from the file the loader fetched beside the module (or the
+/// offline bundle's copy): first of all at the start. Without it the page
+/// shows message ids (`[param-alpha]`): `locales/` must be served with it.
+pub fn english() {
+    let text = bundled(Lang::En).unwrap_or_default();
+    match Catalogue::parse(Lang::En, &text) {
+        Ok(cat) => words::set_english(cat),
+        Err(e) => web_sys::console::error_1(&format!("locales/en.ftl: {e}").into()),
+    }
+}
+
 /// Shows `lang` now if its words are at hand (English, the offline
 /// bundle's), else fetches `locales/{tag}.ftl` and shows it when it
 /// arrives, if the page still wants it then. A file that cannot be read

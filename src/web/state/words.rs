@@ -16,7 +16,7 @@
 //! rounding is already the one the tests check against `Intl`
 //! (`tools/i18n/check-intl.mjs`).
 
-use bslip::i18n::{self, Args, Catalogue, Cldr, Lang, Localizer, Msg, Number};
+use bslip::i18n::{Args, Catalogue, Cldr, Lang, Localizer, Msg, Number};
 use std::cell::RefCell;
 
 struct Words {
@@ -25,14 +25,33 @@ struct Words {
     generation: u32,
 }
 
+/// English before [`set_english`]: natively the file compiled in (the
+/// tests' words); in the page none, until the page has read the file the
+/// loader fetched beside the module (not compiled in: 6 kB gzip less wasm).
+fn english_at_first() -> Catalogue {
+    #[cfg(not(target_arch = "wasm32"))]
+    let cat = bslip::i18n::english();
+    #[cfg(target_arch = "wasm32")]
+    let cat = Catalogue::parse(Lang::En, "");
+    // en.ftl is parsed by `tests/i18n.rs`, and "" is an empty catalogue.
+    cat.expect("www/locales/en.ftl parses (tests/i18n.rs)")
+}
+
 thread_local! {
     static WORDS: RefCell<Words> = RefCell::new(Words {
-        // The built-in file, compiled in: `tests/i18n.rs` parses it, so this
-        // cannot fail at run time.
-        en: i18n::english().expect("www/locales/en.ftl parses (tests/i18n.rs)"),
+        en: english_at_first(),
         other: None,
         generation: 0,
     });
+}
+
+/// The English catalogue (the fallback of every language) from now on.
+pub fn set_english(en: Catalogue) {
+    WORDS.with(|w| {
+        let mut w = w.borrow_mut();
+        w.en = en;
+        w.generation = w.generation.wrapping_add(1);
+    })
 }
 
 fn with<R>(f: impl FnOnce(&Localizer) -> R) -> R {

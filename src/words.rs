@@ -12,6 +12,8 @@ use crate::model::plant::apex::ApexError;
 use crate::model::plant::events::Phase;
 use crate::model::plant::hybrid::SimError;
 use crate::model::plant::integrator::IntegratorError;
+use crate::model::maps::param::Param;
+use crate::model::studies::continuation::{Change, ChangeKind, EndCause, Period};
 use crate::model::studies::scan::CellClass;
 use crate::model::studies::stability::StabilityWords;
 
@@ -252,4 +254,87 @@ pub fn preset_description(name: &str) -> Option<Msg> {
         _ => return None,
     };
     Some(Msg::plain(id))
+}
+
+/// A change along a branch (`studies::continuation`) as a message, from its
+/// typed values, not from `continuation::sentence`'s English (which
+/// English gives word for word: `tests/i18n.rs`). `$at` is `change-at`
+/// (α0 in degrees and k in kN/m to two decimals, Es to one), `$side`
+/// `change-side` (which side lies ahead), `$gait` `change-gait`, `$turn`
+/// the Neimark–Sacker turn per step (whole degrees), `$stability` `loses`,
+/// `gains` or `other`, `$stable` (a fold: stable before), `$which` (a
+/// pitchfork's `change-pitchfork-which`), `$why` (an end's `change-end-*`).
+/// `format` formats the inner messages (the page's language).
+pub fn change(c: &Change, format: impl Fn(&Msg) -> String) -> Msg {
+    let (param, value) = match c.param {
+        Param::Alpha0 => ("alpha", Number::fixed(c.value, 2)),
+        Param::Stiffness => ("k", Number::fixed(c.value / 1000.0, 2)),
+        Param::Energy => ("energy", Number::fixed(c.value, 1)),
+    };
+    let at = format(&Msg::new(
+        "change-at",
+        Args::new().str("param", param).num("value", value),
+    ));
+    let side = if c.direction < 0.0 { "below" } else { "above" };
+    let side = format(&Msg::new("change-side", Args::new().str("side", side)));
+    let gait = match (c.gait, c.period) {
+        (Gait::Walking, Period::One) => "walking",
+        (Gait::Running, Period::One) => "running",
+        (Gait::Walking, Period::Two) => "walking-two",
+        (Gait::Running, Period::Two) => "running-two",
+    };
+    let gait = format(&Msg::new("change-gait", Args::new().str("gait", gait)));
+    let stability = match (c.stable_before, c.stable_after) {
+        (true, false) => "loses",
+        (false, true) => "gains",
+        _ => "other",
+    };
+    let args = Args::new()
+        .str("at", at)
+        .str("side", side)
+        .str("gait", gait)
+        .str("stability", stability);
+    match c.kind {
+        ChangeKind::NeimarkSacker { angle_deg } => {
+            Msg::new("change-ns", args.num("turn", Number::fixed(angle_deg, 0)))
+        }
+        ChangeKind::PeriodDoubling => Msg::new("change-pd", args),
+        ChangeKind::Fold => Msg::new(
+            "change-fold",
+            args.str("stable", if c.stable_before { "yes" } else { "no" }),
+        ),
+        ChangeKind::Pitchfork => {
+            let which = Msg::new(
+                "change-pitchfork-which",
+                Args::new().str("symmetric", if c.symmetric { "yes" } else { "no" }),
+            );
+            Msg::new("change-pitchfork", args.str("which", format(&which)))
+        }
+        ChangeKind::BranchEnd { cause } => {
+            let why = Msg::plain(end_id(&cause));
+            Msg::new("change-end", args.str("why", format(&why)))
+        }
+    }
+}
+
+/// The message of what lies past the end of a branch.
+fn end_id(cause: &EndCause) -> &'static str {
+    match cause {
+        EndCause::Step { failure } => match failure {
+            StepFailure::TookOff { .. } => "change-end-took-off",
+            StepFailure::LeadingLegLifted { .. } => "change-end-leading-leg",
+            StepFailure::Fell { .. } => "change-end-fell",
+            StepFailure::TurnedBack { .. } => "change-end-turned-back",
+            StepFailure::DoubleSupport { .. } => "change-end-double-support",
+            StepFailure::NoApex { .. } => "change-end-no-apex",
+            StepFailure::InvalidApex(ApexError::LegTooLong { .. }) => "change-end-leg-too-long",
+            StepFailure::InvalidApex(ApexError::BelowTouchdown { .. }) => {
+                "change-end-below-touchdown"
+            }
+            StepFailure::InvalidApex(ApexError::EnergyTooLow { .. }) => "change-end-energy-too-low",
+            StepFailure::InvalidApex(_) | StepFailure::Numerical(_) => "change-end-not-computable",
+        },
+        EndCause::NotSmooth => "change-end-not-smooth",
+        EndCause::Params { .. } => "change-end-params",
+    }
 }

@@ -418,7 +418,7 @@ impl Page {
     pub fn words_changed(&mut self) {
         self.app.dirty = true;
         self.shown_notices = None;
-        let (_, fresh) = url::parse(self.url_pairs.iter().map(|(k, v)| (k, v)));
+        let (_, fresh) = url::parse(self.url_pairs.clone());
         for (old, new) in self.url_notices.iter().zip(&fresh) {
             if let Some(n) = self.app.notices.iter_mut().find(|n| *n == old) {
                 n.clone_from(new);
@@ -446,10 +446,10 @@ pub fn start() {
     let mut app = App::new(Choices::default());
     let nav = dom::languages();
     let nav: Vec<&str> = nav.iter().map(String::as_str).collect();
-    let lang = url::initial_lang(pairs.iter().map(|(k, v)| (k, v)), &nav);
+    let lang = url::initial_lang(&pairs, &nav);
     app.dispatch([Action::Choose(crate::state::choices::Choice::Lang(lang))]);
-    let (_, url_notices) = url::parse(pairs.iter().map(|(k, v)| (k, v)));
-    app.dispatch(url::actions(pairs.iter().map(|(k, v)| (k, v))));
+    let (_, url_notices) = url::parse(pairs.clone());
+    app.dispatch(url::actions(pairs.clone()));
     let choices = app.choices;
     // The workers answer into the page, which they reach through a weak
     // reference (they only call back later, from their message events).

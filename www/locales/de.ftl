@@ -480,3 +480,57 @@ notice-branches-worker-main-thread = { $again ->
    *[no] der Worker der Zweige ist ausgefallen ({ $reason }): Zweige werden im Hauptthread berechnet (die Animation kann kurz stocken)
 }
 notice-locale-failed = { $file }: { $reason } (die Seite bleibt auf { $language })
+
+## A branch's changes (studies::continuation, bslip::words::change)
+
+change-at = { $param ->
+    [alpha] α0 = { $value }°
+    [k] k = { $value } kN/m
+   *[energy] Es = { $value } J
+}
+change-side = { $side ->
+    [below] unterhalb
+   *[above] oberhalb
+}
+change-gait = { $gait ->
+    [walking-two] Zweierperioden-Gehen
+    [running-two] Zweierperioden-Laufen
+    [walking] Gehen
+   *[running] Laufen
+}
+change-ns = { $stability ->
+    [loses] bei { $at } verlässt das komplexe Eigenwertpaar den Einheitskreis: { $side } davon klingt eine Störung nicht mehr ab, sondern umkreist den Fixpunkt in einer wachsenden Spirale von { $turn }° pro Schritt
+    [gains] bei { $at } tritt das komplexe Eigenwertpaar in den Einheitskreis ein: { $side } davon kehrt eine Störung spiralförmig zum Fixpunkt zurück, { $turn }° pro Schritt
+   *[other] bei { $at } kreuzt das komplexe Eigenwertpaar den Einheitskreis und dreht sich um { $turn }° pro Schritt
+}
+change-pd = { $stability ->
+    [loses] bei { $at } passiert ein Eigenwert −1: ein Gang der Periode zwei mit zwei abwechselnden Schritten zweigt ab; { $side } davon wechselt eine Störung jeden Schritt die Seite und wächst, und das { $gait } verliert seine Stabilität
+    [gains] bei { $at } passiert ein Eigenwert −1: ein Gang der Periode zwei mit zwei abwechselnden Schritten zweigt ab; { $side } davon wechselt eine Störung jeden Schritt die Seite und klingt ab: das { $gait } ist stabil
+   *[other] bei { $at } passiert ein Eigenwert −1: ein Gang der Periode zwei mit zwei abwechselnden Schritten zweigt ab; das { $gait } ist auf beiden Seiten instabil
+}
+change-fold = { $stable ->
+    [yes] bei { $at } trifft dieses { $gait } auf ein instabiles, und beide verschwinden (ein Eigenwert erreicht +1): { $side } von { $at } gibt es diesen Gang nicht
+   *[no] bei { $at } trifft dieses { $gait } auf ein weiteres, und beide verschwinden (ein Eigenwert erreicht +1): { $side } von { $at } gibt es diesen Gang nicht
+}
+change-pitchfork = { $stability ->
+    [loses] bei { $at } { $which }, und die beiden tauschen die Stabilität (ein Eigenwert passiert +1): { $side } davon ist dieser Gang instabil und der andere übernimmt seine Stabilität
+    [gains] bei { $at } { $which }, und die beiden tauschen die Stabilität (ein Eigenwert passiert +1): { $side } davon ist dieser Gang der stabile
+   *[other] bei { $at } { $which }, und die beiden tauschen die Stabilität (ein Eigenwert passiert +1): hier ist keiner stabil
+}
+change-pitchfork-which = { $symmetric ->
+    [yes] trifft der symmetrische Gang auf einen Zweig asymmetrischer Gänge
+   *[no] kreuzt dieser asymmetrische Gang den symmetrischen
+}
+change-end = bei { $at } endet das { $gait }: { $why }
+change-end-took-off = die Doppelstützphase schrumpft auf null: dahinter hebt das Standbein ab, bevor das andere Bein aufsetzt
+change-end-leading-leg = dahinter würde das vordere Bein vor dem hinteren aus der Doppelstützphase abheben
+change-end-fell = dahinter fällt das Modell: das Schwungbein setzt erneut auf, oder der nächste Scheitel liegt unter der Aufsetzhöhe
+change-end-turned-back = dahinter sinkt die Vorwärtsgeschwindigkeit auf null und das Modell kehrt um
+change-end-double-support = dahinter setzt das zweite Bein während der Standphase auf
+change-end-no-apex = dahinter erreicht der Schritt keinen Scheitel
+change-end-leg-too-long = das Standbein erreicht am Scheitel seine Ruhelänge: dahinter bräuchte der Scheitel ein Bein länger als l0
+change-end-below-touchdown = der Scheitel sinkt auf die Aufsetzhöhe l0 sin α0: dahinter wäre das Schwungbein im Boden
+change-end-energy-too-low = die Vorwärtsgeschwindigkeit am Scheitel sinkt auf null
+change-end-not-computable = dahinter lässt sich der Schritt nicht berechnen
+change-end-not-smooth = die Abfolge der Ereignisse im Schritt ändert sich dort (z. B. erscheint ein neuer Scheitel), und der Zweig lässt sich nicht weiter verfolgen
+change-end-params = die Parameter verlassen ihren erlaubten Bereich

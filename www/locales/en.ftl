@@ -482,3 +482,57 @@ notice-branches-worker-main-thread = { $again ->
    *[no] the branches worker failed ({ $reason }): branches are computed on the main thread (the animation may pause briefly)
 }
 notice-locale-failed = { $file }: { $reason } (the page stays in { $language })
+
+## A branch's changes (studies::continuation, bslip::words::change)
+
+change-at = { $param ->
+    [alpha] α0 = { $value }°
+    [k] k = { $value } kN/m
+   *[energy] Es = { $value } J
+}
+change-side = { $side ->
+    [below] below
+   *[above] above
+}
+change-gait = { $gait ->
+    [walking-two] period-two walking
+    [running-two] period-two running
+    [walking] walking
+   *[running] running
+}
+change-ns = { $stability ->
+    [loses] at { $at } the complex pair of eigenvalues leaves the unit circle: { $side } it, a disturbance no longer dies out but circles the fixed point in a growing spiral of { $turn }° per step
+    [gains] at { $at } the complex pair of eigenvalues enters the unit circle: { $side } it, a disturbance spirals back into the fixed point, { $turn }° per step
+   *[other] at { $at } the complex pair of eigenvalues crosses the unit circle, turning { $turn }° per step
+}
+change-pd = { $stability ->
+    [loses] at { $at } an eigenvalue passes −1: a period-two gait, alternating two different steps, branches off; { $side } it, a disturbance changes side every step and grows, and the { $gait } gait loses its stability
+    [gains] at { $at } an eigenvalue passes −1: a period-two gait, alternating two different steps, branches off; { $side } it, a disturbance changes side every step and dies out: the { $gait } gait is stable
+   *[other] at { $at } an eigenvalue passes −1: a period-two gait, alternating two different steps, branches off; the { $gait } gait is unstable on both sides
+}
+change-fold = { $stable ->
+    [yes] at { $at } this { $gait } gait meets an unstable one and both vanish (an eigenvalue reaches +1): { $side } { $at } there is no such gait
+   *[no] at { $at } this { $gait } gait meets another one and both vanish (an eigenvalue reaches +1): { $side } { $at } there is no such gait
+}
+change-pitchfork = { $stability ->
+    [loses] at { $at } { $which } and the two exchange stability (an eigenvalue passes +1): { $side } it this gait is unstable and the other takes over its stability
+    [gains] at { $at } { $which } and the two exchange stability (an eigenvalue passes +1): { $side } it this gait is the stable one
+   *[other] at { $at } { $which } and the two exchange stability (an eigenvalue passes +1): neither is stable here
+}
+change-pitchfork-which = { $symmetric ->
+    [yes] the symmetric gait meets a branch of asymmetric gaits
+   *[no] this asymmetric gait crosses the symmetric gait
+}
+change-end = at { $at } the { $gait } gait ends: { $why }
+change-end-took-off = the double support shrinks to nothing: past it the stance leg takes off before the other leg lands
+change-end-leading-leg = past it the leading leg would lift off before the trailing leg in double support
+change-end-fell = past it the model falls: the swing leg lands again, or the next apex lies below the touchdown height
+change-end-turned-back = past it the forward speed drops to zero and the model turns back
+change-end-double-support = past it the second leg touches down during stance
+change-end-no-apex = past it the step reaches no apex
+change-end-leg-too-long = the stance leg reaches its rest length at the apex: past it the apex would need a leg longer than l0
+change-end-below-touchdown = the apex sinks to the touchdown height l0 sin α0: past it the swing leg would be in the ground
+change-end-energy-too-low = the forward speed at the apex drops to zero
+change-end-not-computable = past it the step cannot be computed
+change-end-not-smooth = the step's sequence of events changes there (e.g. a new apex appears), and the branch cannot be followed past it
+change-end-params = the parameters leave their allowed range

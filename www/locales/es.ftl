@@ -480,3 +480,57 @@ notice-branches-worker-main-thread = { $again ->
    *[no] el worker de las ramas falló ({ $reason }): las ramas se calculan en el hilo principal (la animación puede detenerse un momento)
 }
 notice-locale-failed = { $file }: { $reason } (la página sigue en { $language })
+
+## A branch's changes (studies::continuation, bslip::words::change)
+
+change-at = { $param ->
+    [alpha] α0 = { $value }°
+    [k] k = { $value } kN/m
+   *[energy] Es = { $value } J
+}
+change-side = { $side ->
+    [below] por debajo
+   *[above] por encima
+}
+change-gait = { $gait ->
+    [walking-two] marcha de período dos
+    [running-two] carrera de período dos
+    [walking] marcha
+   *[running] carrera
+}
+change-ns = { $stability ->
+    [loses] en { $at } el par complejo de autovalores sale del círculo unidad: { $side }, una perturbación ya no se extingue sino que gira alrededor del punto fijo en una espiral creciente de { $turn }° por paso
+    [gains] en { $at } el par complejo de autovalores entra en el círculo unidad: { $side }, una perturbación vuelve en espiral al punto fijo, { $turn }° por paso
+   *[other] en { $at } el par complejo de autovalores cruza el círculo unidad, girando { $turn }° por paso
+}
+change-pd = { $stability ->
+    [loses] en { $at } un autovalor pasa por −1: se ramifica una marcha de período dos, que alterna dos pasos distintos; { $side }, una perturbación cambia de lado en cada paso y crece, y la { $gait } pierde su estabilidad
+    [gains] en { $at } un autovalor pasa por −1: se ramifica una marcha de período dos, que alterna dos pasos distintos; { $side }, una perturbación cambia de lado en cada paso y se extingue: la { $gait } es estable
+   *[other] en { $at } un autovalor pasa por −1: se ramifica una marcha de período dos, que alterna dos pasos distintos; la { $gait } es inestable a ambos lados
+}
+change-fold = { $stable ->
+    [yes] en { $at } esta { $gait } se encuentra con una inestable y ambas desaparecen (un autovalor llega a +1): { $side } de { $at } no existe tal marcha
+   *[no] en { $at } esta { $gait } se encuentra con otra y ambas desaparecen (un autovalor llega a +1): { $side } de { $at } no existe tal marcha
+}
+change-pitchfork = { $stability ->
+    [loses] en { $at } { $which } y las dos intercambian la estabilidad (un autovalor pasa por +1): { $side }, esta marcha es inestable y la otra toma su estabilidad
+    [gains] en { $at } { $which } y las dos intercambian la estabilidad (un autovalor pasa por +1): { $side }, esta marcha es la estable
+   *[other] en { $at } { $which } y las dos intercambian la estabilidad (un autovalor pasa por +1): aquí ninguna es estable
+}
+change-pitchfork-which = { $symmetric ->
+    [yes] la marcha simétrica se encuentra con una rama de marchas asimétricas
+   *[no] esta marcha asimétrica cruza la simétrica
+}
+change-end = en { $at } termina la { $gait }: { $why }
+change-end-took-off = el doble apoyo se reduce a nada: más allá, la pierna de apoyo despega antes de que la otra aterrice
+change-end-leading-leg = más allá, la pierna delantera despegaría antes que la trasera en el doble apoyo
+change-end-fell = más allá, el modelo cae: la pierna oscilante vuelve a aterrizar, o el siguiente ápice queda por debajo de la altura de contacto
+change-end-turned-back = más allá, la velocidad de avance cae a cero y el modelo retrocede
+change-end-double-support = más allá, la segunda pierna toca el suelo durante el apoyo
+change-end-no-apex = más allá, el paso no alcanza ningún ápice
+change-end-leg-too-long = la pierna de apoyo alcanza su longitud de reposo en el ápice: más allá, el ápice necesitaría una pierna más larga que l0
+change-end-below-touchdown = el ápice baja a la altura de contacto l0 sin α0: más allá, la pierna oscilante estaría dentro del suelo
+change-end-energy-too-low = la velocidad de avance en el ápice cae a cero
+change-end-not-computable = más allá, el paso no se puede calcular
+change-end-not-smooth = la secuencia de eventos del paso cambia ahí (p. ej., aparece un nuevo ápice) y la rama no se puede seguir más allá
+change-end-params = los parámetros salen de su rango permitido

@@ -474,3 +474,57 @@ notice-branches-worker-main-thread = { $again ->
    *[no] le worker des branches a échoué ({ $reason }) : les branches sont calculées dans le fil principal (l’animation peut marquer une courte pause)
 }
 notice-locale-failed = { $file } : { $reason } (la page reste en { $language })
+
+## A branch's changes (studies::continuation, bslip::words::change)
+
+change-at = { $param ->
+    [alpha] α0 = { $value }°
+    [k] k = { $value } kN/m
+   *[energy] Es = { $value } J
+}
+change-side = { $side ->
+    [below] en dessous
+   *[above] au-dessus
+}
+change-gait = { $gait ->
+    [walking-two] marche de période deux
+    [running-two] course de période deux
+    [walking] marche
+   *[running] course
+}
+change-ns = { $stability ->
+    [loses] à { $at } la paire complexe de valeurs propres sort du cercle unité : { $side }, une perturbation ne s’éteint plus mais tourne autour du point fixe en une spirale croissante de { $turn }° par pas
+    [gains] à { $at } la paire complexe de valeurs propres entre dans le cercle unité : { $side }, une perturbation revient en spirale vers le point fixe, { $turn }° par pas
+   *[other] à { $at } la paire complexe de valeurs propres traverse le cercle unité, en tournant de { $turn }° par pas
+}
+change-pd = { $stability ->
+    [loses] à { $at } une valeur propre passe par −1 : une allure de période deux, alternant deux pas différents, bifurque ; { $side }, une perturbation change de côté à chaque pas et croît, et la { $gait } perd sa stabilité
+    [gains] à { $at } une valeur propre passe par −1 : une allure de période deux, alternant deux pas différents, bifurque ; { $side }, une perturbation change de côté à chaque pas et s’éteint : la { $gait } est stable
+   *[other] à { $at } une valeur propre passe par −1 : une allure de période deux, alternant deux pas différents, bifurque ; la { $gait } est instable des deux côtés
+}
+change-fold = { $stable ->
+    [yes] à { $at } cette { $gait } rencontre une allure instable et les deux disparaissent (une valeur propre atteint +1) : { $side } de { $at } il n’y a pas de telle allure
+   *[no] à { $at } cette { $gait } rencontre une autre allure et les deux disparaissent (une valeur propre atteint +1) : { $side } de { $at } il n’y a pas de telle allure
+}
+change-pitchfork = { $stability ->
+    [loses] à { $at } { $which } et les deux échangent leur stabilité (une valeur propre passe par +1) : { $side }, cette allure est instable et l’autre reprend sa stabilité
+    [gains] à { $at } { $which } et les deux échangent leur stabilité (une valeur propre passe par +1) : { $side }, cette allure est la stable
+   *[other] à { $at } { $which } et les deux échangent leur stabilité (une valeur propre passe par +1) : aucune n’est stable ici
+}
+change-pitchfork-which = { $symmetric ->
+    [yes] l’allure symétrique rencontre une branche d’allures asymétriques
+   *[no] cette allure asymétrique croise l’allure symétrique
+}
+change-end = à { $at } la { $gait } s’arrête : { $why }
+change-end-took-off = le double appui se réduit à rien : au-delà, la jambe d’appui décolle avant que l’autre ne se pose
+change-end-leading-leg = au-delà, la jambe avant décollerait avant la jambe arrière en double appui
+change-end-fell = au-delà, le modèle tombe : la jambe oscillante se pose à nouveau, ou l’apex suivant est sous la hauteur de contact
+change-end-turned-back = au-delà, la vitesse d’avance tombe à zéro et le modèle recule
+change-end-double-support = au-delà, la seconde jambe se pose pendant l’appui
+change-end-no-apex = au-delà, le pas n’atteint aucun apex
+change-end-leg-too-long = la jambe d’appui atteint sa longueur de repos à l’apex : au-delà, l’apex demanderait une jambe plus longue que l0
+change-end-below-touchdown = l’apex descend à la hauteur de contact l0 sin α0 : au-delà, la jambe oscillante serait dans le sol
+change-end-energy-too-low = la vitesse d’avance à l’apex tombe à zéro
+change-end-not-computable = au-delà, le pas ne peut pas être calculé
+change-end-not-smooth = la suite des événements du pas change là (p. ex. un nouvel apex apparaît), et la branche ne peut pas être suivie au-delà
+change-end-params = les paramètres sortent de leur plage autorisée

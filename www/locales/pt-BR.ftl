@@ -480,3 +480,57 @@ notice-branches-worker-main-thread = { $again ->
    *[no] o worker dos ramos falhou ({ $reason }): os ramos são calculados na thread principal (a animação pode pausar brevemente)
 }
 notice-locale-failed = { $file }: { $reason } (a página continua em { $language })
+
+## A branch's changes (studies::continuation, bslip::words::change)
+
+change-at = { $param ->
+    [alpha] α0 = { $value }°
+    [k] k = { $value } kN/m
+   *[energy] Es = { $value } J
+}
+change-side = { $side ->
+    [below] abaixo
+   *[above] acima
+}
+change-gait = { $gait ->
+    [walking-two] caminhada de período dois
+    [running-two] corrida de período dois
+    [walking] caminhada
+   *[running] corrida
+}
+change-ns = { $stability ->
+    [loses] em { $at } o par complexo de autovalores sai do círculo unitário: { $side } disso, uma perturbação não se extingue mais, mas circula o ponto fixo numa espiral crescente de { $turn }° por passo
+    [gains] em { $at } o par complexo de autovalores entra no círculo unitário: { $side } disso, uma perturbação volta em espiral ao ponto fixo, { $turn }° por passo
+   *[other] em { $at } o par complexo de autovalores cruza o círculo unitário, girando { $turn }° por passo
+}
+change-pd = { $stability ->
+    [loses] em { $at } um autovalor passa por −1: uma marcha de período dois, alternando dois passos diferentes, se ramifica; { $side } disso, uma perturbação troca de lado a cada passo e cresce, e a { $gait } perde a estabilidade
+    [gains] em { $at } um autovalor passa por −1: uma marcha de período dois, alternando dois passos diferentes, se ramifica; { $side } disso, uma perturbação troca de lado a cada passo e se extingue: a { $gait } é estável
+   *[other] em { $at } um autovalor passa por −1: uma marcha de período dois, alternando dois passos diferentes, se ramifica; a { $gait } é instável dos dois lados
+}
+change-fold = { $stable ->
+    [yes] em { $at } esta { $gait } encontra uma instável e ambas desaparecem (um autovalor chega a +1): { $side } de { $at } não existe tal marcha
+   *[no] em { $at } esta { $gait } encontra outra e ambas desaparecem (um autovalor chega a +1): { $side } de { $at } não existe tal marcha
+}
+change-pitchfork = { $stability ->
+    [loses] em { $at } { $which } e as duas trocam a estabilidade (um autovalor passa por +1): { $side } disso, esta marcha é instável e a outra assume a estabilidade
+    [gains] em { $at } { $which } e as duas trocam a estabilidade (um autovalor passa por +1): { $side } disso, esta marcha é a estável
+   *[other] em { $at } { $which } e as duas trocam a estabilidade (um autovalor passa por +1): nenhuma é estável aqui
+}
+change-pitchfork-which = { $symmetric ->
+    [yes] a marcha simétrica encontra um ramo de marchas assimétricas
+   *[no] esta marcha assimétrica cruza a simétrica
+}
+change-end = em { $at } termina a { $gait }: { $why }
+change-end-took-off = o apoio duplo se reduz a nada: além disso, a perna de apoio decola antes que a outra pouse
+change-end-leading-leg = além disso, a perna dianteira decolaria antes da traseira no apoio duplo
+change-end-fell = além disso, o modelo cai: a perna em balanço pousa de novo, ou o próximo ápice fica abaixo da altura de contato
+change-end-turned-back = além disso, a velocidade de avanço cai a zero e o modelo volta para trás
+change-end-double-support = além disso, a segunda perna toca o chão durante o apoio
+change-end-no-apex = além disso, o passo não alcança nenhum ápice
+change-end-leg-too-long = a perna de apoio atinge seu comprimento de repouso no ápice: além disso, o ápice precisaria de uma perna mais longa que l0
+change-end-below-touchdown = o ápice desce à altura de contato l0 sin α0: além disso, a perna em balanço estaria dentro do chão
+change-end-energy-too-low = a velocidade de avanço no ápice cai a zero
+change-end-not-computable = além disso, o passo não pode ser calculado
+change-end-not-smooth = a sequência de eventos do passo muda ali (por ex., surge um novo ápice), e o ramo não pode ser seguido além
+change-end-params = os parâmetros saem da faixa permitida

@@ -456,3 +456,57 @@ notice-branches-worker-main-thread = { $again ->
    *[no] 分支计算线程失败（{ $reason }）：分支改在主线程计算（动画可能短暂停顿）
 }
 notice-locale-failed = { $file }：{ $reason }（页面保持为{ $language }）
+
+## A branch's changes (studies::continuation, bslip::words::change)
+
+change-at = { $param ->
+    [alpha] α0 = { $value }°
+    [k] k = { $value } kN/m
+   *[energy] Es = { $value } J
+}
+change-side = { $side ->
+    [below] 在其下方
+   *[above] 在其上方
+}
+change-gait = { $gait ->
+    [walking-two] 周期二行走
+    [running-two] 周期二奔跑
+    [walking] 行走
+   *[running] 奔跑
+}
+change-ns = { $stability ->
+    [loses] 在 { $at } 处，复共轭特征值对离开单位圆：{ $side }，扰动不再衰减，而以每步 { $turn }° 的增长螺旋绕不动点旋转
+    [gains] 在 { $at } 处，复共轭特征值对进入单位圆：{ $side }，扰动以每步 { $turn }° 螺旋回到不动点
+   *[other] 在 { $at } 处，复共轭特征值对穿过单位圆，每步旋转 { $turn }°
+}
+change-pd = { $stability ->
+    [loses] 在 { $at } 处，一个特征值经过 −1：分出一个两步交替的周期二步态；{ $side }，扰动每步换边并增长，{ $gait }步态失去稳定性
+    [gains] 在 { $at } 处，一个特征值经过 −1：分出一个两步交替的周期二步态；{ $side }，扰动每步换边并衰减：{ $gait }步态是稳定的
+   *[other] 在 { $at } 处，一个特征值经过 −1：分出一个两步交替的周期二步态；{ $gait }步态在两侧都不稳定
+}
+change-fold = { $stable ->
+    [yes] 在 { $at } 处，此{ $gait }步态与一个不稳定步态相遇并一同消失（一个特征值达到 +1）：{ $side }（{ $at }）没有这样的步态
+   *[no] 在 { $at } 处，此{ $gait }步态与另一个步态相遇并一同消失（一个特征值达到 +1）：{ $side }（{ $at }）没有这样的步态
+}
+change-pitchfork = { $stability ->
+    [loses] 在 { $at } 处，{ $which }，两者交换稳定性（一个特征值经过 +1）：{ $side }，此步态不稳定，另一个接过其稳定性
+    [gains] 在 { $at } 处，{ $which }，两者交换稳定性（一个特征值经过 +1）：{ $side }，此步态是稳定的那个
+   *[other] 在 { $at } 处，{ $which }，两者交换稳定性（一个特征值经过 +1）：此处两者都不稳定
+}
+change-pitchfork-which = { $symmetric ->
+    [yes] 对称步态与一支非对称步态相遇
+   *[no] 此非对称步态穿过对称步态
+}
+change-end = 在 { $at } 处，{ $gait }步态结束：{ $why }
+change-end-took-off = 双支撑缩短为零：越过此处，支撑腿在另一条腿着地前离地
+change-end-leading-leg = 越过此处，前腿会在双支撑中先于后腿离地
+change-end-fell = 越过此处，模型摔倒：摆动腿再次着地，或下一个顶点低于着地高度
+change-end-turned-back = 越过此处，前进速度降为零，模型向后转
+change-end-double-support = 越过此处，第二条腿在支撑期间着地
+change-end-no-apex = 越过此处，这一步达不到顶点
+change-end-leg-too-long = 支撑腿在顶点达到其静止长度：越过此处，顶点需要一条比 l0 更长的腿
+change-end-below-touchdown = 顶点降到着地高度 l0 sin α0：越过此处，摆动腿会在地面以下
+change-end-energy-too-low = 顶点处的前进速度降为零
+change-end-not-computable = 越过此处，这一步无法计算
+change-end-not-smooth = 这一步的事件顺序在此改变（例如出现新的顶点），分支无法继续追踪
+change-end-params = 参数离开其允许范围

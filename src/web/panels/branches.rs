@@ -17,7 +17,7 @@ use crate::state::app::{param_value, App, BranchOf};
 use crate::state::choices::BranchAxis;
 use crate::state::protocol::BranchData;
 use crate::state::quantity;
-use bslip::model::studies::continuation::{sentence, Change, ChangeKind};
+use bslip::model::studies::continuation::{Change, ChangeKind};
 use bslip::plot::bifurcation::{
     draw_bifurcation_styled, BifurcationPlot, BifurcationStyle, BranchLine, ChangeMark, PlotFrame,
 };
@@ -158,7 +158,11 @@ impl BranchesPanel {
             (Some(b), _) if b.changes.is_empty() => {
                 vec![words::t("branches-no-change")]
             }
-            (Some(b), _) => b.changes.iter().map(sentence).collect(),
+            (Some(b), _) => b
+                .changes
+                .iter()
+                .map(|c| words::tr(&bslip::words::change(c, words::tr)))
+                .collect(),
             (None, Some(p)) => vec![words::ta("branches-none", Args::new().str("reason", p.as_str()))],
             (None, None) => Vec::new(),
         };

@@ -123,18 +123,9 @@ fn lang_tags() -> String {
 /// if it names one the page speaks, else the first of the browser's
 /// `preferred` languages (`navigator.languages`) it speaks, else English
 /// (`bslip::i18n::negotiate`).
-pub fn initial_lang<I, K, V>(pairs: I, preferred: &[&str]) -> Lang
-where
-    I: IntoIterator<Item = (K, V)>,
-    K: AsRef<str>,
-    V: AsRef<str>,
-{
-    let last = pairs
-        .into_iter()
-        .filter(|(k, _)| k.as_ref() == "lang")
-        .last()
-        .map(|(_, v)| v.as_ref().to_string());
-    bslip::i18n::negotiate(last.as_deref(), preferred).lang
+pub fn initial_lang(pairs: &[(String, String)], preferred: &[&str]) -> Lang {
+    let last = pairs.iter().rev().find(|(k, _)| k == "lang").map(|(_, v)| v.as_str());
+    bslip::i18n::negotiate(last, preferred).lang
 }
 
 /// Parses the query pairs: the choices they make, to be applied in order

@@ -41,6 +41,9 @@ pub struct BifurcationPlot {
     pub lines: Vec<BranchLine>,
     /// The changes.
     pub marks: Vec<ChangeMark>,
+    /// The legend's words for a stable and an unstable branch (the CLI's
+    /// `stable`, `unstable`; the page's in its language).
+    pub keys: [String; 2],
 }
 
 /// Colours and size of a diagram: the CLI's (the default) or a page theme's.
@@ -177,7 +180,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(area)
         .caption(&plot.title, caption)
         .margin(px(12.0))
-        .margin_top(px(12.0) + legend_h)
+        .set_label_area_size(LabelAreaPosition::Top, legend_h)
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(56.0))
         .build_cartesian_2d((x0 - padx)..(x1 + padx), (y0 - pady)..(y1 + pady))?;
@@ -205,22 +208,38 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
             }
         }
     }
+    // Each mark's label right of it, or left where it would cross the
+    // plot's right edge; a label that would overlap one already placed
+    // (two changes at nearly the same point) is left out, its dot stays.
+    let (cols, rows) = chart.plotting_area().get_pixel_range();
+    let mark_font = font(13.0 * s).color(&ink);
+    let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
     for m in &plot.marks {
-        let mark = EmptyElement::at((m.x, m.y))
-            + Circle::new((0, 0), px(4.0), ink.filled())
-            + Text::new(
-                m.label.clone(),
-                (px(6.0), px(-16.0)),
-                font(13.0 * s).color(&ink),
-            );
-        chart.draw_series(std::iter::once(mark))?;
+        let (tw, th) = super::text_size(area, &m.label, &mark_font);
+        let (mx, my) = chart.backend_coord(&(m.x, m.y));
+        let right = mx + px(6.0);
+        let dx = if right + tw as i32 > cols.end {
+            -px(6.0) - tw as i32
+        } else {
+            px(6.0)
+        };
+        let (x0, y0) = (mx + dx, (my - px(16.0)).max(rows.start));
+        let rect = (x0, y0, x0 + tw as i32, y0 + th as i32);
+        let clear = !placed
+            .iter()
+            .any(|r| rect.0 < r.2 && r.0 < rect.2 && rect.1 < r.3 && r.1 < rect.3);
+        let dot = EmptyElement::at((m.x, m.y)) + Circle::new((0, 0), px(4.0), ink.filled());
+        chart.draw_series(std::iter::once(dot))?;
+        if clear && x0 >= cols.start {
+            placed.push(rect);
+            area.draw(&Text::new(m.label.clone(), (x0, y0), mark_font.clone()))?;
+        }
     }
     if let Some(c) = current {
         let ring =
             EmptyElement::at(c) + Circle::new((0, 0), px(7.0), ink.stroke_width(px(2.0) as u32));
         chart.draw_series(std::iter::once(ring))?;
     }
-    let (cols, rows) = chart.plotting_area().get_pixel_range();
     // The legend: each branch's colour, then the stable and unstable keys.
     let mut keys: Vec<(String, RGBColor, bool)> = plot
         .lines
@@ -229,8 +248,8 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
         .filter(|(_, l)| !l.label.is_empty())
         .map(|(i, l)| (l.label.clone(), style.lines[i % style.lines.len()], true))
         .collect();
-    keys.push(("stable".into(), ink, true));
-    keys.push(("unstable".into(), ink, false));
+    keys.push((plot.keys[0].clone(), ink, true));
+    keys.push((plot.keys[1].clone(), ink, false));
     let label_font = font(12.0 * s).color(&ink);
     let (mut x, y) = (cols.start, rows.start - legend_h);
     for (label, color, solid) in keys {

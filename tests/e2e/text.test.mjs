@@ -102,6 +102,44 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
   assert(problems.length === 0, `${problems.length} text problems:\n    ${problems.slice(0, 40).join('\n    ')}`);
 }, { engines: ALL });
 
+// Long words must not break the layout (issue 21): the same check in every
+// language at 1280 × 720 and 390 × 844, the default layout.
+const LANGS = ['en', 'de', 'es', 'fr', 'pt-BR', 'zh-Hans'];
+test('text: no canvas label overlaps another or crosses its canvas in any language, at 1280 × 720 and 390 × 844', async () => {
+  const problems = [];
+  const seen = {};
+  for (const lang of LANGS) {
+    for (const viewport of [VIEWPORTS[0], VIEWPORTS[2]]) {
+      const what = `${lang} ${viewport.width} × ${viewport.height}`;
+      const page = await open(`?preset=A&lang=${lang}`, { viewport, init: textBoxes });
+      await page.waitForFunction((l) => document.documentElement.lang === l, lang, { timeout: 15000 });
+      await fpReady(page);
+      await page.waitForFunction(() => {
+        const shown = (id) => (document.getElementById(id)?.clientWidth ?? 0) > 0;
+        const p = window.bslipPerf;
+        return (!shown('map') || (p && p.mapCoarseMs > 0)) && (!shown('returnmap') || document.getElementById('returnmap').dataset.complete === 'true');
+      }, null, { timeout: 60000 });
+      await page.waitForTimeout(800);
+      const found = await page.evaluate(textProblems, 0.5);
+      const counted = await page.evaluate(() => Object.fromEntries(Object.entries(window.bslipTextBoxes).map(([id, l]) => [id, l.length])));
+      seen[what] = counted;
+      const shownCanvases = await page.evaluate(() => [...document.querySelectorAll('canvas')].filter((c) => c.clientWidth > 0).map((c) => c.id));
+      for (const id of shownCanvases) assert(counted[id] > 0, `${what}: no text recorded on #${id}`);
+      // The page's own boxes: no control's text wider than its box.
+      const clipped = await page.evaluate(() => [...document.querySelectorAll('button, label, dt, legend, select, h2, .rm-title')]
+        .filter((e) => e.offsetParent !== null && !e.closest('.visually-hidden') && e.clientWidth > 1 && e.scrollWidth > e.clientWidth + 1)
+        .map((e) => `<${e.tagName.toLowerCase()}${e.id ? ' #' + e.id : ''}> "${e.textContent.trim().slice(0, 40)}" ${e.scrollWidth} > ${e.clientWidth}`));
+      const wide = await page.evaluate(() => document.documentElement.scrollWidth > window.innerWidth + 1 ? [`the page scrolls sideways: ${document.documentElement.scrollWidth} > ${window.innerWidth}`] : []);
+      const all = [...found, ...clipped, ...wide];
+      problems.push(...all.map((p) => `${what}: ${p}`));
+      if (all.length) await shot(page, `text-lang-${lang}-${viewport.width}x${viewport.height}`);
+      await page._close();
+    }
+  }
+  report.textBoxesLangs = { engine: ENGINE, labels: seen, problems: problems.length };
+  assert(problems.length === 0, `${problems.length} text problems:\n    ${problems.slice(0, 40).join('\n    ')}`);
+}, { engines: ALL });
+
 test('text: the hat of k̂ is drawn centred over the k, not a combining character', async () => {
   const page = await open('?preset=A', { viewport: { width: 1280, height: 720 } });
   await fpReady(page);

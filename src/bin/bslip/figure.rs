@@ -476,6 +476,7 @@ fn figure_bifurcation(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Fai
         y_label: y_label.into(),
         lines,
         marks,
+        keys: ["stable".into(), "unstable".into()],
     };
     let mut out = String::new();
     {

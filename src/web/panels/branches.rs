@@ -94,6 +94,7 @@ fn plot_of(app: &App, b: &BranchData) -> BifurcationPlot {
         },
         lines: vec![line],
         marks,
+        keys: [words::t("readout-stable"), words::t("readout-unstable")],
     }
 }
 

@@ -180,7 +180,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(area)
         .caption(&plot.title, caption)
         .margin(px(12.0))
-        .set_label_area_size(LabelAreaPosition::Top, legend_h)
+        .margin_top(px(12.0) + legend_h)
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(56.0))
         .build_cartesian_2d((x0 - padx)..(x1 + padx), (y0 - pady)..(y1 + pady))?;
@@ -251,7 +251,9 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     keys.push((plot.keys[0].clone(), ink, true));
     keys.push((plot.keys[1].clone(), ink, false));
     let label_font = font(12.0 * s).color(&ink);
-    let (mut x, y) = (cols.start, rows.start - legend_h);
+    // In the top margin, above the caption (a centred caption and the
+    // legend at the left would overlap on a narrow canvas).
+    let (mut x, y) = (cols.start, px(12.0) / 2);
     for (label, color, solid) in keys {
         let w = px(20.0) + super::text_size(area, &label, &label_font).0;
         if x + w > cols.end {

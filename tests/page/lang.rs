@@ -17,7 +17,9 @@ use bslip_web::state::choices::{Choice, Choices};
 use bslip_web::state::{text, url, words};
 
 fn pairs(q: &[(&str, &str)]) -> Vec<(String, String)> {
-    q.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect()
+    q.iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
 }
 
 fn catalogue(lang: Lang) -> Catalogue {
@@ -112,7 +114,10 @@ fn screen_numbers_follow_the_language_links_and_exports_keep_a_point() {
         );
         let y = if comma { "0,9708" } else { "0.9708" };
         assert!(fp.contains(&format!("y* = {y} m")), "{lang:?}: {fp}");
-        assert_eq!(words::signed(-0.0123, 4), format!("−0{}0123", if comma { ',' } else { '.' }));
+        assert_eq!(
+            words::signed(-0.0123, 4),
+            format!("−0{}0123", if comma { ',' } else { '.' })
+        );
         // Links, CSV and JSON numbers: text::, never the language's.
         assert_eq!(text::fixed(0.97083, 4), "0.9708");
         assert_eq!(text::num(816.5), "816.5");
@@ -237,7 +242,11 @@ fn a_branchs_changes_are_built_from_their_typed_values_in_every_language() {
             assert!(t.contains(&value), "{lang:?}: {value} not in {t}");
             seen.insert(t);
         }
-        assert_eq!(seen.len(), changes.len(), "{lang:?}: two changes in the same words");
+        assert_eq!(
+            seen.len(),
+            changes.len(),
+            "{lang:?}: two changes in the same words"
+        );
         words::install(None);
     }
 }

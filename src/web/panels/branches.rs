@@ -6,8 +6,6 @@
 //! `continuation::sentence`), the current point ringed. A click on the
 //! plot moves the slider there.
 
-use crate::state::words;
-use bslip::i18n::Args;
 use super::{Key, Panel, Print, View};
 use crate::page::Shared;
 use crate::shell::dom;
@@ -17,6 +15,8 @@ use crate::state::app::{param_value, App, BranchOf};
 use crate::state::choices::BranchAxis;
 use crate::state::protocol::BranchData;
 use crate::state::quantity;
+use crate::state::words;
+use bslip::i18n::Args;
 use bslip::model::studies::continuation::{Change, ChangeKind};
 use bslip::plot::bifurcation::{
     draw_bifurcation_styled, BifurcationPlot, BifurcationStyle, BranchLine, ChangeMark, PlotFrame,
@@ -164,7 +164,10 @@ impl BranchesPanel {
                 .iter()
                 .map(|c| words::tr(&bslip::words::change(c, words::tr)))
                 .collect(),
-            (None, Some(p)) => vec![words::ta("branches-none", Args::new().str("reason", p.as_str()))],
+            (None, Some(p)) => vec![words::ta(
+                "branches-none",
+                Args::new().str("reason", p.as_str()),
+            )],
             (None, None) => Vec::new(),
         };
         for line in lines {

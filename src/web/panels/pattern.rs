@@ -2,12 +2,12 @@
 //! figure 3 (`bslip::plot::draw_stance_pattern`, as `bslip figure 3`
 //! draws a column).
 
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use super::{Key, Panel, Print, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
 use crate::state::app::App;
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use bslip::model::studies::analysis::StancePattern;
 use bslip::plot::{
     draw_stance_pattern_labelled, PatternColors, PatternLabels, PatternStyle, StanceAxes, StanceX,

@@ -3,13 +3,13 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
-use crate::state::words;
-use bslip::i18n::Number;
 use super::{Key, Panel, Print, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
 use crate::state::app::{sample_key, App};
 use crate::state::config;
+use crate::state::words;
+use bslip::i18n::Number;
 use bslip::plot::{has_room, label_count, text_size};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -266,8 +266,18 @@ impl LivePlots {
             dashed(grf(1, false), pal.right, 1.5),
         ];
         let time = words::t("plot-time-axis");
-        let x_desc = if present || side_by_side { time.as_str() } else { "" };
-        chart(&rows[0], pal, (x, yr), (x_desc, &words::t("plot-grf-axis")), &forces)?;
+        let x_desc = if present || side_by_side {
+            time.as_str()
+        } else {
+            ""
+        };
+        chart(
+            &rows[0],
+            pal,
+            (x, yr),
+            (x_desc, &words::t("plot-grf-axis")),
+            &forces,
+        )?;
         let (left, right, sum, fx) = (
             words::t("plot-fy-left"),
             words::t("plot-fy-right"),
@@ -296,8 +306,18 @@ impl LivePlots {
             pal.ink,
             2.0,
         )];
-        chart(&rows[1], pal, (x, yr), (x_desc, &words::t("plot-dy-axis")), &dy)?;
-        legend(&rows[1], pal, &[(words::t("plot-dy-legend").as_str(), pal.ink)])?;
+        chart(
+            &rows[1],
+            pal,
+            (x, yr),
+            (x_desc, &words::t("plot-dy-axis")),
+            &dy,
+        )?;
+        legend(
+            &rows[1],
+            pal,
+            &[(words::t("plot-dy-legend").as_str(), pal.ink)],
+        )?;
 
         // Forward kinetic and potential energy, relative to the run's start.
         let (ek0, ep0) = (run.energy_zero.kinetic_x, run.energy_zero.potential);
@@ -309,7 +329,13 @@ impl LivePlots {
             20.0,
         );
         let energies = [curve(ekx, pal.series3, 2.0), curve(ep, pal.series4, 2.0)];
-        chart(&rows[2], pal, (x, yr), (&time, &words::t("plot-energy-axis")), &energies)?;
+        chart(
+            &rows[2],
+            pal,
+            (x, yr),
+            (&time, &words::t("plot-energy-axis")),
+            &energies,
+        )?;
         legend(
             &rows[2],
             pal,

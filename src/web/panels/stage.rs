@@ -2,12 +2,12 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use super::{label, Key, Panel, Print, Tick, View};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::app::sample_key;
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use bslip::model::plant::dynamics::Leg;
 use bslip::model::plant::params::Params;
 use bslip::model::plant::simulation::Sample;
@@ -231,7 +231,9 @@ impl Panel for Stage {
             let _ = c.fill_text(&line, 10.0 * dpr, 22.0 * dpr);
         } else {
             let _ = c.fill_text(&clock, 10.0 * dpr, 22.0 * dpr);
-            if let Some(text) = label::fitting(c, &[caption, label::first_clause(caption)], w - 20.0 * dpr) {
+            if let Some(text) =
+                label::fitting(c, &[caption, label::first_clause(caption)], w - 20.0 * dpr)
+            {
                 let _ = c.fill_text(text, 10.0 * dpr, 42.0 * dpr);
             }
         }

@@ -110,7 +110,10 @@ fn bool_text(on: bool) -> &'static str {
 /// run plays.
 pub fn sync_playing(app: &App) {
     let on = app.is_playing();
-    dom::set_text("play", &words::t(if on { "play-pause" } else { "play-play" }));
+    dom::set_text(
+        "play",
+        &words::t(if on { "play-pause" } else { "play-play" }),
+    );
     dom::set_attr("play", "aria-pressed", bool_text(on));
 }
 
@@ -131,19 +134,31 @@ pub fn relabel(app: &App) {
             "preset-title",
             Args::new()
                 .num("alpha", Number::compact(pr.alpha_deg))
-                .num("k", Number::compact(quantity::STIFFNESS.shown(pr.stiffness)))
+                .num(
+                    "k",
+                    Number::compact(quantity::STIFFNESS.shown(pr.stiffness)),
+                )
                 .num("energy", Number::compact(pr.energy))
                 .str("description", description),
         );
         let _ = b.set_attribute("title", &title);
     }
     for o in dom::all("#push-size option") {
-        let v: f64 = o.get_attribute("value").and_then(|v| v.parse().ok()).unwrap_or(0.0);
-        let mm = words::ta("push-option", Args::new().num("mm", Number::signed(v * 1000.0, 0)));
+        let v: f64 = o
+            .get_attribute("value")
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0.0);
+        let mm = words::ta(
+            "push-option",
+            Args::new().num("mm", Number::signed(v * 1000.0, 0)),
+        );
         o.set_text_content(Some(&mm));
     }
     for o in dom::all("#speed option") {
-        let v: f64 = o.get_attribute("value").and_then(|v| v.parse().ok()).unwrap_or(1.0);
+        let v: f64 = o
+            .get_attribute("value")
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(1.0);
         let x = words::ta("speed-option", Args::new().num("speed", Number::compact(v)));
         o.set_text_content(Some(&x));
     }

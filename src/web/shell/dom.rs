@@ -133,7 +133,11 @@ pub fn now() -> f64 {
 /// The browser's preferred languages (`navigator.languages`, in order).
 pub fn languages() -> Vec<String> {
     let nav = window().navigator();
-    let mut out: Vec<String> = nav.languages().iter().filter_map(|v| v.as_string()).collect();
+    let mut out: Vec<String> = nav
+        .languages()
+        .iter()
+        .filter_map(|v| v.as_string())
+        .collect();
     if out.is_empty() {
         out.extend(nav.language());
     }

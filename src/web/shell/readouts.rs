@@ -74,7 +74,10 @@ pub fn update(app: &mut App) {
                 })
             };
             let live = run.live();
-            dom::set_text("speed-out", &show(live.speed, "readout-speed-value", "speed"));
+            dom::set_text(
+                "speed-out",
+                &show(live.speed, "readout-speed-value", "speed"),
+            );
             dom::set_text(
                 "step-length",
                 &show(live.step_length, "readout-length-value", "length"),

@@ -318,7 +318,10 @@ impl App {
             self.ghost = None;
         }
         if let Some(p) = preset {
-            self.announce = Some(words::ta("announce-preset", Args::new().str("name", p.name)));
+            self.announce = Some(words::ta(
+                "announce-preset",
+                Args::new().str("name", p.name),
+            ));
         }
         self.dirty = true;
         Effect { params, restarted }

@@ -124,7 +124,11 @@ fn lang_tags() -> String {
 /// `preferred` languages (`navigator.languages`) it speaks, else English
 /// (`bslip::i18n::negotiate`).
 pub fn initial_lang(pairs: &[(String, String)], preferred: &[&str]) -> Lang {
-    let last = pairs.iter().rev().find(|(k, _)| k == "lang").map(|(_, v)| v.as_str());
+    let last = pairs
+        .iter()
+        .rev()
+        .find(|(k, _)| k == "lang")
+        .map(|(_, v)| v.as_str());
     bslip::i18n::negotiate(last, preferred).lang
 }
 

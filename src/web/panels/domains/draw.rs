@@ -7,12 +7,12 @@ use crate::panels::label;
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::quantity::STIFFNESS;
-use bslip::model::studies::scan::Axis;
-use bslip::plot::classes::SHARED_PEAKS;
-use bslip::plot::{class_color, legend_classes, legend_label, legend_short};
 use crate::state::words;
 use bslip::i18n::{Args, Lang, Number};
+use bslip::model::studies::scan::Axis;
 use bslip::model::studies::scan::CellClass;
+use bslip::plot::classes::SHARED_PEAKS;
+use bslip::plot::{class_color, legend_classes, legend_label, legend_short};
 
 /// Axis labels every 5° of α0 and every 5 kN/m of k.
 const TICK_ALPHA: f64 = 5.0;

@@ -2,14 +2,14 @@
 //! the keyboard cursor, moved by the arrows) is described below the map; a
 //! click, or Enter, moves the sliders there.
 
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use super::DomainPoint;
 use crate::page::Shared;
 use crate::shell::dom;
 use crate::state::action::Action;
 use crate::state::choices::Choice;
 use crate::state::quantity::STIFFNESS;
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
 
 /// The hint shown while no cell is under the pointer or the cursor.

@@ -20,11 +20,11 @@ use crate::state::choices::Choices;
 use crate::state::config::MAP_SLICE;
 use crate::state::protocol::Request;
 use crate::state::quantity::STIFFNESS;
+use crate::state::words;
 use crate::workers::{budget, Pool};
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::gait::GaitChoice;
 use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use bslip::plot::class_color;
 use bslip::plot::classes::SHARED_PEAKS;
 use bslip::schedule::{DomainCell, DomainFill};
@@ -298,7 +298,10 @@ impl DomainsPanel {
                     Args::new()
                         .num("cells", Number::int(cells.len() as f64))
                         .num("alpha", Number::fixed(grid.alpha().value(first % w), 2))
-                        .num("k", Number::fixed(STIFFNESS.shown(grid.k().value(first / w)), 2)),
+                        .num(
+                            "k",
+                            Number::fixed(STIFFNESS.shown(grid.k().value(first / w)), 2),
+                        ),
                 ));
             }
         }
@@ -357,7 +360,10 @@ impl DomainsPanel {
                     Args::new()
                         .str("shown", shown)
                         .str("class", class(&c.class))
-                        .num("lambda", Number::fixed(c.max_abs_eigenvalue.unwrap_or(0.0), 3))
+                        .num(
+                            "lambda",
+                            Number::fixed(c.max_abs_eigenvalue.unwrap_or(0.0), 3),
+                        )
                         .num("speed", Number::fixed(c.speed.unwrap_or(0.0), 2)),
                 )
             }

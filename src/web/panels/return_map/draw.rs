@@ -6,14 +6,14 @@
 //! graph, the live iterates as a staircase (`model::studies::cobweb`) and
 //! the basin as a band along the y axis.
 
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use super::ReturnMap;
 use crate::panels::label::{self, Box4};
 use crate::panels::{Key, Print};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::app::App;
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::cobweb::cobweb;
@@ -453,7 +453,10 @@ pub fn draw(rm: &ReturnMap, app: &App, pal: &Palette) {
             axes(c, &f, pal, [&x, "Δx (m)"], [&y, "y (m)"])
         }
         Gait::Running => {
-            let (x, y) = (words::t("returnmap-axis-yi"), words::t("returnmap-axis-next"));
+            let (x, y) = (
+                words::t("returnmap-axis-yi"),
+                words::t("returnmap-axis-next"),
+            );
             axes(c, &f, pal, [&x, "y_i (m)"], [&y, "y_i+1 (m)"])
         }
     }

@@ -7,8 +7,6 @@
 //! with its stability in words (`model::studies::stability::describe`,
 //! the CLI's sentences).
 
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use super::draw::{fixed_points, frame};
 use super::{view, whole_section, Present, ReturnMap};
 use crate::page::Shared;
@@ -17,6 +15,8 @@ use crate::state::action::Action;
 use crate::state::app::App;
 use crate::state::choices::Choice;
 use crate::state::config::BASIN_STEPS;
+use crate::state::words;
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::basin::Outcome;
@@ -25,7 +25,6 @@ use bslip::plot::basin::{failure_color, outcome_color, WANDERING};
 use plotters::style::RGBColor;
 use wasm_bindgen::JsCast;
 use web_sys::{Element, Event, HtmlCanvasElement, HtmlSelectElement, KeyboardEvent, MouseEvent};
-
 
 /// The cell (Δx index, y index) at canvas pixel (x, y).
 fn cell_at(rm: &ReturnMap, gait: Gait, x: f64, y: f64) -> Option<(usize, usize)> {
@@ -303,8 +302,18 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                 })
             })
             .map_or_else(
-                || words::ta("returnmap-attractor", Args::new().num("number", Number::int(i as f64 + 1.0))),
-                |k| words::ta("returnmap-fixed-point", Args::new().num("number", Number::int(k as f64 + 1.0))),
+                || {
+                    words::ta(
+                        "returnmap-attractor",
+                        Args::new().num("number", Number::int(i as f64 + 1.0)),
+                    )
+                },
+                |k| {
+                    words::ta(
+                        "returnmap-fixed-point",
+                        Args::new().num("number", Number::int(k as f64 + 1.0)),
+                    )
+                },
             )
     };
     let n = app.choices.basin_steps;
@@ -344,10 +353,10 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
     let cursor = rm.cursor.and_then(|(i, j)| {
         let g = rm.grid()?;
         let s = g.state(i, j);
-        let what = rm
-            .fill()
-            .outcome(i, j)
-            .map_or_else(|| words::t("returnmap-not-computed"), |o| outcome_words(&o, number));
+        let what = rm.fill().outcome(i, j).map_or_else(
+            || words::t("returnmap-not-computed"),
+            |o| outcome_words(&o, number),
+        );
         let args = Args::new()
             .num("dx", Number::fixed(s[0], 4))
             .num("y", Number::fixed(s[1], 4))
@@ -361,9 +370,10 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
         "rm-info",
         &words::ta(
             "returnmap-info",
-            Args::new()
-                .str("progress", progress)
-                .str("cursor", cursor.unwrap_or_else(|| words::t("returnmap-hint"))),
+            Args::new().str("progress", progress).str(
+                "cursor",
+                cursor.unwrap_or_else(|| words::t("returnmap-hint")),
+            ),
         ),
     );
     // The legend, when the outcomes present change.
@@ -396,7 +406,9 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                     &shades,
                     &words::ta(
                         "returnmap-legend-arrives",
-                        Args::new().str("target", number(i)).num("steps", Number::int(n)),
+                        Args::new()
+                            .str("target", number(i))
+                            .num("steps", Number::int(n)),
                     ),
                 );
             }
@@ -417,7 +429,10 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
             entry(
                 &list,
                 &[WANDERING],
-                &words::ta("returnmap-legend-wanders", Args::new().num("steps", Number::int(n))),
+                &words::ta(
+                    "returnmap-legend-wanders",
+                    Args::new().num("steps", Number::int(n)),
+                ),
             );
         }
     }

@@ -20,8 +20,6 @@ pub mod csv;
 pub mod draw;
 pub mod input;
 
-use crate::state::words;
-use bslip::i18n::{Args, Number};
 use crate::panels::{Panel, Tick, View};
 use crate::shell::dom;
 use crate::state::app::App;
@@ -29,7 +27,9 @@ use crate::state::choices::Choices;
 use crate::state::config::{BASIN_BLOCKS, BASIN_COARSE, BASIN_RUNNING_BLOCKS, COBWEB_POINTS};
 use crate::state::protocol::basin as wire;
 use crate::state::protocol::Request;
+use crate::state::words;
 use crate::workers::{budget, Pool};
+use bslip::i18n::{Args, Number};
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::{ParamSpec, Params};

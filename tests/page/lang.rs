@@ -13,7 +13,7 @@ use bslip::model::plant::apex::ApexError;
 use bslip::model::plant::hybrid::SimError;
 use bslip::model::plant::params::{ParamError, ParamName, ParamSpec};
 use bslip::model::studies::continuation::{sentence, Change, ChangeKind, EndCause, Period};
-use bslip_web::state::choices::{Choice, Choices};
+use bslip_web::state::choices::{Choice, Choices, StartMode};
 use bslip_web::state::{text, url, words};
 
 fn pairs(q: &[(&str, &str)]) -> Vec<(String, String)> {
@@ -121,9 +121,17 @@ fn screen_numbers_follow_the_language_links_and_exports_keep_a_point() {
         // Links, CSV and JSON numbers: text::, never the language's.
         assert_eq!(text::fixed(0.97083, 4), "0.9708");
         assert_eq!(text::num(816.5), "816.5");
-        let c = Choices::default().with([Choice::ApexY(0.955), Choice::Lang(lang)]);
+        let c = Choices::default().with([
+            Choice::Alpha(68.25),
+            Choice::Start(StartMode::Apex),
+            Choice::ApexY(0.955),
+            Choice::Lang(lang),
+        ]);
         let q = url::query(&c, &[]);
-        assert!(q.contains("alpha=69&k=14000&energy=816"), "{lang:?}: {q}");
+        assert!(
+            q.contains("alpha=68.25&k=14000&energy=816") && q.contains("y=0.955"),
+            "{lang:?}: {q}"
+        );
         assert!(!q.contains(','), "{lang:?}: a comma in the link {q}");
     }
     words::install(None);

@@ -218,13 +218,13 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
         let (tw, th) = super::text_size(area, &m.label, &mark_font);
         let (mx, my) = chart.backend_coord(&(m.x, m.y));
         let right = mx + px(6.0);
-        let dx = if right + tw as i32 > cols.end {
-            -px(6.0) - tw as i32
+        let dx = if right + tw > cols.end {
+            -px(6.0) - tw
         } else {
             px(6.0)
         };
         let (x0, y0) = (mx + dx, (my - px(16.0)).max(rows.start));
-        let rect = (x0, y0, x0 + tw as i32, y0 + th as i32);
+        let rect = (x0, y0, x0 + tw, y0 + th);
         let clear = !placed
             .iter()
             .any(|r| rect.0 < r.2 && r.0 < rect.2 && rect.1 < r.3 && r.1 < rect.3);

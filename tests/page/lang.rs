@@ -34,7 +34,13 @@ fn catalogue(lang: Lang) -> Catalogue {
 #[test]
 fn the_page_starts_in_the_links_language_else_the_browsers_else_english() {
     use Lang::*;
-    let table: &[(&[(&str, &str)], &[&str], Lang)] = &[
+    // (the link's pairs, navigator.languages, the language)
+    type Row = (
+        &'static [(&'static str, &'static str)],
+        &'static [&'static str],
+        Lang,
+    );
+    let table: &[Row] = &[
         (&[("lang", "de")], &["fr-FR", "en"], De),
         (&[("lang", "de-AT")], &[], De),
         (&[("lang", "pt")], &[], PtBr),

@@ -12,8 +12,6 @@ use crate::state::words;
 use bslip::i18n::{Args, Number};
 use web_sys::{HtmlCanvasElement, KeyboardEvent, MouseEvent};
 
-/// The hint shown while no cell is under the pointer or the cursor.
-
 /// Writes the description of the cursor's cell (or the hint) below the map.
 fn show(page: &Shared) {
     let p = page.borrow();

@@ -355,7 +355,10 @@ impl ReturnMap {
                 self.fill.start(k.grid, BASIN_COARSE);
                 self.image = Image::new(k.grid.dx.len(), k.grid.y.len());
                 if self.workers == 0 {
-                    self.problem = Some(words::t("returnmap-needs-workers"));
+                    self.problem = Some(words::ta(
+                        "returnmap-no-basin-reason",
+                        Args::new().str("reason", words::t("map-no-workers")),
+                    ));
                 } else if self.fill.alive() == 0 {
                     self.problem = Some(words::t("returnmap-needs-workers"));
                 }

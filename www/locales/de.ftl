@@ -462,6 +462,7 @@ branches-show = Zeigen
 branches-axis =
     .title = Was der Zweig über dem zuletzt bewegten Schieberegler zeigt
 branches-axis-y = Scheitelhöhe y*
+branches-axis-lambda = |λ|max
 branches-canvas =
     .aria-label = Die Fixpunkte der aktuellen Gangart, während der Parameter des zuletzt bewegten Schiebereglers seinen Bereich durchläuft: stabil durchgezogen, instabil gestrichelt, jede Änderung markiert; ein Klick setzt den Regler dorthin
 branches-changes =

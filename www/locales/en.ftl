@@ -464,6 +464,7 @@ branches-show = Show
 branches-axis =
     .title = What the branch shows against the slider last moved
 branches-axis-y = apex height y*
+branches-axis-lambda = |λ|max
 branches-canvas =
     .aria-label = The current gait's fixed points as the parameter of the slider last moved goes over its range: stable solid, unstable dashed, each change marked; click to move the slider there
 branches-changes =

@@ -462,6 +462,7 @@ branches-show = Mostrar
 branches-axis =
     .title = Qué muestra la rama frente al último control deslizante movido
 branches-axis-y = altura del ápice y*
+branches-axis-lambda = |λ|max
 branches-canvas =
     .aria-label = Los puntos fijos de la marcha actual mientras el parámetro del último control movido recorre su rango: estables en trazo continuo, inestables en discontinuo, cada cambio marcado; un clic mueve el control allí
 branches-changes =

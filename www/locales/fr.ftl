@@ -456,6 +456,7 @@ branches-show = Afficher
 branches-axis =
     .title = Ce que la branche montre en fonction du dernier curseur déplacé
 branches-axis-y = hauteur d’apex y*
+branches-axis-lambda = |λ|max
 branches-canvas =
     .aria-label = Les points fixes de l’allure actuelle quand le paramètre du dernier curseur déplacé parcourt sa plage : stables en trait plein, instables en pointillés, chaque changement marqué ; un clic y place le curseur
 branches-changes =

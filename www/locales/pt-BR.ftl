@@ -462,6 +462,7 @@ branches-show = Mostrar
 branches-axis =
     .title = O que o ramo mostra em função do último controle deslizante movido
 branches-axis-y = altura do ápice y*
+branches-axis-lambda = |λ|max
 branches-canvas =
     .aria-label = Os pontos fixos da marcha atual enquanto o parâmetro do último controle movido percorre sua faixa: estáveis em linha contínua, instáveis tracejados, cada mudança marcada; um clique move o controle para lá
 branches-changes =

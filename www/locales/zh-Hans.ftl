@@ -438,6 +438,7 @@ branches-show = 显示
 branches-axis =
     .title = 分支相对于最后移动的滑块显示的量
 branches-axis-y = 顶点高度 y*
+branches-axis-lambda = |λ|max
 branches-canvas =
     .aria-label = 当最后移动的滑块的参数扫过其范围时当前步态的不动点：稳定为实线，不稳定为虚线，每个变化都有标记；点击可将滑块移到该处
 branches-changes =

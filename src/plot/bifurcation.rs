@@ -4,7 +4,7 @@
 //! caller turns a `model::studies::continuation::Branch` into plain lines
 //! and marks (the CLI's `bslip figure bifurcation`, later the page).
 
-use super::layout::{font, has_room, text_size, DrawResult};
+use super::{font, has_room, DrawResult};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -41,6 +41,9 @@ pub struct BifurcationPlot {
     pub lines: Vec<BranchLine>,
     /// The changes.
     pub marks: Vec<ChangeMark>,
+    /// The legend's words for a stable and an unstable branch (the CLI's
+    /// `stable`, `unstable`; the page's in its language).
+    pub keys: [String; 2],
 }
 
 /// Colours and size of a diagram: the CLI's (the default) or a page theme's.
@@ -205,43 +208,38 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
             }
         }
     }
-    // Each label beside its mark, moved up a line (or down, at the top)
-    // while it would overlap one placed before: marks a few pixels apart
-    // (a fold beside a branch end) keep legible labels.
+    // Each mark's label right of it, or left where it would cross the
+    // plot's right edge; a label that would overlap one already placed
+    // (two changes at nearly the same point) is left out, its dot stays.
+    let (cols, rows) = chart.plotting_area().get_pixel_range();
     let mark_font = font(13.0 * s).color(&ink);
-    let line = px(14.0);
     let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
     for m in &plot.marks {
-        let (w, h) = text_size(area, &m.label, &mark_font);
+        let (tw, th) = super::text_size(area, &m.label, &mark_font);
         let (mx, my) = chart.backend_coord(&(m.x, m.y));
-        let left = mx + px(6.0);
-        let overlaps = |top: i32, placed: &[(i32, i32, i32, i32)]| {
-            placed.iter().any(|&(l, t, r, b)| {
-                left < r && left + w as i32 > l && top < b && top + h as i32 > t
-            })
+        let right = mx + px(6.0);
+        let dx = if right + tw > cols.end {
+            -px(6.0) - tw
+        } else {
+            px(6.0)
         };
-        let mut dy = px(-16.0);
-        let mut tries = 0;
-        while overlaps(my + dy, &placed) && tries < 6 {
-            dy = if my + dy - line > 0 {
-                dy - line
-            } else {
-                dy + 2 * line
-            };
-            tries += 1;
+        let (x0, y0) = (mx + dx, (my - px(16.0)).max(rows.start));
+        let rect = (x0, y0, x0 + tw, y0 + th);
+        let clear = !placed
+            .iter()
+            .any(|r| rect.0 < r.2 && r.0 < rect.2 && rect.1 < r.3 && r.1 < rect.3);
+        let dot = EmptyElement::at((m.x, m.y)) + Circle::new((0, 0), px(4.0), ink.filled());
+        chart.draw_series(std::iter::once(dot))?;
+        if clear && x0 >= cols.start {
+            placed.push(rect);
+            area.draw(&Text::new(m.label.clone(), (x0, y0), mark_font.clone()))?;
         }
-        placed.push((left, my + dy, left + w as i32, my + dy + h as i32));
-        let mark = EmptyElement::at((m.x, m.y))
-            + Circle::new((0, 0), px(4.0), ink.filled())
-            + Text::new(m.label.clone(), (px(6.0), dy), mark_font.clone());
-        chart.draw_series(std::iter::once(mark))?;
     }
     if let Some(c) = current {
         let ring =
             EmptyElement::at(c) + Circle::new((0, 0), px(7.0), ink.stroke_width(px(2.0) as u32));
         chart.draw_series(std::iter::once(ring))?;
     }
-    let (cols, rows) = chart.plotting_area().get_pixel_range();
     // The legend: each branch's colour, then the stable and unstable keys.
     let mut keys: Vec<(String, RGBColor, bool)> = plot
         .lines
@@ -250,12 +248,14 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
         .filter(|(_, l)| !l.label.is_empty())
         .map(|(i, l)| (l.label.clone(), style.lines[i % style.lines.len()], true))
         .collect();
-    keys.push(("stable".into(), ink, true));
-    keys.push(("unstable".into(), ink, false));
+    keys.push((plot.keys[0].clone(), ink, true));
+    keys.push((plot.keys[1].clone(), ink, false));
     let label_font = font(12.0 * s).color(&ink);
-    let (mut x, y) = (cols.start, rows.start - legend_h);
+    // In the top margin, above the caption (a centred caption and the
+    // legend at the left would overlap on a narrow canvas).
+    let (mut x, y) = (cols.start, px(12.0) / 2);
     for (label, color, solid) in keys {
-        let w = px(20.0) + text_size(area, &label, &label_font).0;
+        let w = px(20.0) + super::text_size(area, &label, &label_font).0;
         if x + w > cols.end {
             break;
         }

@@ -15,9 +15,11 @@ use crate::state::app::{App, Receipt};
 use crate::state::choices::{Choices, Panels};
 use crate::state::protocol::Response;
 use crate::state::url;
+use crate::state::words;
 use crate::workers::pool::Lost;
 use crate::workers::single::Fault;
 use crate::workers::{self, Pool, Role, SingleWorker};
+use bslip::i18n::{Args, Lang, Number};
 use bslip::model::studies::scan::Cell;
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -52,6 +54,12 @@ pub struct Page {
     pub perf: Perf,
     last_frame: Option<f64>,
     shown_notices: Option<u64>,
+    /// The language whose words were last asked for (fetched or shown).
+    pub lang_asked: Option<Lang>,
+    /// The page's query pairs and the notices they gave, in the words
+    /// shown: a language switch writes them again in the new words.
+    url_pairs: Vec<(String, String)>,
+    url_notices: Vec<String>,
     /// The page's side of an embedding host page.
     pub host: embed::Host,
 }
@@ -59,13 +67,12 @@ pub struct Page {
 /// The page, shared by the event handlers.
 pub type Shared = Rc<RefCell<Page>>;
 
-/// "opened from disk, " when the page was (`file:`), else nothing: the start
-/// of a worker's failure notice.
-fn disk_prefix() -> &'static str {
+/// A worker's failure notice, "opened from disk, …" when the page was (`file:`).
+fn from_disk(notice: String) -> String {
     if dom::window().location().protocol().as_deref() == Ok("file:") {
-        "opened from disk, "
+        words::ta("notice-from-disk", Args::new().str("notice", notice))
     } else {
-        ""
+        notice
     }
 }
 
@@ -95,21 +102,29 @@ impl Page {
     /// What became of a single worker after a fault, in the notice bar;
     /// on the main thread now, asks again.
     fn on_fault(&mut self, role: Role, f: Fault) {
-        let (who, what) = match role {
-            Role::FixedPoints => ("the fixed-point worker", "fixed points"),
-            Role::Branches => ("the branches worker", "branches"),
+        let (replaced, main) = match role {
+            Role::FixedPoints => (
+                "notice-fixed-worker-replaced",
+                "notice-fixed-worker-main-thread",
+            ),
+            Role::Branches => (
+                "notice-branches-worker-replaced",
+                "notice-branches-worker-main-thread",
+            ),
         };
         match f {
-            Fault::Replaced(why) => self.app.notice(format!(
-                "{}{who} failed ({why}): a new worker takes its place and is asked again",
-                disk_prefix()
-            )),
+            Fault::Replaced(why) => {
+                let n = words::ta(replaced, Args::new().str("reason", why));
+                self.app.notice(from_disk(n));
+            }
             Fault::MainThread { reason, again } => {
-                self.app.notice(format!(
-                    "{}{who} failed{} ({reason}): {what} are computed on the main thread (the animation may pause briefly)",
-                    disk_prefix(),
-                    if again { " again" } else { "" }
-                ));
+                let n = words::ta(
+                    main,
+                    Args::new()
+                        .str("reason", reason)
+                        .str("again", if again { "yes" } else { "no" }),
+                );
+                self.app.notice(from_disk(n));
                 match role {
                     Role::FixedPoints => self.request_analysis(),
                     Role::Branches => self.app.forget_branch(),
@@ -154,12 +169,14 @@ impl Page {
         self.returnmap
             .on_failed(l.slot, l.replaced, &mut self.pool, steps, t);
         if let Some(msg) = self.map.on_failed(l.slot, l.replaced, &mut self.pool, t) {
-            self.app.notice(format!(
-                "{}map worker {} failed ({}): {msg}",
-                disk_prefix(),
-                l.slot + 1,
-                l.reason
-            ));
+            let n = words::ta(
+                "notice-map-worker-failed",
+                Args::new()
+                    .num("worker", Number::int(l.slot as f64 + 1.0))
+                    .str("reason", l.reason.clone())
+                    .str("outcome", msg),
+            );
+            self.app.notice(from_disk(n));
         }
     }
 
@@ -352,7 +369,10 @@ impl Page {
         if self.app.notices_dropped > 0 {
             lines.insert(
                 0,
-                format!("({} earlier notices not shown)", self.app.notices_dropped),
+                words::ta(
+                    "notice-earlier-hidden",
+                    Args::new().num("count", Number::int(self.app.notices_dropped as f64)),
+                ),
             );
         }
         for line in &lines {
@@ -392,6 +412,24 @@ impl Page {
         self.perf.part("choose", now() - t0);
     }
 
+    /// The words on screen changed (`shell::i18n`): the readouts, the
+    /// notices, the controls' own words written again; the panels redraw
+    /// by their keys. The run, the parameters and the panels stay.
+    pub fn words_changed(&mut self) {
+        self.app.dirty = true;
+        self.shown_notices = None;
+        let (_, fresh) = url::parse(self.url_pairs.clone());
+        for (old, new) in self.url_notices.iter().zip(&fresh) {
+            if let Some(n) = self.app.notices.iter_mut().find(|n| *n == old) {
+                n.clone_from(new);
+            }
+        }
+        self.url_notices = fresh;
+        self.returnmap.forget_words();
+        self.branch_panel.forget_words();
+        controls::relabel(&self.app);
+    }
+
     /// Resets the frame clock (after a pause, so the first frame does not jump).
     pub fn resume_clock(&mut self) {
         self.last_frame = None;
@@ -403,8 +441,15 @@ impl Page {
 pub fn start() {
     console_error_panic_hook::set_once();
     bench::install();
+    crate::shell::i18n::english();
+    let pairs = dom::query_pairs();
     let mut app = App::new(Choices::default());
-    app.dispatch(url::actions(dom::query_pairs()));
+    let nav = dom::languages();
+    let nav: Vec<&str> = nav.iter().map(String::as_str).collect();
+    let lang = url::initial_lang(&pairs, &nav);
+    app.dispatch([Action::Choose(crate::state::choices::Choice::Lang(lang))]);
+    let (_, url_notices) = url::parse(pairs.clone());
+    app.dispatch(url::actions(pairs.clone()));
     let choices = app.choices;
     // The workers answer into the page, which they reach through a weak
     // reference (they only call back later, from their message events).
@@ -454,14 +499,16 @@ pub fn start() {
             perf: Perf::default(),
             last_frame: None,
             shown_notices: None,
+            lang_asked: None,
+            url_pairs: pairs,
+            url_notices,
             host: embed::Host::new(),
         })
     });
     {
         let mut p = page.borrow_mut();
         if !p.fixed.is_worker() {
-            p.app
-                .notice("Web Workers unavailable: computing on the main thread");
+            p.app.notice(words::t("notice-no-workers"));
         }
         // A placeholder at the apex height until the worker's fixed point
         // (or, for an apex start, the run itself).
@@ -470,6 +517,8 @@ pub fn start() {
     }
     controls::apply_view(&choices);
     controls::wire(&page);
+    crate::shell::i18n::wire(&page);
+    crate::shell::i18n::follow(&page);
     controls::sync(&choices);
     embed::attach(&page);
     run_loop(page);
@@ -480,6 +529,7 @@ fn run_loop(page: Shared) {
     let cell: Rc<RefCell<Option<FrameFn>>> = Rc::new(RefCell::new(None));
     let again = cell.clone();
     *cell.borrow_mut() = Some(Closure::new(move |t: f64| {
+        crate::shell::i18n::follow(&page);
         page.borrow_mut().frame(t);
         if let Some(cb) = again.borrow().as_ref() {
             let _ = dom::window().request_animation_frame(cb.as_ref().unchecked_ref());

@@ -15,7 +15,9 @@ use crate::state::app::{param_value, App, BranchOf};
 use crate::state::choices::BranchAxis;
 use crate::state::protocol::BranchData;
 use crate::state::quantity;
-use bslip::model::studies::continuation::{sentence, Change, ChangeKind};
+use crate::state::words;
+use bslip::i18n::Args;
+use bslip::model::studies::continuation::{Change, ChangeKind};
 use bslip::plot::bifurcation::{
     draw_bifurcation_styled, BifurcationPlot, BifurcationStyle, BranchLine, ChangeMark, PlotFrame,
 };
@@ -79,7 +81,12 @@ fn plot_of(app: &App, b: &BranchData) -> BifurcationPlot {
         })
         .collect();
     BifurcationPlot {
-        title: format!("{} gait as {} moves", c.gait.as_str(), b.vary.symbol()),
+        title: words::ta(
+            "branches-plot-title",
+            Args::new()
+                .str("gait", c.gait.as_str())
+                .str("param", b.vary.symbol()),
+        ),
         x_label: format!("{} [{}]", b.vary.symbol(), q.shown_unit),
         y_label: match axis {
             BranchAxis::Height => "y* [m]".into(),
@@ -87,6 +94,7 @@ fn plot_of(app: &App, b: &BranchData) -> BifurcationPlot {
         },
         lines: vec![line],
         marks,
+        keys: [words::t("readout-stable"), words::t("readout-unstable")],
     }
 }
 
@@ -116,6 +124,11 @@ fn current(app: &App, b: &BranchData) -> Option<(f64, f64)> {
 }
 
 impl BranchesPanel {
+    /// The words changed: the changes' list is written again.
+    pub fn forget_words(&mut self) {
+        self.listed = None;
+    }
+
     /// On `#branches`.
     pub fn attach() -> BranchesPanel {
         BranchesPanel {
@@ -146,13 +159,17 @@ impl BranchesPanel {
         // every digit) for tests and tools; the words are for the class.
         let lines: Vec<(String, Option<&Change>)> = match (&app.branch, &self.problem) {
             (Some(b), _) if b.changes.is_empty() => {
-                vec![(
-                    "No change along this branch over the slider's range.".into(),
-                    None,
-                )]
+                vec![(words::t("branches-no-change"), None)]
             }
-            (Some(b), _) => b.changes.iter().map(|c| (sentence(c), Some(c))).collect(),
-            (None, Some(p)) => vec![(format!("No branch: {p}"), None)],
+            (Some(b), _) => b
+                .changes
+                .iter()
+                .map(|c| (words::tr(&bslip::words::change(c, words::tr)), Some(c)))
+                .collect(),
+            (None, Some(p)) => vec![(
+                words::ta("branches-none", Args::new().str("reason", p.as_str())),
+                None,
+            )],
             (None, None) => Vec::new(),
         };
         for (line, change) in lines {
@@ -218,13 +235,13 @@ impl Panel for BranchesPanel {
         let Some(b) = &app.branch else {
             self.frame = None;
             root.fill(&style.background).map_err(|e| e.to_string())?;
-            let msg = match &self.problem {
-                Some(_) => "No branch here (see below)",
-                None => "Following the branch…",
-            };
+            let msg = words::t(match &self.problem {
+                Some(_) => "branches-none-here",
+                None => "branches-following",
+            });
             let f = bslip::plot::font(16.0 * style.scale).color(&style.ink);
             root.draw(&Text::new(
-                msg,
+                msg.as_str(),
                 ((12.0 * style.scale) as i32, (12.0 * style.scale) as i32),
                 f,
             ))

@@ -2,6 +2,7 @@
 //! what is understood, what is refused, and what is clamped with a notice.
 
 use bslip::embed::message::{depth, not_json, parse_text, Command, Parsed, MAX_BYTES, MAX_DEPTH};
+use bslip::embed::Value;
 use serde_json::json;
 
 fn command(text: &str) -> (Command, Vec<String>) {
@@ -131,7 +132,7 @@ fn unknown_types_and_bad_fields_are_rejected_naming_them() {
     );
     match parse_text(r#"{"type":"bslip:explode","id":"a"}"#) {
         Parsed::Rejected(r) => {
-            assert_eq!(r.id, Some(json!("a")), "the id is echoed");
+            assert_eq!(r.id, Some(Value::from("a")), "the id is echoed");
             assert_eq!(r.about.as_deref(), Some("bslip:explode"));
         }
         other => panic!("{other:?}"),
@@ -200,9 +201,7 @@ fn a_message_nested_too_deep_is_answered_naming_the_limit() {
                 levels + 1
             )
         );
-        let want: Option<serde_json::Value> = serde_json::from_str(id)
-            .ok()
-            .filter(|v: &serde_json::Value| !v.is_array());
+        let want = bslip::embed::value::read(id).filter(|v| !v.is_array());
         assert_eq!(r.id, want, "{levels}");
     }
     // Deep arrays too; and the type after the deep part.

@@ -7,9 +7,8 @@
 //! evaluated, and a message that is not understood is an [`Rejected`] with
 //! a sentence naming the field and what is allowed.
 
-use serde::de::{self, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
-use serde::Deserialize;
-use serde_json::{Map, Value};
+pub use super::value::compact;
+use super::value::{self, Map, Value};
 
 /// The protocol's version, sent in `bslip:ready` and accepted in `version`.
 pub const VERSION: u64 = 1;
@@ -108,14 +107,6 @@ pub enum Parsed {
     Rejected(Rejected),
 }
 
-/// A number written compactly (`1e308`, not 309 digits).
-pub fn compact(v: f64) -> String {
-    if v == 0.0 || (1e-6..1e15).contains(&v.abs()) {
-        return format!("{v}");
-    }
-    serde_json::Number::from_f64(v).map_or_else(|| format!("{v}"), |n| n.to_string())
-}
-
 /// Reads the message `text` (JSON, as `JSON.stringify` gives it).
 pub fn parse_text(text: &str) -> Parsed {
     if text.len() > MAX_BYTES {
@@ -131,18 +122,15 @@ pub fn parse_text(text: &str) -> Parsed {
     }
     let depth = depth(text);
     if depth > MAX_DEPTH {
-        // Too deep to read as a whole (serde_json stops at 128 levels); its
-        // type and id are read alone, skipping the rest.
-        return match serde_json::from_str::<Head>(text) {
-            Ok(Head {
-                ty: Some(ty),
-                id,
-            }) if ours(&ty).is_some() => Parsed::Rejected(Rejected {
-                id: match id {
-                    Some(Id::Valid(v)) => Some(v),
-                    _ => None,
-                },
-                about: Some(short(&ty)),
+        // Too deep to read as a whole (a reader would stop at some depth,
+        // as serde_json does at 128 levels); its type and id are read alone,
+        // the rest checked and skipped.
+        let head = value::read_nested(text, 1);
+        let field = |key| head.as_ref().and_then(|h| h.get(key));
+        return match field("type").and_then(Value::as_str) {
+            Some(ty) if ours(ty).is_some() => Parsed::Rejected(Rejected {
+                id: field("id").and_then(valid_id),
+                about: Some(short(ty)),
                 message: format!(
                     "message nested {depth} levels deep: at most {MAX_DEPTH} levels of objects and arrays"
                 ),
@@ -150,9 +138,9 @@ pub fn parse_text(text: &str) -> Parsed {
             _ => Parsed::NotOurs,
         };
     }
-    match serde_json::from_str::<Value>(text) {
-        Ok(v) => parse(&v),
-        Err(_) => Parsed::NotOurs,
+    match value::read(text) {
+        Some(v) => parse(&v),
+        None => Parsed::NotOurs,
     }
 }
 
@@ -205,60 +193,13 @@ fn ours(ty: &str) -> Option<&str> {
         .filter(|name| !OUTBOUND.contains(name))
 }
 
-/// A message's `type` and `id` alone; every other field is skipped
-/// without reading it into memory (at any depth).
-#[derive(Deserialize)]
-struct Head {
-    #[serde(rename = "type")]
-    ty: Option<String>,
-    id: Option<Id>,
-}
-
-/// An `id` as [`parse`] accepts it, or anything else (skipped).
-enum Id {
-    Valid(Value),
-    Invalid,
-}
-
-impl<'de> Deserialize<'de> for Id {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Id, D::Error> {
-        struct V;
-        impl<'de> Visitor<'de> for V {
-            type Value = Id;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("an id")
-            }
-            fn visit_str<E: de::Error>(self, s: &str) -> Result<Id, E> {
-                Ok(match s.chars().count() <= MAX_TEXT {
-                    true => Id::Valid(Value::String(s.into())),
-                    false => Id::Invalid,
-                })
-            }
-            fn visit_u64<E: de::Error>(self, n: u64) -> Result<Id, E> {
-                Ok(Id::Valid(n.into()))
-            }
-            fn visit_i64<E: de::Error>(self, n: i64) -> Result<Id, E> {
-                Ok(Id::Valid(n.into()))
-            }
-            fn visit_f64<E: de::Error>(self, n: f64) -> Result<Id, E> {
-                Ok(serde_json::Number::from_f64(n).map_or(Id::Invalid, |n| Id::Valid(n.into())))
-            }
-            fn visit_bool<E: de::Error>(self, _: bool) -> Result<Id, E> {
-                Ok(Id::Invalid)
-            }
-            fn visit_unit<E: de::Error>(self) -> Result<Id, E> {
-                Ok(Id::Invalid)
-            }
-            fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Id, A::Error> {
-                while m.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
-                Ok(Id::Invalid)
-            }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Id, A::Error> {
-                while s.next_element::<IgnoredAny>()?.is_some() {}
-                Ok(Id::Invalid)
-            }
-        }
-        d.deserialize_any(V)
+/// An `id` as the protocol accepts it: a number or a string of at most
+/// [`MAX_TEXT`] characters.
+fn valid_id(v: &Value) -> Option<Value> {
+    match v {
+        Value::String(s) if s.chars().count() <= MAX_TEXT => Some(v.clone()),
+        Value::Number(n) if n.as_f64().is_some_and(f64::is_finite) => Some(v.clone()),
+        _ => None,
     }
 }
 
@@ -283,16 +224,15 @@ pub fn parse(v: &Value) -> Parsed {
     };
     let id = match obj.get("id") {
         None | Some(Value::Null) => None,
-        Some(Value::String(s)) if s.chars().count() <= MAX_TEXT => Some(Value::String(s.clone())),
-        Some(Value::Number(n)) if n.as_f64().is_some_and(f64::is_finite) => {
-            Some(Value::Number(n.clone()))
-        }
-        Some(_) => {
-            return reject(
-                None,
-                format!("id: expected a number or a string of at most {MAX_TEXT} characters"),
-            )
-        }
+        Some(v) => match valid_id(v) {
+            Some(id) => Some(id),
+            None => {
+                return reject(
+                    None,
+                    format!("id: expected a number or a string of at most {MAX_TEXT} characters"),
+                )
+            }
+        },
     };
     match obj.get("version") {
         None => {}

@@ -11,7 +11,7 @@ use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::plant::events::Phase;
 use bslip::model::plant::hybrid::EventRecord;
 use js_sys::{Array, Object, Reflect};
-use serde_json::Value;
+use bslip::embed::Value;
 use wasm_bindgen::JsValue;
 
 /// A JS object under construction.

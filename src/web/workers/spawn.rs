@@ -89,13 +89,20 @@ pub fn deadline_scale() -> f64 {
         .unwrap_or(1.0)
 }
 
+/// `s` as a JS string literal (JSON's quoting, by the browser's `JSON.stringify`).
+fn js_string(s: &str) -> Option<String> {
+    js_sys::JSON::stringify(&JsValue::from_str(s))
+        .ok()?
+        .as_string()
+}
+
 /// The module worker's script: imports the glue, waits for the module (or
 /// its URL) in the first message and starts it. A failed start, a module
 /// that cannot be received, or no start within 15 s is thrown as an
 /// uncaught error, which reaches the page's `onerror`. (The offline bundle's
 /// classic script does the same: scripts/offline-bundle.mjs.)
 fn bootstrap(glue: &str) -> Option<String> {
-    let glue = serde_json::to_string(glue).ok()?;
+    let glue = js_string(glue)?;
     Some(format!(
         "import init from {glue};\n\
          const fail = (err) => setTimeout(() => {{ throw err; }});\n\
@@ -116,7 +123,7 @@ fn bootstrap(glue: &str) -> Option<String> {
 /// [`Response::WorkerFailed`]. `role` names it for the test hook.
 pub fn spawn_worker(role: &str, on_reply: Reply) -> Option<Worker> {
     let urls = module_urls()?;
-    let glue = serde_json::to_string(&urls.glue).ok()?;
+    let glue = js_string(&urls.glue)?;
     let (source, kind) = match (test_script(role), urls.classic) {
         (Some(s), _) => (
             s.replace("__BSLIP_GLUE__", &glue),

@@ -401,7 +401,9 @@ impl Reader<'_> {
     fn hex4(&mut self) -> Option<u32> {
         let h = std::str::from_utf8(self.s.get(self.at..self.at + 4)?).ok()?;
         self.at += 4;
-        u32::from_str_radix(h, 16).ok().filter(|_| !h.starts_with('+'))
+        u32::from_str_radix(h, 16)
+            .ok()
+            .filter(|_| !h.starts_with('+'))
     }
 
     /// A string with its escapes; no control characters unescaped.

@@ -7,11 +7,11 @@
 use crate::state::app::App;
 use crate::state::run::status_text;
 use bslip::embed::message::VERSION;
+use bslip::embed::Value;
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::plant::events::Phase;
 use bslip::model::plant::hybrid::EventRecord;
 use js_sys::{Array, Object, Reflect};
-use bslip::embed::Value;
 use wasm_bindgen::JsValue;
 
 /// A JS object under construction.

@@ -121,10 +121,21 @@ where
     K: AsRef<str>,
     V: AsRef<str>,
 {
+    let pairs: Vec<(K, V)> = pairs.into_iter().collect();
+    let pairs: Vec<(&str, &str)> = pairs
+        .iter()
+        .map(|(k, v)| (k.as_ref(), v.as_ref()))
+        .collect();
+    parse_pairs(&pairs)
+}
+
+/// [`parse`], once for every kind of pairs (one copy of its code in the
+/// page's wasm, not one per caller's type).
+#[inline(never)]
+fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
     let (mut preset, mut embed, mut layout, mut rest) = (None, None, None, Vec::new());
     let mut notices = Vec::new();
-    for (k, v) in pairs {
-        let (key, raw) = (k.as_ref(), v.as_ref());
+    for &(key, raw) in pairs {
         if raw.len() > 200 {
             notices.push(format!(
                 "ignored {}: value too long",

@@ -105,7 +105,9 @@ writeFileSync(htmlPath, html);
 if (process.env.TRUNK_PROFILE === 'release') {
   const root = process.env.TRUNK_SOURCE_DIR || process.cwd();
   const wasmOpt = join(root, 'tests/e2e/node_modules/.bin/wasm-opt');
-  execFileSync(wasmOpt, [join(dir, wasm), '-O3', '--low-memory-unused', '--strip-producers', '--strip-target-features', '-o', join(dir, wasm)], { stdio: 'inherit' });
+  // BSLIP_WASM_OPT (e.g. -Oz) replaces -O3 for measurements (docs/performance.md).
+  const level = process.env.BSLIP_WASM_OPT || '-O3';
+  execFileSync(wasmOpt, [join(dir, wasm), level, '--low-memory-unused', '--strip-producers', '--strip-target-features', '-o', join(dir, wasm)], { stdio: 'inherit' });
 }
 
 // In release builds the glue is minified with terser (a package of

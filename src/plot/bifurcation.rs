@@ -217,7 +217,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
         let left = mx + px(6.0);
         let overlaps = |top: i32, placed: &[(i32, i32, i32, i32)]| {
             placed.iter().any(|&(l, t, r, b)| {
-                left < r && left + w as i32 > l && top < b && top + h as i32 > t
+                left < r && left + w > l && top < b && top + h > t
             })
         };
         let mut dy = px(-16.0);
@@ -230,7 +230,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
             };
             tries += 1;
         }
-        placed.push((left, my + dy, left + w as i32, my + dy + h as i32));
+        placed.push((left, my + dy, left + w, my + dy + h));
         let mark = EmptyElement::at((m.x, m.y))
             + Circle::new((0, 0), px(4.0), ink.filled())
             + Text::new(m.label.clone(), (px(6.0), dy), mark_font.clone());

@@ -216,9 +216,9 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
         let (mx, my) = chart.backend_coord(&(m.x, m.y));
         let left = mx + px(6.0);
         let overlaps = |top: i32, placed: &[(i32, i32, i32, i32)]| {
-            placed.iter().any(|&(l, t, r, b)| {
-                left < r && left + w > l && top < b && top + h > t
-            })
+            placed
+                .iter()
+                .any(|&(l, t, r, b)| left < r && left + w > l && top < b && top + h > t)
         };
         let mut dy = px(-16.0);
         let mut tries = 0;

@@ -12,7 +12,7 @@
 //!   page's canvas.
 //! - [`schedule`]: work for a pool of workers as pure logic (the page's map
 //!   and basin).
-//! - [`format`]: how numbers are written, one formatter for the CLI and
+//! - [`format`](mod@format): how numbers are written, one formatter for the CLI and
 //!   the page.
 //! - [`embed`]: the embedding protocol's inbound messages, parsed without a
 //!   DOM.

@@ -1,5 +1,5 @@
 //! Drawing the paper's figures with plotters, generic over any
-//! [`DrawingBackend`]: the CLI draws into SVG, the page draws the same
+//! [`DrawingBackend`](plotters::prelude::DrawingBackend): the CLI draws into SVG, the page draws the same
 //! into a canvas (plotters-canvas).
 //!
 //! - [`classes`]: the classes of the domain maps: colours, names, the one

@@ -665,7 +665,7 @@ fn no_file_of_the_library_or_the_cli_is_in_a_circle() {
 /// worker module) is to remove them. A circle not listed fails the test;
 /// so does a listed one that is gone or has changed (strike or update it).
 const PAGE_CIRCLES_KNOWN: &[&str] = &[
-    "src/web/embed/mod.rs <-> src/web/embed/commands.rs <-> src/web/embed/focus.rs <-> src/web/page.rs <-> src/web/panels/mod.rs <-> src/web/panels/branches.rs <-> src/web/panels/domains/mod.rs <-> src/web/panels/domains/input.rs <-> src/web/panels/pattern.rs <-> src/web/panels/plots.rs <-> src/web/panels/return_map/mod.rs <-> src/web/panels/return_map/csv.rs <-> src/web/panels/return_map/draw.rs <-> src/web/panels/return_map/input.rs <-> src/web/panels/stage.rs <-> src/web/shell/bench.rs <-> src/web/shell/controls.rs <-> src/web/shell/perf.rs",
+    "src/web/embed/mod.rs <-> src/web/embed/commands.rs <-> src/web/embed/focus.rs <-> src/web/page.rs <-> src/web/panels/mod.rs <-> src/web/panels/branches.rs <-> src/web/panels/domains/mod.rs <-> src/web/panels/domains/input.rs <-> src/web/panels/pattern.rs <-> src/web/panels/plots.rs <-> src/web/panels/return_map/mod.rs <-> src/web/panels/return_map/csv.rs <-> src/web/panels/return_map/draw.rs <-> src/web/panels/return_map/input.rs <-> src/web/panels/stage.rs <-> src/web/shell/bench.rs <-> src/web/shell/controls.rs <-> src/web/shell/i18n.rs <-> src/web/shell/perf.rs",
     "src/web/workers/mod.rs <-> src/web/workers/pool.rs <-> src/web/workers/single.rs",
 ];
 

@@ -184,9 +184,17 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
         .x_label_area_size(px(40.0))
         .y_label_area_size(px(56.0))
         .build_cartesian_2d((x0 - padx)..(x1 + padx), (y0 - pady)..(y1 + pady))?;
+    // As many tick labels as fit (measured: a label like "30.0" and its
+    // gap), along each axis.
+    let tick_font = font(12.0 * s).color(&ink);
+    let (cols, rows) = chart.plotting_area().get_pixel_range();
+    let tick_w = super::text_size(area, "00.00", &tick_font).0;
+    let tick_h = super::text_size(area, "0", &tick_font).1;
     chart
         .configure_mesh()
         .disable_mesh()
+        .x_labels(super::label_count(cols.end - cols.start, tick_w, 10))
+        .y_labels(super::label_count(rows.end - rows.start, 2 * tick_h, 10))
         .x_desc(plot.x_label.as_str())
         .y_desc(plot.y_label.as_str())
         .label_style(font(12.0 * s).color(&ink))

@@ -368,9 +368,13 @@ test('lesson: every scene of lesson=paper opens with its parameters, panels and 
   await page.keyboard.press('PageDown');
   await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '6');
   expectScene(await scene(page, 6), 5, 'PageDown');
+  await page.keyboard.press(']');
+  await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '7');
+  expectScene(await scene(page, 7), 6, ']');
   assert(await page.isDisabled('#lesson-next'), 'Next is off at the last scene');
   await page.click('#lesson-back');
   await page.keyboard.press('PageUp');
+  await page.keyboard.press('[');
   await page.keyboard.press('[');
   await page.waitForFunction(() => document.getElementById('lesson').dataset.scene === '3');
   expectScene(await scene(page, 3), 2, 'Back, PageUp, [');

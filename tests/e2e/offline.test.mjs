@@ -65,8 +65,12 @@ test('dist/index.html from disk: fixed points and map from workers, coarse to fi
   const r = await fpReady(page);
   matchesPresetA(r, 'from disk');
   assert(await computedBy(page) === 'worker', `from disk the analysis comes from the worker, not the main thread: ${await computedBy(page)}`);
+  // The fixed-point worker, the branches panel's (shown by default) and the
+  // pool (hardwareConcurrency − 1, 2 to 8), all from blob: URLs.
+  await page.waitForFunction(() => document.getElementById('branches')?.dataset.state === 'ready', null, { timeout: 60000 });
+  const pool = await page.evaluate(() => Math.min(8, Math.max(2, (navigator.hardwareConcurrency || 2) - 1)));
   const workers = page.workers().map((w) => w.url());
-  assert(workers.length === 3 && workers.every((u) => u.startsWith('blob:')), `a fixed-point and two map workers from blob: URLs: ${workers}`);
+  assert(workers.length === 2 + pool && workers.every((u) => u.startsWith('blob:')), `a fixed-point, a branches and ${pool} map workers from blob: URLs: ${workers}`);
   const map = await mapFills(page, 'from disk');
   const iv = map.intervals;
   report.fromDiskMap = {

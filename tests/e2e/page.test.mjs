@@ -445,10 +445,11 @@ test('the wasm is fetched once and each worker is started once', async () => {
   const count = await page.evaluate(() => window.bslipWorkerCount);
   report.wasmFetches = wasm.length;
   report.workers = count;
-  // One fixed-point worker, one for the branches panel and two map
-  // workers (this machine's pool), none replaced; they get the
+  // One fixed-point worker, one for the branches panel and the map's
+  // pool (hardwareConcurrency − 1, 2 to 8), none replaced; they get the
   // page's compiled module, so the wasm travels once.
-  assert(count.created === 4 && count.terminated === 0, `workers: ${JSON.stringify(count)}`);
+  const pool = await page.evaluate(() => Math.min(8, Math.max(2, (navigator.hardwareConcurrency || 2) - 1)));
+  assert(count.created === 2 + pool && count.terminated === 0, `workers: ${JSON.stringify(count)} (pool ${pool})`);
   assert(wasm.length === 1, `wasm fetches: ${wasm.length} (${wasm})`);
   await page._close();
 });

@@ -87,6 +87,16 @@ fn chart(
     let labels = font(11.0 * pal.scale, rgb(pal.ink));
     let label_w = text_size(area, &format!("{:.1}", x.1), &labels).0;
     let plot_w = area.dim_in_pixel().0 as i32 - room(52.0 + 12.0) as i32;
+    let plot_h = area.dim_in_pixel().1 as i32 - ((x_area + 12.0) * dpr) as i32;
+    let label_h = text_size(area, "0", &labels).1;
+    // The y axis's words only where they fit along it (rotated), else
+    // none: the panel's legend names the curves.
+    let desc_font = font(12.0 * pal.scale, rgb(pal.ink));
+    let y_desc = if text_size(area, y_desc, &desc_font).0 <= plot_h {
+        y_desc
+    } else {
+        ""
+    };
     let mut ch = ChartBuilder::on(area)
         .margin((6.0 * dpr) as i32)
         .margin_right(((6.0 * dpr) as i32).max(label_w / 2 + 2))
@@ -97,13 +107,13 @@ fn chart(
     let tick = |v: &f64| words::num(Number::compact((v * 1e6).round() / 1e6));
     ch.configure_mesh()
         .x_labels(label_count(plot_w, label_w, 6))
-        .y_labels(5)
+        .y_labels(label_count(plot_h, 2 * label_h, 5))
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .x_desc(x_desc)
         .y_desc(y_desc)
         .label_style(labels)
-        .axis_desc_style(font(12.0 * pal.scale, rgb(pal.ink)))
+        .axis_desc_style(desc_font)
         .axis_style(rgb(pal.ink))
         // One light line between two labelled ones (plotters' default is
         // up to ten: each line is a stroke of its own to rasterise, and the

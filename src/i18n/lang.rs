@@ -55,6 +55,16 @@ impl Lang {
         }
     }
 
+    /// The language's short name in itself (the menu's closed face, which
+    /// must fit its width in every engine: "Português", "中文").
+    pub fn short_name(self) -> &'static str {
+        match self {
+            Lang::PtBr => "Português",
+            Lang::ZhHans => "中文",
+            other => other.native_name(),
+        }
+    }
+
     /// The page's language for one BCP 47 tag, case-insensitive, `_` taken
     /// as `-`: `de`, `de-AT` → German; `pt`, `pt-PT`, `pt-BR` → pt-BR;
     /// `zh`, `zh-CN`, `zh-SG`, `zh-Hans-…` → zh-Hans, but not Chinese in

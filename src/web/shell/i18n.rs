@@ -128,7 +128,8 @@ fn fill_menu() {
         if let Ok(o) = dom::document().create_element("option") {
             let _ = o.set_attribute("value", l.tag());
             let _ = o.set_attribute("lang", l.tag());
-            o.set_text_content(Some(l.native_name()));
+            o.set_text_content(Some(l.short_name()));
+            let _ = o.set_attribute("title", l.native_name());
             let _ = sel.append_child(&o);
         }
     }

@@ -190,6 +190,8 @@ test('embed: unknown types and hostile values get bslip:error; values are clampe
   const after = await state(page, 'a');
   assert(JSON.stringify(after.params) === JSON.stringify(before.params) && after.theme === 'default', `unchanged: ${JSON.stringify(after.params)}`);
   assert(await frame.evaluate(() => document.querySelectorAll('img').length === 0 && !window.pwned), 'no markup inserted');
+  // The notices are written at the page's next frame, after the reply.
+  if (frame.waitForFunction) await frame.waitForFunction(() => document.getElementById('notice-list')?.textContent.includes('ignored gait: expected walking or running'), null, { timeout: 5000 }).catch(() => {});
   assert((await frame.textContent('#notice-list')).includes('ignored gait: expected walking or running'), 'the notice, as text');
   // Someone else's messages get no reply.
   const nErr = (await events(page, 'a', 'error')).length;

@@ -1033,3 +1033,70 @@ fn the_stance_pattern_draws_the_languages_words_and_english_is_the_catalogues() 
         }
     }
 }
+
+/// Every `.rs` file under `dir`.
+fn rust_sources(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            rust_sources(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+/// The message ids named by a literal as the first argument of a call
+/// that looks a message up (`t("…")`, `ta("…", …)`, `attr("…", …)`,
+/// `Msg::new("…", …)`, `Msg::plain("…")`).
+fn ids_asked_for(code: &str) -> Vec<String> {
+    const CALLS: [&str; 5] = ["t(\"", "ta(\"", "attr(\"", "Msg::new(\"", "Msg::plain(\""];
+    let mut ids = Vec::new();
+    for call in CALLS {
+        let mut rest = code;
+        while let Some(at) = rest.find(call) {
+            let before = rest[..at].chars().next_back();
+            let after = &rest[at + call.len()..];
+            rest = after;
+            // `t(` must be the whole name, not the end of `set_text(` or `split(`.
+            if call == "t(\"" || call == "ta(\"" || call == "attr(\"" {
+                if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
+                    continue;
+                }
+            }
+            let Some(end) = after.find('"') else { break };
+            ids.push(after[..end].to_string());
+        }
+    }
+    ids
+}
+
+#[test]
+fn every_message_the_page_asks_for_by_name_is_in_the_english_catalogue() {
+    let en = catalogue(Lang::En);
+    let known: BTreeSet<&String> = en.messages.keys().collect();
+    let mut files = Vec::new();
+    rust_sources(&root().join("src/web"), &mut files);
+    files.push(root().join("src/words.rs"));
+    let mut asked = 0;
+    let mut missing = Vec::new();
+    for file in &files {
+        let code = std::fs::read_to_string(file).unwrap();
+        for id in ids_asked_for(&code) {
+            asked += 1;
+            if !known.contains(&id) {
+                missing.push(format!(
+                    "{}: {id}",
+                    file.strip_prefix(root()).unwrap().display()
+                ));
+            }
+        }
+    }
+    // The scan must see the page's lookups at all (82 today).
+    assert!(asked > 60, "only {asked} lookups found: the scan is broken");
+    assert!(
+        missing.is_empty(),
+        "ids not in www/locales/en.ftl:\n{}",
+        missing.join("\n")
+    );
+}

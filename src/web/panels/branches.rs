@@ -36,14 +36,15 @@ pub struct BranchesPanel {
     listed: Option<(Option<BranchOf>, usize)>,
 }
 
-/// A change's short mark: NS, PD, fold, BP, end.
-fn mark(c: &Change) -> &'static str {
+/// A change's short mark on the plot, in the page's language (NS, PD,
+/// fold, BP, end in English).
+fn mark(c: &Change) -> String {
     match c.kind {
-        ChangeKind::NeimarkSacker { .. } => "NS",
-        ChangeKind::PeriodDoubling => "PD",
-        ChangeKind::Fold => "fold",
-        ChangeKind::Pitchfork => "BP",
-        ChangeKind::BranchEnd { .. } => "end",
+        ChangeKind::NeimarkSacker { .. } => words::t("branches-mark-neimark-sacker"),
+        ChangeKind::PeriodDoubling => words::t("branches-mark-period-doubling"),
+        ChangeKind::Fold => words::t("branches-mark-fold"),
+        ChangeKind::Pitchfork => words::t("branches-mark-pitchfork"),
+        ChangeKind::BranchEnd { .. } => words::t("branches-mark-end"),
     }
 }
 
@@ -77,7 +78,7 @@ fn plot_of(app: &App, b: &BranchData) -> BifurcationPlot {
                 BranchAxis::Height => ch.y,
                 BranchAxis::MaxAbsEigenvalue => ch.max_abs_eigenvalue,
             },
-            label: mark(ch).to_string(),
+            label: mark(ch),
         })
         .collect();
     BifurcationPlot {

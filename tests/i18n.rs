@@ -1059,10 +1059,9 @@ fn ids_asked_for(code: &str) -> Vec<String> {
             let after = &rest[at + call.len()..];
             rest = after;
             // `t(` must be the whole name, not the end of `set_text(` or `split(`.
-            if call == "t(\"" || call == "ta(\"" || call == "attr(\"" {
-                if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
-                    continue;
-                }
+            let bare = !call.contains("::");
+            if bare && before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
+                continue;
             }
             let Some(end) = after.find('"') else { break };
             ids.push(after[..end].to_string());

@@ -471,13 +471,15 @@ fn a_branch_that_cannot_start_is_a_typed_error_never_the_input_state() {
 
 #[test]
 fn a_close_pair_of_period_doublings_is_found_whatever_the_step_sizes() {
-    // From A at α0 = 69.2° down in α0 an eigenvalue passes −1 near 61.52°
-    // and back near 61.38°: two changes 0.15° apart, closer than the
-    // largest steps. Whatever the initial and largest step, both are found
-    // at the same values (the first to 1e-7°; the second, where the
-    // eigenvalue turns back, varies by 3e-5° with the step sequence), and
-    // between them the eigenvalue lies beyond −1 (checked on the fixed
-    // point found by Newton there, a second method).
+    // From A at α0 = 69.2° down in α0 an eigenvalue comes in through −1
+    // near 61.52° and goes out again near 61.38°: two changes 0.15° apart,
+    // closer than the largest steps. Whatever the initial and largest step,
+    // both are found at the same values (to 1e-7°). Checked by a second
+    // method, the fixed point polished by Newton at each located value:
+    // an eigenvalue there is −1 within 1e-7, and between the two the
+    // eigenvalue nearest −1 lies inside the unit circle, outside them
+    // beyond −1. (On the symmetric problem the second was 4e-5° off, on
+    // where ∂R_Δx/∂y is 2e-8: on_full.rs.)
     let solver = SolverConfig::default();
     let p = Params::new(bslip::model::plant::params::ParamSpec::new(
         69.2, 14_000.0, 816.0,
@@ -539,17 +541,31 @@ fn a_close_pair_of_period_doublings_is_found_whatever_the_step_sizes() {
     }
     for pd in &seen[1..] {
         assert!((pd[0] - seen[0][0]).abs() < 1e-7, "{seen:?}");
-        assert!((pd[1] - seen[0][1]).abs() < 1e-4, "{seen:?}");
+        assert!((pd[1] - seen[0][1]).abs() < 1e-7, "{seen:?}");
     }
-    // Between the two, an eigenvalue of the polished fixed point is below −1.
-    let mid = 0.5 * (seen[0][0] + seen[0][1]);
-    let q = Params::new(bslip::model::plant::params::ParamSpec::new(
-        mid, 14_000.0, 816.0,
-    ))
-    .unwrap();
-    let f = polish(&q, Gait::Walking, state).expect("Newton from the change's state");
-    assert!(
-        f.eigenvalues.iter().any(|l| l.im == 0.0 && l.re < -1.0),
-        "no eigenvalue below −1 at {mid}°: {f:?}"
-    );
+    // The eigenvalue nearest −1 of the fixed point polished at `alpha`.
+    let nearest = |alpha: f64| -> f64 {
+        let q = Params::new(bslip::model::plant::params::ParamSpec::new(
+            alpha, 14_000.0, 816.0,
+        ))
+        .unwrap();
+        let f = polish(&q, Gait::Walking, state).expect("Newton from the change's state");
+        f.eigenvalues
+            .iter()
+            .filter(|l| l.im == 0.0)
+            .map(|l| l.re)
+            .min_by(|a, b| (a + 1.0).abs().total_cmp(&(b + 1.0).abs()))
+            .expect("a real eigenvalue")
+    };
+    for &v in &seen[0] {
+        let l = nearest(v);
+        assert!((l + 1.0).abs() < 1e-7, "at {v}°, λ = {l}");
+    }
+    let (lo, hi) = (seen[0][1], seen[0][0]);
+    let inside = nearest(0.5 * (lo + hi));
+    assert!(inside > -1.0, "between the two, λ = {inside}");
+    for v in [lo - 0.05, hi + 0.05] {
+        let l = nearest(v);
+        assert!(l < -1.0, "outside the two, at {v}°, λ = {l}");
+    }
 }

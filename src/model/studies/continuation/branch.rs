@@ -244,8 +244,8 @@ fn near_critical(test: TestKind, orbit: Orbit, e: &Eval) -> bool {
 /// A one-parameter continuation in progress.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Continuation {
-    sys: FixedPoints,
-    cfg: ContinuationConfig,
+    pub(super) sys: FixedPoints,
+    pub(super) cfg: ContinuationConfig,
     tracer: Tracer,
     marks: Marks,
     /// The window of the scaled parameter [lo, hi] and the target's side.
@@ -605,6 +605,15 @@ impl Continuation {
             } else {
                 // The symmetric point's coordinates differ: order by q.
                 (at.eval.params.spec().alpha0_deg - start.eval.params.spec().alpha0_deg).abs()
+            };
+            // A symmetric branch's period doubling or Neimark–Sacker
+            // point: located on the full problem, where it is a regular
+            // zero (on_full.rs).
+            let at = match test {
+                TestKind::MinusOne | TestKind::ComplexPair => {
+                    self.locate_on_full(a, b, &psi).unwrap_or(at)
+                }
+                TestKind::PlusOne => at,
             };
             found.push((
                 s,

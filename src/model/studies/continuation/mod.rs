@@ -18,6 +18,7 @@ mod curve;
 mod linear;
 mod locate;
 mod mirror;
+mod on_full;
 mod period_two;
 mod problem;
 mod report;

@@ -2,7 +2,7 @@
 // the page's worker follows is the one `bslip continue` prints, it follows
 // the slider last moved, it never shows an old branch as current, and a
 // click on the plot moves the slider there.
-import { assert, near, cli, open, fpReady, test, shot, scrollTo, ALL } from './harness.mjs';
+import { assert, near, cli, open, fpReady, test, shot, scrollTo, ALL, report } from './harness.mjs';
 
 /** The changes `bslip continue` finds from A's parameters both ways over a slider's range. */
 function cliChanges(alpha, k, energy, vary, lo, hi) {
@@ -40,7 +40,17 @@ test('the branches panel follows A in k as bslip continue does, and each change 
   await scrollTo(page, '#branches');
   const got = await pageBranch(page, 'k');
   const [lo, hi] = await page.evaluate(() => [+document.getElementById('k').min * 1000, +document.getElementById('k').max * 1000]);
-  sameChanges(got, cliChanges(69, 14000, 816, 'k', lo, hi), 'A in k');
+  const t0 = performance.now();
+  const want = cliChanges(69, 14000, 816, 'k', lo, hi);
+  const nativeMs = performance.now() - t0;
+  sameChanges(got, want, 'A in k');
+  // Issue 19's bar: the branch in the page's worker ≤ 100 ms (here over
+  // the slider's whole range, wider than the bar's 5–30 kN/m), against the
+  // same two halves by the native CLI in the same run (its two processes'
+  // start included).
+  const workerMs = +(await page.evaluate(() => document.getElementById('branches').dataset.elapsedMs));
+  assert(workerMs > 0, `the worker's time ${workerMs}`);
+  report.branchAk = { range: [lo, hi], workerMs, nativeCliMs: +nativeMs.toFixed(1), ratio: +(workerMs / nativeMs).toFixed(2), barMs: 100 };
   // A is stable between the branch point and the Neimark–Sacker point, as
   // its readouts say; the sentences name the kind.
   const ns = got.find((c) => c.kind === 'neimark_sacker');

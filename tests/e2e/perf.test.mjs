@@ -22,7 +22,7 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
       // One walking step at A, and the walking search at A, in the page's
       // wasm, on the main thread, with the map's workers idle.
       const bench = await page.evaluate(() => window.bslipBench(31));
-      assert(bench && bench.stepUs > 0 && bench.searchMs > 0, `bslipBench: ${JSON.stringify(bench)}`);
+      assert(bench && bench.stepUs > 0 && bench.searchMs > 0 && bench.branchMs > 0, `bslipBench: ${JSON.stringify(bench)}`);
       report.wasmBench = bench;
     }
     await page._close();

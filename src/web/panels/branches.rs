@@ -228,6 +228,12 @@ impl Panel for BranchesPanel {
         );
         if let Some(b) = &app.branch {
             dom::set_attr("branches", "data-vary", b.vary.as_str());
+            // The worker's time for it (the e2e report, issue 19's bar).
+            dom::set_attr(
+                "branches",
+                "data-elapsed-ms",
+                &format!("{:.1}", b.elapsed_ms),
+            );
         }
         let backend =
             CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;

@@ -3,18 +3,23 @@
 //! --bench model`). Only the browser tests call it; nothing runs unless
 //! they do.
 //!
-//! It returns `{ stepUs, searchMs }`: the median over `samples` of the mean
-//! time of one walking step at A from A's stable fixed point (batches of
-//! [`STEPS`] steps, as criterion's `walking_step_A`), and the median time
-//! of the walking fixed-point search at A (`fixed_point_search_A`).
+//! It returns `{ stepUs, searchMs, cellsMs, branchMs }`: the median over
+//! `samples` of the mean time of one walking step at A from A's stable
+//! fixed point (batches of [`STEPS`] steps, as criterion's
+//! `walking_step_A`), the median time of the walking fixed-point search at
+//! A (`fixed_point_search_A`), of a line of map cells (below), and of the
+//! branch of A in k from 14 to 5 and to 30 kN/m with its changes
+//! (`cargo bench --bench continuation -- continue_A`, issue 19's bar).
 
 use super::dom;
 use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::SearchConfig;
-use bslip::model::maps::gait::GaitChoice;
+use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::maps::param::Param;
 use bslip::model::maps::step::walking_step;
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;
+use bslip::model::studies::continuation::{Continuation, ContinuationConfig, Period, Start};
 use bslip::model::studies::presets::A;
 use bslip::model::studies::report::best;
 use bslip::model::studies::scan::{scan_cell, Axis, Guess, ScanGrid, ScanSettings};
@@ -95,6 +100,29 @@ fn run(samples: u32) -> JsValue {
         }
         cells.push(perf.now() - t0);
     }
+    let ccfg = ContinuationConfig::default();
+    let mut branches = Vec::new();
+    for _ in 0..samples.min(7) {
+        let t0 = perf.now();
+        for to in [5000.0, 30_000.0] {
+            let start = Start {
+                params: p,
+                gait: Gait::Walking,
+                period: Period::One,
+                state: [apex.dx, apex.y],
+                param: Param::Stiffness,
+                to,
+            };
+            let Ok(c) = Continuation::new(&start, &ccfg) else {
+                return JsValue::NULL;
+            };
+            if c.run().changes.is_empty() {
+                return JsValue::NULL;
+            }
+        }
+        branches.push(perf.now() - t0);
+    }
+    set("branchMs", median(branches));
     set("cellsMs", median(cells));
     set("stepUs", median(steps));
     set("searchMs", median(searches));

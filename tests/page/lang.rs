@@ -264,3 +264,52 @@ fn a_branchs_changes_are_built_from_their_typed_values_in_every_language() {
         words::install(None);
     }
 }
+
+/// Every kind of notice a bad link gets, one query each (key, value).
+const BAD_LINK: &[(&str, &str)] = &[
+    ("alpha", "abc"),
+    ("alpha", "120"),
+    ("speed", "3"),
+    ("autoplay", "maybe"),
+    ("basin_n", "2.5"),
+    ("basin_n", "100000"),
+    ("preset", "Z"),
+    ("layout", "wide"),
+    ("theme", "dark"),
+    ("start", "nope"),
+    ("gait", "flying"),
+    ("panels", "stage,nothing"),
+    ("vary", "mass"),
+    ("branch", "z"),
+    ("section", "1,2"),
+    ("lang", "xx"),
+];
+
+#[test]
+fn a_bad_links_notices_are_in_the_language_on_screen_and_name_the_key() {
+    let long = "9".repeat(300);
+    let mut queries: Vec<(&str, &str)> = BAD_LINK.to_vec();
+    queries.push(("energy", long.as_str()));
+    let english: Vec<Vec<String>> = queries.iter().map(|q| url::parse(pairs(&[*q])).1).collect();
+    for lang in [Lang::De, Lang::Es, Lang::Fr, Lang::PtBr, Lang::ZhHans] {
+        words::install(Some(catalogue(lang)));
+        for (q, en) in queries.iter().zip(&english) {
+            let (_, shown) = url::parse(pairs(&[*q]));
+            assert_eq!(shown.len(), 1, "{lang:?} {q:?}: {shown:?}");
+            assert_eq!(en.len(), 1, "English {q:?}: {en:?}");
+            // Translated (not the English words), and naming the key
+            // (the URL's own word, the same in every language) unless the
+            // notice is about a name the link did not know.
+            assert_ne!(shown[0], en[0], "{lang:?} {q:?} left in English");
+            assert!(
+                shown[0].contains(&q.0[..q.0.len().min(20)]),
+                "{lang:?} {q:?}: {}",
+                shown[0]
+            );
+        }
+        // The announcement of a push waiting for the next apex, too.
+        let push = bslip_web::state::action::push_announcement(0.01);
+        assert!(push.contains("10") && !push.contains("next apex"), "{lang:?}: {push}");
+        words::install(None);
+    }
+}

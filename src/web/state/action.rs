@@ -12,6 +12,8 @@ use super::app::App;
 use super::choices::{Choice, Number};
 use super::quantity::{self, Units};
 use super::text;
+use super::words;
+use bslip::i18n::Args;
 
 /// One thing asked of the page.
 #[derive(Clone, Debug, PartialEq)]
@@ -81,9 +83,9 @@ impl Effects {
 
 /// The announcement of a push of `dy` m at the next apex.
 pub fn push_announcement(dy: f64) -> String {
-    format!(
-        "push of {} mm at the next apex",
-        text::signed_num(dy * 1000.0)
+    words::ta(
+        "announce-push-next",
+        Args::new().str("mm", text::signed_num(dy * 1000.0)),
     )
 }
 
@@ -149,10 +151,11 @@ impl App {
             }
             Action::StartAt([dx, y]) => {
                 self.start_from_apex(dx, y);
-                self.announce = Some(format!(
-                    "started from the apex Δx = {} m, y = {} m",
-                    text::fixed(dx, 4),
-                    text::fixed(y, 4)
+                self.announce = Some(words::ta(
+                    "announce-started-apex",
+                    Args::new()
+                        .num("dx", bslip::i18n::Number::fixed(dx, 4))
+                        .num("y", bslip::i18n::Number::fixed(y, 4)),
                 ));
                 fx.restarted = true;
             }
@@ -170,18 +173,19 @@ impl App {
         };
         match typed.trim().parse::<f64>() {
             Ok(v) if v.is_finite() => {
-                let (c, notice) = q.limit(q.label, v, Units::Shown);
+                let (c, notice) = q.limit(&q.label(), v, Units::Shown);
                 if let Some(msg) = notice {
                     self.notice(msg);
                 }
                 self.choose_batch(vec![q.choice(q.si(c))])
             }
             _ => {
-                self.notice(format!(
-                    "{}: not a number (allowed {}); kept {}",
-                    q.label,
-                    q.allowed(Units::Shown),
-                    q.text(q.get(&self.choices))
+                self.notice(words::ta(
+                    "notice-box-not-a-number",
+                    Args::new()
+                        .str("name", q.label())
+                        .str("allowed", q.allowed(Units::Shown))
+                        .str("kept", q.text(q.get(&self.choices))),
                 ));
                 Effects::default()
             }

@@ -4,6 +4,8 @@
 
 use super::choices::{Choice, Choices, Number};
 use super::text;
+use super::words;
+use bslip::i18n::Args;
 use bslip::model::maps::param::Param;
 
 /// A closed range, in SI units.
@@ -32,8 +34,9 @@ pub enum Units {
 pub struct Quantity {
     /// Its key in the URL.
     pub key: &'static str,
-    /// Its name in the notices of the number box.
-    pub label: &'static str,
+    /// Its name in the notices of the number box: the message of that id,
+    /// or the URL key if none (see [`Quantity::label`]).
+    pub label_id: Option<&'static str>,
     /// The slider's id; the number box is `{input}-num`.
     pub input: &'static str,
     /// The range (SI).
@@ -63,7 +66,7 @@ impl Quantity {
     ) -> Quantity {
         Quantity {
             key,
-            label: key,
+            label_id: None,
             input: key,
             range: Range {
                 min: range.0,
@@ -86,13 +89,19 @@ impl Quantity {
         }
     }
 
-    /// Named `label` in notices, with the slider `input`.
-    const fn named(self, label: &'static str, input: &'static str) -> Quantity {
+    /// Named by the message `label_id` in notices, with the slider `input`.
+    const fn named(self, label_id: &'static str, input: &'static str) -> Quantity {
         Quantity {
-            label,
+            label_id: Some(label_id),
             input,
             ..self
         }
+    }
+
+    /// Its name in the notices of the number box, in the page's language
+    /// (α0, k and Es by their URL keys).
+    pub fn label(&self) -> String {
+        self.label_id.map_or_else(|| self.key.to_string(), words::t)
     }
 
     /// Its value in `c` (SI).
@@ -139,7 +148,13 @@ impl Quantity {
     /// The range as the notices say it ("2–60 kN/m").
     pub fn allowed(&self, units: Units) -> String {
         let (lo, hi, unit) = self.in_units(units);
-        format!("{}–{} {unit}", text::num(lo), text::num(hi))
+        words::ta(
+            "range",
+            Args::new()
+                .str("from", text::num(lo))
+                .str("to", text::num(hi))
+                .str("unit", unit),
+        )
     }
 
     /// `v` (in `units`) limited to the range, with a notice naming `name`,
@@ -151,11 +166,13 @@ impl Quantity {
             return (v, None);
         }
         let c = v.clamp(lo, hi);
-        let notice = format!(
-            "{name} = {} is outside {}: using {}",
-            text::num(v),
-            self.allowed(units),
-            text::num(c)
+        let notice = words::ta(
+            "notice-outside",
+            Args::new()
+                .str("name", name)
+                .str("value", text::num(v))
+                .str("allowed", self.allowed(units))
+                .str("using", text::num(c)),
         );
         (c, Some(notice))
     }
@@ -173,8 +190,8 @@ pub const STIFFNESS: Quantity =
 pub const ENERGY: Quantity = Quantity::new(Number::Energy, "energy", "J", (500.0, 3000.0), 1.0);
 
 /// The starting apex height in m (for l0 = 1 m): `y` in the URL.
-pub const APEX_Y: Quantity =
-    Quantity::new(Number::ApexY, "y", "m", (0.70, 1.00), 0.001).named("apex height", "apex-y");
+pub const APEX_Y: Quantity = Quantity::new(Number::ApexY, "y", "m", (0.70, 1.00), 0.001)
+    .named("quantity-apex-height", "apex-y");
 
 /// Every number with a slider and a number box.
 pub const QUANTITIES: [Quantity; 4] = [ALPHA, STIFFNESS, ENERGY, APEX_Y];

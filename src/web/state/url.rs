@@ -21,7 +21,10 @@ fn number(key: &str, raw: &str, allowed: &str, notices: &mut Vec<String>) -> Opt
     match raw.trim().parse::<f64>() {
         Ok(v) if !v.is_nan() => Some(v),
         _ => {
-            notices.push(format!("ignored {key}: not a number (allowed {allowed})"));
+            notices.push(words::ta(
+                "notice-not-a-number",
+                Args::new().str("key", key).str("allowed", allowed),
+            ));
             None
         }
     }
@@ -37,7 +40,9 @@ fn quantity(q: &Quantity, raw: &str, notices: &mut Vec<String>) -> Option<Choice
 
 /// The offered speed nearest the URL's, with a notice if it is not offered.
 fn speed(raw: &str, notices: &mut Vec<String>) -> Option<f64> {
-    let offered = config::SPEEDS.map(text::num).join(", ");
+    let offered = config::SPEEDS
+        .map(text::num)
+        .join(&words::t("list-separator"));
     let v = number("speed", raw, &offered, notices)?;
     let c = v.clamp(config::SPEEDS[0], config::SPEEDS[config::SPEEDS.len() - 1]);
     let near = config::SPEEDS
@@ -46,10 +51,12 @@ fn speed(raw: &str, notices: &mut Vec<String>) -> Option<f64> {
         .min_by(|a, b| (a - c).abs().total_cmp(&(b - c).abs()))
         .unwrap_or(1.0);
     if (near - v).abs() > 1e-9 {
-        notices.push(format!(
-            "speed = {} is not offered ({offered}): using {}×",
-            text::num(v),
-            text::num(near)
+        notices.push(words::ta(
+            "notice-speed-not-offered",
+            Args::new()
+                .str("value", text::num(v))
+                .str("offered", offered)
+                .str("using", text::num(near)),
         ));
     }
     Some(near)
@@ -60,7 +67,10 @@ fn flag(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<bool> {
         "1" | "true" | "yes" | "on" | "" => Some(true),
         "0" | "false" | "no" | "off" => Some(false),
         _ => {
-            notices.push(format!("ignored {key}: expected 1 or 0"));
+            notices.push(words::ta(
+                "notice-expected-flag",
+                Args::new().str("key", key),
+            ));
             None
         }
     }
@@ -70,21 +80,25 @@ fn flag(key: &str, raw: &str, notices: &mut Vec<String>) -> Option<bool> {
 /// 1–[`config::MAX_BASIN_STEPS`] with a notice.
 fn basin_steps(raw: &str, notices: &mut Vec<String>) -> Option<u32> {
     let max = config::MAX_BASIN_STEPS;
-    let allowed = format!("whole numbers 1–{max}");
+    let allowed = words::ta("range-whole", Args::new().str("max", max.to_string()));
     let v = number("basin_n", raw, &allowed, notices)?;
     if v.fract() != 0.0 {
-        notices.push(format!(
-            "ignored basin_n = {}: not a whole number (allowed {allowed})",
-            text::num(v)
+        notices.push(words::ta(
+            "notice-basin-not-whole",
+            Args::new()
+                .str("value", text::num(v))
+                .str("allowed", allowed),
         ));
         return None;
     }
     let c = v.clamp(1.0, max as f64);
     if c != v {
-        notices.push(format!(
-            "basin_n = {} is outside 1–{max}: using {}",
-            text::num(v),
-            text::num(c)
+        notices.push(words::ta(
+            "notice-basin-outside",
+            Args::new()
+                .str("value", text::num(v))
+                .str("max", max.to_string())
+                .str("using", text::num(c)),
         ));
     }
     Some(c as u32)
@@ -109,7 +123,12 @@ fn section(raw: &str) -> Option<[f64; 4]> {
 fn preset_names() -> String {
     let names: Vec<&str> = presets::PRESETS.iter().map(|p| p.name).collect();
     match names.split_last() {
-        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        Some((last, rest)) if !rest.is_empty() => words::ta(
+            "list-or",
+            Args::new()
+                .str("first", rest.join(&words::t("list-separator")))
+                .str("last", *last),
+        ),
         _ => names.join(""),
     }
 }
@@ -157,9 +176,9 @@ fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
     let mut notices = Vec::new();
     for &(key, raw) in pairs {
         if raw.len() > 200 {
-            notices.push(format!(
-                "ignored {}: value too long",
-                key.chars().take(20).collect::<String>()
+            notices.push(words::ta(
+                "notice-value-too-long",
+                Args::new().str("key", key.chars().take(20).collect::<String>()),
             ));
             continue;
         }
@@ -173,7 +192,10 @@ fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
             "preset" => {
                 preset = presets::preset(raw.trim()).map(Choice::Preset);
                 if preset.is_none() {
-                    n.push(format!("ignored preset: expected {}", preset_names()));
+                    n.push(words::ta(
+                        "notice-ignored-preset",
+                        Args::new().str("names", preset_names()),
+                    ));
                 }
             }
             "autoplay" => rest.extend(flag(key, raw, n).map(Choice::Play)),
@@ -181,20 +203,23 @@ fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
             "layout" => match raw.trim() {
                 "present" => layout = Some(Choice::Present(true)),
                 "default" => layout = Some(Choice::Present(false)),
-                _ => n.push("ignored layout: expected present or default".to_string()),
+                _ => n.push(words::t("notice-ignored-layout")),
             },
             "theme" | "colorProfile" => match raw.trim() {
                 "projector" => rest.push(Choice::Projector(true)),
                 "default" | "light" => rest.push(Choice::Projector(false)),
-                _ => n.push(format!("ignored {key}: expected projector or default")),
+                _ => n.push(words::ta(
+                    "notice-ignored-theme",
+                    Args::new().str("key", key),
+                )),
             },
             "start" => match raw.trim().parse::<StartMode>() {
                 Ok(m) => rest.push(Choice::Start(m)),
-                Err(expected) => n.push(format!("ignored start: {expected}")),
+                Err(_) => n.push(words::t("notice-ignored-start")),
             },
             "gait" => match raw.trim().parse::<Gait>() {
                 Ok(g) => rest.push(Choice::Gait(g)),
-                Err(e) => n.push(format!("ignored gait: expected {}", e.expected)),
+                Err(_) => n.push(words::t("notice-ignored-gait")),
             },
             "panels" => {
                 let mut names = Vec::new();
@@ -202,7 +227,10 @@ fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
                     if PANELS.contains(&name) {
                         names.push(name);
                     } else {
-                        n.push("ignored an unknown panel name".to_string());
+                        n.push(words::ta(
+                            "notice-ignored-panel",
+                            Args::new().str("names", PANELS.join(&words::t("list-separator"))),
+                        ));
                     }
                 }
                 let panels = Panels::of(&names);
@@ -213,11 +241,11 @@ fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
             "ghost" => rest.extend(flag(key, raw, n).map(Choice::Ghost)),
             "vary" => match raw.trim().parse::<Param>() {
                 Ok(p) => rest.push(Choice::Vary(p)),
-                Err(_) => n.push("ignored vary: expected alpha, k or energy".to_string()),
+                Err(_) => n.push(words::t("notice-ignored-vary")),
             },
             "branch" => match raw.trim().parse::<BranchAxis>() {
                 Ok(a) => rest.push(Choice::BranchAxis(a)),
-                Err(expected) => n.push(format!("ignored branch: {expected}")),
+                Err(_) => n.push(words::t("notice-ignored-branch")),
             },
             "lang" => match Lang::from_tag(raw) {
                 Some(l) => rest.push(Choice::Lang(l)),
@@ -229,10 +257,7 @@ fn parse_pairs(pairs: &[(&str, &str)]) -> (Vec<Choice>, Vec<String>) {
             "basin_n" => rest.extend(basin_steps(raw, n).map(Choice::BasinSteps)),
             "section" => match section(raw) {
                 Some(v) => rest.push(Choice::Section(Some(v))),
-                None => n.push(
-                    "ignored section: expected four numbers dx_from,dx_to,y_from,y_to (m), from < to, y > 0"
-                        .to_string(),
-                ),
+                None => n.push(words::t("notice-ignored-section")),
             },
             _ => {} // Unknown keys belong to someone else (e.g. the host page).
         }

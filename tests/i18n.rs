@@ -1099,3 +1099,58 @@ fn every_message_the_page_asks_for_by_name_is_in_the_english_catalogue() {
         missing.join("\n")
     );
 }
+
+/// Messages of the catalogue that no code names yet: each is a gap in the
+/// page's words (English written by the code instead), to be struck when
+/// the code asks for it.
+const NOT_YET_ASKED_FOR: &[&str] = &[
+    "page-description",
+    "worker-reason-not-started",
+    "worker-reason-no-answer",
+    "worker-reason-silent",
+    "worker-reason-could-not-load",
+    "notice-embed-ignored-param",
+    "notice-embed-param-type",
+    "notice-embed-push-outside",
+    "stage-ground-mark",
+    "fullscreen-exit",
+    "embed-focus-hint",
+];
+
+#[test]
+fn every_message_of_the_english_catalogue_is_asked_for_by_the_page() {
+    let en = catalogue(Lang::En);
+    let mut files = Vec::new();
+    rust_sources(&root().join("src"), &mut files);
+    files.push(root().join("index.html"));
+    for entry in std::fs::read_dir(root().join("www")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "js") {
+            files.push(path);
+        }
+    }
+    let code: String = files
+        .iter()
+        .map(|f| std::fs::read_to_string(f).unwrap())
+        .collect();
+    // Named anywhere (a literal id, or a longer literal it is part of,
+    // as ids built from a prefix and a typed value's name are).
+    let unasked: Vec<&String> = en
+        .messages
+        .keys()
+        .filter(|id| !code.contains(id.as_str()))
+        .collect();
+    let new: Vec<&&String> = unasked
+        .iter()
+        .filter(|id| !NOT_YET_ASKED_FOR.contains(&id.as_str()))
+        .collect();
+    assert!(new.is_empty(), "messages no code asks for: {new:?}");
+    let gone: Vec<&&str> = NOT_YET_ASKED_FOR
+        .iter()
+        .filter(|id| !unasked.iter().any(|u| u == *id))
+        .collect();
+    assert!(
+        gone.is_empty(),
+        "asked for now (strike them from NOT_YET_ASKED_FOR): {gone:?}"
+    );
+}

@@ -309,7 +309,10 @@ fn a_bad_links_notices_are_in_the_language_on_screen_and_name_the_key() {
         }
         // The announcement of a push waiting for the next apex, too.
         let push = bslip_web::state::action::push_announcement(0.01);
-        assert!(push.contains("10") && !push.contains("next apex"), "{lang:?}: {push}");
+        assert!(
+            push.contains("10") && !push.contains("next apex"),
+            "{lang:?}: {push}"
+        );
         words::install(None);
     }
 }

@@ -4,7 +4,6 @@
 //! kinds, the map's classes, presets). The page formats them in its
 //! language; nothing here is English text (that is in `www/locales/en.ftl`).
 
-use crate::i18n::{Args, Msg, Number};
 use crate::model::maps::failure::{FailureKind, StepFailure};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::monitor::GaitStatus;
@@ -16,6 +15,7 @@ use crate::model::plant::integrator::IntegratorError;
 use crate::model::studies::continuation::{Change, ChangeKind, EndCause, Period};
 use crate::model::studies::scan::CellClass;
 use crate::model::studies::stability::StabilityWords;
+use bslip_i18n::{Args, Msg, Number};
 
 /// What the leading eigenvalue does to the size of a disturbance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

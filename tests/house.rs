@@ -660,40 +660,42 @@ fn no_file_of_the_library_or_the_cli_is_in_a_circle() {
     assert!(found.is_empty(), "circles:\n{}", found.join("\n"));
 }
 
-/// The page's circles on the day this test was written, by their files:
-/// the page's redesign (issue 20, items 1 to 4: one panel interface, one
-/// worker module) is to remove them. A circle not listed fails the test;
-/// so does a listed one that is gone or has changed (strike or update it).
-const PAGE_CIRCLES_KNOWN: &[&str] = &[
-    "src/web/embed/mod.rs <-> src/web/embed/commands.rs <-> src/web/embed/focus.rs <-> src/web/page.rs <-> src/web/panels/mod.rs <-> src/web/panels/branches.rs <-> src/web/panels/domains/mod.rs <-> src/web/panels/domains/input.rs <-> src/web/panels/pattern.rs <-> src/web/panels/plots.rs <-> src/web/panels/return_map/mod.rs <-> src/web/panels/return_map/csv.rs <-> src/web/panels/return_map/draw.rs <-> src/web/panels/return_map/input.rs <-> src/web/panels/stage.rs <-> src/web/shell/bench.rs <-> src/web/shell/controls.rs <-> src/web/shell/i18n.rs <-> src/web/shell/perf.rs",
-    "src/web/workers/mod.rs <-> src/web/workers/pool.rs <-> src/web/workers/single.rs",
-];
-
 #[test]
-fn the_page_has_no_circle_beyond_the_known_ones() {
+fn no_file_of_the_page_is_in_a_circle() {
+    // The page: its panels behind `panels/panel.rs` (which imports no
+    // panel), `page.rs` the one assembler of panels, `start.rs` the one
+    // file that wires handlers holding the page to it.
     let k = page();
     println!("{}", describe(&k));
     check_read(&k);
     let found = circle_lines(&k);
-    let new: Vec<&String> = found
-        .iter()
-        .filter(|c| !PAGE_CIRCLES_KNOWN.contains(&c.as_str()))
-        .collect();
     assert!(
-        new.is_empty(),
+        found.is_empty(),
         "circles in the page:\n{}",
-        new.iter()
-            .map(|c| c.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
+        found.join("\n")
     );
-    let gone: Vec<&&str> = PAGE_CIRCLES_KNOWN
-        .iter()
-        .filter(|c| !found.iter().any(|f| f == *c))
-        .collect();
+}
+
+/// The most arrows back up inside folders, in the library, the CLI and the
+/// page together (issue 20's bar). The three left are the domain map
+/// panel's (`src/web/panels/domains/`), whose files another change owns.
+const MAX_ARROWS_BACK_UP: usize = 3;
+
+#[test]
+fn at_most_three_arrows_run_back_up_in_the_whole_house() {
+    let mut lines = Vec::new();
+    for k in [library(), cli(), page()] {
+        check_read(&k);
+        for (from, to) in k.arrows_back_up() {
+            lines.push(format!("{}: {} -> {}", k.name, k.show(&from), k.show(&to)));
+        }
+    }
+    println!("{} arrows back up:\n{}", lines.len(), lines.join("\n"));
     assert!(
-        gone.is_empty(),
-        "known circles gone or changed (strike them from PAGE_CIRCLES_KNOWN): {gone:?}"
+        lines.len() <= MAX_ARROWS_BACK_UP,
+        "{} arrows back up (at most {MAX_ARROWS_BACK_UP}):\n{}",
+        lines.len(),
+        lines.join("\n")
     );
 }
 

@@ -4,7 +4,7 @@
 //! caller turns a `model::studies::continuation::Branch` into plain lines
 //! and marks (the CLI's `bslip figure bifurcation`, later the page).
 
-use super::{font, has_room, DrawResult};
+use super::layout::{font, has_room, label_count, text_size, DrawResult};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -188,13 +188,13 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     // gap), along each axis.
     let tick_font = font(12.0 * s).color(&ink);
     let (cols, rows) = chart.plotting_area().get_pixel_range();
-    let tick_w = super::text_size(area, "00.00", &tick_font).0;
-    let tick_h = super::text_size(area, "0", &tick_font).1;
+    let tick_w = text_size(area, "00.00", &tick_font).0;
+    let tick_h = text_size(area, "0", &tick_font).1;
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_labels(super::label_count(cols.end - cols.start, tick_w, 10))
-        .y_labels(super::label_count(rows.end - rows.start, 2 * tick_h, 10))
+        .x_labels(label_count(cols.end - cols.start, tick_w, 10))
+        .y_labels(label_count(rows.end - rows.start, 2 * tick_h, 10))
         .x_desc(plot.x_label.as_str())
         .y_desc(plot.y_label.as_str())
         .label_style(font(12.0 * s).color(&ink))
@@ -223,7 +223,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     let mark_font = font(13.0 * s).color(&ink);
     let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
     for m in &plot.marks {
-        let (tw, th) = super::text_size(area, &m.label, &mark_font);
+        let (tw, th) = text_size(area, &m.label, &mark_font);
         let (mx, my) = chart.backend_coord(&(m.x, m.y));
         let right = mx + px(6.0);
         let dx = if right + tw > cols.end {
@@ -263,7 +263,7 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     // legend at the left would overlap on a narrow canvas).
     let (mut x, y) = (cols.start, px(12.0) / 2);
     for (label, color, solid) in keys {
-        let w = px(20.0) + super::text_size(area, &label, &label_font).0;
+        let w = px(20.0) + text_size(area, &label, &label_font).0;
         if x + w > cols.end {
             break;
         }

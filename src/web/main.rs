@@ -4,7 +4,7 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     if web_sys::window().is_some() {
-        bslip_web::page::start();
+        bslip_web::start::start();
     } else {
         bslip_web::workers::worker::start();
     }

@@ -4,6 +4,8 @@
 //!   quantities, the app's run and playback, notices, the URL, the worker
 //!   protocol.
 //! - `page`: the page itself (`page::Page`) and its frame loop.
+//! - `start`: the page's start: the page made, every input wired to it,
+//!   the animation loop.
 //! - `shell`: the DOM around the core: controls, readouts, export,
 //!   frame timing, themes.
 //! - `panels`: the stage, the live plots, the domain map and the
@@ -26,5 +28,7 @@ pub mod page;
 pub mod panels;
 #[cfg(target_arch = "wasm32")]
 pub mod shell;
+#[cfg(target_arch = "wasm32")]
+pub mod start;
 #[cfg(target_arch = "wasm32")]
 pub mod workers;

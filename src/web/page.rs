@@ -1,30 +1,31 @@
-//! The page: everything it holds ([`Page`]), the frame loop and its start.
+//! The page: everything it holds ([`Page`]) and the frame loop; its start
+//! is `start.rs`.
 
-use crate::embed;
+use crate::embed::host::Host;
 use crate::panels::branches::BranchesPanel;
 use crate::panels::domains::{CellsReply, DomainsPanel};
+use crate::panels::panel::{Busy, Panel, Tick};
 use crate::panels::pattern::PatternPlot;
 use crate::panels::plots::LivePlots;
 use crate::panels::return_map::ReturnMap;
 use crate::panels::stage::Stage;
-use crate::panels::{self, Busy, Drawn, Panel, Tick};
+use crate::panels::step::step;
 use crate::shell::perf::Perf;
-use crate::shell::{bench, controls, dom, readouts, theme};
+use crate::shell::{dom, readouts, sync, theme};
 use crate::state::action::Action;
 use crate::state::app::{App, Receipt};
-use crate::state::choices::{Choices, Panels};
+use crate::state::choices::Panels;
 use crate::state::protocol::Response;
+use crate::state::redraw::Drawn;
 use crate::state::url;
 use crate::state::words;
 use crate::workers::pool::Lost;
 use crate::workers::single::Fault;
-use crate::workers::{self, Pool, Role, SingleWorker};
+use crate::workers::{Pool, Role, SingleWorker};
 use bslip::i18n::{Args, Lang, Number};
 use bslip::model::studies::scan::Cell;
 use std::cell::RefCell;
 use std::rc::Rc;
-use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 /// Everything the page holds.
 pub struct Page {
@@ -61,7 +62,7 @@ pub struct Page {
     url_pairs: Vec<(String, String)>,
     url_notices: Vec<String>,
     /// The page's side of an embedding host page.
-    pub host: embed::Host,
+    pub host: Host,
 }
 
 /// The page, shared by the event handlers.
@@ -78,7 +79,48 @@ fn from_disk(notice: String) -> String {
 
 use dom::now;
 
+/// What a page is made of when it starts ([`Page::new`]): its state and
+/// its workers, and the URL's query pairs with the notices they gave.
+pub struct Parts {
+    /// The state, the URL's actions taken.
+    pub app: App,
+    /// The fixed-point worker.
+    pub fixed: SingleWorker,
+    /// The branches panel's worker.
+    pub branches: SingleWorker,
+    /// The workers of the map and the basin.
+    pub pool: Pool,
+    /// The page's query pairs.
+    pub url_pairs: Vec<(String, String)>,
+    /// The notices they gave.
+    pub url_notices: Vec<String>,
+}
+
 impl Page {
+    /// The page of `parts`, its panels attached to their canvases.
+    pub fn new(parts: Parts) -> Page {
+        let n = parts.pool.len();
+        Page {
+            app: parts.app,
+            fixed: parts.fixed,
+            branches: parts.branches,
+            branch_panel: BranchesPanel::attach(),
+            pool: parts.pool,
+            stage: Stage::attach(),
+            plots: LivePlots::attach(),
+            pattern: PatternPlot::attach(),
+            returnmap: ReturnMap::attach(n),
+            map: DomainsPanel::attach(n),
+            drawn: Default::default(),
+            perf: Perf::default(),
+            last_frame: None,
+            shown_notices: None,
+            lang_asked: None,
+            url_pairs: parts.url_pairs,
+            url_notices: parts.url_notices,
+            host: Host::new(),
+        }
+    }
     /// The palette of the current theme.
     pub fn palette(&self) -> theme::Palette {
         if self.app.choices.projector {
@@ -274,7 +316,7 @@ impl Page {
     }
 
     /// One animation frame at time `t` (ms): the workers' deadlines, the
-    /// run, then every panel through [`panels::step`] (the one loop: each
+    /// run, then every panel through [`step`] (the one loop: each
     /// updated, each shown one drawn when its redraw key asks), the
     /// readouts, the host's messages, the notices.
     pub fn frame(&mut self, t: f64) {
@@ -326,7 +368,7 @@ impl Page {
                 shown: shown[i],
                 busy,
             };
-            let drew = panels::step(panel, &mut drawn[i], &mut tick, fitted[i], perf);
+            let drew = step(panel, &mut drawn[i], &mut tick, fitted[i], perf);
             pattern_drawn |= drew && i == 2;
         }
         self.perf.map = self.map.times;
@@ -342,7 +384,7 @@ impl Page {
             readouts::update(&mut self.app);
             self.perf.part("readouts", now() - t0);
         }
-        controls::sync_playing(&self.app);
+        sync::sync_playing(&self.app);
         self.host.after_frame(&mut self.app);
         self.show_notices();
         self.perf.record(t, now() - t);
@@ -406,9 +448,9 @@ impl Page {
             self.resume_clock();
         }
         if fx.view {
-            controls::apply_view(&self.app.choices);
+            sync::apply_view(&self.app.choices);
         }
-        controls::sync(&self.app.choices);
+        sync::sync(&self.app.choices);
         self.perf.part("choose", now() - t0);
     }
 
@@ -427,116 +469,11 @@ impl Page {
         self.url_notices = fresh;
         self.returnmap.forget_words();
         self.branch_panel.forget_words();
-        controls::relabel(&self.app);
+        sync::relabel(&self.app);
     }
 
     /// Resets the frame clock (after a pause, so the first frame does not jump).
     pub fn resume_clock(&mut self) {
         self.last_frame = None;
-    }
-}
-
-/// Starts the page: reads the URL, wires the controls, spawns the workers
-/// (once each) and runs the animation loop.
-pub fn start() {
-    console_error_panic_hook::set_once();
-    bench::install();
-    crate::shell::i18n::english();
-    let pairs = dom::query_pairs();
-    let mut app = App::new(Choices::default());
-    let nav = dom::languages();
-    let nav: Vec<&str> = nav.iter().map(String::as_str).collect();
-    let lang = url::initial_lang(&pairs, &nav);
-    app.dispatch([Action::Choose(crate::state::choices::Choice::Lang(lang))]);
-    let (_, url_notices) = url::parse(pairs.clone());
-    app.dispatch(url::actions(pairs.clone()));
-    let choices = app.choices;
-    // The workers answer into the page, which they reach through a weak
-    // reference (they only call back later, from their message events).
-    let page: Shared = Rc::new_cyclic(|weak: &std::rc::Weak<RefCell<Page>>| {
-        let w = weak.clone();
-        let fixed = SingleWorker::spawn(
-            Role::FixedPoints,
-            Rc::new(move |r| {
-                if let Some(page) = w.upgrade() {
-                    page.borrow_mut().on_response(r);
-                }
-            }),
-            now(),
-        );
-        let w = weak.clone();
-        let branches = SingleWorker::later(
-            Role::Branches,
-            Rc::new(move |r| {
-                if let Some(page) = w.upgrade() {
-                    page.borrow_mut().on_branch_reply(r);
-                }
-            }),
-        );
-        let w = weak.clone();
-        let replies: workers::pool::Spawner = Rc::new(move |i| {
-            let w = w.clone();
-            Rc::new(move |r| {
-                if let Some(page) = w.upgrade() {
-                    page.borrow_mut().on_map_reply(i, r);
-                }
-            })
-        });
-        let pool = Pool::start(workers::pool_size_here(), replies, now());
-        let n = pool.len();
-        RefCell::new(Page {
-            app,
-            fixed,
-            branches,
-            branch_panel: BranchesPanel::attach(),
-            pool,
-            stage: Stage::attach(),
-            plots: LivePlots::attach(),
-            pattern: PatternPlot::attach(),
-            returnmap: ReturnMap::attach(n),
-            map: DomainsPanel::attach(n),
-            drawn: Default::default(),
-            perf: Perf::default(),
-            last_frame: None,
-            shown_notices: None,
-            lang_asked: None,
-            url_pairs: pairs,
-            url_notices,
-            host: embed::Host::new(),
-        })
-    });
-    {
-        let mut p = page.borrow_mut();
-        if !p.fixed.is_worker() {
-            p.app.notice(words::t("notice-no-workers"));
-        }
-        // A placeholder at the apex height until the worker's fixed point
-        // (or, for an apex start, the run itself).
-        p.app.restart();
-        p.request_analysis();
-    }
-    controls::apply_view(&choices);
-    controls::wire(&page);
-    crate::shell::i18n::wire(&page);
-    crate::shell::i18n::follow(&page);
-    controls::sync(&choices);
-    embed::attach(&page);
-    run_loop(page);
-}
-
-fn run_loop(page: Shared) {
-    type FrameFn = Closure<dyn FnMut(f64)>;
-    let cell: Rc<RefCell<Option<FrameFn>>> = Rc::new(RefCell::new(None));
-    let again = cell.clone();
-    *cell.borrow_mut() = Some(Closure::new(move |t: f64| {
-        crate::shell::i18n::follow(&page);
-        page.borrow_mut().frame(t);
-        if let Some(cb) = again.borrow().as_ref() {
-            let _ = dom::window().request_animation_frame(cb.as_ref().unchecked_ref());
-        }
-    }));
-    let first = cell.borrow();
-    if let Some(cb) = first.as_ref() {
-        let _ = dom::window().request_animation_frame(cb.as_ref().unchecked_ref());
     }
 }

@@ -4,17 +4,16 @@
 //! y* or |λ|max against it, stable solid and unstable dashed, each change
 //! marked and said in words below (the model's typed changes,
 //! `continuation::sentence`), the current point ringed. A click on the
-//! plot moves the slider there.
+//! plot moves the slider there (`branches_input.rs`).
 
-use super::{Key, Panel, Print, View};
-use crate::page::Shared;
+use super::panel::{Panel, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
-use crate::state::action::Action;
 use crate::state::app::{param_value, App, BranchOf};
 use crate::state::choices::BranchAxis;
 use crate::state::protocol::BranchData;
 use crate::state::quantity;
+use crate::state::redraw::{Key, Print};
 use crate::state::words;
 use bslip::i18n::Args;
 use bslip::model::studies::continuation::{Change, ChangeKind};
@@ -23,7 +22,7 @@ use bslip::plot::bifurcation::{
 };
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
-use web_sys::{HtmlCanvasElement, HtmlSelectElement, MouseEvent};
+use web_sys::HtmlCanvasElement;
 
 /// The branches panel.
 pub struct BranchesPanel {
@@ -124,6 +123,12 @@ fn current(app: &App, b: &BranchData) -> Option<(f64, f64)> {
 }
 
 impl BranchesPanel {
+    /// The varied parameter's value (in the units shown) at canvas pixel
+    /// column `x`, where the plot lay when last drawn.
+    pub fn value_at(&self, x: f64) -> Option<f64> {
+        self.frame.and_then(|f| f.value_at(x))
+    }
+
     /// The words changed: the changes' list is written again.
     pub fn forget_words(&mut self) {
         self.listed = None;
@@ -268,37 +273,4 @@ fn style_of(pal: &Palette) -> BifurcationStyle {
         ],
         scale: dom::dpr() * pal.scale,
     }
-}
-
-/// Wires the panel: a click on the plot moves the varied slider there;
-/// the select chooses y* or |λ|max.
-pub fn wire(page: &Shared) {
-    let canvas: HtmlCanvasElement = dom::by_id("branches");
-    {
-        let page = page.clone();
-        let c = canvas.clone();
-        dom::on(&canvas, "click", move |e: MouseEvent| {
-            let (x, _) = dom::canvas_pixel(&c, &e);
-            let mut p = page.borrow_mut();
-            let vary = p.app.choices.vary;
-            let Some(v) = p.branch_panel.frame.and_then(|f| f.value_at(x)) else {
-                return;
-            };
-            let q = quantity::of_param(vary);
-            let v = q.si(v).clamp(q.range.min, q.range.max);
-            p.act([
-                Action::Choose(q.choice(v)),
-                Action::Choose(crate::state::choices::Choice::Vary(vary)),
-            ]);
-        });
-    }
-    let sel: HtmlSelectElement = dom::by_id("branch-axis");
-    let s = sel.clone();
-    let page = page.clone();
-    dom::on(&sel, "change", move |_: web_sys::Event| {
-        if let Ok(a) = s.value().parse::<BranchAxis>() {
-            page.borrow_mut()
-                .act([Action::Choose(crate::state::choices::Choice::BranchAxis(a))]);
-        }
-    });
 }

@@ -2,10 +2,11 @@
 //! figure 3 (`bslip::plot::draw_stance_pattern`, as `bslip figure 3`
 //! draws a column).
 
-use super::{Key, Panel, Print, View};
+use super::panel::{Panel, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
 use crate::state::app::App;
+use crate::state::redraw::{Key, Print};
 use crate::state::words;
 use bslip::i18n::{Args, Number};
 use bslip::model::studies::analysis::StancePattern;

@@ -3,11 +3,12 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
-use super::{Key, Panel, Print, View};
+use super::panel::{Panel, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
 use crate::state::app::{sample_key, App};
 use crate::state::config;
+use crate::state::redraw::{Key, Print};
 use crate::state::words;
 use bslip::i18n::Number;
 use bslip::plot::{has_room, label_count, text_size};

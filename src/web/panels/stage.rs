@@ -2,10 +2,12 @@
 //! visibly compress, the feet, the swing leg at α0 dashed, the COM trail and
 //! a camera that follows.
 
-use super::{label, Key, Panel, Print, Tick, View};
+use super::label;
+use super::panel::{Panel, Tick, View};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::app::sample_key;
+use crate::state::redraw::{Key, Print};
 use crate::state::words;
 use bslip::i18n::{Args, Number};
 use bslip::model::plant::dynamics::Leg;

@@ -2,7 +2,8 @@
 //! writes what the core decided, and holds no state of its own beyond
 //! what the browser needs.
 //!
-//! - [`controls`]: sliders, buttons, selects and keys.
+//! - [`controls`]: sliders, buttons, selects and keys, each wired to an
+//!   action; [`sync`]: the inputs made to show the state.
 //! - [`readouts`]: the text readouts.
 //! - [`dom`]: web-sys helpers; [`theme`]: palettes and a canvas's look.
 //! - [`export`]: CSV and PNG; [`perf`]: frame timing (`window.bslipPerf`);
@@ -15,4 +16,5 @@ pub mod export;
 pub mod i18n;
 pub mod perf;
 pub mod readouts;
+pub mod sync;
 pub mod theme;

@@ -17,6 +17,7 @@
 //! and then the fixed-point search runs on the main thread, and a batch is
 //! given up and reported (`bslip::schedule::pool::MAX_ATTEMPTS`).
 
+pub mod budget;
 pub mod pool;
 pub mod single;
 pub mod spawn;
@@ -25,42 +26,6 @@ pub mod worker;
 pub use pool::Pool;
 pub use single::{Role, SingleWorker};
 pub use spawn::{spawn_worker, Reply};
-
-use bslip::schedule::Budget;
-
-/// The deadlines, before a test's scale ([`spawn::deadline_scale`]).
-pub mod budget {
-    use super::Budget;
-
-    /// From a worker's start to its `Ready` (ms): the module is handed over
-    /// compiled, so this is its instantiation, on a slow machine.
-    pub const START_MS: f64 = 20_000.0;
-    /// A fixed-point search of both gaits with the stance analyses (ms):
-    /// they take 3–100 ms in Chromium on a 2-core machine.
-    pub const ANALYSIS_MS: f64 = 6_000.0;
-    /// A branch over a slider's whole range, both ways from the fixed
-    /// point, with its changes located (ms): 0.1–2 s in Chromium on a
-    /// 2-core machine.
-    pub const BRANCH_MS: f64 = 30_000.0;
-    /// The most silence while a batch of cells is computed (ms): the worker
-    /// sends a heartbeat at least every 250 ms between cells.
-    pub const SILENCE_MS: f64 = 4_000.0;
-
-    /// A batch of `cells` map cells: a fixed part and 3 s a cell (a cell
-    /// takes 1–100 ms), heartbeats expected.
-    pub fn map_cells(cells: usize) -> Budget {
-        Budget::with_heartbeat(30_000.0 + 3_000.0 * cells as f64, SILENCE_MS)
-    }
-
-    /// A batch of `cells` basin cells of at most `steps` steps each (a step
-    /// takes about 10–50 µs), heartbeats expected.
-    pub fn basin_cells(cells: usize, steps: u32) -> Budget {
-        Budget::with_heartbeat(
-            30_000.0 + 2.0 * cells as f64 * steps.max(1) as f64,
-            SILENCE_MS,
-        )
-    }
-}
 
 /// Workers for the map and the basin on a machine with `cores` logical
 /// cores (`navigator.hardwareConcurrency`): one core is left to the page
@@ -82,9 +47,4 @@ pub fn pool_size_here() -> usize {
         Some(n) => n as usize,
         None => pool_size(Some(w.navigator().hardware_concurrency())),
     }
-}
-
-/// Seconds, as a notice says them.
-pub fn secs(ms: f64) -> String {
-    crate::state::text::fixed(ms / 1000.0, 0)
 }

@@ -155,7 +155,7 @@ impl Pool {
         self.watch.tick(now);
         let mut lost = Vec::new();
         for late in self.watch.overdue(now) {
-            let s = super::secs(late.waited_ms);
+            let s = budget::secs(late.waited_ms);
             let why = match (late.id == START, late.missed) {
                 (true, _) => format!("it did not start within {s} s"),
                 (false, Missed::Silence) => "it stopped answering".to_string(),

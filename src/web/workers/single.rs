@@ -242,9 +242,12 @@ impl SingleWorker {
         self.watch.tick(now);
         let late = self.watch.overdue(now).into_iter().next()?;
         let why = if late.id == START {
-            format!("it did not start within {} s", super::secs(late.waited_ms))
+            format!("it did not start within {} s", budget::secs(late.waited_ms))
         } else {
-            format!("it did not answer within {} s", super::secs(late.waited_ms))
+            format!(
+                "it did not answer within {} s",
+                budget::secs(late.waited_ms)
+            )
         };
         self.fail(&why, now)
     }

@@ -8,7 +8,8 @@
 //! flow itself (internal numerical differentiation), so the derivative is as
 //! accurate as the trajectory and has no difference step.
 
-use super::{dop853_tableau, dopri5_tableau, Method};
+use super::method::Method;
+use super::{dop853_tableau, dopri5_tableau};
 
 /// `y + h Σ_j w_j k_j` over the stages with non-zero weight.
 #[inline(always)]

@@ -22,21 +22,15 @@
 mod dop853_tableau;
 mod dopri5_tableau;
 pub mod fixed_step;
+mod method;
+
+pub use method::Method;
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The integrator's state vector `[x, y, vx, vy]`.
 pub type Vec4 = [f64; 4];
-
-/// Which Runge–Kutta pair to use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Method {
-    /// Dormand–Prince 5(4), dense output of order 4.
-    Dopri5,
-    /// Dormand–Prince 8(5,3), dense output of order 7.
-    Dop853,
-}
 
 /// Error control settings.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -4,7 +4,7 @@
 //! with the outcome of its nearest computed cell (`BasinFill::painted`).
 //! Cells not reached yet are left out.
 
-use super::ReturnMap;
+use super::state::ReturnMap;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::basin::Outcome;
 

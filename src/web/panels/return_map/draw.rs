@@ -6,12 +6,12 @@
 //! graph, the live iterates as a staircase (`model::studies::cobweb`) and
 //! the basin as a band along the y axis.
 
-use super::ReturnMap;
+use super::state::ReturnMap;
 use crate::panels::label::{self, Box4};
-use crate::panels::{Key, Print};
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use crate::state::app::App;
+use crate::state::redraw::{Key, Print};
 use crate::state::words;
 use bslip::i18n::{Args, Number};
 use bslip::model::maps::fixed_points::FixedPoint;

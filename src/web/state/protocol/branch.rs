@@ -4,15 +4,48 @@
 //! from the same values as the CLI (`continuation::sentence`).
 
 use super::pack::{Pack, Reader};
-use super::{BranchData, BranchJob};
 use bslip::model::maps::failure::StepFailure;
+use bslip::model::maps::gait::Gait;
 use bslip::model::maps::linalg::Complex;
 use bslip::model::maps::param::Param;
 use bslip::model::plant::apex::ApexError;
 use bslip::model::plant::hybrid::SimError;
 use bslip::model::plant::integrator::IntegratorError;
-use bslip::model::plant::params::{ParamError, ParamName};
+use bslip::model::plant::params::{ParamError, ParamName, ParamSpec};
 use bslip::model::studies::continuation::{Change, ChangeKind, EndCause, Period};
+
+/// What the branches panel asks: the branch of fixed points of `gait`
+/// through `spec` as `vary` moves over `range`, from the fixed point at
+/// `state` (or, without one, the most stable the search finds).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchJob {
+    /// The parameters (the start).
+    pub spec: ParamSpec,
+    /// The gait.
+    pub gait: Gait,
+    /// The parameter varied.
+    pub vary: Param,
+    /// Its range: the branch is followed both ways to these ends (or to
+    /// where it ends).
+    pub range: [f64; 2],
+    /// The fixed point to start from ([Δx, y]; running [0, y]).
+    pub state: Option<[f64; 2]>,
+}
+
+/// A branch as the page draws it: its points in order of the varied
+/// parameter along the branch, and its changes, typed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchData {
+    /// The parameter varied.
+    pub vary: Param,
+    /// Each point: the parameter's value, Δx* (NaN for running), y*,
+    /// |λ|max, 1 if stable else 0.
+    pub points: Vec<[f64; 5]>,
+    /// The changes located along it, in the order met.
+    pub changes: Vec<Change>,
+    /// Time the worker spent (ms).
+    pub elapsed_ms: f64,
+}
 
 impl Pack for Param {
     fn pack(&self, out: &mut Vec<f64>) {

@@ -5,19 +5,19 @@
 //! Each message starts with its tag: a request 1 (analyse), 2 (map cells),
 //! 3 (basin cells) or 4 (branch); a response 11 (ready), 12 (worker
 //! failed), 13 (working), 14 (analysis), 15 (basin), 16 (map cells) or 17
-//! (branch); then its fields in order (`branch.rs` packs the branch's). The basin's job and answer are lists of numbers of their own
+//! (branch); then its fields in order (`branch.rs` holds the branch's messages and packs them). The basin's job and answer are lists of numbers of their own
 //! inside ([`basin`]).
 
 pub mod basin;
 mod branch;
 pub mod pack;
 
+pub use branch::{BranchData, BranchJob};
+
 use bslip::model::maps::fixed_points::FixedPoint;
 use bslip::model::maps::gait::{Gait, GaitChoice};
-use bslip::model::maps::param::Param;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::{Analysis, GaitSummary};
-use bslip::model::studies::continuation::Change;
 use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
 use bslip::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
 use pack::{Pack, Reader};
@@ -156,39 +156,6 @@ pub enum Request {
         /// ([`basin::BasinJob::pack`]).
         job: Vec<f64>,
     },
-}
-
-/// What the branches panel asks: the branch of fixed points of `gait`
-/// through `spec` as `vary` moves over `range`, from the fixed point at
-/// `state` (or, without one, the most stable the search finds).
-#[derive(Clone, Debug, PartialEq)]
-pub struct BranchJob {
-    /// The parameters (the start).
-    pub spec: ParamSpec,
-    /// The gait.
-    pub gait: Gait,
-    /// The parameter varied.
-    pub vary: Param,
-    /// Its range: the branch is followed both ways to these ends (or to
-    /// where it ends).
-    pub range: [f64; 2],
-    /// The fixed point to start from ([Δx, y]; running [0, y]).
-    pub state: Option<[f64; 2]>,
-}
-
-/// A branch as the page draws it: its points in order of the varied
-/// parameter along the branch, and its changes, typed.
-#[derive(Clone, Debug, PartialEq)]
-pub struct BranchData {
-    /// The parameter varied.
-    pub vary: Param,
-    /// Each point: the parameter's value, Δx* (NaN for running), y*,
-    /// |λ|max, 1 if stable else 0.
-    pub points: Vec<[f64; 5]>,
-    /// The changes located along it, in the order met.
-    pub changes: Vec<Change>,
-    /// Time the worker spent (ms).
-    pub elapsed_ms: f64,
 }
 
 /// The worker's analysis of one parameter set.

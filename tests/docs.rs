@@ -179,6 +179,74 @@ fn the_readme_and_the_architecture_stay_short() {
     assert_eq!(too_long(&[("README.md", 1)]).len(), 1);
 }
 
+/// The most lines of a source file under `src/` (issue 20: small files,
+/// one concept each).
+const SRC_LINE_LIMIT: usize = 600;
+
+/// Files allowed over [`SRC_LINE_LIMIT`] for now; a listed file that is no
+/// longer over it fails the test (strike it).
+const LONG_FILES_FOR_NOW: [&str; 1] = [
+    // split by the curves work
+    "src/schedule/domains.rs",
+];
+
+/// Butcher tableaus (`src/model/plant/integrator/*_tableau.rs`) are tables
+/// of coefficients, set aside by issue 20's bar.
+const TABLEAU: &str = "_tableau.rs";
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for e in fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// The `.rs` files under `src/` longer than `limit` lines, by their paths
+/// from the repository's root, with their lengths (tableaus left out).
+fn long_sources(limit: usize) -> Vec<(String, usize)> {
+    let mut files = Vec::new();
+    rust_files(&root().join("src"), &mut files);
+    let mut out: Vec<(String, usize)> = files
+        .iter()
+        .filter_map(|f| {
+            let rel = f
+                .strip_prefix(root())
+                .unwrap()
+                .to_string_lossy()
+                .replace('\\', "/");
+            let lines = fs::read_to_string(f).unwrap().lines().count();
+            (lines > limit && !rel.ends_with(TABLEAU)).then_some((rel, lines))
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+#[test]
+fn no_source_file_is_over_600_lines() {
+    let long = long_sources(SRC_LINE_LIMIT);
+    let over: Vec<String> = long
+        .iter()
+        .filter(|(f, _)| !LONG_FILES_FOR_NOW.contains(&f.as_str()))
+        .map(|(f, n)| format!("{f} has {n} lines: at most {SRC_LINE_LIMIT} are allowed"))
+        .collect();
+    assert!(over.is_empty(), "{}", over.join("\n"));
+    let short: Vec<&&str> = LONG_FILES_FOR_NOW
+        .iter()
+        .filter(|f| !long.iter().any(|(l, _)| l == **f))
+        .collect();
+    assert!(
+        short.is_empty(),
+        "no longer over {SRC_LINE_LIMIT} lines (strike them from LONG_FILES_FOR_NOW): {short:?}"
+    );
+    // The check itself: it reads the tree (a low limit finds many files).
+    assert!(long_sources(100).len() > 50);
+}
+
 #[test]
 fn the_scan_finds_paths_and_ignores_the_rest() {
     let md = "See `src/model/plant/hybrid.rs:42` and [the guide](docs/guide.md#offline).\n\

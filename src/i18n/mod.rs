@@ -13,6 +13,7 @@
 //! ([`EN_FTL`]); the page fetches another language's file when it is chosen.
 //! How to add a language: docs/translating.md.
 
+pub mod catalogue;
 pub mod format;
 pub mod lang;
 pub mod markup;

@@ -21,6 +21,7 @@ pub mod choices;
 pub mod commands;
 pub mod compute;
 pub mod config;
+pub mod playback;
 pub mod protocol;
 pub mod quantity;
 pub mod redraw;

@@ -11,7 +11,7 @@ use bslip::model::plant::dynamics::Leg;
 use bslip::model::plant::events::{EventKind, Phase};
 use bslip::model::plant::hybrid::{EventRecord, SolverConfig};
 use bslip::model::plant::params::Params;
-use bslip::model::plant::simulation::Simulation;
+use bslip::model::plant::simulation::{Sample, Simulation};
 
 /// Where the current run started and why.
 #[derive(Clone, Debug, PartialEq)]
@@ -145,4 +145,22 @@ pub fn status_text(s: &GaitStatus) -> String {
 /// the same in every language.
 pub fn status_text_en(s: &GaitStatus) -> String {
     words::en(&bslip::words::gait_status(s, words::en))
+}
+
+/// The point of the return map's section of an apex event `e`: walking
+/// [Δx, y] with Δx = x_COM − x_foot of the stance leg (appendix b), running
+/// [0, y] (appendix d); None for an apex in double support.
+pub fn section_point(e: &EventRecord) -> Option<[f64; 2]> {
+    match e.contacts.phase() {
+        Phase::Single(l) => Some([e.state.pos.x - e.contacts.foot(l)?, e.state.pos.y]),
+        Phase::Flight => Some([0.0, e.state.pos.y]),
+        Phase::Double => None,
+    }
+}
+
+/// The numbers of a sample that a drawing shows: two samples with the same
+/// are drawn alike (the stage and the plots compare them to skip a redraw).
+pub fn sample_key(s: &Sample) -> [f64; 9] {
+    let (p, v, g) = (s.state.pos, s.state.vel, s.grf);
+    [s.time, p.x, p.y, v.x, v.y, g[0].x, g[0].y, g[1].x, g[1].y]
 }

@@ -18,6 +18,11 @@ pub fn dot(a: &Vector, b: &Vector, n: usize) -> f64 {
     a[..n].iter().zip(&b[..n]).map(|(x, y)| x * y).sum()
 }
 
+/// `a − b` (all four components).
+pub fn sub(a: &Vector, b: &Vector) -> Vector {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
+}
+
 /// `a + t b` (all four components).
 pub fn axpy(a: &Vector, t: f64, b: &Vector) -> Vector {
     [

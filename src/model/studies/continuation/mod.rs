@@ -15,13 +15,18 @@ mod branch;
 mod change;
 mod config;
 mod curve;
+mod detect;
+mod edge_curve;
 mod linear;
 mod locate;
 mod mirror;
 mod period_two;
+mod plane_curve;
 mod problem;
+mod record;
 mod report;
 mod system;
+mod test_curve;
 mod test_functions;
 mod tracer;
 mod words;
@@ -31,16 +36,14 @@ pub use boundaries::{
     trace_seed, trace_segment, uncovered, Boundaries, BoundariesConfig, CellJob, CoarseCell,
     SegmentJob, MAX_ROUNDS, ON_CURVE,
 };
-pub use branch::{
-    ends_with, Branch, BranchPoint, BranchStop, Continuation, ContinuationError, Start,
-    SYMMETRIC_START,
-};
+pub use branch::{Continuation, Start, SYMMETRIC_START};
 pub use change::{Change, ChangeKind, EndCause};
 pub use config::ContinuationConfig;
 pub use curve::{trace_curve, Curve, CurveEnd, CurveError, CurvePoint, Window};
 pub use mirror::mirror_offset;
 pub use period_two::period_two_branch;
 pub use problem::{scale, Eval, EvalError, Orbit, Period, Problem};
+pub use record::{ends_with, Branch, BranchPoint, BranchStop, ContinuationError};
 pub use report::{params_at, point_summary};
 pub use system::{CurveTest, EDGE_INSIDE};
 pub use test_functions::{TestKind, TestValues};

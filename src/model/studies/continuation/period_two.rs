@@ -6,11 +6,12 @@
 //! fixed points in the hyperplane through s* + ε v orthogonal to (v, 0),
 //! and is continued like any other branch, with the eigenvalues of D(R∘R).
 
-use super::branch::{Continuation, ContinuationError};
+use super::branch::Continuation;
 use super::change::{Change, ChangeKind};
 use super::config::ContinuationConfig;
 use super::linear::Vector;
 use super::problem::{scale, Orbit, Period, Problem};
+use super::record::ContinuationError;
 use super::system::FixedPoints;
 use super::tracer::{correct, CorrectorFailure};
 use crate::model::maps::gait::Gait;

@@ -2,7 +2,7 @@
 //! plots it: the parameters there and the gait's scalars (speed, peaks,
 //! symmetry) from the stance analysis of figure 3 (`studies::analysis`).
 
-use super::branch::{Branch, BranchPoint};
+use super::record::{Branch, BranchPoint};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::{ParamError, Params};
 use crate::model::studies::analysis::GaitSummary;

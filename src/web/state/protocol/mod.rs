@@ -5,8 +5,9 @@
 //! Each message starts with its tag: a request 1 (analyse), 2 (map cells),
 //! 3 (basin cells) or 4 (branch); a response 11 (ready), 12 (worker
 //! failed), 13 (working), 14 (analysis), 15 (basin), 16 (map cells) or 17
-//! (branch); then its fields in order (`branch.rs` holds the branch's messages and packs them). The basin's job and answer are lists of numbers of their own
-//! inside ([`basin`]).
+//! (branch); then its fields in order (`branch.rs` holds the branch's
+//! messages and packs them). The basin's job and answer are lists of
+//! numbers of their own inside ([`basin`]).
 
 pub mod basin;
 mod branch;

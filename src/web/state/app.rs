@@ -82,7 +82,7 @@ pub struct App {
     /// The live run's apex states on the return map's section, in order:
     /// the start, every completed step's apex ([Δx, y]; running [0, y]),
     /// and after a push the pushed apex (at most
-    /// [`config::SECTION_TRAIL`]).
+    /// [`super::config::SECTION_TRAIL`]).
     pub section: VecDeque<[f64; 2]>,
     /// The ghost: a second simulation on the stable fixed point's orbit,
     /// from the same start time as the run (when `choices.ghost`).

@@ -1,24 +1,25 @@
 //! The host's commands ([`bslip::embed::Command`]) as the page's actions.
 //! The parameters, presets, panels and theme go through the URL's parser
 //! ([`crate::state::url::actions`]): the same ranges, clamping and notices
-//! as a link; then [`crate::page::Page::act`], as every input.
+//! as a link; the page then carries them out ([`crate::page::Page::act`]),
+//! as every input's.
 
-use crate::page::Page;
 use crate::state::action::Action;
 use crate::state::commands;
 use bslip::embed::Command;
 
-/// What a command asks back: nothing, or the state.
+/// What a command comes to: actions for [`crate::page::Page::act`], or a
+/// reply with the state.
 pub enum Answer {
-    /// Done.
-    Done,
+    /// Carry these out.
+    Act(Vec<Action>),
     /// Reply with `bslip:state`.
     State,
 }
 
-/// Carries out `cmd` on the page; problems (clamped or ignored values)
-/// are added to `notices`, which the page also shows.
-pub fn run(p: &mut Page, cmd: Command, notices: &mut Vec<String>) -> Answer {
+/// What `cmd` comes to; its problems (clamped or ignored values) are
+/// added to `notices`, and are among the actions too (the page shows them).
+pub fn answer(cmd: Command, notices: &mut Vec<String>) -> Answer {
     if cmd == Command::Get {
         return Answer::State;
     }
@@ -30,6 +31,5 @@ pub fn run(p: &mut Page, cmd: Command, notices: &mut Vec<String>) -> Answer {
         }
     }
     acts.extend(notices.iter().cloned().map(Action::Notice));
-    p.act(acts);
-    Answer::Done
+    Answer::Act(acts)
 }

@@ -59,15 +59,20 @@ fn on_message(page: &Shared, e: &MessageEvent) {
         Parsed::Command(inbound) => {
             let mut p = page.borrow_mut();
             let mut notices = inbound.notices.clone();
-            match commands::run(&mut p, inbound.command.clone(), &mut notices) {
+            match commands::answer(inbound.command.clone(), &mut notices) {
                 commands::Answer::State => outbound::state_message(&p.app, inbound.id.as_ref()),
-                commands::Answer::Done if notices.is_empty() => return,
-                commands::Answer::Done => outbound::error_message(
-                    &notices.join("; "),
-                    &notices,
-                    Some(command_type(&inbound.command)),
-                    inbound.id.as_ref(),
-                ),
+                commands::Answer::Act(acts) => {
+                    p.act(acts);
+                    if notices.is_empty() {
+                        return;
+                    }
+                    outbound::error_message(
+                        &notices.join("; "),
+                        &notices,
+                        Some(command_type(&inbound.command)),
+                        inbound.id.as_ref(),
+                    )
+                }
             }
         }
     };

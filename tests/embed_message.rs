@@ -7,7 +7,7 @@ use serde_json::json;
 
 fn command(text: &str) -> (Command, Vec<String>) {
     match parse_text(text) {
-        Parsed::Command(c) => (c.command, c.notices),
+        Parsed::Command(c) => (c.command, c.notices.iter().map(|n| n.to_string()).collect()),
         other => panic!("{text}: {other:?}"),
     }
 }

@@ -1103,19 +1103,7 @@ fn every_message_the_page_asks_for_by_name_is_in_the_english_catalogue() {
 /// Messages of the catalogue that no code names yet: each is a gap in the
 /// page's words (English written by the code instead), to be struck when
 /// the code asks for it.
-const NOT_YET_ASKED_FOR: &[&str] = &[
-    "page-description",
-    "worker-reason-not-started",
-    "worker-reason-no-answer",
-    "worker-reason-silent",
-    "worker-reason-could-not-load",
-    "notice-embed-ignored-param",
-    "notice-embed-param-type",
-    "notice-embed-push-outside",
-    "stage-ground-mark",
-    "fullscreen-exit",
-    "embed-focus-hint",
-];
+const NOT_YET_ASKED_FOR: &[&str] = &[];
 
 #[test]
 fn every_message_of_the_english_catalogue_is_asked_for_by_the_page() {

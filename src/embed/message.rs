@@ -67,8 +67,59 @@ pub struct Inbound {
     pub id: Option<Value>,
     /// What to do.
     pub command: Command,
-    /// Parts ignored or clamped, in words.
-    pub notices: Vec<String>,
+    /// Parts ignored or clamped.
+    pub notices: Vec<HostNotice>,
+}
+
+/// A part of a message that was ignored or clamped (its English words by
+/// `Display`; the page says it in its own language).
+#[derive(Clone, Debug, PartialEq)]
+pub enum HostNotice {
+    /// A key of `params` that is not one of `allowed`.
+    UnknownParam {
+        /// The key (at most a few dozen characters of it).
+        key: String,
+        /// The keys allowed, listed.
+        allowed: String,
+    },
+    /// A value of `params` that is neither a number nor a short string.
+    ParamType {
+        /// Its key.
+        key: String,
+    },
+    /// A push height outside `allowed`, clamped to `using`.
+    PushOutside {
+        /// The height asked for (m).
+        value: String,
+        /// The range (m).
+        allowed: String,
+        /// The height used (m).
+        using: String,
+    },
+}
+
+impl std::fmt::Display for HostNotice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            HostNotice::UnknownParam { key, allowed } => {
+                write!(f, "ignored params.{key}: expected one of {allowed}")
+            }
+            HostNotice::ParamType { key } => {
+                write!(
+                    f,
+                    "ignored params.{key}: expected a number or a short string"
+                )
+            }
+            HostNotice::PushOutside {
+                value,
+                allowed,
+                using,
+            } => write!(
+                f,
+                "push height = {value} is outside {allowed}: using {using}"
+            ),
+        }
+    }
 }
 
 /// A `bslip:` message that cannot be carried out.
@@ -271,7 +322,7 @@ fn text(obj: &Map<String, Value>, key: &str, what: &str) -> Result<String, Strin
 fn command(
     name: &str,
     obj: &Map<String, Value>,
-    notices: &mut Vec<String>,
+    notices: &mut Vec<HostNotice>,
 ) -> Result<Command, String> {
     Ok(match name {
         "set" => Command::Set(set_pairs(obj.get("params"), notices)?),
@@ -302,7 +353,7 @@ fn command(
 /// they are; unknown keys and other values are ignored with a notice.
 fn set_pairs(
     params: Option<&Value>,
-    notices: &mut Vec<String>,
+    notices: &mut Vec<HostNotice>,
 ) -> Result<Vec<(String, String)>, String> {
     let allowed = SET_KEYS.join(", ");
     let Some(params) = params.and_then(Value::as_object) else {
@@ -311,10 +362,10 @@ fn set_pairs(
     let mut pairs = Vec::new();
     for (key, v) in params {
         let Some(key) = SET_KEYS.iter().find(|k| **k == key) else {
-            notices.push(format!(
-                "ignored params.{}: expected one of {allowed}",
-                short(key)
-            ));
+            notices.push(HostNotice::UnknownParam {
+                key: short(key),
+                allowed: allowed.clone(),
+            });
             continue;
         };
         match v {
@@ -322,16 +373,16 @@ fn set_pairs(
             Value::String(s) if s.chars().count() <= MAX_TEXT => {
                 pairs.push((key.to_string(), s.clone()))
             }
-            _ => notices.push(format!(
-                "ignored params.{key}: expected a number or a short string"
-            )),
+            _ => notices.push(HostNotice::ParamType {
+                key: key.to_string(),
+            }),
         }
     }
     Ok(pairs)
 }
 
 /// The push height (m), clamped to ±[`MAX_PUSH`] with a notice.
-fn push_height(v: Option<&Value>, notices: &mut Vec<String>) -> Result<f64, String> {
+fn push_height(v: Option<&Value>, notices: &mut Vec<HostNotice>) -> Result<f64, String> {
     let range = format!("{}–{} m", compact(-MAX_PUSH), compact(MAX_PUSH));
     // A number too large for a float (1e309) fails here as a string would.
     let h = v
@@ -340,11 +391,11 @@ fn push_height(v: Option<&Value>, notices: &mut Vec<String>) -> Result<f64, Stri
         .ok_or_else(|| format!("height: expected a number of metres ({range})"))?;
     if h.abs() > MAX_PUSH {
         let c = h.clamp(-MAX_PUSH, MAX_PUSH);
-        notices.push(format!(
-            "push height = {} is outside {range}: using {}",
-            compact(h),
-            compact(c)
-        ));
+        notices.push(HostNotice::PushOutside {
+            value: compact(h),
+            allowed: range,
+            using: compact(c),
+        });
         return Ok(c);
     }
     Ok(h)

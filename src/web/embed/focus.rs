@@ -12,11 +12,9 @@
 use super::outbound;
 use crate::page::Shared;
 use crate::shell::dom;
+use crate::state::words;
 use wasm_bindgen::JsCast;
 use web_sys::{Event, HtmlElement, KeyboardEvent};
-
-/// The hint shown while an embedded page has focus.
-pub const HINT: &str = "Keys control bslip · Esc returns to the page";
 
 /// Wires Esc and the hint (only `embedded`) and the Fullscreen button.
 pub fn wire(page: &Shared, embedded: bool) {
@@ -33,7 +31,7 @@ pub fn wire(page: &Shared, embedded: bool) {
     };
     hint.set_id("focus-hint");
     hint.set_class_name("focus-hint");
-    hint.set_text_content(Some(HINT));
+    hint.set_text_content(Some(&words::t("embed-focus-hint")));
     let _ = hint.set_attribute("role", "status");
     let _ = hint.set_attribute("hidden", "");
     let _ = body.append_child(&hint);
@@ -98,11 +96,7 @@ fn fullscreen_button() {
         );
         dom::set_text(
             "fullscreen",
-            if on {
-                "Exit full screen"
-            } else {
-                "Full screen"
-            },
+            &words::t(if on { "fullscreen-exit" } else { "fullscreen" }),
         );
     });
 }

@@ -23,7 +23,10 @@ pub use host::Host;
 
 use crate::page::Shared;
 use crate::shell::dom;
+use crate::state::words;
+use bslip::embed::message::HostNotice;
 use bslip::embed::{self as protocol, Parsed};
+use bslip::i18n::Args;
 use host::post;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -58,7 +61,7 @@ fn on_message(page: &Shared, e: &MessageEvent) {
         }
         Parsed::Command(inbound) => {
             let mut p = page.borrow_mut();
-            let mut notices = inbound.notices.clone();
+            let mut notices: Vec<String> = inbound.notices.iter().map(host_notice).collect();
             match commands::answer(inbound.command.clone(), &mut notices) {
                 commands::Answer::State => outbound::state_message(&p.app, inbound.id.as_ref()),
                 commands::Answer::Act(acts) => {
@@ -87,6 +90,33 @@ fn on_message(page: &Shared, e: &MessageEvent) {
         origin.as_str()
     };
     post(source.unchecked_ref::<Window>(), target, &reply);
+}
+
+/// A host message's notice in the page's words.
+fn host_notice(n: &HostNotice) -> String {
+    match n {
+        HostNotice::UnknownParam { key, allowed } => words::ta(
+            "notice-embed-ignored-param",
+            Args::new()
+                .str("key", key.as_str())
+                .str("allowed", allowed.as_str()),
+        ),
+        HostNotice::ParamType { key } => words::ta(
+            "notice-embed-param-type",
+            Args::new().str("key", key.as_str()),
+        ),
+        HostNotice::PushOutside {
+            value,
+            allowed,
+            using,
+        } => words::ta(
+            "notice-embed-push-outside",
+            Args::new()
+                .str("value", value.as_str())
+                .str("allowed", allowed.as_str())
+                .str("using", using.as_str()),
+        ),
+    }
 }
 
 /// The `type` of a command, for error replies.

@@ -168,7 +168,10 @@ impl Panel for Stage {
             c.line_to(sx(x), ground + 8.0 * dpr);
             c.stroke();
             // Every metre, labelled where the label lies on the canvas.
-            let text = format!("{} m", i / 2);
+            let text = words::ta(
+                "stage-ground-mark",
+                Args::new().num("metres", Number::int(i as f64 / 2.0)),
+            );
             let at = sx(x) + 3.0 * dpr;
             if i % 2 == 0 && at >= 0.0 && at + label::width(c, &text) <= w {
                 let _ = c.fill_text(&text, at, ground + 20.0 * dpr);

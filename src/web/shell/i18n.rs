@@ -216,6 +216,9 @@ pub fn apply_static() {
         apply(&e, &id);
     }
     dom::document().set_title(&t("page-title"));
+    for e in dom::all("meta[name=description]") {
+        let _ = e.set_attribute("content", &t("page-description"));
+    }
     sync_menu(lang);
 }
 

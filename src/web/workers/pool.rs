@@ -12,6 +12,8 @@
 use super::budget;
 use super::spawn::{self, post, spawn_worker, Reply};
 use crate::state::protocol::{Asked, Request, Response};
+use crate::state::words;
+use bslip::i18n::Args;
 use bslip::schedule::{Budget, Missed, Watch};
 use web_sys::Worker;
 
@@ -157,9 +159,11 @@ impl Pool {
         for late in self.watch.overdue(now) {
             let s = budget::secs(late.waited_ms);
             let why = match (late.id == START, late.missed) {
-                (true, _) => format!("it did not start within {s} s"),
-                (false, Missed::Silence) => "it stopped answering".to_string(),
-                (false, Missed::Total) => format!("it did not answer within {s} s"),
+                (true, _) => words::ta("worker-reason-not-started", Args::new().str("seconds", s)),
+                (false, Missed::Silence) => words::t("worker-reason-silent"),
+                (false, Missed::Total) => {
+                    words::ta("worker-reason-no-answer", Args::new().str("seconds", s))
+                }
             };
             if let Some(l) = self.fail(late.slot, &why, now) {
                 lost.push(l);

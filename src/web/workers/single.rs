@@ -16,6 +16,8 @@ use super::budget;
 use super::spawn::{self, post, spawn_worker, Reply};
 use crate::state::compute;
 use crate::state::protocol::{Asked, Request, Response};
+use crate::state::words;
+use bslip::i18n::Args;
 use bslip::schedule::{Budget, Latest, Watch};
 use web_sys::Worker;
 
@@ -241,13 +243,11 @@ impl SingleWorker {
     pub fn check(&mut self, now: f64) -> Option<Fault> {
         self.watch.tick(now);
         let late = self.watch.overdue(now).into_iter().next()?;
+        let seconds = Args::new().str("seconds", budget::secs(late.waited_ms));
         let why = if late.id == START {
-            format!("it did not start within {} s", budget::secs(late.waited_ms))
+            words::ta("worker-reason-not-started", seconds)
         } else {
-            format!(
-                "it did not answer within {} s",
-                budget::secs(late.waited_ms)
-            )
+            words::ta("worker-reason-no-answer", seconds)
         };
         self.fail(&why, now)
     }

@@ -8,6 +8,7 @@
 
 use crate::shell::dom;
 use crate::state::protocol::{self, Request, Response};
+use crate::state::words;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -159,7 +160,7 @@ pub fn spawn_worker(role: &str, on_reply: Reply) -> Option<Worker> {
             .dyn_ref::<web_sys::ErrorEvent>()
             .map(|e| e.message())
             .filter(|m| !m.is_empty())
-            .unwrap_or_else(|| "it could not load".into());
+            .unwrap_or_else(|| words::t("worker-reason-could-not-load"));
         let reason: String = reason.chars().take(160).collect();
         f(Response::WorkerFailed { reason });
     });

@@ -18,6 +18,10 @@
 //!   cells a [`Refinement`] asks for, in batches to the workers, each cell
 //!   with its continuation hints (the stable fixed points of its computed
 //!   neighbours and of its coarse cell), the results and the picture.
+//! - [`mod@curves`]: [`CurveFill`], the same map drawn from curves: the
+//!   boundaries study's jobs (coarse cells, segments, traces) through the
+//!   pool, then fine cells only where the curves do not explain the coarse
+//!   cells, and every other cell labelled by its region.
 //! - [`mod@deadline`]: [`Watch`], deadlines for requests to workers (a
 //!   budget in all and a limit on silence between heartbeats), so that a
 //!   worker that hangs or vanished is noticed and replaced.
@@ -29,6 +33,7 @@
 //!   cells differ.
 
 pub mod basin;
+pub mod curves;
 pub mod deadline;
 pub mod domains;
 pub mod latest;
@@ -36,6 +41,7 @@ pub mod pool;
 pub mod refine;
 
 pub use basin::{BasinFill, BatchRequest, Filled};
+pub use curves::{CurveFill, MapAnswer, MapRequest, MapWork, Phase};
 pub use deadline::{Budget, Missed, Overdue, Watch};
 pub use domains::{CellsRequest, DomainAxes, DomainCell, DomainFill};
 pub use latest::Latest;

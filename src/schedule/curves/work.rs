@@ -1,0 +1,154 @@
+//! The jobs of the curve map ([`super::CurveFill`]) and their answers: the
+//! boundaries study's jobs (`studies::continuation::boundaries`) and the
+//! scan's fine cells, each a pure function of its input ([`answer`]), run
+//! by a worker of the page or by a test in-process.
+
+use crate::model::maps::gait::GaitChoice;
+use crate::model::studies::continuation::{
+    coarse_cell, trace_seed, trace_segment, BoundariesConfig, CellJob, Change, CoarseCell, Curve,
+    SegmentJob, Window,
+};
+use crate::model::studies::scan::{scan_cell, Cell, Guess, ScanGrid, ScanSettings};
+
+/// The boundaries' configuration of the map over the fine grid `grid`:
+/// figure 4b's setting ([`BoundariesConfig::figure_4b`], a coarse cell every
+/// 8 × 8 fine cells) over `grid`'s window, steps, energy and body — what
+/// `bslip boundaries --energy E --alpha A0:A1 --k K0:K1` computes.
+pub fn map_config(grid: &ScanGrid) -> BoundariesConfig {
+    let (a, k) = (grid.alpha(), grid.k());
+    BoundariesConfig {
+        window: Window {
+            alpha: (a.from, a.to),
+            k: (k.from, k.to),
+        },
+        steps: (a.step, k.step),
+        body: grid.body(),
+        ..BoundariesConfig::figure_4b(grid.energy().from)
+    }
+}
+
+/// The scan's settings of every cell the map computes: both gaits, with
+/// continuation (the page's map and `bslip scan --gait both`).
+pub fn map_settings() -> ScanSettings {
+    ScanSettings::new(GaitChoice::Both)
+}
+
+/// What a worker computes for the map.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MapWork {
+    /// Coarse cells: every walking fixed point, and the scan's cell.
+    Coarse(Vec<CellJob>),
+    /// Segments of branches between coarse cells.
+    Segments(Vec<SegmentJob>),
+    /// Seeds to trace into curves.
+    Traces(Vec<Change>),
+    /// Fine cells of the grid (index `k index · α0 count + α0 index`),
+    /// each with its continuation hints.
+    Cells {
+        /// The cells.
+        cells: Vec<usize>,
+        /// One per cell.
+        hints: Vec<Guess>,
+    },
+}
+
+/// A coarse cell of the map: the boundaries' cell (every fixed point) and
+/// the scan's (its class, as the full scan finds it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapCoarse {
+    /// Every walking fixed point.
+    pub cell: CoarseCell,
+    /// The scan's cell (both gaits).
+    pub scan: Cell,
+}
+
+/// A worker's answer, one result per item of the work, in its order.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MapAnswer {
+    /// To [`MapWork::Coarse`].
+    Coarse(Vec<MapCoarse>),
+    /// To [`MapWork::Segments`]: each segment's seeds.
+    Segments(Vec<Vec<Change>>),
+    /// To [`MapWork::Traces`]: each seed's curve, if it could be traced.
+    Traces(Vec<Option<Curve>>),
+    /// To [`MapWork::Cells`].
+    Cells(Vec<Cell>),
+}
+
+impl MapAnswer {
+    /// Number of results.
+    pub fn len(&self) -> usize {
+        match self {
+            MapAnswer::Coarse(v) => v.len(),
+            MapAnswer::Segments(v) => v.len(),
+            MapAnswer::Traces(v) => v.len(),
+            MapAnswer::Cells(v) => v.len(),
+        }
+    }
+
+    /// No result.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl MapWork {
+    /// Number of items.
+    pub fn len(&self) -> usize {
+        match self {
+            MapWork::Coarse(v) => v.len(),
+            MapWork::Segments(v) => v.len(),
+            MapWork::Traces(v) => v.len(),
+            MapWork::Cells { cells, .. } => cells.len(),
+        }
+    }
+
+    /// No item.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// The scan's cell at (α0, k) of `grid`'s slice; a cell outside the grid's
+/// range is the nearest inside.
+fn scan_at(grid: &ScanGrid, alpha: f64, k: f64, hint: &Guess) -> Cell {
+    let index = |axis: crate::model::studies::scan::Axis, v: f64| {
+        (((v - axis.from) / axis.step).round().max(0.0) as usize).min(axis.len() - 1)
+    };
+    let p = grid.params(index(grid.alpha(), alpha), index(grid.k(), k), 0);
+    scan_cell(&p, &map_settings(), hint)
+}
+
+/// Computes `work` on the fine grid `grid` (its slice's boundaries as
+/// [`map_config`] sets them).
+pub fn answer(grid: &ScanGrid, work: &MapWork) -> MapAnswer {
+    let cfg = map_config(grid);
+    match work {
+        MapWork::Coarse(jobs) => MapAnswer::Coarse(
+            jobs.iter()
+                .map(|j| MapCoarse {
+                    cell: coarse_cell(j, &cfg),
+                    scan: scan_at(grid, j.alpha_deg, j.k, &Guess::default()),
+                })
+                .collect(),
+        ),
+        MapWork::Segments(jobs) => {
+            MapAnswer::Segments(jobs.iter().map(|j| trace_segment(j, &cfg)).collect())
+        }
+        MapWork::Traces(seeds) => {
+            MapAnswer::Traces(seeds.iter().map(|s| trace_seed(s, &cfg)).collect())
+        }
+        MapWork::Cells { cells, hints } => {
+            let w = grid.alpha().len();
+            MapAnswer::Cells(
+                cells
+                    .iter()
+                    .zip(hints)
+                    .map(|(&i, h)| {
+                        scan_at(grid, grid.alpha().value(i % w), grid.k().value(i / w), h)
+                    })
+                    .collect(),
+            )
+        }
+    }
+}

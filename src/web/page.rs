@@ -2,7 +2,7 @@
 
 use crate::embed;
 use crate::panels::branches::BranchesPanel;
-use crate::panels::domains::{CellsReply, DomainsPanel};
+use crate::panels::domains::{DomainsPanel, MapReply};
 use crate::panels::pattern::PatternPlot;
 use crate::panels::plots::LivePlots;
 use crate::panels::return_map::ReturnMap;
@@ -20,7 +20,6 @@ use crate::workers::pool::Lost;
 use crate::workers::single::Fault;
 use crate::workers::{self, Pool, Role, SingleWorker};
 use bslip::i18n::{Args, Lang, Number};
-use bslip::model::studies::scan::Cell;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -249,27 +248,24 @@ impl Page {
             Response::Basin { id, result } => {
                 self.returnmap.on_basin(i, id, result, t, &mut self.pool);
             }
-            Response::ScanCells {
+            Response::Map {
                 id,
-                cells,
-                results,
+                answer,
                 elapsed_ms,
             } => {
-                let results: Vec<Cell> = results.iter().map(Cell::from).collect();
-                let reply = CellsReply {
+                let reply = MapReply {
                     id,
-                    cells: &cells,
-                    results: &results,
+                    answer,
                     busy_ms: elapsed_ms,
                 };
-                self.map.on_cells(i, reply, &mut self.pool, t)
+                self.map.on_answer(i, reply, &mut self.pool, t)
             }
             Response::WorkerFailed { reason } => {
                 if let Some(l) = self.pool.fail(i, &reason, t) {
                     self.on_lost(l);
                 }
             }
-            Response::Analysis { .. } | Response::Branch { .. } => {}
+            Response::Analysis { .. } | Response::Branch { .. } | Response::ScanCells { .. } => {}
         }
     }
 

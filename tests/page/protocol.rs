@@ -15,9 +15,15 @@ use bslip::model::plant::integrator::IntegratorError;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::plant::params::{ParamError, ParamName};
 use bslip::model::studies::analysis::{Analysis, GaitSummary, StancePattern};
-use bslip::model::studies::continuation::{Change, ChangeKind, EndCause, Period};
+use bslip::model::studies::continuation::{
+    CellJob, Change, ChangeKind, CoarseCell, Curve, CurveEnd, CurvePoint, EndCause, Period,
+    SegmentJob,
+};
 use bslip::model::studies::report::ParamsReport;
 use bslip::model::studies::scan::{Axis, Guess, ScanGrid};
+use bslip::model::studies::scan::{Cell, CellClass, CellSource};
+use bslip::schedule::curves::{MapAnswer, MapCoarse, MapWork};
+use bslip::schedule::{CurveFill, DomainAxes};
 use bslip_web::state::compute;
 use bslip_web::state::protocol::{
     self, AnalyseResult, BranchData, BranchJob, CellData, FixedPointData, Request, Response,
@@ -158,7 +164,182 @@ fn grid() -> ScanGrid {
     .unwrap()
 }
 
+/// The curve map's work, one of each kind.
+fn map_requests() -> Vec<Request> {
+    let works = vec![
+        MapWork::Coarse(vec![
+            CellJob {
+                alpha_deg: 60.0,
+                k: 5_000.0,
+                index: (0, 0),
+            },
+            CellJob {
+                alpha_deg: 62.0,
+                k: 7_000.0,
+                index: (1, 1),
+            },
+        ]),
+        MapWork::Segments(vec![SegmentJob {
+            alpha_deg: 68.0,
+            k: 13_000.0,
+            state: [-0.0125, 0.9708],
+            param: Param::Stiffness,
+            to: 15_000.0,
+        }]),
+        MapWork::Traces(changes()[..3].to_vec()),
+        MapWork::Cells {
+            cells: vec![3, 8180],
+            hints: vec![
+                Guess::default(),
+                Guess {
+                    walking: vec![[0.0, 0.97]],
+                    running: vec![1.01],
+                },
+            ],
+        },
+        MapWork::Traces(vec![]),
+    ];
+    works
+        .into_iter()
+        .enumerate()
+        .map(|(i, work)| Request::Map {
+            id: 20 + i as u32,
+            grid: grid(),
+            work,
+        })
+        .collect()
+}
+
+/// A scan cell with distinct numbers.
+fn scan_cell(n: &mut Numbers, class: CellClass, found_by: CellSource) -> Cell {
+    Cell {
+        alpha_deg: n.next(),
+        k: n.next(),
+        energy: n.next(),
+        class,
+        peaks: Some(2),
+        symmetric: Some(false),
+        stable: true,
+        dx: Some(n.next()),
+        y: Some(n.next()),
+        max_abs_eigenvalue: None,
+        speed: Some(n.next()),
+        vertical_excursion: Some(n.next()),
+        found_by,
+        running_y: Some(n.next()),
+    }
+}
+
+/// The curve map's answers, one of each kind.
+fn map_responses() -> Vec<Response> {
+    let mut n = Numbers(500.0);
+    let point = |n: &mut Numbers, bounds| CurvePoint {
+        alpha_deg: n.next(),
+        k: n.next(),
+        dx: Some(n.next()),
+        y: n.next(),
+        eigenvalues: vec![
+            Complex {
+                re: n.next(),
+                im: n.next(),
+            },
+            Complex {
+                re: n.next(),
+                im: 0.0,
+            },
+        ],
+        bounds_stability: bounds,
+    };
+    let curve = Curve {
+        kind: ChangeKind::NeimarkSacker {
+            angle_deg: n.next(),
+        },
+        gait: Gait::Walking,
+        period: Period::One,
+        symmetric: true,
+        energy: 816.0,
+        points: vec![point(&mut n, true), point(&mut n, false)],
+        ends: [
+            CurveEnd::Meets { plus_one: true },
+            CurveEnd::Grazes {
+                cause: EndCause::Step {
+                    failure: StepFailure::TookOff { time: n.next() },
+                },
+            },
+        ],
+        seed: (n.next(), n.next()),
+    };
+    let others = [
+        CurveEnd::Window,
+        CurveEnd::Turns,
+        CurveEnd::Closed,
+        CurveEnd::PointLimit,
+        CurveEnd::Lost,
+        CurveEnd::Meets { plus_one: false },
+    ];
+    let mut curves = vec![Some(curve.clone()), None];
+    for pair in others.chunks(2) {
+        curves.push(Some(Curve {
+            kind: ChangeKind::Fold,
+            period: Period::Two,
+            symmetric: false,
+            ends: [pair[0], pair[1]],
+            ..curve.clone()
+        }));
+    }
+    let coarse = MapCoarse {
+        cell: CoarseCell {
+            job: CellJob {
+                alpha_deg: n.next(),
+                k: n.next(),
+                index: (3, 4),
+            },
+            fixed_points: vec![fixed_point(
+                &mut n,
+                Gait::Walking,
+                FoundBy::NewtonFromIterate,
+            )],
+            class: CellClass::Walking {
+                peaks: 3,
+                symmetric: true,
+            },
+        },
+        scan: scan_cell(
+            &mut n,
+            CellClass::WalkingAndRunning {
+                peaks: 2,
+                symmetric: false,
+            },
+            CellSource::Search,
+        ),
+    };
+    let answers = vec![
+        MapAnswer::Coarse(vec![coarse]),
+        MapAnswer::Segments(vec![changes(), vec![]]),
+        MapAnswer::Traces(curves),
+        MapAnswer::Cells(vec![
+            scan_cell(&mut n, CellClass::None, CellSource::Continuation),
+            scan_cell(&mut n, CellClass::Running, CellSource::Search),
+        ]),
+    ];
+    answers
+        .into_iter()
+        .enumerate()
+        .map(|(i, answer)| Response::Map {
+            id: 30 + i as u32,
+            answer,
+            elapsed_ms: 1.5 + i as f64,
+        })
+        .collect()
+}
+
 fn requests() -> Vec<Request> {
+    let mut v = requests_before_the_map();
+    v.extend(map_requests());
+    v
+}
+
+fn requests_before_the_map() -> Vec<Request> {
     vec![
         Request::Analyse {
             id: 7,
@@ -329,6 +510,12 @@ fn changes() -> Vec<Change> {
 }
 
 fn responses() -> Vec<Response> {
+    let mut v = responses_before_the_map();
+    v.extend(map_responses());
+    v
+}
+
+fn responses_before_the_map() -> Vec<Response> {
     let cell = |class, peaks, symmetric, values| CellData {
         at: [69.25, 14_500.0, 816.0],
         class,
@@ -634,4 +821,63 @@ fn the_worker_ignores_what_is_not_a_request() {
     ] {
         assert_eq!(compute::handle(&words, || 0.0), None, "{words:?}");
     }
+}
+
+/// A slice of 66–70° × 8–12 kN/m at 816 J, fine 0.25° × 250 N/m.
+const SMALL: DomainAxes = DomainAxes {
+    alpha: Axis {
+        from: 66.0,
+        to: 70.0,
+        step: 0.25,
+    },
+    k: Axis {
+        from: 8_000.0,
+        to: 12_000.0,
+        step: 250.0,
+    },
+    coarse_alpha_step: 2.0,
+    coarse_k_step: 2_000.0,
+};
+
+/// Runs the curve map on `SMALL`, every message of it through the
+/// protocol (the page's request packed, the worker's `compute::answer`,
+/// its response packed) when `packed`, else in-process.
+fn run_map(packed: bool) -> CurveFill {
+    let mut s = CurveFill::new(SMALL, 2);
+    s.start(816.0).unwrap();
+    s.ready(0);
+    s.ready(1);
+    while !s.is_complete() {
+        let rs = s.requests();
+        assert!(!rs.is_empty());
+        for r in rs {
+            let answer = if packed {
+                let req = Request::Map {
+                    id: r.id,
+                    grid: r.grid,
+                    work: r.work.clone(),
+                };
+                let req = protocol::decode_request(&protocol::encode(&req)).unwrap();
+                let resp = compute::answer(req, || 0.0, &mut |_| {});
+                match protocol::decode_response(&protocol::encode(&resp)) {
+                    Some(Response::Map { id, answer, .. }) if id == r.id => answer,
+                    other => panic!("not the map's answer: {other:?}"),
+                }
+            } else {
+                bslip::schedule::curves::answer(&r.grid, &r.work)
+            };
+            assert!(s.on_answer(r.worker, r.id, answer));
+        }
+    }
+    s
+}
+
+#[test]
+fn the_curve_maps_real_work_comes_back_whole_through_the_protocol() {
+    let (through, direct) = (run_map(true), run_map(false));
+    assert!(!direct.curves().is_empty(), "the slice has curves");
+    assert_eq!(through.curves(), direct.curves());
+    assert_eq!(through.seeds(), direct.seeds());
+    assert_eq!(through.image(), direct.image());
+    assert!(through.coarse().eq(direct.coarse()));
 }

@@ -373,6 +373,26 @@ map-no-stable-gait = hier kein stabiler Gang
 map-no-workers = braucht Web Worker, und dieser Browser hat keinen gestartet
 map-workers-failed = die Worker der Karte sind ausgefallen (siehe Hinweis)
 map-stopped = angehalten: einige Zellen sind zweimal gescheitert (siehe Hinweis)
+map-cell-on-curve = { $cell } · auf einer Grenze: { $curve }
+map-curve = { $kind ->
+    [fold] Falte: ein Eigenwert erreicht +1, zwei Gangarten treffen sich und verschwinden
+    [period_doubling] Periodenverdopplung: ein Eigenwert durchläuft −1
+    [neimark_sacker] Neimark–Sacker: ein komplexes Eigenwertpaar kreuzt den Einheitskreis
+    [pitchfork] Verzweigungspunkt: die symmetrische und die asymmetrische Gangart tauschen ihre Stabilität
+   *[branch_end] Ende einer Gangart: ein Schritt existiert nicht mehr
+}
+map-curve-short = { $kind ->
+    [fold] Falte (λ = +1)
+    [period_doubling] Periodenverdopplung (λ = −1)
+    [neimark_sacker] Neimark–Sacker (|λ| = 1)
+    [pitchfork] Verzweigungspunkt
+   *[branch_end] Ende einer Gangart
+}
+map-progress-curves = Es = { $energy } J · verfolge die Grenzkurven… { $cells } Zellen
+map-progress-complete = Es = { $energy } J · fertig in { $seconds } s ({ $curves ->
+    [one] { $curves } Grenzkurve
+   *[other] { $curves } Grenzkurven
+}, { $cells } Zellen berechnet)
 class-none = kein stabiler Gang
 class-walking = Gehen, { $peaks ->
     [one] { $peaks } Maximum

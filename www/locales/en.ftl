@@ -377,6 +377,26 @@ map-no-stable-gait = no stable gait here
 map-no-workers = needs Web Workers, and this browser started none
 map-workers-failed = the map's workers failed (see the notice)
 map-stopped = stopped: some cells failed twice (see the notice)
+map-cell-on-curve = { $cell } · on a boundary: { $curve }
+map-curve = { $kind ->
+    [fold] fold: an eigenvalue reaches +1, two gaits meet and vanish
+    [period_doubling] period doubling: an eigenvalue passes −1
+    [neimark_sacker] Neimark–Sacker: a complex pair of eigenvalues crosses the unit circle
+    [pitchfork] branch point: the symmetric and the asymmetric gaits exchange stability
+   *[branch_end] end of a gait: a step stops existing
+}
+map-curve-short = { $kind ->
+    [fold] fold (λ = +1)
+    [period_doubling] period doubling (λ = −1)
+    [neimark_sacker] Neimark–Sacker (|λ| = 1)
+    [pitchfork] branch point
+   *[branch_end] end of a gait
+}
+map-progress-curves = Es = { $energy } J · tracing the boundary curves… { $cells } cells
+map-progress-complete = Es = { $energy } J · complete in { $seconds } s ({ $curves ->
+    [one] { $curves } boundary curve
+   *[other] { $curves } boundary curves
+}, { $cells } cells computed)
 class-none = no stable gait
 class-walking = walking, { $peaks ->
     [one] { $peaks } peak

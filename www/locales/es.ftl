@@ -373,6 +373,26 @@ map-no-stable-gait = aquí no hay marcha estable
 map-no-workers = necesita Web Workers, y este navegador no inició ninguno
 map-workers-failed = los workers del mapa fallaron (vea el aviso)
 map-stopped = detenido: algunas celdas fallaron dos veces (vea el aviso)
+map-cell-on-curve = { $cell } · sobre una frontera: { $curve }
+map-curve = { $kind ->
+    [fold] pliegue: un autovalor alcanza +1, dos marchas se encuentran y desaparecen
+    [period_doubling] duplicación de periodo: un autovalor pasa por −1
+    [neimark_sacker] Neimark–Sacker: un par complejo de autovalores cruza el círculo unidad
+    [pitchfork] punto de bifurcación: la marcha simétrica y la asimétrica intercambian su estabilidad
+   *[branch_end] fin de una marcha: un paso deja de existir
+}
+map-curve-short = { $kind ->
+    [fold] pliegue (λ = +1)
+    [period_doubling] duplicación de periodo (λ = −1)
+    [neimark_sacker] Neimark–Sacker (|λ| = 1)
+    [pitchfork] punto de bifurcación
+   *[branch_end] fin de una marcha
+}
+map-progress-curves = Es = { $energy } J · trazando las curvas frontera… { $cells } celdas
+map-progress-complete = Es = { $energy } J · completo en { $seconds } s ({ $curves ->
+    [one] { $curves } curva frontera
+   *[other] { $curves } curvas frontera
+}, { $cells } celdas calculadas)
 class-none = ninguna marcha estable
 class-walking = marcha, { $peaks ->
     [one] { $peaks } pico

@@ -370,6 +370,26 @@ map-no-stable-gait = aucune allure stable ici
 map-no-workers = nécessite des Web Workers, et ce navigateur n'en a lancé aucun
 map-workers-failed = les workers de la carte ont échoué (voir l'avis)
 map-stopped = arrêtée : des cellules ont échoué deux fois (voir l'avis)
+map-cell-on-curve = { $cell } · sur une frontière : { $curve }
+map-curve = { $kind ->
+    [fold] pli : une valeur propre atteint +1, deux allures se rencontrent et disparaissent
+    [period_doubling] doublement de période : une valeur propre passe par −1
+    [neimark_sacker] Neimark–Sacker : une paire complexe de valeurs propres traverse le cercle unité
+    [pitchfork] point de bifurcation : l'allure symétrique et l'allure asymétrique échangent leur stabilité
+   *[branch_end] fin d'une allure : un pas cesse d'exister
+}
+map-curve-short = { $kind ->
+    [fold] pli (λ = +1)
+    [period_doubling] doublement de période (λ = −1)
+    [neimark_sacker] Neimark–Sacker (|λ| = 1)
+    [pitchfork] point de bifurcation
+   *[branch_end] fin d'une allure
+}
+map-progress-curves = Es = { $energy } J · tracé des courbes frontières… { $cells } cellules
+map-progress-complete = Es = { $energy } J · terminée en { $seconds } s ({ $curves ->
+    [one] { $curves } courbe frontière
+   *[other] { $curves } courbes frontières
+}, { $cells } cellules calculées)
 class-none = aucune allure stable
 class-walking = marche, { $peaks ->
     [one] { $peaks } pic

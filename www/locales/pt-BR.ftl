@@ -373,6 +373,26 @@ map-no-stable-gait = nenhuma marcha estável aqui
 map-no-workers = precisa de Web Workers, e este navegador não iniciou nenhum
 map-workers-failed = os workers do mapa falharam (veja o aviso)
 map-stopped = parado: algumas células falharam duas vezes (veja o aviso)
+map-cell-on-curve = { $cell } · sobre uma fronteira: { $curve }
+map-curve = { $kind ->
+    [fold] dobra: um autovalor chega a +1, duas marchas se encontram e desaparecem
+    [period_doubling] duplicação de período: um autovalor passa por −1
+    [neimark_sacker] Neimark–Sacker: um par complexo de autovalores cruza o círculo unitário
+    [pitchfork] ponto de bifurcação: a marcha simétrica e a assimétrica trocam de estabilidade
+   *[branch_end] fim de uma marcha: um passo deixa de existir
+}
+map-curve-short = { $kind ->
+    [fold] dobra (λ = +1)
+    [period_doubling] duplicação de período (λ = −1)
+    [neimark_sacker] Neimark–Sacker (|λ| = 1)
+    [pitchfork] ponto de bifurcação
+   *[branch_end] fim de uma marcha
+}
+map-progress-curves = Es = { $energy } J · traçando as curvas de fronteira… { $cells } células
+map-progress-complete = Es = { $energy } J · completo em { $seconds } s ({ $curves ->
+    [one] { $curves } curva de fronteira
+   *[other] { $curves } curvas de fronteira
+}, { $cells } células calculadas)
 class-none = nenhuma marcha estável
 class-walking = caminhada, { $peaks ->
     [one] { $peaks } pico

@@ -355,6 +355,23 @@ map-no-stable-gait = 此处没有稳定步态
 map-no-workers = 需要 Web Worker，而此浏览器没有启动任何一个
 map-workers-failed = 参数图的 worker 失败（见提示）
 map-stopped = 已停止：部分单元两次失败（见提示）
+map-cell-on-curve = { $cell } · 在边界上：{ $curve }
+map-curve = { $kind ->
+    [fold] 折叠：一个特征值达到 +1，两种步态相遇并消失
+    [period_doubling] 倍周期：一个特征值穿过 −1
+    [neimark_sacker] Neimark–Sacker：一对复特征值穿过单位圆
+    [pitchfork] 分岔点：对称步态与非对称步态交换稳定性
+   *[branch_end] 步态的终点：一步不再存在
+}
+map-curve-short = { $kind ->
+    [fold] 折叠 (λ = +1)
+    [period_doubling] 倍周期 (λ = −1)
+    [neimark_sacker] Neimark–Sacker (|λ| = 1)
+    [pitchfork] 分岔点
+   *[branch_end] 步态终点
+}
+map-progress-curves = Es = { $energy } J · 正在追踪边界曲线… { $cells } 个单元
+map-progress-complete = Es = { $energy } J · 完成用时 { $seconds } s（{ $curves } 条边界曲线，已计算 { $cells } 个单元）
 class-none = 没有稳定步态
 class-walking = 行走，{ $peaks } 个峰，{ $symmetric ->
     [yes] 对称

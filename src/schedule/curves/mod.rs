@@ -12,6 +12,7 @@
 //! Only the latest start counts: results of an earlier one are dropped
 //! (the [`Scheduler`]'s generations).
 
+mod fine;
 pub mod regions;
 pub mod work;
 
@@ -21,13 +22,13 @@ mod tests;
 use super::domains::{DomainAxes, DomainCell};
 use super::pool::{Progress, Reply, Scheduler, WorkerState};
 use crate::model::studies::continuation::{
-    coarse_jobs, first_of_each, merge, segment_jobs, uncovered, BoundariesConfig, CellJob, Change,
-    CoarseCell, Curve, SegmentJob, MAX_ROUNDS,
+    coarse_jobs, distance_to, first_of_each, merge, segment_jobs, uncovered, BoundariesConfig,
+    CellJob, Change, CoarseCell, Curve, SegmentJob, MAX_ROUNDS,
 };
 use crate::model::studies::scan::{Axis, Cell, CellClass, Guess, ScanError, ScanGrid};
 use regions::{label, Separators};
 use std::collections::VecDeque;
-pub use work::{answer, map_config, map_settings, MapAnswer, MapCoarse, MapWork};
+pub use work::{answer, answer_each, map_config, map_settings, MapAnswer, MapCoarse, MapWork};
 
 /// Where the map is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -136,6 +137,11 @@ impl CurveFill {
         }
     }
 
+    /// The slice's extent.
+    pub fn axes(&self) -> &DomainAxes {
+        &self.axes
+    }
+
     /// Es of the current map.
     pub fn energy(&self) -> Option<f64> {
         self.energy
@@ -190,12 +196,35 @@ impl CurveFill {
         self.scheduler.replace(worker)
     }
 
-    /// The phase of the work that stopped the map (every worker it went to
-    /// failed); None while it goes on.
-    pub fn abandoned(&self) -> Option<Phase> {
+    /// The work that stopped the map (every worker it went to failed):
+    /// its phase, its number of items and the (α0, k) of its first; None
+    /// while the map goes on.
+    pub fn abandoned(&self) -> Option<(Phase, usize, (f64, f64))> {
         let cur = self.current.as_ref()?;
         let b = self.scheduler.abandoned().first()?;
-        Some(cur.batches[b.0].0)
+        let (phase, items) = &cur.batches[b.0];
+        let w = cur.grid.alpha().len();
+        let at = match (phase, items.first()) {
+            (_, None) => (f64::NAN, f64::NAN),
+            (Phase::Coarse, Some(&i)) => (cur.coarse_jobs[i].alpha_deg, cur.coarse_jobs[i].k),
+            (Phase::Segments, Some(&i)) => (cur.segment_jobs[i].alpha_deg, cur.segment_jobs[i].k),
+            (Phase::Traces { .. }, Some(&i)) => {
+                let p = &cur.tried[i].params;
+                (p.alpha0_deg, p.stiffness)
+            }
+            (_, Some(&i)) => (cur.grid.alpha().value(i % w), cur.grid.k().value(i / w)),
+        };
+        Some((*phase, items.len(), at))
+    }
+
+    /// The curve nearest (α0, k) within `within` (1°, 1 kN/m units), if any.
+    pub fn curve_near(&self, alpha: f64, k: f64, within: f64) -> Option<&Curve> {
+        self.curves()
+            .iter()
+            .map(|c| (distance_to(c, alpha, k), c))
+            .filter(|(d, _)| *d <= within)
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, c)| c)
     }
 
     /// The work to post now, one message to each idle worker.
@@ -323,17 +352,6 @@ impl CurveFill {
     /// Number of workers that have not failed.
     pub fn alive(&self) -> usize {
         self.scheduler.alive()
-    }
-}
-
-/// The walking part of a class (as the boundaries' search sees a cell).
-fn walking_part(c: CellClass) -> CellClass {
-    match c {
-        CellClass::WalkingAndRunning { peaks, symmetric } => {
-            CellClass::Walking { peaks, symmetric }
-        }
-        CellClass::Running => CellClass::None,
-        other => other,
     }
 }
 
@@ -479,78 +497,6 @@ impl Current {
         }
         self.todo = fine.into();
         Phase::Fine { round }
-    }
-
-    /// The lattice of the coarse cells in fine indices, along one axis of
-    /// `len` fine cells: every `stride`-th, and the last (the window's far
-    /// edge, which the coarse grid may not reach).
-    fn lattice(len: usize, stride: usize) -> Vec<usize> {
-        let mut v: Vec<usize> = (0..len).step_by(stride.max(1)).collect();
-        if v.last() != Some(&(len - 1)) {
-            v.push(len - 1);
-        }
-        v
-    }
-
-    /// The fine cells of the next fine round, not asked before: the
-    /// lattice's cells at the window's far edges; the cells on the segment
-    /// between two neighbouring lattice cells of different classes that no
-    /// curve crosses, or next to a coarse cell whose class is in doubt (the
-    /// boundaries' search and the scan's disagree); and cells whose region
-    /// is in doubt ([`regions::Labels::doubt`]), at most one in 5 × 5.
-    fn fine_cells(&self, seps: &Separators) -> Vec<usize> {
-        let (w, h) = (self.grid.alpha().len(), self.grid.k().len());
-        let (sx, sy) = self.cfg.stride;
-        let (xs, ys) = (Self::lattice(w, sx), Self::lattice(h, sy));
-        let mut out: Vec<usize> = Vec::new();
-        let want = |i: usize, out: &mut Vec<usize>| {
-            if self.cells[i].is_none() && !self.asked[i] && !out.contains(&i) {
-                out.push(i);
-            }
-        };
-        let point = |i: usize| (self.grid.alpha().value(i % w), self.grid.k().value(i / w));
-        let doubtful = |i: usize| {
-            self.coarse.iter().flatten().any(|c| {
-                self.index_at(c.cell.job.alpha_deg, c.cell.job.k) == Some(i)
-                    && walking_part(c.scan.class) != c.cell.class
-            })
-        };
-        for (yi, &y) in ys.iter().enumerate() {
-            for (xi, &x) in xs.iter().enumerate() {
-                let a = y * w + x;
-                want(a, &mut out);
-                let next = [
-                    xs.get(xi + 1).map(|&x2| y * w + x2),
-                    ys.get(yi + 1).map(|&y2| y2 * w + x),
-                ];
-                for b in next.into_iter().flatten() {
-                    let (Some(ca), Some(cb)) = (&self.cells[a], &self.cells[b]) else {
-                        continue;
-                    };
-                    let differ = ca.class != cb.class && !seps.crosses(point(a), point(b));
-                    if differ || doubtful(a) || doubtful(b) {
-                        let (xa, ya, xb, yb) = (a % w, a / w, b % w, b / w);
-                        let steps = xa.abs_diff(xb).max(ya.abs_diff(yb));
-                        for s in 1..steps {
-                            let xm = xa + (xb - xa) * s / steps;
-                            let ym = ya + (yb - ya) * s / steps;
-                            want(ym * w + xm, &mut out);
-                        }
-                    }
-                }
-            }
-        }
-        let mut picked: Vec<usize> = Vec::new();
-        for i in (0..w * h).filter(|&i| self.doubt[i]) {
-            let far = picked
-                .iter()
-                .all(|&j| (i % w).abs_diff(j % w) > 2 || (i / w).abs_diff(j / w) > 2);
-            if far {
-                picked.push(i);
-                want(i, &mut out);
-            }
-        }
-        out
     }
 
     /// The picture from the cells known and the curves.

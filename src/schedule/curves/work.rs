@@ -122,33 +122,55 @@ fn scan_at(grid: &ScanGrid, alpha: f64, k: f64, hint: &Guess) -> Cell {
 /// Computes `work` on the fine grid `grid` (its slice's boundaries as
 /// [`map_config`] sets them).
 pub fn answer(grid: &ScanGrid, work: &MapWork) -> MapAnswer {
+    answer_each(grid, work, &mut || {})
+}
+
+/// [`answer`], calling `beat` after each item (a worker's heartbeat).
+pub fn answer_each(grid: &ScanGrid, work: &MapWork, beat: &mut dyn FnMut()) -> MapAnswer {
     let cfg = map_config(grid);
+    let mut each = |n: usize, f: &mut dyn FnMut(usize)| {
+        for i in 0..n {
+            f(i);
+            beat();
+        }
+    };
     match work {
-        MapWork::Coarse(jobs) => MapAnswer::Coarse(
-            jobs.iter()
-                .map(|j| MapCoarse {
+        MapWork::Coarse(jobs) => {
+            let mut out = Vec::with_capacity(jobs.len());
+            each(jobs.len(), &mut |i| {
+                let j = &jobs[i];
+                out.push(MapCoarse {
                     cell: coarse_cell(j, &cfg),
                     scan: scan_at(grid, j.alpha_deg, j.k, &Guess::default()),
-                })
-                .collect(),
-        ),
+                });
+            });
+            MapAnswer::Coarse(out)
+        }
         MapWork::Segments(jobs) => {
-            MapAnswer::Segments(jobs.iter().map(|j| trace_segment(j, &cfg)).collect())
+            let mut out = Vec::with_capacity(jobs.len());
+            each(jobs.len(), &mut |i| out.push(trace_segment(&jobs[i], &cfg)));
+            MapAnswer::Segments(out)
         }
         MapWork::Traces(seeds) => {
-            MapAnswer::Traces(seeds.iter().map(|s| trace_seed(s, &cfg)).collect())
+            let mut out = Vec::with_capacity(seeds.len());
+            each(seeds.len(), &mut |i| out.push(trace_seed(&seeds[i], &cfg)));
+            MapAnswer::Traces(out)
         }
         MapWork::Cells { cells, hints } => {
             let w = grid.alpha().len();
-            MapAnswer::Cells(
-                cells
-                    .iter()
-                    .zip(hints)
-                    .map(|(&i, h)| {
-                        scan_at(grid, grid.alpha().value(i % w), grid.k().value(i / w), h)
-                    })
-                    .collect(),
-            )
+            let none = Guess::default();
+            let mut out = Vec::with_capacity(cells.len());
+            each(cells.len(), &mut |n| {
+                let i = cells[n];
+                let h = hints.get(n).unwrap_or(&none);
+                out.push(scan_at(
+                    grid,
+                    grid.alpha().value(i % w),
+                    grid.k().value(i / w),
+                    h,
+                ));
+            });
+            MapAnswer::Cells(out)
         }
     }
 }

@@ -142,6 +142,15 @@ pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) ->
             id,
             result: basin_cells(spec, &job, now, &mut || beat(id)),
         },
+        Request::Map { id, grid, work } => {
+            let t0 = now();
+            let answer = bslip::schedule::curves::answer_each(&grid, &work, &mut || beat(id));
+            Response::Map {
+                id,
+                answer,
+                elapsed_ms: now() - t0,
+            }
+        }
         Request::ScanCells {
             id,
             grid,

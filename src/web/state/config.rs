@@ -35,7 +35,8 @@ pub const SAMPLE_DT: f64 = 1.0 / 200.0;
 pub const TRAIL_POINTS: usize = 2400;
 
 /// The map's slice: α0 60–80° by 0.25°, k 5–30 kN/m by 0.25 kN/m (81 × 101
-/// cells); first coarse, by 2° and 2.5 kN/m (11 × 11).
+/// cells); first coarse, by 2° and 2 kN/m (11 × 13: the boundaries' stride,
+/// `bslip::schedule::curves::map_config`).
 pub const MAP_SLICE: DomainAxes = DomainAxes {
     alpha: Axis {
         from: 60.0,
@@ -48,5 +49,5 @@ pub const MAP_SLICE: DomainAxes = DomainAxes {
         step: 250.0,
     },
     coarse_alpha_step: 2.0,
-    coarse_k_step: 2_500.0,
+    coarse_k_step: 2_000.0,
 };

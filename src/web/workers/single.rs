@@ -201,8 +201,10 @@ impl SingleWorker {
             Response::Working { .. } => {
                 self.watch.heard(0, now);
             }
-            Response::ScanCells { .. } | Response::Basin { .. } | Response::WorkerFailed { .. } => {
-            }
+            Response::ScanCells { .. }
+            | Response::Map { .. }
+            | Response::Basin { .. }
+            | Response::WorkerFailed { .. } => {}
         }
         if let Some(req) = queued.take_waiting() {
             self.send(*req, now);

@@ -187,6 +187,13 @@ impl DomainsPanel {
             let _ =
                 c.draw_image_with_html_canvas_element_and_dw_and_dh(&image.canvas, l, t, pw, ph);
         }
+        // The curves over the cells, clipped to the plot.
+        c.save();
+        c.begin_path();
+        c.rect(l, t, pw, ph);
+        c.clip();
+        self.draw_curves(|a, k| (f.x_of(a), f.y_of(k)));
+        c.restore();
         // Axes.
         c.set_stroke_style_str(pal.ink);
         c.set_fill_style_str(pal.ink);
@@ -231,16 +238,20 @@ impl DomainsPanel {
         let _ = c.fill_text(&unit, 4.0 * dpr, t - 8.0 * dpr);
         let from = l.max(4.0 * dpr + label::width(c, &unit) + 2.0 * gap);
         let energy = self.scan.energy().unwrap_or(f64::NAN);
-        let cells = self.scan.counts().0;
+        let cells = self.scan.computed();
         let args = Args::new()
             .num("energy", Number::int(energy.round()))
-            .num("cells", Number::int(cells as f64));
+            .num("cells", Number::int(cells as f64))
+            .num("curves", Number::int(self.scan.curves().len() as f64));
         let full = match self.times.full_ms {
             Some(ms) => words::ta(
-                "map-progress-full",
+                "map-progress-complete",
                 args.clone().num("seconds", Number::fixed(ms / 1000.0, 1)),
             ),
-            None if self.scan.coarse_done() => words::ta("map-progress-refining", args.clone()),
+            None if !self.scan.curves().is_empty() => {
+                words::ta("map-progress-refining", args.clone())
+            }
+            None if self.scan.coarse_done() => words::ta("map-progress-curves", args.clone()),
             None if self.scan.grid().is_some() => words::ta("map-progress-coarse", args.clone()),
             None => words::ta("map-progress-idle", args.clone()),
         };
@@ -285,6 +296,8 @@ impl DomainsPanel {
             }
             y += row;
         }
+        let left = rows.saturating_sub(classes.len());
+        y = self.curves_legend(pal, (x0, y), row, left, text_room);
         if classes.is_empty() && self.times.full_ms.is_some() {
             let none = words::t("map-no-stable-gait");
             if let Some(text) = label::fitting(c, &[&none, label::first_clause(&none)], w - x0) {

@@ -1,8 +1,11 @@
 //! The parameter map: the α0 × k slice at the current Es, coloured by the
-//! class of each cell (the paper's figure 4b), computed by Web Workers,
-//! coarse to fine along the boundaries between classes. Which cells go to
+//! class of each cell (the paper's figure 4b), drawn from curves: Web
+//! Workers compute the coarse cells, trace the stability and existence
+//! boundaries as curves, and fine cells only where the curves do not explain
+//! the coarse cells; every other cell shows its region's class. The curves
+//! are drawn over the cells, typed by line style. Which work goes to
 //! which worker, in what order, and what counts of their replies is
-//! [`bslip::schedule::DomainFill`]'s to decide; this is the view and the
+//! [`bslip::schedule::CurveFill`]'s to decide; this is the view and the
 //! wiring: the workers, the canvas (`draw.rs`), and hover, click and
 //! keyboard ([`input`]).
 //!
@@ -11,6 +14,7 @@
 //! changed it and scaled up onto the visible one, so a redraw is one image
 //! copy and the axes whatever the number of cells.
 
+mod curves;
 mod draw;
 pub mod input;
 
@@ -23,11 +27,11 @@ use crate::state::quantity::STIFFNESS;
 use crate::state::words;
 use crate::workers::{budget, Pool};
 use bslip::i18n::{Args, Number};
-use bslip::model::maps::gait::GaitChoice;
-use bslip::model::studies::scan::{Cell, CellClass, ScanGrid};
+use bslip::model::studies::continuation::Curve;
+use bslip::model::studies::scan::{CellClass, ScanGrid};
 use bslip::plot::class_color;
 use bslip::plot::classes::SHARED_PEAKS;
-use bslip::schedule::{DomainCell, DomainFill};
+use bslip::schedule::{CurveFill, DomainCell, MapAnswer};
 use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
@@ -54,14 +58,12 @@ impl DomainPoint {
     }
 }
 
-/// A worker's answer to a request of cells.
-pub struct CellsReply<'a> {
+/// A worker's answer to the map's work.
+pub struct MapReply {
     /// The request's id.
     pub id: u32,
-    /// The cells computed.
-    pub cells: &'a [usize],
-    /// Their results, in the same order.
-    pub results: &'a [Cell],
+    /// The results.
+    pub answer: MapAnswer,
     /// The worker's time computing them (ms).
     pub busy_ms: f64,
 }
@@ -71,8 +73,10 @@ pub struct CellsReply<'a> {
 pub struct DomainTimes {
     /// To the complete coarse picture.
     pub coarse_ms: Option<f64>,
-    /// To full resolution.
+    /// To the complete map (regions and curves).
     pub full_ms: Option<f64>,
+    /// To the curves (traced and merged).
+    pub curves_ms: Option<f64>,
     /// Fine cells computed so far (the rest is filled).
     pub cells: usize,
     /// The workers' time computing the cells so far, summed over the
@@ -135,7 +139,7 @@ impl Image {
 pub struct DomainsPanel {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
-    scan: DomainFill,
+    scan: CurveFill,
     /// The scan stopped at a batch that every worker it went to failed on
     /// (told once).
     pub stopped: bool,
@@ -170,7 +174,7 @@ impl DomainsPanel {
         DomainsPanel {
             canvas,
             ctx,
-            scan: DomainFill::new(MAP_SLICE, workers),
+            scan: CurveFill::new(MAP_SLICE, workers),
             stopped: false,
             image: None,
             repaint: false,
@@ -250,13 +254,11 @@ impl DomainsPanel {
             return;
         }
         for r in self.scan.requests() {
-            let budget = budget::map_cells(r.cells.len());
-            let req = Request::ScanCells {
+            let budget = budget::map_cells(r.work.len());
+            let req = Request::Map {
                 id: r.id,
                 grid: r.grid,
-                cells: r.cells,
-                hints: r.hints,
-                gait: GaitChoice::Both,
+                work: r.work,
             };
             pool.post(r.worker, &req, now, budget);
         }
@@ -288,20 +290,15 @@ impl DomainsPanel {
         }
         self.revision += 1;
         self.post(pool, now);
-        if let (Some(cells), Some(grid)) = (self.scan.abandoned(), self.scan.grid()) {
+        if let Some((_, items, (alpha, k))) = self.scan.abandoned() {
             if !self.stopped {
                 self.stopped = true;
-                let w = grid.alpha().len();
-                let first = cells.first().copied().unwrap_or(0);
                 return Some(words::ta(
                     "map-outcome-stopped",
                     Args::new()
-                        .num("cells", Number::int(cells.len() as f64))
-                        .num("alpha", Number::fixed(grid.alpha().value(first % w), 2))
-                        .num(
-                            "k",
-                            Number::fixed(STIFFNESS.shown(grid.k().value(first / w)), 2),
-                        ),
+                        .num("cells", Number::int(items as f64))
+                        .num("alpha", Number::fixed(alpha, 2))
+                        .num("k", Number::fixed(STIFFNESS.shown(k), 2)),
                 ));
             }
         }
@@ -316,25 +313,26 @@ impl DomainsPanel {
         })
     }
 
-    /// Worker `i` replied to request `id` with `results` for `cells`,
-    /// having computed for `busy_ms`.
-    pub fn on_cells(&mut self, i: usize, reply: CellsReply, pool: &mut Pool, now: f64) {
-        let CellsReply {
+    /// Worker `i` answered request `id`, having computed for `busy_ms`.
+    pub fn on_answer(&mut self, i: usize, reply: MapReply, pool: &mut Pool, now: f64) {
+        let MapReply {
             id,
-            cells,
-            results,
+            answer,
             busy_ms,
         } = reply;
-        if self.scan.on_cells(i, id, cells, results) {
+        if self.scan.on_answer(i, id, answer) {
             self.times.busy_ms += busy_ms;
             self.repaint = true;
             if self.times.coarse_ms.is_none() && self.scan.coarse_done() {
                 self.times.coarse_ms = Some(now - self.started_ms);
             }
+            if self.times.curves_ms.is_none() && !self.scan.curves().is_empty() {
+                self.times.curves_ms = Some(now - self.started_ms);
+            }
             if self.times.full_ms.is_none() && self.scan.is_complete() {
                 self.times.full_ms = Some(now - self.started_ms);
             }
-            self.times.cells = self.scan.counts().0;
+            self.times.cells = self.scan.computed();
             self.results += 1;
         }
         self.post(pool, now);
@@ -368,14 +366,45 @@ impl DomainsPanel {
                 )
             }
         };
-        words::ta(
+        let cell = words::ta(
             "map-cell",
             Args::new()
                 .num("alpha", Number::fixed(at.alpha_deg, 2))
                 .num("k", Number::fixed(STIFFNESS.shown(at.stiffness), 2))
                 .str("what", what),
-        )
+        );
+        match self.curve_at(at) {
+            Some(c) => words::ta(
+                "map-cell-on-curve",
+                Args::new()
+                    .str("cell", cell)
+                    .str("curve", curve_name(c, false)),
+            ),
+            None => cell,
+        }
     }
+
+    /// The curve through the cell at `at` (within one cell's diagonal).
+    pub fn curve_at(&self, at: DomainPoint) -> Option<&Curve> {
+        let a = &self.scan.axes().alpha;
+        let k = &self.scan.axes().k;
+        let within = a.step.hypot(k.step / 1000.0) * 0.75;
+        self.scan.curve_near(at.alpha_deg, at.stiffness, within)
+    }
+}
+
+/// A curve's name in words (`short`: the legend's).
+pub fn curve_name(c: &Curve, short: bool) -> String {
+    let kind = c.kind.code();
+    let args = Args::new().str("kind", kind);
+    words::ta(
+        if short {
+            "map-curve-short"
+        } else {
+            "map-curve"
+        },
+        args,
+    )
 }
 
 impl Panel for DomainsPanel {
@@ -413,6 +442,7 @@ impl Panel for DomainsPanel {
             .u(self.revision)
             .opt(self.scan.energy())
             .b(self.scan.is_complete())
+            .u(self.scan.curves().len() as u64)
             .b(self.stopped);
         Key::with_soon(now, Print::default().u(self.results), REDRAW_MS)
     }

@@ -3,13 +3,16 @@
 //! ([`pack`]; a `Float64Array` on the way).
 //!
 //! Each message starts with its tag: a request 1 (analyse), 2 (map cells),
-//! 3 (basin cells) or 4 (branch); a response 11 (ready), 12 (worker
-//! failed), 13 (working), 14 (analysis), 15 (basin), 16 (map cells) or 17
-//! (branch); then its fields in order (`branch.rs` packs the branch's). The basin's job and answer are lists of numbers of their own
+//! 3 (basin cells), 4 (branch) or 5 (the curve map's work); a response 11
+//! (ready), 12 (worker failed), 13 (working), 14 (analysis), 15 (basin),
+//! 16 (map cells), 17 (branch) or 18 (the curve map's answer); then its
+//! fields in order (`branch.rs` packs the branch's, `map.rs` the curve
+//! map's). The basin's job and answer are lists of numbers of their own
 //! inside ([`basin`]).
 
 pub mod basin;
 mod branch;
+mod map;
 pub mod pack;
 
 use bslip::model::maps::fixed_points::FixedPoint;
@@ -20,6 +23,7 @@ use bslip::model::studies::analysis::{Analysis, GaitSummary};
 use bslip::model::studies::continuation::Change;
 use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
 use bslip::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
+use bslip::schedule::curves::{MapAnswer, MapWork};
 use pack::{Pack, Reader};
 
 /// A fixed point with its gait's scalars (the CLI's `FixedPointReport`, unflattened).
@@ -156,6 +160,15 @@ pub enum Request {
         /// ([`basin::BasinJob::pack`]).
         job: Vec<f64>,
     },
+    /// Work of the map from curves (`bslip::schedule::MapRequest`).
+    Map {
+        /// The hand-out's number; the reply carries it back.
+        id: u32,
+        /// The fine grid (it fixes the boundaries' setting).
+        grid: ScanGrid,
+        /// What to compute.
+        work: MapWork,
+    },
 }
 
 /// What the branches panel asks: the branch of fixed points of `gait`
@@ -267,6 +280,15 @@ pub enum Response {
         /// The outcomes packed as numbers, or the parameter error's message.
         result: Result<Vec<f64>, String>,
     },
+    /// The answer to [`Request::Map`].
+    Map {
+        /// The request's number.
+        id: u32,
+        /// One result per item of the work.
+        answer: MapAnswer,
+        /// Time the worker spent (ms).
+        elapsed_ms: f64,
+    },
     /// The answer to [`Request::ScanCells`].
     ScanCells {
         /// The request's number.
@@ -285,7 +307,8 @@ pub enum Response {
 /// independently, so the same id may be both a map's and a basin's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Asked {
-    /// The kind: 0 analysis, 1 map cells, 2 basin cells, 3 a branch.
+    /// The kind: 0 analysis, 1 map cells, 2 basin cells, 3 a branch, 4 the
+    /// curve map's work.
     pub kind: u8,
     /// The request's id.
     pub id: u32,
@@ -299,6 +322,7 @@ impl Asked {
             Request::ScanCells { id, .. } => Asked { kind: 1, id: *id },
             Request::Basin { id, .. } => Asked { kind: 2, id: *id },
             Request::Branch { id, .. } => Asked { kind: 3, id: *id },
+            Request::Map { id, .. } => Asked { kind: 4, id: *id },
         }
     }
 
@@ -309,6 +333,7 @@ impl Asked {
             Response::ScanCells { id, .. } => Some(Asked { kind: 1, id: *id }),
             Response::Basin { id, .. } => Some(Asked { kind: 2, id: *id }),
             Response::Branch { id, .. } => Some(Asked { kind: 3, id: *id }),
+            Response::Map { id, .. } => Some(Asked { kind: 4, id: *id }),
             Response::Ready | Response::Working { .. } | Response::WorkerFailed { .. } => None,
         }
     }
@@ -415,6 +440,11 @@ impl Pack for Request {
                 out.extend_from_slice(&[4.0, *id as f64]);
                 job.pack(out);
             }
+            Request::Map { id, grid, work } => {
+                out.extend_from_slice(&[5.0, *id as f64]);
+                grid.pack(out);
+                work.pack(out);
+            }
         }
     }
     fn unpack(r: &mut Reader) -> Option<Self> {
@@ -440,6 +470,11 @@ impl Pack for Request {
             4 => Some(Request::Branch {
                 id,
                 job: Pack::unpack(r)?,
+            }),
+            5 => Some(Request::Map {
+                id,
+                grid: Pack::unpack(r)?,
+                work: Pack::unpack(r)?,
             }),
             _ => None,
         }
@@ -478,6 +513,15 @@ impl Pack for Response {
                 out.extend_from_slice(&[17.0, *id as f64]);
                 result.pack(out);
             }
+            Response::Map {
+                id,
+                answer,
+                elapsed_ms,
+            } => {
+                out.extend_from_slice(&[18.0, *id as f64]);
+                answer.pack(out);
+                elapsed_ms.pack(out);
+            }
         }
     }
     fn unpack(r: &mut Reader) -> Option<Self> {
@@ -506,6 +550,11 @@ impl Pack for Response {
             17 => Some(Response::Branch {
                 id: Pack::unpack(r)?,
                 result: Pack::unpack(r)?,
+            }),
+            18 => Some(Response::Map {
+                id: Pack::unpack(r)?,
+                answer: Pack::unpack(r)?,
+                elapsed_ms: Pack::unpack(r)?,
             }),
             _ => None,
         }

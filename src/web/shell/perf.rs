@@ -172,6 +172,7 @@ impl Perf {
         set("workerMs", self.worker_ms.unwrap_or(f64::NAN));
         set("mapCoarseMs", self.map.coarse_ms.unwrap_or(f64::NAN));
         set("mapFullMs", self.map.full_ms.unwrap_or(f64::NAN));
+        set("mapCurvesMs", self.map.curves_ms.unwrap_or(f64::NAN));
         set("basinFirstMs", self.basin.first_ms.unwrap_or(f64::NAN));
         set("basinFullMs", self.basin.full_ms.unwrap_or(f64::NAN));
         set("basinCheckedMs", self.basin.checked_ms.unwrap_or(f64::NAN));

@@ -187,6 +187,17 @@ impl DomainsPanel {
             let _ =
                 c.draw_image_with_html_canvas_element_and_dw_and_dh(&image.canvas, l, t, pw, ph);
         }
+        // Where the plot is (CSS px) and what it spans, for the tests.
+        if self.scan.is_complete() {
+            let (a0, a1) = extent(&f.alpha);
+            let (k0, k1) = extent(&f.k);
+            let v = [l / dpr, t / dpr, pw / dpr, ph / dpr, a0, a1, k0, k1];
+            let _ = js_sys::Reflect::set(
+                &dom::window(),
+                &wasm_bindgen::JsValue::from_str("bslipMapFrame"),
+                &js_sys::Float64Array::from(&v[..]).into(),
+            );
+        }
         // The curves over the cells, clipped to the plot.
         c.save();
         c.begin_path();

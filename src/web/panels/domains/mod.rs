@@ -331,6 +331,7 @@ impl DomainsPanel {
             }
             if self.times.full_ms.is_none() && self.scan.is_complete() {
                 self.times.full_ms = Some(now - self.started_ms);
+                publish_curves(self.scan.energy(), self.scan.curves());
             }
             self.times.cells = self.scan.computed();
             self.results += 1;
@@ -391,6 +392,29 @@ impl DomainsPanel {
         let within = a.step.hypot(k.step / 1000.0) * 0.75;
         self.scan.curve_near(at.alpha_deg, at.stiffness, within)
     }
+}
+
+/// `window.bslipMapCurves`: the complete map's Es and curves, each its kind
+/// (`ChangeKind::code`) and its points as α0 (deg), k (N/m) pairs, for the
+/// tests that compare them with `bslip boundaries`.
+fn publish_curves(energy: Option<f64>, curves: &[Curve]) {
+    use wasm_bindgen::JsValue;
+    let set = |o: &js_sys::Object, k: &str, v: &JsValue| {
+        let _ = js_sys::Reflect::set(o, &JsValue::from_str(k), v);
+    };
+    let list = js_sys::Array::new();
+    for c in curves {
+        let o = js_sys::Object::new();
+        set(&o, "kind", &JsValue::from_str(c.kind.code()));
+        set(&o, "symmetric", &JsValue::from_bool(c.symmetric));
+        let xy: Vec<f64> = c.points.iter().flat_map(|p| [p.alpha_deg, p.k]).collect();
+        set(&o, "points", &js_sys::Float64Array::from(xy.as_slice()).into());
+        list.push(&o);
+    }
+    let o = js_sys::Object::new();
+    set(&o, "energy", &JsValue::from_f64(energy.unwrap_or(f64::NAN)));
+    set(&o, "curves", &list);
+    set(&dom::window(), "bslipMapCurves", &o);
 }
 
 /// A curve's name in words (`short`: the legend's).

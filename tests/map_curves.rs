@@ -38,6 +38,8 @@ fn run(energy: f64) -> (CurveFill, Vec<Phase>) {
     s.ready(0);
     s.ready(1);
     let mut phases = vec![s.phase().unwrap()];
+    // The time each phase's work took (one thread), printed.
+    let mut spent: Vec<(Phase, f64)> = vec![(Phase::Coarse, 0.0)];
     while !s.is_complete() {
         let rs = s.requests();
         assert!(
@@ -45,13 +47,20 @@ fn run(energy: f64) -> (CurveFill, Vec<Phase>) {
             "{energy} J: incomplete with nothing to post"
         );
         for r in rs.iter().rev() {
-            assert!(s.on_answer(r.worker, r.id, answer(&r.grid, &r.work)));
+            let t0 = std::time::Instant::now();
+            let a = answer(&r.grid, &r.work);
+            spent.last_mut().unwrap().1 += t0.elapsed().as_secs_f64();
+            assert!(s.on_answer(r.worker, r.id, a));
             let p = s.phase().unwrap();
+            if spent.last().unwrap().0 != p {
+                spent.push((p, 0.0));
+            }
             if phases.last() != Some(&p) {
                 phases.push(p);
             }
         }
     }
+    eprintln!("{energy} J: seconds per phase {spent:?}");
     (s, phases)
 }
 

@@ -408,7 +408,11 @@ fn publish_curves(energy: Option<f64>, curves: &[Curve]) {
         set(&o, "kind", &JsValue::from_str(c.kind.code()));
         set(&o, "symmetric", &JsValue::from_bool(c.symmetric));
         let xy: Vec<f64> = c.points.iter().flat_map(|p| [p.alpha_deg, p.k]).collect();
-        set(&o, "points", &js_sys::Float64Array::from(xy.as_slice()).into());
+        set(
+            &o,
+            "points",
+            &js_sys::Float64Array::from(xy.as_slice()).into(),
+        );
         list.push(&o);
     }
     let o = js_sys::Object::new();

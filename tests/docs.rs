@@ -185,10 +185,7 @@ const SRC_LINE_LIMIT: usize = 600;
 
 /// Files allowed over [`SRC_LINE_LIMIT`] for now; a listed file that is no
 /// longer over it fails the test (strike it).
-const LONG_FILES_FOR_NOW: [&str; 1] = [
-    // split by the curves work
-    "src/schedule/domains.rs",
-];
+const LONG_FILES_FOR_NOW: [&str; 0] = [];
 
 /// Butcher tableaus (`src/model/plant/integrator/*_tableau.rs`) are tables
 /// of coefficients, set aside by issue 20's bar.

@@ -288,6 +288,11 @@ impl Crate {
             {
                 continue;
             }
+            // A `tests.rs` is a `#[cfg(test)] mod tests;`: test code, left
+            // out as inline test modules are.
+            if rel.file_name().is_some_and(|f| f == "tests.rs") {
+                continue;
+            }
             let mut module: Module = rel
                 .iter()
                 .map(|p| p.to_string_lossy().trim_end_matches(".rs").to_string())

@@ -2,7 +2,7 @@
 //! the keyboard cursor, moved by the arrows) is described below the map; a
 //! click, or Enter, moves the sliders there.
 
-use super::DomainPoint;
+use super::panel::DomainPoint;
 use crate::page::Shared;
 use crate::shell::dom;
 use crate::state::action::Action;

@@ -40,18 +40,21 @@ pub fn font(px: f64) -> FontDesc<'static> {
 }
 
 /// The size (width, height in pixels) of `text` in `font` as the backend
-/// of `area` estimates it: plotters' layout of the font, which is what
-/// `DrawingBackend::estimate_text_size` gives for both backends used here —
-/// on a canvas the browser's layout of the font (a measured span), in SVG
-/// a per-character estimate.
+/// of `area` estimates it (`DrawingBackend::estimate_text_size`, turned
+/// with the font's transform like `FontDesc::box_size`): plotters' layout
+/// of the font — on a canvas the browser's layout of the font (a measured
+/// span, which the page's backend remembers), in SVG a per-character
+/// estimate.
 pub fn text_size<DB: DrawingBackend>(
-    _area: &DrawingArea<DB, Shift>,
+    area: &DrawingArea<DB, Shift>,
     text: &str,
     font: &TextStyle,
 ) -> (i32, i32) {
-    font.font
-        .box_size(text)
-        .map_or((0, 0), |(w, h)| (w as i32, h as i32))
+    area.estimate_text_size(text, font)
+        .map_or((0, 0), |(w, h)| {
+            let (w, h) = font.font.get_transform().transform(w as i32, h as i32);
+            (w.abs(), h.abs())
+        })
 }
 
 /// `text` as it fits `room` pixels in `font` on `area`: whole, or its

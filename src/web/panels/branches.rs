@@ -6,6 +6,7 @@
 //! `continuation::sentence`), the current point ringed. A click on the
 //! plot moves the slider there.
 
+use super::canvas::Canvas;
 use super::{Key, Panel, Print, View};
 use crate::page::Shared;
 use crate::shell::dom;
@@ -22,7 +23,6 @@ use bslip::plot::bifurcation::{
     draw_bifurcation_styled, BifurcationPlot, BifurcationStyle, BranchLine, ChangeMark, PlotFrame,
 };
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::{HtmlCanvasElement, HtmlSelectElement, MouseEvent};
 
 /// The branches panel.
@@ -228,8 +228,7 @@ impl Panel for BranchesPanel {
         if let Some(b) = &app.branch {
             dom::set_attr("branches", "data-vary", b.vary.as_str());
         }
-        let backend =
-            CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
+        let backend = Canvas::on(&self.canvas).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
         let style = style_of(pal);
         let Some(b) = &app.branch else {

@@ -11,7 +11,8 @@
 //! theme), and at most every `wait_ms` when only its `soon` part does (new
 //! cells of a map that is filling). That is the one rule for redrawing.
 //!
-//! - [`label`]: canvas labels measured before they are placed.
+//! - [`label`]: canvas labels measured before they are placed; [`canvas`]:
+//!   the plotted panels' plotters backend (text sizes remembered).
 //! - [`stage`]: the animation; [`plots`]: the live plots; [`pattern`]: the
 //!   stance pattern; [`domains`]: the α0 × k domain map; [`return_map`]:
 //!   the return-map panel (the apex section or the cobweb, and the basin);
@@ -21,6 +22,7 @@
 //! The key and the rule are [`crate::state::redraw`]'s.
 
 pub mod branches;
+pub mod canvas;
 pub mod domains;
 pub mod label;
 pub mod pattern;

@@ -2,6 +2,7 @@
 //! figure 3 (`bslip::plot::draw_stance_pattern`, as `bslip figure 3`
 //! draws a column).
 
+use super::canvas::Canvas;
 use super::{Key, Panel, Print, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
@@ -13,7 +14,6 @@ use bslip::plot::{
     draw_stance_pattern_labelled, PatternColors, PatternLabels, PatternStyle, StanceAxes, StanceX,
 };
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 type Fail = Box<dyn std::error::Error>;
@@ -59,8 +59,7 @@ impl PatternPlot {
         title: &str,
         pal: &Palette,
     ) -> Result<(), Fail> {
-        let backend =
-            CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
+        let backend = Canvas::on(&self.canvas).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
         root.fill(&rgb(pal.background))?;
         let style = pattern_style(pal);

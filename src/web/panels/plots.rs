@@ -3,6 +3,7 @@
 //! stance pattern of the current fixed point (the paper's figure 3), drawn
 //! by [`bslip::plot::draw_stance_pattern`] in the page's style.
 
+use super::canvas::Canvas;
 use super::{Key, Panel, Print, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
@@ -13,10 +14,9 @@ use bslip::i18n::Number;
 use bslip::plot::{has_room, label_count, text_size};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-type Area = DrawingArea<CanvasBackend, Shift>;
+type Area = DrawingArea<Canvas, Shift>;
 type Fail = Box<dyn std::error::Error>;
 
 fn font(px: f64, color: RGBColor) -> TextStyle<'static> {
@@ -227,8 +227,7 @@ impl Panel for LivePlots {
 impl LivePlots {
     /// Draws the window of history.
     fn draw_plots(&self, app: &App, pal: &Palette) -> Result<(), Fail> {
-        let backend =
-            CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
+        let backend = Canvas::on(&self.canvas).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
         root.fill(&rgb(pal.background))?;
         let (Some(p), Some(run)) = (app.params, app.run.as_ref()) else {

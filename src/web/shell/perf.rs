@@ -33,6 +33,9 @@ pub struct Perf {
     plain: VecDeque<f64>,
     /// The longest time of named parts of a frame since the last reset (ms).
     part_max: Vec<(&'static str, f64)>,
+    /// The draws of each panel since the last reset: their times (ms),
+    /// published as `{part}DrawsMedianMs` and their count as `{part}Draws`.
+    draws: Vec<(&'static str, VecDeque<f64>, u64)>,
 }
 
 /// The largest of `v` (NaN when empty).
@@ -77,6 +80,7 @@ impl Perf {
             self.returnmap.clear();
             self.plain.clear();
             self.part_max.clear();
+            self.draws.clear();
         }
         if let Some(prev) = self.last_start {
             self.intervals.push_back(start - prev);
@@ -122,6 +126,7 @@ impl Perf {
             "returnmap" => ("returnmapDraw", Some(&mut self.returnmap)),
             "pattern" => ("pattern", None),
             "map" => ("map", None),
+            "branches" => ("branches", None),
             _ => ("panel", None),
         };
         if let Some(v) = series {
@@ -130,6 +135,19 @@ impl Perf {
                 v.pop_front();
             }
         }
+        let at = match self.draws.iter().position(|(n, ..)| *n == part) {
+            Some(at) => at,
+            None => {
+                self.draws.push((part, VecDeque::new(), 0));
+                self.draws.len() - 1
+            }
+        };
+        let (_, times, count) = &mut self.draws[at];
+        times.push_back(ms);
+        while times.len() > KEEP {
+            times.pop_front();
+        }
+        *count += 1;
         self.part(part, ms);
     }
 
@@ -181,6 +199,10 @@ impl Perf {
         set("workP95PlainMs", quantile(&self.plain, 0.95));
         for (name, ms) in &self.part_max {
             set(&format!("{name}MaxMs"), *ms);
+        }
+        for (name, times, count) in &self.draws {
+            set(&format!("{name}DrawsMedianMs"), median(times));
+            set(&format!("{name}Draws"), *count as f64);
         }
         set("workMaxPlainMs", max(&self.plain));
         set("intervalMaxMs", max(&self.intervals));

@@ -11,6 +11,7 @@
 //! - [`bifurcation`]: a branch of gaits against a parameter, with its changes.
 //! - [`layout`]: what every figure lays out with: the room an area has,
 //!   the labels' font, text sizes and fitting.
+//! - [`thin`]: fewer points for the same polyline in pixels.
 //!
 //! Pure drawing: no I/O, no native-only crate; only the plotters features
 //! both targets enable (`line_series`, `area_series`).
@@ -22,6 +23,7 @@ pub mod classes;
 pub mod domains;
 pub mod layout;
 pub mod pattern;
+pub mod thin;
 
 pub use classes::{
     class_color, class_label, classes_present, draw_class_legend, legend_classes, legend_label,

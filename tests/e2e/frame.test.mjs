@@ -2,7 +2,8 @@
 // bar: frame interval ≤ 17 ms median, Chromium and Firefox): the interval
 // and the work of the page's frames (window.bslipPerf), the interval also
 // counted by a requestAnimationFrame loop of the test's own in the same
-// window (a second method), and each panel's draws (count and median time).
+// window (a second method), each panel's draws (count and median time), and
+// each named part's share of the mean frame.
 // Reported in artifacts/e2e[/engine]/measurements.json as `framePlaying`;
 // timings depend on the machine and its load, so the bar is reported, not
 // asserted; the test checks the loop runs and both counts agree.
@@ -45,6 +46,9 @@ test('frame: every panel playing, the maps done', async () => {
     samples: perf.samples,
     rafIntervalMedianMs: ownMedian,
     rafFrames: own.length,
+    workMeanMs: perf.workMeanMs,
+    // Each named part's share of the mean frame (ms per frame).
+    perFrameMs: Object.fromEntries(Object.entries(perf).filter(([k]) => k.endsWith('PerFrameMs')).map(([k, v]) => [k.replace(/PerFrameMs$/, ''), v])),
     panels,
     barMet: perf.intervalMedianMs <= 17,
   };

@@ -9,8 +9,11 @@
 //!   font does not change while the page runs (its fonts are the system's,
 //!   [`bslip::plot::FONT`]), so the first measurement stands; the page's
 //!   language is part of the key (it can choose the fallback fonts).
-//! - A text's font and fill colour are set on the context only when they
-//!   differ from the last text's (setting `font` parses it each time).
+//! - A text's font and fill colour, a line's colour and width, are set on
+//!   the context only when they differ from the last ones set (the context
+//!   parses each font and colour it is given).
+//! - A path is stroked thinned ([`bslip::plot::thin`]): the same segments
+//!   in whole pixels, without repeated points and straight runs' middles.
 
 use plotters::prelude::*;
 use plotters_backend::text_anchor::{HPos, VPos};
@@ -83,6 +86,8 @@ pub struct Canvas {
     /// The font and fill colour last set by [`DrawingBackend::draw_text`].
     font: Option<String>,
     fill: Option<String>,
+    /// The line colour and width last set by a line or a path.
+    stroke: Option<(String, f64)>,
 }
 
 impl Canvas {
@@ -103,14 +108,42 @@ impl Canvas {
                 .unwrap_or_default(),
             font: None,
             fill: None,
+            stroke: None,
         })
     }
 
-    /// The fill colour set by another call than a text's: unknown after.
+    /// plotters-canvas's own drawing, which sets the context's fill and
+    /// line styles: unknown after.
     fn filled(&mut self) -> &mut CanvasBackend {
-        self.fill = None;
+        (self.fill, self.stroke) = (None, None);
         &mut self.inner
     }
+
+    /// Sets the line style of `style` (plotters-canvas's `set_line_style`).
+    fn line_style<S: BackendStyle>(&mut self, style: &S) {
+        let want = (css_color(style.color()), f64::from(style.stroke_width()));
+        if self.stroke.as_ref() != Some(&want) {
+            self.ctx.set_stroke_style_str(&want.0);
+            self.ctx.set_line_width(want.1);
+            self.stroke = Some(want);
+        }
+    }
+}
+
+/// plotters-canvas's half-pixel shift of a horizontal or vertical line (a
+/// sharp line of odd width).
+fn fine_hor_ver_lines(from: BackendCoord, end: BackendCoord) -> ((f64, f64), (f64, f64)) {
+    let mut from = (f64::from(from.0), f64::from(from.1));
+    let mut end = (f64::from(end.0), f64::from(end.1));
+    if from.0 == end.0 {
+        from.0 -= 0.5;
+        end.0 -= 0.5;
+    }
+    if from.1 == end.1 {
+        from.1 -= 0.5;
+        end.1 -= 0.5;
+    }
+    (from, end)
 }
 
 impl DrawingBackend for Canvas {
@@ -138,7 +171,17 @@ impl DrawingBackend for Canvas {
         to: BackendCoord,
         style: &S,
     ) -> Result<(), Fail> {
-        self.inner.draw_line(from, to, style).map_err(cast)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        let (from, to) = fine_hor_ver_lines(from, to);
+        self.line_style(style);
+        let c = &self.ctx;
+        c.begin_path();
+        c.move_to(from.0, from.1);
+        c.line_to(to.0, to.1);
+        c.stroke();
+        Ok(())
     }
 
     fn draw_rect<S: BackendStyle>(
@@ -158,7 +201,21 @@ impl DrawingBackend for Canvas {
         path: I,
         style: &S,
     ) -> Result<(), Fail> {
-        self.inner.draw_path(path, style).map_err(cast)
+        if style.color().alpha == 0.0 {
+            return Ok(());
+        }
+        let path = bslip::plot::thin::thin_path(path);
+        self.ctx.begin_path();
+        if let Some((first, rest)) = path.split_first() {
+            self.line_style(style);
+            let c = &self.ctx;
+            c.move_to(f64::from(first.0), f64::from(first.1));
+            for p in rest {
+                c.line_to(f64::from(p.0), f64::from(p.1));
+            }
+        }
+        self.ctx.stroke();
+        Ok(())
     }
 
     fn draw_circle<S: BackendStyle>(

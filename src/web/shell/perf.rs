@@ -36,6 +36,12 @@ pub struct Perf {
     /// The draws of each panel since the last reset: their times (ms),
     /// published as `{part}DrawsMedianMs` and their count as `{part}Draws`.
     draws: Vec<(&'static str, VecDeque<f64>, u64)>,
+    /// The total time of each named part since the last reset (ms), and
+    /// the frames and their work since then: `{part}PerFrameMs` is the
+    /// part's share of the mean frame (`workMeanMs`).
+    part_sum: Vec<(&'static str, f64)>,
+    sum_frames: u64,
+    sum_work: f64,
 }
 
 /// The largest of `v` (NaN when empty).
@@ -81,6 +87,8 @@ impl Perf {
             self.plain.clear();
             self.part_max.clear();
             self.draws.clear();
+            self.part_sum.clear();
+            (self.sum_frames, self.sum_work) = (0, 0.0);
         }
         if let Some(prev) = self.last_start {
             self.intervals.push_back(start - prev);
@@ -98,6 +106,8 @@ impl Perf {
             self.first_frame_ms = Some(start + work);
         }
         self.frames += 1;
+        self.sum_frames += 1;
+        self.sum_work += work;
         if self.frames % 30 == 1 {
             self.publish();
         }
@@ -157,6 +167,10 @@ impl Perf {
             Some((_, m)) => *m = m.max(ms),
             None => self.part_max.push((name, ms)),
         }
+        match self.part_sum.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, t)) => *t += ms,
+            None => self.part_sum.push((name, ms)),
+        }
     }
 
     /// Records the work of a frame that did not redraw the stance pattern.
@@ -204,6 +218,11 @@ impl Perf {
             set(&format!("{name}DrawsMedianMs"), median(times));
             set(&format!("{name}Draws"), *count as f64);
         }
+        let frames = self.sum_frames.max(1) as f64;
+        for (name, total) in &self.part_sum {
+            set(&format!("{name}PerFrameMs"), total / frames);
+        }
+        set("workMeanMs", self.sum_work / frames);
         set("workMaxPlainMs", max(&self.plain));
         set("intervalMaxMs", max(&self.intervals));
         set("mapCells", self.map.cells as f64);

@@ -1,9 +1,22 @@
 //! Canvas labels measured before they are placed (the canvases drawn by
 //! hand: stage, map, return map): the labels' font ([`bslip::plot::FONT`])
-//! at a size, a text's width in it (`measureText`), the first of several
-//! wordings that fits a room, and boxes that must not overlap.
+//! at a size, a text's width in it (`measureText`, remembered by the
+//! page's language, the font and the text: the same labels are measured
+//! every frame), the first of several wordings that fits a room, and boxes
+//! that must not overlap.
 
+use std::cell::RefCell;
 use web_sys::CanvasRenderingContext2d as Ctx;
+
+/// How many widths are remembered; past that the memory starts afresh.
+const REMEMBERED: usize = 256;
+
+/// A remembered width: the language and font, the text, the width.
+type Width = (String, String, f64);
+
+thread_local! {
+    static WIDTHS: RefCell<Vec<Width>> = const { RefCell::new(Vec::new()) };
+}
 
 /// Sets `c`'s font to the labels' at `px` device pixels (rounded).
 pub fn set_font(c: &Ctx, px: f64) {
@@ -12,7 +25,28 @@ pub fn set_font(c: &Ctx, px: f64) {
 
 /// The width of `text` in `c`'s font (device px).
 pub fn width(c: &Ctx, text: &str) -> f64 {
-    c.measure_text(text).map_or(0.0, |m| m.width())
+    let lang = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.document_element())
+        .and_then(|e| e.get_attribute("lang"))
+        .unwrap_or_default();
+    let font = format!("{lang} {}", c.font());
+    let known = WIDTHS.with_borrow(|ws| {
+        ws.iter()
+            .find(|(f, t, _)| *f == font && t == text)
+            .map(|e| e.2)
+    });
+    if let Some(w) = known {
+        return w;
+    }
+    let w = c.measure_text(text).map_or(0.0, |m| m.width());
+    WIDTHS.with_borrow_mut(|ws| {
+        if ws.len() >= REMEMBERED {
+            ws.clear();
+        }
+        ws.push((font, text.to_string(), w));
+    });
+    w
 }
 
 /// The first of `texts` no wider than `room`.

@@ -1,10 +1,12 @@
 //! Fewer points for the same polyline: a path in whole pixels (what a
 //! plotters backend strokes) without its repeated points and without the
 //! points that lie on the straight run from the point before to the point
-//! after, in the same direction. The stroke of what is left covers the
-//! same pixels (the same segments; a join between two segments in one
-//! direction adds nothing), with fewer segments to rasterise: a live plot
-//! samples 200 times a second, several samples to a pixel.
+//! after, in the same direction. What is left is the same polyline (the
+//! same segments; a join between two segments in one direction adds
+//! nothing), with fewer segments to rasterise: a live plot samples 200
+//! times a second, several samples to a pixel. The engines' antialiasing
+//! of the joins left out differs by a few levels of 255 on about 1 % of a
+//! curve's pixels (tests/browser/web.rs).
 
 /// A point in pixels.
 pub type Pixel = (i32, i32);

@@ -67,3 +67,110 @@ fn the_deadline_scale_hook_is_read_and_bad_values_are_ignored() {
     }
     js_sys::Reflect::delete_property(&w.into(), &hook).unwrap();
 }
+
+/// A fresh canvas of `w` × `h` in the page.
+fn canvas(w: u32, h: u32) -> web_sys::HtmlCanvasElement {
+    use wasm_bindgen::JsCast;
+    let c: web_sys::HtmlCanvasElement = dom::document()
+        .create_element("canvas")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    c.set_width(w);
+    c.set_height(h);
+    dom::document().body().unwrap().append_child(&c).unwrap();
+    c
+}
+
+fn pixels(c: &web_sys::HtmlCanvasElement) -> Vec<u8> {
+    dom::context_2d(c)
+        .get_image_data(0.0, 0.0, c.width() as f64, c.height() as f64)
+        .unwrap()
+        .data()
+        .0
+}
+
+/// The page's plotters backend (bslip_web::panels::canvas) measures and
+/// draws as plotters-canvas does: text sizes remembered per font and
+/// text, paths stroked thinned to the same pixels.
+#[wasm_bindgen_test]
+fn the_panels_backend_measures_and_draws_as_plotters_canvas() {
+    use bslip_web::panels::canvas::Canvas;
+    use plotters::prelude::*;
+    use plotters_canvas::CanvasBackend;
+    let (a, b) = (canvas(300, 120), canvas(300, 120));
+    let ours = Canvas::on(&a).unwrap();
+    let theirs = CanvasBackend::with_canvas_object(b.clone()).unwrap();
+    for (px, text) in [
+        (11.0, "W"),
+        (24.0, "W"),
+        (11.0, "0.5"),
+        (12.0, "ΔEk,x"),
+        (24.0, "0.5"),
+    ] {
+        let style = bslip::plot::font(px).color(&BLACK);
+        let want = theirs.estimate_text_size(text, &style).unwrap();
+        for _ in 0..2 {
+            assert_eq!(
+                ours.estimate_text_size(text, &style).unwrap(),
+                want,
+                "{px} px {text}"
+            );
+        }
+    }
+    let path: Vec<(i32, i32)> = (0..600)
+        .map(|i| {
+            let x = i as f64 * 0.5;
+            (
+                x.round() as i32,
+                (60.0 + 40.0 * (x / 30.0).sin()).round() as i32,
+            )
+        })
+        .collect();
+    let (mut ours, mut theirs) = (ours, theirs);
+    for width in [1, 2, 3] {
+        let style = RGBColor(200, 30, 30).stroke_width(width);
+        ours.draw_path(path.iter().copied(), &style).unwrap();
+        theirs.draw_path(path.iter().copied(), &style).unwrap();
+    }
+    // The same polyline in whole pixels: the engines' antialiasing of
+    // the joins left out differs by a few levels on a few pixels.
+    let (pa, pb) = (pixels(&a), pixels(&b));
+    let differing = pa.iter().zip(&pb).filter(|(p, q)| p != q).count();
+    let most = pa
+        .iter()
+        .zip(&pb)
+        .map(|(p, q)| p.abs_diff(*q))
+        .max()
+        .unwrap_or(0);
+    assert!(pa.iter().any(|&v| v > 0), "something drawn");
+    assert!(
+        most <= 16 && differing * 100 <= pa.len(),
+        "paths: {differing} bytes differ, by up to {most}"
+    );
+    // Texts, with the font and colour set once: the same pixels.
+    let (c, d) = (canvas(300, 120), canvas(300, 120));
+    let (mut ours, mut theirs) = (
+        Canvas::on(&c).unwrap(),
+        CanvasBackend::with_canvas_object(d.clone()).unwrap(),
+    );
+    for (i, (px, text)) in [
+        (12.0, "t = 1.5 s"),
+        (12.0, "0.5"),
+        (16.0, "ΔEk,x"),
+        (12.0, "1.0"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let style = bslip::plot::font(px).color(&BLUE);
+        let at = (10, 10 + 25 * i as i32);
+        ours.draw_text(text, &style, at).unwrap();
+        theirs.draw_text(text, &style, at).unwrap();
+    }
+    let (pc, pd) = (pixels(&c), pixels(&d));
+    assert!(
+        pc.iter().any(|&v| v > 0) && pc == pd,
+        "texts: the same pixels"
+    );
+}

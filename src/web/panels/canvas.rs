@@ -13,7 +13,10 @@
 //!   the context only when they differ from the last ones set (the context
 //!   parses each font and colour it is given).
 //! - A path is stroked thinned ([`bslip::plot::thin`]): the same segments
-//!   in whole pixels, without repeated points and straight runs' middles.
+//!   in whole pixels, without repeated points and straight runs' middles
+//!   (antialiasing differs by a few levels on ~1 % of a curve's pixels).
+//!
+//! tests/browser/web.rs checks both against plotters-canvas's own.
 
 use plotters::prelude::*;
 use plotters_backend::text_anchor::{HPos, VPos};

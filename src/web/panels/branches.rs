@@ -6,6 +6,7 @@
 //! `continuation::sentence`), the current point ringed. A click on the
 //! plot moves the slider there (`branches_input.rs`).
 
+use super::canvas::Canvas;
 use super::panel::{Panel, View};
 use crate::shell::dom;
 use crate::shell::theme::{rgb, Palette};
@@ -21,7 +22,6 @@ use bslip::plot::bifurcation::{
     draw_bifurcation_styled, BifurcationPlot, BifurcationStyle, BranchLine, ChangeMark, PlotFrame,
 };
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 /// The branches panel.
@@ -240,8 +240,7 @@ impl Panel for BranchesPanel {
                 &format!("{:.1}", b.elapsed_ms),
             );
         }
-        let backend =
-            CanvasBackend::with_canvas_object(self.canvas.clone()).ok_or("no canvas context")?;
+        let backend = Canvas::on(&self.canvas).ok_or("no canvas context")?;
         let root = backend.into_drawing_area();
         let style = style_of(pal);
         let Some(b) = &app.branch else {

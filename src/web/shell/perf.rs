@@ -33,6 +33,15 @@ pub struct Perf {
     plain: VecDeque<f64>,
     /// The longest time of named parts of a frame since the last reset (ms).
     part_max: Vec<(&'static str, f64)>,
+    /// The draws of each panel since the last reset: their times (ms),
+    /// published as `{part}DrawsMedianMs` and their count as `{part}Draws`.
+    draws: Vec<(&'static str, VecDeque<f64>, u64)>,
+    /// The total time of each named part since the last reset (ms), and
+    /// the frames and their work since then: `{part}PerFrameMs` is the
+    /// part's share of the mean frame (`workMeanMs`).
+    part_sum: Vec<(&'static str, f64)>,
+    sum_frames: u64,
+    sum_work: f64,
 }
 
 /// The largest of `v` (NaN when empty).
@@ -77,6 +86,9 @@ impl Perf {
             self.returnmap.clear();
             self.plain.clear();
             self.part_max.clear();
+            self.draws.clear();
+            self.part_sum.clear();
+            (self.sum_frames, self.sum_work) = (0, 0.0);
         }
         if let Some(prev) = self.last_start {
             self.intervals.push_back(start - prev);
@@ -94,6 +106,8 @@ impl Perf {
             self.first_frame_ms = Some(start + work);
         }
         self.frames += 1;
+        self.sum_frames += 1;
+        self.sum_work += work;
         if self.frames % 30 == 1 {
             self.publish();
         }
@@ -122,6 +136,7 @@ impl Perf {
             "returnmap" => ("returnmapDraw", Some(&mut self.returnmap)),
             "pattern" => ("pattern", None),
             "map" => ("map", None),
+            "branches" => ("branches", None),
             _ => ("panel", None),
         };
         if let Some(v) = series {
@@ -130,6 +145,19 @@ impl Perf {
                 v.pop_front();
             }
         }
+        let at = match self.draws.iter().position(|(n, ..)| *n == part) {
+            Some(at) => at,
+            None => {
+                self.draws.push((part, VecDeque::new(), 0));
+                self.draws.len() - 1
+            }
+        };
+        let (_, times, count) = &mut self.draws[at];
+        times.push_back(ms);
+        while times.len() > KEEP {
+            times.pop_front();
+        }
+        *count += 1;
         self.part(part, ms);
     }
 
@@ -138,6 +166,10 @@ impl Perf {
         match self.part_max.iter_mut().find(|(n, _)| *n == name) {
             Some((_, m)) => *m = m.max(ms),
             None => self.part_max.push((name, ms)),
+        }
+        match self.part_sum.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, t)) => *t += ms,
+            None => self.part_sum.push((name, ms)),
         }
     }
 
@@ -183,6 +215,15 @@ impl Perf {
         for (name, ms) in &self.part_max {
             set(&format!("{name}MaxMs"), *ms);
         }
+        for (name, times, count) in &self.draws {
+            set(&format!("{name}DrawsMedianMs"), median(times));
+            set(&format!("{name}Draws"), *count as f64);
+        }
+        let frames = self.sum_frames.max(1) as f64;
+        for (name, total) in &self.part_sum {
+            set(&format!("{name}PerFrameMs"), total / frames);
+        }
+        set("workMeanMs", self.sum_work / frames);
         set("workMaxPlainMs", max(&self.plain));
         set("intervalMaxMs", max(&self.intervals));
         set("mapCells", self.map.cells as f64);

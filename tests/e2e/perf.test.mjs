@@ -41,7 +41,7 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
     runs, fullMsMedian: median('fullMs'), fillMsMedian: median('fillMs'), heldMsMedian: median('heldMs'),
     coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),
   };
-  report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 5000, mapFill816J: median('fillMs') <= 5000, mapFrameInterval: median('intervalMedianMs') <= 17 };
+  report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 2000, mapFill816J: median('fillMs') <= 2000, mapFrameInterval: median('intervalMedianMs') <= 17 };
 }, { engines: ALL });
 
 // The page's main thread at rest (the map done), playing and paused: the

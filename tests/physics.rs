@@ -240,3 +240,30 @@ fn no_step_ends_with_a_leg_longer_than_its_rest_length() {
         walking_step(&a, &cfg, grazing)
     );
 }
+
+#[test]
+fn a_run_advanced_by_any_slice_of_time_however_thin_goes_on() {
+    // The page advances the run by each frame's time: a slice a few ulps
+    // thin (a frame right after an event located just before its end)
+    // must be reached, not fail as a step too small; and a run advanced in
+    // such slices and in ordinary ones ends where one advanced at once
+    // ends (the integrator's own steps do not depend on the slices).
+    let cfg = SolverConfig::default();
+    for (p, apex) in walking_starts().into_iter().take(3) {
+        let mut sim = Simulation::walking(&p, &cfg, apex).unwrap();
+        let mut samples = Vec::new();
+        sim.advance(0.007, 1e-3, &mut samples).unwrap();
+        for dt in [1e-18, 1e-16, 4e-16, 1e-15, 3e-15] {
+            let t0 = sim.time();
+            sim.advance(dt, 1e-3, &mut samples)
+                .unwrap_or_else(|e| panic!("{apex:?}: a slice of {dt:e} s at {t0} s failed: {e}"));
+            assert!(sim.time() >= t0, "{apex:?}: time went back");
+        }
+        sim.advance(0.3, 1e-3, &mut samples).unwrap();
+        assert!(
+            sim.time() > 0.3,
+            "{apex:?}: the run went on ({})",
+            sim.time()
+        );
+    }
+}

@@ -241,7 +241,11 @@ impl Hybrid {
         }
         loop {
             let t0 = self.stepper.t();
-            if t0 >= t_limit {
+            // A limit within rounding ahead is reached: an event located
+            // that close before it (or a caller's target a few ulps on)
+            // leaves nothing to integrate, and a step to it would fail as
+            // too small (seen in WebKit at t = 0.007 s).
+            if t0 >= t_limit || t_limit - t0 <= self.stepper.floor() {
                 return Ok(Stop::Reached);
             }
             if self.stepper.accepted + self.stepper.rejected >= self.cfg.max_steps {

@@ -269,6 +269,13 @@ impl Stepper {
     pub fn t(&self) -> f64 {
         self.t
     }
+
+    /// The shortest step the stepper takes at its current time: 16 ulps of
+    /// max(|t|, 1 s). A time closer than this ahead counts as reached
+    /// (a step to it would be rounding, not integration).
+    pub fn floor(&self) -> f64 {
+        16.0 * f64::EPSILON * self.t.abs().max(1.0)
+    }
     /// Current state.
     pub fn y(&self) -> Vec4 {
         self.y
@@ -361,7 +368,7 @@ impl Stepper {
             Method::Dopri5 => (5, 0.2, 10.0),
             Method::Dop853 => (8, 0.333, 6.0),
         };
-        let floor = 16.0 * f64::EPSILON * self.t.abs().max(1.0);
+        let floor = self.floor();
         let mut rejected_here = false;
         loop {
             let capped = self.h >= h_cap;

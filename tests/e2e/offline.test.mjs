@@ -38,6 +38,11 @@ async function mapFills(page, where, timeout = 240000) {
     const tick = (t) => {
       if (last !== undefined) window.bslipTestIntervals.push(t - last);
       last = t;
+      // The coarse layer complete and the fine one not yet, seen at a frame
+      // (the map from curves may take under a second between the two, less
+      // than the poll below).
+      const p = window.bslipPerf;
+      if (p && p.mapCoarseMs > 0 && !(p.mapFullMs > 0)) window.bslipTestCoarseSeen = true;
       if (!window.bslipTestStop) requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
@@ -48,6 +53,7 @@ async function mapFills(page, where, timeout = 240000) {
     const perf = await page.evaluate(() => window.bslipPerf);
     if (perf && perf.mapCoarseMs > 0 && !(perf.mapFullMs > 0)) coarseSeenBeforeFull = true;
     if (perf && perf.mapFullMs > 0) {
+      coarseSeenBeforeFull ||= await page.evaluate(() => window.bslipTestCoarseSeen === true);
       assert(coarseSeenBeforeFull && perf.mapCoarseMs < perf.mapFullMs, `${where}: the map fills coarse to fine (${perf.mapCoarseMs} then ${perf.mapFullMs} ms)`);
       const intervals = await page.evaluate(() => { window.bslipTestStop = true; return window.bslipTestIntervals; });
       return { coarseMs: perf.mapCoarseMs, fullMs: perf.mapFullMs, intervals };

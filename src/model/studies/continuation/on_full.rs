@@ -17,7 +17,7 @@
 //! regular zero; see `branch.rs`.)
 
 use super::branch::Continuation;
-use super::linear::dot;
+use super::linear::{dot, sub};
 use super::locate::locate_zero;
 use super::problem::{Eval, Orbit};
 use super::system::FixedPoints;
@@ -60,12 +60,7 @@ impl Continuation {
         if !changes_sign(fa, fb) {
             return None;
         }
-        let d = [
-            fb_point.x[0] - fa_point.x[0],
-            fb_point.x[1] - fa_point.x[1],
-            fb_point.x[2] - fa_point.x[2],
-            fb_point.x[3] - fa_point.x[3],
-        ];
+        let d = sub(&fb_point.x, &fa_point.x);
         let t = tangent_at(&full, &fa_point, &d)?;
         let sigma = dot(&t, &d, m);
         Some(locate_zero(

@@ -569,3 +569,66 @@ fn a_close_pair_of_period_doublings_is_found_whatever_the_step_sizes() {
         assert!(l < -1.0, "outside the two, at {v}°, λ = {l}");
     }
 }
+
+#[test]
+fn a_symmetric_branch_is_the_same_whichever_of_its_points_it_starts_from() {
+    // A's branch in α0 (14 kN/m, 816 J) followed both ways over the page's
+    // slider range from starts along it. From 69.1° down, a step near the
+    // period doubling at 61.38° once landed on the symmetric period-two
+    // gait that crosses there (R_Δx(0, y) = 0 holds on it too) and the
+    // branch stopped as "symmetry lost". Every start must give the same
+    // changes, and every point of every branch must be a fixed point of
+    // the whole map (checked by the map itself, not by the continuation's
+    // own residual).
+    let solver = SolverConfig::default();
+    let mut first: Option<Vec<(&'static str, f64)>> = None;
+    for alpha in [68.8, 69.0, 69.05, 69.1, 69.15, 69.2, 69.5, 70.0] {
+        let p = Params::new(bslip::model::plant::params::ParamSpec::new(
+            alpha, 14_000.0, 816.0,
+        ))
+        .unwrap();
+        let fp = common::stable_walking(&p, &solver);
+        let mut changes = Vec::new();
+        for to in [45.0, 89.0] {
+            let b = branch(&p, Gait::Walking, [fp.dx.unwrap(), fp.y], Param::Alpha0, to);
+            assert_eq!(b.stop, Some(BranchStop::Ended), "from {alpha}° to {to}°");
+            for pt in &b.points {
+                let q = Params::new(bslip::model::plant::params::ParamSpec::new(
+                    pt.value, 14_000.0, 816.0,
+                ))
+                .unwrap();
+                let s = [pt.dx.unwrap(), pt.y];
+                let r = walking_map(&q, &solver, s).unwrap();
+                let off = (r[0] - s[0]).abs().max((r[1] - s[1]).abs());
+                assert!(
+                    off < 1e-8,
+                    "from {alpha}°: at {}°, |R(s) − s| = {off:e}",
+                    pt.value
+                );
+            }
+            let mut half: Vec<(&'static str, f64)> =
+                b.changes.iter().map(|c| (c.kind.code(), c.value)).collect();
+            if to < alpha {
+                half.reverse();
+            }
+            changes.extend(half);
+        }
+        let Some(want) = &first else {
+            first = Some(changes);
+            continue;
+        };
+        fn kinds<'a>(c: &[(&'a str, f64)]) -> Vec<&'a str> {
+            c.iter().map(|(k, _)| *k).collect()
+        }
+        assert_eq!(kinds(&changes), kinds(want), "from {alpha}°");
+        for ((kind, got), (_, w)) in changes.iter().zip(want) {
+            // A branch's end is where corrections stop converging (found
+            // by bisection on the step), not a regular zero.
+            let tol = if *kind == "branch_end" { 1e-3 } else { 1e-7 };
+            assert!(
+                (got - w).abs() < tol,
+                "from {alpha}°: {kind:?} at {got} against {w}"
+            );
+        }
+    }
+}

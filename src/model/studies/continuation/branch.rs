@@ -18,7 +18,9 @@ use super::problem::{scale, EvalError, Orbit, Period, Problem};
 use super::record::{Branch, BranchPoint, BranchStop, ContinuationError};
 use super::system::FixedPoints;
 use super::test_functions::TestValues;
-use super::tracer::{correct, distance, tangent_at, CorrectorFailure, Point, System, Tracer};
+use super::tracer::{
+    correct, distance, tangent_at, CorrectorFailure, Point, Stuck, System, Tracer,
+};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::param::Param;
 use crate::model::plant::params::Params;
@@ -197,6 +199,13 @@ impl Continuation {
         let n = self.sys.unknowns();
         let acc = match self.tracer.step(&self.sys, &self.cfg) {
             Ok(acc) => acc,
+            Err(Stuck {
+                failure: CorrectorFailure::Rejected { measure },
+                ..
+            }) => {
+                // Off the symmetric branch at every step length tried.
+                return self.stop(BranchStop::SymmetryLost { residual: measure });
+            }
             Err(stuck) => {
                 let from = self.tracer.point.clone();
                 let t = self.tracer.tangent;
@@ -234,9 +243,9 @@ impl Continuation {
                 BranchStop::LeftWindow
             });
         }
-        // A symmetric branch must stay symmetric.
-        let asym = self.sys.problem.symmetry_residual(&new.eval).abs();
-        if asym > self.cfg.symmetry_tol * self.sys.problem.base.leg_length() {
+        // A symmetric branch's points are checked by the tracer
+        // (`FixedPoints::rejects`); the edge point too.
+        if let Some(asym) = self.sys.rejects(&new) {
             return self.stop(BranchStop::SymmetryLost { residual: asym });
         }
         let t_new = self.tracer.tangent;

@@ -6,7 +6,7 @@ use super::config::ContinuationConfig;
 use super::linear::{Matrix, Vector};
 use super::problem::{scale, Eval, EvalError, Orbit, Problem};
 use super::test_functions::TestKind;
-use super::tracer::System;
+use super::tracer::{Point, System};
 use crate::model::maps::param::Param;
 use serde::{Deserialize, Serialize};
 
@@ -34,13 +34,20 @@ pub struct FixedPoints {
     pub problem: Problem,
     /// The residual's tolerance (m).
     pub tol: f64,
+    /// The largest |R_y(0, y) − y| (m) a symmetric branch's point may have.
+    pub symmetry_tol: f64,
 }
 
 impl FixedPoints {
     /// The system of `problem` with the config's tolerance.
     pub fn new(problem: Problem, cfg: &ContinuationConfig) -> FixedPoints {
         let tol = cfg.residual_tol * problem.base.leg_length();
-        FixedPoints { problem, tol }
+        let symmetry_tol = cfg.symmetry_tol * problem.base.leg_length();
+        FixedPoints {
+            problem,
+            tol,
+            symmetry_tol,
+        }
     }
 }
 
@@ -67,6 +74,16 @@ impl System for FixedPoints {
             }
         }
         Ok((r, m, e))
+    }
+
+    /// A symmetric branch's point must be a fixed point of the whole map.
+    /// Its one equation R_Δx(0, y) = 0 also holds on the symmetric
+    /// period-two orbits (a reversible map: two steps from one mid-stance
+    /// apex to the next return), whose branch crosses at each period
+    /// doubling; near one, Newton can land on it, where R_y(0, y) − y ≠ 0.
+    fn rejects(&self, point: &Point) -> Option<f64> {
+        let asym = self.problem.symmetry_residual(&point.eval).abs();
+        (asym > self.symmetry_tol).then_some(asym)
     }
 }
 

@@ -27,6 +27,13 @@ pub trait System {
     /// A new correction begins (a system may keep derivatives it computed
     /// by differences for the rest of a correction).
     fn begin(&self) {}
+    /// Why a point the corrector converged to is not on the curve after
+    /// all, as a measure (m), or None (the default: every zero counts).
+    /// A rejected point is a failed step: the step is halved and tried
+    /// again.
+    fn rejects(&self, _point: &Point) -> Option<f64> {
+        None
+    }
 }
 
 /// A point on the curve with the map there.
@@ -54,6 +61,12 @@ pub enum CorrectorFailure {
     NoConvergence,
     /// The bordered system was singular.
     Singular,
+    /// Newton converged to a zero the system rejects
+    /// ([`System::rejects`]), by this measure (m).
+    Rejected {
+        /// The system's measure of the point.
+        measure: f64,
+    },
 }
 
 /// Newton on [equations; t·(x − x_pred)] = 0 from `x_pred`: the point on
@@ -151,6 +164,9 @@ impl Tracer {
         loop {
             let pred = axpy(&self.point.x, self.h, &self.tangent);
             let outcome = correct(sys, cfg, &pred, &self.tangent).and_then(|(pt, it)| {
+                if let Some(measure) = sys.rejects(&pt) {
+                    return Err(CorrectorFailure::Rejected { measure });
+                }
                 let t = tangent_at(sys, &pt, &self.tangent).ok_or(CorrectorFailure::Singular)?;
                 if dot(&t, &self.tangent, n) < cfg.min_cos {
                     return Err(CorrectorFailure::NoConvergence);

@@ -572,63 +572,87 @@ fn a_close_pair_of_period_doublings_is_found_whatever_the_step_sizes() {
 
 #[test]
 fn a_symmetric_branch_is_the_same_whichever_of_its_points_it_starts_from() {
-    // A's branch in α0 (14 kN/m, 816 J) followed both ways over the page's
-    // slider range from starts along it. From 69.1° down, a step near the
-    // period doubling at 61.38° once landed on the symmetric period-two
-    // gait that crosses there (R_Δx(0, y) = 0 holds on it too) and the
-    // branch stopped as "symmetry lost". Every start must give the same
-    // changes, and every point of every branch must be a fixed point of
-    // the whole map (checked by the map itself, not by the continuation's
-    // own residual).
+    // A's branch (69°, 14 kN/m, 816 J) in α0 and in k, followed both ways
+    // over the page's slider range from starts along it. Two faults were
+    // seen this way: from 69.1° down in α0 a step near the period doubling
+    // at 61.38° landed on the symmetric period-two gait that crosses there
+    // (R_Δx(0, y) = 0 holds on it too) and the branch stopped as "symmetry
+    // lost"; from 12.5, 22 and 25 kN/m up in k, past the fold at 25.78
+    // kN/m, a corrector converged back onto the branch before the fold
+    // (the two lie 5e-4 m apart there) and the branch went back over its
+    // own changes. Every start must give the same changes, and every point
+    // of every branch must be a fixed point of the whole map (checked by
+    // the map itself, not by the continuation's residual).
     let solver = SolverConfig::default();
-    let mut first: Option<Vec<(&'static str, f64)>> = None;
-    for alpha in [68.8, 69.0, 69.05, 69.1, 69.15, 69.2, 69.5, 70.0] {
-        let p = Params::new(bslip::model::plant::params::ParamSpec::new(
-            alpha, 14_000.0, 816.0,
-        ))
-        .unwrap();
-        let fp = common::stable_walking(&p, &solver);
-        let mut changes = Vec::new();
-        for to in [45.0, 89.0] {
-            let b = branch(&p, Gait::Walking, [fp.dx.unwrap(), fp.y], Param::Alpha0, to);
-            assert_eq!(b.stop, Some(BranchStop::Ended), "from {alpha}° to {to}°");
-            for pt in &b.points {
-                let q = Params::new(bslip::model::plant::params::ParamSpec::new(
-                    pt.value, 14_000.0, 816.0,
-                ))
-                .unwrap();
-                let s = [pt.dx.unwrap(), pt.y];
-                let r = walking_map(&q, &solver, s).unwrap();
-                let off = (r[0] - s[0]).abs().max((r[1] - s[1]).abs());
+    let spec = |param: Param, v: f64| match param {
+        Param::Alpha0 => bslip::model::plant::params::ParamSpec::new(v, 14_000.0, 816.0),
+        _ => bslip::model::plant::params::ParamSpec::new(69.0, v, 816.0),
+    };
+    let cases: [(Param, [f64; 2], &[f64]); 2] = [
+        (
+            Param::Alpha0,
+            [45.0, 89.0],
+            &[68.8, 69.0, 69.05, 69.1, 69.15, 69.2, 69.5, 70.0],
+        ),
+        (
+            Param::Stiffness,
+            [2_000.0, 60_000.0],
+            &[12_500.0, 13_000.0, 14_000.0, 17_000.0, 22_000.0, 25_000.0],
+        ),
+    ];
+    for (param, range, starts) in cases {
+        let mut first: Option<Vec<(&'static str, f64)>> = None;
+        for &v in starts {
+            let p = Params::new(spec(param, v)).unwrap();
+            // The symmetric gait (stable or not) with the smallest max |λ|.
+            let fp = find_walking(&p, &solver, &SearchConfig::default())
+                .fixed_points
+                .into_iter()
+                .filter(|f| f.dx.is_some_and(|dx| dx.abs() < 1e-6))
+                .min_by(|a, b| a.max_abs_eigenvalue.total_cmp(&b.max_abs_eigenvalue))
+                .unwrap_or_else(|| panic!("{param} = {v}: a symmetric gait"));
+            let mut changes = Vec::new();
+            for to in range {
+                let b = branch(&p, Gait::Walking, [fp.dx.unwrap(), fp.y], param, to);
+                assert_eq!(b.stop, Some(BranchStop::Ended), "{param} from {v} to {to}");
+                for pt in &b.points {
+                    let q = Params::new(spec(param, pt.value)).unwrap();
+                    let s = [pt.dx.unwrap(), pt.y];
+                    let r = walking_map(&q, &solver, s).unwrap();
+                    let off = (r[0] - s[0]).abs().max((r[1] - s[1]).abs());
+                    assert!(
+                        off < 1e-8,
+                        "{param} from {v}: at {}, |R(s) − s| = {off:e}",
+                        pt.value
+                    );
+                }
+                let mut half: Vec<(&'static str, f64)> =
+                    b.changes.iter().map(|c| (c.kind.code(), c.value)).collect();
+                if to < v {
+                    half.reverse();
+                }
+                changes.extend(half);
+            }
+            let Some(want) = &first else {
+                first = Some(changes);
+                continue;
+            };
+            fn kinds<'a>(c: &[(&'a str, f64)]) -> Vec<&'a str> {
+                c.iter().map(|(k, _)| *k).collect()
+            }
+            assert_eq!(kinds(&changes), kinds(want), "{param} from {v}");
+            for ((kind, got), (_, w)) in changes.iter().zip(want) {
+                // A branch's end is where corrections stop converging,
+                // found by bisection along the last tangent, not a regular
+                // zero: near a grazing, where an eigenvalue grows without
+                // bound, it is known to about 2e-5 relative
+                // (docs/continuation.md). Changes are regular zeros.
+                let tol = if *kind == "branch_end" { 2e-5 } else { 1e-9 };
                 assert!(
-                    off < 1e-8,
-                    "from {alpha}°: at {}°, |R(s) − s| = {off:e}",
-                    pt.value
+                    (got - w).abs() < tol * w.abs(),
+                    "{param} from {v}: {kind} at {got} against {w}"
                 );
             }
-            let mut half: Vec<(&'static str, f64)> =
-                b.changes.iter().map(|c| (c.kind.code(), c.value)).collect();
-            if to < alpha {
-                half.reverse();
-            }
-            changes.extend(half);
-        }
-        let Some(want) = &first else {
-            first = Some(changes);
-            continue;
-        };
-        fn kinds<'a>(c: &[(&'a str, f64)]) -> Vec<&'a str> {
-            c.iter().map(|(k, _)| *k).collect()
-        }
-        assert_eq!(kinds(&changes), kinds(want), "from {alpha}°");
-        for ((kind, got), (_, w)) in changes.iter().zip(want) {
-            // A branch's end is where corrections stop converging (found
-            // by bisection on the step), not a regular zero.
-            let tol = if *kind == "branch_end" { 1e-3 } else { 1e-7 };
-            assert!(
-                (got - w).abs() < tol,
-                "from {alpha}°: {kind:?} at {got} against {w}"
-            );
         }
     }
 }

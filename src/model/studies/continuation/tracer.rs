@@ -11,7 +11,7 @@
 //! equations and a test function in (u, q1, q2)): a [`System`].
 
 use super::config::ContinuationConfig;
-use super::linear::{axpy, dot, max_abs, norm, solve, tangent, Matrix, Vector};
+use super::linear::{axpy, dot, max_abs, norm, solve, sub, tangent, Matrix, Vector};
 use super::problem::{Eval, EvalError, Problem};
 
 /// Equations to continue: `rows() = unknowns() − 1` of them.
@@ -169,6 +169,18 @@ impl Tracer {
                 }
                 let t = tangent_at(sys, &pt, &self.tangent).ok_or(CorrectorFailure::Singular)?;
                 if dot(&t, &self.tangent, n) < cfg.min_cos {
+                    return Err(CorrectorFailure::NoConvergence);
+                }
+                // The chord to the new point must run along both tangents
+                // too: a corrector that converged onto a neighbouring
+                // branch (past a fold, where the two lie close and nearly
+                // parallel) leaves along a chord across them.
+                let chord = sub(&pt.x, &self.point.x);
+                let len = norm(&chord, n);
+                if len > 0.0
+                    && (dot(&chord, &self.tangent, n) < cfg.min_cos * len
+                        || dot(&chord, &t, n) < cfg.min_cos * len)
+                {
                     return Err(CorrectorFailure::NoConvergence);
                 }
                 Ok((pt, t, it))

@@ -1,32 +1,59 @@
 // The 816 J domain map's fill time with a pool of 1 worker against 2, in
 // one headless Chromium, runs alternating, medians (docs/performance.md).
+// In the same run, the machine's own ceiling for two workers: the same
+// map's work natively by one thread and by two at once
+// (`cargo run --release --example map_schedule -- --ceiling`), before and
+// after the page's runs.
 // Needs the release build in dist/ (trunk build --release --public-url ./).
-//   node scripts/bench-pool.mjs [runs=3]
+//   node scripts/bench-pool.mjs [runs=5]
 import { chromium } from '../tests/e2e/node_modules/playwright-core/index.mjs';
 import { serve } from '../tests/e2e/serve.mjs';
+import { execFileSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const runs = +(process.argv[2] || 3);
+const runs = +(process.argv[2] || 5);
+execFileSync('cargo', ['build', '--release', '--quiet', '--example', 'map_schedule'], { cwd: root, stdio: 'inherit' });
+const ceiling = () => JSON.parse(execFileSync(join(root, 'target/release/examples/map_schedule'), ['--ceiling'], { encoding: 'utf8' })).ceiling;
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'] });
 const srv = await serve(join(root, 'dist'));
 
+/** One fill: its time from the start and the workers' own compute time (summed). */
 async function fill(pool) {
   const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   await ctx.addInitScript((n) => { window.bslipTestPoolSize = n; }, pool);
   const page = await ctx.newPage();
   await page.goto(`${srv.url}?panels=controls,readouts,map&autoplay=0`);
   await page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
-  const ms = await page.evaluate(() => window.bslipPerf.mapFullMs);
+  const r = await page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs }));
   await ctx.close();
-  return ms;
+  return r;
 }
 
+const before = ceiling();
 const times = { 1: [], 2: [] };
-for (let i = 0; i < runs; i++) for (const n of [1, 2]) times[n].push(await fill(n));
+const busy = { 1: [], 2: [] };
+for (let i = 0; i < runs; i++) {
+  for (const n of [1, 2]) {
+    const r = await fill(n);
+    times[n].push(+r.ms.toFixed(0));
+    busy[n].push(+r.busyMs.toFixed(0));
+  }
+}
+const after = ceiling();
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 const m1 = median(times[1]), m2 = median(times[2]);
-console.log(JSON.stringify({ runs: times, median1: m1, median2: m2, speedup: +(m1 / m2).toFixed(3) }));
+console.log(JSON.stringify({
+  runs: times,
+  workersComputeMs: busy,
+  median1: m1,
+  median2: m2,
+  speedup: +(m1 / m2).toFixed(3),
+  // The workers' compute summed, 2 against 1: above 1, each worker
+  // computes slower while two run (the machine's cores are shared).
+  computeGrowth: +(median(busy[2]) / median(busy[1])).toFixed(3),
+  nativeCeiling: { before, after },
+}));
 await browser.close();
 await srv.close();

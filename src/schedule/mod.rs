@@ -9,16 +9,9 @@
 //!   of an older generation dropped, a failed worker's job requeued for the
 //!   others, progress. Jobs can be added while it runs ([`Scheduler::push`]),
 //!   e.g. cells to refine where neighbouring results differ.
-//! - [`mod@refine`]: [`Refinement`], which cells of a fine grid to compute
-//!   so that its class picture equals the full grid's: coarse cells first,
-//!   then bisection along the coarse grid lines and tracing of the
-//!   boundaries between classes; every other cell filled from its coarse
-//!   block.
-//! - [`mod@domains`]: [`DomainFill`], the page's α0 × k map at one Es: the
-//!   cells a [`Refinement`] asks for, in batches to the workers, each cell
-//!   with its continuation hints (the stable fixed points of its computed
-//!   neighbours and of its coarse cell), the results and the picture.
-//! - [`mod@curves`]: [`CurveFill`], the same map drawn from curves: the
+//! - [`mod@domains`]: [`DomainAxes`], the α0 × k slice at one Es, fine and
+//!   coarse, and [`DomainCell`], a cell of the map as shown.
+//! - [`mod@curves`]: [`CurveFill`], the page's α0 × k map, drawn from curves: the
 //!   boundaries study's jobs (coarse cells, segments, traces) through the
 //!   pool, then fine cells only where the curves do not explain the coarse
 //!   cells, and every other cell labelled by its region.
@@ -38,12 +31,10 @@ pub mod deadline;
 pub mod domains;
 pub mod latest;
 pub mod pool;
-pub mod refine;
 
 pub use basin::{BasinFill, BatchRequest, Filled};
 pub use curves::{CurveFill, MapAnswer, MapRequest, MapWork, Phase};
 pub use deadline::{Budget, Missed, Overdue, Watch};
-pub use domains::{CellsRequest, DomainAxes, DomainCell, DomainFill};
+pub use domains::{DomainAxes, DomainCell};
 pub use latest::Latest;
 pub use pool::{Assignment, Progress, Reply, Scheduler, Ticket, WorkerState};
-pub use refine::Refinement;

@@ -1,0 +1,136 @@
+//! The page's 816 J map from curves, scheduled for 1, 2 and 3 workers on a
+//! virtual clock: each message's work is timed once natively (one
+//! thread), and a message goes to the first worker free, as in the page.
+//! Prints each phase's work and the wall time it would take, so that the
+//! pool's best speed-up is known without a browser (docs/performance.md).
+//!   cargo run --release --example map_schedule [energy=816]
+//!
+//! With `--ceiling`, it instead measures what this machine allows two
+//! workers: the map's whole work done once by one thread, then by two
+//! threads at once (each the whole work), medians of 3; the ceiling is
+//! 2 · t(one) / t(two at once), the speed-up two workers would have if the
+//! work split perfectly. Prints one JSON line.
+use bslip::model::studies::scan::Axis;
+use bslip::schedule::curves::{answer, CurveFill, Phase};
+use bslip::schedule::DomainAxes;
+use std::collections::BTreeMap;
+
+const AXES: DomainAxes = DomainAxes {
+    alpha: Axis {
+        from: 60.0,
+        to: 80.0,
+        step: 0.25,
+    },
+    k: Axis {
+        from: 5000.0,
+        to: 30_000.0,
+        step: 250.0,
+    },
+    coarse_alpha_step: 2.0,
+    coarse_k_step: 2000.0,
+};
+
+fn name(p: Phase) -> String {
+    match p {
+        Phase::Coarse => "coarse".into(),
+        Phase::Segments => "segments".into(),
+        Phase::Traces { round } => format!("traces {round}"),
+        Phase::Fine { round } => format!("fine {round}"),
+        Phase::Done => "done".into(),
+    }
+}
+
+/// The map's whole work at `energy` by one worker (seconds).
+fn all_work(energy: f64) -> f64 {
+    let t0 = std::time::Instant::now();
+    let mut s = CurveFill::new(AXES, 1);
+    s.start(energy).unwrap();
+    s.ready(0);
+    while !s.is_complete() {
+        for r in s.requests() {
+            let a = answer(&r.grid, &r.work);
+            s.on_answer(r.worker, r.id, a);
+        }
+    }
+    t0.elapsed().as_secs_f64()
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn ceiling(energy: f64) {
+    let (mut one, mut two) = (Vec::new(), Vec::new());
+    for _ in 0..3 {
+        one.push(all_work(energy));
+        let t0 = std::time::Instant::now();
+        std::thread::scope(|sc| {
+            let a = sc.spawn(|| all_work(energy));
+            let b = sc.spawn(|| all_work(energy));
+            a.join().unwrap();
+            b.join().unwrap();
+        });
+        two.push(t0.elapsed().as_secs_f64());
+    }
+    let (m1, m2) = (median(one.clone()), median(two.clone()));
+    println!(
+        "{{\"one_s\":{one:?},\"two_at_once_s\":{two:?},\"ceiling\":{:.3}}}",
+        2.0 * m1 / m2
+    );
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let energy: f64 = args
+        .iter()
+        .find(|a| !a.starts_with("--"))
+        .map_or(816.0, |s| s.parse().unwrap());
+    if args.iter().any(|a| a == "--ceiling") {
+        return ceiling(energy);
+    }
+    for workers in [1usize, 2, 3] {
+        let mut s = CurveFill::new(AXES, workers);
+        s.start(energy).unwrap();
+        for w in 0..workers {
+            s.ready(w);
+        }
+        // Virtual time; each worker busy until `free[w]`; answers pending.
+        let mut now = 0.0f64;
+        let mut pending: Vec<(f64, usize, u32, bslip::schedule::MapAnswer, Phase)> = Vec::new();
+        let mut work: BTreeMap<String, (f64, usize, f64)> = BTreeMap::new();
+        let mut phase_start = 0.0;
+        let mut last_phase = s.phase().unwrap();
+        while !s.is_complete() {
+            for r in s.requests() {
+                let p = s.phase().unwrap();
+                let t0 = std::time::Instant::now();
+                let a = answer(&r.grid, &r.work);
+                let dt = t0.elapsed().as_secs_f64();
+                let e = work.entry(name(p)).or_insert((0.0, 0, 0.0));
+                e.0 += dt;
+                e.1 += 1;
+                e.2 = e.2.max(dt);
+                pending.push((now + dt, r.worker, r.id, a, p));
+            }
+            pending.sort_by(|a, b| b.0.total_cmp(&a.0));
+            let (t, w, id, a, _) = pending.pop().expect("work pending");
+            now = t;
+            s.on_answer(w, id, a);
+            let p = s.phase().unwrap();
+            if p != last_phase {
+                let wall = now - phase_start;
+                if let Some(e) = work.get_mut(&name(last_phase)) {
+                    e.2 = wall;
+                }
+                phase_start = now;
+                last_phase = p;
+            }
+        }
+        let total: f64 = work.values().map(|v| v.0).sum();
+        println!("{workers} worker(s): wall {now:.3} s, work {total:.3} s");
+        for (k, (cpu, n, wall)) in &work {
+            println!("  {k:<10} {n:>4} messages, work {cpu:.3} s, wall {wall:.3} s");
+        }
+    }
+}

@@ -580,15 +580,19 @@ fn a_symmetric_branch_is_the_same_whichever_of_its_points_it_starts_from() {
     // lost"; from 12.5, 22 and 25 kN/m up in k, past the fold at 25.78
     // kN/m, a corrector converged back onto the branch before the fold
     // (the two lie 5e-4 m apart there) and the branch went back over its
-    // own changes. Every start must give the same changes, and every point
+    // own changes; from 830 J down in Es a step past the branch's end at
+    // 780.35 J converged onto a 4-peak gait 3 cm higher, and from 816 J
+    // the two period doublings 0.7 J apart at 783.1 and 783.8 J were
+    // missed. Every start must give the same changes, and every point
     // of every branch must be a fixed point of the whole map (checked by
     // the map itself, not by the continuation's residual).
     let solver = SolverConfig::default();
     let spec = |param: Param, v: f64| match param {
         Param::Alpha0 => bslip::model::plant::params::ParamSpec::new(v, 14_000.0, 816.0),
-        _ => bslip::model::plant::params::ParamSpec::new(69.0, v, 816.0),
+        Param::Stiffness => bslip::model::plant::params::ParamSpec::new(69.0, v, 816.0),
+        Param::Energy => bslip::model::plant::params::ParamSpec::new(69.0, 14_000.0, v),
     };
-    let cases: [(Param, [f64; 2], &[f64]); 2] = [
+    let cases: [(Param, [f64; 2], &[f64]); 3] = [
         (
             Param::Alpha0,
             [45.0, 89.0],
@@ -598,6 +602,11 @@ fn a_symmetric_branch_is_the_same_whichever_of_its_points_it_starts_from() {
             Param::Stiffness,
             [2_000.0, 60_000.0],
             &[12_500.0, 13_000.0, 14_000.0, 17_000.0, 22_000.0, 25_000.0],
+        ),
+        (
+            Param::Energy,
+            [500.0, 3000.0],
+            &[790.0, 805.0, 812.0, 816.0, 820.0, 830.0],
         ),
     ];
     for (param, range, starts) in cases {

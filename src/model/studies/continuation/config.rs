@@ -37,6 +37,13 @@ pub struct ContinuationConfig {
     pub locate_tol: f64,
     /// Largest turn of the tangent in one step (cosine of the angle).
     pub min_cos: f64,
+    /// A correction longer than this fraction of the step is checked by
+    /// two half steps, which must arrive within half the correction of the
+    /// same point. On a curve that turns by θ over the step the correction
+    /// is about θ/2 of it and the two half steps arrive within θ²/8 of it
+    /// (a circle's arcs); Newton that converged onto another branch lying
+    /// beside this one (past the branch's end) is not confirmed.
+    pub verify_correction: f64,
     /// Relative difference step of the test functions' gradients
     /// (two-parameter continuation).
     pub gradient_step: f64,
@@ -60,6 +67,7 @@ impl Default for ContinuationConfig {
             test_tol: 1e-8,
             locate_tol: 1e-9,
             min_cos: 0.9,
+            verify_correction: 0.1,
             gradient_step: 1e-6,
             symmetry_tol: 1e-8,
         }

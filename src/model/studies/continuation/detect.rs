@@ -1,7 +1,7 @@
 //! The changes between two points of a branch: every test function that
 //! changes sign over a step is located as a typed [`Change`] (two
 //! crossings in one step are found by probing when an eigenvalue lies
-//! near the critical value at both ends).
+//! near the critical value).
 
 use super::branch::{Continuation, Marks, CROSSING_NEAR, PERIOD_ONE};
 use super::change::{Change, ChangeKind};
@@ -34,23 +34,28 @@ struct Bracket {
 /// crossings ([`Continuation::double_crossing`]).
 pub const NEAR_CRITICAL: f64 = 0.1;
 
-/// Rounds (two probes each) of such a search.
+/// How near at one end alone (the other end farther than
+/// [`NEAR_CRITICAL`]) for the same search: a pair of crossings close to
+/// that end.
+pub const VERY_NEAR_CRITICAL: f64 = 0.02;
+
+/// Points evenly inside a step where such a search looks first when only
+/// one end is near (two, the thirds, when both are).
+const SCAN: usize = 4;
+
+/// Rounds (two probes each) of the ternary search that follows.
 const PROBES: usize = 8;
 
-/// Whether an eigenvalue at `e` lies within [`NEAR_CRITICAL`] of where
-/// `test` vanishes.
-fn near_critical(test: TestKind, orbit: Orbit, e: &Eval) -> bool {
+/// Whether an eigenvalue at `e` lies within `near` of where `test`
+/// vanishes.
+fn near_critical(test: TestKind, orbit: Orbit, e: &Eval, near: f64) -> bool {
     let eig = e.eigenvalues(orbit);
     match test {
-        TestKind::PlusOne => eig
-            .iter()
-            .any(|l| l.im == 0.0 && (l.re - 1.0).abs() < NEAR_CRITICAL),
-        TestKind::MinusOne => eig
-            .iter()
-            .any(|l| l.im == 0.0 && (l.re + 1.0).abs() < NEAR_CRITICAL),
+        TestKind::PlusOne => eig.iter().any(|l| l.im == 0.0 && (l.re - 1.0).abs() < near),
+        TestKind::MinusOne => eig.iter().any(|l| l.im == 0.0 && (l.re + 1.0).abs() < near),
         TestKind::ComplexPair => eig
             .iter()
-            .any(|l| l.im != 0.0 && (l.abs() - 1.0).abs() < NEAR_CRITICAL),
+            .any(|l| l.im != 0.0 && (l.abs() - 1.0).abs() < near),
     }
 }
 
@@ -209,9 +214,11 @@ impl Continuation {
 
     /// Two crossings of `test` within one step: its values at `a` and `b`
     /// have the same sign, but at both ends an eigenvalue lies within
-    /// [`NEAR_CRITICAL`] of where the test vanishes, so it may cross and
+    /// [`NEAR_CRITICAL`] of where the test vanishes, or at one end within
+    /// [`VERY_NEAR_CRITICAL`], so it may cross and
     /// cross back between them (two period doublings a tenth of a degree
-    /// apart). A ternary search for the least |ψ| along the step looks for
+    /// apart; A's pair at 783.1 and 783.8 J in Es was missed from a step
+    /// of 2.5 J whose one end had λ = −1.19). A ternary search for the least |ψ| along the step looks for
     /// a point of the other sign; if one is found, the two brackets on
     /// either side of it. (Without it the pair is found or missed by the
     /// step sizes' accident.)
@@ -227,9 +234,14 @@ impl Continuation {
         fb: f64,
     ) -> Option<[Bracket; 2]> {
         let orbit = self.sys.problem.orbit;
-        if !(near_critical(test, orbit, &a.eval) && near_critical(test, orbit, &b.eval))
-            || sigma.abs() <= 1e3 * self.cfg.locate_tol
-        {
+        let near = |near| {
+            (
+                near_critical(test, orbit, &a.eval, near),
+                near_critical(test, orbit, &b.eval, near),
+            )
+        };
+        let (wide, tight) = (near(NEAR_CRITICAL), near(VERY_NEAR_CRITICAL));
+        if !((wide.0 && wide.1) || tight.0 || tight.1) || sigma.abs() <= 1e3 * self.cfg.locate_tol {
             return None;
         }
         let sign = fa.signum();
@@ -247,33 +259,55 @@ impl Continuation {
             let f = value(&p.eval);
             f.is_finite().then_some((p, f))
         };
-        // A ternary search on sign·ψ (positive at both ends) over (0, σ):
-        // probes at a third and two thirds; it goes on only while a probe
-        // lies lower than both ends (an interior minimum), so a test
-        // function that merely approaches zero costs two corrections.
+        // sign·ψ is positive at both ends. First points evenly over
+        // (0, σ): one of the other sign is the middle (a pair 0.7 J apart
+        // next to an end where ψ is already 1e-3 was missed by probes at
+        // thirds).
+        // Else, if the least of them lies lower than its neighbours, a
+        // ternary search between them.
         let (ga, gb) = (sign * fa, sign * fb);
-        let (mut lo, mut hi) = (0.0, sigma);
+        let mut xs = vec![0.0];
+        let mut gs = vec![ga];
         let mut mid = None;
-        for round in 0..PROBES {
-            let (x1, x2) = (lo + (hi - lo) / 3.0, lo + 2.0 * (hi - lo) / 3.0);
-            let (p1, f1) = at(x1)?;
-            let (p2, f2) = at(x2)?;
-            let (g1, g2) = (sign * f1, sign * f2);
-            if g1 <= 0.0 {
-                mid = Some((p1, f1));
+        // Near at both ends, the thirds; near at one end alone, where the
+        // pair may hide close to it, more.
+        let scan = if wide.0 && wide.1 { 2 } else { SCAN };
+        for i in 1..=scan {
+            let x = sigma * i as f64 / (scan + 1) as f64;
+            let (p, f) = at(x)?;
+            if sign * f <= 0.0 {
+                mid = Some((p, f));
                 break;
             }
-            if g2 <= 0.0 {
-                mid = Some((p2, f2));
-                break;
-            }
-            if round == 0 && g1.min(g2) >= ga.min(gb) {
+            xs.push(x);
+            gs.push(sign * f);
+        }
+        xs.push(sigma);
+        gs.push(gb);
+        if mid.is_none() {
+            let i = (0..gs.len()).min_by(|&i, &j| gs[i].total_cmp(&gs[j]))?;
+            if i == 0 || i == gs.len() - 1 {
                 return None;
             }
-            if g1 < g2 {
-                hi = x2;
-            } else {
-                lo = x1;
+            let (mut lo, mut hi) = (xs[i - 1], xs[i + 1]);
+            for _ in 0..PROBES {
+                let (x1, x2) = (lo + (hi - lo) / 3.0, lo + 2.0 * (hi - lo) / 3.0);
+                let (p1, f1) = at(x1)?;
+                let (p2, f2) = at(x2)?;
+                let (g1, g2) = (sign * f1, sign * f2);
+                if g1 <= 0.0 {
+                    mid = Some((p1, f1));
+                    break;
+                }
+                if g2 <= 0.0 {
+                    mid = Some((p2, f2));
+                    break;
+                }
+                if g1 < g2 {
+                    hi = x2;
+                } else {
+                    lo = x1;
+                }
             }
         }
         let (mid, fm) = mid?;

@@ -164,6 +164,10 @@ impl Tracer {
         loop {
             let pred = axpy(&self.point.x, self.h, &self.tangent);
             let outcome = correct(sys, cfg, &pred, &self.tangent).and_then(|(pt, it)| {
+                let moved = distance(&pt.x, &pred, n);
+                if moved > cfg.verify_correction * self.h && !self.confirmed(sys, cfg, &pt, moved) {
+                    return Err(CorrectorFailure::NoConvergence);
+                }
                 if let Some(measure) = sys.rejects(&pt) {
                     return Err(CorrectorFailure::Rejected { measure });
                 }
@@ -217,6 +221,34 @@ impl Tracer {
                 }
             }
         }
+    }
+}
+
+impl Tracer {
+    /// Whether two half steps from the last point arrive within half of
+    /// `moved` (the correction that led to it) of `pt`
+    /// ([`ContinuationConfig::verify_correction`]).
+    fn confirmed<S: System>(
+        &self,
+        sys: &S,
+        cfg: &ContinuationConfig,
+        pt: &Point,
+        moved: f64,
+    ) -> bool {
+        let n = sys.unknowns();
+        let half = 0.5 * self.h;
+        let first = axpy(&self.point.x, half, &self.tangent);
+        let Ok((p1, _)) = correct(sys, cfg, &first, &self.tangent) else {
+            return false;
+        };
+        let Some(t1) = tangent_at(sys, &p1, &self.tangent) else {
+            return false;
+        };
+        let second = axpy(&p1.x, half, &t1);
+        let Ok((p2, _)) = correct(sys, cfg, &second, &t1) else {
+            return false;
+        };
+        distance(&p2.x, &pt.x, n) <= 0.5 * moved
     }
 }
 

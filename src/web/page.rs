@@ -307,7 +307,7 @@ impl Page {
                     self.on_lost(l);
                 }
             }
-            Response::Analysis { .. } | Response::Branch { .. } | Response::ScanCells { .. } => {}
+            Response::Analysis { .. } | Response::Branch { .. } => {}
         }
     }
 

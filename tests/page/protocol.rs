@@ -6,7 +6,7 @@
 
 use bslip::model::maps::failure::StepFailure;
 use bslip::model::maps::fixed_points::{FixedPoint, FoundBy};
-use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::maps::gait::Gait;
 use bslip::model::maps::linalg::Complex;
 use bslip::model::maps::param::Param;
 use bslip::model::plant::apex::ApexError;
@@ -26,7 +26,7 @@ use bslip::schedule::curves::{MapAnswer, MapCoarse, MapWork};
 use bslip::schedule::{CurveFill, DomainAxes};
 use bslip_web::state::compute;
 use bslip_web::state::protocol::{
-    self, AnalyseResult, BranchData, BranchJob, CellData, FixedPointData, Request, Response,
+    self, AnalyseResult, BranchData, BranchJob, FixedPointData, Request, Response,
 };
 
 /// Distinct numbers, so that two fields read in each other's place differ.
@@ -352,30 +352,6 @@ fn requests_before_the_map() -> Vec<Request> {
                 gravity: 9.81,
             },
         },
-        Request::ScanCells {
-            id: 4_000_000_000,
-            grid: grid(),
-            cells: vec![0, 81, 8180],
-            hints: vec![
-                Guess::default(),
-                Guess {
-                    walking: vec![[0.0, 0.97], [-0.01, 0.98]],
-                    running: vec![1.01],
-                },
-                Guess {
-                    walking: vec![],
-                    running: vec![0.99, 1.02],
-                },
-            ],
-            gait: GaitChoice::Both,
-        },
-        Request::ScanCells {
-            id: 0,
-            grid: grid(),
-            cells: vec![],
-            hints: vec![],
-            gait: GaitChoice::Running,
-        },
         Request::Basin {
             id: 9,
             spec: ParamSpec::new(69.0, 14_000.0, 816.0),
@@ -516,13 +492,6 @@ fn responses() -> Vec<Response> {
 }
 
 fn responses_before_the_map() -> Vec<Response> {
-    let cell = |class, peaks, symmetric, values| CellData {
-        at: [69.25, 14_500.0, 816.0],
-        class,
-        peaks,
-        symmetric,
-        values,
-    };
     vec![
         Response::Ready,
         Response::WorkerFailed {
@@ -558,26 +527,6 @@ fn responses_before_the_map() -> Vec<Response> {
         Response::Basin {
             id: 7,
             result: Err("invalid basin job".to_string()),
-        },
-        Response::ScanCells {
-            id: 8,
-            cells: vec![5, 6, 7],
-            results: vec![
-                cell(0, 0, false, [None; 5]),
-                cell(
-                    1,
-                    2,
-                    true,
-                    [Some(0.0), Some(0.97), Some(0.5), Some(1.1), None],
-                ),
-                cell(
-                    3,
-                    3,
-                    false,
-                    [Some(-0.01), Some(0.96), Some(0.8), Some(1.2), Some(1.01)],
-                ),
-            ],
-            elapsed_ms: 250.5,
         },
         Response::Branch {
             id: 13,
@@ -715,7 +664,35 @@ fn numbers_out_of_range_are_refused() {
     let failed = protocol::encode(&Response::WorkerFailed {
         reason: "ab".into(),
     });
-    let cells = protocol::encode(&responses()[9]);
+    // The curve map's cells: one walking cell, found where it lies in the message.
+    let cell = Cell {
+        alpha_deg: 69.25,
+        k: 14_500.0,
+        energy: 816.0,
+        class: CellClass::Walking {
+            peaks: 2,
+            symmetric: false,
+        },
+        peaks: Some(2),
+        symmetric: Some(false),
+        stable: true,
+        dx: Some(0.01),
+        y: Some(0.97),
+        max_abs_eigenvalue: Some(0.8),
+        speed: Some(1.1),
+        vertical_excursion: Some(0.03),
+        found_by: CellSource::Search,
+        running_y: None,
+    };
+    let cells = protocol::encode(&Response::Map {
+        id: 8,
+        answer: MapAnswer::Cells(vec![cell]),
+        elapsed_ms: 2.5,
+    });
+    let packed_cell = protocol::pack::write(&cell);
+    let o = (0..cells.len())
+        .find(|&i| cells[i..].starts_with(&packed_cell))
+        .expect("the cell in its message");
     let with = |w: &[f64], i: usize, x: f64| {
         let mut w = w.to_vec();
         w[i] = x;
@@ -737,13 +714,13 @@ fn numbers_out_of_range_are_refused() {
         ("a character beyond Unicode", with(&failed, 2, 1_114_112.0)),
         ("a length longer than the message", with(&failed, 1, 3.0)),
         ("a huge length", with(&failed, 1, 4e9)),
-        // Cells: tag, id, the cells' list (its length, three cells), the
-        // results' length, then the first cell: α0, k, Es, class, peaks,
-        // symmetric, its first option.
-        ("class 4", with(&cells, 10, 4.0)),
-        ("peaks 256", with(&cells, 11, 256.0)),
-        ("symmetric 2", with(&cells, 12, 2.0)),
-        ("an option flag 2", with(&cells, 13, 2.0)),
+        // The cell: α0, k, Es, its class (code, peaks, symmetric), then
+        // its peaks (an option: flag, value), symmetric (flag, value) and
+        // stable.
+        ("class 4", with(&cells, o + 3, 4.0)),
+        ("a class's symmetric 2", with(&cells, o + 5, 2.0)),
+        ("an option flag 2", with(&cells, o + 6, 2.0)),
+        ("stable 2", with(&cells, o + 10, 2.0)),
     ];
     for (what, words) in cases {
         assert!(!decodes(&words), "{what}: {words:?}");
@@ -756,8 +733,11 @@ fn numbers_out_of_range_are_refused() {
 
 #[test]
 fn an_invalid_grid_is_refused_as_it_is_read() {
-    assert!(matches!(requests()[1], Request::ScanCells { .. }));
-    let words = protocol::encode(&requests()[1]);
+    let map = requests()
+        .into_iter()
+        .find(|r| matches!(r, Request::Map { .. }))
+        .expect("a map request");
+    let words = protocol::encode(&map);
     // Tag, id, then the α0 axis (from, to, step): α0 up to 95° is no grid.
     let mut bad = words.clone();
     bad[3] = 95.0;

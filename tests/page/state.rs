@@ -388,9 +388,8 @@ fn the_page_takes_the_worker_reply_to_its_latest_request_only() {
 }
 
 #[test]
-fn map_cells_travel_as_compact_data_and_keep_their_class() {
+fn map_cells_travel_whole_and_keep_their_class() {
     use bslip::model::studies::scan::{scan_line, Axis, Cell, Guess, ScanGrid, ScanSettings};
-    use bslip_web::state::protocol::CellData;
     let axis = |from, to, step| Axis { from, to, step };
     let grid = ScanGrid::new(
         axis(68.0, 70.0, 1.0),
@@ -403,15 +402,9 @@ fn map_cells_travel_as_compact_data_and_keep_their_class() {
         &[Guess::default(), Guess::default(), Guess::default()],
         &ScanSettings::new(bslip::model::maps::gait::GaitChoice::Both),
     );
-    let data: Vec<CellData> = cells.iter().map(CellData::from).collect();
-    let words = protocol::pack::write(&data);
-    let back: Vec<CellData> = protocol::pack::read(&words).unwrap();
-    for (c, d) in cells.iter().zip(&back) {
-        let c2 = Cell::from(d);
-        assert_eq!(c.class, c2.class);
-        assert_eq!(c.stable, c2.stable);
-        assert_eq!(c.dx.is_some(), c2.dx.is_some());
-    }
+    let words = protocol::pack::write(&cells);
+    let back: Vec<Cell> = protocol::pack::read(&words).unwrap();
+    assert_eq!(back, cells);
     // A at 69°, 14 kN/m walks with two symmetric peaks, as in the single-point analysis.
     assert_eq!(
         cells[1].class,
@@ -821,7 +814,6 @@ fn the_section_trail_and_the_ghost_follow_the_model() {
 
 #[test]
 fn a_reply_names_the_request_it_answers_and_map_and_basin_ids_never_clash() {
-    use bslip::model::maps::gait::GaitChoice;
     use bslip::model::studies::scan::{Axis, ScanGrid};
     use bslip_web::state::protocol::Asked;
     let grid = ScanGrid::new(
@@ -831,12 +823,13 @@ fn a_reply_names_the_request_it_answers_and_map_and_basin_ids_never_clash() {
     )
     .unwrap();
     let id = 7;
-    let cells = Request::ScanCells {
+    let cells = Request::Map {
         id,
         grid,
-        cells: vec![0],
-        hints: vec![Default::default()],
-        gait: GaitChoice::Walking,
+        work: bslip::schedule::MapWork::Cells {
+            cells: vec![0],
+            hints: vec![Default::default()],
+        },
     };
     let basin = Request::Basin {
         id,

@@ -1,6 +1,6 @@
 //! What a worker computes (`crate::workers::worker` posts it): the answer
 //! to each [`Request`] with the model's searches — the fixed points of
-//! both gaits with their stance analyses, cells of the domain map, and the
+//! both gaits with their stance analyses, the curve map's work, and the
 //! basin's outcomes of a batch of cells (`model::studies::basin::outcome`)
 //! with, for running, the graph of the map
 //! (`model::studies::cobweb::running_graph`). The attractors (the stable
@@ -10,7 +10,7 @@
 
 use super::protocol::basin::{BasinData, BasinJob};
 use super::protocol::{
-    self, AnalyseResult, BranchData, BranchJob, CellData, FixedPointData, Request, Response,
+    self, AnalyseResult, BranchData, BranchJob, FixedPointData, Request, Response,
 };
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
@@ -25,7 +25,6 @@ use bslip::model::studies::report::nearest_to_stable;
 use bslip::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
-use bslip::model::studies::scan::{scan_cell, ScanSettings};
 use std::cell::RefCell;
 
 thread_local! {
@@ -148,33 +147,6 @@ pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) ->
             Response::Map {
                 id,
                 answer,
-                elapsed_ms: now() - t0,
-            }
-        }
-        Request::ScanCells {
-            id,
-            grid,
-            cells,
-            hints,
-            gait,
-        } => {
-            let t0 = now();
-            let settings = ScanSettings::new(gait);
-            let w = grid.alpha().len();
-            let (mut done, mut results) = (Vec::new(), Vec::new());
-            for (n, i) in cells.into_iter().enumerate() {
-                if i < w * grid.k().len() {
-                    let hint = hints.get(n).cloned().unwrap_or_default();
-                    let cell = scan_cell(&grid.params(i % w, i / w, 0), &settings, &hint);
-                    results.push(CellData::from(&cell));
-                    done.push(i);
-                    beat(id);
-                }
-            }
-            Response::ScanCells {
-                id,
-                cells: done,
-                results,
                 elapsed_ms: now() - t0,
             }
         }

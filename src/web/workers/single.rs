@@ -203,10 +203,7 @@ impl SingleWorker {
             Response::Working { .. } => {
                 self.watch.heard(0, now);
             }
-            Response::ScanCells { .. }
-            | Response::Map { .. }
-            | Response::Basin { .. }
-            | Response::WorkerFailed { .. } => {}
+            Response::Map { .. } | Response::Basin { .. } | Response::WorkerFailed { .. } => {}
         }
         if let Some(req) = queued.take_waiting() {
             self.send(*req, now);

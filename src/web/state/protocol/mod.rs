@@ -2,10 +2,10 @@
 //! Workers ([`Request`], [`Response`]), as flat lists of numbers
 //! ([`pack`]; a `Float64Array` on the way).
 //!
-//! Each message starts with its tag: a request 1 (analyse), 2 (map cells),
-//! 3 (basin cells), 4 (branch) or 5 (the curve map's work); a response 11
-//! (ready), 12 (worker failed), 13 (working), 14 (analysis), 15 (basin),
-//! 16 (map cells), 17 (branch) or 18 (the curve map's answer); then its
+//! Each message starts with its tag: a request 1 (analyse), 3 (basin
+//! cells), 4 (branch) or 5 (the curve map's work); a response 11 (ready),
+//! 12 (worker failed), 13 (working), 14 (analysis), 15 (basin), 17
+//! (branch) or 18 (the curve map's answer); then its
 //! fields in order (`branch.rs` packs the branch's, `map.rs` the curve
 //! map's). The basin's job and answer are lists of numbers of their own
 //! inside ([`basin`]).
@@ -18,11 +18,11 @@ pub mod pack;
 pub use branch::{BranchData, BranchJob};
 
 use bslip::model::maps::fixed_points::FixedPoint;
-use bslip::model::maps::gait::{Gait, GaitChoice};
+use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::{Analysis, GaitSummary};
 use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
-use bslip::model::studies::scan::{Cell, CellClass, CellSource, Guess, ScanGrid};
+use bslip::model::studies::scan::ScanGrid;
 use bslip::schedule::curves::{MapAnswer, MapWork};
 use pack::{Pack, Reader};
 
@@ -52,71 +52,6 @@ impl From<FixedPointReport> for FixedPointData {
     }
 }
 
-/// A map cell as it travels: the class as a code and the numbers the page uses.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CellData {
-    /// α0 (deg), k (N/m), Es (J).
-    pub at: [f64; 3],
-    /// 0 none, 1 walking, 2 running, 3 walking and running.
-    pub class: u8,
-    /// Peaks of the vertical GRF.
-    pub peaks: u8,
-    /// Symmetric gait.
-    pub symmetric: bool,
-    /// Δx*, y*, max |λ|, speed, running y*.
-    pub values: [Option<f64>; 5],
-}
-
-impl From<&Cell> for CellData {
-    fn from(c: &Cell) -> Self {
-        let (class, peaks, symmetric) = match c.class {
-            CellClass::None => (0, 0, false),
-            CellClass::Walking { peaks, symmetric } => (1, peaks.min(255) as u8, symmetric),
-            CellClass::Running => (2, 1, true),
-            CellClass::WalkingAndRunning { peaks, symmetric } => {
-                (3, peaks.min(255) as u8, symmetric)
-            }
-        };
-        CellData {
-            at: [c.alpha_deg, c.k, c.energy],
-            class,
-            peaks,
-            symmetric,
-            values: [c.dx, c.y, c.max_abs_eigenvalue, c.speed, c.running_y],
-        }
-    }
-}
-
-impl From<&CellData> for Cell {
-    fn from(d: &CellData) -> Self {
-        let peaks = d.peaks as usize;
-        let symmetric = d.symmetric;
-        let class = match d.class {
-            1 => CellClass::Walking { peaks, symmetric },
-            2 => CellClass::Running,
-            3 => CellClass::WalkingAndRunning { peaks, symmetric },
-            _ => CellClass::None,
-        };
-        let some = d.class != 0;
-        Cell {
-            alpha_deg: d.at[0],
-            k: d.at[1],
-            energy: d.at[2],
-            class,
-            peaks: some.then_some(peaks),
-            symmetric: some.then_some(symmetric),
-            stable: some,
-            dx: d.values[0],
-            y: d.values[1],
-            max_abs_eigenvalue: d.values[2],
-            speed: d.values[3],
-            vertical_excursion: None,
-            found_by: CellSource::Continuation,
-            running_y: d.values[4],
-        }
-    }
-}
-
 /// A request to the worker.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Request {
@@ -126,19 +61,6 @@ pub enum Request {
         id: u32,
         /// The parameters.
         spec: ParamSpec,
-    },
-    /// Some cells of a map slice (`schedule::CellsRequest`).
-    ScanCells {
-        /// The hand-out's number (`schedule::Ticket::id`); the reply carries it back.
-        id: u32,
-        /// The grid (one Es).
-        grid: ScanGrid,
-        /// The cells: k index · α0 count + α0 index.
-        cells: Vec<usize>,
-        /// Fixed points of neighbouring cells to continue from, per cell.
-        hints: Vec<Guess>,
-        /// Gaits to classify.
-        gait: GaitChoice,
     },
     /// The branch of fixed points through the current parameters
     /// (`model::studies::continuation`).
@@ -256,17 +178,6 @@ pub enum Response {
         /// Time the worker spent (ms).
         elapsed_ms: f64,
     },
-    /// The answer to [`Request::ScanCells`].
-    ScanCells {
-        /// The request's number.
-        id: u32,
-        /// The cells computed (those of the request inside the grid).
-        cells: Vec<usize>,
-        /// Their results, in the same order.
-        results: Vec<CellData>,
-        /// Time the worker spent (ms).
-        elapsed_ms: f64,
-    },
 }
 
 /// Which request a reply answers, unique among the requests one worker
@@ -274,7 +185,7 @@ pub enum Response {
 /// independently, so the same id may be both a map's and a basin's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Asked {
-    /// The kind: 0 analysis, 1 map cells, 2 basin cells, 3 a branch, 4 the
+    /// The kind: 0 analysis, 2 basin cells, 3 a branch, 4 the
     /// curve map's work.
     pub kind: u8,
     /// The request's id.
@@ -286,7 +197,6 @@ impl Asked {
     pub fn of(req: &Request) -> Asked {
         match req {
             Request::Analyse { id, .. } => Asked { kind: 0, id: *id },
-            Request::ScanCells { id, .. } => Asked { kind: 1, id: *id },
             Request::Basin { id, .. } => Asked { kind: 2, id: *id },
             Request::Branch { id, .. } => Asked { kind: 3, id: *id },
             Request::Map { id, .. } => Asked { kind: 4, id: *id },
@@ -297,7 +207,6 @@ impl Asked {
     pub fn answered_by(r: &Response) -> Option<Asked> {
         match r {
             Response::Analysis { id, .. } => Some(Asked { kind: 0, id: *id }),
-            Response::ScanCells { id, .. } => Some(Asked { kind: 1, id: *id }),
             Response::Basin { id, .. } => Some(Asked { kind: 2, id: *id }),
             Response::Branch { id, .. } => Some(Asked { kind: 3, id: *id }),
             Response::Map { id, .. } => Some(Asked { kind: 4, id: *id }),
@@ -314,32 +223,6 @@ impl Asked {
 /// A message's tag (its first number).
 fn tag(r: &mut Reader) -> Option<usize> {
     r.whole(255.0)
-}
-
-impl Pack for CellData {
-    fn pack(&self, out: &mut Vec<f64>) {
-        self.at.pack(out);
-        out.extend_from_slice(&[self.class as f64, self.peaks as f64]);
-        self.symmetric.pack(out);
-        for v in &self.values {
-            v.pack(out);
-        }
-    }
-    fn unpack(r: &mut Reader) -> Option<Self> {
-        Some(CellData {
-            at: Pack::unpack(r)?,
-            class: r.whole(3.0)? as u8,
-            peaks: r.whole(255.0)? as u8,
-            symmetric: Pack::unpack(r)?,
-            values: [
-                Pack::unpack(r)?,
-                Pack::unpack(r)?,
-                Pack::unpack(r)?,
-                Pack::unpack(r)?,
-                Pack::unpack(r)?,
-            ],
-        })
-    }
 }
 
 impl Pack for FixedPointData {
@@ -385,19 +268,6 @@ impl Pack for Request {
                 out.extend_from_slice(&[1.0, *id as f64]);
                 spec.pack(out);
             }
-            Request::ScanCells {
-                id,
-                grid,
-                cells,
-                hints,
-                gait,
-            } => {
-                out.extend_from_slice(&[2.0, *id as f64]);
-                grid.pack(out);
-                cells.pack(out);
-                hints.pack(out);
-                gait.pack(out);
-            }
             Request::Basin { id, spec, job } => {
                 out.extend_from_slice(&[3.0, *id as f64]);
                 spec.pack(out);
@@ -421,13 +291,6 @@ impl Pack for Request {
             1 => Some(Request::Analyse {
                 id,
                 spec: Pack::unpack(r)?,
-            }),
-            2 => Some(Request::ScanCells {
-                id,
-                grid: Pack::unpack(r)?,
-                cells: Pack::unpack(r)?,
-                hints: Pack::unpack(r)?,
-                gait: Pack::unpack(r)?,
             }),
             3 => Some(Request::Basin {
                 id,
@@ -465,17 +328,6 @@ impl Pack for Response {
                 out.extend_from_slice(&[15.0, *id as f64]);
                 result.pack(out);
             }
-            Response::ScanCells {
-                id,
-                cells,
-                results,
-                elapsed_ms,
-            } => {
-                out.extend_from_slice(&[16.0, *id as f64]);
-                cells.pack(out);
-                results.pack(out);
-                elapsed_ms.pack(out);
-            }
             Response::Branch { id, result } => {
                 out.extend_from_slice(&[17.0, *id as f64]);
                 result.pack(out);
@@ -507,12 +359,6 @@ impl Pack for Response {
             15 => Some(Response::Basin {
                 id: Pack::unpack(r)?,
                 result: Pack::unpack(r)?,
-            }),
-            16 => Some(Response::ScanCells {
-                id: Pack::unpack(r)?,
-                cells: Pack::unpack(r)?,
-                results: Pack::unpack(r)?,
-                elapsed_ms: Pack::unpack(r)?,
             }),
             17 => Some(Response::Branch {
                 id: Pack::unpack(r)?,

@@ -35,8 +35,11 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
   // back): fullMs counts from the map's start, that wait included; fillMs
   // is the map's own fill, as when the issue measured "today 11.7 s"
   // (there was no basin then).
-  // The hold ends with the basin (within a few frames of its completion).
-  assert(runs.every((r) => r.heldMs > 0 && r.heldMs < r.fullMs && Math.abs(r.heldMs - r.basinFullMs) < 250), `held ${JSON.stringify(runs)}`);
+  // The hold ends with the basin: it never outlasts the basin's own time
+  // by more than a few frames. (It is shorter by the time between the
+  // basin's start and the map's, which grows on a slow host: a bound on
+  // |held − basin| of 250 ms failed once at 252 ms.)
+  assert(runs.every((r) => r.heldMs > 0 && r.heldMs < r.fullMs && r.heldMs <= r.basinFullMs + 100), `held ${JSON.stringify(runs)}`);
   report.mapSpeed = {
     runs, fullMsMedian: median('fullMs'), fillMsMedian: median('fillMs'), heldMsMedian: median('heldMs'),
     coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),

@@ -10,25 +10,9 @@
 //! threads at once (each the whole work), medians of 3; the ceiling is
 //! 2 · t(one) / t(two at once), the speed-up two workers would have if the
 //! work split perfectly. Prints one JSON line.
-use bslip::model::studies::scan::Axis;
 use bslip::schedule::curves::{answer, CurveFill, Phase};
-use bslip::schedule::DomainAxes;
+use bslip::schedule::MAP_SLICE;
 use std::collections::BTreeMap;
-
-const AXES: DomainAxes = DomainAxes {
-    alpha: Axis {
-        from: 60.0,
-        to: 80.0,
-        step: 0.25,
-    },
-    k: Axis {
-        from: 5000.0,
-        to: 30_000.0,
-        step: 250.0,
-    },
-    coarse_alpha_step: 2.0,
-    coarse_k_step: 2000.0,
-};
 
 fn name(p: Phase) -> String {
     match p {
@@ -43,7 +27,7 @@ fn name(p: Phase) -> String {
 /// The map's whole work at `energy` by one worker (seconds).
 fn all_work(energy: f64) -> f64 {
     let t0 = std::time::Instant::now();
-    let mut s = CurveFill::new(AXES, 1);
+    let mut s = CurveFill::new(MAP_SLICE, 1);
     s.start(energy).unwrap();
     s.ready(0);
     while !s.is_complete() {
@@ -90,7 +74,7 @@ fn main() {
         return ceiling(energy);
     }
     for workers in [1usize, 2, 3] {
-        let mut s = CurveFill::new(AXES, workers);
+        let mut s = CurveFill::new(MAP_SLICE, workers);
         s.start(energy).unwrap();
         for w in 0..workers {
             s.ready(w);

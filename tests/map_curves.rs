@@ -9,31 +9,14 @@
 //!   both gaits) cell for cell, away from the curves by one cell.
 
 use bslip::model::studies::continuation::{boundaries, distance_to, Curve};
-use bslip::model::studies::scan::{scan_grid, Axis, CellClass};
+use bslip::model::studies::scan::{scan_grid, CellClass};
 use bslip::schedule::curves::{answer, map_config, map_settings, CurveFill, Phase};
-use bslip::schedule::{DomainAxes, DomainCell};
-
-/// The page's slice (`src/web/state/config.rs`), coarse by the boundaries'
-/// stride (8 fine cells each way).
-const AXES: DomainAxes = DomainAxes {
-    alpha: Axis {
-        from: 60.0,
-        to: 80.0,
-        step: 0.25,
-    },
-    k: Axis {
-        from: 5000.0,
-        to: 30_000.0,
-        step: 250.0,
-    },
-    coarse_alpha_step: 2.0,
-    coarse_k_step: 2000.0,
-};
+use bslip::schedule::{DomainCell, MAP_SLICE};
 
 /// The map at `energy` by two workers, each round's answers handed back in
 /// reverse order (as replies may arrive); the phases in the order seen.
 fn run(energy: f64) -> (CurveFill, Vec<Phase>) {
-    let mut s = CurveFill::new(AXES, 2);
+    let mut s = CurveFill::new(MAP_SLICE, 2);
     s.start(energy).unwrap();
     s.ready(0);
     s.ready(1);

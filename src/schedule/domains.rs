@@ -36,6 +36,24 @@ impl DomainAxes {
     }
 }
 
+/// The page's map's slice, figure 4b's window: α0 60–80° by 0.25°, k
+/// 5–30 kN/m by 0.25 kN/m (81 × 101 cells); first coarse, by 2° and 2 kN/m
+/// (11 × 13: the boundaries' stride, [`crate::schedule::curves::map_config`]).
+pub const MAP_SLICE: DomainAxes = DomainAxes {
+    alpha: Axis {
+        from: 60.0,
+        to: 80.0,
+        step: 0.25,
+    },
+    k: Axis {
+        from: 5_000.0,
+        to: 30_000.0,
+        step: 250.0,
+    },
+    coarse_alpha_step: 2.0,
+    coarse_k_step: 2_000.0,
+};
+
 /// A cell of the map as shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum DomainCell<'a> {

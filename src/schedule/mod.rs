@@ -35,6 +35,6 @@ pub mod pool;
 pub use basin::{BasinFill, BatchRequest, Filled};
 pub use curves::{CurveFill, MapAnswer, MapRequest, MapWork, Phase};
 pub use deadline::{Budget, Missed, Overdue, Watch};
-pub use domains::{DomainAxes, DomainCell};
+pub use domains::{DomainAxes, DomainCell, MAP_SLICE};
 pub use latest::Latest;
 pub use pool::{Assignment, Progress, Reply, Scheduler, Ticket, WorkerState};

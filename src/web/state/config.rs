@@ -1,9 +1,6 @@
 //! The page's constants: playback speeds, the plots' window, the basin's
 //! grid, the domain map's slice.
 
-use bslip::model::studies::scan::Axis;
-use bslip::schedule::DomainAxes;
-
 /// Playback speeds offered.
 pub const SPEEDS: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
 
@@ -34,20 +31,5 @@ pub const SAMPLE_DT: f64 = 1.0 / 200.0;
 /// COM positions the trail keeps.
 pub const TRAIL_POINTS: usize = 2400;
 
-/// The map's slice: α0 60–80° by 0.25°, k 5–30 kN/m by 0.25 kN/m (81 × 101
-/// cells); first coarse, by 2° and 2 kN/m (11 × 13: the boundaries' stride,
-/// `bslip::schedule::curves::map_config`).
-pub const MAP_SLICE: DomainAxes = DomainAxes {
-    alpha: Axis {
-        from: 60.0,
-        to: 80.0,
-        step: 0.25,
-    },
-    k: Axis {
-        from: 5_000.0,
-        to: 30_000.0,
-        step: 250.0,
-    },
-    coarse_alpha_step: 2.0,
-    coarse_k_step: 2_000.0,
-};
+/// The map's slice (figure 4b's window; defined beside the map's schedule).
+pub use bslip::schedule::MAP_SLICE;

@@ -215,13 +215,13 @@ impl Continuation {
     /// Two crossings of `test` within one step: its values at `a` and `b`
     /// have the same sign, but at both ends an eigenvalue lies within
     /// [`NEAR_CRITICAL`] of where the test vanishes, or at one end within
-    /// [`VERY_NEAR_CRITICAL`], so it may cross and
-    /// cross back between them (two period doublings a tenth of a degree
-    /// apart; A's pair at 783.1 and 783.8 J in Es was missed from a step
-    /// of 2.5 J whose one end had λ = −1.19). A ternary search for the least |ψ| along the step looks for
-    /// a point of the other sign; if one is found, the two brackets on
-    /// either side of it. (Without it the pair is found or missed by the
-    /// step sizes' accident.)
+    /// [`VERY_NEAR_CRITICAL`], so it may cross and cross back between them
+    /// (two period doublings a tenth of a degree apart at 61.4°; A's pair
+    /// at 783.1 and 783.8 J in Es, in a step of 2.5 J from an end with
+    /// λ = −1.001). Probes evenly along the step, then a ternary search
+    /// around the least of them, look for a point of the other sign; if
+    /// one is found, the two brackets on either side of it. (Without it
+    /// the pair is found or missed by the step sizes' accident.)
     #[allow(clippy::too_many_arguments)]
     fn double_crossing(
         &self,

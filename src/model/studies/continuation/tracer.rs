@@ -222,9 +222,7 @@ impl Tracer {
             }
         }
     }
-}
 
-impl Tracer {
     /// Whether two half steps from the last point arrive within half of
     /// `moved` (the correction that led to it) of `pt`
     /// ([`ContinuationConfig::verify_correction`]).

@@ -322,3 +322,42 @@ fn a_running_basin_refines_along_y() {
     let painted = fill.painted();
     assert!(painted.iter().all(Option::is_some));
 }
+
+#[test]
+fn a_held_fill_hands_out_nothing_lets_batches_out_finish_and_goes_on_when_released() {
+    let (cols, rows) = (41, 25);
+    let mut fill = BasinFill::new(2);
+    fill.ready(0);
+    fill.ready(1);
+    fill.start(grid(cols, rows), 8);
+    // Held from the start (the map goes first): nothing to post.
+    fill.set_held(true);
+    assert!(
+        fill.held() && fill.requests().is_empty(),
+        "held at the start"
+    );
+    fill.set_held(false);
+    let out = fill.requests();
+    assert_eq!(out.len(), 2, "one batch per idle worker once released");
+    // Held with batches out: they still count, and no new batch goes out
+    // (not even to the worker just freed), in the refinement and in the check.
+    fill.set_held(true);
+    for r in &out {
+        let o: Vec<Outcome> = r.cells.iter().map(|c| truth(c.0, c.1)).collect();
+        assert!(
+            fill.on_batch(r.worker, r.id, &o).is_some(),
+            "a batch out finishes"
+        );
+    }
+    assert!(fill.requests().is_empty(), "held during the refinement");
+    fill.set_held(false);
+    run(&mut fill, 2);
+    assert!(fill.is_complete() && fill.is_checking());
+    fill.set_held(true);
+    assert!(fill.requests().is_empty(), "held during the check");
+    fill.set_held(false);
+    assert!(
+        !fill.requests().is_empty(),
+        "the check goes on when released"
+    );
+}

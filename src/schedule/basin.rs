@@ -21,7 +21,8 @@
 //! standing for itself alone; when it is done ([`BasinFill::is_checked`])
 //! every cell is computed and the picture is exact. The caller may hold the
 //! check back ([`BasinFill::set_check_held`]), e.g. while a map uses the
-//! same workers.
+//! same workers, or the whole fill ([`BasinFill::set_held`]), while a map
+//! goes first ([`super::first`]).
 
 use super::pool::{Progress, Reply, Scheduler};
 use crate::model::studies::basin::{BasinGrid, Outcome};
@@ -91,6 +92,8 @@ pub struct BasinFill {
     check_from: Option<usize>,
     /// The check may not hand out batches now.
     check_held: bool,
+    /// No batch may be handed out now.
+    held: bool,
     scheduler: Scheduler<u32>,
 }
 
@@ -111,6 +114,7 @@ impl BasinFill {
             batches: Vec::new(),
             check_from: None,
             check_held: false,
+            held: false,
             scheduler: Scheduler::new(workers),
         }
     }
@@ -164,9 +168,20 @@ impl BasinFill {
     }
 
     /// Holds the check back (`true`: it hands out no batch; those out
-    /// finish) or lets it go on. The refinement is never held.
+    /// finish) or lets it go on.
     pub fn set_check_held(&mut self, held: bool) {
         self.check_held = held;
+    }
+
+    /// Holds the whole fill back, refinement and check (`true`: it hands
+    /// out no batch; those out finish), or lets it go on.
+    pub fn set_held(&mut self, held: bool) {
+        self.held = held;
+    }
+
+    /// Whether the whole fill is held back ([`BasinFill::set_held`]).
+    pub fn held(&self) -> bool {
+        self.held
     }
 
     /// Queues `cells` as batches: at least one per worker where there are
@@ -231,10 +246,10 @@ impl BasinFill {
         self.scheduler.alive()
     }
 
-    /// The batches to post now, one to each idle worker (none of the
-    /// check's while it is held).
+    /// The batches to post now, one to each idle worker (none while the
+    /// fill is held, none of the check's while it is held).
     pub fn requests(&mut self) -> Vec<BatchRequest> {
-        if self.check_held && self.check_from.is_some() {
+        if self.held || (self.check_held && self.check_from.is_some()) {
             return Vec::new();
         }
         self.scheduler

@@ -24,11 +24,14 @@
 //! - [`mod@basin`]: [`BasinFill`], a basin of attraction at one parameter set,
 //!   in batches of cells, coarse first, then refined where neighbouring
 //!   cells differ.
+//! - [`mod@first`]: [`first`], which of the map and the basin, sharing the
+//!   workers, goes first: the one whose panel is nearer the screen.
 
 pub mod basin;
 pub mod curves;
 pub mod deadline;
 pub mod domains;
+pub mod first;
 pub mod latest;
 pub mod pool;
 
@@ -36,5 +39,6 @@ pub use basin::{BasinFill, BatchRequest, Filled};
 pub use curves::{CurveFill, MapAnswer, MapRequest, MapWork, Phase};
 pub use deadline::{Budget, Missed, Overdue, Watch};
 pub use domains::{DomainAxes, DomainCell, MAP_SLICE};
+pub use first::{first, gap, First};
 pub use latest::Latest;
 pub use pool::{Assignment, Progress, Reply, Scheduler, Ticket, WorkerState};

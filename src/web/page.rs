@@ -23,6 +23,7 @@ use crate::workers::pool::Lost;
 use crate::workers::single::Fault;
 use crate::workers::{Pool, Role, SingleWorker};
 use bslip::i18n::{Args, Lang, Number};
+use bslip::schedule::first;
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -329,6 +330,10 @@ impl Page {
         let busy = Busy {
             map: self.map.filling(),
             basin: self.returnmap.filling(),
+            first: first(
+                dom::screen_gap(self.map.canvas()),
+                dom::screen_gap(self.returnmap.canvas()),
+            ),
         };
         let Page {
             app,

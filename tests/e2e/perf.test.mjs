@@ -15,7 +15,7 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
     const p = await page.evaluate(() => window.bslipPerf);
     runs.push({
       coarseMs: p.mapCoarseMs, fullMs: p.mapFullMs, heldMs: p.mapHeldMs, fillMs: p.mapFullMs - p.mapHeldMs,
-      basinFullMs: p.basinFullMs, busyMs: p.mapBusyMs, readyMs: p.mapReadyMs, cells: p.mapCells,
+      basinFullMs: p.basinFullMs, basinHeldMs: p.basinHeldMs, busyMs: p.mapBusyMs, readyMs: p.mapReadyMs, cells: p.mapCells,
       intervalMedianMs: p.intervalMedianMs, workMedianMs: p.workMedianMs,
     });
     if (i === 2) {
@@ -31,17 +31,13 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
   // Boundary refinement: more than the 11 × 11 coarse cells, far fewer than
   // the 81 × 101 fine grid.
   assert(runs.every((r) => r.cells > 121 && r.cells < 81 * 101 / 3), `cells ${JSON.stringify(runs)}`);
-  // At load the return map's basin goes first (its lines hold the map's
-  // back): fullMs counts from the map's start, that wait included; fillMs
-  // is the map's own fill, as when the issue measured "today 11.7 s"
-  // (there was no basin then).
-  // The hold ends with the basin: it never outlasts the basin's own time
-  // by more than a few frames. (It is shorter by the time between the
-  // basin's start and the map's, which grows on a slow host: a bound on
-  // |held − basin| of 250 ms failed once at 252 ms.)
-  assert(runs.every((r) => r.heldMs > 0 && r.heldMs < r.fullMs && r.heldMs <= r.basinFullMs + 100), `held ${JSON.stringify(runs)}`);
+  // At load the map's panel is nearer the screen than the return map's
+  // (at 1400 × 1000 its top edge shows): the map goes first
+  // (bslip::schedule::first) and is never held; the basin waits for it.
+  // fullMs counts from the map's start, so it is the map's own fill here.
+  assert(runs.every((r) => r.heldMs === 0 && r.basinHeldMs > 0 && r.basinHeldMs <= r.fullMs + 100), `map first: ${JSON.stringify(runs)}`);
   report.mapSpeed = {
-    runs, fullMsMedian: median('fullMs'), fillMsMedian: median('fillMs'), heldMsMedian: median('heldMs'),
+    runs, fullMsMedian: median('fullMs'), fillMsMedian: median('fillMs'), heldMsMedian: median('heldMs'), basinHeldMsMedian: median('basinHeldMs'),
     coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),
   };
   report.barsMet = { ...(report.barsMet || {}), mapFull816J: median('fullMs') <= 2000, mapFill816J: median('fillMs') <= 2000, mapFrameInterval: median('intervalMedianMs') <= 17 };
@@ -68,5 +64,29 @@ test('main thread: the share of a core the page takes, playing and paused', asyn
   const pausedShare = await busy();
   report.mainThread = { playingCoreShare: playing, pausedCoreShare: pausedShare };
   assert(playing > 0 && pausedShare < 0.5 * playing, `main thread: playing ${playing}, paused ${pausedShare}`);
+  await page._close();
+});
+
+test('the workers fill the panel nearer the screen first: the map at load, the basin once its panel is in view', async () => {
+  const page = await open('?preset=A');
+  const done = () => page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0 && window.bslipPerf.basinFullMs > 0, null, { timeout: 120000 });
+  await done();
+  const load = await page.evaluate(() => window.bslipPerf);
+  assert(load.mapHeldMs === 0 && load.basinHeldMs > 0, `at load the map goes first: map held ${load.mapHeldMs} ms, basin held ${load.basinHeldMs} ms`);
+  // The return map's panel in view, the map's out of it; a new Es
+  // restarts both: now the basin goes first and the map waits.
+  await page.evaluate(() => {
+    document.querySelector('[data-panel="returnmap"]').scrollIntoView({ block: 'start' });
+    const e = document.getElementById('energy');
+    e.value = '820';
+    e.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForFunction(() => !(window.bslipPerf.mapFullMs > 0), null, { timeout: 10000 });
+  await done();
+  const shown = await page.evaluate(() => ({ ...window.bslipPerf, mapTop: document.querySelector('[data-panel="map"]').getBoundingClientRect().bottom }));
+  assert(shown.mapTop < 0, `the map's panel is above the screen (bottom ${shown.mapTop})`);
+  assert(shown.basinHeldMs === 0 && shown.mapHeldMs > 0, `with the return map in view the basin goes first: basin held ${shown.basinHeldMs} ms, map held ${shown.mapHeldMs} ms`);
+  report.nearerFirst = { load: { mapHeldMs: load.mapHeldMs, basinHeldMs: load.basinHeldMs, mapFullMs: load.mapFullMs, basinFullMs: load.basinFullMs },
+    returnmapInView: { mapHeldMs: shown.mapHeldMs, basinHeldMs: shown.basinHeldMs, mapFullMs: shown.mapFullMs, basinFullMs: shown.basinFullMs } };
   await page._close();
 });

@@ -5,17 +5,33 @@ use crate::shell::theme::Palette;
 use crate::state::app::App;
 use crate::state::redraw::Key;
 use crate::workers::Pool;
+use bslip::schedule::First;
 use web_sys::HtmlCanvasElement;
 
 /// What the page's work in the workers is doing this frame (read before
-/// the panels update: the domain map and the basin share the workers and
-/// hold back for each other).
+/// the panels update: the domain map and the basin share the workers; while
+/// both fill, the one that is not [`Busy::first`] holds back).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Busy {
     /// The domain map is filling.
     pub map: bool,
     /// The basin is filling (to full resolution).
     pub basin: bool,
+    /// Which goes first while both fill: the one whose panel is nearer
+    /// the screen (`bslip::schedule::first`).
+    pub first: First,
+}
+
+impl Busy {
+    /// The map holds its new lines back: the basin fills and goes first.
+    pub fn map_held(&self) -> bool {
+        self.basin && self.first == First::Basin
+    }
+
+    /// The basin holds its new batches back: the map fills and goes first.
+    pub fn basin_held(&self) -> bool {
+        self.map && self.first == First::Map
+    }
 }
 
 /// What a panel's update may use.

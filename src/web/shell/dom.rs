@@ -107,6 +107,21 @@ pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) -> bool {
     canvas.client_width() > 0 && canvas.client_height() > 0
 }
 
+/// How far (CSS px) `e`'s box lies above or below the viewport: 0 when
+/// any of it shows (`bslip::schedule::gap`; infinite when it is not laid out).
+pub fn screen_gap(e: &web_sys::Element) -> f64 {
+    let r = e.get_bounding_client_rect();
+    let h = window()
+        .inner_height()
+        .ok()
+        .and_then(|v| v.as_f64())
+        .unwrap_or(f64::NAN);
+    if r.width() == 0.0 && r.height() == 0.0 {
+        return f64::INFINITY;
+    }
+    bslip::schedule::gap(r.top(), r.bottom(), h)
+}
+
 /// The query pairs of the page's own URL, each key once with its last
 /// value (`bslip::embed::url::last_wins`, as `www/bslip-lesson.js` reads them).
 pub fn query_pairs() -> Vec<(String, String)> {

@@ -230,6 +230,7 @@ impl Perf {
         set("mapBusyMs", self.map.busy_ms);
         set("mapReadyMs", self.map.ready_ms.unwrap_or(f64::NAN));
         set("mapHeldMs", self.map.held_ms);
+        set("basinHeldMs", self.basin.held_ms);
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);
     }
 }

@@ -429,14 +429,17 @@ impl Panel for DomainsPanel {
 
     /// Computed only while shown (the embed view shows none): hidden, a
     /// scan pauses; shown, the scan of the current Es goes on or starts.
-    /// New lines wait while the basin fills (it goes first).
+    /// New lines wait while the basin fills and goes first ([`Busy::map_held`]).
+    ///
+    /// [`Busy::map_held`]: crate::panels::panel::Busy::map_held
     fn update(&mut self, tick: &mut Tick<'_>) {
         self.show(tick.shown, tick.pool, tick.now);
         if tick.shown {
             self.scan(tick.app.choices.energy, tick.pool, tick.now);
         }
-        if self.held != tick.busy.basin {
-            self.hold(tick.busy.basin, tick.pool, tick.now);
+        let held = tick.busy.map_held();
+        if self.held != held {
+            self.hold(held, tick.pool, tick.now);
         }
     }
 

@@ -140,6 +140,8 @@ pub fn show_info(rm: &mut ReturnMap, app: &App) {
                     args.num("full", at(rm.times.full_ms))
                         .str("held", if f.check_held() { "yes" } else { "no" }),
                 )
+            } else if f.held() {
+                words::ta("returnmap-progress-waiting", args.num("cells", int(all)))
             } else {
                 words::ta(
                     "returnmap-progress-computing",

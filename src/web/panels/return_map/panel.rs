@@ -86,7 +86,7 @@ impl Panel for ReturnMap {
     }
 
     fn update(&mut self, tick: &mut Tick<'_>) {
-        self.update(tick.app, tick.shown, tick.now, tick.pool, tick.busy.map);
+        self.update(tick.app, tick.shown, tick.now, tick.pool, tick.busy);
     }
 
     /// The run's apexes, the cursor, the fixed points, the basin's level at

@@ -2,6 +2,7 @@
 //! the apex section's view ([`ReturnMap`]); drawn by `draw.rs`, said by
 //! `info.rs`, driven by `panel.rs`.
 
+use crate::panels::panel::Busy;
 use crate::shell::dom;
 use crate::state::app::App;
 use crate::state::choices::Choices;
@@ -33,6 +34,9 @@ pub struct BasinTimes {
     /// To the end of the check: every cell computed (it waits while the
     /// α0 × k map fills).
     pub checked_ms: Option<f64>,
+    /// How long the fill was held back since it started, while the α0 × k
+    /// map went first (counted in the times above).
+    pub held_ms: f64,
 }
 
 /// What a fill is of: parameters, grid, N.
@@ -143,6 +147,8 @@ pub struct ReturnMap {
     /// Fills started (a test hook: `data-fill`).
     pub(super) fills: u32,
     pub(super) started_ms: f64,
+    /// Since when (ms), while the fill is held back.
+    pub(super) held_since: Option<f64>,
     /// How long the current basin took.
     pub times: BasinTimes,
     /// The cell under the pointer or the keyboard cursor (Δx index, y index).
@@ -221,6 +227,7 @@ impl ReturnMap {
             revision: 0,
             fills: 0,
             started_ms: 0.0,
+            held_since: None,
             times: BasinTimes::default(),
             cursor: None,
             info_level: None,
@@ -292,11 +299,13 @@ impl ReturnMap {
     /// Starts (or restarts) the basin for the choices in `app` if they
     /// changed and the panel is `shown`; posts work. While not `shown` it
     /// posts nothing: a fill pauses, and goes on when the panel is shown
-    /// again. The check (every cell the refinement left) waits while the
-    /// domain map fills (`map_filling`), which shares the workers; it goes
-    /// on once the map is done. (The map, in turn, holds its lines while
-    /// the basin fills: [`ReturnMap::filling`].)
-    pub fn update(&mut self, app: &App, shown: bool, now: f64, pool: &mut Pool, map_filling: bool) {
+    /// again. The domain map shares the workers (`busy`): while it fills
+    /// and goes first ([`Busy::basin_held`]) the whole fill waits, and the
+    /// check (every cell the refinement left) waits while it fills at all;
+    /// each goes on once the map is done. (The map, in turn, holds its
+    /// lines while the basin fills and goes first: [`ReturnMap::filling`].)
+    pub fn update(&mut self, app: &App, shown: bool, now: f64, pool: &mut Pool, busy: Busy) {
+        let map_filling = busy.map;
         let c = &app.choices;
         let key = app.params.and_then(|p| {
             Some(FillOf {
@@ -314,8 +323,20 @@ impl ReturnMap {
         } else if resumed {
             self.post(pool, c.basin_steps, now);
         }
+        let held = busy.basin_held();
+        let released = self.fill.held() && !held;
+        match (self.fill.held(), held) {
+            (false, true) => self.held_since = Some(now),
+            (true, false) => {
+                if let Some(since) = self.held_since.take() {
+                    self.times.held_ms += now - since.max(self.started_ms);
+                }
+            }
+            _ => {}
+        }
+        self.fill.set_held(held);
         self.fill.set_check_held(map_filling);
-        if shown && self.fill.is_checking() && !map_filling {
+        if shown && (released || (self.fill.is_checking() && !map_filling)) {
             self.post(pool, c.basin_steps, now);
         }
     }

@@ -236,3 +236,111 @@ fn parameters_without_walking_give_an_empty_list() {
     assert!(s.fixed_points.is_empty());
     assert_eq!(s.seed_outcomes.len(), 50);
 }
+
+/// The walking map's eigenvalue moduli at `s` from its Jacobian by Ridders'
+/// differences (an independent check of the reported eigenvalues).
+fn ridders_moduli(p: &Params, s: [f64; 2]) -> [f64; 2] {
+    use bslip::model::maps::linalg::eigenvalues2;
+    let cfg = SolverConfig::default();
+    let mut jac = [[0.0; 2]; 2];
+    for col in 0..2 {
+        let f = |h: f64| {
+            let mut v = s;
+            v[col] += h;
+            walking_map(p, &cfg, v).ok()
+        };
+        let (d, _) = common::ridders::ridders_best(&f);
+        for row in 0..2 {
+            jac[row][col] = d[row];
+        }
+    }
+    let e = eigenvalues2(&jac);
+    [e[0].abs(), e[1].abs()]
+}
+
+/// Near B's Neimark–Sacker curve at 816 J the search's 50 seeds miss the
+/// stable asymmetric gait (its basin holds none of them). Newton from the
+/// gait the search finds a little lower in α0 (`fixed_points_at`, the page's
+/// start from the parameters before, `bslip fixed-points --dx --y`) finds
+/// it; a fixed point and stable by the map itself: its residual, Ridders'
+/// eigenvalues, and a disturbance that dies out when the map is iterated.
+#[test]
+fn a_start_finds_the_stable_gait_the_search_misses_near_a_neimark_sacker_curve() {
+    use bslip::model::maps::fixed_points::FoundBy;
+    use bslip::model::maps::gait::GaitChoice;
+    use bslip::model::studies::scan::{fixed_points_at, Guess, ScanMethod, ScanSettings};
+    let cfg = SolverConfig::default();
+    let at = |alpha: f64, k: f64| Params::paper(alpha, k, 816.0).unwrap();
+    let settings = ScanSettings::new(GaitChoice::Walking);
+    // (α0 where the search finds B, α0 where it does not, k)
+    for (from, to, k) in [
+        (67.25, 67.75, 6750.0),
+        (68.0, 68.5, 7000.0),
+        (69.75, 70.0, 8000.0),
+    ] {
+        let start = common::stable_walking(&at(from, k), &cfg);
+        let p = at(to, k);
+        let search = find_walking(&p, &cfg, &SearchConfig::default()).fixed_points;
+        assert!(
+            search.iter().all(|f| !f.stable),
+            "{to}°, {k} N/m: the search finds a stable gait"
+        );
+        let guess = Guess {
+            walking: vec![[start.dx.unwrap(), start.y]],
+            running: Vec::new(),
+        };
+        let reports = fixed_points_at(&p, &settings, &guess);
+        assert_eq!(
+            reports.len(),
+            search.len() + 1,
+            "{to}°: the search's points and one more"
+        );
+        let fp = reports
+            .iter()
+            .map(|r| &r.fixed_point)
+            .find(|f| f.stable)
+            .unwrap_or_else(|| panic!("{to}°, {k} N/m: no stable gait from the start"));
+        assert_eq!(fp.found_by, FoundBy::NewtonFromGuess);
+        let s = [fp.dx.unwrap(), fp.y];
+        // A fixed point of the map at a tighter tolerance.
+        let fine = SolverConfig::default().with_tol(1e-13);
+        let r = walking_map(&p, &fine, s).unwrap();
+        let residual = (r[0] - s[0]).hypot(r[1] - s[1]);
+        assert!(residual < 1e-9, "{to}°: residual {residual:e}");
+        // Its eigenvalues by Ridders' differences.
+        let m = ridders_moduli(&p, s);
+        let max = m[0].max(m[1]);
+        assert!(max < 1.0, "{to}°: |λ| by differences {max}");
+        assert!(
+            (max - fp.max_abs_eigenvalue).abs() < 1e-5,
+            "{to}°: |λ| {max} against {}",
+            fp.max_abs_eigenvalue
+        );
+        // A disturbance of 1e-5 l0 shrinks under the map itself.
+        let mut x = [s[0] + 1e-5, s[1] - 1e-5];
+        let d0 = 1e-5 * 2f64.sqrt();
+        for _ in 0..400 {
+            x = walking_map(&p, &cfg, x).unwrap();
+        }
+        let d = (x[0] - s[0]).hypot(x[1] - s[1]);
+        assert!(d < 0.5 * d0, "{to}°: after 400 steps {d:e} from {d0:e}");
+        // The full search alone ignores the start.
+        let full = ScanSettings {
+            method: ScanMethod::FullSearch,
+            ..settings
+        };
+        assert!(fixed_points_at(&p, &full, &guess)
+            .iter()
+            .all(|r| !r.fixed_point.stable));
+    }
+    // Where the search finds a stable gait, a start changes nothing.
+    let a = common::a();
+    let far = Guess {
+        walking: vec![[0.1, 0.985]],
+        running: Vec::new(),
+    };
+    let with = fixed_points_at(&a, &settings, &far);
+    let without = fixed_points_at(&a, &settings, &Guess::default());
+    assert_eq!(with, without);
+    assert!(with.iter().any(|r| r.fixed_point.stable));
+}

@@ -13,7 +13,14 @@ use bslip::model::studies::scan::MAX_CELLS;
 fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
     let fp = at(&["fixed-points"], &A, &[]);
     let step = at(&["step"], &A, &[]);
-    let cases: [(Vec<&str>, &str); 7] = [
+    let cases: [(Vec<&str>, &str); 11] = [
+        (set(&fp, &["--dx", "0.5", "--y", "0.99"]), "exceeds l0"),
+        (set(&fp, &["--dx", "0", "--y", "0.5"]), "y_TD"),
+        (set(&fp, &["--y", "0.97"]), "missing --dx"),
+        (
+            set(&fp, &["--gait", "running", "--dx", "0", "--y", "0.97"]),
+            "invalid --dx",
+        ),
         (set(&fp, &["--alpha", "95"]), "0 < alpha < 90 deg"),
         (set(&fp, &["--alpha", "abc"]), "0 < alpha < 90 deg"),
         (set(&fp, &["--k", "-5"]), "k > 0 N/m"),

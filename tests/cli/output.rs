@@ -2,6 +2,7 @@
 //! step's result, zero without a sign, printed numbers accepted back.
 
 use crate::{arg, at, bslip, json_of, set, stdout_of, NO_FIXED_POINT};
+use bslip::model::maps::gait::GaitChoice;
 use bslip::model::maps::step::{running_step, walking_step};
 use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::SolverConfig;
@@ -504,5 +505,67 @@ fn figure_4a_reports_progress_into_a_pipe() {
     assert!(
         lines.iter().any(|l| l.contains(" lines (")),
         "a line while it runs: {err}"
+    );
+}
+
+/// `--dx/--y` near B's Neimark–Sacker curve: the stable gait the search
+/// misses, found from the start, marked so in the JSON and the table, and
+/// the library's `fixed_points_at` to every digit; a start where the search
+/// finds a stable gait changes nothing.
+#[test]
+fn fixed_points_from_a_start_add_the_stable_gait_the_search_misses() {
+    use bslip::model::plant::params::Params;
+    use bslip::model::studies::scan::{fixed_points_at, Guess, ScanSettings};
+    let base = [
+        "fixed-points",
+        "--alpha",
+        "67.75",
+        "--k",
+        "6750",
+        "--energy",
+        "816",
+    ];
+    let start = ["--dx", "0.12", "--y", "0.986"];
+    let plain = json_of(&[&base[..], &["--json"]].concat());
+    let with = json_of(&[&base[..], &start[..], &["--json"]].concat());
+    let stable = |v: &serde_json::Value| {
+        v["fixed_points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|f| f["stable"] == true)
+            .cloned()
+            .collect::<Vec<_>>()
+    };
+    assert!(
+        stable(&plain).is_empty(),
+        "the search alone finds no stable gait"
+    );
+    let found = stable(&with);
+    assert_eq!(found.len(), 1, "{with}");
+    assert_eq!(found[0]["found_by"], "newton_from_guess");
+    assert_eq!(
+        with["best"], 1,
+        "the stable gait is the best, after the unstable one"
+    );
+    let p = Params::paper(67.75, 6750.0, 816.0).unwrap();
+    let guess = Guess {
+        walking: vec![[0.12, 0.986]],
+        running: Vec::new(),
+    };
+    let lib = fixed_points_at(&p, &ScanSettings::new(GaitChoice::Walking), &guess);
+    let fp = lib.iter().find(|r| r.fixed_point.stable).unwrap();
+    assert_eq!(found[0]["y"].as_f64(), Some(fp.fixed_point.y));
+    assert_eq!(found[0]["dx"].as_f64(), fp.fixed_point.dx);
+    let table = stdout_of(&[&base[..], &start[..]].concat());
+    assert!(table.contains("found by Newton from --dx/--y"), "{table}");
+    // At A the search finds the stable gait: the start adds nothing.
+    assert_eq!(
+        json_of(&at(&["fixed-points"], &A, &["--json"])),
+        json_of(&at(
+            &["fixed-points"],
+            &A,
+            &[&start[..], &["--json"]].concat()
+        ))
     );
 }

@@ -719,3 +719,34 @@ test('the map fills coarse to fine off the main thread; hover, click and keys mo
   await page.waitForFunction(() => window.bslipPerf.mapCoarseMs > 0, null, { timeout: 20000 });
   await page._close();
 }, { engines: ALL });
+
+// Near B's Neimark–Sacker curve (816 J, 6.75 kN/m) the search's 50 seeds
+// find the stable gait at 67.25° and miss it at 67.75°. Moved there, the
+// page starts Newton from the gait it had (the readouts say so), and shows
+// what `bslip fixed-points --dx --y` finds from the same start; loaded
+// there afresh it has no start, and says what the search alone finds.
+test('readouts: where the search misses the stable gait, Newton from the gait before finds it, as bslip fixed-points --dx --y', async () => {
+  const before = cliStable(67.25, 6750, 816);
+  const fresh = await open('?alpha=67.75&k=6750&energy=816');
+  const r0 = await fpReady(fresh);
+  const plain = cli(['fixed-points', '--alpha', '67.75', '--k', '6750', '--energy', '816', '--json']);
+  assert(!plain.fixed_points.some((f) => f.stable) && r0.stable === 'false', `fresh at 67.75°: ${r0.fp} (${r0.stable})`);
+  await fresh._close();
+  const page = await open('?alpha=67.25&k=6750&energy=816');
+  const r1 = await fpReady(page);
+  assert(r1.stable === 'true' && Math.abs(parseFp(r1.fp).y - before.y) < 6e-5, `67.25°: ${r1.fp} against ${before.y}`);
+  await page.evaluate(() => {
+    const e = document.getElementById('alpha');
+    e.value = '67.75';
+    e.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForFunction(() => document.getElementById('alpha').value === '67.75');
+  const r2 = await fpReady(page);
+  const ref = cli(['fixed-points', '--alpha', '67.75', '--k', '6750', '--energy', '816', '--dx', `${before.dx}`, '--y', `${before.y}`, '--json']);
+  const stable = ref.fixed_points.find((f) => f.stable);
+  assert(stable && stable.found_by === 'newton_from_guess', `the CLI from the same start: ${JSON.stringify(ref.fixed_points.map((f) => [f.y, f.stable, f.found_by]))}`);
+  const shown = parseFp(r2.fp);
+  assert(r2.stable === 'true' && Math.abs(shown.y - stable.y) < 6e-5 && Math.abs(shown.dx - stable.dx) < 6e-5, `67.75° after 67.25°: ${r2.fp} against ${stable.dx}, ${stable.y}`);
+  assert(r2.note.includes('Found by Newton from the gait of the parameters before'), `the note says how: ${r2.note}`);
+  await page._close();
+});

@@ -351,6 +351,10 @@ fn requests_before_the_map() -> Vec<Request> {
                 leg_length: 1.125,
                 gravity: 9.81,
             },
+            starts: Guess {
+                walking: vec![[0.125, 0.9859], [-0.0625, 0.97]],
+                running: vec![1.015625],
+            },
         },
         Request::Basin {
             id: 9,
@@ -578,7 +582,12 @@ fn every_message_kind_round_trips() {
 fn the_worker_analysis_of_a_comes_back_whole() {
     // A real answer (fixed points of both gaits, two stance patterns of
     // 201 samples), every number exactly.
-    let result = compute::analyse(ParamSpec::new(69.0, 14_000.0, 816.0), || 0.0).unwrap();
+    let result = compute::analyse(
+        ParamSpec::new(69.0, 14_000.0, 816.0),
+        &Guess::default(),
+        || 0.0,
+    )
+    .unwrap();
     assert!(result.walking_analysis.is_some() && result.fixed_points.len() >= 2);
     let r = Response::Analysis {
         id: 1,

@@ -4,8 +4,9 @@
 use bslip::model::maps::failure::StepFailure;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::monitor::GaitStatus;
-use bslip::model::plant::params::ParamSpec;
+use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::studies::presets;
+use bslip::model::studies::scan::Guess;
 use bslip_web::state::app::{App, Receipt};
 use bslip_web::state::choices::{Choice, Choices, Panels, StartMode};
 use bslip_web::state::compute as worker;
@@ -318,17 +319,22 @@ fn worker_protocol_round_trips_as_numbers() {
     let req = Request::Analyse {
         id: 7,
         spec: ParamSpec::new(69.0, 14_000.0, 816.0),
+        starts: Guess {
+            walking: vec![[0.125, 0.9859]],
+            running: vec![1.01],
+        },
     };
     let back = protocol::decode_request(&protocol::encode(&req)).unwrap();
     assert_eq!(back, req);
-    let result = worker::analyse(ParamSpec::new(69.0, 14_000.0, 816.0), || 0.0).unwrap();
+    let none = Guess::default();
+    let result = worker::analyse(ParamSpec::new(69.0, 14_000.0, 816.0), &none, || 0.0).unwrap();
     // The stable walking point of A in the browser is the core's (symmetric, |λ| < 1).
     let i = result.walking.expect("A walks");
     let fp = &result.fixed_points[i].fixed_point;
     assert!(fp.stable && fp.dx.unwrap().abs() < 1e-8);
     assert!(result.walking_analysis.is_some());
     // Bad parameters are a message naming the parameter, not a panic.
-    let err = worker::analyse(ParamSpec::new(95.0, 14_000.0, 816.0), || 0.0).unwrap_err();
+    let err = worker::analyse(ParamSpec::new(95.0, 14_000.0, 816.0), &none, || 0.0).unwrap_err();
     assert!(err.contains("alpha") && err.contains("90"), "{err}");
     // Not a request: no reply.
     let ready = protocol::encode(&protocol::Response::Ready);
@@ -378,6 +384,7 @@ fn the_page_takes_the_worker_reply_to_its_latest_request_only() {
     let req = Request::Analyse {
         id,
         spec: ParamSpec::new(95.0, 14_000.0, 816.0),
+        starts: Guess::default(),
     };
     let r = bad.receive(protocol::decode_response(&worker_reply(&req)).unwrap());
     assert!(
@@ -385,6 +392,71 @@ fn the_page_takes_the_worker_reply_to_its_latest_request_only() {
         "{r:?}"
     );
     assert_eq!(bad.notices.len(), 1);
+}
+
+/// Near B's Neimark–Sacker curve (816 J, 6.75 kN/m) the search finds the
+/// stable gait at 67.25° and not at 67.75°: the page's next request
+/// carries the last stable gait as its Newton start, and the worker's
+/// answer has the stable gait, found from it, as `bslip fixed-points
+/// --dx --y` finds it. A fresh page at 67.75° has no start and no stable gait.
+#[test]
+fn the_next_analysis_starts_from_the_last_stable_gait_where_the_search_misses_it() {
+    use bslip::model::maps::fixed_points::FoundBy;
+    let answer = |app: &mut App| {
+        let req = app.analysis_request().unwrap();
+        let reply = protocol::decode_response(&worker_reply(&req)).unwrap();
+        assert_eq!(app.receive(reply), Receipt::Accepted);
+        req
+    };
+    let at = |alpha_deg: f64| Choices {
+        alpha_deg,
+        stiffness: 6750.0,
+        energy: 816.0,
+        ..a()
+    };
+    let mut fresh = App::new(at(67.75));
+    let Request::Analyse { starts, .. } = answer(&mut fresh) else {
+        panic!()
+    };
+    assert!(starts.is_empty(), "a fresh page has no start");
+    assert!(
+        fresh.stable_fixed_point().is_none(),
+        "the search alone finds no stable gait"
+    );
+    let mut app = App::new(at(67.25));
+    answer(&mut app);
+    let before = app
+        .stable_fixed_point()
+        .expect("the search finds B at 67.25°")
+        .clone();
+    app.choose([Choice::Alpha(67.75)]);
+    let Request::Analyse { starts, .. } = answer(&mut app) else {
+        panic!()
+    };
+    assert_eq!(starts.walking, vec![[before.dx.unwrap(), before.y]]);
+    let fp = app
+        .stable_fixed_point()
+        .expect("found from the start")
+        .clone();
+    assert_eq!(fp.found_by, FoundBy::NewtonFromGuess);
+    assert!(
+        fp.stable && fp.dx.unwrap() > 0.05,
+        "B is asymmetric: {fp:?}"
+    );
+    // The same as the model's, from the same start.
+    let p = Params::new(ParamSpec::new(67.75, 6750.0, 816.0)).unwrap();
+    let lib = bslip::model::studies::scan::fixed_points_at(
+        &p,
+        &bslip::model::studies::scan::ScanSettings::new(bslip::model::maps::gait::GaitChoice::Both),
+        &starts,
+    );
+    assert!(lib.iter().any(|r| r.fixed_point == fp));
+    // Parameters without a stable gait keep the start.
+    app.choose([Choice::Alpha(80.0)]);
+    let Request::Analyse { starts: kept, .. } = answer(&mut app) else {
+        panic!()
+    };
+    assert_eq!(kept.walking, vec![[fp.dx.unwrap(), fp.y]]);
 }
 
 #[test]
@@ -839,6 +911,7 @@ fn a_reply_names_the_request_it_answers_and_map_and_basin_ids_never_clash() {
     let analyse = Request::Analyse {
         id,
         spec: ParamSpec::new(69.0, 14_000.0, 816.0),
+        starts: Guess::default(),
     };
     let mut tokens = Vec::new();
     for req in [&cells, &basin, &analyse] {

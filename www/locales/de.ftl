@@ -155,6 +155,7 @@ readout-fixed-points-count = · insgesamt { $count } Fixpunkte des { $gait ->
    *[running] Laufens
 }
 readout-started-from-apex = Von der Scheitelhöhe gestartet: { $reason }.
+readout-found-from-start = Mit Newton vom Gang der vorigen Parameter aus gefunden: Die Suche von { $seeds } Startwerten aus findet hier keinen stabilen Gang (sein Einzugsgebiet enthält keinen davon).
 reason-no-stable-fixed-point = { $gait ->
     [walking] hier kein stabiler Fixpunkt des Gehens
    *[running] hier kein stabiler Fixpunkt des Laufens

@@ -163,6 +163,7 @@ readout-fixed-points-count = · { $count } { $gait ->
    *[running] running
 } fixed points in all
 readout-started-from-apex = Started from the apex height: { $reason }.
+readout-found-from-start = Found by Newton from the gait of the parameters before: the search from { $seeds } seeds finds no stable gait here (its basin holds none of them).
 reason-no-stable-fixed-point = { $gait ->
     [walking] no stable walking fixed point here
    *[running] no stable running fixed point here

@@ -155,6 +155,7 @@ readout-fixed-points-count = · { $count } puntos fijos de { $gait ->
    *[running] carrera
 } en total
 readout-started-from-apex = Iniciado desde la altura de ápice: { $reason }.
+readout-found-from-start = Hallada por Newton desde la marcha de los parámetros anteriores: la búsqueda desde { $seeds } semillas no halla aquí ninguna marcha estable (su cuenca no contiene ninguna de ellas).
 reason-no-stable-fixed-point = { $gait ->
     [walking] aquí no hay punto fijo estable de marcha
    *[running] aquí no hay punto fijo estable de carrera

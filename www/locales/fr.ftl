@@ -155,6 +155,7 @@ readout-fixed-points-count = · { $count } points fixes de { $gait ->
    *[running] course
 } en tout
 readout-started-from-apex = Démarré depuis la hauteur d'apex : { $reason }.
+readout-found-from-start = Trouvée par Newton depuis l’allure des paramètres précédents : la recherche depuis { $seeds } graines ne trouve ici aucune allure stable (son bassin n’en contient aucune).
 reason-no-stable-fixed-point = { $gait ->
     [walking] pas de point fixe stable de marche ici
    *[running] pas de point fixe stable de course ici

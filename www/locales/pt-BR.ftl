@@ -155,6 +155,7 @@ readout-fixed-points-count = · { $count } pontos fixos de { $gait ->
    *[running] corrida
 } ao todo
 readout-started-from-apex = Iniciado da altura de ápice: { $reason }.
+readout-found-from-start = Encontrada por Newton a partir da marcha dos parâmetros anteriores: a busca a partir de { $seeds } sementes não encontra aqui nenhuma marcha estável (sua bacia não contém nenhuma delas).
 reason-no-stable-fixed-point = { $gait ->
     [walking] aqui não há ponto fixo estável de caminhada
    *[running] aqui não há ponto fixo estável de corrida

@@ -152,6 +152,7 @@ readout-fixed-points-count = · 共 { $count } 个{ $gait ->
    *[running] 奔跑
 }不动点
 readout-started-from-apex = 从顶点高度开始：{ $reason }。
+readout-found-from-start = 由牛顿法从前一组参数的步态出发求得：从 { $seeds } 个种子出发的搜索在此找不到稳定步态（其吸引域不含任何种子）。
 reason-no-stable-fixed-point = { $gait ->
     [walking] 此处没有稳定的行走不动点
    *[running] 此处没有稳定的奔跑不动点

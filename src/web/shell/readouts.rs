@@ -7,7 +7,7 @@ use crate::state::protocol::FixedPointData;
 use crate::state::run::{status_text, Origin};
 use crate::state::words::{fixed, t, ta, tr};
 use bslip::i18n::{Args, Number};
-use bslip::model::maps::fixed_points::FixedPoint;
+use bslip::model::maps::fixed_points::{FixedPoint, FoundBy, SearchConfig};
 use bslip::model::maps::monitor::GaitStatus;
 use bslip::model::studies::report::nearest_to_stable;
 
@@ -195,6 +195,14 @@ pub fn update(app: &mut App) {
                         ),
                         None => kind,
                     };
+                    if fp.found_by == FoundBy::NewtonFromGuess {
+                        note.push(' ');
+                        let seeds = SearchConfig::default().seeds as f64;
+                        note.push_str(&ta(
+                            "readout-found-from-start",
+                            Args::new().num("seeds", Number::int(seeds)),
+                        ));
+                    }
                     if others > 1 {
                         note.push(' ');
                         note.push_str(&ta(

@@ -16,6 +16,7 @@ use bslip::model::maps::param::Param;
 use bslip::model::plant::hybrid::{EventRecord, SolverConfig};
 use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::plant::simulation::{Sample, Simulation};
+use bslip::model::studies::scan::Guess;
 use bslip::schedule::Latest;
 use std::collections::VecDeque;
 
@@ -63,6 +64,10 @@ pub struct App {
     pub analysis: Option<AnalyseResult>,
     /// The analysis requests: only the reply to the latest is accepted.
     pub requests: Latest<()>,
+    /// The stable gaits of the last analysis accepted (of earlier
+    /// parameters once they change): the next request's Newton starts, used
+    /// only where the search finds no stable gait (`Request::Analyse`).
+    pub starts: Guess,
     /// A push waiting for the next apex.
     pub push_pending: Option<f64>,
     /// Something changed that the readouts must show.
@@ -133,6 +138,7 @@ impl App {
             history: VecDeque::new(),
             trail: VecDeque::new(),
             analysis: None,
+            starts: Guess::default(),
             requests: Latest::new(),
             push_pending: None,
             dirty: true,
@@ -195,7 +201,11 @@ impl App {
             return None;
         };
         let id = self.requests.issue();
-        Some(Request::Analyse { id, spec: p.spec() })
+        Some(Request::Analyse {
+            id,
+            spec: p.spec(),
+            starts: self.starts.clone(),
+        })
     }
 
     /// The request for the branch the choices show, with a new id, unless
@@ -344,6 +354,18 @@ impl App {
     /// Stores the analysis of the current parameters; a fixed-point start
     /// that waited for it starts now.
     fn accept(&mut self, result: AnalyseResult) {
+        // Each gait's start is its last stable fixed point: parameters
+        // without one keep the one before, as the next parameters may have
+        // it again where the search misses it.
+        for gait in [Gait::Walking, Gait::Running] {
+            if let Some(i) = result.stable_index(gait) {
+                let fp = &result.fixed_points[i].fixed_point;
+                match gait {
+                    Gait::Walking => self.starts.walking = vec![[fp.dx.unwrap_or(0.0), fp.y]],
+                    Gait::Running => self.starts.running = vec![fp.y],
+                }
+            }
+        }
         self.analysis = Some(result);
         if self.choices.start == StartMode::FixedPoint {
             self.restart();

@@ -25,6 +25,7 @@ use bslip::model::studies::report::nearest_to_stable;
 use bslip::model::studies::report::{
     analyse_fixed_point, best_of_gait, fixed_point_reports, ParamsReport, SUMMARY_SAMPLES,
 };
+use bslip::model::studies::scan::{fixed_points_at, Guess, ScanSettings};
 use std::cell::RefCell;
 
 thread_local! {
@@ -129,9 +130,9 @@ pub fn handle_with(
 /// of a batch (the heartbeat).
 pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) -> Response {
     match req {
-        Request::Analyse { id, spec } => Response::Analysis {
+        Request::Analyse { id, spec, starts } => Response::Analysis {
             id,
-            result: analyse(spec, now).map(Box::new),
+            result: analyse(spec, &starts, now).map(Box::new),
         },
         Request::Branch { id, job } => Response::Branch {
             id,
@@ -153,12 +154,19 @@ pub fn answer(req: Request, now: impl Fn() -> f64, beat: &mut dyn FnMut(u32)) ->
     }
 }
 
-/// Both gaits' fixed points and the analysis of the most stable of each.
-pub fn analyse(spec: ParamSpec, now: impl Fn() -> f64) -> Result<AnalyseResult, String> {
+/// Both gaits' fixed points and the analysis of the most stable of each;
+/// where the search finds no stable gait, Newton from `starts`
+/// ([`fixed_points_at`], as `bslip fixed-points --dx --y`).
+pub fn analyse(
+    spec: ParamSpec,
+    starts: &Guess,
+    now: impl Fn() -> f64,
+) -> Result<AnalyseResult, String> {
     let t0 = now();
     let p = Params::new(spec).map_err(|e| e.to_string())?;
-    let cfg = SolverConfig::default();
-    let fixed_points = fixed_point_reports(&p, &cfg, &SearchConfig::default(), GaitChoice::Both);
+    let settings = ScanSettings::new(GaitChoice::Both);
+    let cfg = settings.solver;
+    let fixed_points = fixed_points_at(&p, &settings, starts);
     // The index of the most stable stable point of `gait` (the model's choice).
     let best = |gait: Gait| {
         let b = best_of_gait(&fixed_points, gait)?;

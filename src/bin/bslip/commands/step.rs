@@ -4,15 +4,15 @@
 //! failure a result; then it is written as text or JSON.
 
 use crate::failure::Failure;
-use crate::output::numbers::{at_least, fixed, short, signed};
+use crate::output::apex::{apex_line, ApexOut};
+use crate::output::numbers::{fixed, short, signed};
 use crate::usage::allowed::{DX_ALLOWED, Y_ALLOWED};
 use crate::usage::flags::ParamArgs;
 use crate::usage::parse::{named, number, positive};
-use bslip::format::Compact;
 use bslip::model::maps::failure::StepFailure;
 use bslip::model::maps::gait::Gait;
 use bslip::model::maps::step::{running_step, walking_step};
-use bslip::model::plant::apex::{ApexError, WalkingApex};
+use bslip::model::plant::apex::WalkingApex;
 use bslip::model::plant::hybrid::{EventRecord, SimError, SolverConfig};
 use bslip::model::plant::integrator::IntegratorError;
 use bslip::model::plant::params::Params;
@@ -38,14 +38,6 @@ pub struct StepArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
-}
-
-/// An apex as printed: Δx (walking only) and y (m).
-#[derive(Clone, Copy, Serialize)]
-struct ApexOut {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    dx: Option<f64>,
-    y: f64,
 }
 
 /// An event as printed: its name, time (s) and the COM position (m).
@@ -215,35 +207,6 @@ fn reason(f: &StepFailure) -> String {
             SimError::WorkLimit { t } => format!("work limit reached at t = {} s", short(t)),
             SimError::Ended => e.to_string(),
         },
-    }
-}
-
-/// The line of an apex that cannot start a step, naming `--dx`/`--y` and
-/// what they must satisfy (the user's numbers as given, the model's in
-/// short form).
-fn apex_line(e: &ApexError, start: ApexOut) -> String {
-    let y = Compact(start.y);
-    let at = match start.dx {
-        Some(dx) => format!("--dx {} --y {y}", Compact(dx)),
-        None => format!("--y {y}"),
-    };
-    match *e {
-        ApexError::NotFinite => format!("invalid {at}: allowed values are finite numbers"),
-        ApexError::BelowGround { .. } => format!("invalid --y {y}: allowed range is y > 0 m"),
-        ApexError::LegTooLong { length, l0 } => format!(
-            "invalid {at}: the stance leg sqrt(dx^2 + y^2) = {} m exceeds l0 = {} m; allowed range is dx^2 + y^2 <= l0^2",
-            at_least(length),
-            Compact(l0)
-        ),
-        ApexError::BelowTouchdown { y_td, .. } => format!(
-            "invalid --y {y}: allowed range is y >= y_TD = l0 sin(alpha) = {} m",
-            at_least(y_td)
-        ),
-        ApexError::EnergyTooLow { energy, needed } => format!(
-            "invalid {at}: the potential and spring energy there, {} J, leave nothing of --energy {} J for the speed; allowed range is m g y + k (l0 - sqrt(dx^2 + y^2))^2 / 2 < energy",
-            short(needed),
-            Compact(energy)
-        ),
     }
 }
 

@@ -8,7 +8,9 @@ use crate::model::maps::gait::{Gait, GaitChoice};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
 use crate::model::studies::analysis::GaitSummary;
-use crate::model::studies::report::{analyse_fixed_point, best, SUMMARY_SAMPLES};
+use crate::model::studies::report::{
+    analyse_fixed_point, best, fixed_point_reports, FixedPointReport, SUMMARY_SAMPLES,
+};
 use serde::{Deserialize, Serialize};
 
 /// How a scan decides a cell.
@@ -175,6 +177,64 @@ pub(super) fn parts_at(p: &Params, s: &ScanSettings, guess: &Guess) -> Parts {
         walking: walk.then(|| gait_outcome(p, s, Gait::Walking, guess)),
         running: run.then(|| gait_outcome(p, s, Gait::Running, guess)),
     }
+}
+
+/// Every fixed point of `settings`' gaits at `p` as `bslip fixed-points`
+/// reports them ([`fixed_point_reports`]: the full search), and for each
+/// gait of which the search finds no stable one, the stable fixed points
+/// that Newton verifies from `guess` (found by
+/// [`crate::model::maps::fixed_points::FoundBy::NewtonFromGuess`]; with
+/// [`ScanMethod::Continuation`]): a cell's rule, for one parameter set
+/// and the starts its caller knows (the page: the gait of the parameters
+/// before; `bslip fixed-points --dx --y`). Near a Neimark–Sacker curve a
+/// stable gait's basin can hold none of the search's 50 seeds.
+pub fn fixed_points_at(
+    p: &Params,
+    settings: &ScanSettings,
+    guess: &Guess,
+) -> Vec<FixedPointReport> {
+    let mut reports = fixed_point_reports(p, &settings.solver, &settings.search, settings.gait);
+    if settings.method == ScanMethod::FullSearch {
+        return reports;
+    }
+    let (walk, run) = gaits(settings.gait);
+    for (gait, wanted) in [(Gait::Walking, walk), (Gait::Running, run)] {
+        let has_stable = reports
+            .iter()
+            .any(|r| r.fixed_point.gait == gait && r.fixed_point.stable);
+        if !wanted || has_stable {
+            continue;
+        }
+        for fp in continue_gait(p, settings, gait, guess) {
+            let tol = settings.search.dedupe_tol * p.leg_length();
+            let same = |r: &FixedPointReport| {
+                r.fixed_point.gait == gait
+                    && (r.fixed_point.y - fp.y).abs() < tol
+                    && (r.fixed_point.dx.unwrap_or(0.0) - fp.dx.unwrap_or(0.0)).abs() < tol
+            };
+            if reports.iter().any(same) {
+                continue;
+            }
+            let summary =
+                analyse_fixed_point(p, &settings.solver, &fp, SUMMARY_SAMPLES).map(|a| a.summary);
+            // Walking first, as the search reports them.
+            let at = match gait {
+                Gait::Walking => reports
+                    .iter()
+                    .position(|r| r.fixed_point.gait == Gait::Running)
+                    .unwrap_or(reports.len()),
+                Gait::Running => reports.len(),
+            };
+            reports.insert(
+                at,
+                FixedPointReport {
+                    fixed_point: fp,
+                    summary,
+                },
+            );
+        }
+    }
+    reports
 }
 
 /// One cell, continuing from `guess` (the stable fixed points of adjacent

@@ -37,7 +37,7 @@ mod lines;
 mod summary;
 
 pub use cell::{Cell, CellClass, CellSource, Guess};
-pub use decide::{scan_cell, ScanMethod, ScanSettings};
+pub use decide::{fixed_points_at, scan_cell, ScanMethod, ScanSettings};
 pub use grid::{Axis, AxisProblem, ScanError, ScanGrid, MAX_AXIS_VALUES, MAX_CELLS};
 pub use lines::{line_hints, line_phases, refine, refine_grid, scan_grid, scan_line};
 pub use summary::{speed_summary, SpeedSummary};

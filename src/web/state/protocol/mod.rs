@@ -22,7 +22,7 @@ use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::ParamSpec;
 use bslip::model::studies::analysis::{Analysis, GaitSummary};
 use bslip::model::studies::report::{FixedPointReport, HasFixedPoint, ParamsReport};
-use bslip::model::studies::scan::ScanGrid;
+use bslip::model::studies::scan::{Guess, ScanGrid};
 use bslip::schedule::curves::{MapAnswer, MapWork};
 use pack::{Pack, Reader};
 
@@ -55,12 +55,16 @@ impl From<FixedPointReport> for FixedPointData {
 /// A request to the worker.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Request {
-    /// Every fixed point of both gaits and the analysis of the most stable of each.
+    /// Every fixed point of both gaits and the analysis of the most stable
+    /// of each; where the search finds no stable gait, Newton from `starts`
+    /// (`model::studies::scan::fixed_points_at`).
     Analyse {
         /// Request number; the reply carries it back.
         id: u32,
         /// The parameters.
         spec: ParamSpec,
+        /// Newton starts: the stable gaits of the parameters before.
+        starts: Guess,
     },
     /// The branch of fixed points through the current parameters
     /// (`model::studies::continuation`).
@@ -264,9 +268,10 @@ impl Pack for AnalyseResult {
 impl Pack for Request {
     fn pack(&self, out: &mut Vec<f64>) {
         match self {
-            Request::Analyse { id, spec } => {
+            Request::Analyse { id, spec, starts } => {
                 out.extend_from_slice(&[1.0, *id as f64]);
                 spec.pack(out);
+                starts.pack(out);
             }
             Request::Basin { id, spec, job } => {
                 out.extend_from_slice(&[3.0, *id as f64]);
@@ -291,6 +296,7 @@ impl Pack for Request {
             1 => Some(Request::Analyse {
                 id,
                 spec: Pack::unpack(r)?,
+                starts: Pack::unpack(r)?,
             }),
             3 => Some(Request::Basin {
                 id,

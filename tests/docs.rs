@@ -8,6 +8,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+mod common;
+use common::files::rust_files;
+
 const ROOTS: [&str; 9] = [
     "src/", "tests/", "docs/", "www/", "scripts/", "benches/", ".ci/", "tools/", "target/",
 ];
@@ -190,17 +193,6 @@ const LONG_FILES_FOR_NOW: [&str; 0] = [];
 /// Butcher tableaus (`src/model/plant/integrator/*_tableau.rs`) are tables
 /// of coefficients, set aside by issue 20's bar.
 const TABLEAU: &str = "_tableau.rs";
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for e in fs::read_dir(dir).unwrap() {
-        let p = e.unwrap().path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
-}
 
 /// The `.rs` files under `src/` longer than `limit` lines, by their paths
 /// from the repository's root, with their lengths (tableaus left out).

@@ -4,6 +4,7 @@
 //! (`model::studies::report::best`, as the CLI and the page choose them).
 #![allow(dead_code)]
 
+pub mod files;
 pub mod ridders;
 
 use bslip::model::maps::fixed_points::{find_running, find_walking};

@@ -748,5 +748,12 @@ test('readouts: where the search misses the stable gait, Newton from the gait be
   const shown = parseFp(r2.fp);
   assert(r2.stable === 'true' && Math.abs(shown.y - stable.y) < 6e-5 && Math.abs(shown.dx - stable.dx) < 6e-5, `67.75° after 67.25°: ${r2.fp} against ${stable.dx}, ${stable.y}`);
   assert(r2.note.includes('Found by Newton from the gait of the parameters before'), `the note says how: ${r2.note}`);
+  // The return map's basin has that gait as its attractor (its job
+  // carries the start), as the readouts show it.
+  await page.waitForFunction(() => document.getElementById('returnmap').dataset.attractors !== '' && document.getElementById('returnmap').dataset.computed > 0, null, { timeout: 60000 });
+  const attractors = await page.evaluate(() => document.getElementById('returnmap').dataset.attractors);
+  // (The same fixed point, by Newton from another start: to 1e-9.)
+  const at = attractors.split(';').map((a) => a.split(',').map(Number));
+  assert(at.length === 1 && Math.abs(at[0][0] - stable.dx) < 1e-9 && Math.abs(at[0][1] - stable.y) < 1e-9, `the basin's attractors ${attractors} against ${stable.dx},${stable.y}`);
   await page._close();
 });

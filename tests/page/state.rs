@@ -459,6 +459,59 @@ fn the_next_analysis_starts_from_the_last_stable_gait_where_the_search_misses_it
     assert_eq!(kept.walking, vec![[fp.dx.unwrap(), fp.y]]);
 }
 
+/// Where the readouts' stable gait was found from a start (the search
+/// misses it), the basin's job carries the start and the worker's
+/// attractors have that gait; without it, none (the search's answer).
+#[test]
+fn the_basins_attractors_are_the_readouts_gaits_found_from_a_start() {
+    use bslip::model::studies::basin::BasinGrid;
+    use bslip::model::studies::scan::Axis;
+    use bslip_web::state::protocol::basin::{BasinData, BasinJob};
+    let spec = ParamSpec::new(67.75, 6750.0, 816.0);
+    let p = Params::new(spec).unwrap();
+    let start = Guess {
+        walking: vec![[0.125, 0.9859]],
+        running: Vec::new(),
+    };
+    let reports = bslip::model::studies::scan::fixed_points_at(
+        &p,
+        &bslip::model::studies::scan::ScanSettings::new(
+            bslip::model::maps::gait::GaitChoice::Walking,
+        ),
+        &start,
+    );
+    let b = reports
+        .iter()
+        .map(|r| &r.fixed_point)
+        .find(|f| f.stable)
+        .unwrap();
+    let attractors = |starts: Guess| {
+        let job = BasinJob {
+            grid: BasinGrid::new(Gait::Walking, Axis::single(0.13), Axis::single(0.9855)).unwrap(),
+            steps: 5,
+            radius: 0.01,
+            graph: 0,
+            starts,
+            cells: vec![(0, 0)],
+        };
+        let reply = worker_reply(&Request::Basin {
+            id: 3,
+            spec,
+            job: job.pack(),
+        });
+        let protocol::Response::Basin { result, .. } = protocol::decode_response(&reply).unwrap()
+        else {
+            panic!("not a basin reply");
+        };
+        BasinData::unpack(&result.unwrap()).unwrap().attractors
+    };
+    assert_eq!(attractors(start.clone()), vec![[b.dx.unwrap(), b.y]]);
+    assert!(
+        attractors(Guess::default()).is_empty(),
+        "the search alone finds no attractor"
+    );
+}
+
 #[test]
 fn map_cells_travel_whole_and_keep_their_class() {
     use bslip::model::studies::scan::{scan_line, Axis, Cell, Guess, ScanGrid, ScanSettings};
@@ -715,6 +768,10 @@ fn basin_messages_round_trip_and_garbage_is_refused() {
         steps: 30,
         radius: 0.01,
         graph: 0,
+        starts: Guess {
+            walking: vec![[0.125, 0.9859]],
+            running: Vec::new(),
+        },
         cells: vec![(0, 0), (6, 0), (3, 0)],
     };
     assert_eq!(BasinJob::unpack(&job.pack()), Some(job.clone()));
@@ -777,6 +834,7 @@ fn the_worker_answers_a_basin_job_as_the_model() {
         steps: 30,
         radius: 0.01,
         graph: 0,
+        starts: Guess::default(),
         cells: cells.clone(),
     };
     let reply = through_worker(&Request::Basin {

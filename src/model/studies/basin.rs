@@ -13,10 +13,9 @@
 //! caller may compute any subset in any order (coarse first, refined where
 //! neighbours differ) and in parallel.
 
-use super::scan::{Axis, AxisProblem};
+use super::scan::{fixed_points_at, Axis, AxisProblem, Guess, ScanSettings};
 use crate::model::maps::failure::FailureKind;
-use crate::model::maps::fixed_points::{find_running, find_walking};
-use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
+use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::gait::Gait;
 use crate::model::maps::return_map::{running_map, walking_map};
 use crate::model::plant::apex::{running_start, walking_start, WalkingApex};
@@ -208,12 +207,27 @@ pub struct Basin {
 
 /// The stable fixed points of `gait` at `p`: the attractors of its basin.
 pub fn attractors(p: &Params, cfg: &SolverConfig, gait: Gait) -> Vec<FixedPoint> {
-    let search = SearchConfig::default();
-    let fps = match gait {
-        Gait::Walking => find_walking(p, cfg, &search).fixed_points,
-        Gait::Running => find_running(p, cfg, &search).fixed_points,
+    attractors_from(p, cfg, gait, &Guess::default())
+}
+
+/// [`attractors`], with the stable fixed points Newton verifies from
+/// `starts` where the search finds none (`scan::fixed_points_at`: the
+/// page's basin has the attractors its readouts show).
+pub fn attractors_from(
+    p: &Params,
+    cfg: &SolverConfig,
+    gait: Gait,
+    starts: &Guess,
+) -> Vec<FixedPoint> {
+    let settings = ScanSettings {
+        solver: *cfg,
+        ..ScanSettings::new(gait.into())
     };
-    fps.into_iter().filter(|f| f.stable).collect()
+    fixed_points_at(p, &settings, starts)
+        .into_iter()
+        .map(|r| r.fixed_point)
+        .filter(|f| f.stable)
+        .collect()
 }
 
 /// Where the apex state `start` ([Δx, y]; running: [0, y]) of `gait` goes.

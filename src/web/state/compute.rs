@@ -16,7 +16,9 @@ use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use bslip::model::maps::gait::{Gait, GaitChoice};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{ParamSpec, Params};
-use bslip::model::studies::basin::{attractors, check_settings, outcome, BasinGrid, BasinSettings};
+use bslip::model::studies::basin::{
+    attractors_from, check_settings, outcome, BasinGrid, BasinSettings,
+};
 use bslip::model::studies::cobweb::running_graph;
 use bslip::model::studies::continuation::{
     Branch, BranchPoint, Continuation, ContinuationConfig, Period, Start,
@@ -28,9 +30,12 @@ use bslip::model::studies::report::{
 use bslip::model::studies::scan::{fixed_points_at, Guess, ScanSettings};
 use std::cell::RefCell;
 
+/// The attractors of a parameter set, a gait and the starts.
+type Attractors = (ParamSpec, Gait, Guess, Vec<FixedPoint>);
+
 thread_local! {
-    /// The attractors of the last parameter set and gait asked about.
-    static ATTRACTORS: RefCell<Option<(ParamSpec, Gait, Vec<FixedPoint>)>> = const { RefCell::new(None) };
+    /// The attractors of the last parameter set, gait and starts asked about.
+    static ATTRACTORS: RefCell<Option<Attractors>> = const { RefCell::new(None) };
 }
 
 /// Most points of the running graph a request may ask for.
@@ -53,6 +58,7 @@ pub fn basin_cells(
         radius,
         cells,
         graph,
+        starts,
     }) = BasinJob::unpack(job)
     else {
         return Err("invalid basin job: not a list of cells of a grid".to_string());
@@ -74,10 +80,10 @@ pub fn basin_cells(
     let fps = ATTRACTORS.with(|a| {
         let mut a = a.borrow_mut();
         match &*a {
-            Some((s, g, f)) if *s == spec && *g == gait => f.clone(),
+            Some((s, g, from, f)) if *s == spec && *g == gait && *from == starts => f.clone(),
             _ => {
-                let f = attractors(&p, &settings.solver, gait);
-                *a = Some((spec, gait, f.clone()));
+                let f = attractors_from(&p, &settings.solver, gait, &starts);
+                *a = Some((spec, gait, starts.clone(), f.clone()));
                 f
             }
         }

@@ -35,6 +35,12 @@ impl ReturnMap {
             dom::set_attr(id, "data-cells", &format!("{}x{}", g.dx.len(), g.y.len()));
         }
         dom::set_attr(id, "data-graph", &self.graph.len().to_string());
+        let attractors: Vec<String> = self
+            .attractors
+            .iter()
+            .map(|a| format!("{},{}", a[0], a[1]))
+            .collect();
+        dom::set_attr(id, "data-attractors", &attractors.join(";"));
         // The last apexes, "Δx,y;Δx,y;…" in full precision.
         let skip = app.section.len().saturating_sub(60);
         let trail: Vec<String> = app

@@ -13,10 +13,11 @@ use crate::state::words;
 use crate::workers::{budget, Pool};
 use bslip::i18n::{Args, Number};
 use bslip::model::maps::failure::FailureKind;
+use bslip::model::maps::fixed_points::FoundBy;
 use bslip::model::maps::gait::Gait;
 use bslip::model::plant::params::{ParamSpec, Params};
 use bslip::model::studies::basin::{BasinGrid, Outcome};
-use bslip::model::studies::scan::Axis;
+use bslip::model::studies::scan::{Axis, Guess};
 use bslip::plot::basin::outcome_color;
 use bslip::schedule::basin::square;
 use bslip::schedule::{BasinFill, Filled};
@@ -39,12 +40,37 @@ pub struct BasinTimes {
     pub held_ms: f64,
 }
 
-/// What a fill is of: parameters, grid, N.
+/// What a fill is of: parameters, grid, N, and the attractor's Newton
+/// start where the readouts' stable gait was found from one (the search
+/// misses it: `studies::basin::attractors_from`), so that the basin has
+/// the attractor the readouts show.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct FillOf {
     pub(super) spec: ParamSpec,
     pub(super) grid: BasinGrid,
     pub(super) steps: u32,
+    pub(super) start: Option<[f64; 2]>,
+}
+
+impl FillOf {
+    /// The start as the worker's job carries it.
+    fn starts(&self) -> Guess {
+        let mut g = Guess::default();
+        match (self.start, self.grid.gait) {
+            (Some(s), Gait::Walking) => g.walking.push(s),
+            (Some(s), Gait::Running) => g.running.push(s[1]),
+            (None, _) => {}
+        }
+        g
+    }
+}
+
+/// The stable fixed point of `app`'s analysis of the current parameters
+/// for `gait`, if the search missed it and Newton found it from a start.
+fn found_from_start(app: &App, gait: Gait) -> Option<[f64; 2]> {
+    let a = app.analysis.as_ref()?;
+    let fp = &a.fixed_points[a.stable_index(gait)?].fixed_point;
+    (fp.found_by == FoundBy::NewtonFromGuess).then(|| [fp.dx.unwrap_or(0.0), fp.y])
 }
 
 /// The basin's pixels: one per cell, y growing upwards.
@@ -312,6 +338,7 @@ impl ReturnMap {
                 spec: p.spec(),
                 grid: grid_of(c.gait, view(c, &p))?,
                 steps: c.basin_steps,
+                start: found_from_start(app, c.gait),
             })
         });
         let resumed = shown && !self.shown;
@@ -395,6 +422,7 @@ impl ReturnMap {
                 steps,
                 radius: bslip::model::studies::basin::BasinSettings::default().radius,
                 graph,
+                starts: key.starts(),
                 cells: r.cells,
             };
             let budget = budget::basin_cells(job.cells.len(), steps);

@@ -7,7 +7,7 @@
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
 use bslip::model::studies::basin::{BasinGrid, Outcome};
-use bslip::model::studies::scan::Axis;
+use bslip::model::studies::scan::{Axis, Guess};
 
 use super::pack::{Pack, Reader};
 
@@ -23,6 +23,9 @@ pub struct BasinJob {
     pub radius: f64,
     /// Points of the running graph y → R(y) to add (0: none).
     pub graph: u32,
+    /// Newton starts of the attractors where the search finds none (the
+    /// page's analysis's starts: `studies::basin::attractors_from`).
+    pub starts: Guess,
     /// The cells (Δx index, y index).
     pub cells: Vec<(u16, u16)>,
 }
@@ -34,7 +37,8 @@ fn whole(v: f64, max: f64) -> Option<f64> {
 
 impl BasinJob {
     /// As numbers: gait (0 walking, 1 running), the Δx axis (from, to,
-    /// step), the y axis, N, radius, graph points, then i, j of each cell.
+    /// step), the y axis, N, radius, graph points, the starts (a count and
+    /// Δx, y each; a count and y each), then i, j of each cell.
     pub fn pack(&self) -> Vec<f64> {
         let g = &self.grid;
         let mut v = vec![
@@ -52,6 +56,7 @@ impl BasinJob {
             self.radius,
             self.graph as f64,
         ];
+        self.starts.pack(&mut v);
         for &(i, j) in &self.cells {
             v.push(i as f64);
             v.push(j as f64);
@@ -68,6 +73,7 @@ impl BasinJob {
         let steps = u32::unpack(r)?;
         let radius = r.num()?;
         let graph = u32::unpack(r)?;
+        let starts = Guess::unpack(r)?;
         if !r.left().is_multiple_of(2) {
             return None;
         }
@@ -80,6 +86,7 @@ impl BasinJob {
             steps,
             radius,
             graph,
+            starts,
             cells,
         })
     }

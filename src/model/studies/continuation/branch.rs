@@ -12,6 +12,7 @@
 
 use super::change::ChangeKind;
 use super::config::ContinuationConfig;
+use super::end::locate_margin_end;
 use super::linear::{axpy, dot, sub, Vector};
 use super::locate::locate_end;
 use super::problem::{scale, EvalError, Orbit, Period, Problem};
@@ -210,6 +211,13 @@ impl Continuation {
                 let from = self.tracer.point.clone();
                 let t = self.tracer.tangent;
                 let (end, cause) = locate_end(&self.sys, &self.cfg, &from, &t, stuck.sigma);
+                // Where a margin explains the end, its zero is the end
+                // (the bisection's point depends on the last step).
+                let (end, reached, cause) = match locate_margin_end(&self.sys, &self.cfg, &end, &t)
+                {
+                    Ok(on) => (on.point, on.reached, on.cause),
+                    Err(_) => (end.clone(), end, cause),
+                };
                 let before = self.marks;
                 let change = self.change_at(
                     ChangeKind::BranchEnd { cause },
@@ -218,8 +226,8 @@ impl Continuation {
                     false,
                     before.tq,
                 );
-                if end.x != from.x {
-                    self.push(&end);
+                if reached.x != from.x {
+                    self.push(&reached);
                 }
                 self.branch.changes.push(change);
                 return self.stop(BranchStop::Ended);

@@ -50,6 +50,14 @@ pub struct ContinuationConfig {
     /// |R_y(0, y) − y| (units of l0) beyond which a symmetric branch is
     /// not symmetric any more.
     pub symmetry_tol: f64,
+    /// How far behind the end the bisection reached (arclength) the second
+    /// point is taken from which a margin's slope is estimated
+    /// (`super::end`).
+    pub margin_probe: f64,
+    /// How far past the end (relative to the scaled parameter there, at
+    /// least 1 unit) the branch's extension is evaluated for the end's
+    /// cause.
+    pub past_end: f64,
 }
 
 impl Default for ContinuationConfig {
@@ -70,6 +78,8 @@ impl Default for ContinuationConfig {
             verify_correction: 0.1,
             gradient_step: 1e-6,
             symmetry_tol: 1e-8,
+            margin_probe: 1e-5,
+            past_end: 1e-7,
         }
     }
 }

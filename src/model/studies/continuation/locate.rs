@@ -9,7 +9,7 @@ use super::change::EndCause;
 use super::config::ContinuationConfig;
 use super::linear::{axpy, Vector};
 use super::problem::{Eval, EvalError};
-use super::tracer::{point_at, CorrectorFailure, Point, System};
+use super::tracer::{correct, point_at, CorrectorFailure, Point, System};
 
 /// Most iterations of a location.
 const MAX_ITERATIONS: usize = 80;
@@ -109,17 +109,29 @@ pub fn locate_end<S: System>(
         }
     }
     // What fails just past the end: the map at the predicted point there.
-    let past = axpy(&from.x, hi, t);
-    let cause = match sys.evaluate(&past) {
+    let cause = cause_at(sys, cfg, &axpy(&from.x, hi, t), t);
+    (best, cause)
+}
+
+/// Why the branch does not go on at `past`, a predicted point just past
+/// its end (hyperplane normal `t`): the failure of the map there, or of a
+/// correction from there, or [`EndCause::NotSmooth`] where both are
+/// defined and yet the branch does not reach it.
+pub fn cause_at<S: System>(
+    sys: &S,
+    cfg: &ContinuationConfig,
+    past: &Vector,
+    t: &Vector,
+) -> EndCause {
+    match sys.evaluate(past) {
         Err(EvalError::Step(failure)) => EndCause::Step { failure },
         Err(EvalError::Params(error)) => EndCause::Params { error },
-        Ok(_) => match point_at(sys, cfg, &from.x, t, hi) {
+        Ok(_) => match correct(sys, cfg, past, t) {
             Err(CorrectorFailure::Eval {
                 error: EvalError::Step(failure),
                 ..
             }) => EndCause::Step { failure },
             _ => EndCause::NotSmooth,
         },
-    };
-    (best, cause)
+    }
 }

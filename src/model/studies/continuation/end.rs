@@ -1,0 +1,302 @@
+//! A branch's end located as the zero of a margin (`super::margin`): the
+//! point of the branch where the step's last admissible event order
+//! grazes, found by the secant method on the margin along the arclength σ
+//! of the hyperplanes orthogonal to the tangent at the point the
+//! bisection reached (`super::locate::locate_end`), to
+//! [`ContinuationConfig::locate_tol`] in σ (`docs/continuation.md`, "the
+//! end of the branch").
+//!
+//! Along the branch a margin vanishes linearly at the end (for A's branch
+//! in k the least rising minimum of vy falls by 2.1e-4 m/s per 1e-5 m of
+//! y*, evenly to 1 %), even where the Jacobian grows without bound there,
+//! so the secant converges superlinearly. Points past the end cannot be
+//! reached: a correction there fails, or converges to a point whose margin
+//! is not positive; either is the bracket's upper side, and a secant trial
+//! beyond it is replaced by the bracket's midpoint. Each trial is
+//! predicted on the chord of the last two points reached, whose error
+//! shrinks as they close in, so that Newton's iterates stay on the branch's
+//! side of the grazing.
+
+use super::change::EndCause;
+use super::config::ContinuationConfig;
+use super::linear::{axpy, dot, sub, Vector};
+use super::locate::cause_at;
+use super::margin::Margin;
+use super::tracer::{correct, point_at, tangent_at, Point, System};
+
+/// Most trials of one location.
+const MAX_TRIALS: usize = 60;
+
+/// The fraction of the secant's step to its zero that a trial goes: short
+/// of it, so that the predicted point, off the branch by about κ s²/2 on
+/// a curve of curvature κ, still lies on the branch's side of the
+/// grazing; the gap shrinks tenfold per trial and faster as the secant
+/// closes in.
+const AIM: f64 = 0.9;
+
+/// The end of a branch on a margin.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MarginEnd {
+    /// The end: the last point reached, within the tolerance of the
+    /// margin's zero, or the zero extrapolated from the last points
+    /// reached (`extrapolated` > 0; its derivatives are those of
+    /// `reached`).
+    pub point: Point,
+    /// The last point of the branch reached (a fixed point to the
+    /// corrector's tolerance).
+    pub reached: Point,
+    /// The margin that vanishes there.
+    pub margin: Margin,
+    /// Its value at `point`.
+    pub value: f64,
+    /// The arclength over which `point` was extrapolated from the last
+    /// point reached (0: it was reached).
+    pub extrapolated: f64,
+    /// Why the branch does not go on: the branch's extension evaluated
+    /// [`ContinuationConfig::past_end`] past the zero.
+    pub cause: EndCause,
+}
+
+/// Why no margin locates the end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum NoMarginEnd {
+    /// No tangent at the point reached, or no point behind it.
+    NoStart,
+    /// No margin is positive and falling there with its zero within
+    /// [`ContinuationConfig::end_step`].
+    NoMargin,
+    /// The branch could not be followed to the margin's zero: the last
+    /// point reached has the margin `value`, predicted `gap` (arclength)
+    /// short of its zero.
+    Unreached {
+        /// The margin.
+        margin: Margin,
+        /// Its value at the last point reached.
+        value: f64,
+        /// The predicted arclength from there to the zero.
+        gap: f64,
+    },
+}
+
+/// One point reached: σ, the point, the margin there.
+struct Reached {
+    sigma: f64,
+    point: Point,
+    m: f64,
+}
+
+/// The end of the branch near `reached` (the bisection's last point, `dir`
+/// the direction of travel there) as the zero of the margin that explains
+/// it, or why there is none.
+pub fn locate_margin_end<S: System>(
+    sys: &S,
+    cfg: &ContinuationConfig,
+    reached: &Point,
+    dir: &Vector,
+) -> Result<MarginEnd, NoMarginEnd> {
+    let problem = sys.problem();
+    let n = sys.unknowns();
+    let t = tangent_at(sys, reached, dir).ok_or(NoMarginEnd::NoStart)?;
+    // Behind the point reached (further back where the map's noise keeps
+    // corrections from converging near the end).
+    let behind = [1.0, 10.0, 100.0]
+        .iter()
+        .find_map(|f| point_at(sys, cfg, &reached.x, &t, -f * cfg.margin_probe).ok())
+        .ok_or(NoMarginEnd::NoStart)?;
+    let sigma_of = |x: &Vector| dot(&t, &sub(x, &reached.x), n);
+    // The margin whose zero the secant through the two points puts
+    // nearest ahead.
+    let mut chosen: Option<(Margin, f64, f64, f64)> = None;
+    for margin in Margin::ALL {
+        let (Some(m1), Some(m0)) = (
+            margin.value(problem, &reached.eval),
+            margin.value(problem, &behind.eval),
+        ) else {
+            continue;
+        };
+        let slope = (m1 - m0) / (0.0 - sigma_of(&behind.x));
+        if !(m1 > 0.0 && slope < 0.0) {
+            continue;
+        }
+        let gap = m1 / -slope;
+        if gap <= cfg.end_step && chosen.is_none_or(|c| gap < c.3) {
+            chosen = Some((margin, m0, m1, gap));
+        }
+    }
+    let (margin, m0, m1, _) = chosen.ok_or(NoMarginEnd::NoMargin)?;
+    let mut prev = Reached {
+        sigma: sigma_of(&behind.x),
+        point: behind,
+        m: m0,
+    };
+    let mut lo = Reached {
+        sigma: 0.0,
+        point: reached.clone(),
+        m: m1,
+    };
+    // The last trial that failed since the last point reached: the next
+    // trial lies before it.
+    let mut hi = f64::INFINITY;
+    let mut zero = lo.sigma;
+    for _ in 0..MAX_TRIALS {
+        let slope = (lo.m - prev.m) / (lo.sigma - prev.sigma);
+        zero = if slope < 0.0 {
+            lo.sigma + lo.m / -slope
+        } else {
+            f64::INFINITY
+        };
+        if zero - lo.sigma <= cfg.locate_tol || hi - lo.sigma <= cfg.locate_tol {
+            break;
+        }
+        let s = (lo.sigma + AIM * (zero - lo.sigma)).min(0.5 * (lo.sigma + hi));
+        if !s.is_finite() {
+            break;
+        }
+        // On the tangent at the last point reached, in the hyperplane at s.
+        let Some(tl) = tangent_at(sys, &lo.point, &t) else {
+            break;
+        };
+        let pred = axpy(&lo.point.x, (s - lo.sigma) / dot(&t, &tl, n), &tl);
+        let trial = correct(sys, cfg, &pred, &t)
+            .ok()
+            .and_then(|(pt, _)| margin.value(problem, &pt.eval).map(|m| (pt, m)));
+        match trial {
+            Some((point, m)) if m > 0.0 => {
+                // A failure may have been the prediction's own (off the
+                // branch by more than the margin allows): forgotten.
+                hi = f64::INFINITY;
+                prev = std::mem::replace(
+                    &mut lo,
+                    Reached {
+                        sigma: sigma_of(&point.x),
+                        point,
+                        m,
+                    },
+                );
+            }
+            _ => hi = s,
+        }
+    }
+    let gap = zero - lo.sigma;
+    let q = lo.point.x[n - 1];
+    let past_by = cfg.past_end * q.abs().max(1.0);
+    if gap <= cfg.locate_tol {
+        // The branch's extension just past the zero, on the last chord.
+        let chord = sub(&lo.point.x, &prev.point.x);
+        let past = axpy(
+            &lo.point.x,
+            (zero + past_by - lo.sigma) / (lo.sigma - prev.sigma),
+            &chord,
+        );
+        let cause = cause_at(sys, cfg, &past, &t);
+        return Ok(MarginEnd {
+            reached: lo.point.clone(),
+            point: lo.point,
+            margin,
+            value: lo.m,
+            cause,
+            extrapolated: 0.0,
+        });
+    }
+    extrapolate(sys, cfg, &t, margin, &lo, gap, past_by).ok_or(NoMarginEnd::Unreached {
+        margin,
+        value: lo.m,
+        gap,
+    })
+}
+
+/// Where no correction converges near the zero (the map's own noise grows
+/// there, as where the apex flattens: its horizontal place is fixed by
+/// vy = 0 at a rate ÿ → 0), the zero extrapolated from `lo` and two points
+/// behind it at `gap` and `2 gap` (at least [`ContinuationConfig::margin_probe`]):
+/// the quadratic through the three margins, and the point on the quadratic
+/// through the three points, evaluated there. `None` if a point cannot be
+/// reached or evaluated, or if the quadratic has no zero within `2 gap`
+/// ahead of `lo`.
+fn extrapolate<S: System>(
+    sys: &S,
+    cfg: &ContinuationConfig,
+    t: &Vector,
+    margin: Margin,
+    lo: &Reached,
+    gap: f64,
+    past_by: f64,
+) -> Option<MarginEnd> {
+    let problem = sys.problem();
+    let n = sys.unknowns();
+    let d = gap.max(cfg.margin_probe);
+    let mut nodes = vec![(lo.sigma, lo.point.x, lo.m)];
+    // Two points behind: the nearest of 1, 2, 4, … gaps back that are
+    // reached (nearer the end fewer corrections converge).
+    for k in [1.0, 2.0, 4.0, 8.0, 16.0, 32.0] {
+        if nodes.len() == 3 {
+            break;
+        }
+        let Ok(pt) = point_at(sys, cfg, &lo.point.x, t, -k * d) else {
+            continue;
+        };
+        let m = margin.value(problem, &pt.eval)?;
+        nodes.push((lo.sigma + dot(t, &sub(&pt.x, &lo.point.x), n), pt.x, m));
+    }
+    if nodes.len() < 3 {
+        return None;
+    }
+    // Lagrange's weights at σ.
+    let weights = |s: f64| -> [f64; 3] {
+        let mut w = [1.0; 3];
+        for (i, wi) in w.iter_mut().enumerate() {
+            for (j, node) in nodes.iter().enumerate() {
+                if i != j {
+                    *wi *= (s - node.0) / (nodes[i].0 - node.0);
+                }
+            }
+        }
+        w
+    };
+    let m_at = |s: f64| -> f64 { weights(s).iter().zip(&nodes).map(|(w, nd)| w * nd.2).sum() };
+    // Newton on the quadratic from the secant's zero.
+    let mut s = lo.sigma + gap;
+    for _ in 0..20 {
+        let h = 1e-3 * d;
+        let slope = (m_at(s + h) - m_at(s - h)) / (2.0 * h);
+        let step = m_at(s) / slope;
+        s -= step;
+        if step.abs() <= 1e-3 * cfg.locate_tol {
+            break;
+        }
+    }
+    if !(s > lo.sigma && s <= lo.sigma + 2.0 * gap) {
+        return None;
+    }
+    let x_at = |s: f64| -> Vector {
+        let w = weights(s);
+        let mut x = [0.0; 4];
+        for (wi, nd) in w.iter().zip(&nodes) {
+            x = axpy(&x, *wi, &nd.1);
+        }
+        x
+    };
+    // The map at the end itself is singular (there its Jacobian grows
+    // without bound and Newton cannot converge near it): the parameters
+    // and state are the extrapolation's, the derivatives the last point's.
+    let x = x_at(s);
+    let dim = problem.orbit.dim();
+    let mut eval = lo.point.eval.clone();
+    eval.params = problem.params_at(&x[dim..dim + problem.free.len()]).ok()?;
+    eval.state = problem.orbit.state(&x[..dim]);
+    let value = margin.value(problem, &eval)?;
+    let cause = cause_at(sys, cfg, &x_at(s + past_by), t);
+    let point = Point {
+        x,
+        eval,
+        rows: lo.point.rows,
+    };
+    Some(MarginEnd {
+        point,
+        reached: lo.point.clone(),
+        margin,
+        value,
+        cause,
+        extrapolated: s - lo.sigma,
+    })
+}

@@ -210,13 +210,21 @@ impl Continuation {
             Err(stuck) => {
                 let from = self.tracer.point.clone();
                 let t = self.tracer.tangent;
-                let (end, cause) = locate_end(&self.sys, &self.cfg, &from, &t, stuck.sigma);
-                // Where a margin explains the end, its zero is the end
-                // (the bisection's point depends on the last step).
-                let (end, reached, cause) = match locate_margin_end(&self.sys, &self.cfg, &end, &t)
+                // Near the end (bisected coarsely), the zero of the margin
+                // that explains it; where none does, the end bisected
+                // (`docs/continuation.md`, the end of the branch).
+                let coarse = ContinuationConfig {
+                    locate_tol: self.cfg.end_bisect_tol,
+                    ..self.cfg
+                };
+                let (near, _) = locate_end(&self.sys, &coarse, &from, &t, stuck.sigma);
+                let (end, reached, cause) = match locate_margin_end(&self.sys, &self.cfg, &near, &t)
                 {
                     Ok(on) => (on.point, on.reached, on.cause),
-                    Err(_) => (end.clone(), end, cause),
+                    Err(_) => {
+                        let (end, cause) = locate_end(&self.sys, &self.cfg, &from, &t, stuck.sigma);
+                        (end.clone(), end, cause)
+                    }
                 };
                 let before = self.marks;
                 let change = self.change_at(

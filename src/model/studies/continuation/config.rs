@@ -50,6 +50,10 @@ pub struct ContinuationConfig {
     /// |R_y(0, y) − y| (units of l0) beyond which a symmetric branch is
     /// not symmetric any more.
     pub symmetry_tol: f64,
+    /// Width (in σ) to which a branch's end is bisected before the zero of
+    /// its margin is sought from there; where none is found it is bisected
+    /// again to [`ContinuationConfig::locate_tol`].
+    pub end_bisect_tol: f64,
     /// How far behind the end the bisection reached (arclength) the second
     /// point is taken from which a margin's slope is estimated
     /// (`super::end`).
@@ -78,6 +82,7 @@ impl Default for ContinuationConfig {
             verify_correction: 0.1,
             gradient_step: 1e-6,
             symmetry_tol: 1e-8,
+            end_bisect_tol: 1e-6,
             margin_probe: 1e-5,
             past_end: 1e-7,
         }

@@ -6,16 +6,26 @@
 //! [`ContinuationConfig::locate_tol`] in σ (`docs/continuation.md`, "the
 //! end of the branch").
 //!
-//! Along the branch a margin vanishes linearly at the end (for A's branch
-//! in k the least rising minimum of vy falls by 2.1e-4 m/s per 1e-5 m of
-//! y*, evenly to 1 %), even where the Jacobian grows without bound there,
-//! so the secant converges superlinearly. Points past the end cannot be
-//! reached: a correction there fails, or converges to a point whose margin
-//! is not positive; either is the bracket's upper side, and a secant trial
-//! beyond it is replaced by the bracket's midpoint. Each trial is
-//! predicted on the chord of the last two points reached, whose error
-//! shrinks as they close in, so that Newton's iterates stay on the branch's
-//! side of the grazing.
+//! Along the branch a margin vanishes linearly at its end, even where the
+//! Jacobian grows without bound there (for A's branch in k the least
+//! rising minimum of vy falls by 2.1e-4 m/s per 1e-5 m of y*, evenly to
+//! 1 %, while |λ| grows past 500), so the secant converges superlinearly.
+//! Points past the end cannot be reached: a correction there fails, or
+//! converges to a point whose margin is not positive. Either bounds the
+//! next trial (the midpoint between the last point reached and it); since
+//! near a grazing a correction can also fail because its predicted point
+//! (on the tangent at the last point reached, off the branch by about
+//! κ s²/2) lies past the grazing while the branch point does not, the
+//! bound is forgotten once a nearer point is reached. Trials aim short of
+//! the secant's zero ([`AIM`]) for the same reason.
+//!
+//! Where the map's own noise keeps corrections from converging near the
+//! end — the apex flattens (ÿ → 0), so its horizontal place, fixed by
+//! vy = 0, moves by the integrator's error in vy divided by ÿ, and
+//! ∂R_Δx/∂y grows like 1/sqrt of the margin off the branch — the zero is
+//! extrapolated from the last three points reached by quadratics in σ
+//! (the margin, the parameter and the state are smooth along the branch
+//! there: A's branch in Es has y* − (l0 − mg/k) = 4.6e-4 m per J, to 1 %).
 
 use super::change::EndCause;
 use super::config::ContinuationConfig;
@@ -124,21 +134,25 @@ pub fn locate_margin_end<S: System>(
         }
     }
     let (margin, m0, m1, _) = chosen.ok_or(NoMarginEnd::NoMargin)?;
-    let mut prev = Reached {
-        sigma: sigma_of(&behind.x),
-        point: behind,
-        m: m0,
-    };
-    let mut lo = Reached {
-        sigma: 0.0,
-        point: reached.clone(),
-        m: m1,
-    };
+    // Every point reached, in the order of σ.
+    let mut seen = vec![
+        Reached {
+            sigma: sigma_of(&behind.x),
+            point: behind,
+            m: m0,
+        },
+        Reached {
+            sigma: 0.0,
+            point: reached.clone(),
+            m: m1,
+        },
+    ];
     // The last trial that failed since the last point reached: the next
     // trial lies before it.
     let mut hi = f64::INFINITY;
-    let mut zero = lo.sigma;
+    let mut zero = 0.0;
     for _ in 0..MAX_TRIALS {
+        let [prev, lo] = [&seen[seen.len() - 2], &seen[seen.len() - 1]];
         let slope = (lo.m - prev.m) / (lo.sigma - prev.sigma);
         zero = if slope < 0.0 {
             lo.sigma + lo.m / -slope
@@ -165,18 +179,16 @@ pub fn locate_margin_end<S: System>(
                 // A failure may have been the prediction's own (off the
                 // branch by more than the margin allows): forgotten.
                 hi = f64::INFINITY;
-                prev = std::mem::replace(
-                    &mut lo,
-                    Reached {
-                        sigma: sigma_of(&point.x),
-                        point,
-                        m,
-                    },
-                );
+                seen.push(Reached {
+                    sigma: sigma_of(&point.x),
+                    point,
+                    m,
+                });
             }
             _ => hi = s,
         }
     }
+    let [prev, lo] = [&seen[seen.len() - 2], &seen[seen.len() - 1]];
     let gap = zero - lo.sigma;
     let q = lo.point.x[n - 1];
     let past_by = cfg.past_end * q.abs().max(1.0);
@@ -191,56 +203,56 @@ pub fn locate_margin_end<S: System>(
         let cause = cause_at(sys, cfg, &past, &t);
         return Ok(MarginEnd {
             reached: lo.point.clone(),
-            point: lo.point,
+            point: lo.point.clone(),
             margin,
             value: lo.m,
             cause,
             extrapolated: 0.0,
         });
     }
-    extrapolate(sys, cfg, &t, margin, &lo, gap, past_by).ok_or(NoMarginEnd::Unreached {
+    let value = lo.m;
+    extrapolate(sys, cfg, &t, margin, &mut seen, gap, past_by).ok_or(NoMarginEnd::Unreached {
         margin,
-        value: lo.m,
+        value,
         gap,
     })
 }
 
 /// Where no correction converges near the zero (the map's own noise grows
 /// there, as where the apex flattens: its horizontal place is fixed by
-/// vy = 0 at a rate ÿ → 0), the zero extrapolated from `lo` and two points
-/// behind it at `gap` and `2 gap` (at least [`ContinuationConfig::margin_probe`]):
-/// the quadratic through the three margins, and the point on the quadratic
-/// through the three points, evaluated there. `None` if a point cannot be
-/// reached or evaluated, or if the quadratic has no zero within `2 gap`
-/// ahead of `lo`.
+/// vy = 0 at a rate ÿ → 0), the zero extrapolated from the last three
+/// points reached (`seen`, in the order of σ; a third one behind the first
+/// two if there are only two, predicted on their chord): the quadratic
+/// through their margins, and the point on the quadratic through them.
+/// `None` if no third point is reached, or if the quadratic has no zero
+/// within `2 gap` ahead of the last point.
 fn extrapolate<S: System>(
     sys: &S,
     cfg: &ContinuationConfig,
     t: &Vector,
     margin: Margin,
-    lo: &Reached,
+    seen: &mut Vec<Reached>,
     gap: f64,
     past_by: f64,
 ) -> Option<MarginEnd> {
     let problem = sys.problem();
     let n = sys.unknowns();
-    let d = gap.max(cfg.margin_probe);
-    let mut nodes = vec![(lo.sigma, lo.point.x, lo.m)];
-    // Two points behind: the nearest of 1, 2, 4, … gaps back that are
-    // reached (nearer the end fewer corrections converge).
-    for k in [1.0, 2.0, 4.0, 8.0, 16.0, 32.0] {
-        if nodes.len() == 3 {
-            break;
-        }
-        let Ok(pt) = point_at(sys, cfg, &lo.point.x, t, -k * d) else {
-            continue;
-        };
-        let m = margin.value(problem, &pt.eval)?;
-        nodes.push((lo.sigma + dot(t, &sub(&pt.x, &lo.point.x), n), pt.x, m));
+    if seen.len() < 3 {
+        let (a, b) = (&seen[0], &seen[1]);
+        let back = a.sigma - (b.sigma - a.sigma).max(gap);
+        let chord = sub(&b.point.x, &a.point.x);
+        let pred = axpy(&a.point.x, (back - a.sigma) / (b.sigma - a.sigma), &chord);
+        let (point, _) = correct(sys, cfg, &pred, t).ok()?;
+        let m = margin.value(problem, &point.eval)?;
+        let sigma = a.sigma + dot(t, &sub(&point.x, &a.point.x), n);
+        seen.insert(0, Reached { sigma, point, m });
     }
-    if nodes.len() < 3 {
-        return None;
-    }
+    let lo = &seen[seen.len() - 1];
+    let nodes: Vec<(f64, Vector, f64)> = seen[seen.len() - 3..]
+        .iter()
+        .map(|r| (r.sigma, r.point.x, r.m))
+        .collect();
+    let d = (lo.sigma - nodes[0].0).max(gap);
     // Lagrange's weights at σ.
     let weights = |s: f64| -> [f64; 3] {
         let mut w = [1.0; 3];

@@ -651,14 +651,16 @@ fn a_symmetric_branch_is_the_same_whichever_of_its_points_it_starts_from() {
             }
             assert_eq!(kinds(&changes), kinds(want), "{param} from {v}");
             for ((kind, got), (_, w)) in changes.iter().zip(want) {
-                // A branch's end is where corrections stop converging,
-                // found by bisection along the last tangent, not a regular
-                // zero: near a grazing, where an eigenvalue grows without
-                // bound, it is known to about 2e-5 relative
-                // (docs/continuation.md). Changes are regular zeros.
-                let tol = if *kind == "branch_end" { 2e-5 } else { 1e-9 };
+                // Changes are regular zeros; a branch's end is the zero of
+                // its margin (docs/continuation.md), here the leg at rest
+                // length at the apex (7.40 kN/m, 75.33°, 838.0 J), the
+                // apex guard grazing after the takeoff (25.77 kN/m, past
+                // the fold, and 60.04°, where |λ| exceeds 500 and 4000)
+                // and the apex flattening (780.35 J). Bisected along the
+                // last tangent on whether corrections converge, the last
+                // three depended on the start by up to 2e-5 relative.
                 assert!(
-                    (got - w).abs() < tol * w.abs(),
+                    (got - w).abs() < 1e-9 * w.abs(),
                     "{param} from {v}: {kind} at {got} against {w}"
                 );
             }

@@ -30,8 +30,8 @@
 use super::change::EndCause;
 use super::config::ContinuationConfig;
 use super::linear::{axpy, dot, sub, Vector};
-use super::locate::cause_at;
 use super::margin::Margin;
+use super::problem::EvalError;
 use super::tracer::{correct, point_at, tangent_at, Point, System};
 
 /// Most trials of one location.
@@ -200,7 +200,7 @@ pub fn locate_margin_end<S: System>(
             (zero + past_by - lo.sigma) / (lo.sigma - prev.sigma),
             &chord,
         );
-        let cause = cause_at(sys, cfg, &past, &t);
+        let cause = extension_cause(sys, &past);
         return Ok(MarginEnd {
             reached: lo.point.clone(),
             point: lo.point.clone(),
@@ -297,7 +297,7 @@ fn extrapolate<S: System>(
     eval.params = problem.params_at(&x[dim..dim + problem.free.len()]).ok()?;
     eval.state = problem.orbit.state(&x[..dim]);
     let value = margin.value(problem, &eval)?;
-    let cause = cause_at(sys, cfg, &x_at(s + past_by), t);
+    let cause = extension_cause(sys, &x_at(s + past_by));
     let point = Point {
         x,
         eval,
@@ -311,4 +311,17 @@ fn extrapolate<S: System>(
         cause,
         extrapolated: s - lo.sigma,
     })
+}
+
+/// Why the branch does not go on, from `past`, its extension just past
+/// the margin's zero: the step's failure there, or, where the step is
+/// defined (it ends at another apex, as the spurious one just after the
+/// takeoff where the apex guard grazes above the touchdown height),
+/// [`EndCause::NotSmooth`].
+fn extension_cause<S: System>(sys: &S, past: &Vector) -> EndCause {
+    match sys.evaluate(past) {
+        Err(EvalError::Step(failure)) => EndCause::Step { failure },
+        Err(EvalError::Params(error)) => EndCause::Params { error },
+        Ok(_) => EndCause::NotSmooth,
+    }
 }

@@ -11,8 +11,6 @@
 //!
 //! - [`Margin::LegAtRest`]: 1 − |s|/l0, the stance leg at its rest length at
 //!   the apex (past it the apex needs a leg longer than l0);
-//! - [`Margin::ApexAtTouchdown`]: (y − l0 sin α0)/l0, the apex at the
-//!   touchdown height;
 //! - [`Margin::ApexPeak`]: −ÿ/g at the apex, which is a highest point only
 //!   while the leg's vertical force is below the weight (past it the
 //!   apex is a valley between two new peaks, and the step ends at the first);
@@ -20,7 +18,16 @@
 //!   in the step's last single support before its apex. The apex guard vy
 //!   falls through 0 (`plant::events`): where such a minimum reaches 0 the
 //!   guard grazes and, past it, a spurious apex ends the step just after
-//!   the takeoff (below the touchdown height: `fell`).
+//!   the takeoff: the map is defined but jumps (`not_smooth`; where that
+//!   apex lies below the touchdown height, the step falls). A's branch
+//!   ends so in k (25.77 kN/m, past its fold) and in α0 (60.04°).
+//!
+//! The apex sinking to the touchdown height, (y − l0 sin α0)/l0, is not
+//! one of them: where C's branch ends so (76.23°, 17.5 kN/m, 816 J) an
+//! eigenvalue grows through +1 within 1e-7° of that zero (0.97 at the
+//! bisected end, 1.0004 at the zero), a change that is not located there,
+//! and the end's curve, traced inside the margin (`super::system`), then
+//! bounds no stable domain. Such an end is bisected as before.
 
 use super::problem::{Eval, Orbit, Period, Problem};
 use crate::model::maps::step::{walking_step_observed, StepObserver};
@@ -41,8 +48,6 @@ const MINIMUM_TIME_TOL: f64 = 1e-11;
 pub enum Margin {
     /// 1 − |s|/l0 (walking).
     LegAtRest,
-    /// (y − l0 sin α0)/l0.
-    ApexAtTouchdown,
     /// −ÿ/g at the apex (walking).
     ApexPeak,
     /// The smallest local minimum of vy/sqrt(g l0) with vy > 0 in the last
@@ -52,12 +57,7 @@ pub enum Margin {
 
 impl Margin {
     /// Every margin, in the order they are tried.
-    pub const ALL: [Margin; 4] = [
-        Margin::LegAtRest,
-        Margin::ApexAtTouchdown,
-        Margin::ApexPeak,
-        Margin::ApexGraze,
-    ];
+    pub const ALL: [Margin; 3] = [Margin::LegAtRest, Margin::ApexPeak, Margin::ApexGraze];
 
     /// Its value at the branch point `e` of `problem`, or `None` where it
     /// does not apply (the orbit, or no local minimum of vy in the step).
@@ -68,7 +68,6 @@ impl Margin {
         let walking = problem.orbit != Orbit::Running;
         match self {
             Margin::LegAtRest if walking => Some(1.0 - dx.hypot(y) / l0),
-            Margin::ApexAtTouchdown => Some((y - p.touchdown_height()) / l0),
             Margin::ApexPeak if walking => {
                 let feet = [Some(0.0), None];
                 Some(-derivative(p, &feet, &[dx, y, 0.0, 0.0])[3] / g)

@@ -12,6 +12,7 @@
 
 use super::change::ChangeKind;
 use super::config::ContinuationConfig;
+use super::end::locate_margin_end;
 use super::linear::{axpy, dot, sub, Vector};
 use super::locate::locate_end;
 use super::problem::{scale, EvalError, Orbit, Period, Problem};
@@ -209,7 +210,22 @@ impl Continuation {
             Err(stuck) => {
                 let from = self.tracer.point.clone();
                 let t = self.tracer.tangent;
-                let (end, cause) = locate_end(&self.sys, &self.cfg, &from, &t, stuck.sigma);
+                // Near the end (bisected coarsely), the zero of the margin
+                // that explains it; where none does, the end bisected
+                // (`docs/continuation.md`, the end of the branch).
+                let coarse = ContinuationConfig {
+                    locate_tol: self.cfg.end_bisect_tol,
+                    ..self.cfg
+                };
+                let (near, _) = locate_end(&self.sys, &coarse, &from, &t, stuck.sigma);
+                let (end, reached, cause) = match locate_margin_end(&self.sys, &self.cfg, &near, &t)
+                {
+                    Ok(on) => (on.point, on.reached, on.cause),
+                    Err(_) => {
+                        let (end, cause) = locate_end(&self.sys, &self.cfg, &from, &t, stuck.sigma);
+                        (end.clone(), end, cause)
+                    }
+                };
                 let before = self.marks;
                 let change = self.change_at(
                     ChangeKind::BranchEnd { cause },
@@ -218,8 +234,8 @@ impl Continuation {
                     false,
                     before.tq,
                 );
-                if end.x != from.x {
-                    self.push(&end);
+                if reached.x != from.x {
+                    self.push(&reached);
                 }
                 self.branch.changes.push(change);
                 return self.stop(BranchStop::Ended);

@@ -22,7 +22,7 @@
 //! every cell is computed and the picture is exact. The caller may hold the
 //! check back ([`BasinFill::set_check_held`]), e.g. while a map uses the
 //! same workers, or the whole fill ([`BasinFill::set_held`]), while a map
-//! goes first ([`super::first`]).
+//! goes first ([`mod@super::first`]).
 
 use super::pool::{Progress, Reply, Scheduler};
 use crate::model::studies::basin::{BasinGrid, Outcome};

@@ -24,7 +24,7 @@
 //! - [`mod@basin`]: [`BasinFill`], a basin of attraction at one parameter set,
 //!   in batches of cells, coarse first, then refined where neighbouring
 //!   cells differ.
-//! - [`mod@first`]: [`first`], which of the map and the basin, sharing the
+//! - [`mod@first`]: [`first()`], which of the map and the basin, sharing the
 //!   workers, goes first: the one whose panel is nearer the screen.
 
 pub mod basin;

@@ -25,7 +25,8 @@
 //!   in batches of cells, coarse first, then refined where neighbouring
 //!   cells differ.
 //! - [`mod@first`]: [`first()`], which of the map and the basin, sharing the
-//!   workers, goes first: the one whose panel is nearer the screen.
+//!   workers, goes first: the map when its panel is in view and the return
+//!   map's is not, else the basin.
 
 pub mod basin;
 pub mod curves;
@@ -39,6 +40,6 @@ pub use basin::{BasinFill, BatchRequest, Filled};
 pub use curves::{CurveFill, MapAnswer, MapRequest, MapWork, Phase};
 pub use deadline::{Budget, Missed, Overdue, Watch};
 pub use domains::{DomainAxes, DomainCell, MAP_SLICE};
-pub use first::{first, gap, First};
+pub use first::{first, in_view, First};
 pub use latest::Latest;
 pub use pool::{Assignment, Progress, Reply, Scheduler, Ticket, WorkerState};

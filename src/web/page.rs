@@ -331,8 +331,8 @@ impl Page {
             map: self.map.filling(),
             basin: self.returnmap.filling(),
             first: first(
-                dom::screen_gap(self.map.canvas()),
-                dom::screen_gap(self.returnmap.canvas()),
+                dom::in_view(self.map.canvas()),
+                dom::in_view(self.returnmap.canvas()),
             ),
         };
         let Page {

@@ -31,11 +31,14 @@ test('speed: the map at 816 J to full resolution, frames while it fills, a walki
   // Boundary refinement: more than the 11 × 11 coarse cells, far fewer than
   // the 81 × 101 fine grid.
   assert(runs.every((r) => r.cells > 121 && r.cells < 81 * 101 / 3), `cells ${JSON.stringify(runs)}`);
-  // At load the map's panel is nearer the screen than the return map's
-  // (at 1400 × 1000 its top edge shows): the map goes first
-  // (bslip::schedule::first) and is never held; the basin waits for it.
-  // fullMs counts from the map's start, so it is the map's own fill here.
-  assert(runs.every((r) => r.heldMs === 0 && r.basinHeldMs > 0 && r.basinHeldMs <= r.fullMs + 100), `map first: ${JSON.stringify(runs)}`);
+  // At load neither the map's panel nor the return map's is in view (at
+  // 1400 × 1000 the map's top 6 px show): the basin goes first
+  // (bslip::schedule::first) and holds the map's lines back, so fullMs
+  // counts from the map's start, that wait included; fillMs is the map's
+  // own fill. The hold ends with the basin: it never outlasts the basin's
+  // own time by more than a few frames (it is shorter by the time between
+  // the two starts, which grows on a slow host).
+  assert(runs.every((r) => r.heldMs > 0 && r.heldMs < r.fullMs && r.heldMs <= r.basinFullMs + 100 && r.basinHeldMs === 0), `held ${JSON.stringify(runs)}`);
   report.mapSpeed = {
     runs, fullMsMedian: median('fullMs'), fillMsMedian: median('fillMs'), heldMsMedian: median('heldMs'), basinHeldMsMedian: median('basinHeldMs'),
     coarseMsMedian: median('coarseMs'), intervalMedianMs: median('intervalMedianMs'),
@@ -67,26 +70,32 @@ test('main thread: the share of a core the page takes, playing and paused', asyn
   await page._close();
 });
 
-test('the workers fill the panel nearer the screen first: the map at load, the basin once its panel is in view', async () => {
+test('the workers fill the map first while its panel is in view and the return map’s is not, else the basin', async () => {
   const page = await open('?preset=A');
   const done = () => page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0 && window.bslipPerf.basinFullMs > 0, null, { timeout: 120000 });
   await done();
   const load = await page.evaluate(() => window.bslipPerf);
-  assert(load.mapHeldMs === 0 && load.basinHeldMs > 0, `at load the map goes first: map held ${load.mapHeldMs} ms, basin held ${load.basinHeldMs} ms`);
-  // The return map's panel in view, the map's out of it; a new Es
-  // restarts both: now the basin goes first and the map waits.
-  await page.evaluate(() => {
-    document.querySelector('[data-panel="returnmap"]').scrollIntoView({ block: 'start' });
-    const e = document.getElementById('energy');
-    e.value = '820';
-    e.dispatchEvent(new Event('input', { bubbles: true }));
-  });
-  await page.waitForFunction(() => !(window.bslipPerf.mapFullMs > 0), null, { timeout: 10000 });
-  await done();
-  const shown = await page.evaluate(() => ({ ...window.bslipPerf, mapTop: document.querySelector('[data-panel="map"]').getBoundingClientRect().bottom }));
-  assert(shown.mapTop < 0, `the map's panel is above the screen (bottom ${shown.mapTop})`);
-  assert(shown.basinHeldMs === 0 && shown.mapHeldMs > 0, `with the return map in view the basin goes first: basin held ${shown.basinHeldMs} ms, map held ${shown.mapHeldMs} ms`);
-  report.nearerFirst = { load: { mapHeldMs: load.mapHeldMs, basinHeldMs: load.basinHeldMs, mapFullMs: load.mapFullMs, basinFullMs: load.basinFullMs },
-    returnmapInView: { mapHeldMs: shown.mapHeldMs, basinHeldMs: shown.basinHeldMs, mapFullMs: shown.mapFullMs, basinFullMs: shown.basinFullMs } };
+  assert(load.basinHeldMs === 0 && load.mapHeldMs > 0, `at load (neither in view) the basin goes first: map held ${load.mapHeldMs} ms, basin held ${load.basinHeldMs} ms`);
+  // A new Es restarts both with `panel` scrolled to the `block` edge of the screen.
+  const restart = async (panel, block, energy) => {
+    await page.evaluate(([panel, block, energy]) => {
+      document.querySelector(`[data-panel="${panel}"]`).scrollIntoView({ block });
+      const e = document.getElementById('energy');
+      e.value = energy;
+      e.dispatchEvent(new Event('input', { bubbles: true }));
+    }, [panel, block, energy]);
+    await page.waitForFunction(() => !(window.bslipPerf.mapFullMs > 0), null, { timeout: 10000 });
+    await done();
+    return page.evaluate(() => window.bslipPerf);
+  };
+  // The map's panel at the bottom of the screen (the return map's below
+  // it, out of view): the map goes first.
+  const map = await restart('map', 'end', '820');
+  assert(map.mapHeldMs === 0 && map.basinHeldMs > 0, `with the map in view it goes first: map held ${map.mapHeldMs} ms, basin held ${map.basinHeldMs} ms`);
+  // The return map's panel in view, the map's above the screen: the basin goes first.
+  const basin = await restart('returnmap', 'start', '816');
+  assert(basin.basinHeldMs === 0 && basin.mapHeldMs > 0, `with the return map in view the basin goes first: basin held ${basin.basinHeldMs} ms, map held ${basin.mapHeldMs} ms`);
+  const pick = (p) => ({ mapHeldMs: p.mapHeldMs, basinHeldMs: p.basinHeldMs, mapFullMs: p.mapFullMs, basinFullMs: p.basinFullMs });
+  report.inViewFirst = { load: pick(load), mapInView: pick(map), returnmapInView: pick(basin) };
   await page._close();
 });

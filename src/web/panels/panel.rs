@@ -17,8 +17,9 @@ pub struct Busy {
     pub map: bool,
     /// The basin is filling (to full resolution).
     pub basin: bool,
-    /// Which goes first while both fill: the one whose panel is nearer
-    /// the screen (`bslip::schedule::first`).
+    /// Which goes first while both fill: the map when its panel is in
+    /// view and the return map's is not, else the basin
+    /// (`bslip::schedule::first`).
     pub first: First,
 }
 

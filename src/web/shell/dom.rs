@@ -107,19 +107,16 @@ pub fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) -> bool {
     canvas.client_width() > 0 && canvas.client_height() > 0
 }
 
-/// How far (CSS px) `e`'s box lies above or below the viewport: 0 when
-/// any of it shows (`bslip::schedule::gap`; infinite when it is not laid out).
-pub fn screen_gap(e: &web_sys::Element) -> f64 {
+/// Whether `e`'s box is in view (`bslip::schedule::in_view`: a third of
+/// it shows, or it fills the viewport).
+pub fn in_view(e: &web_sys::Element) -> bool {
     let r = e.get_bounding_client_rect();
     let h = window()
         .inner_height()
         .ok()
         .and_then(|v| v.as_f64())
         .unwrap_or(f64::NAN);
-    if r.width() == 0.0 && r.height() == 0.0 {
-        return f64::INFINITY;
-    }
-    bslip::schedule::gap(r.top(), r.bottom(), h)
+    bslip::schedule::in_view(r.top(), r.bottom(), h)
 }
 
 /// The query pairs of the page's own URL, each key once with its last

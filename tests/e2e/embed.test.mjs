@@ -175,7 +175,12 @@ test('embed: unknown types and hostile values get bslip:error; values are clampe
   assert(err.notices.some((n) => n.startsWith('ignored params.mass')), JSON.stringify(err.notices));
   assert((await state(page, 'a')).params.alpha === 89, 'alpha clamped to 89');
   const frame = await frameOf(page, '#a');
-  const notice = await frame.textContent('#notice-list');
+  // The reply comes first; the notice bar is written on the page's next frame.
+  let notice = '';
+  for (let t0 = Date.now(); Date.now() - t0 < 5000; await page.waitForTimeout(50)) {
+    notice = await frame.textContent('#notice-list');
+    if (notice.includes('alpha = 1e308 is outside 45–89 deg: using 89')) break;
+  }
   assert(notice.includes('alpha = 1e308 is outside 45–89 deg: using 89'), `notice bar: ${notice}`);
   // Markup is text, never HTML; a wrong type changes nothing.
   const before = await state(page, 'a');

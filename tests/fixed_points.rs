@@ -267,8 +267,12 @@ fn ridders_moduli(p: &Params, s: [f64; 2]) -> [f64; 2] {
 #[test]
 fn a_start_finds_the_stable_gait_the_search_misses_near_a_neimark_sacker_curve() {
     use bslip::model::maps::fixed_points::FoundBy;
+    use bslip::model::maps::gait::Gait;
     use bslip::model::maps::gait::GaitChoice;
-    use bslip::model::studies::scan::{fixed_points_at, Guess, ScanMethod, ScanSettings};
+    use bslip::model::studies::basin::attractors_from;
+    use bslip::model::studies::scan::{
+        fixed_points_at, scan_cell, CellSource, Guess, ScanMethod, ScanSettings,
+    };
     let cfg = SolverConfig::default();
     let at = |alpha: f64, k: f64| Params::paper(alpha, k, 816.0).unwrap();
     let settings = ScanSettings::new(GaitChoice::Walking);
@@ -324,6 +328,26 @@ fn a_start_finds_the_stable_gait_the_search_misses_near_a_neimark_sacker_curve()
         }
         let d = (x[0] - s[0]).hypot(x[1] - s[1]);
         assert!(d < 0.5 * d0, "{to}°: after 400 steps {d:e} from {d0:e}");
+        // Two starts that lead to it give it once.
+        let twice = Guess {
+            walking: vec![guess.walking[0], [s[0] + 1e-4, s[1] - 1e-4]],
+            running: Vec::new(),
+        };
+        assert_eq!(
+            fixed_points_at(&p, &settings, &twice).len(),
+            reports.len(),
+            "{to}°: two starts, one gait"
+        );
+        // A cell, the point and the basin's attractors follow one rule.
+        let cell = scan_cell(&p, &settings, &twice);
+        assert_eq!((cell.dx, cell.y), (fp.dx, Some(fp.y)), "{to}°: the cell");
+        assert_eq!(cell.found_by, CellSource::Continuation);
+        let attractors = attractors_from(&p, &cfg, Gait::Walking, &twice);
+        assert_eq!(
+            attractors,
+            vec![fp.clone()],
+            "{to}°: the basin's attractors"
+        );
         // The full search alone ignores the start.
         let full = ScanSettings {
             method: ScanMethod::FullSearch,

@@ -13,7 +13,7 @@
 //! caller may compute any subset in any order (coarse first, refined where
 //! neighbours differ) and in parallel.
 
-use super::scan::{fixed_points_at, Axis, AxisProblem, Guess, ScanSettings};
+use super::scan::{cell_fixed_points, Axis, AxisProblem, Guess, ScanSettings};
 use crate::model::maps::failure::FailureKind;
 use crate::model::maps::fixed_points::FixedPoint;
 use crate::model::maps::gait::Gait;
@@ -211,7 +211,7 @@ pub fn attractors(p: &Params, cfg: &SolverConfig, gait: Gait) -> Vec<FixedPoint>
 }
 
 /// [`attractors`], with the stable fixed points Newton verifies from
-/// `starts` where the search finds none (`scan::fixed_points_at`: the
+/// `starts` where the search finds none (`scan::cell_fixed_points`: the
 /// page's basin has the attractors its readouts show).
 pub fn attractors_from(
     p: &Params,
@@ -223,9 +223,8 @@ pub fn attractors_from(
         solver: *cfg,
         ..ScanSettings::new(gait.into())
     };
-    fixed_points_at(p, &settings, starts)
+    cell_fixed_points(p, &settings, starts)
         .into_iter()
-        .map(|r| r.fixed_point)
         .filter(|f| f.stable)
         .collect()
 }

@@ -95,15 +95,17 @@ pub fn fixed_point_reports(
     if gait != GaitChoice::Walking {
         fps.extend(find_running(p, cfg, opts).fixed_points);
     }
-    fps.into_iter()
-        .map(|fp| {
-            let summary = analyse_fixed_point(p, cfg, &fp, SUMMARY_SAMPLES).map(|a| a.summary);
-            FixedPointReport {
-                fixed_point: fp,
-                summary,
-            }
-        })
-        .collect()
+    fps.into_iter().map(|fp| report_of(p, cfg, fp)).collect()
+}
+
+/// `fp` with its gait's scalars ([`SUMMARY_SAMPLES`]; none where the gait
+/// cannot be analysed).
+pub fn report_of(p: &Params, cfg: &SolverConfig, fp: FixedPoint) -> FixedPointReport {
+    let summary = analyse_fixed_point(p, cfg, &fp, SUMMARY_SAMPLES).map(|a| a.summary);
+    FixedPointReport {
+        fixed_point: fp,
+        summary,
+    }
 }
 
 /// Samples over the stance with which a fixed point's gait is summarised

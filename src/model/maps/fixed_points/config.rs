@@ -1,6 +1,7 @@
 //! The settings of the search: seeds, iterations, tolerances, and the
 //! search phase's looser solver and Newton.
 
+use super::point::FixedPoint;
 use crate::model::maps::newton::NewtonConfig;
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
@@ -84,6 +85,14 @@ impl SearchConfig {
             event_tol: cfg.event_tol.max(1e-10),
             ..*cfg
         }
+    }
+
+    /// Whether `a` and `b` are one fixed point for the body of `p`: the same
+    /// gait, apex states (Δx, y) closer than [`SearchConfig::dedupe_tol`]
+    /// (the search's own rule, and that of every caller that adds fixed
+    /// points to a search's).
+    pub fn same_fixed_point(&self, p: &Params, a: &FixedPoint, b: &FixedPoint) -> bool {
+        a.gait == b.gait && a.distance(b) < self.dedupe_tol * p.leg_length()
     }
 
     /// The search phase's Newton settings: residuals to 100 times its

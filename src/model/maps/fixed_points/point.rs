@@ -51,6 +51,15 @@ pub struct FixedPoint {
     pub seeds: Vec<usize>,
 }
 
+impl FixedPoint {
+    /// The distance between the apex states (Δx, y) of `self` and `other`
+    /// (m); a running fixed point's Δx is 0.
+    pub fn distance(&self, other: &FixedPoint) -> f64 {
+        let dx = self.dx.unwrap_or(0.0) - other.dx.unwrap_or(0.0);
+        dx.hypot(self.y - other.y)
+    }
+}
+
 /// What became of one seed.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "outcome")]

@@ -50,7 +50,10 @@ struct Problem<'a, S: Located> {
     map_d: WithDerivative<'a, S>,
     polish: Polish<'a, S>,
     newton: NewtonConfig,
-    dedupe: f64,
+    /// The body (lengths in units of its l0) and the search's settings:
+    /// which roots are one fixed point ([`SearchConfig::same_fixed_point`]).
+    params: &'a Params,
+    opts: SearchConfig,
     capture: f64,
     same_root: f64,
     seed_newton_stride: usize,
@@ -80,10 +83,9 @@ impl<S: Located> Problem<'_, S> {
                     return self.attribute(fps, i, seed);
                 }
                 let mut fp = (self.polish)(s)?;
-                let at = S::of(&fp);
                 match fps
                     .iter()
-                    .position(|f| S::of(f).minus(at).norm() < self.dedupe)
+                    .position(|f| self.opts.same_fixed_point(self.params, f, &fp))
                 {
                     Some(i) => i,
                     None => {
@@ -293,7 +295,8 @@ fn run<S: Located>(
         map_d: &map_d,
         polish: &polish,
         newton: opts.search_newton(p, cfg),
-        dedupe: opts.dedupe_tol * p.leg_length(),
+        params: p,
+        opts: *opts,
         capture: opts.capture * p.leg_length(),
         same_root: opts.same_root * p.leg_length(),
         seed_newton_stride: opts.seed_newton_stride.max(1),

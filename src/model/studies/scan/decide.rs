@@ -3,13 +3,15 @@
 
 use super::cell::{Cell, CellClass, CellSource, Guess};
 use crate::model::maps::fixed_points::{find_running, find_walking};
-use crate::model::maps::fixed_points::{polish_running, polish_walking, FixedPoint, SearchConfig};
+use crate::model::maps::fixed_points::{
+    polish_running, polish_walking, FixedPoint, FoundBy, SearchConfig,
+};
 use crate::model::maps::gait::{Gait, GaitChoice};
 use crate::model::plant::hybrid::SolverConfig;
 use crate::model::plant::params::Params;
 use crate::model::studies::analysis::GaitSummary;
 use crate::model::studies::report::{
-    analyse_fixed_point, best, fixed_point_reports, FixedPointReport, SUMMARY_SAMPLES,
+    analyse_fixed_point, best, report_of, FixedPointReport, SUMMARY_SAMPLES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -100,18 +102,39 @@ fn search_gait(p: &Params, s: &ScanSettings, gait: Gait) -> Vec<FixedPoint> {
     }
 }
 
-/// One gait at one cell: the full search's most stable fixed point; where
-/// it finds none, with [`ScanMethod::Continuation`], the most stable that
-/// Newton verifies from the neighbours' (`guess`).
-fn gait_outcome(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Outcome {
-    if let Some(fp) = most_stable_of(search_gait(p, s, gait)) {
-        return Ok(found(p, s, fp, CellSource::Search));
+/// One gait's fixed points at `p` by a cell's rule: every fixed point the
+/// full search finds; where none of them is stable, with
+/// [`ScanMethod::Continuation`], also the stable ones that Newton verifies
+/// from `guess` (found by [`FoundBy::NewtonFromGuess`]), each once
+/// ([`SearchConfig::same_fixed_point`]).
+fn gait_fixed_points(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Vec<FixedPoint> {
+    let mut fps = search_gait(p, s, gait);
+    if s.method == ScanMethod::Continuation && best(&fps).is_none() {
+        for fp in continue_gait(p, s, gait, guess) {
+            if !fps.iter().any(|f| s.search.same_fixed_point(p, f, &fp)) {
+                fps.push(fp);
+            }
+        }
     }
-    match s.method {
-        ScanMethod::Continuation => most_stable_of(continue_gait(p, s, gait, guess))
-            .map(|fp| found(p, s, fp, CellSource::Continuation))
-            .ok_or(CellSource::Search),
-        ScanMethod::FullSearch => Err(CellSource::Search),
+    fps
+}
+
+/// Where a cell's fixed point came from.
+fn source_of(fp: &FixedPoint) -> CellSource {
+    match fp.found_by {
+        FoundBy::NewtonFromGuess => CellSource::Continuation,
+        _ => CellSource::Search,
+    }
+}
+
+/// One gait at one cell: the most stable of [`gait_fixed_points`].
+fn gait_outcome(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Outcome {
+    match most_stable_of(gait_fixed_points(p, s, gait, guess)) {
+        Some(fp) => {
+            let source = source_of(&fp);
+            Ok(found(p, s, fp, source))
+        }
+        None => Err(CellSource::Search),
     }
 }
 
@@ -179,62 +202,35 @@ pub(super) fn parts_at(p: &Params, s: &ScanSettings, guess: &Guess) -> Parts {
     }
 }
 
-/// Every fixed point of `settings`' gaits at `p` as `bslip fixed-points`
-/// reports them ([`fixed_point_reports`]: the full search), and for each
-/// gait of which the search finds no stable one, the stable fixed points
-/// that Newton verifies from `guess` (found by
-/// [`crate::model::maps::fixed_points::FoundBy::NewtonFromGuess`]; with
-/// [`ScanMethod::Continuation`]): a cell's rule, for one parameter set
-/// and the starts its caller knows (the page: the gait of the parameters
-/// before; `bslip fixed-points --dx --y`). Near a Neimark–Sacker curve a
-/// stable gait's basin can hold none of the search's 50 seeds.
+/// Every fixed point of `settings`' gaits at `p` by a cell's rule
+/// ([`gait_fixed_points`]), walking first: the full search's (as
+/// `bslip fixed-points` finds them), and for each gait of which it finds no
+/// stable one, the stable fixed points that Newton verifies from `guess`:
+/// the rule of [`scan_cell`] for one parameter set and the starts its
+/// caller knows (the page: the gait of the parameters before; `bslip
+/// fixed-points --dx --y`; the basin's attractors). Near a Neimark–Sacker
+/// curve a stable gait's basin can hold none of the search's 50 seeds.
+pub fn cell_fixed_points(p: &Params, settings: &ScanSettings, guess: &Guess) -> Vec<FixedPoint> {
+    let (walk, run) = gaits(settings.gait);
+    let mut fps = Vec::new();
+    for (gait, wanted) in [(Gait::Walking, walk), (Gait::Running, run)] {
+        if wanted {
+            fps.extend(gait_fixed_points(p, settings, gait, guess));
+        }
+    }
+    fps
+}
+
+/// [`cell_fixed_points`], each with its gait's scalars ([`report_of`]).
 pub fn fixed_points_at(
     p: &Params,
     settings: &ScanSettings,
     guess: &Guess,
 ) -> Vec<FixedPointReport> {
-    let mut reports = fixed_point_reports(p, &settings.solver, &settings.search, settings.gait);
-    if settings.method == ScanMethod::FullSearch {
-        return reports;
-    }
-    let (walk, run) = gaits(settings.gait);
-    for (gait, wanted) in [(Gait::Walking, walk), (Gait::Running, run)] {
-        let has_stable = reports
-            .iter()
-            .any(|r| r.fixed_point.gait == gait && r.fixed_point.stable);
-        if !wanted || has_stable {
-            continue;
-        }
-        for fp in continue_gait(p, settings, gait, guess) {
-            let tol = settings.search.dedupe_tol * p.leg_length();
-            let same = |r: &FixedPointReport| {
-                r.fixed_point.gait == gait
-                    && (r.fixed_point.y - fp.y).abs() < tol
-                    && (r.fixed_point.dx.unwrap_or(0.0) - fp.dx.unwrap_or(0.0)).abs() < tol
-            };
-            if reports.iter().any(same) {
-                continue;
-            }
-            let summary =
-                analyse_fixed_point(p, &settings.solver, &fp, SUMMARY_SAMPLES).map(|a| a.summary);
-            // Walking first, as the search reports them.
-            let at = match gait {
-                Gait::Walking => reports
-                    .iter()
-                    .position(|r| r.fixed_point.gait == Gait::Running)
-                    .unwrap_or(reports.len()),
-                Gait::Running => reports.len(),
-            };
-            reports.insert(
-                at,
-                FixedPointReport {
-                    fixed_point: fp,
-                    summary,
-                },
-            );
-        }
-    }
-    reports
+    cell_fixed_points(p, settings, guess)
+        .into_iter()
+        .map(|fp| report_of(p, &settings.solver, fp))
+        .collect()
 }
 
 /// One cell, continuing from `guess` (the stable fixed points of adjacent

@@ -13,6 +13,10 @@
 //! Newton ([`crate::model::maps::fixed_points::polish_walking`], [`crate::model::maps::fixed_points::polish_running`]) from the stable fixed
 //! points of neighbouring cells, each verified by Newton and the exact
 //! Jacobian — the few cells on the domains' edges that no seed reaches.
+//! One function states that rule for one parameter set,
+//! [`cell_fixed_points`]: a cell ([`scan_cell`]), a point with its caller's
+//! starts ([`fixed_points_at`], the page's readouts and `bslip
+//! fixed-points --dx --y`) and a basin's attractors all go through it.
 //! (Earlier versions skipped the search where every seed's iteration failed;
 //! that was unsound, since Newton from a seed can reach a stable fixed point
 //! whose basin holds no seed.)
@@ -37,7 +41,7 @@ mod lines;
 mod summary;
 
 pub use cell::{Cell, CellClass, CellSource, Guess};
-pub use decide::{fixed_points_at, scan_cell, ScanMethod, ScanSettings};
+pub use decide::{cell_fixed_points, fixed_points_at, scan_cell, ScanMethod, ScanSettings};
 pub use grid::{Axis, AxisProblem, ScanError, ScanGrid, MAX_AXIS_VALUES, MAX_CELLS};
 pub use lines::{line_hints, line_phases, refine, refine_grid, scan_grid, scan_line};
 pub use summary::{speed_summary, SpeedSummary};

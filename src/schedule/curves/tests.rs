@@ -86,3 +86,39 @@ fn a_failed_workers_work_is_done_by_another_and_the_map_completes() {
         s.computed()
     );
 }
+
+/// A coarse cell's one walking search, shared by the boundaries' cell and
+/// the scan's, gives what each computes alone (`coarse_cell`, `scan_cell`),
+/// on two slices of the small window.
+#[test]
+fn a_coarse_cells_shared_search_gives_the_boundaries_and_the_scans_own_cells() {
+    use crate::model::studies::continuation::coarse_cell;
+    use crate::model::studies::scan::{scan_cell, Guess};
+    for energy in [816.0, 800.0] {
+        let mut s = started(1, energy);
+        let r = s.requests().remove(0);
+        let MapWork::Coarse(jobs) = &r.work else {
+            panic!("{energy} J: the first work is not coarse cells");
+        };
+        let MapAnswer::Coarse(got) = answer(&r.grid, &r.work) else {
+            panic!("{energy} J: not a coarse answer");
+        };
+        let cfg = map_config(&r.grid);
+        let mut stable = 0;
+        for (job, got) in jobs.iter().zip(&got) {
+            assert_eq!(got.cell, coarse_cell(job, &cfg), "{energy} J: {job:?}");
+            let p = r.grid.params(
+                ((job.alpha_deg - 66.0) / 0.25).round() as usize,
+                ((job.k - 8000.0) / 250.0).round() as usize,
+                0,
+            );
+            assert_eq!(
+                got.scan,
+                scan_cell(&p, &map_settings(), &Guess::default()),
+                "{energy} J: {job:?}"
+            );
+            stable += usize::from(got.scan.stable);
+        }
+        assert!(stable > 0, "{energy} J: no stable cell to compare");
+    }
+}

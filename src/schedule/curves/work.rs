@@ -3,12 +3,16 @@
 //! scan's fine cells, each a pure function of its input ([`answer`]), run
 //! by a worker of the page or by a test in-process.
 
+use crate::model::maps::fixed_points::find_walking;
 use crate::model::maps::gait::GaitChoice;
+use crate::model::plant::params::Params;
 use crate::model::studies::continuation::{
-    coarse_cell, trace_seed, trace_segment, BoundariesConfig, CellJob, Change, CoarseCell, Curve,
-    SegmentJob, Window,
+    coarse_cell, coarse_params, trace_seed, trace_segment, BoundariesConfig, CellJob, Change,
+    CoarseCell, Curve, SegmentJob, Window,
 };
-use crate::model::studies::scan::{scan_cell, Cell, Guess, ScanGrid, ScanSettings};
+use crate::model::studies::scan::{
+    scan_cell, scan_cell_searched, Cell, Guess, ScanGrid, ScanSettings,
+};
 
 /// The boundaries' configuration of the map over the fine grid `grid`:
 /// figure 4b's setting ([`BoundariesConfig::figure_4b`], a coarse cell every
@@ -109,14 +113,40 @@ impl MapWork {
     }
 }
 
-/// The scan's cell at (α0, k) of `grid`'s slice; a cell outside the grid's
-/// range is the nearest inside.
-fn scan_at(grid: &ScanGrid, alpha: f64, k: f64, hint: &Guess) -> Cell {
+/// The parameters of the cell at (α0, k) of `grid`'s slice; a cell outside
+/// the grid's range is the nearest inside.
+fn scan_params(grid: &ScanGrid, alpha: f64, k: f64) -> Params {
     let index = |axis: crate::model::studies::scan::Axis, v: f64| {
         (((v - axis.from) / axis.step).round().max(0.0) as usize).min(axis.len() - 1)
     };
-    let p = grid.params(index(grid.alpha(), alpha), index(grid.k(), k), 0);
-    scan_cell(&p, &map_settings(), hint)
+    grid.params(index(grid.alpha(), alpha), index(grid.k(), k), 0)
+}
+
+/// The scan's cell at (α0, k) of `grid`'s slice ([`scan_params`]).
+fn scan_at(grid: &ScanGrid, alpha: f64, k: f64, hint: &Guess) -> Cell {
+    scan_cell(&scan_params(grid, alpha, k), &map_settings(), hint)
+}
+
+/// A coarse cell of the map: the boundaries' cell and the scan's, from one
+/// walking search where both ask for the same one (the same parameters,
+/// search and solver: [`map_config`] and [`map_settings`] make them so),
+/// else each its own.
+fn coarse_at(grid: &ScanGrid, cfg: &BoundariesConfig, job: &CellJob) -> MapCoarse {
+    let (p, settings) = (scan_params(grid, job.alpha_deg, job.k), map_settings());
+    let shared = coarse_params(cfg, job.alpha_deg, job.k) == Some(p)
+        && cfg.search == settings.search
+        && cfg.coarse_solver == settings.solver;
+    if !shared {
+        return MapCoarse {
+            cell: coarse_cell(job, cfg),
+            scan: scan_cell(&p, &settings, &Guess::default()),
+        };
+    }
+    let walking = find_walking(&p, &settings.solver, &settings.search).fixed_points;
+    MapCoarse {
+        cell: CoarseCell::of(job, cfg, &p, walking.clone()),
+        scan: scan_cell_searched(&p, &settings, &Guess::default(), walking),
+    }
 }
 
 /// Computes `work` on the fine grid `grid` (its slice's boundaries as
@@ -138,11 +168,7 @@ pub fn answer_each(grid: &ScanGrid, work: &MapWork, beat: &mut dyn FnMut()) -> M
         MapWork::Coarse(jobs) => {
             let mut out = Vec::with_capacity(jobs.len());
             each(jobs.len(), &mut |i| {
-                let j = &jobs[i];
-                out.push(MapCoarse {
-                    cell: coarse_cell(j, &cfg),
-                    scan: scan_at(grid, j.alpha_deg, j.k, &Guess::default()),
-                });
+                out.push(coarse_at(grid, &cfg, &jobs[i]))
             });
             MapAnswer::Coarse(out)
         }

@@ -53,14 +53,19 @@ pub struct BoundariesConfig {
     pub continuation: ContinuationConfig,
     /// The coarse cells' search.
     pub search: SearchConfig,
+    /// The coarse cells' integrator (of the search and its fixed points).
+    pub coarse_solver: SolverConfig,
 }
 
 impl BoundariesConfig {
     /// Figure 4b's window (60–80° × 5–30 kN/m) at `energy`, a coarse cell
     /// every 8 × 8 fine cells, tuned for speed (the 816 J bar of issue 19):
-    /// the coarse cells' search from 25 seeds (they only have to meet each
-    /// branch), fixed points up to |λ| 1.1 followed, and the integrator at
-    /// tolerance 1e-10 (the curves move by less than 1e-7 against 1e-12).
+    /// fixed points up to |λ| 1.1 followed, and the continuation's
+    /// integrator at tolerance 1e-10 (the curves move by less than 1e-7
+    /// against 1e-12). The coarse cells' search is the scan's own (the
+    /// paper's 50 seeds, the integrator at its default 1e-12: a scan's
+    /// walking search, [`CoarseCell::of`]), so that the page's map, which
+    /// needs both at a coarse cell, searches once.
     /// [`BoundariesConfig::thorough`] is the careful setting.
     pub fn figure_4b(energy: f64) -> BoundariesConfig {
         BoundariesConfig {
@@ -77,15 +82,13 @@ impl BoundariesConfig {
                 solver: SolverConfig::default().with_tol(1e-10),
                 ..ContinuationConfig::default()
             },
-            search: SearchConfig {
-                seeds: 25,
-                ..SearchConfig::default()
-            },
+            search: SearchConfig::default(),
+            coarse_solver: SolverConfig::default(),
         }
     }
 
-    /// [`BoundariesConfig::figure_4b`] with the paper's 50 seeds, the
-    /// integrator at 1e-12, fixed points up to |λ| 1.5 followed and a
+    /// [`BoundariesConfig::figure_4b`] with the continuation's integrator
+    /// at 1e-12, fixed points up to |λ| 1.5 followed and a
     /// coarse cell every `stride` fine cells: for narrow domains (the
     /// multi-peak walking of 780 J needs 4).
     pub fn thorough(energy: f64, stride: usize) -> BoundariesConfig {
@@ -93,7 +96,6 @@ impl BoundariesConfig {
             stride: (stride, stride),
             follow_below: 1.5,
             continuation: ContinuationConfig::default(),
-            search: SearchConfig::default(),
             ..BoundariesConfig::figure_4b(energy)
         }
     }
@@ -150,36 +152,53 @@ pub fn coarse_jobs(cfg: &BoundariesConfig) -> Result<Vec<CellJob>, ScanError> {
         .collect())
 }
 
-fn params_at(cfg: &BoundariesConfig, alpha: f64, k: f64) -> Option<Params> {
+/// The parameters of a coarse cell at (α0, k), if valid.
+pub fn coarse_params(cfg: &BoundariesConfig, alpha: f64, k: f64) -> Option<Params> {
     Params::new(cfg.body.spec(alpha, k, cfg.energy)).ok()
 }
 
-/// One coarse cell: the full search, and the class of its most stable
+/// One coarse cell: the full search ([`BoundariesConfig::search`] at
+/// [`BoundariesConfig::coarse_solver`]), and the class of its most stable
 /// stable fixed point.
 pub fn coarse_cell(job: &CellJob, cfg: &BoundariesConfig) -> CoarseCell {
-    let Some(p) = params_at(cfg, job.alpha_deg, job.k) else {
+    let Some(p) = coarse_params(cfg, job.alpha_deg, job.k) else {
         return CoarseCell {
             job: *job,
             fixed_points: Vec::new(),
             class: CellClass::None,
         };
     };
-    let solver = cfg.continuation.solver;
-    let fixed_points = find_walking(&p, &solver, &cfg.search).fixed_points;
-    let class = match best(&fixed_points) {
-        None => CellClass::None,
-        Some(fp) => {
-            let s = analyse_fixed_point(&p, &solver, fp, SUMMARY_SAMPLES).map(|a| a.summary);
-            CellClass::Walking {
-                peaks: s.map_or(0, |s| s.peaks),
-                symmetric: s.is_some_and(|s| s.symmetric),
+    let fixed_points = find_walking(&p, &cfg.coarse_solver, &cfg.search).fixed_points;
+    CoarseCell::of(job, cfg, &p, fixed_points)
+}
+
+impl CoarseCell {
+    /// The coarse cell of `job` at `p` (its [`coarse_params`]) whose full
+    /// search found `fixed_points` (`find_walking` with the config's search
+    /// and coarse solver: [`coarse_cell`], or a caller that ran that search
+    /// already).
+    pub fn of(
+        job: &CellJob,
+        cfg: &BoundariesConfig,
+        p: &Params,
+        fixed_points: Vec<FixedPoint>,
+    ) -> CoarseCell {
+        let class = match best(&fixed_points) {
+            None => CellClass::None,
+            Some(fp) => {
+                let s = analyse_fixed_point(p, &cfg.coarse_solver, fp, SUMMARY_SAMPLES)
+                    .map(|a| a.summary);
+                CellClass::Walking {
+                    peaks: s.map_or(0, |s| s.peaks),
+                    symmetric: s.is_some_and(|s| s.symmetric),
+                }
             }
+        };
+        CoarseCell {
+            job: *job,
+            fixed_points,
+            class,
         }
-    };
-    CoarseCell {
-        job: *job,
-        fixed_points,
-        class,
     }
 }
 
@@ -251,7 +270,7 @@ pub fn is_seed(c: &Change) -> bool {
 /// One segment: the branch from the cell's fixed point to the neighbour,
 /// and the seeds among its changes.
 pub fn trace_segment(job: &SegmentJob, cfg: &BoundariesConfig) -> Vec<Change> {
-    let Some(p) = params_at(cfg, job.alpha_deg, job.k) else {
+    let Some(p) = coarse_params(cfg, job.alpha_deg, job.k) else {
         return Vec::new();
     };
     let start = Start {

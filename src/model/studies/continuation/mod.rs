@@ -35,9 +35,9 @@ mod tracer;
 mod words;
 
 pub use boundaries::{
-    boundaries, coarse_cell, coarse_jobs, distance_to, first_of_each, is_seed, merge, segment_jobs,
-    trace_seed, trace_segment, uncovered, Boundaries, BoundariesConfig, CellJob, CoarseCell,
-    SegmentJob, MAX_ROUNDS, ON_CURVE,
+    boundaries, coarse_cell, coarse_jobs, coarse_params, distance_to, first_of_each, is_seed,
+    merge, segment_jobs, trace_seed, trace_segment, uncovered, Boundaries, BoundariesConfig,
+    CellJob, CoarseCell, SegmentJob, MAX_ROUNDS, ON_CURVE,
 };
 pub use branch::{Continuation, Start, SYMMETRIC_START};
 pub use change::{Change, ChangeKind, EndCause};

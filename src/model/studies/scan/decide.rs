@@ -108,7 +108,17 @@ fn search_gait(p: &Params, s: &ScanSettings, gait: Gait) -> Vec<FixedPoint> {
 /// from `guess` (found by [`FoundBy::NewtonFromGuess`]), each once
 /// ([`SearchConfig::same_fixed_point`]).
 fn gait_fixed_points(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Vec<FixedPoint> {
-    let mut fps = search_gait(p, s, gait);
+    with_starts(p, s, gait, guess, search_gait(p, s, gait))
+}
+
+/// [`gait_fixed_points`] where the full search found `fps`.
+fn with_starts(
+    p: &Params,
+    s: &ScanSettings,
+    gait: Gait,
+    guess: &Guess,
+    mut fps: Vec<FixedPoint>,
+) -> Vec<FixedPoint> {
     if s.method == ScanMethod::Continuation && best(&fps).is_none() {
         for fp in continue_gait(p, s, gait, guess) {
             if !fps.iter().any(|f| s.search.same_fixed_point(p, f, &fp)) {
@@ -129,7 +139,12 @@ fn source_of(fp: &FixedPoint) -> CellSource {
 
 /// One gait at one cell: the most stable of [`gait_fixed_points`].
 fn gait_outcome(p: &Params, s: &ScanSettings, gait: Gait, guess: &Guess) -> Outcome {
-    match most_stable_of(gait_fixed_points(p, s, gait, guess)) {
+    outcome_of(p, s, gait_fixed_points(p, s, gait, guess))
+}
+
+/// The most stable of one gait's `fps` at a cell.
+fn outcome_of(p: &Params, s: &ScanSettings, fps: Vec<FixedPoint>) -> Outcome {
+    match most_stable_of(fps) {
         Some(fp) => {
             let source = source_of(&fp);
             Ok(found(p, s, fp, source))
@@ -237,6 +252,29 @@ pub fn fixed_points_at(
 /// cells; empty for none).
 pub fn scan_cell(p: &Params, settings: &ScanSettings, guess: &Guess) -> Cell {
     cell_of(p, &parts_at(p, settings, guess))
+}
+
+/// [`scan_cell`] where the walking full search (`find_walking` at
+/// `settings`' solver and search) has run already and found `walking`: the
+/// page's map shares it with the boundaries' coarse cell there.
+pub fn scan_cell_searched(
+    p: &Params,
+    settings: &ScanSettings,
+    guess: &Guess,
+    walking: Vec<FixedPoint>,
+) -> Cell {
+    let (walk, run) = gaits(settings.gait);
+    let parts = Parts {
+        walking: walk.then(|| {
+            outcome_of(
+                p,
+                settings,
+                with_starts(p, settings, Gait::Walking, guess, walking),
+            )
+        }),
+        running: run.then(|| gait_outcome(p, settings, Gait::Running, guess)),
+    };
+    cell_of(p, &parts)
 }
 
 /// Fills the gaits that `parts` lacks by continuation from `guess`; true if

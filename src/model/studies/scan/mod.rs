@@ -41,7 +41,9 @@ mod lines;
 mod summary;
 
 pub use cell::{Cell, CellClass, CellSource, Guess};
-pub use decide::{cell_fixed_points, fixed_points_at, scan_cell, ScanMethod, ScanSettings};
+pub use decide::{
+    cell_fixed_points, fixed_points_at, scan_cell, scan_cell_searched, ScanMethod, ScanSettings,
+};
 pub use grid::{Axis, AxisProblem, ScanError, ScanGrid, MAX_AXIS_VALUES, MAX_CELLS};
 pub use lines::{line_hints, line_phases, refine, refine_grid, scan_grid, scan_line};
 pub use summary::{speed_summary, SpeedSummary};

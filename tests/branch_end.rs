@@ -221,4 +221,29 @@ fn a_branch_that_ends_where_its_apex_flattens_ends_where_the_leg_holds_the_weigh
     if let Some(s) = newton_at(&pa, [0.0, c.y]) {
         assert!((s[1] - c.y).abs() > 1e-5, "{s:?} 1e-7 past the end");
     }
+    // The end's eigenvalues are the branch's there: the fixed points'
+    // own (the exact Jacobian of `fixed_points`) 1e-7 and 2e-7 before the
+    // end, extrapolated linearly to it (they move by about 0.2 per J; the
+    // last point the corrector reached lies 1.7e-4 J before the end).
+    let lambda = |rel: f64| {
+        let p = before(&c, rel);
+        let dy = 4.6e-4 * (p.energy() - c.value);
+        let fp = polish_walking(
+            &p,
+            &SolverConfig::default(),
+            &SearchConfig::default(),
+            [0.0, c.y + dy],
+        )
+        .unwrap_or_else(|| panic!("a fixed point {rel} before the end"));
+        fp.eigenvalues
+    };
+    let (l1, l2) = (lambda(1e-7), lambda(2e-7));
+    for (i, got) in c.eigenvalues.iter().enumerate() {
+        let want = (2.0 * l1[i].re - l2[i].re, 2.0 * l1[i].im - l2[i].im);
+        let off = (got.re - want.0).hypot(got.im - want.1);
+        assert!(
+            off < 2e-6,
+            "eigenvalue {i} at the end {got:?}, the branch's {want:?} ({off:e} apart)"
+        );
+    }
 }

@@ -31,8 +31,9 @@ use super::change::EndCause;
 use super::config::ContinuationConfig;
 use super::linear::{axpy, dot, sub, Vector};
 use super::margin::Margin;
-use super::problem::EvalError;
+use super::problem::{EvalError, Orbit};
 use super::tracer::{correct, point_at, tangent_at, Point, System};
+use crate::model::maps::linalg::Mat2;
 
 /// Most trials of one location.
 const MAX_TRIALS: usize = 60;
@@ -49,8 +50,8 @@ const AIM: f64 = 0.9;
 pub struct MarginEnd {
     /// The end: the last point reached, within the tolerance of the
     /// margin's zero, or the zero extrapolated from the last points
-    /// reached (`extrapolated` > 0; its derivatives are those of
-    /// `reached`).
+    /// reached (`extrapolated` > 0; its state Jacobian extrapolated with
+    /// it, its parameter derivatives those of `reached`).
     pub point: Point,
     /// The last point of the branch reached (a fixed point to the
     /// corrector's tolerance).
@@ -288,14 +289,43 @@ fn extrapolate<S: System>(
         }
         x
     };
-    // The map at the end itself is singular (there its Jacobian grows
-    // without bound and Newton cannot converge near it): the parameters
-    // and state are the extrapolation's, the derivatives the last point's.
+    // The map at the end itself is singular (off the branch its Jacobian
+    // grows without bound there, and Newton cannot converge near it): the
+    // parameters, the state, the images and the state Jacobian (whence the
+    // end's eigenvalues) are the extrapolation's, on the same quadratics;
+    // the parameter derivatives the last point's.
     let x = x_at(s);
     let dim = problem.orbit.dim();
+    let w = weights(s);
+    let evals: Vec<&super::problem::Eval> = seen[seen.len() - 3..]
+        .iter()
+        .map(|r| &r.point.eval)
+        .collect();
     let mut eval = lo.point.eval.clone();
     eval.params = problem.params_at(&x[dim..dim + problem.free.len()]).ok()?;
     eval.state = problem.orbit.state(&x[..dim]);
+    let on = |f: &dyn Fn(&super::problem::Eval) -> f64| -> f64 {
+        w.iter().zip(&evals).map(|(wi, e)| wi * f(e)).sum()
+    };
+    let j = &mut eval.jacobian;
+    if problem.orbit == Orbit::Running {
+        j[1][1] = on(&|e| e.jacobian[1][1]);
+    } else {
+        let tr = on(&|e| e.jacobian[0][0] + e.jacobian[1][1]);
+        let det = on(&|e| {
+            let m = &e.jacobian;
+            m[0][0] * m[1][1] - m[0][1] * m[1][0]
+        });
+        *j = with_invariants(*j, tr, det)?;
+    }
+    for (k, image) in eval.images.iter_mut().enumerate() {
+        *image = [0.0; 2];
+        for (wi, e) in w.iter().zip(&evals) {
+            let from = e.images.get(k)?;
+            image[0] += wi * from[0];
+            image[1] += wi * from[1];
+        }
+    }
     let value = margin.value(problem, &eval)?;
     let cause = extension_cause(sys, &x_at(s + past_by));
     let point = Point {
@@ -311,6 +341,26 @@ fn extrapolate<S: System>(
         cause,
         extrapolated: s - lo.sigma,
     })
+}
+
+/// `j` with the trace `tr` and the determinant `det`: its diagonal shifted
+/// by the same amount and its off-diagonal entries scaled by the same
+/// factor. Near an end where the apex flattens, ∂R_Δx/∂y grows along the
+/// branch like 1/sqrt of the margin and ∂R_y/∂Δx shrinks as it grows, so
+/// the entries cannot be extrapolated, while the trace and the determinant
+/// (whence the eigenvalues) are smooth (A's branch in Es: the product of
+/// the two within 2e-4 over the last 1.7e-4 J, ∂R_Δx/∂y from 3.4e5 to
+/// 6.3e5). `None` where the scaling would change the off-diagonal's sign.
+fn with_invariants(j: Mat2, tr: f64, det: f64) -> Option<Mat2> {
+    let shift = 0.5 * (tr - j[0][0] - j[1][1]);
+    let (a, d) = (j[0][0] + shift, j[1][1] + shift);
+    let bc = j[0][1] * j[1][0];
+    let r = (a * d - det) / bc;
+    if !(r.is_finite() && r > 0.0) {
+        return None;
+    }
+    let f = r.sqrt();
+    Some([[a, f * j[0][1]], [f * j[1][0], d]])
 }
 
 /// Why the branch does not go on, from `past`, its extension just past

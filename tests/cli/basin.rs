@@ -493,3 +493,61 @@ fn figure_basin_writes_an_svg_of_the_basin() {
     assert_usage_error(&bslip_within(&args, QUICK), &args, &["--steps"]);
     assert!(!file.exists());
 }
+
+/// `--start-dx/--start-y` near B's Neimark–Sacker curve (67.75°,
+/// 6.75 kN/m, 816 J), where the search finds no stable gait: the basin's
+/// attractor is the stable gait Newton finds from the start, the same as
+/// `fixed-points --dx --y` finds, and a cell on it arrives there at once;
+/// without the start there is no attractor and nothing arrives.
+#[test]
+fn a_basin_from_a_start_has_the_attractor_the_search_misses() {
+    let base = [
+        "--alpha",
+        "67.75",
+        "--k",
+        "6750",
+        "--energy",
+        "816",
+        "--dx",
+        "0.131788151",
+        "--y",
+        "0.985536898",
+        "--json",
+    ];
+    let plain = json_of(&[&["basin"][..], &base[..]].concat());
+    assert_eq!(
+        plain["attractors"].as_array().map(Vec::len),
+        Some(0),
+        "{plain}"
+    );
+    assert_ne!(plain["cells"][0]["outcome"], "converged", "{plain}");
+    let start = ["--start-dx", "0.12", "--start-y", "0.986"];
+    let with = json_of(&[&["basin"][..], &base[..], &start[..]].concat());
+    let attractors = with["attractors"].as_array().unwrap();
+    assert_eq!(attractors.len(), 1, "{with}");
+    assert_eq!(attractors[0]["found_by"], "newton_from_guess");
+    let fp = json_of(&[
+        "fixed-points",
+        "--alpha",
+        "67.75",
+        "--k",
+        "6750",
+        "--energy",
+        "816",
+        "--dx",
+        "0.12",
+        "--y",
+        "0.986",
+        "--json",
+    ]);
+    let stable = fp["fixed_points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["stable"] == true)
+        .cloned()
+        .unwrap();
+    assert_eq!(attractors[0]["dx"], stable["dx"]);
+    assert_eq!(attractors[0]["y"], stable["y"]);
+    assert_eq!(with["cells"][0]["outcome"], "converged", "{with}");
+}

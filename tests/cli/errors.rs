@@ -13,7 +13,8 @@ use bslip::model::studies::scan::MAX_CELLS;
 fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
     let fp = at(&["fixed-points"], &A, &[]);
     let step = at(&["step"], &A, &[]);
-    let cases: [(Vec<&str>, &str); 11] = [
+    let basin = at(&["basin"], &A, &["--dx", "0", "--y", "0.97"]);
+    let cases: [(Vec<&str>, &str); 14] = [
         (set(&fp, &["--dx", "0.5", "--y", "0.99"]), "exceeds l0"),
         (set(&fp, &["--dx", "0", "--y", "0.5"]), "y_TD"),
         (set(&fp, &["--y", "0.97"]), "missing --dx"),
@@ -28,6 +29,12 @@ fn bad_arguments_give_one_line_naming_the_range_and_exit_2() {
         (set(&fp, &["--mass", "0"]), "1e-6 <= mass <= 1e6 kg"),
         (set(&step, &["--dx", "0.5", "--y", "0.99"]), "exceeds l0"),
         (set(&step, &["--dx", "0", "--y", "0.5"]), "y_TD"),
+        (
+            set(&basin, &["--start-dx", "0", "--start-y", "0.5"]),
+            "invalid --start-y 0.5: allowed range is y >= y_TD",
+        ),
+        (set(&basin, &["--start-y", "0.97"]), "missing --start-dx"),
+        (set(&basin, &["--start-dx", "0.1"]), "--start-y"),
     ];
     for (args, needle) in cases {
         assert_usage_error(&bslip_within(&args, QUICK), &args, &[needle]);

@@ -3,15 +3,19 @@
 //! a grid of apex states goes within N steps — the stable fixed point it
 //! arrives at, the failure, or wandering — rows in parallel (rayon), with a
 //! progress line on stderr when it is a terminal; a summary, CSV or JSON.
+//! `--start-dx/--start-y` is a Newton start for the attractors where the
+//! search finds no stable fixed point (as the page's basin starts from its
+//! readouts' gait: `model::studies::basin::attractors_from`).
 //! `figure basin` draws the same basin (`commands/figure.rs`).
 
 use crate::failure::Failure;
+use crate::output::apex::ApexFlags;
 use crate::output::fixed_points::{fixed_point_lines, header, FixedPointJson};
 use crate::output::numbers::short;
 use crate::runners::basin::compute;
-use crate::usage::flags::{BasinGridArgs, ParamArgs};
+use crate::usage::flags::{BasinGridArgs, ParamArgs, StartArgs};
 use crate::usage::parse::named;
-use crate::usage::requests::basin_request;
+use crate::usage::requests::{basin_request, newton_start};
 use bslip::format::Compact;
 use bslip::model::maps::failure::FailureKind;
 use bslip::model::maps::gait::Gait;
@@ -34,6 +38,8 @@ pub struct BasinArgs {
     params: ParamArgs,
     #[command(flatten)]
     grid: BasinGridArgs,
+    #[command(flatten)]
+    start: StartArgs,
     /// Walking (apex states Δx × y) or running (apex heights y).
     #[arg(long, default_value_t = Gait::Walking, value_parser = named(Gait::BOTH, Gait::as_str))]
     gait: Gait,
@@ -49,7 +55,15 @@ pub struct BasinArgs {
 pub fn run(args: &BasinArgs, out: &mut dyn Write) -> Result<(), Failure> {
     let p = args.params.params()?;
     let (grid, settings) = basin_request(&p, args.gait, &args.grid)?;
-    let basin = compute(&p, &grid, &settings, std::io::stderr().is_terminal());
+    let (dx, y) = (args.start.start_dx, args.start.start_y);
+    let starts = newton_start(&p, args.gait, dx, y, ApexFlags::START)?;
+    let basin = compute(
+        &p,
+        &grid,
+        &settings,
+        &starts,
+        std::io::stderr().is_terminal(),
+    );
     if args.json {
         write_json(out, &p, &basin, &settings)?;
     } else if args.csv {

@@ -20,7 +20,7 @@ use bslip::model::maps::param::Param;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::ParamName;
 use bslip::model::studies::presets::{A, FIGURE_3};
-use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
+use bslip::model::studies::scan::{speed_summary, Axis, Cell, Guess, ScanGrid, ScanSettings};
 use bslip::plot::basin::{draw_basin, BasinView};
 use bslip::plot::bifurcation::{draw_bifurcation, BifurcationPlot, BranchLine, ChangeMark};
 use bslip::plot::boundaries::draw_domain_map_with_curves;
@@ -345,7 +345,13 @@ fn figure_basin(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> 
     let energy = one_value(args.energy, ParamName::Energy, one, A.energy)?;
     let p = args.body.params(alpha, k, energy)?;
     let (grid, settings) = basin_request(&p, Gait::Walking, &args.basin)?;
-    let basin = basin::compute(&p, &grid, &settings, std::io::stderr().is_terminal());
+    let basin = basin::compute(
+        &p,
+        &grid,
+        &settings,
+        &Guess::default(),
+        std::io::stderr().is_terminal(),
+    );
     let fixed_points =
         find_walking(&p, &SolverConfig::default(), &SearchConfig::default()).fixed_points;
     let name = FIGURE_3

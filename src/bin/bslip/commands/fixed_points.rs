@@ -7,18 +7,18 @@
 //! of the parameters before (`model::studies::scan::fixed_points_at`).
 
 use crate::failure::Failure;
-use crate::output::apex::{apex_line, ApexOut};
+use crate::output::apex::ApexFlags;
 use crate::output::fixed_points::{fixed_point_lines, header, symmetry, FixedPointJson};
 use crate::output::numbers::fixed;
 use crate::usage::allowed::{DX_ALLOWED, Y_ALLOWED};
 use crate::usage::flags::ParamArgs;
 use crate::usage::parse::{named, number, positive};
+use crate::usage::requests::newton_start;
 use bslip::model::maps::fixed_points::{FoundBy, SearchConfig};
 use bslip::model::maps::gait::Gait;
-use bslip::model::plant::apex::{running_start, walking_start, WalkingApex};
 use bslip::model::plant::params::Params;
 use bslip::model::studies::report::{best_index, FixedPointReport, ParamsReport};
-use bslip::model::studies::scan::{fixed_points_at, Guess, ScanSettings};
+use bslip::model::studies::scan::{fixed_points_at, ScanSettings};
 use clap::Args;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -53,7 +53,8 @@ struct FixedPointsJson<'a> {
 /// Runs `fixed-points`.
 pub fn run(args: &FixedPointsArgs) -> Result<String, Failure> {
     let p = args.params.params()?;
-    let reports = fixed_points_at(&p, &ScanSettings::new(args.gait.into()), &start(&p, args)?);
+    let start = newton_start(&p, args.gait, args.dx, args.y, ApexFlags::PLAIN)?;
+    let reports = fixed_points_at(&p, &ScanSettings::new(args.gait.into()), &start);
     if args.json {
         let doc = FixedPointsJson {
             params: ParamsReport::of(&p),
@@ -67,37 +68,6 @@ pub fn run(args: &FixedPointsArgs) -> Result<String, Failure> {
     } else {
         Ok(table(&p, &reports))
     }
-}
-
-/// The Newton start of `--dx/--y`, refused with the range it breaks where
-/// it is no apex of `p`'s gait.
-fn start(p: &Params, args: &FixedPointsArgs) -> Result<Guess, Failure> {
-    let mut guess = Guess::default();
-    let Some(y) = args.y else {
-        return Ok(guess);
-    };
-    let refuse = |e| Failure::Usage(apex_line(&e, ApexOut { dx: args.dx, y }));
-    match (args.gait, args.dx) {
-        (Gait::Walking, None) => {
-            return Err(Failure::Usage(format!(
-                "missing --dx: a walking start needs it with --y ({DX_ALLOWED})"
-            )))
-        }
-        (Gait::Walking, Some(dx)) => {
-            walking_start(p, WalkingApex { dx, y }).map_err(refuse)?;
-            guess.walking.push([dx, y]);
-        }
-        (Gait::Running, Some(_)) => {
-            return Err(Failure::Usage(
-                "invalid --dx: allowed with --gait walking only (a running apex has no dx)".into(),
-            ))
-        }
-        (Gait::Running, None) => {
-            running_start(p, y).map_err(refuse)?;
-            guess.running.push(y);
-        }
-    }
-    Ok(guess)
 }
 
 fn table(p: &Params, reports: &[FixedPointReport]) -> String {

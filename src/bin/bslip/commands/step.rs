@@ -4,7 +4,7 @@
 //! failure a result; then it is written as text or JSON.
 
 use crate::failure::Failure;
-use crate::output::apex::{apex_line, ApexOut};
+use crate::output::apex::{apex_line, ApexFlags, ApexOut};
 use crate::output::numbers::{fixed, short, signed};
 use crate::usage::allowed::{DX_ALLOWED, Y_ALLOWED};
 use crate::usage::flags::ParamArgs;
@@ -166,7 +166,9 @@ fn take_step(
     };
     match result {
         Ok(s) => Ok(Ok(s)),
-        Err(StepFailure::InvalidApex(e)) => Err(Failure::Usage(apex_line(&e, start))),
+        Err(StepFailure::InvalidApex(e)) => {
+            Err(Failure::Usage(apex_line(&e, start, ApexFlags::PLAIN)))
+        }
         Err(f) => Ok(Err(FailureOut {
             failure: f.code(),
             reason: reason(&f),

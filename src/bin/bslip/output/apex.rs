@@ -1,6 +1,7 @@
 //! An apex as the commands print it ([`ApexOut`]), and the line refusing
-//! one that cannot start a step ([`apex_line`]): `step`'s start and
-//! `fixed-points`' Newton start.
+//! one that cannot start a step ([`apex_line`]), named by its flags
+//! ([`ApexFlags`]): `step`'s start, `fixed-points`' and `basin`'s Newton
+//! starts.
 
 use crate::output::numbers::{at_least, short};
 use bslip::format::Compact;
@@ -15,25 +16,46 @@ pub struct ApexOut {
     pub y: f64,
 }
 
-/// The line of an apex that cannot start a step, naming `--dx`/`--y` and
+/// The flags that give an apex: Δx and y.
+#[derive(Clone, Copy)]
+pub struct ApexFlags {
+    pub dx: &'static str,
+    pub y: &'static str,
+}
+
+impl ApexFlags {
+    /// `--dx`, `--y` (`step`, `fixed-points`).
+    pub const PLAIN: ApexFlags = ApexFlags {
+        dx: "--dx",
+        y: "--y",
+    };
+    /// `--start-dx`, `--start-y` (`basin`, whose `--dx`/`--y` are its grid).
+    pub const START: ApexFlags = ApexFlags {
+        dx: "--start-dx",
+        y: "--start-y",
+    };
+}
+
+/// The line of an apex that cannot start a step, naming its `flags` and
 /// what they must satisfy (the user's numbers as given, the model's in
 /// short form).
-pub fn apex_line(e: &ApexError, start: ApexOut) -> String {
+pub fn apex_line(e: &ApexError, start: ApexOut, flags: ApexFlags) -> String {
+    let (fdx, fy) = (flags.dx, flags.y);
     let y = Compact(start.y);
     let at = match start.dx {
-        Some(dx) => format!("--dx {} --y {y}", Compact(dx)),
-        None => format!("--y {y}"),
+        Some(dx) => format!("{fdx} {} {fy} {y}", Compact(dx)),
+        None => format!("{fy} {y}"),
     };
     match *e {
         ApexError::NotFinite => format!("invalid {at}: allowed values are finite numbers"),
-        ApexError::BelowGround { .. } => format!("invalid --y {y}: allowed range is y > 0 m"),
+        ApexError::BelowGround { .. } => format!("invalid {fy} {y}: allowed range is y > 0 m"),
         ApexError::LegTooLong { length, l0 } => format!(
             "invalid {at}: the stance leg sqrt(dx^2 + y^2) = {} m exceeds l0 = {} m; allowed range is dx^2 + y^2 <= l0^2",
             at_least(length),
             Compact(l0)
         ),
         ApexError::BelowTouchdown { y_td, .. } => format!(
-            "invalid --y {y}: allowed range is y >= y_TD = l0 sin(alpha) = {} m",
+            "invalid {fy} {y}: allowed range is y >= y_TD = l0 sin(alpha) = {} m",
             at_least(y_td)
         ),
         ApexError::EnergyTooLow { energy, needed } => format!(

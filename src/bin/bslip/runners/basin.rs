@@ -2,16 +2,24 @@
 
 use bslip::model::plant::params::Params;
 use bslip::model::studies::basin::{
-    attractors, basin_row, Basin, BasinGrid, BasinSettings, Outcome,
+    attractors_from, basin_row, Basin, BasinGrid, BasinSettings, Outcome,
 };
+use bslip::model::studies::scan::Guess;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The basin of `grid` at `p`: the model's attractors, then the rows in
+/// The basin of `grid` at `p`: the model's attractors (with those Newton
+/// verifies from `starts` where the search finds none), then the rows in
 /// parallel (each row as `model::studies::basin::basin_row` computes it), a
 /// progress line on stderr if `progress`.
-pub fn compute(p: &Params, grid: &BasinGrid, settings: &BasinSettings, progress: bool) -> Basin {
-    let attractors = attractors(p, &settings.solver, grid.gait);
+pub fn compute(
+    p: &Params,
+    grid: &BasinGrid,
+    settings: &BasinSettings,
+    starts: &Guess,
+    progress: bool,
+) -> Basin {
+    let attractors = attractors_from(p, &settings.solver, grid.gait, starts);
     let rows = grid.y.len();
     let done = AtomicUsize::new(0);
     let outcomes: Vec<Vec<Outcome>> = (0..rows)

@@ -1,10 +1,11 @@
 //! The flags that more than one command takes: the body (m, l0, g), the
-//! model parameters (α0, k, Es and the body) and a basin's grid.
+//! model parameters (α0, k, Es and the body), a basin's grid and its
+//! attractors' Newton start.
 
 use crate::failure::Failure;
-use crate::usage::allowed::RADIUS_ALLOWED;
+use crate::usage::allowed::{DX_ALLOWED, RADIUS_ALLOWED, Y_ALLOWED};
 use crate::usage::lines::param_line;
-use crate::usage::parse::{coordinate, integer, param, positive};
+use crate::usage::parse::{coordinate, integer, number, param, positive};
 use bslip::model::plant::params::{Body, ParamName, Params};
 use bslip::model::studies::basin::{BasinSettings, MAX_STEPS};
 use bslip::model::studies::scan::Axis;
@@ -81,4 +82,17 @@ pub struct BasinGridArgs {
     /// Basin: distance to a stable fixed point that counts as arrived (units of l0).
     #[arg(long, value_name = "R", default_value_t = BasinSettings::default().radius, allow_hyphen_values = true, value_parser = positive(RADIUS_ALLOWED))]
     pub radius: f64,
+}
+
+/// A Newton start for a basin's attractors, used where the search finds no
+/// stable fixed point (as `fixed-points --dx --y`; a basin's `--dx`/`--y`
+/// are its grid).
+#[derive(Args, Debug, Clone, Copy)]
+pub struct StartArgs {
+    /// Attractors: a Newton start's Δx (m), used where the search finds no stable fixed point (walking; with --start-y).
+    #[arg(long = "start-dx", value_name = "M", allow_hyphen_values = true, requires = "start_y", value_parser = number(DX_ALLOWED))]
+    pub start_dx: Option<f64>,
+    /// Attractors: a Newton start's apex height y (m), used where the search finds no stable fixed point.
+    #[arg(long = "start-y", value_name = "M", allow_hyphen_values = true, value_parser = positive(Y_ALLOWED))]
+    pub start_y: Option<f64>,
 }

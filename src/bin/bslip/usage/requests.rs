@@ -1,19 +1,22 @@
 //! The requests: flags turned into the model's grids and settings (a
-//! scan's grid, a basin's grid and rule, the window of the boundaries), or
-//! the usage error naming the flags.
+//! scan's grid, a basin's grid and rule, the window of the boundaries, a
+//! Newton start), or the usage error naming the flags.
 
 use crate::failure::Failure;
+use crate::output::apex::{apex_line, ApexFlags, ApexOut};
+use crate::usage::allowed::DX_ALLOWED;
 use crate::usage::flags::{BasinGridArgs, BodyArgs};
 use crate::usage::lines::{basin_error_line, param_line_with, scan_error_line};
 use bslip::format::Compact;
 use bslip::model::maps::gait::Gait;
+use bslip::model::plant::apex::{running_start, walking_start, WalkingApex};
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::{Body, ParamName, Params};
 use bslip::model::studies::basin::{
     check_settings, BasinError, BasinGrid, BasinSettings, MAX_BASIN_CELLS,
 };
 use bslip::model::studies::continuation::{BoundariesConfig, Window};
-use bslip::model::studies::scan::{Axis, ScanError, ScanGrid, MAX_CELLS};
+use bslip::model::studies::scan::{Axis, Guess, ScanError, ScanGrid, MAX_CELLS};
 
 /// An axis as a user would type it, with compact numbers.
 pub fn axis_text(a: &Axis) -> String {
@@ -132,4 +135,44 @@ pub fn boundaries_config(
     cfg.window = Window { alpha, k };
     cfg.body = body.body();
     Ok(cfg)
+}
+
+/// The Newton start of `flags` (`dx`, `y`: the values given) for `gait` at
+/// `p`, used where the search finds no stable fixed point
+/// (`model::studies::scan::cell_fixed_points`): none without `y`; refused
+/// with the range it breaks where it is no apex of the gait.
+pub fn newton_start(
+    p: &Params,
+    gait: Gait,
+    dx: Option<f64>,
+    y: Option<f64>,
+    flags: ApexFlags,
+) -> Result<Guess, Failure> {
+    let mut guess = Guess::default();
+    let Some(y) = y else {
+        return Ok(guess);
+    };
+    let (fdx, fy) = (flags.dx, flags.y);
+    let refuse = |e| Failure::Usage(apex_line(&e, ApexOut { dx, y }, flags));
+    match (gait, dx) {
+        (Gait::Walking, None) => {
+            return Err(Failure::Usage(format!(
+                "missing {fdx}: a walking start needs it with {fy} ({DX_ALLOWED})"
+            )))
+        }
+        (Gait::Walking, Some(dx)) => {
+            walking_start(p, WalkingApex { dx, y }).map_err(refuse)?;
+            guess.walking.push([dx, y]);
+        }
+        (Gait::Running, Some(_)) => {
+            return Err(Failure::Usage(format!(
+                "invalid {fdx}: allowed with --gait walking only (a running apex has no dx)"
+            )))
+        }
+        (Gait::Running, None) => {
+            running_start(p, y).map_err(refuse)?;
+            guess.running.push(y);
+        }
+    }
+    Ok(guess)
 }

@@ -217,8 +217,8 @@ pub(super) fn parts_at(p: &Params, s: &ScanSettings, guess: &Guess) -> Parts {
     }
 }
 
-/// Every fixed point of `settings`' gaits at `p` by a cell's rule
-/// ([`gait_fixed_points`]), walking first: the full search's (as
+/// Every fixed point of `settings`' gaits at `p` by a cell's rule, walking
+/// first: the full search's (as
 /// `bslip fixed-points` finds them), and for each gait of which it finds no
 /// stable one, the stable fixed points that Newton verifies from `guess`:
 /// the rule of [`scan_cell`] for one parameter set and the starts its

@@ -103,7 +103,14 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
 }, { engines: ALL });
 
 // Long words must not break the layout (issue 21): the same check in every
-// language at 1280 × 720 and 390 × 844, the default layout.
+// language at 1280 × 720 and 390 × 844, the default layout, in Chromium
+// and Firefox. Not in WebKit, for the run's time (this test took 138 s of
+// WebKit's 323 s): the canvases' font stack (`plot::layout::FONT`) resolves
+// to the same font file in every engine here (Liberation Sans, through
+// fontconfig), and the page's own text (system-ui: DejaVu Sans here) is
+// laid out by the same fontconfig fonts in Firefox, so a second engine's
+// measurement of every language is Firefox's; WebKit's own check in
+// English (above: every layout and size) stays.
 const LANGS = ['en', 'de', 'es', 'fr', 'pt-BR', 'zh-Hans'];
 test('text: no canvas label overlaps another or crosses its canvas in any language, at 1280 × 720 and 390 × 844', async () => {
   const problems = [];
@@ -138,7 +145,7 @@ test('text: no canvas label overlaps another or crosses its canvas in any langua
   }
   report.textBoxesLangs = { engine: ENGINE, labels: seen, problems: problems.length };
   assert(problems.length === 0, `${problems.length} text problems:\n    ${problems.slice(0, 40).join('\n    ')}`);
-}, { engines: ALL });
+}, { engines: ['chromium', 'firefox'] });
 
 test('text: the hat of k̂ is drawn centred over the k, not a combining character', async () => {
   const page = await open('?preset=A', { viewport: { width: 1280, height: 720 } });

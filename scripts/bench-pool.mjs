@@ -3,7 +3,9 @@
 // In the same run, the machine's own ceiling for two workers: the same
 // map's work natively by one thread and by two at once
 // (`cargo run --release --example map_schedule -- --ceiling`), before and
-// after the page's runs.
+// after the page's runs. Also the fill from the first worker's start
+// (`bslipPerf.mapFirstReadyMs` taken off: loading the module takes as long
+// with any number of workers) and its speed-up.
 // Needs the release build in dist/ (trunk build --release --public-url ./).
 //   node scripts/bench-pool.mjs [runs=5]
 import { chromium } from '../tests/e2e/node_modules/playwright-core/index.mjs';
@@ -26,7 +28,7 @@ async function fill(pool) {
   const page = await ctx.newPage();
   await page.goto(`${srv.url}?panels=controls,readouts,map&autoplay=0`);
   await page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
-  const r = await page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs }));
+  const r = await page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs, firstReadyMs: window.bslipPerf.mapFirstReadyMs }));
   await ctx.close();
   return r;
 }
@@ -34,11 +36,15 @@ async function fill(pool) {
 const before = ceiling();
 const times = { 1: [], 2: [] };
 const busy = { 1: [], 2: [] };
+// The fill once the first worker has loaded (the module's start, the same
+// for any pool size, taken off).
+const fromReady = { 1: [], 2: [] };
 for (let i = 0; i < runs; i++) {
   for (const n of [1, 2]) {
     const r = await fill(n);
     times[n].push(+r.ms.toFixed(0));
     busy[n].push(+r.busyMs.toFixed(0));
+    fromReady[n].push(+(r.ms - r.firstReadyMs).toFixed(0));
   }
 }
 const after = ceiling();
@@ -50,6 +56,8 @@ console.log(JSON.stringify({
   median1: m1,
   median2: m2,
   speedup: +(m1 / m2).toFixed(3),
+  fromFirstReady: fromReady,
+  speedupFromFirstReady: +(median(fromReady[1]) / median(fromReady[2])).toFixed(3),
   // The workers' compute summed, 2 against 1: above 1, each worker
   // computes slower while two run (the machine's cores are shared).
   computeGrowth: +(median(busy[2]) / median(busy[1])).toFixed(3),

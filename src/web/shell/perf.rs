@@ -229,6 +229,7 @@ impl Perf {
         set("mapCells", self.map.cells as f64);
         set("mapBusyMs", self.map.busy_ms);
         set("mapReadyMs", self.map.ready_ms.unwrap_or(f64::NAN));
+        set("mapFirstReadyMs", self.map.first_ready_ms.unwrap_or(0.0));
         set("mapHeldMs", self.map.held_ms);
         set("basinHeldMs", self.basin.held_ms);
         let _ = js_sys::Reflect::set(&dom::window(), &JsValue::from_str("bslipPerf"), &o);

@@ -68,6 +68,10 @@ pub struct DomainTimes {
     pub busy_ms: f64,
     /// When the last worker became ready, since the scan started (ms).
     pub ready_ms: Option<f64>,
+    /// When the first worker became ready, since the scan started (ms;
+    /// `None` if every worker was ready before): `full_ms` minus this is
+    /// the fill once work can go out, which the pool's size can speed up.
+    pub first_ready_ms: Option<f64>,
     /// How long the scan's lines were held back since it started, while
     /// the return map's basin filled or the panel was hidden (ms):
     /// `full_ms` minus this is the map's own fill time.
@@ -250,6 +254,7 @@ impl DomainsPanel {
     /// Worker `i` has loaded: give it work.
     pub fn on_ready(&mut self, i: usize, pool: &mut Pool, now: f64) {
         self.times.ready_ms = Some(now - self.started_ms);
+        self.times.first_ready_ms.get_or_insert(now - self.started_ms);
         self.scan.ready(i);
         self.post(pool, now);
     }

@@ -254,7 +254,9 @@ impl DomainsPanel {
     /// Worker `i` has loaded: give it work.
     pub fn on_ready(&mut self, i: usize, pool: &mut Pool, now: f64) {
         self.times.ready_ms = Some(now - self.started_ms);
-        self.times.first_ready_ms.get_or_insert(now - self.started_ms);
+        self.times
+            .first_ready_ms
+            .get_or_insert(now - self.started_ms);
         self.scan.ready(i);
         self.post(pool, now);
     }

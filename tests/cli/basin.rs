@@ -501,19 +501,8 @@ fn figure_basin_writes_an_svg_of_the_basin() {
 /// without the start there is no attractor and nothing arrives.
 #[test]
 fn a_basin_from_a_start_has_the_attractor_the_search_misses() {
-    let base = [
-        "--alpha",
-        "67.75",
-        "--k",
-        "6750",
-        "--energy",
-        "816",
-        "--dx",
-        "0.131788151",
-        "--y",
-        "0.985536898",
-        "--json",
-    ];
+    let cell = ["--dx", "0.131788151", "--y", "0.985536898", "--json"];
+    let base = [&crate::NEAR_NS[..], &cell[..]].concat();
     let plain = json_of(&[&["basin"][..], &base[..]].concat());
     assert_eq!(
         plain["attractors"].as_array().map(Vec::len),
@@ -521,25 +510,20 @@ fn a_basin_from_a_start_has_the_attractor_the_search_misses() {
         "{plain}"
     );
     assert_ne!(plain["cells"][0]["outcome"], "converged", "{plain}");
-    let start = ["--start-dx", "0.12", "--start-y", "0.986"];
+    let (dx, y) = crate::NEAR_NS_START;
+    let start = ["--start-dx", dx, "--start-y", y];
     let with = json_of(&[&["basin"][..], &base[..], &start[..]].concat());
     let attractors = with["attractors"].as_array().unwrap();
     assert_eq!(attractors.len(), 1, "{with}");
     assert_eq!(attractors[0]["found_by"], "newton_from_guess");
-    let fp = json_of(&[
-        "fixed-points",
-        "--alpha",
-        "67.75",
-        "--k",
-        "6750",
-        "--energy",
-        "816",
-        "--dx",
-        "0.12",
-        "--y",
-        "0.986",
-        "--json",
-    ]);
+    let fp = json_of(
+        &[
+            &["fixed-points"][..],
+            &crate::NEAR_NS[..],
+            &["--dx", dx, "--y", y, "--json"],
+        ]
+        .concat(),
+    );
     let stable = fp["fixed_points"]
         .as_array()
         .unwrap()

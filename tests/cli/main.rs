@@ -63,6 +63,11 @@ pub fn bslip_within(args: &[&str], limit: Duration) -> Output {
 
 /// `--alpha --k --energy` where there is no fixed point at all (walking or running).
 pub const NO_FIXED_POINT: [&str; 6] = ["--alpha", "60", "--k", "3000", "--energy", "816"];
+/// Near B's Neimark–Sacker curve at 816 J: the search finds no stable gait,
+/// Newton from [`NEAR_NS_START`] finds B.
+pub const NEAR_NS: [&str; 6] = ["--alpha", "67.75", "--k", "6750", "--energy", "816"];
+/// A walking Newton start near B at [`NEAR_NS`] (Δx, y).
+pub const NEAR_NS_START: (&str, &str) = ("0.12", "0.986");
 
 pub fn bslip(args: &[&str]) -> Output {
     bslip_within(args, SLOW)

@@ -516,16 +516,9 @@ fn figure_4a_reports_progress_into_a_pipe() {
 fn fixed_points_from_a_start_add_the_stable_gait_the_search_misses() {
     use bslip::model::plant::params::Params;
     use bslip::model::studies::scan::{fixed_points_at, Guess, ScanSettings};
-    let base = [
-        "fixed-points",
-        "--alpha",
-        "67.75",
-        "--k",
-        "6750",
-        "--energy",
-        "816",
-    ];
-    let start = ["--dx", "0.12", "--y", "0.986"];
+    let base = [&["fixed-points"][..], &crate::NEAR_NS[..]].concat();
+    let (dx, y) = crate::NEAR_NS_START;
+    let start = ["--dx", dx, "--y", y];
     let plain = json_of(&[&base[..], &["--json"]].concat());
     let with = json_of(&[&base[..], &start[..], &["--json"]].concat());
     let stable = |v: &serde_json::Value| {

@@ -210,9 +210,24 @@ pub(super) fn cell_of(p: &Params, parts: &Parts) -> Cell {
 }
 
 pub(super) fn parts_at(p: &Params, s: &ScanSettings, guess: &Guess) -> Parts {
+    parts_searched(p, s, guess, None)
+}
+
+/// [`parts_at`], with the walking full search's fixed points given where
+/// it has run already.
+fn parts_searched(
+    p: &Params,
+    s: &ScanSettings,
+    guess: &Guess,
+    walking: Option<Vec<FixedPoint>>,
+) -> Parts {
     let (walk, run) = gaits(s.gait);
+    let walking_fps = |w: Option<Vec<FixedPoint>>| match w {
+        Some(fps) => with_starts(p, s, Gait::Walking, guess, fps),
+        None => gait_fixed_points(p, s, Gait::Walking, guess),
+    };
     Parts {
-        walking: walk.then(|| gait_outcome(p, s, Gait::Walking, guess)),
+        walking: walk.then(|| outcome_of(p, s, walking_fps(walking))),
         running: run.then(|| gait_outcome(p, s, Gait::Running, guess)),
     }
 }
@@ -263,18 +278,7 @@ pub fn scan_cell_searched(
     guess: &Guess,
     walking: Vec<FixedPoint>,
 ) -> Cell {
-    let (walk, run) = gaits(settings.gait);
-    let parts = Parts {
-        walking: walk.then(|| {
-            outcome_of(
-                p,
-                settings,
-                with_starts(p, settings, Gait::Walking, guess, walking),
-            )
-        }),
-        running: run.then(|| gait_outcome(p, settings, Gait::Running, guess)),
-    };
-    cell_of(p, &parts)
+    cell_of(p, &parts_searched(p, settings, guess, Some(walking)))
 }
 
 /// Fills the gaits that `parts` lacks by continuation from `guess`; true if

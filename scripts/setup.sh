@@ -55,13 +55,15 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 
 # geckodriver (Firefox's WebDriver) is not a Debian package: from crates.io,
-# at the pinned version.
+# at the pinned version, as a debug build like trunk's and wasm-bindgen's
+# (it only relays WebDriver commands; on a cold machine the debug build
+# takes 1 min 45 s against 2 min 50 s for the release build).
 # (Its version read whole first: it prints several lines, and `grep -q`
 # closing the pipe early makes it panic, which pipefail would count.)
 gecko="$(geckodriver --version 2>/dev/null || true)"
 if ! grep -q "^geckodriver ${GECKODRIVER_VERSION}\b" <<<"$gecko"; then
   say "installing geckodriver ${GECKODRIVER_VERSION}"
-  cargo install --locked geckodriver --version "${GECKODRIVER_VERSION}"
+  cargo install --debug --locked geckodriver --version "${GECKODRIVER_VERSION}"
 fi
 
 # Node packages of the end-to-end tests (playwright-core for Chromium,

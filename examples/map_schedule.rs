@@ -10,6 +10,12 @@
 //! threads at once (each the whole work), medians of 3; the ceiling is
 //! 2 · t(one) / t(two at once), the speed-up two workers would have if the
 //! work split perfectly. Prints one JSON line.
+//!
+//! With `--scheduler`, it measures the scheduler's own work, which the page
+//! does on its main thread while the workers wait at a phase's end: one
+//! fill's answers recorded, then the fill replayed from them 21 times;
+//! the medians of its total time and of its largest single call. Prints
+//! one JSON line.
 use bslip::schedule::curves::{answer, CurveFill, Phase};
 use bslip::schedule::MAP_SLICE;
 use std::collections::BTreeMap;
@@ -44,6 +50,49 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// The scheduler's own work (the page's main thread) without the workers':
+/// the answers of one fill recorded, then the fill replayed from them, 21
+/// times; the medians of its total and of its largest single call.
+fn scheduler(energy: f64) {
+    let mut s = CurveFill::new(MAP_SLICE, 1);
+    s.start(energy).unwrap();
+    s.ready(0);
+    let mut answers = Vec::new();
+    while !s.is_complete() {
+        for r in s.requests() {
+            let a = answer(&r.grid, &r.work);
+            answers.push((r.worker, r.id, a.clone()));
+            s.on_answer(r.worker, r.id, a);
+        }
+    }
+    let (mut totals, mut largest) = (Vec::new(), Vec::new());
+    for _ in 0..21 {
+        let mut s = CurveFill::new(MAP_SLICE, 1);
+        let t0 = std::time::Instant::now();
+        s.start(energy).unwrap();
+        s.ready(0);
+        let (mut total, mut max) = (t0.elapsed().as_secs_f64(), 0.0f64);
+        for (w, id, a) in answers.iter().cloned() {
+            let t0 = std::time::Instant::now();
+            let asked = s.requests();
+            s.on_answer(w, id, a);
+            let dt = t0.elapsed().as_secs_f64();
+            assert!(asked.len() <= 1, "one worker");
+            total += dt;
+            max = max.max(dt);
+        }
+        assert!(s.is_complete(), "the replay completes the fill");
+        totals.push(total);
+        largest.push(max);
+    }
+    println!(
+        "{{\"answers\":{},\"scheduler_ms\":{:.2},\"largest_call_ms\":{:.2}}}",
+        answers.len(),
+        1e3 * median(totals),
+        1e3 * median(largest)
+    );
+}
+
 fn ceiling(energy: f64) {
     let (mut one, mut two) = (Vec::new(), Vec::new());
     for _ in 0..3 {
@@ -73,6 +122,9 @@ fn main() {
     if args.iter().any(|a| a == "--ceiling") {
         return ceiling(energy);
     }
+    if args.iter().any(|a| a == "--scheduler") {
+        return scheduler(energy);
+    }
     for workers in [1usize, 2, 3] {
         let mut s = CurveFill::new(MAP_SLICE, workers);
         s.start(energy).unwrap();
@@ -85,8 +137,16 @@ fn main() {
         let mut work: BTreeMap<String, (f64, usize, f64)> = BTreeMap::new();
         let mut phase_start = 0.0;
         let mut last_phase = s.phase().unwrap();
+        // The scheduler's own time (the page's main thread): its requests
+        // and its handling of each answer, the largest of those alone.
+        let (mut main_s, mut main_max) = (0.0f64, 0.0f64);
         while !s.is_complete() {
-            for r in s.requests() {
+            let t0 = std::time::Instant::now();
+            let requests = s.requests();
+            let dt = t0.elapsed().as_secs_f64();
+            main_s += dt;
+            main_max = main_max.max(dt);
+            for r in requests {
                 let p = s.phase().unwrap();
                 let t0 = std::time::Instant::now();
                 let a = answer(&r.grid, &r.work);
@@ -100,7 +160,11 @@ fn main() {
             pending.sort_by(|a, b| b.0.total_cmp(&a.0));
             let (t, w, id, a, _) = pending.pop().expect("work pending");
             now = t;
+            let t0 = std::time::Instant::now();
             s.on_answer(w, id, a);
+            let dt = t0.elapsed().as_secs_f64();
+            main_s += dt;
+            main_max = main_max.max(dt);
             let p = s.phase().unwrap();
             if p != last_phase {
                 let wall = now - phase_start;
@@ -112,7 +176,11 @@ fn main() {
             }
         }
         let total: f64 = work.values().map(|v| v.0).sum();
-        println!("{workers} worker(s): wall {now:.3} s, work {total:.3} s");
+        println!(
+            "{workers} worker(s): wall {now:.3} s, work {total:.3} s; the scheduler's own {:.1} ms (largest call {:.1} ms)",
+            1e3 * main_s,
+            1e3 * main_max
+        );
         for (k, (cpu, n, wall)) in &work {
             println!("  {k:<10} {n:>4} messages, work {cpu:.3} s, wall {wall:.3} s");
         }

@@ -265,7 +265,8 @@ impl Current {
                 out.push(i);
             }
         };
-        let point = |i: usize| (self.grid.alpha().value(i % w), self.grid.k().value(i / w));
+        let (alphas, ks) = (self.grid.alpha().values(), self.grid.k().values());
+        let point = |i: usize| (alphas[i % w], ks[i / w]);
         let doubtful = |i: usize| {
             self.coarse.iter().flatten().any(|c| {
                 self.index_at(c.cell.job.alpha_deg, c.cell.job.k) == Some(i)

@@ -535,3 +535,80 @@ fn a_basin_from_a_start_has_the_attractor_the_search_misses() {
     assert_eq!(attractors[0]["y"], stable["y"]);
     assert_eq!(with["cells"][0]["outcome"], "converged", "{with}");
 }
+
+/// `figure basin --start-dx/--start-y` near B's Neimark–Sacker curve draws
+/// the attractor the start finds (the search finds none there), numbered
+/// and with the cells that arrive at it, as `bslip basin` counts them; the
+/// other figures refuse the start.
+#[test]
+fn figure_basin_from_a_start_draws_its_attractor() {
+    let dir = std::env::temp_dir().join(format!("bslip-basin-start-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("basin.svg");
+    let path = arg(file.display().to_string());
+    let grid = [
+        "--dx",
+        "0.11:0.15:0.01",
+        "--y",
+        "0.984:0.988:0.001",
+        "--steps",
+        "60",
+    ];
+    let base = [
+        &["figure", "basin", "--out", path][..],
+        &crate::NEAR_NS[..],
+        &grid[..],
+    ]
+    .concat();
+    stdout_of(&base);
+    let plain = std::fs::read_to_string(&file).unwrap();
+    assert!(
+        !plain.contains("arrives at #"),
+        "no attractor without the start"
+    );
+    let (dx, y) = crate::NEAR_NS_START;
+    let start = ["--start-dx", dx, "--start-y", y];
+    stdout_of(&[&base[..], &start[..]].concat());
+    let with = std::fs::read_to_string(&file).unwrap();
+    let counted = json_of(
+        &[
+            &["basin"][..],
+            &crate::NEAR_NS[..],
+            &grid[..],
+            &start[..],
+            &["--json"][..],
+        ]
+        .concat(),
+    );
+    let attractors = counted["attractors"].as_array().unwrap();
+    assert_eq!(attractors.len(), 1, "{counted}");
+    let cells = counted["cells"].as_array().unwrap();
+    let arrived = cells.iter().filter(|c| c["outcome"] == "converged").count();
+    assert!(arrived > 0, "{counted}");
+    let number = with.match_indices("stable at Δx = ").count();
+    assert!(number >= 1, "the attractor's line");
+    assert!(with.contains("arrives at #"), "its cells in the legend");
+    assert!(
+        with.contains(&format!(
+            "|λ|max {:.3}",
+            attractors[0]["max_abs_eigenvalue"].as_f64().unwrap()
+        )),
+        "its |λ|max as `basin` gives it"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+    let args = [
+        "figure",
+        "4b",
+        "--out",
+        "x.svg",
+        "--start-dx",
+        dx,
+        "--start-y",
+        y,
+    ];
+    assert_usage_error(
+        &bslip_within(&args, QUICK),
+        &args,
+        &["--start-dx", "figure basin"],
+    );
+}

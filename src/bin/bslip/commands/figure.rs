@@ -2,6 +2,7 @@
 //! basin of attraction, drawn by `bslip::plot` into plotters' SVG backend.
 
 use crate::failure::Failure;
+use crate::output::apex::ApexFlags;
 use crate::output::branch::{points, PointJson};
 use crate::output::fixed_points::symmetry;
 use crate::runners::gaits::most_stable;
@@ -9,9 +10,11 @@ use crate::runners::progress::Progress;
 use crate::runners::scan::scan;
 use crate::runners::{basin, boundaries, branch};
 use crate::usage::allowed::TO_ALLOWED;
-use crate::usage::flags::{BasinGridArgs, BodyArgs};
+use crate::usage::flags::{BasinGridArgs, BodyArgs, StartArgs};
 use crate::usage::parse::{axis, named, number};
-use crate::usage::requests::{axis_text, basin_request, boundaries_config, scan_grid};
+use crate::usage::requests::{
+    axis_text, basin_request, boundaries_config, newton_start, scan_grid,
+};
 use bslip::format::Compact;
 use bslip::model::maps::fixed_points::find_walking;
 use bslip::model::maps::fixed_points::SearchConfig;
@@ -20,7 +23,7 @@ use bslip::model::maps::param::Param;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::ParamName;
 use bslip::model::studies::presets::{A, FIGURE_3};
-use bslip::model::studies::scan::{speed_summary, Axis, Cell, Guess, ScanGrid, ScanSettings};
+use bslip::model::studies::scan::{speed_summary, Axis, Cell, ScanGrid, ScanSettings};
 use bslip::plot::basin::{draw_basin, BasinView};
 use bslip::plot::bifurcation::{draw_bifurcation, BifurcationPlot, BranchLine, ChangeMark};
 use bslip::plot::boundaries::draw_domain_map_with_curves;
@@ -96,6 +99,8 @@ pub struct FigureArgs {
     pub body: BodyArgs,
     #[command(flatten)]
     pub basin: BasinGridArgs,
+    #[command(flatten)]
+    pub start: StartArgs,
     /// 4b: draw the boundary curves of `bslip boundaries` over the cells.
     #[arg(long)]
     pub boundaries: bool,
@@ -136,6 +141,12 @@ pub fn run(args: &FigureArgs) -> Result<String, Failure> {
         Which::Basin => ((1100, 760), figure_basin),
         Which::Bifurcation => ((1000, 640), figure_bifurcation),
     };
+    if args.which != Which::Basin && args.start.start_y.is_some() {
+        return Err(Failure::Usage(
+            "--start-dx/--start-y are a Newton start for a basin's attractors: `figure basin` only"
+                .into(),
+        ));
+    }
     let dims = args.size.unwrap_or(default_size);
     let text = svg(args, dims)?;
     std::fs::write(&args.out, text)
@@ -337,7 +348,9 @@ fn figure4a(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
 
 /// The basin of walking at `--alpha`, `--k`, `--energy` (each one value;
 /// preset A's where not given) over `--dx` × `--y` (by default the region
-/// of apex states, 101 × 101), with every fixed point of `find_walking`.
+/// of apex states, 101 × 101), with every fixed point of `find_walking` and
+/// the basin's attractors (`--start-dx/--start-y`: a Newton start for
+/// them where the search finds no stable fixed point, as `bslip basin`).
 fn figure_basin(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> {
     let one = "a basin is at one parameter set";
     let alpha = one_value(args.alpha, ParamName::Alpha0, one, A.alpha_deg)?;
@@ -345,15 +358,24 @@ fn figure_basin(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Failure> 
     let energy = one_value(args.energy, ParamName::Energy, one, A.energy)?;
     let p = args.body.params(alpha, k, energy)?;
     let (grid, settings) = basin_request(&p, Gait::Walking, &args.basin)?;
+    let (dx, y) = (args.start.start_dx, args.start.start_y);
+    let starts = newton_start(&p, Gait::Walking, dx, y, ApexFlags::START)?;
     let basin = basin::compute(
         &p,
         &grid,
         &settings,
-        &Guess::default(),
+        &starts,
         std::io::stderr().is_terminal(),
     );
-    let fixed_points =
+    let mut fixed_points =
         find_walking(&p, &SolverConfig::default(), &SearchConfig::default()).fixed_points;
+    // An attractor found from the start only is drawn and numbered too (the
+    // search's own attractors are its fixed points, to the bit).
+    for a in &basin.attractors {
+        if !fixed_points.iter().any(|f| f.dx == a.dx && f.y == a.y) {
+            fixed_points.push(a.clone());
+        }
+    }
     let name = FIGURE_3
         .iter()
         .find(|ex| (ex.alpha_deg, ex.stiffness, ex.energy) == (alpha, k, energy))

@@ -6,7 +6,8 @@
 // after the page's runs. Also the fill from the first worker's start
 // (`bslipPerf.mapFirstReadyMs` taken off: loading the module takes as long
 // with any number of workers) and its speed-up.
-// Needs the release build in dist/ (trunk build --release --public-url ./).
+// Needs the release build in dist/ (trunk build --release --public-url ./),
+// or the one in $BSLIP_DIST (e.g. a copy of an earlier build, to compare).
 //   node scripts/bench-pool.mjs [runs=5]
 import { chromium } from '../tests/e2e/node_modules/playwright-core/index.mjs';
 import { serve } from '../tests/e2e/serve.mjs';
@@ -19,7 +20,7 @@ const runs = +(process.argv[2] || 5);
 execFileSync('cargo', ['build', '--release', '--quiet', '--example', 'map_schedule'], { cwd: root, stdio: 'inherit' });
 const ceiling = () => JSON.parse(execFileSync(join(root, 'target/release/examples/map_schedule'), ['--ceiling'], { encoding: 'utf8' })).ceiling;
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'] });
-const srv = await serve(join(root, 'dist'));
+const srv = await serve(process.env.BSLIP_DIST || join(root, 'dist'));
 
 /** One fill: its time from the start and the workers' own compute time (summed). */
 async function fill(pool) {

@@ -21,9 +21,9 @@ use bslip::model::maps::return_map::walking_map;
 use bslip::model::plant::hybrid::SolverConfig;
 use bslip::model::plant::params::Params;
 use bslip::model::studies::continuation::{
-    coarse_cell, coarse_jobs, first_of_each, is_seed, merge, segment_jobs, trace_seed,
-    trace_segment, uncovered, BoundariesConfig, BranchStop, Change, Continuation,
-    ContinuationConfig, Curve, Period, Start, Window, MAX_ROUNDS,
+    coarse_cell, coarse_jobs, first_of_each, is_seed, join_seed, merge, segment_jobs, trace_seed,
+    trace_seed_half, trace_segment, uncovered, BoundariesConfig, BranchStop, Change, Continuation,
+    ContinuationConfig, Curve, Period, Start, Way, Window, MAX_ROUNDS,
 };
 use bslip::model::studies::scan::{
     line_hints, line_phases, refine_grid, scan_line, Axis, Cell, ScanGrid, ScanSettings,
@@ -55,7 +55,10 @@ fn scan(alpha: Axis, k: Axis, energy: f64) -> (ScanGrid, Vec<Cell>) {
     (grid, cells)
 }
 
-/// The boundaries, each phase's jobs in parallel (as the CLI).
+/// The boundaries, each phase's jobs in parallel (as the CLI). Every seed's
+/// curve is also traced as two halves, each alone, and joined, as the
+/// page's workers and the CLI trace them (`trace_seed_half`, `join_seed`):
+/// the same curve to the bit, or the test fails naming the seed.
 fn boundaries(cfg: &BoundariesConfig) -> Vec<Curve> {
     let cells: Vec<_> = coarse_jobs(cfg)
         .unwrap()
@@ -74,7 +77,18 @@ fn boundaries(cfg: &BoundariesConfig) -> Vec<Curve> {
         }
         curves.extend(
             todo.par_iter()
-                .filter_map(|s| trace_seed(s, cfg))
+                .filter_map(|s| {
+                    let whole = trace_seed(s, cfg);
+                    let [f, b] = Way::BOTH.map(|w| trace_seed_half(s, cfg, w));
+                    assert_eq!(
+                        join_seed(s, cfg, f, b),
+                        whole,
+                        "the halves of {} at {:?}",
+                        s.kind.code(),
+                        (s.params.alpha0_deg, s.params.stiffness)
+                    );
+                    whole
+                })
                 .collect::<Vec<_>>(),
         );
         tried.extend(todo);

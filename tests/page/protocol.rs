@@ -16,13 +16,13 @@ use bslip::model::plant::params::ParamSpec;
 use bslip::model::plant::params::{ParamError, ParamName};
 use bslip::model::studies::analysis::{Analysis, GaitSummary, StancePattern};
 use bslip::model::studies::continuation::{
-    CellJob, Change, ChangeKind, CoarseCell, Curve, CurveEnd, CurvePoint, EndCause, Period,
-    SegmentJob,
+    CellJob, Change, ChangeKind, CoarseCell, CurveEnd, CurveHalf, CurvePoint, EndCause, Period,
+    SegmentJob, Way,
 };
 use bslip::model::studies::report::ParamsReport;
 use bslip::model::studies::scan::{Axis, Guess, ScanGrid};
 use bslip::model::studies::scan::{Cell, CellClass, CellSource};
-use bslip::schedule::curves::{MapAnswer, MapCoarse, MapWork};
+use bslip::schedule::curves::{MapAnswer, MapCoarse, MapWork, TraceJob};
 use bslip::schedule::{CurveFill, DomainAxes};
 use bslip_web::state::compute;
 use bslip_web::state::protocol::{
@@ -186,7 +186,16 @@ fn map_requests() -> Vec<Request> {
             param: Param::Stiffness,
             to: 15_000.0,
         }]),
-        MapWork::Traces(changes()[..3].to_vec()),
+        MapWork::Traces(
+            changes()[..3]
+                .iter()
+                .zip([Way::Forward, Way::Backward, Way::Forward])
+                .map(|(c, way)| TraceJob {
+                    seed: c.clone(),
+                    way,
+                })
+                .collect(),
+        ),
         MapWork::Cells {
             cells: vec![3, 8180],
             hints: vec![
@@ -250,26 +259,17 @@ fn map_responses() -> Vec<Response> {
         ],
         bounds_stability: bounds,
     };
-    let curve = Curve {
-        kind: ChangeKind::NeimarkSacker {
-            angle_deg: n.next(),
-        },
-        gait: Gait::Walking,
-        period: Period::One,
-        symmetric: true,
-        energy: 816.0,
+    let half = CurveHalf {
+        seed: point(&mut n, true),
         points: vec![point(&mut n, true), point(&mut n, false)],
-        ends: [
-            CurveEnd::Meets { plus_one: true },
-            CurveEnd::Grazes {
-                cause: EndCause::Step {
-                    failure: StepFailure::TookOff { time: n.next() },
-                },
+        end: CurveEnd::Grazes {
+            cause: EndCause::Step {
+                failure: StepFailure::TookOff { time: n.next() },
             },
-        ],
-        seed: (n.next(), n.next()),
+        },
     };
     let others = [
+        CurveEnd::Meets { plus_one: true },
         CurveEnd::Window,
         CurveEnd::Turns,
         CurveEnd::Closed,
@@ -277,14 +277,12 @@ fn map_responses() -> Vec<Response> {
         CurveEnd::Lost,
         CurveEnd::Meets { plus_one: false },
     ];
-    let mut curves = vec![Some(curve.clone()), None];
-    for pair in others.chunks(2) {
-        curves.push(Some(Curve {
-            kind: ChangeKind::Fold,
-            period: Period::Two,
-            symmetric: false,
-            ends: [pair[0], pair[1]],
-            ..curve.clone()
+    let mut halves = vec![Some(half.clone()), None];
+    for end in others {
+        halves.push(Some(CurveHalf {
+            end,
+            points: vec![point(&mut n, false)],
+            ..half.clone()
         }));
     }
     let coarse = MapCoarse {
@@ -316,7 +314,7 @@ fn map_responses() -> Vec<Response> {
     let answers = vec![
         MapAnswer::Coarse(vec![coarse]),
         MapAnswer::Segments(vec![changes(), vec![]]),
-        MapAnswer::Traces(curves),
+        MapAnswer::Traces(halves),
         MapAnswer::Cells(vec![
             scan_cell(&mut n, CellClass::None, CellSource::Continuation),
             scan_cell(&mut n, CellClass::Running, CellSource::Search),

@@ -5,10 +5,10 @@
 
 use super::phase::{Phase, MAX_FINE_ROUNDS};
 use super::regions::{label, Separators};
-use super::work::{MapAnswer, MapCoarse, MapWork};
+use super::work::{MapAnswer, MapCoarse, MapWork, TraceJob};
 use crate::model::studies::continuation::{
-    first_of_each, merge, segment_jobs, uncovered, BoundariesConfig, CellJob, Change, CoarseCell,
-    Curve, SegmentJob, MAX_ROUNDS,
+    first_of_each, join_seed, merge, segment_jobs, uncovered, BoundariesConfig, CellJob, Change,
+    CoarseCell, Curve, CurveHalf, SegmentJob, Way, MAX_ROUNDS,
 };
 use crate::model::studies::scan::{Axis, Cell, CellClass, Guess, ScanGrid};
 use std::collections::VecDeque;
@@ -33,6 +33,9 @@ pub(super) struct Current {
     /// Seeds traced so far, in order, and their curves.
     pub(super) tried: Vec<Change>,
     pub(super) traced: Vec<Option<Option<Curve>>>,
+    /// The halves of their curves, two per seed (item `2 i` the forward
+    /// half of seed `i`, `2 i + 1` its backward half: a trace's items).
+    pub(super) halves: Vec<Option<Option<CurveHalf>>>,
     /// Merged, once the traces are done.
     pub(super) curves: Vec<Curve>,
     pub(super) cells: Vec<Option<Cell>>,
@@ -66,9 +69,15 @@ impl Current {
             Phase::Segments => {
                 MapWork::Segments(items.iter().map(|&i| self.segment_jobs[i]).collect())
             }
-            Phase::Traces { .. } => {
-                MapWork::Traces(items.iter().map(|&i| self.tried[i].clone()).collect())
-            }
+            Phase::Traces { .. } => MapWork::Traces(
+                items
+                    .iter()
+                    .map(|&h| TraceJob {
+                        seed: self.tried[h / 2].clone(),
+                        way: Way::BOTH[h % 2],
+                    })
+                    .collect(),
+            ),
             Phase::Fine { .. } | Phase::Done => MapWork::Cells {
                 cells: items.clone(),
                 hints: items.iter().map(|&i| self.hints(i)).collect(),
@@ -101,8 +110,15 @@ impl Current {
                 }
             }
             (Phase::Traces { .. }, MapAnswer::Traces(v)) => {
-                for (i, c) in items.into_iter().zip(v) {
-                    self.traced[i] = Some(c);
+                for (h, half) in items.into_iter().zip(v) {
+                    self.halves[h] = Some(half);
+                    // Both halves back: the seed's curve, as `trace_seed`
+                    // makes it.
+                    let i = h / 2;
+                    if let (Some(f), Some(b)) = (&self.halves[2 * i], &self.halves[2 * i + 1]) {
+                        let c = join_seed(&self.tried[i], &self.cfg, f.clone(), b.clone());
+                        self.traced[i] = Some(c);
+                    }
                 }
             }
             (Phase::Fine { .. }, MapAnswer::Cells(v)) => {
@@ -163,7 +179,8 @@ impl Current {
         let from = self.tried.len();
         self.tried.extend(todo);
         self.traced.resize(self.tried.len(), None);
-        self.todo = (from..self.tried.len()).collect();
+        self.halves.resize(2 * self.tried.len(), None);
+        self.todo = (2 * from..2 * self.tried.len()).collect();
         Phase::Traces { round }
     }
 

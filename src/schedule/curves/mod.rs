@@ -27,7 +27,9 @@ use crate::model::studies::scan::{Cell, CellClass, ScanError, ScanGrid};
 use current::Current;
 use phase::batch_limit;
 pub use phase::{Phase, MAX_FINE_ROUNDS};
-pub use work::{answer, answer_each, map_config, map_settings, MapAnswer, MapCoarse, MapWork};
+pub use work::{
+    answer, answer_each, map_config, map_settings, MapAnswer, MapCoarse, MapWork, TraceJob,
+};
 
 /// A hand-out: its index in the list of batches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -103,6 +105,7 @@ impl CurveFill {
             seeds: Vec::new(),
             tried: Vec::new(),
             traced: Vec::new(),
+            halves: Vec::new(),
             curves: Vec::new(),
             cells: vec![None; n],
             asked: vec![false; n],
@@ -141,7 +144,7 @@ impl CurveFill {
             (Phase::Coarse, Some(&i)) => (cur.coarse_jobs[i].alpha_deg, cur.coarse_jobs[i].k),
             (Phase::Segments, Some(&i)) => (cur.segment_jobs[i].alpha_deg, cur.segment_jobs[i].k),
             (Phase::Traces { .. }, Some(&i)) => {
-                let p = &cur.tried[i].params;
+                let p = &cur.tried[i / 2].params;
                 (p.alpha0_deg, p.stiffness)
             }
             (_, Some(&i)) => (cur.grid.alpha().value(i % w), cur.grid.k().value(i / w)),

@@ -7,8 +7,8 @@ use crate::model::maps::fixed_points::find_walking;
 use crate::model::maps::gait::GaitChoice;
 use crate::model::plant::params::Params;
 use crate::model::studies::continuation::{
-    coarse_cell, coarse_params, trace_seed, trace_segment, BoundariesConfig, CellJob, Change,
-    CoarseCell, Curve, SegmentJob, Window,
+    coarse_cell, coarse_params, trace_seed_half, trace_segment, BoundariesConfig, CellJob, Change,
+    CoarseCell, CurveHalf, SegmentJob, Way, Window,
 };
 use crate::model::studies::scan::{
     scan_cell, scan_cell_searched, Cell, Guess, ScanGrid, ScanSettings,
@@ -37,6 +37,15 @@ pub fn map_settings() -> ScanSettings {
     ScanSettings::new(GaitChoice::Both)
 }
 
+/// One half of a seed's curve (`boundaries::trace_seed_half`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TraceJob {
+    /// The seed: a change located on a branch.
+    pub seed: Change,
+    /// Which way from it.
+    pub way: Way,
+}
+
 /// What a worker computes for the map.
 #[derive(Clone, Debug, PartialEq)]
 pub enum MapWork {
@@ -44,8 +53,9 @@ pub enum MapWork {
     Coarse(Vec<CellJob>),
     /// Segments of branches between coarse cells.
     Segments(Vec<SegmentJob>),
-    /// Seeds to trace into curves.
-    Traces(Vec<Change>),
+    /// Halves of seeds' curves to trace (each half alone, so that two
+    /// workers trace a curve at once).
+    Traces(Vec<TraceJob>),
     /// Fine cells of the grid (index `k index · α0 count + α0 index`),
     /// each with its continuation hints.
     Cells {
@@ -73,8 +83,8 @@ pub enum MapAnswer {
     Coarse(Vec<MapCoarse>),
     /// To [`MapWork::Segments`]: each segment's seeds.
     Segments(Vec<Vec<Change>>),
-    /// To [`MapWork::Traces`]: each seed's curve, if it could be traced.
-    Traces(Vec<Option<Curve>>),
+    /// To [`MapWork::Traces`]: each half, if it could be traced.
+    Traces(Vec<Option<CurveHalf>>),
     /// To [`MapWork::Cells`].
     Cells(Vec<Cell>),
 }
@@ -177,9 +187,11 @@ pub fn answer_each(grid: &ScanGrid, work: &MapWork, beat: &mut dyn FnMut()) -> M
             each(jobs.len(), &mut |i| out.push(trace_segment(&jobs[i], &cfg)));
             MapAnswer::Segments(out)
         }
-        MapWork::Traces(seeds) => {
-            let mut out = Vec::with_capacity(seeds.len());
-            each(seeds.len(), &mut |i| out.push(trace_seed(&seeds[i], &cfg)));
+        MapWork::Traces(jobs) => {
+            let mut out = Vec::with_capacity(jobs.len());
+            each(jobs.len(), &mut |i| {
+                out.push(trace_seed_half(&jobs[i].seed, &cfg, jobs[i].way))
+            });
             MapAnswer::Traces(out)
         }
         MapWork::Cells { cells, hints } => {

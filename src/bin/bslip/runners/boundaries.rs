@@ -3,8 +3,9 @@
 
 use crate::failure::Failure;
 use bslip::model::studies::continuation::{
-    coarse_cell, coarse_jobs, first_of_each, merge, segment_jobs, trace_seed, trace_segment,
-    uncovered, Boundaries, BoundariesConfig, Change, CoarseCell, Curve, MAX_ROUNDS,
+    coarse_cell, coarse_jobs, first_of_each, join_seed, merge, segment_jobs, trace_seed_half,
+    trace_segment, uncovered, Boundaries, BoundariesConfig, Change, CoarseCell, Curve, CurveHalf,
+    Way, MAX_ROUNDS,
 };
 use rayon::prelude::*;
 
@@ -32,7 +33,20 @@ pub fn compute(cfg: &BoundariesConfig, progress: bool) -> Result<Boundaries, Fai
             break;
         }
         note(format!("round {}: {} curves…", round + 1, todo.len()));
-        let traced: Vec<Curve> = todo.par_iter().filter_map(|s| trace_seed(s, cfg)).collect();
+        // Each curve's two halves at once (`trace_seed`'s curve, joined).
+        let halves: Vec<(&Change, Way)> = todo
+            .iter()
+            .flat_map(|s| Way::BOTH.map(|w| (s, w)))
+            .collect();
+        let halves: Vec<Option<CurveHalf>> = halves
+            .par_iter()
+            .map(|&(s, w)| trace_seed_half(s, cfg, w))
+            .collect();
+        let traced: Vec<Curve> = todo
+            .iter()
+            .zip(halves.chunks(2))
+            .filter_map(|(s, h)| join_seed(s, cfg, h[0].clone(), h[1].clone()))
+            .collect();
         curves.extend(traced);
         tried.extend(todo);
     }

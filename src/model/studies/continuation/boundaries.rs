@@ -22,7 +22,9 @@
 use super::branch::{Continuation, Start};
 use super::change::{Change, ChangeKind};
 use super::config::ContinuationConfig;
-use super::curve::{trace_curve, Curve, Window};
+use super::curve::{
+    join_halves, trace_curve, trace_half, Curve, CurveError, CurveHalf, Way, Window,
+};
 use super::problem::{scale, Period};
 use crate::model::maps::fixed_points::find_walking;
 use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
@@ -371,12 +373,39 @@ pub fn first_of_each(seeds: Vec<Change>) -> Vec<Change> {
 /// One seed's curve, traced to one fine step beyond the window (so that a
 /// curve at the window's edge lies between the edge's cells).
 pub fn trace_seed(seed: &Change, cfg: &BoundariesConfig) -> Option<Curve> {
+    trace_curve(seed, &traced_window(cfg), &cfg.continuation).ok()
+}
+
+/// The window a seed's curve is traced in: the boundaries' window and one
+/// coarse step more each way.
+fn traced_window(cfg: &BoundariesConfig) -> Window {
     let w = &cfg.window;
-    let wider = Window {
+    Window {
         alpha: (w.alpha.0 - cfg.steps.0, w.alpha.1 + cfg.steps.0),
         k: (w.k.0 - cfg.steps.1, w.k.1 + cfg.steps.1),
-    };
-    trace_curve(seed, &wider, &cfg.continuation).ok()
+    }
+}
+
+/// One half of [`trace_seed`]'s curve (`trace_half` in its window), so that
+/// the two can be traced at once; [`join_seed`] joins them.
+pub fn trace_seed_half(seed: &Change, cfg: &BoundariesConfig, way: Way) -> Option<CurveHalf> {
+    trace_half(seed, &traced_window(cfg), &cfg.continuation, way).ok()
+}
+
+/// [`trace_seed`]'s curve from its halves ([`trace_seed_half`]), the same
+/// curve ([`join_halves`]: a forward half that closed is the whole curve,
+/// and then the backward half is not looked at).
+pub fn join_seed(
+    seed: &Change,
+    cfg: &BoundariesConfig,
+    forward: Option<CurveHalf>,
+    backward: Option<CurveHalf>,
+) -> Option<Curve> {
+    let no = || CurveError::NoSeed;
+    join_halves(seed, &cfg.continuation, forward.ok_or_else(no), || {
+        backward.ok_or_else(no)
+    })
+    .ok()
 }
 
 /// `curves` without those that lie along another of the same kind (of

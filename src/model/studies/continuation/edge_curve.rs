@@ -6,21 +6,22 @@ use super::change::Change;
 use super::config::ContinuationConfig;
 use super::linear::Vector;
 use super::locate::locate_end;
-use super::plane_curve::{
-    curve_point, join, plane_of, CurveEnd, CurveError, CurvePoint, Window, PLANE,
-};
+use super::plane_curve::{curve_point, plane_of, CurveEnd, CurveError, CurvePoint, Window, PLANE};
 use super::problem::{scale, Eval, Problem};
 use super::system::Across;
 use super::tracer::{correct, tangent_at, Tracer};
 
-/// An edge: each next point by continuing the branch across the curve so
-/// far and locating where it ends.
+/// An edge one way (`sign`: +1 forward, −1 backward) from the change: each
+/// next point by continuing the branch across the curve so far and
+/// locating where it ends. The seed's point, the points after it and how
+/// that half ends.
 pub(super) fn trace_edge(
     change: &Change,
     problem: Problem,
     window: &Window,
     cfg: &ContinuationConfig,
-) -> Result<(Vec<CurvePoint>, [CurveEnd; 2]), CurveError> {
+    sign: f64,
+) -> Result<(CurvePoint, Vec<CurvePoint>, CurveEnd), CurveError> {
     let held = PLANE
         .iter()
         .position(|p| *p == change.param)
@@ -53,8 +54,7 @@ pub(super) fn trace_edge(
             Err(_) => return Err(CurveError::NoSeed),
         }
     };
-    let mut halves = Vec::new();
-    for sign in [1.0, -1.0] {
+    {
         let mut pts: Vec<CurvePoint> = Vec::new();
         // The last edge point's state, and the state of the last start
         // inside (the better guess: the edge point's own state may lie just
@@ -111,9 +111,8 @@ pub(super) fn trace_edge(
                 Crossed::NoStart => h *= 0.5,
             }
         };
-        halves.push((pts, end));
+        Ok((seed_pt, pts, end))
     }
-    Ok(join(seed_pt, halves))
 }
 
 /// What continuing a branch across an edge found.

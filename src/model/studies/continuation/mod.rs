@@ -36,13 +36,16 @@ mod words;
 
 pub use boundaries::{
     boundaries, coarse_cell, coarse_jobs, coarse_params, distance_to, first_of_each, is_seed,
-    merge, segment_jobs, trace_seed, trace_segment, uncovered, Boundaries, BoundariesConfig,
-    CellJob, CoarseCell, SegmentJob, MAX_ROUNDS, ON_CURVE,
+    join_seed, merge, segment_jobs, trace_seed, trace_seed_half, trace_segment, uncovered,
+    Boundaries, BoundariesConfig, CellJob, CoarseCell, SegmentJob, MAX_ROUNDS, ON_CURVE,
 };
 pub use branch::{Continuation, Start, SYMMETRIC_START};
 pub use change::{Change, ChangeKind, EndCause};
 pub use config::ContinuationConfig;
-pub use curve::{trace_curve, Curve, CurveEnd, CurveError, CurvePoint, Window};
+pub use curve::{
+    join_halves, trace_curve, trace_half, Curve, CurveEnd, CurveError, CurveHalf, CurvePoint, Way,
+    Window,
+};
 pub use end::{locate_margin_end, MarginEnd, NoMarginEnd};
 pub use margin::Margin;
 pub use mirror::mirror_offset;

@@ -1,12 +1,13 @@
 //! A test-function curve: a change of the eigenvalues (or the apex's own
 //! limit) continued in (u, α0, k) with its test function ψ = 0
-//! ([`super::system::ChangeCurve`]), in both directions from the change.
+//! ([`super::system::ChangeCurve`]), one way from the change (`sign`: +1
+//! forward, −1 backward; `curve.rs` joins the two).
 
 use super::change::{Change, EndCause};
 use super::config::ContinuationConfig;
 use super::locate::{locate_end, locate_zero};
 use super::plane_curve::{
-    clip, curve_point, join, outside, CurveEnd, CurveError, CurvePoint, Window, PLANE, STALL,
+    clip, curve_point, outside, CurveEnd, CurveError, CurvePoint, Window, PLANE, STALL,
 };
 use super::problem::{Eval, Orbit, Problem};
 use super::system::{ChangeCurve, CurveTest};
@@ -38,14 +39,16 @@ pub(super) fn bounds_stability(test: CurveTest, orbit: Orbit, e: &Eval) -> bool 
     other.abs() < 1.0
 }
 
-/// A test-function curve in both directions from the change.
+/// A test-function curve one way (`sign`) from the change: the seed's
+/// point, the points after it and how that half ends.
 pub(super) fn trace_test(
     change: &Change,
     problem: Problem,
     test: CurveTest,
     window: &Window,
     cfg: &ContinuationConfig,
-) -> Result<(Vec<CurvePoint>, [CurveEnd; 2]), CurveError> {
+    sign: f64,
+) -> Result<(CurvePoint, Vec<CurvePoint>, CurveEnd), CurveError> {
     let d = problem.orbit.dim();
     let n = d + 2;
     let sys = ChangeCurve::new(problem, test, cfg);
@@ -59,8 +62,7 @@ pub(super) fn trace_test(
     let (seed, _) = correct(&sys, cfg, &x0, &t_hold).map_err(|_| CurveError::NoSeed)?;
     let orbit = sys.problem.orbit;
     let mark = |e: &Eval| curve_point(&sys.problem, e, bounds_stability(test, orbit, e));
-    let mut halves: Vec<(Vec<CurvePoint>, CurveEnd)> = Vec::new();
-    for sign in [1.0, -1.0] {
+    {
         let mut prev = [0.0; 4];
         prev[d + 1 - held] = sign;
         let t = tangent_at(&sys, &seed, &prev)
@@ -145,10 +147,6 @@ pub(super) fn trace_test(
                 }
             }
         };
-        halves.push((pts, end));
-        if matches!(end, CurveEnd::Closed) {
-            break;
-        }
+        Ok((mark(&seed.eval), pts, end))
     }
-    Ok(join(mark(&seed.eval), halves))
 }

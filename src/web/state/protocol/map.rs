@@ -1,14 +1,14 @@
 //! The curve map's messages as numbers ([`super::pack`]): its work
-//! (`bslip::schedule::MapWork`: coarse cells, segments, seeds to trace,
-//! fine cells) and the answers (`bslip::schedule::MapAnswer`), every field
+//! (`bslip::schedule::MapWork`: coarse cells, segments, halves of curves
+//! to trace, fine cells) and the answers (`bslip::schedule::MapAnswer`), every field
 //! kept, so that the page's curves are the worker's to the last bit.
 
 use super::pack::{Pack, Reader};
 use bslip::model::studies::continuation::{
-    CellJob, CoarseCell, Curve, CurveEnd, CurvePoint, SegmentJob,
+    CellJob, CoarseCell, CurveEnd, CurveHalf, CurvePoint, SegmentJob, Way,
 };
 use bslip::model::studies::scan::{Cell, CellClass, CellSource};
-use bslip::schedule::curves::{MapAnswer, MapCoarse, MapWork};
+use bslip::schedule::curves::{MapAnswer, MapCoarse, MapWork, TraceJob};
 
 impl Pack for CellJob {
     fn pack(&self, out: &mut Vec<f64>) {
@@ -194,28 +194,36 @@ impl Pack for CurveEnd {
     }
 }
 
-impl Pack for Curve {
+impl Pack for CurveHalf {
     fn pack(&self, out: &mut Vec<f64>) {
-        self.kind.pack(out);
-        self.gait.pack(out);
-        self.period.pack(out);
-        self.symmetric.pack(out);
-        self.energy.pack(out);
-        self.points.pack(out);
-        self.ends[0].pack(out);
-        self.ends[1].pack(out);
         self.seed.pack(out);
+        self.points.pack(out);
+        self.end.pack(out);
     }
     fn unpack(r: &mut Reader) -> Option<Self> {
-        Some(Curve {
-            kind: Pack::unpack(r)?,
-            gait: Pack::unpack(r)?,
-            period: Pack::unpack(r)?,
-            symmetric: Pack::unpack(r)?,
-            energy: Pack::unpack(r)?,
-            points: Pack::unpack(r)?,
-            ends: [Pack::unpack(r)?, Pack::unpack(r)?],
+        Some(CurveHalf {
             seed: Pack::unpack(r)?,
+            points: Pack::unpack(r)?,
+            end: Pack::unpack(r)?,
+        })
+    }
+}
+
+impl Pack for TraceJob {
+    fn pack(&self, out: &mut Vec<f64>) {
+        self.seed.pack(out);
+        out.push(match self.way {
+            Way::Forward => 0.0,
+            Way::Backward => 1.0,
+        });
+    }
+    fn unpack(r: &mut Reader) -> Option<Self> {
+        Some(TraceJob {
+            seed: Pack::unpack(r)?,
+            way: match r.whole(1.0)? {
+                0 => Way::Forward,
+                _ => Way::Backward,
+            },
         })
     }
 }

@@ -5,7 +5,10 @@
 // (`cargo run --release --example map_schedule -- --ceiling`), before and
 // after the page's runs. Also the fill from the first worker's start
 // (`bslipPerf.mapFirstReadyMs` taken off: loading the module takes as long
-// with any number of workers) and its speed-up.
+// with any number of workers) and its speed-up. And the same page's refill
+// at 816 J after Es was moved to 820 J and back (`warm`): the engine has
+// compiled the module's hot code by then, which on a cold first fill it
+// does on the same two cores as the workers.
 // Needs the release build in dist/ (trunk build --release --public-url ./),
 // or the one in $BSLIP_DIST (e.g. a copy of an earlier build, to compare).
 //   node scripts/bench-pool.mjs [runs=5]
@@ -22,14 +25,29 @@ const ceiling = () => JSON.parse(execFileSync(join(root, 'target/release/example
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'] });
 const srv = await serve(process.env.BSLIP_DIST || join(root, 'dist'));
 
-/** One fill: its time from the start and the workers' own compute time (summed). */
+/** One fill: its time from the start and the workers' own compute time
+ * (summed); then, in the same page, the refill after Es is moved to 820 J
+ * and back to 816 J (`warm`: the workers' code compiled and tiered up by
+ * the fills before, as when a lecturer moves a slider). */
 async function fill(pool) {
   const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   await ctx.addInitScript((n) => { window.bslipTestPoolSize = n; }, pool);
   const page = await ctx.newPage();
   await page.goto(`${srv.url}?panels=controls,readouts,map&autoplay=0`);
-  await page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
-  const r = await page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs, firstReadyMs: window.bslipPerf.mapFirstReadyMs }));
+  const done = () => page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
+  const read = () => page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs, firstReadyMs: window.bslipPerf.mapFirstReadyMs }));
+  await done();
+  const r = await read();
+  for (const energy of ['820', '816']) {
+    await page.evaluate((energy) => {
+      const e = document.getElementById('energy');
+      e.value = energy;
+      e.dispatchEvent(new Event('input', { bubbles: true }));
+    }, energy);
+    await page.waitForFunction(() => !Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 10000 });
+    await done();
+  }
+  r.warm = await read();
   await ctx.close();
   return r;
 }
@@ -40,9 +58,13 @@ const busy = { 1: [], 2: [] };
 // The fill once the first worker has loaded (the module's start, the same
 // for any pool size, taken off).
 const fromReady = { 1: [], 2: [] };
+const warm = { 1: [], 2: [] };
+const warmBusy = { 1: [], 2: [] };
 for (let i = 0; i < runs; i++) {
   for (const n of [1, 2]) {
     const r = await fill(n);
+    warm[n].push(+r.warm.ms.toFixed(0));
+    warmBusy[n].push(+r.warm.busyMs.toFixed(0));
     times[n].push(+r.ms.toFixed(0));
     busy[n].push(+r.busyMs.toFixed(0));
     fromReady[n].push(+(r.ms - r.firstReadyMs).toFixed(0));
@@ -62,6 +84,8 @@ console.log(JSON.stringify({
   // The workers' compute summed, 2 against 1: above 1, each worker
   // computes slower while two run (the machine's cores are shared).
   computeGrowth: +(median(busy[2]) / median(busy[1])).toFixed(3),
+  // The refill at 816 J in the same page after two fills before it.
+  warm: { runs: warm, workersComputeMs: warmBusy, speedup: +(median(warm[1]) / median(warm[2])).toFixed(3), computeGrowth: +(median(warmBusy[2]) / median(warmBusy[1])).toFixed(3) },
   nativeCeiling: { before, after },
 }));
 await browser.close();

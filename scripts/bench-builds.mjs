@@ -22,19 +22,21 @@ if (!(runs > 0) || dirs.length < 2) {
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'] });
 const servers = [];
 for (const d of dirs) servers.push(await serve(d));
-const results = dirs.map(() => ({ mapMs: [], mapHeldMs: [], mapBusyMs: [], basinFullMs: [], stepUs: [], searchMs: [], branchMs: [] }));
+const results = dirs.map(() => ({ mapMs: [], mapHeldMs: [], mapBusyMs: [], mapReplyMaxMs: [], basinFullMs: [], stepUs: [], searchMs: [], branchMs: [] }));
 for (let i = 0; i < runs; i++) {
   for (let j = 0; j < dirs.length; j++) {
     const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
     const page = await ctx.newPage();
     await page.goto(`${servers[j].url}${process.env.BENCH_QUERY || '?panels=controls,readouts,map&autoplay=0'}`);
     await page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
-    const { mapFullMs: mapMs, mapHeldMs, mapBusyMs, basinFullMs } = await page.evaluate(() => window.bslipPerf);
+    const { mapFullMs: mapMs, mapHeldMs, mapBusyMs, mapReplyMaxMs, basinFullMs } = await page.evaluate(() => window.bslipPerf);
     const b = await page.evaluate(() => window.bslipBench(31));
     const r = results[j];
     r.mapMs.push(Math.round(mapMs));
     r.mapHeldMs.push(Math.round(mapHeldMs));
     r.mapBusyMs.push(Math.round(mapBusyMs));
+    // The longest the main thread took over one of the map's replies.
+    r.mapReplyMaxMs.push(Math.round(mapReplyMaxMs));
     r.basinFullMs.push(Math.round(basinFullMs));
     r.stepUs.push(+b.stepUs.toFixed(2));
     r.searchMs.push(+b.searchMs.toFixed(2));

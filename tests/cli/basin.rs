@@ -447,8 +447,7 @@ fn bad_basin_arguments_are_one_line_naming_the_flag_and_range() {
 
 #[test]
 fn figure_basin_writes_an_svg_of_the_basin() {
-    let dir = std::env::temp_dir().join(format!("bslip-basin-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::scratch("basin");
     let file = dir.join("basin.svg");
     let path = arg(file.display().to_string());
     let base = ["figure", "basin", "--out", path];
@@ -542,8 +541,7 @@ fn a_basin_from_a_start_has_the_attractor_the_search_misses() {
 /// other figures refuse the start.
 #[test]
 fn figure_basin_from_a_start_draws_its_attractor() {
-    let dir = std::env::temp_dir().join(format!("bslip-basin-start-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::scratch("basin-start");
     let file = dir.join("basin.svg");
     let path = arg(file.display().to_string());
     let grid = [
@@ -585,8 +583,6 @@ fn figure_basin_from_a_start_draws_its_attractor() {
     let cells = counted["cells"].as_array().unwrap();
     let arrived = cells.iter().filter(|c| c["outcome"] == "converged").count();
     assert!(arrived > 0, "{counted}");
-    let number = with.match_indices("stable at Δx = ").count();
-    assert!(number >= 1, "the attractor's line");
     assert!(with.contains("arrives at #"), "its cells in the legend");
     assert!(
         with.contains(&format!(

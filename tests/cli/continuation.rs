@@ -247,8 +247,7 @@ fn continue_and_boundaries_refuse_bad_input_in_one_line() {
 
 #[test]
 fn the_figures_are_drawn() {
-    let dir = std::env::temp_dir().join(format!("bslip-cont-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::scratch("cont");
     let bif = dir.join("bif.svg");
     let out = stdout_of(&[
         "figure",

@@ -90,6 +90,14 @@ pub fn arg(text: String) -> &'static str {
     Box::leak(text.into_boxed_str())
 }
 
+/// A folder of this test process for `name`'s output files
+/// (`bslip-{name}-{pid}` in the system's temporary folder), created.
+pub fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("bslip-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
 /// `command`, the preset's `--alpha --k --energy` (numbers as a user types
 /// them, from `model::studies::presets`), then `extra`.
 pub fn at(command: &[&'static str], p: &Preset, extra: &[&'static str]) -> Vec<&'static str> {

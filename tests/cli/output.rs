@@ -459,8 +459,7 @@ fn figure_4a_reports_progress_into_a_pipe() {
     // Figure 4a takes minutes; with stderr not a terminal (here a pipe) it
     // said nothing until it was done. Now a line per scan first, lines while
     // it runs and one at the end of each scan, with the cells of each.
-    let dir = std::env::temp_dir().join(format!("bslip-4a-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::scratch("4a");
     let file = dir.join("4a.svg");
     let path = arg(file.display().to_string());
     let args = [

@@ -41,24 +41,28 @@ fn segments_cross(a: P, b: P, c: P, d: P) -> bool {
     o1 * o2 <= 0.0 && o3 * o4 <= 0.0 && (o1 != 0.0 || o2 != 0.0 || o3 != 0.0 || o4 != 0.0)
 }
 
+impl Polyline {
+    /// The polyline through `points` (continuation units), with its box.
+    fn of(points: Vec<P>) -> Polyline {
+        let lo = points.iter().fold((f64::INFINITY, f64::INFINITY), |m, p| {
+            (m.0.min(p.0), m.1.min(p.1))
+        });
+        let hi = points
+            .iter()
+            .fold((f64::NEG_INFINITY, f64::NEG_INFINITY), |m, p| {
+                (m.0.max(p.0), m.1.max(p.1))
+            });
+        Polyline { points, lo, hi }
+    }
+}
+
 impl Separators {
     /// The separators of `curves`.
     pub fn new(curves: &[Curve]) -> Separators {
         let lines = curves
             .iter()
             .filter(|c| !c.points.is_empty())
-            .map(|c| {
-                let points: Vec<P> = c.points.iter().map(|p| unit(p.alpha_deg, p.k)).collect();
-                let lo = points.iter().fold((f64::INFINITY, f64::INFINITY), |m, p| {
-                    (m.0.min(p.0), m.1.min(p.1))
-                });
-                let hi = points
-                    .iter()
-                    .fold((f64::NEG_INFINITY, f64::NEG_INFINITY), |m, p| {
-                        (m.0.max(p.0), m.1.max(p.1))
-                    });
-                Polyline { points, lo, hi }
-            })
+            .map(|c| Polyline::of(c.points.iter().map(|p| unit(p.alpha_deg, p.k)).collect()))
             .collect();
         Separators { lines }
     }
@@ -293,15 +297,7 @@ mod tests {
                             unit(p.0, p.1)
                         })
                         .collect::<Vec<P>>();
-                    let lo = points.iter().fold((f64::INFINITY, f64::INFINITY), |m, q| {
-                        (m.0.min(q.0), m.1.min(q.1))
-                    });
-                    let hi = points
-                        .iter()
-                        .fold((f64::NEG_INFINITY, f64::NEG_INFINITY), |m, q| {
-                            (m.0.max(q.0), m.1.max(q.1))
-                        });
-                    Polyline { points, lo, hi }
+                    Polyline::of(points)
                 })
                 .collect();
             let seps = Separators { lines };

@@ -54,65 +54,63 @@ pub(super) fn trace_edge(
             Err(_) => return Err(CurveError::NoSeed),
         }
     };
-    {
-        let mut pts: Vec<CurvePoint> = Vec::new();
-        // The last edge point's state, and the state of the last start
-        // inside (the better guess: the edge point's own state may lie just
-        // outside the next point's domain).
-        let (mut q, mut u) = (q0, [x0[0], x0[1]]);
-        let mut u_in: Option<[f64; 2]> = None;
-        let mut n = n0;
-        let mut tau = [-sign * n0[1], sign * n0[0]];
-        let mut h = cfg.initial_step * 4.0;
-        let end = loop {
-            if pts.len() >= cfg.max_points {
-                break CurveEnd::PointLimit;
-            }
-            if h < 1e-4 {
-                break CurveEnd::Lost;
-            }
-            let p = [q[0] + h * tau[0], q[1] + h * tau[1]];
-            let guesses: Vec<[f64; 2]> = u_in.into_iter().chain([u]).collect();
-            match cross(&problem, &fine, tol, p, n, &guesses, h) {
-                Crossed::End { at, theta } => {
-                    // Until two points give the curve's direction, any
-                    // crossing will do; then a large offset means the
-                    // step was too long for the curve's bend.
-                    if !pts.is_empty() && theta.abs() > 0.5 * h {
-                        h *= 0.5;
-                        continue;
-                    }
-                    let qn = plane_of(&at.x_full, d);
-                    if !window.contains(qn[0] * scale(PLANE[0]), qn[1] * scale(PLANE[1])) {
-                        break CurveEnd::Window;
-                    }
-                    let step = [qn[0] - q[0], qn[1] - q[1]];
-                    let len = step[0].hypot(step[1]);
-                    if len == 0.0 {
-                        break CurveEnd::Lost;
-                    }
-                    let t_new = [step[0] / len, step[1] / len];
-                    // The normal keeps its side.
-                    let mut n_new = [t_new[1], -t_new[0]];
-                    if n_new[0] * n[0] + n_new[1] * n[1] < 0.0 {
-                        n_new = [-n_new[0], -n_new[1]];
-                    }
-                    pts.push(mark(&at.eval, at.stable));
-                    q = qn;
-                    u = [at.eval_u[0], at.eval_u[1]];
-                    u_in = Some(at.start_u);
-                    tau = t_new;
-                    n = n_new;
-                    if theta.abs() < 0.1 * h {
-                        h = (h * 1.5).min(4.0 * cfg.max_step);
-                    }
+    let mut pts: Vec<CurvePoint> = Vec::new();
+    // The last edge point's state, and the state of the last start
+    // inside (the better guess: the edge point's own state may lie just
+    // outside the next point's domain).
+    let (mut q, mut u) = (q0, [x0[0], x0[1]]);
+    let mut u_in: Option<[f64; 2]> = None;
+    let mut n = n0;
+    let mut tau = [-sign * n0[1], sign * n0[0]];
+    let mut h = cfg.initial_step * 4.0;
+    let end = loop {
+        if pts.len() >= cfg.max_points {
+            break CurveEnd::PointLimit;
+        }
+        if h < 1e-4 {
+            break CurveEnd::Lost;
+        }
+        let p = [q[0] + h * tau[0], q[1] + h * tau[1]];
+        let guesses: Vec<[f64; 2]> = u_in.into_iter().chain([u]).collect();
+        match cross(&problem, &fine, tol, p, n, &guesses, h) {
+            Crossed::End { at, theta } => {
+                // Until two points give the curve's direction, any
+                // crossing will do; then a large offset means the
+                // step was too long for the curve's bend.
+                if !pts.is_empty() && theta.abs() > 0.5 * h {
+                    h *= 0.5;
+                    continue;
                 }
-                Crossed::Turns => break CurveEnd::Turns,
-                Crossed::NoStart => h *= 0.5,
+                let qn = plane_of(&at.x_full, d);
+                if !window.contains(qn[0] * scale(PLANE[0]), qn[1] * scale(PLANE[1])) {
+                    break CurveEnd::Window;
+                }
+                let step = [qn[0] - q[0], qn[1] - q[1]];
+                let len = step[0].hypot(step[1]);
+                if len == 0.0 {
+                    break CurveEnd::Lost;
+                }
+                let t_new = [step[0] / len, step[1] / len];
+                // The normal keeps its side.
+                let mut n_new = [t_new[1], -t_new[0]];
+                if n_new[0] * n[0] + n_new[1] * n[1] < 0.0 {
+                    n_new = [-n_new[0], -n_new[1]];
+                }
+                pts.push(mark(&at.eval, at.stable));
+                q = qn;
+                u = [at.eval_u[0], at.eval_u[1]];
+                u_in = Some(at.start_u);
+                tau = t_new;
+                n = n_new;
+                if theta.abs() < 0.1 * h {
+                    h = (h * 1.5).min(4.0 * cfg.max_step);
+                }
             }
-        };
-        Ok((seed_pt, pts, end))
-    }
+            Crossed::Turns => break CurveEnd::Turns,
+            Crossed::NoStart => h *= 0.5,
+        }
+    };
+    Ok((seed_pt, pts, end))
 }
 
 /// What continuing a branch across an edge found.

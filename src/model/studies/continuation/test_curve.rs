@@ -62,91 +62,89 @@ pub(super) fn trace_test(
     let (seed, _) = correct(&sys, cfg, &x0, &t_hold).map_err(|_| CurveError::NoSeed)?;
     let orbit = sys.problem.orbit;
     let mark = |e: &Eval| curve_point(&sys.problem, e, bounds_stability(test, orbit, e));
-    {
-        let mut prev = [0.0; 4];
-        prev[d + 1 - held] = sign;
-        let t = tangent_at(&sys, &seed, &prev)
-            .or_else(|| {
-                let mut alt = [0.0; 4];
-                alt[d + held] = sign;
-                tangent_at(&sys, &seed, &alt)
-            })
-            .ok_or(CurveError::NoSeed)?;
-        let mut tracer = Tracer {
-            point: seed.clone(),
-            tangent: t,
-            h: cfg.initial_step,
-        };
-        let mut pts = Vec::new();
-        let mut farthest: f64 = 0.0;
-        // The arclength of the last STALL steps: a curve that crawls has
-        // met a singular point (it is not followed on).
-        let mut recent: std::collections::VecDeque<f64> = std::collections::VecDeque::new();
-        let end = loop {
-            if pts.len() >= cfg.max_points {
-                break CurveEnd::PointLimit;
-            }
-            if recent.len() == STALL && recent.iter().sum::<f64>() < cfg.initial_step {
-                break CurveEnd::Lost;
-            }
-            match tracer.step(&sys, cfg) {
-                Err(stuck) => {
-                    let (last, cause) =
-                        locate_end(&sys, cfg, &tracer.point, &tracer.tangent, stuck.sigma);
-                    if last.x != tracer.point.x {
-                        pts.push(mark(&last.eval));
-                    }
-                    break match cause {
-                        EndCause::NotSmooth => CurveEnd::Lost,
-                        cause => CurveEnd::Grazes { cause },
-                    };
+    let mut prev = [0.0; 4];
+    prev[d + 1 - held] = sign;
+    let t = tangent_at(&sys, &seed, &prev)
+        .or_else(|| {
+            let mut alt = [0.0; 4];
+            alt[d + held] = sign;
+            tangent_at(&sys, &seed, &alt)
+        })
+        .ok_or(CurveError::NoSeed)?;
+    let mut tracer = Tracer {
+        point: seed.clone(),
+        tangent: t,
+        h: cfg.initial_step,
+    };
+    let mut pts = Vec::new();
+    let mut farthest: f64 = 0.0;
+    // The arclength of the last STALL steps: a curve that crawls has
+    // met a singular point (it is not followed on).
+    let mut recent: std::collections::VecDeque<f64> = std::collections::VecDeque::new();
+    let end = loop {
+        if pts.len() >= cfg.max_points {
+            break CurveEnd::PointLimit;
+        }
+        if recent.len() == STALL && recent.iter().sum::<f64>() < cfg.initial_step {
+            break CurveEnd::Lost;
+        }
+        match tracer.step(&sys, cfg) {
+            Err(stuck) => {
+                let (last, cause) =
+                    locate_end(&sys, cfg, &tracer.point, &tracer.tangent, stuck.sigma);
+                if last.x != tracer.point.x {
+                    pts.push(mark(&last.eval));
                 }
-                Ok(acc) => {
-                    let new = tracer.point.clone();
-                    recent.push_back(acc.sigma);
-                    if recent.len() > STALL {
-                        recent.pop_front();
+                break match cause {
+                    EndCause::NotSmooth => CurveEnd::Lost,
+                    cause => CurveEnd::Grazes { cause },
+                };
+            }
+            Ok(acc) => {
+                let new = tracer.point.clone();
+                recent.push_back(acc.sigma);
+                if recent.len() > STALL {
+                    recent.pop_front();
+                }
+                if outside(window, &new.eval) {
+                    if let Some(p) = clip(&sys, cfg, &acc.from, &new, window, d) {
+                        pts.push(mark(&p.eval));
                     }
-                    if outside(window, &new.eval) {
-                        if let Some(p) = clip(&sys, cfg, &acc.from, &new, window, d) {
-                            pts.push(mark(&p.eval));
-                        }
-                        break CurveEnd::Window;
-                    }
-                    if test == CurveTest::Eigen(TestKind::ComplexPair) {
-                        let (da, db) = (
-                            discriminant(&acc.from.eval.jacobian),
-                            discriminant(&new.eval.jacobian),
+                    break CurveEnd::Window;
+                }
+                if test == CurveTest::Eigen(TestKind::ComplexPair) {
+                    let (da, db) = (
+                        discriminant(&acc.from.eval.jacobian),
+                        discriminant(&new.eval.jacobian),
+                    );
+                    if changes_sign(da, db) {
+                        let psi = |e: &Eval| discriminant(&e.jacobian);
+                        let at = locate_zero(
+                            &sys,
+                            cfg,
+                            &acc.from,
+                            &acc.from_tangent,
+                            da,
+                            &new,
+                            acc.sigma,
+                            db,
+                            &psi,
                         );
-                        if changes_sign(da, db) {
-                            let psi = |e: &Eval| discriminant(&e.jacobian);
-                            let at = locate_zero(
-                                &sys,
-                                cfg,
-                                &acc.from,
-                                &acc.from_tangent,
-                                da,
-                                &new,
-                                acc.sigma,
-                                db,
-                                &psi,
-                            );
-                            let j = &at.eval.jacobian;
-                            pts.push(mark(&at.eval));
-                            break CurveEnd::Meets {
-                                plus_one: j[0][0] + j[1][1] > 0.0,
-                            };
-                        }
-                    }
-                    pts.push(mark(&new.eval));
-                    let r = distance(&new.x, &seed.x, n);
-                    farthest = farthest.max(r);
-                    if farthest > 4.0 * acc.sigma && r < acc.sigma {
-                        break CurveEnd::Closed;
+                        let j = &at.eval.jacobian;
+                        pts.push(mark(&at.eval));
+                        break CurveEnd::Meets {
+                            plus_one: j[0][0] + j[1][1] > 0.0,
+                        };
                     }
                 }
+                pts.push(mark(&new.eval));
+                let r = distance(&new.x, &seed.x, n);
+                farthest = farthest.max(r);
+                if farthest > 4.0 * acc.sigma && r < acc.sigma {
+                    break CurveEnd::Closed;
+                }
             }
-        };
-        Ok((mark(&seed.eval), pts, end))
-    }
+        }
+    };
+    Ok((mark(&seed.eval), pts, end))
 }

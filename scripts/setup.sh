@@ -26,12 +26,15 @@ fi
 
 logs="$(mktemp -d "${TMPDIR:-/tmp}/bslip-setup-XXXXXX")"
 jobs_started=()
-# `started NAME CMD…`: runs CMD in the background, its output in $logs/NAME.log.
+# `started NAME CMD…`: runs CMD in the background, its output in a file of
+# $logs named after NAME (with every character but letters, digits, '.' and
+# '-' made '_': NAME may hold a path, "node packages for tests/e2e").
+logfile() { printf '%s/%s.log' "$logs" "${1//[^A-Za-z0-9.-]/_}"; }
 started() {
   local name="$1"
   shift
   say "installing ${name}"
-  ("$@") >"$logs/$name.log" 2>&1 &
+  ("$@") >"$(logfile "$name")" 2>&1 &
   jobs_started+=("$name:$!")
 }
 # Waits for every job started; prints the log of each that failed.
@@ -44,7 +47,7 @@ wait_all() {
       say "installed ${name}"
     else
       say "installing ${name} failed; its log:"
-      cat "$logs/$name.log" >&2
+      cat "$(logfile "$name")" >&2
       failed=1
     fi
   done

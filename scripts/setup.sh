@@ -90,7 +90,7 @@ fi
 
 # The tools below are built unoptimised (--debug) and without debug info:
 # they only drive cargo, wasm-bindgen and the browsers. Debug info made
-# trunk's build 2.4 times as long (README.md, "Tests").
+# trunk's build 2.4 times as long (docs/performance.md, "The test run's time").
 export CARGO_PROFILE_DEV_DEBUG=0
 
 # Trunk, at the pinned version.

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PWD/tests/e2e/node_modules/.bin:$PATH"
 # Each step's start is stamped with the minutes and seconds since this
 # script began (a full run from a cold machine is kept under 30 minutes:
-# README.md, "Tests").
+# docs/performance.md, "The test run's time").
 start=$SECONDS
 stamp() { printf '%d:%02d' $(((SECONDS - start) / 60)) $(((SECONDS - start) % 60)); }
 step() { printf '\n== [%s] %s\n' "$(stamp)" "$*"; }

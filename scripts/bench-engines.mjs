@@ -13,6 +13,7 @@
 import { chromium } from '../tests/e2e/node_modules/playwright-core/index.mjs';
 import { launchFirefox, launchWebKit } from '../tests/e2e/engines.mjs';
 import { serve } from '../tests/e2e/serve.mjs';
+import { coldAndWarm } from './map-fill.mjs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -50,22 +51,9 @@ const launch = {
 async function fill(browser) {
   const page = await browser.newPage({ width: 1400, height: 1000 });
   await page.goto(url);
-  const done = () => page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
-  const read = () => page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs }));
-  await done();
-  const cold = await read();
-  for (const energy of ['820', '816']) {
-    await page.evaluate((energy) => {
-      const e = document.getElementById('energy');
-      e.value = energy;
-      e.dispatchEvent(new Event('input', { bubbles: true }));
-    }, energy);
-    await page.waitForFunction(() => !Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 10000 });
-    await done();
-  }
-  const warm = await read();
+  const r = await coldAndWarm(page);
   await page.close();
-  return { cold, warm };
+  return r;
 }
 
 const browsers = {};

@@ -14,6 +14,7 @@
 //   node scripts/bench-pool.mjs [runs=5]
 import { chromium } from '../tests/e2e/node_modules/playwright-core/index.mjs';
 import { serve } from '../tests/e2e/serve.mjs';
+import { coldAndWarm } from './map-fill.mjs';
 import { execFileSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -34,20 +35,8 @@ async function fill(pool) {
   await ctx.addInitScript((n) => { window.bslipTestPoolSize = n; }, pool);
   const page = await ctx.newPage();
   await page.goto(`${srv.url}?panels=controls,readouts,map&autoplay=0`);
-  const done = () => page.waitForFunction(() => Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 180000 });
-  const read = () => page.evaluate(() => ({ ms: window.bslipPerf.mapFullMs, busyMs: window.bslipPerf.mapBusyMs, firstReadyMs: window.bslipPerf.mapFirstReadyMs }));
-  await done();
-  const r = await read();
-  for (const energy of ['820', '816']) {
-    await page.evaluate((energy) => {
-      const e = document.getElementById('energy');
-      e.value = energy;
-      e.dispatchEvent(new Event('input', { bubbles: true }));
-    }, energy);
-    await page.waitForFunction(() => !Number.isFinite(window.bslipPerf?.mapFullMs), null, { timeout: 10000 });
-    await done();
-  }
-  r.warm = await read();
+  const { cold: r, warm } = await coldAndWarm(page);
+  r.warm = warm;
   await ctx.close();
   return r;
 }

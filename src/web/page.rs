@@ -317,6 +317,7 @@ impl Page {
     /// updated, each shown one drawn when its redraw key asks), the
     /// readouts, the host's messages, the notices.
     pub fn frame(&mut self, t: f64) {
+        let began = now();
         let dt = self
             .last_frame
             .map_or(0.0, |l| ((t - l) / 1000.0).clamp(0.0, 0.1));
@@ -388,7 +389,8 @@ impl Page {
         sync::sync_playing(&self.app);
         self.host.after_frame(&mut self.app);
         self.show_notices();
-        self.perf.record(t, now() - t);
+        let end = now();
+        self.perf.record(t, end - t, end - began);
         if !pattern_drawn {
             self.perf.plain(now() - t);
         }

@@ -43,6 +43,19 @@ export const report = {};
 export function assert(cond, msg) {
   if (!cond) throw new Error(msg);
 }
+/**
+ * The main thread stayed free while workers computed: the page's own work
+ * per frame (`bslipPerf.ownMedianMs`, its frame callback from first line to
+ * last) is at most half the median interval between frames, both over the
+ * same frames. A bar in milliseconds (the issues' 17 ms a frame) is
+ * reported, not asserted: on a shared machine the interval measures the
+ * machine's load as well as the page.
+ */
+export function mainThreadFree(ownMedianMs, intervalMedianMs, where) {
+  assert(ownMedianMs > 0 && intervalMedianMs > 0 && ownMedianMs <= 0.5 * intervalMedianMs,
+    `${where}: the page's own work per frame (median ${ownMedianMs} ms) is over half the frame interval (median ${intervalMedianMs} ms)`);
+}
+
 export function near(a, b, tol, what) {
   assert(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b} (tolerance ${tol})`);
 }

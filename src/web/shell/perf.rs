@@ -12,7 +12,13 @@ const KEEP: usize = 600;
 /// Frame-time statistics.
 #[derive(Default)]
 pub struct Perf {
+    /// Each frame's time from the frame's start (the rAF time) to the end
+    /// of the page's callback: the wait before the callback ran (the
+    /// browser's work, worker replies) and the callback itself.
     work: VecDeque<f64>,
+    /// Each frame's callback alone, from its first line to its last: the
+    /// page's own work, published as `ownMedianMs`.
+    own: VecDeque<f64>,
     intervals: VecDeque<f64>,
     last_start: Option<f64>,
     first_frame_ms: Option<f64>,
@@ -74,8 +80,9 @@ fn quantile(v: &VecDeque<f64>, q: f64) -> f64 {
 }
 
 impl Perf {
-    /// Records a frame that started at `start` (ms) and took `work` ms.
-    pub fn record(&mut self, start: f64, work: f64) {
+    /// Records a frame that started at `start` (ms) and ended `work` ms
+    /// later, of which its callback took `own` ms.
+    pub fn record(&mut self, start: f64, work: f64, own: f64) {
         // A test hook: `window.bslipPerfReset = true` starts the statistics
         // afresh at this frame (e.g. when a basin starts filling).
         let w = dom::window();
@@ -97,6 +104,10 @@ impl Perf {
         self.work.push_back(work);
         while self.work.len() > KEEP {
             self.work.pop_front();
+        }
+        self.own.push_back(own);
+        while self.own.len() > KEEP {
+            self.own.pop_front();
         }
         while self.intervals.len() > KEEP {
             self.intervals.pop_front();
@@ -184,6 +195,7 @@ impl Perf {
     /// Forgets the statistics (e.g. when a test starts measuring).
     pub fn reset(&mut self) {
         self.work.clear();
+        self.own.clear();
         self.intervals.clear();
         self.last_start = None;
     }
@@ -195,6 +207,7 @@ impl Perf {
             let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v));
         };
         set("workMedianMs", median(&self.work));
+        set("ownMedianMs", median(&self.own));
         set("stageMedianMs", median(&self.stage));
         set("plotsMedianMs", median(&self.plots));
         set("intervalMedianMs", median(&self.intervals));

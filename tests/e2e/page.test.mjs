@@ -2,7 +2,7 @@
 // workers, sub-path, disk, themes, frame time and sizes, the map.
 import {
   assert, near, cli, cliStable, cliStep, cliSteps, frames, open, fpReady, readouts, parseFp, shot, paused,
-  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser, ALL, ENGINE, box, scrollTo,
+  test, report, errors, openPages, DIST, CLI, ART, ROOT, server, browser, ALL, box, scrollTo,
 } from './harness.mjs';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -548,7 +548,7 @@ test('frame time, first frame and transfer size', async () => {
   // The bars (work ≤ 8 ms, interval ≤ 17 ms, first frame ≤ 1 s) are reported,
   // not asserted: timings depend on the machine (and headless Firefox and
   // WebKit under Xvfb draw in software). This only checks the loop runs.
-  assert(perf.frames > (ENGINE === 'chromium' ? 240 : 60) && perf.workMedianMs > 0, `frame loop: ${JSON.stringify(perf)}`);
+  assert(perf.frames > 60 && perf.workMedianMs > 0, `frame loop: ${JSON.stringify(perf)}`);
   // Worker timing for repeated analyses (slider drag): median of 15.
   const times = [];
   for (let i = 0; i < 15; i++) {

@@ -1,20 +1,10 @@
 // The α0 × k map drawn from curves (issue 19): the page's finished curves at
 // 816 J against `bslip boundaries --energy 816 --json` (the same kinds, every
-// point within 1e-6° and 1e-3 N/m), hovering a curve names it, and the
-// map's time to complete (regions and curves; median of 3 fresh loads, 2
-// workers) against the native full scan of the same slice
-// (`bslip scan --gait both`, 81 × 101 cells) measured in the same run.
-// Timings depend on the machine and its load: reported in
-// artifacts/e2e/measurements.json (`mapCurves`), and only sanity-checked.
-import { execFileSync } from 'node:child_process';
-import { assert, open, test, report, CLI, cli } from './harness.mjs';
-
-/** Wall time (ms) of the CLI run with `args`, and its output. */
-function timed(args) {
-  const t0 = performance.now();
-  const out = execFileSync(CLI, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
-  return { ms: performance.now() - t0, out };
-}
+// point within 1e-6° and 1e-3 N/m), and hovering a curve names it. The
+// map's time against the native full scan (the bar) is a benchmark,
+// `node scripts/bench-curves.mjs` (docs/performance.md); this load's time
+// is reported in artifacts/e2e/measurements.json (`mapCurves`).
+import { assert, open, test, report, cli } from './harness.mjs';
 
 /** The page's curves matched with the CLI's: a list of what differs. */
 function compare(page, native) {
@@ -30,60 +20,40 @@ function compare(page, native) {
   return problems;
 }
 
-test('the map from curves: its curves are `bslip boundaries`, a curve is named on hover, and its time against the native full scan', async () => {
+test('the map from curves: its curves are `bslip boundaries`, a curve is named on hover', async () => {
   const native = cli(['boundaries', '--energy', '816', '--json']);
-  const boundaries = timed(['boundaries', '--energy', '816', '--json']);
-  const scan = timed(['scan', '--energy', '816', '--alpha', '60:80:0.25', '--k', '5000:30000:250', '--gait', 'both', '--csv']);
-  assert(scan.out.trim().split('\n').length === 81 * 101 + 1, 'the native scan has every cell');
   assert(native.curves.length >= 3, `native curves: ${native.curves.length}`);
-  const runs = [];
-  for (let i = 0; i < 3; i++) {
-    const page = await open('?preset=A');
-    await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0 && window.bslipMapCurves, null, { timeout: 180000 });
-    const { perf, curves } = await page.evaluate(() => ({
-      perf: window.bslipPerf,
-      curves: { energy: window.bslipMapCurves.energy, list: window.bslipMapCurves.curves.map((c) => ({ kind: c.kind, points: [...c.points] })) },
-    }));
-    assert(curves.energy === 816, `the map's Es: ${curves.energy}`);
-    const problems = compare(curves.list, native.curves);
-    assert(problems.length === 0, `page vs CLI curves: ${problems.join('; ')}`);
-    runs.push({ fullMs: perf.mapFullMs, heldMs: perf.mapHeldMs, fillMs: perf.mapFullMs - perf.mapHeldMs, curvesMs: perf.mapCurvesMs, coarseMs: perf.mapCoarseMs, cells: perf.mapCells, curves: curves.list.length });
-    if (i === 0) {
-      // Hover the middle of the longest curve: the hover line names it.
-      const c = curves.list.reduce((a, b) => (b.points.length > a.points.length ? b : a));
-      const m = 2 * Math.floor(c.points.length / 4);
-      const [a, k] = [c.points[m], c.points[m + 1]];
-      await page.evaluate(() => document.getElementById('map').scrollIntoView());
-      await page.waitForTimeout(300);
-      const at = await page.evaluate(([a, k]) => {
-        const f = window.bslipMapFrame;
-        const c = document.getElementById('map');
-        const s = c.getBoundingClientRect().width / (c.width / window.devicePixelRatio);
-        return f && [(f[0] + (a - f[4]) / (f[5] - f[4]) * f[2]) * s, (f[1] + (f[7] - k) / (f[7] - f[6]) * f[3]) * s];
-      }, [a, k]);
-      assert(at, 'the map publishes its frame');
-      {
-        const b = await (await page.$('#map')).boundingBox();
-        await page.mouse.move(b.x + at[0], b.y + at[1]);
-        await page.waitForTimeout(200);
-        const text = await page.textContent('#map-info');
-        assert(/on a boundary: /.test(text), `hover at ${a}°, ${k} N/m (${c.kind}): ${text}`);
-        runs[0].hover = text;
-      }
-    }
-    await page._close();
-  }
-  const median = (key) => runs.map((r) => r[key]).sort((a, b) => a - b)[1];
+  const page = await open('?preset=A');
+  await page.waitForFunction(() => window.bslipPerf && window.bslipPerf.mapFullMs > 0 && window.bslipMapCurves, null, { timeout: 180000 });
+  const { perf, curves } = await page.evaluate(() => ({
+    perf: window.bslipPerf,
+    curves: { energy: window.bslipMapCurves.energy, list: window.bslipMapCurves.curves.map((c) => ({ kind: c.kind, points: [...c.points] })) },
+  }));
+  assert(curves.energy === 816, `the map's Es: ${curves.energy}`);
+  const problems = compare(curves.list, native.curves);
+  assert(problems.length === 0, `page vs CLI curves: ${problems.join('; ')}`);
   report.mapCurves = {
-    runs,
-    fullMsMedian: median('fullMs'),
-    fillMsMedian: median('fillMs'),
-    curvesMsMedian: median('curvesMs'),
-    nativeFullScanMs: scan.ms,
-    nativeBoundariesMs: boundaries.ms,
-    fullOverNativeScan: median('fullMs') / scan.ms,
-    fillOverNativeScan: median('fillMs') / scan.ms,
-    curves: native.curves.map((c) => c.kind),
+    fullMs: perf.mapFullMs, heldMs: perf.mapHeldMs, fillMs: perf.mapFullMs - perf.mapHeldMs, curvesMs: perf.mapCurvesMs,
+    coarseMs: perf.mapCoarseMs, cells: perf.mapCells, curves: native.curves.map((c) => c.kind),
   };
-  report.barsMet = { ...(report.barsMet || {}), mapCurves816JComplete2s: median('fullMs') <= 2000, mapCurvesQuarterOfNativeScan: median('fullMs') <= 0.25 * scan.ms };
+  // Hover the middle of the longest curve: the hover line names it.
+  const c = curves.list.reduce((a, b) => (b.points.length > a.points.length ? b : a));
+  const m = 2 * Math.floor(c.points.length / 4);
+  const [a, k] = [c.points[m], c.points[m + 1]];
+  await page.evaluate(() => document.getElementById('map').scrollIntoView());
+  await page.waitForTimeout(300);
+  const at = await page.evaluate(([a, k]) => {
+    const f = window.bslipMapFrame;
+    const c = document.getElementById('map');
+    const s = c.getBoundingClientRect().width / (c.width / window.devicePixelRatio);
+    return f && [(f[0] + (a - f[4]) / (f[5] - f[4]) * f[2]) * s, (f[1] + (f[7] - k) / (f[7] - f[6]) * f[3]) * s];
+  }, [a, k]);
+  assert(at, 'the map publishes its frame');
+  const b = await (await page.$('#map')).boundingBox();
+  await page.mouse.move(b.x + at[0], b.y + at[1]);
+  await page.waitForTimeout(200);
+  const text = await page.textContent('#map-info');
+  assert(/on a boundary: /.test(text), `hover at ${a}°, ${k} N/m (${c.kind}): ${text}`);
+  report.mapCurves.hover = text;
+  await page._close();
 });

@@ -111,14 +111,24 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
 // laid out by the same fontconfig fonts in Firefox, so a second engine's
 // measurement of every language is Firefox's; WebKit's own check in
 // English (above: every layout and size) stays.
-const LANGS = ['en', 'de', 'es', 'fr', 'pt-BR', 'zh-Hans'];
+// One load per size, in German (the longest words, and the words chosen at
+// the page's start); then each other language by a host's bslip:set
+// {lang}, which redraws every canvas (its list of boxes is emptied first,
+// so a canvas left in the old words has none and fails the check).
+const LANGS = ['de', 'en', 'es', 'fr', 'pt-BR', 'zh-Hans'];
 test('text: no canvas label overlaps another or crosses its canvas in any language, at 1280 × 720 and 390 × 844', async () => {
   const problems = [];
   const seen = {};
-  for (const lang of LANGS) {
-    for (const viewport of [VIEWPORTS[0], VIEWPORTS[2]]) {
+  for (const viewport of [VIEWPORTS[0], VIEWPORTS[2]]) {
+    const page = await open(`?preset=A&lang=${LANGS[0]}`, { viewport, init: textBoxes });
+    for (const [i, lang] of LANGS.entries()) {
       const what = `${lang} ${viewport.width} × ${viewport.height}`;
-      const page = await open(`?preset=A&lang=${lang}`, { viewport, init: textBoxes });
+      if (i > 0) {
+        await page.evaluate((lang) => {
+          window.bslipTextBoxes = {};
+          window.postMessage({ type: 'bslip:set', version: 1, params: { lang } }, location.origin);
+        }, lang);
+      }
       await page.waitForFunction((l) => document.documentElement.lang === l, lang, { timeout: 15000 });
       await fpReady(page);
       await page.waitForFunction(() => {
@@ -140,8 +150,8 @@ test('text: no canvas label overlaps another or crosses its canvas in any langua
       const all = [...found, ...clipped, ...wide];
       problems.push(...all.map((p) => `${what}: ${p}`));
       if (all.length) await shot(page, `text-lang-${lang}-${viewport.width}x${viewport.height}`);
-      await page._close();
     }
+    await page._close();
   }
   report.textBoxesLangs = { engine: ENGINE, labels: seen, problems: problems.length };
   assert(problems.length === 0, `${problems.length} text problems:\n    ${problems.slice(0, 40).join('\n    ')}`);

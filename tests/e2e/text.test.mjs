@@ -68,13 +68,24 @@ function textProblems(slack) {
 const LAYOUTS = { default: '', projector: '&theme=projector', present: '&layout=present' };
 const VIEWPORTS = [{ width: 1280, height: 720 }, { width: 901, height: 600 }, { width: 390, height: 844 }];
 
+// One load per layout, at the narrowest size; the wider ones by resizing
+// the page, which refits and redraws every canvas (its list of boxes is
+// emptied first, so a canvas not redrawn has none and fails the check).
+// Narrowest first: once a page is loaded, MiniBrowser's window does not
+// shrink its viewport below 447 px (its toolbar), but it grows.
 test('text: no canvas label overlaps another or crosses its canvas, in the default, projector and present layouts at 1280 × 720, 901 × 600 and 390 × 844', async () => {
   const problems = [];
   const seen = {};
   for (const [layout, q] of Object.entries(LAYOUTS)) {
-    for (const viewport of VIEWPORTS) {
+    const sizes = [...VIEWPORTS].sort((a, b) => a.width - b.width);
+    const page = await open(`?preset=A${q}`, { viewport: sizes[0], init: textBoxes });
+    for (const [i, viewport] of sizes.entries()) {
       const what = `${layout} ${viewport.width} × ${viewport.height}`;
-      const page = await open(`?preset=A${q}`, { viewport, init: textBoxes });
+      if (i > 0) {
+        await page.evaluate(() => { window.bslipTextBoxes = {}; });
+        await page.setViewportSize(viewport);
+        await page.waitForFunction((w) => window.innerWidth === w, viewport.width, { timeout: 15000 });
+      }
       await fpReady(page).catch(async (e) => {
         await shot(page, `text-${layout}-${viewport.width}x${viewport.height}-no-fixed-point`);
         throw new Error(`${what}: ${e.message}`);
@@ -95,8 +106,8 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
       for (const id of shownCanvases) assert(counted[id] > 0, `${what}: no text recorded on #${id}`);
       problems.push(...found.map((p) => `${what}: ${p}`));
       if (found.length) await shot(page, `text-${layout}-${viewport.width}x${viewport.height}`);
-      await page._close();
     }
+    await page._close();
   }
   report.textBoxes = { engine: ENGINE, labels: seen, problems: problems.length };
   assert(problems.length === 0, `${problems.length} text problems:\n    ${problems.slice(0, 40).join('\n    ')}`);

@@ -65,6 +65,26 @@ function textProblems(slack) {
   return out;
 }
 
+/**
+ * The text problems of `page`'s shown canvases once each has its text (the
+ * map's legend once its coarse grid is in, the return map once its basin
+ * is), and the labels counted on each (`counted`); asserts that every shown
+ * canvas drew text.
+ */
+async function canvasText(page, what) {
+  await page.waitForFunction(() => {
+    const shown = (id) => (document.getElementById(id)?.clientWidth ?? 0) > 0;
+    const p = window.bslipPerf;
+    return (!shown('map') || (p && p.mapCoarseMs > 0)) && (!shown('returnmap') || document.getElementById('returnmap').dataset.complete === 'true');
+  }, null, { timeout: 60000 });
+  await page.waitForTimeout(800);
+  const found = await page.evaluate(textProblems, 0.5);
+  const counted = await page.evaluate(() => Object.fromEntries(Object.entries(window.bslipTextBoxes).map(([id, l]) => [id, l.length])));
+  const shownCanvases = await page.evaluate(() => [...document.querySelectorAll('canvas')].filter((c) => c.clientWidth > 0).map((c) => c.id));
+  for (const id of shownCanvases) assert(counted[id] > 0, `${what}: no text recorded on #${id}`);
+  return { found, counted };
+}
+
 const LAYOUTS = { default: '', projector: '&theme=projector', present: '&layout=present' };
 const VIEWPORTS = [{ width: 1280, height: 720 }, { width: 901, height: 600 }, { width: 390, height: 844 }];
 
@@ -90,20 +110,8 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
         await shot(page, `text-${layout}-${viewport.width}x${viewport.height}-no-fixed-point`);
         throw new Error(`${what}: ${e.message}`);
       });
-      // Every canvas of the layout with its text: the map's legend once its
-      // coarse grid is in, the return map once its basin is.
-      await page.waitForFunction(() => {
-        const shown = (id) => (document.getElementById(id)?.clientWidth ?? 0) > 0;
-        const p = window.bslipPerf;
-        return (!shown('map') || (p && p.mapCoarseMs > 0)) && (!shown('returnmap') || document.getElementById('returnmap').dataset.complete === 'true');
-      }, null, { timeout: 60000 });
-      await page.waitForTimeout(800);
-      const found = await page.evaluate(textProblems, 0.5);
-      const counted = await page.evaluate(() => Object.fromEntries(Object.entries(window.bslipTextBoxes).map(([id, l]) => [id, l.length])));
+      const { found, counted } = await canvasText(page, what);
       seen[what] = counted;
-      // The check must have seen text on every canvas shown.
-      const shownCanvases = await page.evaluate(() => [...document.querySelectorAll('canvas')].filter((c) => c.clientWidth > 0).map((c) => c.id));
-      for (const id of shownCanvases) assert(counted[id] > 0, `${what}: no text recorded on #${id}`);
       problems.push(...found.map((p) => `${what}: ${p}`));
       if (found.length) await shot(page, `text-${layout}-${viewport.width}x${viewport.height}`);
     }
@@ -114,18 +122,13 @@ test('text: no canvas label overlaps another or crosses its canvas, in the defau
 }, { engines: ALL });
 
 // Long words must not break the layout (issue 21): the same check in every
-// language at 1280 × 720 and 390 × 844, the default layout, in Chromium
-// and Firefox. Not in WebKit, for the run's time (this test took 138 s of
-// WebKit's 323 s): the canvases' font stack (`plot::layout::FONT`) resolves
-// to the same font file in every engine here (Liberation Sans, through
-// fontconfig), and the page's own text (system-ui: DejaVu Sans here) is
-// laid out by the same fontconfig fonts in Firefox, so a second engine's
-// measurement of every language is Firefox's; WebKit's own check in
-// English (above: every layout and size) stays.
+// language at 1280 × 720 and 390 × 844, the default layout, in each engine.
 // One load per size, in German (the longest words, and the words chosen at
 // the page's start); then each other language by a host's bslip:set
 // {lang}, which redraws every canvas (its list of boxes is emptied first,
-// so a canvas left in the old words has none and fails the check).
+// so a canvas left in the old words has none and fails the check). With a
+// load per language this test took 138 s of WebKit's 323 s and ran in
+// Chromium and Firefox only; so it takes 39 s in WebKit.
 const LANGS = ['de', 'en', 'es', 'fr', 'pt-BR', 'zh-Hans'];
 test('text: no canvas label overlaps another or crosses its canvas in any language, at 1280 × 720 and 390 × 844', async () => {
   const problems = [];
@@ -142,17 +145,8 @@ test('text: no canvas label overlaps another or crosses its canvas in any langua
       }
       await page.waitForFunction((l) => document.documentElement.lang === l, lang, { timeout: 15000 });
       await fpReady(page);
-      await page.waitForFunction(() => {
-        const shown = (id) => (document.getElementById(id)?.clientWidth ?? 0) > 0;
-        const p = window.bslipPerf;
-        return (!shown('map') || (p && p.mapCoarseMs > 0)) && (!shown('returnmap') || document.getElementById('returnmap').dataset.complete === 'true');
-      }, null, { timeout: 60000 });
-      await page.waitForTimeout(800);
-      const found = await page.evaluate(textProblems, 0.5);
-      const counted = await page.evaluate(() => Object.fromEntries(Object.entries(window.bslipTextBoxes).map(([id, l]) => [id, l.length])));
+      const { found, counted } = await canvasText(page, what);
       seen[what] = counted;
-      const shownCanvases = await page.evaluate(() => [...document.querySelectorAll('canvas')].filter((c) => c.clientWidth > 0).map((c) => c.id));
-      for (const id of shownCanvases) assert(counted[id] > 0, `${what}: no text recorded on #${id}`);
       // The page's own boxes: no control's text wider than its box.
       const clipped = await page.evaluate(() => [...document.querySelectorAll('button, label, dt, legend, select, h2, .rm-title')]
         .filter((e) => e.offsetParent !== null && !e.closest('.visually-hidden') && e.clientWidth > 1 && e.scrollWidth > e.clientWidth + 1)
@@ -166,7 +160,7 @@ test('text: no canvas label overlaps another or crosses its canvas in any langua
   }
   report.textBoxesLangs = { engine: ENGINE, labels: seen, problems: problems.length };
   assert(problems.length === 0, `${problems.length} text problems:\n    ${problems.slice(0, 40).join('\n    ')}`);
-}, { engines: ['chromium', 'firefox'] });
+}, { engines: ALL });
 
 test('text: the hat of k̂ is drawn centred over the k, not a combining character', async () => {
   const page = await open('?preset=A', { viewport: { width: 1280, height: 720 } });

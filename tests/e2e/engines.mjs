@@ -24,6 +24,15 @@ export const MINIBROWSER = process.env.MINIBROWSER || '/usr/lib/x86_64-linux-gnu
 
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
+/** `p`, or a rejection that names `what` once `ms` have passed without it. */
+export function within(p, ms, what) {
+  let timer;
+  const late = new Promise((_, fail) => {
+    timer = setTimeout(() => fail(new Error(`${what} did not finish within ${ms / 1000} s`)), ms);
+  });
+  return Promise.race([p, late]).finally(() => clearTimeout(timer));
+}
+
 /**
  * Runs in a page before its own scripts: collects console.error (unless
  * `options.console` is false), uncaught errors, unhandled rejections, failed
@@ -382,14 +391,25 @@ export async function launchWebKit() {
     get version() {
       return version;
     },
+    // A session whose MiniBrowser never comes up leaves WebKitWebDriver
+    // waiting with no deadline of its own (seen once, with Firefox's tests
+    // running beside): after 60 s it is killed and a new one tried, once.
     async newPage({ viewport }) {
-      const driver = await startWebKitDriver();
-      const d = await new Builder().usingServer(driver.url).withCapabilities(caps).build();
-      version ||= (await d.getCapabilities()).get('browserVersion') || '';
-      await d.manage().setTimeouts({ script: 240000, pageLoad: 60000 });
-      const page = new WebKitPage(d, driver);
-      await page.setViewportSize(viewport);
-      return page;
+      for (let attempt = 1; ; attempt++) {
+        const driver = await startWebKitDriver();
+        try {
+          const d = await within(new Builder().usingServer(driver.url).withCapabilities(caps).build(), 60000, 'a WebKitWebDriver session (MiniBrowser\'s start)');
+          version ||= (await d.getCapabilities()).get('browserVersion') || '';
+          await d.manage().setTimeouts({ script: 240000, pageLoad: 60000 });
+          const page = new WebKitPage(d, driver);
+          await page.setViewportSize(viewport);
+          return page;
+        } catch (e) {
+          driver.kill();
+          if (attempt === 2) throw e;
+          console.log(`note: ${e.message}; a new WebKitWebDriver is tried once`);
+        }
+      }
     },
     async close() {},
   };
@@ -496,7 +516,7 @@ class WebKitPage extends Page {
   }
 
   async close() {
-    await this.d.quit().catch(() => {});
+    await within(this.d.quit(), 30000, 'WebKitWebDriver\'s quit').catch(() => {});
     this.process.kill();
   }
 }

@@ -14,7 +14,7 @@ import { gzipSync } from 'node:zlib';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { injectHtml, serve } from './serve.mjs';
-import { ENGINES, consoleHook, downloadHook, launchFirefox, launchWebKit, scriptOf } from './engines.mjs';
+import { ENGINES, consoleHook, downloadHook, launchFirefox, launchWebKit, scriptOf, within } from './engines.mjs';
 
 export const here = dirname(fileURLToPath(import.meta.url));
 export const ROOT = resolve(here, '../..');
@@ -337,6 +337,9 @@ export async function paused(page) {
 // ---------------------------------------------------------------------------
 
 
+/** Each test's deadline (ms). */
+const TEST_DEADLINE_MS = 600000;
+
 /** Runs the registered tests whose name contains `filter`; returns the exit code. */
 export async function runAll(filter, skip = []) {
 if (ENGINE === 'chromium') {
@@ -359,7 +362,10 @@ for (const t of tests) {
   ran++;
   const start = Date.now();
   try {
-    await t.fn();
+    // A deadline for each test: a browser or driver that stops answering
+    // fails that test, and the run goes on (the longest test takes about a
+    // minute on a loaded 2-core host).
+    await within(t.fn(), TEST_DEADLINE_MS, 'the test');
     console.log(`ok   ${t.name} (${Date.now() - start} ms)`);
   } catch (e) {
     failed++;

@@ -91,20 +91,25 @@ const VIEWPORTS = [{ width: 1280, height: 720 }, { width: 901, height: 600 }, { 
 // One load per layout, at the narrowest size; the wider ones by resizing
 // the page, which refits and redraws every canvas (its list of boxes is
 // emptied first, so a canvas not redrawn has none and fails the check).
-// Narrowest first: once a page is loaded, MiniBrowser's window does not
-// shrink its viewport below 447 px (its toolbar), but it grows.
+// In WebKit a load per size: once a page is loaded, MiniBrowser's window
+// does not shrink its viewport below 447 px (its toolbar), and growing it
+// failed once on a fresh clone's run (the viewport not 901 or 1280 px
+// within 15 s).
 test('text: no canvas label overlaps another or crosses its canvas, in the default, projector and present layouts at 1280 × 720, 901 × 600 and 390 × 844', async () => {
   const problems = [];
   const seen = {};
   for (const [layout, q] of Object.entries(LAYOUTS)) {
     const sizes = [...VIEWPORTS].sort((a, b) => a.width - b.width);
-    const page = await open(`?preset=A${q}`, { viewport: sizes[0], init: textBoxes });
-    for (const [i, viewport] of sizes.entries()) {
+    let page;
+    for (const viewport of sizes) {
       const what = `${layout} ${viewport.width} × ${viewport.height}`;
-      if (i > 0) {
+      if (page && ENGINE !== 'webkit') {
         await page.evaluate(() => { window.bslipTextBoxes = {}; });
         await page.setViewportSize(viewport);
         await page.waitForFunction((w) => window.innerWidth === w, viewport.width, { timeout: 15000 });
+      } else {
+        if (page) await page._close();
+        page = await open(`?preset=A${q}`, { viewport, init: textBoxes });
       }
       await fpReady(page).catch(async (e) => {
         await shot(page, `text-${layout}-${viewport.width}x${viewport.height}-no-fixed-point`);

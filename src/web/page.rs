@@ -392,7 +392,7 @@ impl Page {
         let end = now();
         self.perf.record(t, end - t, end - began);
         if !pattern_drawn {
-            self.perf.plain(now() - t);
+            self.perf.plain(end - t);
         }
     }
 

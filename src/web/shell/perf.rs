@@ -9,6 +9,14 @@ use wasm_bindgen::JsValue;
 
 const KEEP: usize = 600;
 
+/// Appends `v` to `series`, keeping its last [`KEEP`] values.
+fn keep(series: &mut VecDeque<f64>, v: f64) {
+    series.push_back(v);
+    while series.len() > KEEP {
+        series.pop_front();
+    }
+}
+
 /// Frame-time statistics.
 #[derive(Default)]
 pub struct Perf {
@@ -98,20 +106,11 @@ impl Perf {
             (self.sum_frames, self.sum_work) = (0, 0.0);
         }
         if let Some(prev) = self.last_start {
-            self.intervals.push_back(start - prev);
+            keep(&mut self.intervals, start - prev);
         }
         self.last_start = Some(start);
-        self.work.push_back(work);
-        while self.work.len() > KEEP {
-            self.work.pop_front();
-        }
-        self.own.push_back(own);
-        while self.own.len() > KEEP {
-            self.own.pop_front();
-        }
-        while self.intervals.len() > KEEP {
-            self.intervals.pop_front();
-        }
+        keep(&mut self.work, work);
+        keep(&mut self.own, own);
         if self.first_frame_ms.is_none() {
             // performance.now() counts from the navigation's start.
             self.first_frame_ms = Some(start + work);
@@ -151,10 +150,7 @@ impl Perf {
             _ => ("panel", None),
         };
         if let Some(v) = series {
-            v.push_back(ms);
-            while v.len() > KEEP {
-                v.pop_front();
-            }
+            keep(v, ms);
         }
         let at = match self.draws.iter().position(|(n, ..)| *n == part) {
             Some(at) => at,
@@ -164,10 +160,7 @@ impl Perf {
             }
         };
         let (_, times, count) = &mut self.draws[at];
-        times.push_back(ms);
-        while times.len() > KEEP {
-            times.pop_front();
-        }
+        keep(times, ms);
         *count += 1;
         self.part(part, ms);
     }
@@ -186,10 +179,7 @@ impl Perf {
 
     /// Records the work of a frame that did not redraw the stance pattern.
     pub fn plain(&mut self, ms: f64) {
-        self.plain.push_back(ms);
-        while self.plain.len() > KEEP {
-            self.plain.pop_front();
-        }
+        keep(&mut self.plain, ms);
     }
 
     /// Forgets the statistics (e.g. when a test starts measuring).

@@ -4,7 +4,7 @@
 //! caller turns a `model::studies::continuation::Branch` into plain lines
 //! and marks (the CLI's `bslip figure bifurcation`, later the page).
 
-use super::layout::{font, has_room, label_count, text_size, DrawResult};
+use super::layout::{font, has_room, label_count, text_size, tick_in, DrawResult, Ticks};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -57,6 +57,8 @@ pub struct BifurcationStyle {
     pub lines: [RGBColor; 4],
     /// Text, lines and marks relative to the CLI's (device pixels per px).
     pub scale: f64,
+    /// The tick labels' numbers.
+    pub ticks: Ticks,
 }
 
 impl Default for BifurcationStyle {
@@ -72,6 +74,7 @@ impl Default for BifurcationStyle {
                 RGBColor(120, 60, 150),
             ],
             scale: 1.0,
+            ticks: Ticks::Plotters,
         }
     }
 }
@@ -190,9 +193,15 @@ pub fn draw_bifurcation_styled<DB: DrawingBackend>(
     let (cols, rows) = chart.plotting_area().get_pixel_range();
     let tick_w = text_size(area, "00.00", &tick_font).0;
     let tick_h = text_size(area, "0", &tick_font).1;
-    chart
-        .configure_mesh()
-        .disable_mesh()
+    let mut mesh = chart.configure_mesh();
+    let local = |v: &f64| match style.ticks {
+        Ticks::In(lang) => tick_in(lang, *v),
+        Ticks::Plotters => String::new(), // not a formatter then
+    };
+    if let Ticks::In(_) = style.ticks {
+        mesh.x_label_formatter(&local).y_label_formatter(&local);
+    }
+    mesh.disable_mesh()
         .x_labels(label_count(cols.end - cols.start, tick_w, 10))
         .y_labels(label_count(rows.end - rows.start, 2 * tick_h, 10))
         .x_desc(plot.x_label.as_str())

@@ -1,6 +1,8 @@
 //! What every figure lays out with: the result of a drawing, the room an
 //! area has, the labels' font, the size of a text and how it fits.
 
+use crate::i18n::number::apply_sign;
+use crate::i18n::{Cldr, Lang, Number, NumberFormat};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -74,9 +76,166 @@ pub fn fit_words<DB: DrawingBackend>(
     Some(t)
 }
 
+/// How a figure writes the numbers of its tick labels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Ticks {
+    /// Plotters' own ("0.5", "8.0"): the CLI's figures.
+    #[default]
+    Plotters,
+    /// In a language's numbers ([`tick_in`]): the page's figures.
+    In(Lang),
+}
+
+/// A tick label in `lang`'s numbers: CLDR's decimal mark, and as many
+/// digits as the value needs, to 1e-6 ("0,5", "8", "0,97" in German).
+pub fn tick_in(lang: Lang, v: f64) -> String {
+    let n = Number::compact((v * 1e6).round() / 1e6 + 0.0);
+    apply_sign(&n, Cldr.format(lang, &n))
+}
+
+/// `text` in at most `lines` lines no wider than `room` by `width`,
+/// broken between words (at spaces). A word wider than `room`, and the last
+/// line where more words follow, are cut short with "…". Where nothing is
+/// cut, the lines joined by spaces are the text's words; no line is empty.
+/// No lines where not even the first character and "…" fit (or `lines` is
+/// 0): the only case in which a text gets none.
+pub fn wrap_words(text: &str, room: f64, lines: usize, width: impl Fn(&str) -> f64) -> Vec<String> {
+    let fits = |t: &str| width(t) <= room;
+    // `t` cut to what fits with "…" (at least one character), or None.
+    let cut = |t: &str| -> Option<String> {
+        let mut end = t.len();
+        loop {
+            end = t[..end].char_indices().next_back()?.0;
+            let head = t[..end].trim_end();
+            if head.is_empty() {
+                return None;
+            }
+            let short = format!("{head}…");
+            if fits(&short) {
+                return Some(short);
+            }
+        }
+    };
+    let words: Vec<&str> = text.split(' ').filter(|w| !w.is_empty()).collect();
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < words.len() && out.len() < lines {
+        let last = out.len() + 1 == lines;
+        let mut line = words[i].to_string();
+        i += 1;
+        while i < words.len() && fits(&format!("{line} {}", words[i])) {
+            line = format!("{line} {}", words[i]);
+            i += 1;
+        }
+        if last && i < words.len() {
+            // More words than lines: the last line shows that it goes on.
+            line = format!("{line} {}", words[i..].join(" "));
+            i = words.len();
+        }
+        if !fits(&line) {
+            match cut(&line) {
+                Some(short) => line = short,
+                None => break,
+            }
+        }
+        out.push(line);
+    }
+    out
+}
+
 /// How many tick labels `width` (pixels) of axis holds, at most `most`, for
 /// labels `label` pixels long: at least 1.6 label lengths from one to the
 /// next.
 pub fn label_count(width: i32, label: i32, most: usize) -> usize {
     ((width as f64 / (1.6 * label.max(1) as f64)) as usize).clamp(1, most)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 10 px a character.
+    fn mono(t: &str) -> f64 {
+        10.0 * t.chars().count() as f64
+    }
+
+    #[test]
+    fn words_wrap_into_the_room_and_are_cut_only_where_they_must() {
+        // (text, room px, lines, expected)
+        let table: [(&str, f64, usize, &[&str]); 9] = [
+            ("fold (λ = +1)", 200.0, 2, &["fold (λ = +1)"]),
+            (
+                "Neimark–Sacker (|λ| = 1)",
+                150.0,
+                2,
+                &["Neimark–Sacker", "(|λ| = 1)"],
+            ),
+            (
+                "Gehen, 2 Maxima, symmetrisch",
+                160.0,
+                2,
+                &["Gehen, 2 Maxima,", "symmetrisch"],
+            ),
+            (
+                "Gehen, 8+ Maxima, asymmetrisch",
+                120.0,
+                2,
+                &["Gehen, 8+", "Maxima, asy…"],
+            ),
+            ("Verzweigungspunkt", 100.0, 2, &["Verzweigu…"]),
+            ("a b", 10.0, 2, &["a", "b"]),
+            ("ab", 10.0, 2, &[]),
+            ("ab", 20.0, 0, &[]),
+            ("  two  spaces ", 200.0, 2, &["two spaces"]),
+        ];
+        for (text, room, lines, want) in table {
+            let got = wrap_words(text, room, lines, mono);
+            assert_eq!(got, want, "{text:?} in {room} px, {lines} lines");
+        }
+    }
+
+    #[test]
+    fn wrapped_lines_fit_and_keep_the_words_in_order() {
+        let text =
+            "the complex pair of eigenvalues leaves the unit circle: past it a disturbance circles";
+        for room in [30.0, 60.0, 95.0, 140.0, 300.0, 2000.0] {
+            for lines in 1..6 {
+                let got = wrap_words(text, room, lines, mono);
+                assert!(
+                    !got.is_empty() && got.len() <= lines,
+                    "{room} px, {lines}: {got:?}"
+                );
+                assert!(
+                    got.iter().all(|l| mono(l) <= room && !l.is_empty()),
+                    "{room}: {got:?}"
+                );
+                let joined = got.join(" ");
+                if !joined.contains('…') {
+                    assert_eq!(joined, text, "uncut: every word");
+                }
+                // What shows is the text's, in order: each character shown
+                // (but "…") is found after the one before it.
+                let mut rest = text.chars();
+                for ch in joined.chars().filter(|c| *c != '…' && *c != ' ') {
+                    assert!(rest.any(|t| t == ch), "{room} px, {lines}: {got:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_tick_is_written_in_the_languages_numbers() {
+        let table = [
+            (Lang::En, 0.5, "0.5"),
+            (Lang::De, 0.5, "0,5"),
+            (Lang::Fr, -0.02, "-0,02"),
+            (Lang::De, 8.0, "8"),
+            (Lang::En, 0.97, "0.97"),
+            (Lang::De, -0.0, "0"),
+            (Lang::En, 0.1 + 0.2, "0.3"),
+        ];
+        for (lang, v, want) in table {
+            assert_eq!(tick_in(lang, v), want, "{lang:?} {v}");
+        }
+    }
 }

@@ -30,7 +30,9 @@ pub use classes::{
     legend_rank, legend_short,
 };
 pub use domains::{draw_domain_map, draw_energy_domains, draw_speed_panel, DomainMap};
-pub use layout::{fit_words, font, has_room, label_count, text_size, DrawResult, FONT};
+pub use layout::{
+    fit_words, font, has_room, label_count, text_size, tick_in, DrawResult, Ticks, FONT,
+};
 pub use pattern::{
     draw_stance_pattern, draw_stance_pattern_labelled, draw_stance_patterns, PatternColors,
     PatternLabels, PatternStyle, StanceAxes, StanceX, COLOR_DOUBLE_SUPPORT, COLOR_PENDULUM,

@@ -5,7 +5,9 @@
 //! size of fonts and lines (device pixels), and the x axis (time since
 //! touchdown, or % of stance). Its default is the CLI's figure.
 
-use super::layout::{fit_words, font, has_room, label_count, text_size, DrawResult};
+use super::layout::{
+    fit_words, font, has_room, label_count, text_size, tick_in, DrawResult, Ticks,
+};
 use crate::model::studies::analysis::StancePattern;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -103,6 +105,8 @@ pub struct PatternStyle {
     pub scale: f64,
     /// The x axis.
     pub x: StanceX,
+    /// The tick labels' numbers.
+    pub ticks: Ticks,
 }
 
 impl Default for PatternStyle {
@@ -122,6 +126,7 @@ impl Default for PatternStyle {
             },
             scale: 1.0,
             x: StanceX::Time,
+            ticks: Ticks::Plotters,
         }
     }
 }
@@ -351,6 +356,16 @@ pub fn draw_stance_pattern_labelled<DB: DrawingBackend>(
         let whole = |v: &f64| format!("{v:.0}");
         if style.x == StanceX::Percent {
             mesh.x_label_formatter(&whole);
+        }
+        let local = |v: &f64| match style.ticks {
+            Ticks::In(lang) => tick_in(lang, *v),
+            Ticks::Plotters => String::new(), // not a formatter then
+        };
+        if let Ticks::In(_) = style.ticks {
+            mesh.y_label_formatter(&local);
+            if style.x == StanceX::Time {
+                mesh.x_label_formatter(&local);
+            }
         }
         // The axis titles in the words that fit, centred on the plot: x
         // within the panel's width less the y labels (less the room right

@@ -102,10 +102,14 @@ test('lang=de: no English word of the catalogue is left in the page, its attribu
   const canvases = texts.filter((t) => t.where.startsWith('canvas')).length;
   assert(canvases > 40, `only ${canvases} canvas texts recorded`);
   const left = english(texts, words);
-  report.langDe = { texts: texts.length, canvasTexts: canvases, englishLeft: left.length };
+  // The canvases' numbers are German's too: no decimal point (the stance
+  // pattern's and the branches' tick labels were plotters' own).
+  const points = texts.filter((t) => t.where.startsWith('canvas') && /\d\.\d/.test(t.t)).map((t) => `${t.where}: "${t.t}"`);
+  left.push(...points);
+  report.langDe = { texts: texts.length, canvasTexts: canvases, englishLeft: left.length - points.length, decimalPoints: points.length };
   if (left.length) await shot(page, 'lang-de-english-left');
   await page._close();
-  assert(left.length === 0, `${left.length} English words at lang=de:\n    ${left.slice(0, 40).join('\n    ')}`);
+  assert(left.length === 0, `${left.length} English words or decimal points at lang=de:\n    ${left.slice(0, 40).join('\n    ')}`);
 });
 
 test('lang=de: the readouts write numbers with a decimal comma; the share link keeps lang= and points', async () => {

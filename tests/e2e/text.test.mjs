@@ -17,9 +17,18 @@ function textBoxes() {
   window.bslipTextBoxes = {};
   const P = CanvasRenderingContext2D.prototype;
   const fillText = P.fillText, fillRect = P.fillRect;
+  window.bslipSwatches = {};
   P.fillRect = function (x, y, w, h) {
     const c = this.canvas;
-    if (x <= 0 && y <= 0 && x + w >= c.width && y + h >= c.height) window.bslipTextBoxes[c.id] = [];
+    if (x <= 0 && y <= 0 && x + w >= c.width && y + h >= c.height) {
+      window.bslipTextBoxes[c.id] = [];
+      window.bslipSwatches[c.id] = [];
+    }
+    // A legend's swatch: a filled square of 10 to 40 device px.
+    const tf = this.getTransform();
+    if (c.id && w === h && w >= 10 && w <= 40 && tf.b === 0 && tf.c === 0) {
+      (window.bslipSwatches[c.id] ??= []).push({ x0: tf.a * x + tf.e, y0: tf.d * y + tf.f, x1: tf.a * (x + w) + tf.e, y1: tf.d * (y + h) + tf.f });
+    }
     return fillRect.call(this, x, y, w, h);
   };
   P.fillText = function (t, x, y, ...rest) {
@@ -41,7 +50,7 @@ function textBoxes() {
 /**
  * The problems of the shown canvases' latest drawings: a label crossing its
  * canvas's edge, two labels overlapping (by more than `slack` device px on
- * both axes).
+ * both axes), a legend's swatch without its words.
  */
 function textProblems(slack) {
   const out = [];
@@ -53,6 +62,13 @@ function textProblems(slack) {
       if (b.x0 < -slack || b.y0 < -slack || b.x1 > c.width + slack || b.y1 > c.height + slack) {
         out.push(`#${c.id} (${c.width} × ${c.height}): ${f(b)} crosses the edge`);
       }
+    }
+    // Every swatch names what it stands for: a label starts right of it
+    // (within twice its size) on its row.
+    for (const sw of window.bslipSwatches?.[c.id] || []) {
+      const size = sw.x1 - sw.x0;
+      const named = boxes.some((b) => b.x0 >= sw.x1 - slack && b.x0 <= sw.x1 + 2 * size && b.y1 > sw.y0 && b.y0 < sw.y1);
+      if (!named) out.push(`#${c.id}: the swatch at [${sw.x0.toFixed(1)}, ${sw.y0.toFixed(1)}] has no words beside it`);
     }
     for (let i = 0; i < boxes.length; i++) {
       for (let j = i + 1; j < boxes.length; j++) {

@@ -21,6 +21,7 @@ use bslip::model::studies::continuation::{Change, ChangeKind};
 use bslip::plot::bifurcation::{
     draw_bifurcation_styled, BifurcationPlot, BifurcationStyle, BranchLine, ChangeMark, PlotFrame,
 };
+use bslip::plot::Ticks;
 use plotters::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -278,5 +279,6 @@ fn style_of(pal: &Palette) -> BifurcationStyle {
             rgb(pal.series4),
         ],
         scale: dom::dpr() * pal.scale,
+        ticks: Ticks::In(words::lang()),
     }
 }

@@ -49,6 +49,12 @@ pub fn width(c: &Ctx, text: &str) -> f64 {
     w
 }
 
+/// `text` in at most `lines` lines no wider than `room` in `c`'s font
+/// ([`bslip::plot::layout::wrap_words`]).
+pub fn wrapped(c: &Ctx, text: &str, room: f64, lines: usize) -> Vec<String> {
+    bslip::plot::layout::wrap_words(text, room, lines, |t| width(c, t))
+}
+
 /// The first of `texts` no wider than `room`.
 pub fn fitting<'a>(c: &Ctx, texts: &[&'a str], room: f64) -> Option<&'a str> {
     texts.iter().copied().find(|t| width(c, t) <= room)

@@ -11,6 +11,7 @@ use crate::state::redraw::{Key, Print};
 use crate::state::words;
 use bslip::i18n::{Args, Number};
 use bslip::model::studies::analysis::StancePattern;
+use bslip::plot::Ticks;
 use bslip::plot::{
     draw_stance_pattern_labelled, PatternColors, PatternLabels, PatternStyle, StanceAxes, StanceX,
 };
@@ -42,6 +43,7 @@ fn pattern_style(pal: &Palette) -> PatternStyle {
         },
         scale: dom::dpr() * pal.scale,
         x: StanceX::Percent,
+        ticks: Ticks::In(words::lang()),
     }
 }
 

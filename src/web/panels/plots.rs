@@ -11,8 +11,7 @@ use crate::state::app::{sample_key, App};
 use crate::state::config;
 use crate::state::redraw::{Key, Print};
 use crate::state::words;
-use bslip::i18n::Number;
-use bslip::plot::{has_room, label_count, text_size};
+use bslip::plot::{has_room, label_count, text_size, tick_in};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -105,7 +104,8 @@ fn chart(
         .y_label_area_size((52.0 * dpr) as i32)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
     // Tick labels in the language's numbers (plotters' own are "0.5").
-    let tick = |v: &f64| words::num(Number::compact((v * 1e6).round() / 1e6));
+    let lang = words::lang();
+    let tick = |v: &f64| tick_in(lang, *v);
     ch.configure_mesh()
         .x_labels(label_count(plot_w, label_w, 6))
         .y_labels(label_count(plot_h, 2 * label_h, 5))

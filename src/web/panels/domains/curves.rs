@@ -4,8 +4,8 @@
 //! --boundaries`) and its kind's line style ([`dash`]), and a legend entry
 //! per kind present.
 
+use super::legend::Legend;
 use super::panel::{curve_name, DomainsPanel};
-use crate::panels::label;
 use crate::shell::dom;
 use crate::shell::theme::Palette;
 use bslip::model::studies::continuation::Curve;
@@ -78,19 +78,16 @@ impl DomainsPanel {
             .collect()
     }
 
-    /// The curves' legend from (x, y) down, a row each of `row` px, at most
-    /// `rows`, names cut to `room` px; returns the y below it.
-    pub(super) fn curves_legend(
-        &self,
-        pal: &Palette,
-        (x, mut y): (f64, f64),
-        row: f64,
-        rows: usize,
-        room: f64,
-    ) -> f64 {
+    /// The curves' legend in `legend` from `y` down, an entry per kind
+    /// present while they fit; returns the y below it.
+    pub(super) fn curves_legend(&self, pal: &Palette, legend: &Legend, mut y: f64) -> f64 {
         let c = &self.ctx;
         let dpr = dom::dpr();
-        for curve in self.curve_kinds().into_iter().take(rows) {
+        let x = legend.x;
+        for curve in self.curve_kinds() {
+            let Some((lines, tall)) = legend.entry(c, &curve_name(curve, true), y) else {
+                break;
+            };
             let kind = curve.kind.code();
             set_dash(c, kind, dpr);
             c.set_stroke_style_str(&rgb(kind));
@@ -101,11 +98,8 @@ impl DomainsPanel {
             c.stroke();
             let _ = c.set_line_dash(&js_sys::Array::new());
             c.set_fill_style_str(pal.ink);
-            let text = curve_name(curve, true);
-            if label::width(c, &text) <= room {
-                let _ = c.fill_text(&text, x + 20.0 * dpr, y + 12.0 * dpr);
-            }
-            y += row;
+            legend.words(c, &lines, y);
+            y += tall;
         }
         y
     }

@@ -2,6 +2,7 @@
 //! progress, the crosshair at the current parameters, the cursor and the
 //! legend of the classes present. Its extent is the fine grid's.
 
+use super::legend::Legend;
 use super::panel::{DomainPoint, DomainsPanel};
 use crate::panels::label;
 use crate::shell::dom;
@@ -287,28 +288,34 @@ impl DomainsPanel {
             let (x, y) = (f.x_of(at.alpha_deg), f.y_of(at.stiffness));
             c.stroke_rect(x - cw, y - ch, 2.0 * cw, 2.0 * ch);
         }
-        // Legend: the classes present, in the figures' order, as many as
-        // fit below each other.
+        // Legend: the classes present, in the figures' order, then the
+        // curves' kinds, as many entries as fit below each other, each in
+        // one or two lines.
         let classes = legend_classes(self.scan.cells().map(|cell| &cell.class));
         let short = self.legend_room().0;
         let x0 = l + pw + 12.0 * dpr;
-        let text_room = w - x0 - 20.0 * dpr - 2.0 * dpr;
-        let row = 20.0 * dpr;
-        let rows = (((h - t - 6.0 * dpr) / row).floor().max(1.0) as usize).min(LEGEND_ROWS);
+        let legend = Legend {
+            x: x0,
+            room: w - x0 - 20.0 * dpr - 2.0 * dpr,
+            bottom: h - 6.0 * dpr,
+        };
         let mut y = t + 6.0 * dpr;
-        for class in classes.iter().take(rows) {
+        let mut all = true;
+        for class in classes.iter().take(LEGEND_ROWS) {
+            let Some((lines, tall)) = legend.entry(c, &legend_words(class, short), y) else {
+                all = false;
+                break;
+            };
             let col = class_color(class);
             c.set_fill_style_str(&format!("rgb({},{},{})", col.0, col.1, col.2));
             c.fill_rect(x0, y, 14.0 * dpr, 14.0 * dpr);
             c.set_fill_style_str(pal.ink);
-            let text = legend_words(class, short);
-            if label::width(c, &text) <= text_room {
-                let _ = c.fill_text(&text, x0 + 20.0 * dpr, y + 12.0 * dpr);
-            }
-            y += row;
+            legend.words(c, &lines, y);
+            y += tall;
         }
-        let left = rows.saturating_sub(classes.len());
-        y = self.curves_legend(pal, (x0, y), row, left, text_room);
+        if all {
+            y = self.curves_legend(pal, &legend, y);
+        }
         if classes.is_empty() && self.times.full_ms.is_some() {
             let none = words::t("map-no-stable-gait");
             if let Some(text) = label::fitting(c, &[&none, label::first_clause(&none)], w - x0) {

@@ -17,6 +17,7 @@
 mod curves;
 mod draw;
 pub mod input;
+mod legend;
 mod panel;
 
 pub use panel::{curve_name, DomainPoint, DomainTimes, DomainsPanel, MapReply};

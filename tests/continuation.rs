@@ -96,7 +96,7 @@ fn branches() -> Vec<(String, Branch)> {
 /// 1e-4° of α0, 0.1 N/m of k, 1e-3 J of Es).
 fn moved(c: &Change, delta: f64) -> Params {
     let p = Params::new(c.params).unwrap();
-    let unit = bslip::model::studies::continuation::scale(c.param);
+    let unit = bslip::model::studies::continuation::scale(c.param, &c.params.body());
     c.param.with(&p, c.value + delta * unit).unwrap()
 }
 
@@ -125,9 +125,8 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
     for (name, b) in branches() {
         for c in &b.changes {
             let what = format!("{name}: {} at {}", c.kind.code(), c.value);
-            if c.stable_before == c.stable_after || matches!(c.kind, ChangeKind::BranchEnd { .. }) {
-                // Not a stability change (both sides unstable), or an end.
-                continue;
+            if matches!(c.kind, ChangeKind::BranchEnd { .. }) {
+                continue; // tests/branch_end.rs
             }
             let p = Params::new(c.params).unwrap();
             let s = [c.dx.unwrap_or(0.0), c.y];
@@ -225,13 +224,50 @@ fn every_located_change_meets_its_condition_on_the_fixed_points_own_eigenvalues(
                     );
                     assert_eq!(before.stable, c.stable_before, "{what}: before {before:?}");
                     assert_eq!(after.stable, c.stable_after, "{what}: after {after:?}");
+                    // The eigenvalue crosses: on either side of −1 for a
+                    // period doubling, of the unit circle for the complex
+                    // pair (also where both sides are unstable, so that
+                    // the stability alone does not tell).
+                    let across = |f: &FixedPoint| match c.kind {
+                        ChangeKind::PeriodDoubling => {
+                            let l = nearest(&f.eigenvalues, target);
+                            (l.im == 0.0).then_some(l.re + 1.0)
+                        }
+                        ChangeKind::NeimarkSacker { .. } => f
+                            .eigenvalues
+                            .iter()
+                            .find(|l| l.im != 0.0)
+                            .map(|l| l.abs() - 1.0),
+                        _ => Some(0.0),
+                    };
+                    if matches!(
+                        c.kind,
+                        ChangeKind::PeriodDoubling | ChangeKind::NeimarkSacker { .. }
+                    ) {
+                        let (b, a) = (across(&before), across(&after));
+                        assert!(
+                            b.zip(a).is_some_and(|(b, a)| b * a < 0.0),
+                            "{what}: not across: {:?} before, {:?} after",
+                            before.eigenvalues,
+                            after.eigenvalues
+                        );
+                    }
                 }
+            }
+            if c.stable_before == c.stable_after {
+                *checked.entry("unstable on both sides").or_insert(0) += 1;
             }
             *checked.entry(c.kind.code()).or_insert(0) += 1;
         }
     }
-    eprintln!("stability changes checked: {checked:?}");
-    for kind in ["neimark_sacker", "pitchfork", "period_doubling", "fold"] {
+    eprintln!("changes checked: {checked:?}");
+    for kind in [
+        "neimark_sacker",
+        "pitchfork",
+        "period_doubling",
+        "fold",
+        "unstable on both sides",
+    ] {
         assert!(
             checked.get(kind).copied().unwrap_or(0) >= 1,
             "no {kind}: {checked:?}"
@@ -422,6 +458,11 @@ fn a_period_two_gait_returns_to_itself_after_two_steps_and_not_after_one() {
     let w2 = period_two_branch(wpd, (14_000.0, 30_000.0), &cfg)
         .unwrap()
         .run();
+    assert!(
+        w2.points.len() >= 5,
+        "{} walking period-two points",
+        w2.points.len()
+    );
     for pt in w2.points.iter().take(5) {
         let p = Param::Stiffness.with(&a, pt.value).unwrap();
         let s = [pt.dx.unwrap(), pt.y];
@@ -430,6 +471,35 @@ fn a_period_two_gait_returns_to_itself_after_two_steps_and_not_after_one() {
         assert!((twice[0] - s[0]).hypot(twice[1] - s[1]) < 1e-9);
         assert!((once[0] - s[0]).hypot(once[1] - s[1]) > 1e-4);
         assert_eq!(pt.second, Some(once));
+        // Its eigenvalues are those of D(R∘R) = J(R(s)) J(s), the two
+        // steps' Jacobians multiplied here; its stability is theirs.
+        let jac = |s| {
+            bslip::model::maps::return_map::walking_map_jacobian(&p, &cfg.solver, s)
+                .unwrap()
+                .1
+        };
+        let (j1, j2) = (jac(s), jac(once));
+        let mut m = [[0.0; 2]; 2];
+        for (i, row) in m.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = j2[i][0] * j1[0][j] + j2[i][1] * j1[1][j];
+            }
+        }
+        let mut want: Vec<f64> = bslip::model::maps::linalg::eigenvalues2(&m)
+            .iter()
+            .map(|l| l.abs())
+            .collect();
+        let mut got: Vec<f64> = pt.eigenvalues.iter().map(|l| l.abs()).collect();
+        want.sort_by(f64::total_cmp);
+        got.sort_by(f64::total_cmp);
+        for (g, w) in got.iter().zip(&want) {
+            assert!(
+                (g - w).abs() < 1e-7 * w.max(1.0),
+                "{}: |λ| {got:?} against {want:?}",
+                pt.value
+            );
+        }
+        assert_eq!(pt.stable, want[1] < 1.0, "{}: stable", pt.value);
     }
 }
 
@@ -666,4 +736,158 @@ fn a_symmetric_branch_is_the_same_whichever_of_its_points_it_starts_from() {
             }
         }
     }
+}
+
+/// Bodies of the same dimensionless parameters (k̂ = k l0/(m g),
+/// Ês = Es/(m g l0), α0) have the same branches. The continuation's units
+/// are the body's (`problem::scale`): with units fixed in N/m and J, a body
+/// of twice the mass took other steps along A's branch in k, stepped over
+/// its grazing end onto another branch, reported a pitchfork where no
+/// eigenvalue was near +1, and came back along its start.
+///
+/// Another mass integrates the same equations (k/m and Es/m are the
+/// same): the same points, to rounding. Another g or l0 integrates them
+/// in other units, with the integrator's tolerances absolute in SI: the
+/// located changes agree to their location (1e-9 of the unit), a branch's
+/// end to its extrapolation's accuracy (docs/continuation.md: A's end in
+/// Es to about 1e-3 J), and the steps may differ near an end.
+#[test]
+fn bodies_of_the_same_dimensionless_parameters_have_the_same_branch() {
+    let cfg = SolverConfig::default();
+    let a = common::a();
+    let fp = common::stable_walking(&a, &cfg);
+    let base = a.spec();
+    // (mass kg, l0 m, g m/s²)
+    let bodies = [
+        (160.0, 1.0, 9.81),
+        (80.0, 1.0, 19.62),
+        (80.0, 2.0, 9.81),
+        (40.0, 0.5, 3.7),
+    ];
+    let mut checked = 0;
+    for (param, to) in [
+        (Param::Stiffness, 30_000.0),
+        (Param::Energy, 700.0),
+        (Param::Alpha0, 76.0),
+    ] {
+        let b0 = branch(&a, Gait::Walking, [fp.dx.unwrap(), fp.y], param, to);
+        assert!(
+            b0.changes.len() >= 2,
+            "{param}: {} changes",
+            b0.changes.len()
+        );
+        for (mass, l0, g) in bodies {
+            let kscale = (mass * g / l0) / (base.mass * base.gravity / base.leg_length);
+            let escale = (mass * g * l0) / (base.mass * base.gravity * base.leg_length);
+            let spec = bslip::model::plant::params::ParamSpec {
+                stiffness: base.stiffness * kscale,
+                energy: base.energy * escale,
+                mass,
+                leg_length: l0,
+                gravity: g,
+                ..base
+            };
+            let p = Params::new(spec).unwrap();
+            let (unit, to) = match param {
+                Param::Stiffness => (kscale, to * kscale),
+                Param::Energy => (escale, to * escale),
+                Param::Alpha0 => (1.0, to),
+            };
+            let s = [fp.dx.unwrap() * l0, fp.y * l0];
+            let b = branch(&p, Gait::Walking, s, param, to);
+            let what = format!("{param} to {to}, m = {mass}, l0 = {l0}, g = {g}");
+            let same = l0 == base.leg_length && g == base.gravity;
+            if same {
+                assert_eq!(b.points.len(), b0.points.len(), "{what}: points");
+                for (q, q0) in b.points.iter().zip(&b0.points) {
+                    let dv = (q.value / unit - q0.value).abs();
+                    assert!(
+                        dv < 1e-9 * q0.value.abs(),
+                        "{what}: point at {} against {}",
+                        q.value / unit,
+                        q0.value
+                    );
+                }
+            }
+            assert_eq!(b.stop, b0.stop, "{what}: stop");
+            let kinds = |b: &Branch| b.changes.iter().map(|c| c.kind.code()).collect::<Vec<_>>();
+            assert_eq!(kinds(&b), kinds(&b0), "{what}: changes");
+            for (c, c0) in b.changes.iter().zip(&b0.changes) {
+                let end = matches!(c.kind, ChangeKind::BranchEnd { .. }) && !same;
+                // (value relative, y* in l0, |λ|max relative)
+                let (tv, ty, tl) = if end {
+                    (5e-6, 1e-5, 1e-3)
+                } else {
+                    (1e-9, 1e-9, 1e-5)
+                };
+                let k = c.kind.code();
+                let dv = (c.value / unit - c0.value).abs();
+                assert!(
+                    dv < tv * c0.value.abs(),
+                    "{what}: {k} at {} against {}",
+                    c.value / unit,
+                    c0.value
+                );
+                let dy = (c.y / l0 - c0.y).abs();
+                assert!(dy < ty, "{what}: {k} y* {} against {}", c.y / l0, c0.y);
+                let (m, m0) = (c.max_abs_eigenvalue, c0.max_abs_eigenvalue);
+                assert!(
+                    (m - m0).abs() < tl * m0.max(1.0),
+                    "{what}: {k} |λ|max {m} against {m0}"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 40, "{checked} changes compared");
+}
+
+/// A branch that turns at a fold and comes back beside its start has not
+/// closed: running at 68°, 20 kN/m from 1600 J down in Es meets its fold
+/// at 1580.5 J and comes back up on the unstable gait, 0.1 m above the
+/// start (within one step of it in the continuation's units). It leaves
+/// the range at 1600 J, on the unstable fixed point the search finds
+/// there; it used to stop as `Closed` one point short.
+#[test]
+fn a_branch_back_beside_its_start_past_a_fold_has_not_closed() {
+    let cfg = SolverConfig::default();
+    let p = Params::new(bslip::model::plant::params::ParamSpec::new(
+        68.0, 20_000.0, 1600.0,
+    ))
+    .unwrap();
+    let fps = bslip::model::maps::fixed_points::find_running(&p, &cfg, &SearchConfig::default())
+        .fixed_points;
+    let start = fps
+        .iter()
+        .find(|f| f.stable)
+        .expect("a stable running gait at 1600 J");
+    let other = fps
+        .iter()
+        .find(|f| !f.stable)
+        .expect("an unstable running gait at 1600 J");
+    let b = branch(&p, Gait::Running, [0.0, start.y], Param::Energy, 700.0);
+    assert_eq!(b.stop, Some(BranchStop::LeftWindow), "stop");
+    assert!(
+        b.changes.iter().any(|c| c.kind == ChangeKind::Fold),
+        "a fold: {:?}",
+        b.changes
+    );
+    let last = b.points.last().unwrap();
+    assert!(
+        (last.value - 1600.0).abs() < 1e-9,
+        "last point at {} J",
+        last.value
+    );
+    assert!(
+        (last.y - other.y).abs() < 1e-9,
+        "last point y {} against the search's {}",
+        last.y,
+        other.y
+    );
+    assert!(
+        (last.y - start.y).abs() > 0.05,
+        "not the start: {} against {}",
+        last.y,
+        start.y
+    );
 }

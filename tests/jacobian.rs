@@ -133,7 +133,14 @@ fn apex(fp: &FixedPoint) -> [f64; 2] {
 fn exact_jacobian_equals_extrapolated_differences_at_a_b_and_c() {
     let cfg = SolverConfig::default();
     for (name, p) in [("A", common::a()), ("B", common::b()), ("C", common::c())] {
-        for fp in find_walking(&p, &cfg, &SearchConfig::default()).fixed_points {
+        let fps = find_walking(&p, &cfg, &SearchConfig::default()).fixed_points;
+        // A stable gait at each, and another (an unstable one) besides.
+        assert!(
+            fps.len() >= 2 && fps.iter().any(|f| f.stable),
+            "{name}: {} fixed points",
+            fps.len()
+        );
+        for fp in fps {
             let (jac, strict) = check_walking(&p, apex(&fp), name);
             assert!(strict, "{name}: the 1e-7 bar");
             // The reported eigenvalues are those of this Jacobian.

@@ -5,8 +5,7 @@
 //! Distances are in continuation units (1°, 1 kN/m:
 //! `studies::continuation::scale`), as the curves are traced.
 
-use crate::model::maps::param::Param;
-use crate::model::studies::continuation::{scale, Curve};
+use crate::model::studies::continuation::{Curve, PLANE_K_UNIT};
 use crate::model::studies::scan::{CellClass, ScanGrid};
 
 type P = (f64, f64);
@@ -26,7 +25,7 @@ pub struct Separators {
 }
 
 fn unit(alpha: f64, k: f64) -> P {
-    (alpha / scale(Param::Alpha0), k / scale(Param::Stiffness))
+    (alpha, k / PLANE_K_UNIT)
 }
 
 /// The signed area of the triangle (a, b, c), twice.

@@ -25,7 +25,7 @@ use super::config::ContinuationConfig;
 use super::curve::{
     join_halves, trace_curve, trace_half, Curve, CurveError, CurveHalf, Way, Window,
 };
-use super::problem::{scale, Period};
+use super::problem::Period;
 use crate::model::maps::fixed_points::find_walking;
 use crate::model::maps::fixed_points::{FixedPoint, SearchConfig};
 use crate::model::maps::gait::Gait;
@@ -289,10 +289,11 @@ pub fn trace_segment(job: &SegmentJob, cfg: &BoundariesConfig) -> Vec<Change> {
     }
 }
 
-/// The distance (continuation units: 1°, 1 kN/m) of (α0, k) from a curve's
-/// polyline.
+/// The distance of (α0, k) from a curve's polyline, in the plane's units
+/// 1° and 1 kN/m (the paper's body's continuation units, whatever the
+/// body: a threshold for telling curves and seeds apart, not a step).
 pub fn distance_to(curve: &Curve, alpha: f64, k: f64) -> f64 {
-    let (sa, sk) = (scale(Param::Alpha0), scale(Param::Stiffness));
+    let (sa, sk) = (1.0, PLANE_K_UNIT);
     let p = (alpha / sa, k / sk);
     let pts: Vec<(f64, f64)> = curve
         .points
@@ -319,6 +320,9 @@ pub fn distance_to(curve: &Curve, alpha: f64, k: f64) -> f64 {
     }
 }
 
+/// The (α0, k) plane's unit of k for distances ([`distance_to`]), N/m.
+pub const PLANE_K_UNIT: f64 = 1000.0;
+
 /// Within this distance (1°, 1 kN/m units) a seed lies on a curve of its kind.
 pub const ON_CURVE: f64 = 0.02;
 
@@ -342,8 +346,7 @@ pub fn uncovered(seeds: &[Change], curves: &[Curve], tried: &[Change]) -> Vec<Ch
         let near_seed = out.iter().any(|o| {
             o.kind.code() == s.kind.code()
                 && o.on_symmetric_branch() == s.on_symmetric_branch()
-                && (o.params.alpha0_deg - a)
-                    .hypot((o.params.stiffness - k) / scale(Param::Stiffness))
+                && (o.params.alpha0_deg - a).hypot((o.params.stiffness - k) / PLANE_K_UNIT)
                     < ON_CURVE
         });
         if !on_curve && !near_seed {

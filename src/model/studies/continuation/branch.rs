@@ -132,7 +132,8 @@ impl Continuation {
         }
         let sys = FixedPoints::new(problem, cfg);
         let n = sys.unknowns();
-        let (q0, qt) = (from / scale(param), start.to / scale(param));
+        let unit = scale(param, &start.params.spec().body());
+        let (q0, qt) = (from / unit, start.to / unit);
         let mut dir = [0.0; 4];
         dir[n - 1] = (qt - q0).signum();
         Continuation::from_point(sys, cfg, pt, &dir, (q0.min(qt), q0.max(qt)), qt > q0)
@@ -274,10 +275,16 @@ impl Continuation {
             return self.stop(BranchStop::PeriodOne);
         }
         self.push(&new);
-        // Back at the start after going round (an isola).
+        // Back at the start after going round (an isola): the last step
+        // passes the start, within a tenth of its length (a step's chord
+        // lies within about θ/8 of the arc it spans, θ the tangent's turn
+        // over it). A point merely within a step of the start does not
+        // close the branch: past a fold the other branch comes back beside
+        // it (running in Es from 1600 J, 0.1 m higher).
         let from_start = distance(&new.x, &self.start_x, n);
         self.farthest = self.farthest.max(from_start);
-        if stop.is_none() && self.farthest > 4.0 * sigma && from_start < sigma {
+        let passes = segment_distance(&self.start_x, &acc.from.x, &new.x, n) < CLOSE * sigma;
+        if stop.is_none() && self.farthest > 4.0 * sigma && from_start < sigma && passes {
             stop = Some(BranchStop::Closed);
         }
         match stop {
@@ -320,4 +327,24 @@ pub(super) fn marks_of<S: System>(sys: &S, pt: &Point, t: &Vector) -> Marks {
         tq: t[n - 1],
         stable: max_abs < 1.0,
     }
+}
+
+/// A branch closes where its step passes its start within this fraction of
+/// the step's length.
+const CLOSE: f64 = 0.1;
+
+/// The distance of `p` from the segment from `a` to `b` (first `n` entries).
+fn segment_distance(p: &Vector, a: &Vector, b: &Vector, n: usize) -> f64 {
+    let d = sub(b, a);
+    let len2 = dot(&d, &d, n);
+    let t = if len2 > 0.0 {
+        (dot(&sub(p, a), &d, n) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut at = *a;
+    for (x, di) in at.iter_mut().zip(&d).take(n) {
+        *x += t * di;
+    }
+    distance(p, &at, n)
 }

@@ -7,7 +7,7 @@ use super::config::ContinuationConfig;
 use super::linear::Vector;
 use super::locate::locate_end;
 use super::plane_curve::{curve_point, plane_of, CurveEnd, CurveError, CurvePoint, Window, PLANE};
-use super::problem::{scale, Eval, Problem};
+use super::problem::{Eval, Problem};
 use super::system::Across;
 use super::tracer::{correct, tangent_at, Tracer};
 
@@ -82,7 +82,8 @@ pub(super) fn trace_edge(
                     continue;
                 }
                 let qn = plane_of(&at.x_full, d);
-                if !window.contains(qn[0] * scale(PLANE[0]), qn[1] * scale(PLANE[1])) {
+                let unit = |i: usize| problem.unit(PLANE[i]);
+                if !window.contains(qn[0] * unit(0), qn[1] * unit(1)) {
                     break CurveEnd::Window;
                 }
                 let step = [qn[0] - q[0], qn[1] - q[1]];

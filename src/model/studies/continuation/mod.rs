@@ -38,6 +38,7 @@ pub use boundaries::{
     boundaries, coarse_cell, coarse_jobs, coarse_params, distance_to, first_of_each, is_seed,
     join_seed, merge, segment_jobs, trace_seed, trace_seed_half, trace_segment, uncovered,
     Boundaries, BoundariesConfig, CellJob, CoarseCell, SegmentJob, MAX_ROUNDS, ON_CURVE,
+    PLANE_K_UNIT,
 };
 pub use branch::{Continuation, Start, SYMMETRIC_START};
 pub use change::{Change, ChangeKind, EndCause};

@@ -10,7 +10,7 @@ use super::branch::Continuation;
 use super::change::{Change, ChangeKind};
 use super::config::ContinuationConfig;
 use super::linear::Vector;
-use super::problem::{scale, Orbit, Period, Problem};
+use super::problem::{Orbit, Period, Problem};
 use super::record::ContinuationError;
 use super::system::FixedPoints;
 use super::tracer::{correct, CorrectorFailure};
@@ -56,7 +56,8 @@ pub fn period_two_branch(
         .problem
         .point([change.dx.unwrap_or(0.0), change.y], &params);
     let tol = 1e3 * cfg.residual_tol * params.leg_length();
-    let q = |lim: f64| lim / scale(change.param);
+    let unit = sys.problem.unit(change.param);
+    let q = |lim: f64| lim / unit;
     for eps in OFFSETS {
         for sign in [1.0, -1.0] {
             let mut t: Vector = [0.0; 4];

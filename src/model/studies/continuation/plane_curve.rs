@@ -151,12 +151,11 @@ pub(super) fn clip<S: System>(
     window: &Window,
     d: usize,
 ) -> Option<Point> {
+    let body = a.eval.params.spec().body();
+    let unit = |i: usize| scale(PLANE[i], &body);
     let lim = [
-        (
-            window.alpha.0 / scale(PLANE[0]),
-            window.alpha.1 / scale(PLANE[0]),
-        ),
-        (window.k.0 / scale(PLANE[1]), window.k.1 / scale(PLANE[1])),
+        (window.alpha.0 / unit(0), window.alpha.1 / unit(0)),
+        (window.k.0 / unit(1), window.k.1 / unit(1)),
     ];
     // The first edge crossed, by the fraction of the step.
     let mut best: Option<(f64, usize, f64)> = None;

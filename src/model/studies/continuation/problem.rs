@@ -18,8 +18,10 @@
 //! same way. A running orbit has u = y (the state's Δx is unused).
 //!
 //! Parameters are scaled so that one unit of q is comparable to the
-//! others in the arclength: 1° of α0, 1 kN/m of k, 10 J of Es
-//! ([`scale`]).
+//! others in the arclength: 1° of α0, and for the paper's body 1 kN/m of
+//! k and 10 J of Es; for another body the same k̂ = k l0/(m g) and
+//! Ês = Es/(m g l0) ([`scale`]), so that bodies of the same dimensionless
+//! parameters follow the same branch, point for point.
 
 use crate::model::maps::failure::StepFailure;
 use crate::model::maps::gait::Gait;
@@ -27,7 +29,7 @@ use crate::model::maps::linalg::{eigenvalues2, Complex, Mat2};
 use crate::model::maps::param::Param;
 use crate::model::maps::sensitivity::{running_sensitivity, walking_sensitivity};
 use crate::model::plant::hybrid::SolverConfig;
-use crate::model::plant::params::{ParamError, Params};
+use crate::model::plant::params::{Body, ParamError, Params};
 use serde::{Deserialize, Serialize};
 
 use super::linear::Vector;
@@ -106,12 +108,20 @@ impl Period {
     }
 }
 
-/// The continuation's unit of `param`: 1° of α0, 1000 N/m of k, 10 J of Es.
-pub fn scale(param: Param) -> f64 {
+/// The continuation's unit of `param` for `body`: 1° of α0; 1000 N/m of
+/// k and 10 J of Es for the paper's body ([`Body::PAPER`]), and for
+/// another the same k̂ and Ês (k in units of m g/l0, Es of m g l0).
+pub fn scale(param: Param, body: &Body) -> f64 {
+    let paper = Body::PAPER;
+    let weight = |b: &Body| b.mass * b.gravity;
     match param {
         Param::Alpha0 => 1.0,
-        Param::Stiffness => 1000.0,
-        Param::Energy => 10.0,
+        Param::Stiffness => {
+            1000.0 * (weight(body) / body.leg_length) / (weight(&paper) / paper.leg_length)
+        }
+        Param::Energy => {
+            10.0 * (weight(body) * body.leg_length) / (weight(&paper) * paper.leg_length)
+        }
     }
 }
 
@@ -195,11 +205,16 @@ impl Problem {
         self.orbit.dim() + self.free.len()
     }
 
+    /// The continuation's unit of `param` for this problem's body ([`scale`]).
+    pub fn unit(&self, param: Param) -> f64 {
+        scale(param, &self.base.spec().body())
+    }
+
     /// The parameters at the scaled values `q`.
     pub fn params_at(&self, q: &[f64]) -> Result<Params, ParamError> {
         let mut spec = self.base.spec();
         for (param, v) in self.free.iter().zip(q) {
-            spec = param.set(spec, v * scale(*param));
+            spec = param.set(spec, v * self.unit(*param));
         }
         Params::new(spec)
     }
@@ -210,7 +225,7 @@ impl Problem {
         let mut x = [0.0; 4];
         x[..d].copy_from_slice(&self.orbit.coordinates(s)[..d]);
         for (i, param) in self.free.iter().enumerate() {
-            x[d + i] = param.value(p) / scale(*param);
+            x[d + i] = param.value(p) / self.unit(*param);
         }
         x
     }
@@ -266,7 +281,7 @@ impl Problem {
         let dq = dp
             .iter()
             .zip(&self.free)
-            .map(|(v, param)| [v[0] * scale(*param), v[1] * scale(*param)])
+            .map(|(v, param)| [v[0] * self.unit(*param), v[1] * self.unit(*param)])
             .collect();
         let mirror = match self.orbit {
             Orbit::MirrorWalking => Some(self.mirror(x, &p, s, with_dp)?),

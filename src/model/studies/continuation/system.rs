@@ -4,7 +4,7 @@
 
 use super::config::ContinuationConfig;
 use super::linear::{Matrix, Vector};
-use super::problem::{scale, Eval, EvalError, Orbit, Problem};
+use super::problem::{Eval, EvalError, Orbit, Problem};
 use super::test_functions::TestKind;
 use super::tracer::{Point, System};
 use crate::model::maps::param::Param;
@@ -186,7 +186,8 @@ impl ChangeCurve {
                 for (i, param) in self.problem.free.iter().enumerate() {
                     if *param == Param::Alpha0 {
                         let a = e.params.alpha0();
-                        g[d + i] = -e.params.leg_length() * a.cos() * scale(*param).to_radians();
+                        let unit = self.problem.unit(*param);
+                        g[d + i] = -e.params.leg_length() * a.cos() * unit.to_radians();
                     }
                 }
             }

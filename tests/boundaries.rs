@@ -599,3 +599,92 @@ fn the_stable_cells_the_papers_search_misses_lie_beside_a_curve() {
     }
     assert!(beside >= missed.len() / 2, "{beside} of {}", missed.len());
 }
+
+/// Every point of every fold, period-doubling and Neimark–Sacker curve of
+/// `bslip boundaries` at 816 and 780 J (its default setting) is a fixed
+/// point of the map (its residual by the map itself) whose own
+/// eigenvalues (the exact Jacobian at that state, `walking_fixed_point`)
+/// meet the curve's condition: an eigenvalue at +1, at −1, or a complex
+/// pair on the unit circle (at the curve's end where the pair meets the
+/// real axis, a double eigenvalue at ±1). A Neimark–Sacker curve at 780 J
+/// used to end past that meeting, at real eigenvalues 1.0697 and 0.9348.
+#[test]
+fn every_point_of_every_curve_meets_its_condition() {
+    let cfg = SolverConfig::default();
+    let mut checked: BTreeMap<&str, usize> = BTreeMap::new();
+    for energy in [816.0, 780.0] {
+        for c in boundaries(&BoundariesConfig::figure_4b(energy)) {
+            let kind = c.kind.code();
+            if c.period != Period::One
+                || !matches!(kind, "fold" | "period_doubling" | "neimark_sacker")
+            {
+                continue;
+            }
+            for (i, q) in c.points.iter().enumerate() {
+                let what = format!(
+                    "{energy} J, {kind} point {i} at {:.6}°, {:.3} N/m",
+                    q.alpha_deg, q.k
+                );
+                let p = Params::new(bslip::model::plant::params::ParamSpec::new(
+                    q.alpha_deg,
+                    q.k,
+                    energy,
+                ))
+                .unwrap();
+                let s = [q.dx.unwrap_or(0.0), q.y];
+                let r = walking_map(&p, &cfg, s).unwrap_or_else(|e| panic!("{what}: {e}"));
+                let res = (r[0] - s[0]).hypot(r[1] - s[1]);
+                assert!(res < 1e-8, "{what}: residual {res:e}");
+                let fp = bslip::model::maps::fixed_points::walking_fixed_point(
+                    &p,
+                    &cfg,
+                    s,
+                    res,
+                    bslip::model::maps::fixed_points::FoundBy::NewtonFromGuess,
+                )
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
+                let l = &fp.eigenvalues;
+                let off = match kind {
+                    "fold" => l
+                        .iter()
+                        .filter(|l| l.im == 0.0)
+                        .map(|l| (l.re - 1.0).abs())
+                        .fold(f64::INFINITY, f64::min),
+                    "period_doubling" => l
+                        .iter()
+                        .filter(|l| l.im == 0.0)
+                        .map(|l| (l.re + 1.0).abs())
+                        .fold(f64::INFINITY, f64::min),
+                    // On the unit circle; at the end where the pair meets the
+                    // real axis a double eigenvalue at ±1, split by the
+                    // Jacobian's noise ε (up to about 1e-9) into ±(1 ± √ε):
+                    // there the pair within 1e-4, its mean at ±1 and its
+                    // product 1.
+                    _ if l.iter().all(|l| l.im != 0.0) => {
+                        l.iter().map(|l| (l.abs() - 1.0).abs()).fold(0.0, f64::max)
+                    }
+                    _ => {
+                        let mean = 0.5 * (l[0].re + l[1].re);
+                        let apart = (l[0].re - l[1].re).abs();
+                        let det = l[0].re * l[1].re;
+                        let off = (mean.abs() - 1.0).abs().max((det - 1.0).abs());
+                        if apart < 1e-4 {
+                            off
+                        } else {
+                            f64::INFINITY
+                        }
+                    }
+                };
+                assert!(off < 2e-6, "{what}: eigenvalues {l:?} ({off:e} off)");
+                *checked.entry(kind).or_insert(0) += 1;
+            }
+        }
+    }
+    eprintln!("curve points checked: {checked:?}");
+    for kind in ["fold", "period_doubling", "neimark_sacker"] {
+        assert!(
+            checked.get(kind).copied().unwrap_or(0) >= 10,
+            "{kind}: {checked:?}"
+        );
+    }
+}

@@ -202,11 +202,48 @@ fn continue_and_boundaries_refuse_bad_input_in_one_line() {
             vec!["--dx", "walking"],
         ),
         (set(&base, &["--dx", "0.1"]), vec!["--y"]),
+        // A start state is checked as `fixed-points` checks it (it was
+        // exit 1 with the model's own sentence, and --y alone took dx = 0).
+        (
+            set(&base, &["--dx", "0", "--y", "0.5"]),
+            vec!["invalid --y 0.5", "y >= y_TD", "0.933581 m"],
+        ),
+        (
+            set(&base, &["--dx", "0.2", "--y", "0.98"]),
+            vec!["invalid --dx 0.2 --y 0.98", "dx^2 + y^2 <= l0^2"],
+        ),
+        (set(&base, &["--y", "0.9731"]), vec!["missing --dx"]),
         (
             vec![
                 "continue", "--alpha", "69", "--k", "14000", "--energy", "816", "--to", "2",
             ],
             vec!["--vary"],
+        ),
+        // figure bifurcation: the same start's checks, and a --to at the
+        // start refused (it drew an empty figure).
+        (
+            vec![
+                "figure",
+                "bifurcation",
+                "--out",
+                "/dev/null",
+                "--to",
+                "14000",
+            ],
+            vec!["invalid --to 14000", "other than the start"],
+        ),
+        (
+            vec![
+                "figure",
+                "bifurcation",
+                "--out",
+                "/dev/null",
+                "--dx",
+                "0",
+                "--y",
+                "0.5",
+            ],
+            vec!["invalid --y 0.5", "y >= y_TD"],
         ),
         (
             vec!["boundaries", "--energy", "816", "--alpha", "80:60"],

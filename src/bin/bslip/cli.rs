@@ -37,7 +37,7 @@ enum Command {
     Scan(ScanArgs),
     /// The basin of attraction: where each apex state of a grid goes within N steps.
     Basin(BasinArgs),
-    /// Draw one of the paper's figures (3, 4a, 4b) or a basin as SVG.
+    /// Draw one of the paper's figures (3, 4a, 4b), a basin or a bifurcation diagram as SVG.
     Figure(FigureArgs),
     /// Follow a fixed point as α0, k or Es moves: the branch and its changes.
     Continue(ContinueArgs),

@@ -122,13 +122,7 @@ struct ContinueJson<'a> {
 /// Runs `continue`.
 pub fn run(args: &ContinueArgs) -> Result<String, Failure> {
     let p = args.params.params()?;
-    if args.gait == Gait::Running && args.dx.is_some() {
-        return Err(Failure::Usage(
-            "invalid --dx: allowed with --gait walking only (a running apex has no dx)".into(),
-        ));
-    }
-    let start = args.y.map(|y| [args.dx.unwrap_or(0.0), y]);
-    let branch = follow(&p, args.gait, args.vary, args.to, start)?;
+    let branch = follow(&p, args.gait, args.vary, args.to, (args.dx, args.y))?;
     let pts = points(&branch);
     if args.json {
         let doc = ContinueJson {

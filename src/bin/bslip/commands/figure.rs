@@ -71,19 +71,19 @@ pub enum Show {
 /// Arguments of `bslip figure`.
 #[derive(Args, Debug, Clone)]
 pub struct FigureArgs {
-    /// Which figure: 3, 4a, 4b or basin.
+    /// Which figure: 3, 4a, 4b, basin or bifurcation.
     #[arg(value_enum)]
     pub which: Which,
     /// The SVG file to write.
     #[arg(long, value_name = "FILE.svg")]
     pub out: PathBuf,
-    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 55:85:0.5]; basin: one value [default: A's 69].
+    /// α0 axis of the maps (4a, 4b) [default: 4b 60:80:0.25, 4a 55:85:0.5]; basin, bifurcation: one value [default: A's 69].
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = axis(ParamName::Alpha0))]
     pub alpha: Option<Axis>,
-    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:60000:1000]; basin: one value [default: A's 14000].
+    /// k axis of the maps (4a, 4b) [default: 4b 5000:30000:250, 4a 5000:60000:1000]; basin, bifurcation: one value [default: A's 14000].
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = axis(ParamName::Stiffness))]
     pub k: Option<Axis>,
-    /// Es of the slice (4b) and of the basin [default: 816].
+    /// Es of the slice (4b), of the basin and of the bifurcation diagram's start [default: 816].
     #[arg(long, value_name = "J", allow_hyphen_values = true, value_parser = axis(ParamName::Energy))]
     pub energy: Option<Axis>,
     /// Es of the walking slices of 4a.
@@ -415,6 +415,26 @@ fn change_label(c: &bslip::model::studies::continuation::Change) -> String {
     }
 }
 
+/// The default targets of a bifurcation diagram from `v`: figure 4b's
+/// range of `vary` (60–80°, 5–30 kN/m, 780–880 J), one each way; where `v`
+/// lies beyond an end, that way's target is as far again past `v` as half
+/// the range (within α0's 1–89°, above half of `v` for k and Es).
+pub fn both_ways(vary: Param, v: f64) -> Vec<f64> {
+    let (lo, hi) = match vary {
+        Param::Alpha0 => (60.0, 80.0),
+        Param::Stiffness => (5000.0, 30_000.0),
+        Param::Energy => (780.0, 880.0),
+    };
+    let half = 0.5 * (hi - lo);
+    let (floor, ceiling) = match vary {
+        Param::Alpha0 => (1.0, 89.0),
+        _ => (0.5 * v, f64::INFINITY),
+    };
+    let down = if v > lo { lo } else { (v - half).max(floor) };
+    let up = if v < hi { hi } else { (v + half).min(ceiling) };
+    vec![down, up]
+}
+
 /// The bifurcation diagram of the gait at `--alpha --k --energy` (one
 /// value each, preset A's by default) followed in `--vary` to `--to` (by
 /// default both ways over figure 4b's range), y*, speed or |λ|max.
@@ -425,21 +445,11 @@ fn figure_bifurcation(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Fai
     let energy = one_value(args.energy, ParamName::Energy, one, A.energy)?;
     let p = args.body.params(alpha, k, energy)?;
     let vary = args.vary.unwrap_or(Param::Stiffness);
-    let targets = match (args.to, vary) {
-        (Some(t), _) => vec![t],
-        (None, Param::Alpha0) => vec![60.0, 80.0],
-        (None, Param::Stiffness) => vec![5000.0, 30_000.0],
-        (None, Param::Energy) => vec![780.0, 880.0],
+    let targets = match args.to {
+        Some(t) => vec![t],
+        None => both_ways(vary, vary.value(&p)),
     };
-    let start = match (args.basin.dx, args.basin.y) {
-        (dx, Some(y)) => Some([dx.map_or(0.0, |a| a.from), y.from]),
-        (Some(_), None) => {
-            return Err(Failure::Usage(
-                "missing required argument --y (with --dx for the start state)".into(),
-            ))
-        }
-        (None, None) => None,
-    };
+    let start = (args.basin.dx.map(|a| a.from), args.basin.y.map(|a| a.from));
     let unit = match vary {
         Param::Stiffness => 1000.0,
         _ => 1.0,
@@ -457,7 +467,9 @@ fn figure_bifurcation(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Fai
     let mut lines = Vec::new();
     let mut marks = Vec::new();
     for to in targets {
-        if to == vary.value(&p) {
+        // A default target at the start is no way to go; a given one is
+        // refused (`follow`).
+        if to == vary.value(&p) && args.to.is_none() {
             continue;
         }
         let b = branch::follow(&p, args.gait, vary, to, start)?;
@@ -519,4 +531,30 @@ fn figure_bifurcation(args: &FigureArgs, dims: (u32, u32)) -> Result<String, Fai
         root.present().map_err(draw_err)?;
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bifurcation_diagram_goes_both_ways_from_its_start() {
+        // (varied, start, targets): figure 4b's range, or past a start
+        // beyond it (the running gait at 1600 J was drawn downwards only).
+        let table = [
+            (Param::Energy, 816.0, [780.0, 880.0]),
+            (Param::Energy, 1600.0, [780.0, 1650.0]),
+            (Param::Energy, 700.0, [650.0, 880.0]),
+            (Param::Stiffness, 14_000.0, [5000.0, 30_000.0]),
+            (Param::Stiffness, 40_000.0, [5000.0, 52_500.0]),
+            (Param::Stiffness, 3000.0, [1500.0, 30_000.0]),
+            (Param::Alpha0, 85.0, [60.0, 89.0]),
+            (Param::Alpha0, 55.0, [45.0, 80.0]),
+        ];
+        for (vary, v, want) in table {
+            let got = both_ways(vary, v);
+            assert_eq!(got, want, "{vary:?} from {v}");
+            assert!(got[0] < v && v < got[1], "{vary:?} from {v}: {got:?}");
+        }
+    }
 }

@@ -2,9 +2,11 @@
 //! continuation), from the most stable fixed point or a given state.
 
 use crate::failure::Failure;
+use crate::output::apex::ApexFlags;
 use crate::output::numbers::given;
 use crate::usage::allowed::TO_ALLOWED;
 use crate::usage::lines::param_line_with;
+use crate::usage::requests::newton_start;
 use bslip::format::Compact;
 use bslip::model::maps::fixed_points::{find_running, find_walking};
 use bslip::model::maps::fixed_points::{FixedPoint, SearchConfig};
@@ -28,15 +30,27 @@ pub fn starting_point(p: &Params, gait: Gait) -> Option<FixedPoint> {
     nearest_to_stable(&fps).cloned()
 }
 
-/// The branch of `args`: the start checked (`--to`, `--dx`), the start
-/// state found, the branch followed to its end.
+/// The branch of `args`: the start checked (`--to`; `--dx`/`--y` as
+/// `fixed-points` checks them: an apex of the gait, `--dx` with `--y` for
+/// walking), the start state found, the branch followed to its end.
 pub fn follow(
     p: &Params,
     gait: Gait,
     vary: Param,
     to: f64,
-    start: Option<[f64; 2]>,
+    (dx, y): (Option<f64>, Option<f64>),
 ) -> Result<Branch, Failure> {
+    if dx.is_some() && y.is_none() {
+        return Err(Failure::Usage(
+            "missing --y: a start state needs it with --dx".into(),
+        ));
+    }
+    let guess = newton_start(p, gait, dx, y, ApexFlags::PLAIN)?;
+    let start = guess
+        .walking
+        .first()
+        .copied()
+        .or_else(|| guess.running.first().map(|&y| [0.0, y]));
     let spec = vary.set(p.spec(), to);
     Params::new(spec).map_err(|e| {
         Failure::Usage(param_line_with(&e, &spec, &|n| {

@@ -70,10 +70,10 @@ impl ParamArgs {
 /// The grid and the rule of a basin: shared by `basin` and `figure basin`.
 #[derive(Args, Debug, Clone, Copy)]
 pub struct BasinGridArgs {
-    /// Basin: Δx axis (m), FROM:TO:STEP or one value [default: ±l0 cos α0 in 101 values]; walking only.
+    /// Basin: Δx axis (m), FROM:TO:STEP or one value [default: ±l0 cos α0 in 101 values]; walking only. Bifurcation: the start state's Δx (with --y).
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = coordinate("dx"))]
     pub dx: Option<Axis>,
-    /// Basin: apex height axis y (m), FROM:TO:STEP or one value [default: y_TD to l0 (running: to Es/(m g)) in 101 values].
+    /// Basin: apex height axis y (m), FROM:TO:STEP or one value [default: y_TD to l0 (running: to Es/(m g)) in 101 values]. Bifurcation: the start state's y.
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true, value_parser = coordinate("y"))]
     pub y: Option<Axis>,
     /// Basin: N, the most steps of the map per cell.

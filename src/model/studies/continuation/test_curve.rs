@@ -15,6 +15,10 @@ use super::test_functions::{changes_sign, discriminant, TestKind};
 use super::tracer::{correct, distance, tangent_at, Tracer};
 use crate::model::maps::linalg::Complex;
 
+/// The discriminant ((tr J)/2)² − det J within which a curve of the complex
+/// pair has met the real axis (located meetings reach about 1e-13).
+const MEETS_TOL: f64 = 1e-8;
+
 /// Whether the eigenvalues not on the unit circle at a change of `test`
 /// lie inside it.
 pub(super) fn bounds_stability(test: CurveTest, orbit: Orbit, e: &Eval) -> bool {
@@ -130,8 +134,17 @@ pub(super) fn trace_test(
                             db,
                             &psi,
                         );
+                        // Where the corrections fail before the zero (J − I
+                        // or J + I turns singular there, the meeting point
+                        // of the curves), the point past it with a real
+                        // pair is no point of this curve: the curve ends at
+                        // its last point with the complex pair.
+                        let f = psi(&at.eval);
+                        let past = changes_sign(da, f) && f.abs() > MEETS_TOL;
                         let j = &at.eval.jacobian;
-                        pts.push(mark(&at.eval));
+                        if !past {
+                            pts.push(mark(&at.eval));
+                        }
                         break CurveEnd::Meets {
                             plus_one: j[0][0] + j[1][1] > 0.0,
                         };

@@ -397,15 +397,21 @@ fn bad_basin_arguments_are_one_line_naming_the_flag_and_range() {
         (basin(&["--steps", "-3"]), vec!["--steps '-3'", steps]),
         (
             basin(&["--radius", "-1"]),
-            vec!["--radius '-1'", "radius > 0 (units of l0)"],
+            vec!["--radius '-1'", "0 < radius <= 0.1 (units of l0)"],
+        ),
+        // A radius of the whole section counted cells whose first step
+        // fails as arrived.
+        (
+            basin(&["--radius", "1e308"]),
+            vec!["--radius '1e308'", "0 < radius <= 0.1"],
         ),
         (
             basin(&["--radius", "nan"]),
-            vec!["--radius 'nan'", "radius > 0"],
+            vec!["--radius 'nan'", "0 < radius"],
         ),
         (
             basin(&["--radius", "0"]),
-            vec!["--radius '0'", "radius > 0"],
+            vec!["--radius '0'", "0 < radius <= 0.1"],
         ),
         (
             basin(&["--gait", "hopping"]),

@@ -561,3 +561,29 @@ fn fixed_points_from_a_start_add_the_stable_gait_the_search_misses() {
         ))
     );
 }
+
+/// `pattern`'s line of the gait's scalars does not depend on `--samples`
+/// (the pattern's rows do), and its peaks are those `fixed-points` reports
+/// for the same gait. Counted on the two samples at the stance's ends,
+/// A had 0 peaks; on 3 or 4 samples, 1.
+#[test]
+fn pattern_scalars_do_not_depend_on_the_samples() {
+    let fp = json_of(&at(&["fixed-points"], &A, &["--json"]));
+    let best = &fp["fixed_points"][fp["best"].as_u64().unwrap() as usize];
+    let peaks = best["peaks"].as_u64().unwrap();
+    assert_eq!(peaks, 2, "A's peaks by fixed-points");
+    let line = |n: &'static str| {
+        let text = stdout_of(&at(&["pattern"], &A, &["--samples", n]));
+        text.lines().nth(1).unwrap().to_string()
+    };
+    let lines: Vec<String> = ["2", "3", "4", "101", "1000"]
+        .into_iter()
+        .map(line)
+        .collect();
+    assert!(
+        lines[0].contains(&format!("{peaks} vertical GRF peak(s)")),
+        "{}",
+        lines[0]
+    );
+    assert!(lines.iter().all(|l| *l == lines[0]), "{lines:#?}");
+}

@@ -77,7 +77,9 @@ fn csv(a: &Analysis) -> String {
 
 fn table(p: &Params, r: &FixedPointReport, a: &Analysis) -> String {
     let mut out = String::new();
-    let s = &a.summary;
+    // The gait's scalars as `fixed-points` gives them (SUMMARY_SAMPLES over
+    // the stance), whatever --samples: counted on 2 samples A had no peak.
+    let s = r.summary.as_ref().unwrap_or(&a.summary);
     let fp = &r.fixed_point;
     let _ = writeln!(
         out,

@@ -18,7 +18,11 @@ pub const DX_AXIS_ALLOWED: &str = "FROM:TO:STEP or one value, finite numbers of 
 /// The allowed y axis of a basin, in words.
 pub const Y_AXIS_ALLOWED: &str = "FROM:TO:STEP or one value, every y > 0 m";
 /// The allowed capture radius of a basin, in words.
-pub const RADIUS_ALLOWED: &str = "radius > 0 (units of l0)";
+pub const RADIUS_ALLOWED: &str = "0 < radius <= 0.1 (units of l0)";
+/// The largest capture radius of a basin (units of l0): a cell that lies
+/// within it counts as arrived before its first step, so a radius of the
+/// whole section would count cells whose first step fails.
+pub const MAX_RADIUS: f64 = 0.1;
 /// The allowed form of a window flag of `boundaries`, in words.
 pub const RANGE_ALLOWED: &str = "FROM:TO with FROM < TO";
 /// The figures of `bslip figure`, in words.

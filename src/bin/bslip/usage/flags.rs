@@ -3,9 +3,9 @@
 //! attractors' Newton start.
 
 use crate::failure::Failure;
-use crate::usage::allowed::{DX_ALLOWED, RADIUS_ALLOWED, Y_ALLOWED};
+use crate::usage::allowed::{DX_ALLOWED, MAX_RADIUS, RADIUS_ALLOWED, Y_ALLOWED};
 use crate::usage::lines::param_line;
-use crate::usage::parse::{coordinate, integer, number, param, positive};
+use crate::usage::parse::{coordinate, integer, number, param, positive, positive_up_to};
 use bslip::model::plant::params::{Body, ParamName, Params};
 use bslip::model::studies::basin::{BasinSettings, MAX_STEPS};
 use bslip::model::studies::scan::Axis;
@@ -80,7 +80,7 @@ pub struct BasinGridArgs {
     #[arg(long, value_name = "N", default_value_t = BasinSettings::default().steps, allow_hyphen_values = true, value_parser = integer("steps", 1, MAX_STEPS))]
     pub steps: u32,
     /// Basin: distance to a stable fixed point that counts as arrived (units of l0).
-    #[arg(long, value_name = "R", default_value_t = BasinSettings::default().radius, allow_hyphen_values = true, value_parser = positive(RADIUS_ALLOWED))]
+    #[arg(long, value_name = "R", default_value_t = BasinSettings::default().radius, allow_hyphen_values = true, value_parser = positive_up_to(MAX_RADIUS, RADIUS_ALLOWED))]
     pub radius: f64,
 }
 

@@ -69,6 +69,19 @@ pub fn positive(allowed: &'static str) -> impl Fn(&str) -> Result<f64, String> +
     }
 }
 
+/// A value parser for a finite number in `(0, most]`, whose error states
+/// `allowed`.
+pub fn positive_up_to(
+    most: f64,
+    allowed: &'static str,
+) -> impl Fn(&str) -> Result<f64, String> + Clone {
+    let finite = number(allowed);
+    move |s: &str| match finite(s)? {
+        v if v > 0.0 && v <= most => Ok(v),
+        _ => Err(format!("allowed range is {allowed}")),
+    }
+}
+
 /// A value parser for an integer in `lo..=hi`, whose error states the range.
 pub fn integer(
     name: &'static str,

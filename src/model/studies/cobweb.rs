@@ -68,15 +68,33 @@ mod tests {
                 _ => None,
             })
             .collect();
-        // The stable point near 0.940 m and the unstable one near 1.338 m.
-        assert!(
-            crossings.iter().any(|y| (y - 0.940).abs() < 0.02),
-            "{crossings:?}"
-        );
-        assert!(
-            crossings.iter().any(|y| (y - 1.338).abs() < 0.02),
-            "{crossings:?}"
-        );
+        // Each crossing brackets a fixed point the search finds (the
+        // stable one and the unstable one), within the graph's spacing, and
+        // each of those fixed points lies at a crossing.
+        let fps = crate::model::maps::fixed_points::find_running(
+            &p,
+            &SolverConfig::default(),
+            &crate::model::maps::fixed_points::SearchConfig::default(),
+        )
+        .fixed_points;
+        assert!(fps.len() >= 2 && fps.iter().any(|f| f.stable), "{fps:?}");
+        let spacing = g[1].y - g[0].y;
+        let near = |a: f64, b: f64| (a - b).abs() <= spacing * (1.0 + 1e-9);
+        for y in &crossings {
+            assert!(
+                fps.iter().any(|f| near(f.y, *y) || near(f.y, y + spacing)),
+                "crossing at {y}: {fps:?}"
+            );
+        }
+        for f in &fps {
+            assert!(
+                crossings
+                    .iter()
+                    .any(|y| near(f.y, *y) || near(f.y, y + spacing)),
+                "{} at no crossing: {crossings:?}",
+                f.y
+            );
+        }
         assert!(g.iter().all(|q| q.y > p.touchdown_height()));
     }
 

@@ -762,6 +762,8 @@ fn bodies_of_the_same_dimensionless_parameters_have_the_same_branch() {
         (160.0, 1.0, 9.81),
         (80.0, 1.0, 19.62),
         (80.0, 2.0, 9.81),
+        (80.0, 0.25, 9.81),
+        (80.0, 0.1, 9.81),
         (40.0, 0.5, 3.7),
     ];
     let mut checked = 0;
@@ -814,9 +816,11 @@ fn bodies_of_the_same_dimensionless_parameters_have_the_same_branch() {
             assert_eq!(kinds(&b), kinds(&b0), "{what}: changes");
             for (c, c0) in b.changes.iter().zip(&b0.changes) {
                 let end = matches!(c.kind, ChangeKind::BranchEnd { .. }) && !same;
-                // (value relative, y* in l0, |λ|max relative)
+                // (value relative, y* in l0, |λ|max relative); an end's
+                // eigenvalues are extrapolated from its last points, where
+                // the Jacobian grows without bound (docs/continuation.md).
                 let (tv, ty, tl) = if end {
-                    (5e-6, 1e-5, 1e-3)
+                    (5e-6, 1e-5, 1e-2)
                 } else {
                     (1e-9, 1e-9, 1e-5)
                 };

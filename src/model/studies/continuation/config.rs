@@ -4,8 +4,8 @@ use crate::model::plant::hybrid::SolverConfig;
 use serde::{Deserialize, Serialize};
 
 /// Settings of one- and two-parameter continuation. Lengths of arclength
-/// are in the continuation's units: metres for the apex coordinates, and
-/// for the parameters 1°, and for the paper's body 1 kN/m or 10 J (for
+/// are in the continuation's units: l0 for the apex coordinates, and for
+/// the parameters 1°, and for the paper's body 1 kN/m or 10 J (for
 /// another body the same k̂ or Ês: [`super::problem::scale`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ContinuationConfig {

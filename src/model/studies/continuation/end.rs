@@ -303,7 +303,7 @@ fn extrapolate<S: System>(
         .collect();
     let mut eval = lo.point.eval.clone();
     eval.params = problem.params_at(&x[dim..dim + problem.free.len()]).ok()?;
-    eval.state = problem.orbit.state(&x[..dim]);
+    eval.state = problem.state_at(&x[..dim]);
     let on = |f: &dyn Fn(&super::problem::Eval) -> f64| -> f64 {
         w.iter().zip(&evals).map(|(wi, e)| wi * f(e)).sum()
     };

@@ -49,7 +49,9 @@ impl Continuation {
         // `p`'s apex (Newton with the parameters held).
         let lift = |p: &Point| -> Option<Point> {
             let mut x = [0.0; 4];
-            x[..2].copy_from_slice(&p.eval.state);
+            let l0 = p.eval.params.leg_length();
+            x[0] = p.eval.state[0] / l0;
+            x[1] = p.eval.state[1] / l0;
             x[2..m].copy_from_slice(&p.x[n - (m - 2)..n]);
             let mut hold = [0.0; 4];
             hold[m - 1] = 1.0;

@@ -219,11 +219,23 @@ impl Problem {
         Params::new(spec)
     }
 
-    /// The point x = (u, q) of the apex state `s` and the parameters `p`.
+    /// The apex state (m) at the coordinates `u` (units of l0).
+    pub fn state_at(&self, u: &[f64]) -> [f64; 2] {
+        let l0 = self.base.leg_length();
+        self.orbit.state(u).map(|v| v * l0)
+    }
+
+    /// The point x = (u, q) of the apex state `s` and the parameters `p`:
+    /// u in units of l0 (so that bodies of the same dimensionless
+    /// parameters have the same points, [`scale`]).
     pub fn point(&self, s: [f64; 2], p: &Params) -> Vector {
         let d = self.orbit.dim();
+        let l0 = self.base.leg_length();
         let mut x = [0.0; 4];
-        x[..d].copy_from_slice(&self.orbit.coordinates(s)[..d]);
+        let u = self.orbit.coordinates(s);
+        for (xi, ui) in x.iter_mut().zip(&u).take(d) {
+            *xi = ui / l0;
+        }
         for (i, param) in self.free.iter().enumerate() {
             x[d + i] = param.value(p) / self.unit(*param);
         }
@@ -258,7 +270,7 @@ impl Problem {
         let p = self
             .params_at(&x[d..d + self.free.len()])
             .map_err(EvalError::Params)?;
-        let s = self.orbit.state(&x[..d]);
+        let s = self.state_at(&x[..d]);
         let (r1, j1, dp1) = self.one_step(&p, s, with_dp)?;
         let (images, jacobian, dp) = match self.period {
             Period::One => (vec![r1], j1, dp1),
@@ -321,7 +333,7 @@ impl Problem {
                 let ph = self
                     .params_at(&xh[d..d + self.free.len()])
                     .map_err(EvalError::Params)?;
-                sigma_at(&ph, self.orbit.state(&xh[..d]))
+                sigma_at(&ph, self.state_at(&xh[..d]))
             };
             let mut xh = *x;
             xh[c] += h;
@@ -348,24 +360,27 @@ impl Problem {
         }
     }
 
-    /// The rows of ∂F/∂(u, q) (first `dim` rows, `unknowns` columns).
+    /// The rows of ∂F/∂(u, q) (first `dim` rows, `unknowns` columns): F in
+    /// metres, u in units of l0 (so ∂F/∂u = (J − I) l0), q per unit.
     pub fn residual_rows(&self, e: &Eval) -> [[f64; 4]; 2] {
         let d = self.orbit.dim();
+        let l = self.base.leg_length();
         let j = &e.jacobian;
         let mut rows = [[0.0; 4]; 2];
         match self.orbit {
             Orbit::Walking => {
-                rows[0][..2].copy_from_slice(&[j[0][0] - 1.0, j[0][1]]);
-                rows[1][..2].copy_from_slice(&[j[1][0], j[1][1] - 1.0]);
+                rows[0][..2].copy_from_slice(&[(j[0][0] - 1.0) * l, j[0][1] * l]);
+                rows[1][..2].copy_from_slice(&[j[1][0] * l, (j[1][1] - 1.0) * l]);
             }
-            Orbit::SymmetricWalking => rows[0][0] = j[0][1],
+            Orbit::SymmetricWalking => rows[0][0] = j[0][1] * l,
             Orbit::MirrorWalking => {
-                rows[0][..2].copy_from_slice(&[j[0][0] - 1.0, j[0][1]]);
+                rows[0][..2].copy_from_slice(&[(j[0][0] - 1.0) * l, j[0][1] * l]);
+                // σ's gradient is by differences in x itself.
                 if let Some((_, Some(g))) = e.mirror {
                     rows[1] = g;
                 }
             }
-            Orbit::Running => rows[0][0] = j[1][1] - 1.0,
+            Orbit::Running => rows[0][0] = (j[1][1] - 1.0) * l,
         }
         for (i, dq) in e.dq.iter().enumerate() {
             match self.orbit {

@@ -137,13 +137,14 @@ impl ChangeCurve {
                 psi / (1.0 + (j[0][0] + j[1][1]).abs())
             }
             // A hair inside the map's domain, so that Newton's iterates
-            // around the curve can be evaluated.
+            // around the curve can be evaluated; in units of l0.
             CurveTest::LegAtRest => {
                 let l0 = e.params.leg_length();
-                e.state[0].hypot(e.state[1]) - l0 * (1.0 - EDGE_INSIDE)
+                e.state[0].hypot(e.state[1]) / l0 - (1.0 - EDGE_INSIDE)
             }
             CurveTest::ApexAtTouchdown => {
-                e.state[1] - e.params.touchdown_height() - EDGE_INSIDE * e.params.leg_length()
+                let l0 = e.params.leg_length();
+                (e.state[1] - e.params.touchdown_height()) / l0 - EDGE_INSIDE
             }
         }
     }
@@ -169,8 +170,9 @@ impl ChangeCurve {
         Ok(g)
     }
 
-    /// The margins' gradients, exactly: |s| by the apex coordinates, and
-    /// −l0 cos α0 by α0 (per scaled unit) for the touchdown height.
+    /// The margins' gradients, exactly (margins and apex coordinates in
+    /// units of l0): |s| by the apex coordinates, and −cos α0 by α0 (per
+    /// scaled unit) for the touchdown height.
     fn margin_gradient(&self, e: &Eval) -> Vector {
         let mut g = [0.0; 4];
         let d = self.problem.orbit.dim();
@@ -187,7 +189,7 @@ impl ChangeCurve {
                     if *param == Param::Alpha0 {
                         let a = e.params.alpha0();
                         let unit = self.problem.unit(*param);
-                        g[d + i] = -e.params.leg_length() * a.cos() * unit.to_radians();
+                        g[d + i] = -a.cos() * unit.to_radians();
                     }
                 }
             }

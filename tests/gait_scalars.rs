@@ -498,3 +498,62 @@ fn recovery_counts_the_vertical_kinetic_energy() {
     let r = bslip::model::studies::analysis::recovery_percent(&p, &series);
     assert!((r - 100.0).abs() < 1e-9, "{r}");
 }
+
+/// The stance pattern's series (figure 3) by invariants of a periodic
+/// gait, at every fixed point of `cases` (stable and not): each leg's
+/// vertical impulse over its stance is one body weight times the step
+/// time, and its horizontal impulse is zero (the momentum returns after
+/// each step; the legs take turns); ΔEp = m g Δy; the spring leg is never
+/// longer than l0, so the COM lies at or below the inverted pendulum on the
+/// same foot, and on it at touchdown and takeoff (the leg at rest length).
+#[test]
+fn the_stance_patterns_series_meet_a_periodic_gaits_invariants() {
+    let cfg = SolverConfig::default();
+    let mut checked = 0;
+    for (name, p, fp, a) in cases() {
+        let fine = analyse_fixed_point(&p, &cfg, &fp, 4001).unwrap_or_else(|| panic!("{name}"));
+        let pat = &fine.pattern;
+        let t = &pat.time;
+        let trapezoid = |f: &[f64]| -> f64 {
+            (1..t.len())
+                .map(|i| 0.5 * (f[i] + f[i - 1]) * (t[i] - t[i - 1]))
+                .sum()
+        };
+        let step = a.summary.step_time;
+        let fy = trapezoid(&pat.fy);
+        assert!(
+            (fy - step).abs() < 1e-5 * step,
+            "{name}: ∫Fy dt = {fy} bw·s, step time {step} s"
+        );
+        let abs_fx: Vec<f64> = pat.fx.iter().map(|v| v.abs()).collect();
+        let fx = trapezoid(&pat.fx);
+        assert!(
+            fx.abs() < 1e-5 * trapezoid(&abs_fx),
+            "{name}: ∫Fx dt = {fx} bw·s"
+        );
+        let mg = p.mass() * p.gravity();
+        for i in 0..t.len() {
+            let (dy, pend) = (pat.dy[i], pat.pendulum_dy[i]);
+            assert!(
+                (pat.d_ep[i] - mg * dy).abs() < 1e-9 * mg,
+                "{name}: ΔEp at {}",
+                pat.percent[i]
+            );
+            assert!(
+                dy <= pend + 1e-12,
+                "{name}: the COM above the pendulum at {} %",
+                pat.percent[i]
+            );
+        }
+        for i in [0, t.len() - 1] {
+            let (dy, pend) = (pat.dy[i], pat.pendulum_dy[i]);
+            assert!(
+                (dy - pend).abs() < 1e-9,
+                "{name}: at {} % Δy {dy} against the pendulum's {pend}",
+                pat.percent[i]
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 8, "{checked} gaits");
+}

@@ -218,7 +218,18 @@ fn an_apex_that_cannot_start_a_step_is_one_line_with_short_numbers() {
 fn parameters_that_used_to_hang_or_print_nan_are_quick_usage_errors() {
     // sqrt(l0/g) overflowed to infinity (the step time limit with it) and the
     // commands never returned; m = 1e-308 printed k^ = inf.
-    let bodies: [(&[&str], &[&str]); 6] = [
+    let bodies: [(&[&str], &[&str]); 8] = [
+        // A derived value in six significant digits (docs/cli.md), the
+        // inputs as given: it printed 9.938837920489295e-7 and
+        // 0.00031622776601683794.
+        (
+            &["--energy", "7.8e-4"],
+            &["energy_hat = Es/(m g l0) = 9.93884e-7 from --energy 0.00078"],
+        ),
+        (
+            &["--gravity", "1e7"],
+            &["time_scale = sqrt(l0/g) = 0.000316228 from --leg-length 1, --gravity 1e7"],
+        ),
         (
             &["--gravity", "5e-309"],
             &["--gravity 5e-309", "1e-3 <= sqrt(l0/g) <= 1e6 s"],

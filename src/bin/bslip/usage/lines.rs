@@ -4,7 +4,7 @@
 
 use crate::usage::allowed::{DX_AXIS_ALLOWED, RADIUS_ALLOWED, Y_AXIS_ALLOWED};
 use crate::usage::parse::echo;
-use bslip::format::Compact;
+use bslip::format::{short, Compact};
 use bslip::model::plant::params::{ParamError, ParamName, ParamSpec};
 use bslip::model::studies::basin::{BasinError, MAX_BASIN_CELLS, MAX_STEPS};
 use bslip::model::studies::scan::{AxisProblem, ScanError, MAX_AXIS_VALUES};
@@ -33,7 +33,7 @@ pub fn param_line_with(
         format!(
             "invalid {} = {formula} = {} from {}: allowed range is {}",
             e.name.as_str(),
-            Compact(e.value),
+            short(e.value),
             inputs.join(", "),
             e.name.allowed()
         )
@@ -41,7 +41,7 @@ pub fn param_line_with(
         format!(
             "invalid {} {}: allowed range is {}",
             flag(e.name),
-            Compact(e.value),
+            short(e.value),
             e.name.allowed()
         )
     }

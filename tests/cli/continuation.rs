@@ -182,7 +182,10 @@ fn continue_and_boundaries_refuse_bad_input_in_one_line() {
     let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
         (
             set(&base, &["--vary", "mass"]),
-            vec!["--vary", "alpha, k, energy"],
+            vec![
+                "--vary",
+                "not a parameter to vary; allowed values are alpha, k, energy",
+            ],
         ),
         (
             set(&base, &["--vary", "alpha", "--to", "95"]),
@@ -248,6 +251,10 @@ fn continue_and_boundaries_refuse_bad_input_in_one_line() {
         (
             vec!["boundaries", "--energy", "816", "--alpha", "80:60"],
             vec!["--alpha", "FROM must be below TO"],
+        ),
+        (
+            vec!["boundaries", "--energy", "816", "--alpha", "60:80:1"],
+            vec!["--alpha", "two values, FROM:TO, and no step"],
         ),
         (
             vec!["boundaries", "--energy", "816", "--alpha", "60:95"],

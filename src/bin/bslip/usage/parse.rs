@@ -134,6 +134,9 @@ pub fn range(name: ParamName) -> impl Fn(&str) -> Result<(f64, f64), String> + C
     move |s: &str| {
         let bad = |why: &str| format!("{why}; allowed: {RANGE_ALLOWED}, {}", name.allowed());
         let (a, b) = s.split_once(':').ok_or_else(|| bad("expected FROM:TO"))?;
+        if b.contains(':') {
+            return Err(bad("a window has two values, FROM:TO, and no step"));
+        }
         let num = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
         let (Some(a), Some(b)) = (num(a), num(b)) else {
             return Err(bad("FROM and TO must be finite numbers"));

@@ -125,8 +125,14 @@ pub fn usage_line(e: &clap::Error) -> String {
 /// The line for a value not among a flag's `valid` names: `--gait` says
 /// that it is not a gait.
 fn not_one_of(flag: &str, raw: &str, valid: &[String]) -> String {
+    // The thing a flag names (`--vary` names a parameter, not "a vary").
+    let noun = |flag: &str| match flag {
+        "vary" => "parameter to vary".to_string(),
+        "show" => "quantity to show".to_string(),
+        other => other.replace('-', " "),
+    };
     let not = match flag.strip_prefix("--") {
-        Some(noun) => format!("not a {noun}; "),
+        Some(name) => format!("not a {}; ", noun(name)),
         None => String::new(),
     };
     format!(

@@ -24,9 +24,11 @@ function distance(p, poly) {
  * Whether every point of `a` lies on the polyline `b` (within ON, in
  * degrees and kN/m), but for points beyond an end of `b` within END of it:
  * where the tracer lost a curve at a singular point (a "lost" end), the
- * page's wasm and the CLI's native arithmetic, a few ulps apart in libm,
- * may take other last steps and stop at other places within that (at 816 J
- * the pitchfork curve's lost end near 72.72°, 17.9 kN/m: 6.6e-4 apart).
+ * page's wasm and the native CLI, whose libm (sin, cos, exp, hypot) differ
+ * in the last bits, may take other last steps and stop at other places
+ * within that (at 816 J the pitchfork curve's lost end near 72.72°,
+ * 17.9 kN/m: the page's points on the native curve within 2.8e-6, its end
+ * 6.6e-4 short).
  */
 function lies_on(a, b) {
   const ON = 1e-5, END = 2e-3;

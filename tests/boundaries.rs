@@ -625,12 +625,7 @@ fn every_point_of_every_curve_meets_its_condition() {
                     "{energy} J, {kind} point {i} at {:.6}°, {:.3} N/m",
                     q.alpha_deg, q.k
                 );
-                let p = Params::new(bslip::model::plant::params::ParamSpec::new(
-                    q.alpha_deg,
-                    q.k,
-                    energy,
-                ))
-                .unwrap();
+                let p = Params::paper(q.alpha_deg, q.k, energy).unwrap();
                 let s = [q.dx.unwrap_or(0.0), q.y];
                 let r = walking_map(&p, &cfg, s).unwrap_or_else(|e| panic!("{what}: {e}"));
                 let res = (r[0] - s[0]).hypot(r[1] - s[1]);

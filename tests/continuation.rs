@@ -855,10 +855,7 @@ fn bodies_of_the_same_dimensionless_parameters_have_the_same_branch() {
 #[test]
 fn a_branch_back_beside_its_start_past_a_fold_has_not_closed() {
     let cfg = SolverConfig::default();
-    let p = Params::new(bslip::model::plant::params::ParamSpec::new(
-        68.0, 20_000.0, 1600.0,
-    ))
-    .unwrap();
+    let p = Params::paper(68.0, 20_000.0, 1600.0).unwrap();
     let fps = bslip::model::maps::fixed_points::find_running(&p, &cfg, &SearchConfig::default())
         .fixed_points;
     let start = fps

@@ -15,7 +15,7 @@ use super::config::ContinuationConfig;
 use super::end::locate_margin_end;
 use super::linear::{axpy, dot, sub, Vector};
 use super::locate::locate_end;
-use super::problem::{scale, EvalError, Orbit, Period, Problem};
+use super::problem::{EvalError, Orbit, Period, Problem};
 use super::record::{Branch, BranchPoint, BranchStop, ContinuationError};
 use super::system::FixedPoints;
 use super::test_functions::TestValues;
@@ -132,7 +132,7 @@ impl Continuation {
         }
         let sys = FixedPoints::new(problem, cfg);
         let n = sys.unknowns();
-        let unit = scale(param, &start.params.spec().body());
+        let unit = sys.problem.unit(param);
         let (q0, qt) = (from / unit, start.to / unit);
         let mut dir = [0.0; 4];
         dir[n - 1] = (qt - q0).signum();
@@ -342,9 +342,5 @@ fn segment_distance(p: &Vector, a: &Vector, b: &Vector, n: usize) -> f64 {
     } else {
         0.0
     };
-    let mut at = *a;
-    for (x, di) in at.iter_mut().zip(&d).take(n) {
-        *x += t * di;
-    }
-    distance(p, &at, n)
+    distance(p, &axpy(a, t, &d), n)
 }

@@ -5,7 +5,7 @@
 use super::change::{ChangeKind, EndCause};
 use super::config::ContinuationConfig;
 use super::linear::{axpy, Vector};
-use super::problem::{scale, Eval, Period, Problem};
+use super::problem::{Eval, Period, Problem};
 use super::tracer::{correct, Point, System};
 use crate::model::maps::gait::Gait;
 use crate::model::maps::linalg::Complex;
@@ -151,8 +151,7 @@ pub(super) fn clip<S: System>(
     window: &Window,
     d: usize,
 ) -> Option<Point> {
-    let body = a.eval.params.spec().body();
-    let unit = |i: usize| scale(PLANE[i], &body);
+    let unit = |i: usize| sys.problem().unit(PLANE[i]);
     let lim = [
         (window.alpha.0 / unit(0), window.alpha.1 / unit(0)),
         (window.k.0 / unit(1), window.k.1 / unit(1)),

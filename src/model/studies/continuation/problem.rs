@@ -293,7 +293,10 @@ impl Problem {
         let dq = dp
             .iter()
             .zip(&self.free)
-            .map(|(v, param)| [v[0] * self.unit(*param), v[1] * self.unit(*param)])
+            .map(|(v, param)| {
+                let unit = self.unit(*param);
+                [v[0] * unit, v[1] * unit]
+            })
             .collect();
         let mirror = match self.orbit {
             Orbit::MirrorWalking => Some(self.mirror(x, &p, s, with_dp)?),
